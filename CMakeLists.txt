@@ -1,0 +1,144 @@
+# vibra: mechanical-vibration analysis library (libvibra) and CLI (vibra).
+#
+# Sources are picked up by folder (src/*.c, src/io/*.c, src/plot/*.c, cli/*.c,
+# tests/test_*.c), so adding a module means adding files, not editing this list.
+cmake_minimum_required(VERSION 3.18)
+project(vibra VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(VIBRA_WITH_PLOT "Build the PLplot plotting layer" ON)
+option(VIBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VIBRA_TESTS "Build the Criterion test suite" ON)
+option(VIBRA_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(OpenMP COMPONENTS C)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(BLAS REQUIRED IMPORTED_TARGET openblas)
+pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(SNDFILE IMPORTED_TARGET sndfile)
+pkg_check_modules(MATIO IMPORTED_TARGET matio)
+if(VIBRA_WITH_PLOT)
+  pkg_check_modules(PLPLOT IMPORTED_TARGET plplot)
+  if(NOT PLPLOT_FOUND)
+    message(STATUS "PLplot not found: building without plots")
+    set(VIBRA_WITH_PLOT OFF)
+  endif()
+endif()
+
+set(VIBRA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-format-truncation
+    -Werror)
+if(VIBRA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB VIBRA_CORE_SOURCES CONFIGURE_DEPENDS src/*.c src/io/*.c)
+if(VIBRA_WITH_PLOT)
+  file(GLOB VIBRA_PLOT_SOURCES CONFIGURE_DEPENDS src/plot/*.c)
+endif()
+set(VIBRA_SOURCES ${VIBRA_CORE_SOURCES} ${VIBRA_PLOT_SOURCES})
+
+set(VIBRA_PUBLIC_DEPS PkgConfig::LAPACKE PkgConfig::BLAS PkgConfig::FYAML PkgConfig::GSL
+    PkgConfig::FFTW m)
+set(VIBRA_PC_REQUIRES "lapacke openblas libfyaml gsl fftw3")
+set(VIBRA_DEFS "")
+if(SNDFILE_FOUND)
+  list(APPEND VIBRA_PUBLIC_DEPS PkgConfig::SNDFILE)
+  list(APPEND VIBRA_DEFS VIBRA_HAVE_SNDFILE=1)
+  string(APPEND VIBRA_PC_REQUIRES " sndfile")
+endif()
+if(MATIO_FOUND)
+  list(APPEND VIBRA_PUBLIC_DEPS PkgConfig::MATIO)
+  list(APPEND VIBRA_DEFS VIBRA_HAVE_MATIO=1)
+  string(APPEND VIBRA_PC_REQUIRES " matio")
+endif()
+if(VIBRA_WITH_PLOT)
+  list(APPEND VIBRA_PUBLIC_DEPS PkgConfig::PLPLOT)
+  list(APPEND VIBRA_DEFS VIBRA_HAVE_PLOT=1)
+  string(APPEND VIBRA_PC_REQUIRES " plplot")
+endif()
+if(OpenMP_C_FOUND)
+  list(APPEND VIBRA_PUBLIC_DEPS OpenMP::OpenMP_C)
+endif()
+
+configure_file(include/vibra/version.h.in ${CMAKE_BINARY_DIR}/include/vibra/version.h @ONLY)
+
+function(vibra_library target type)
+  add_library(${target} ${type} ${VIBRA_SOURCES})
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+           $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(${target} PRIVATE ${VIBRA_WARNINGS})
+  target_compile_definitions(${target} PUBLIC ${VIBRA_DEFS})
+  target_link_libraries(${target} PUBLIC ${VIBRA_PUBLIC_DEPS})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME vibra)
+endfunction()
+
+vibra_library(vibra_static STATIC)
+vibra_library(vibra_shared SHARED)
+set_target_properties(vibra_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+file(GLOB VIBRA_CLI_SOURCES CONFIGURE_DEPENDS cli/*.c)
+add_executable(vibra ${VIBRA_CLI_SOURCES})
+target_include_directories(vibra PRIVATE ${CMAKE_SOURCE_DIR}/cli ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(vibra PRIVATE ${VIBRA_WARNINGS})
+target_link_libraries(vibra PRIVATE vibra_static)
+
+install(TARGETS vibra vibra_static vibra_shared
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/vibra DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_BINARY_DIR}/include/vibra/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vibra)
+configure_file(vibra.pc.in ${CMAKE_BINARY_DIR}/vibra.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/vibra.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+enable_testing()
+if(VIBRA_TESTS)
+  pkg_check_modules(CRITERION REQUIRED IMPORTED_TARGET criterion)
+  file(GLOB VIBRA_TEST_SOURCES CONFIGURE_DEPENDS tests/test_*.c)
+  foreach(src ${VIBRA_TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    if(name MATCHES "^test_plot" AND NOT VIBRA_WITH_PLOT)
+      continue()
+    endif()
+    add_executable(${name} ${src} tests/check.c)
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
+    target_compile_options(${name} PRIVATE ${VIBRA_WARNINGS} -Wno-conversion)
+    target_compile_definitions(${name} PRIVATE
+      VIBRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VIBRA_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    target_link_libraries(${name} PRIVATE vibra_static PkgConfig::CRITERION)
+    add_test(NAME ${name} COMMAND ${name} --jobs 1)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=2")
+  endforeach()
+  add_test(NAME cli COMMAND sh ${CMAKE_SOURCE_DIR}/tests/cli/run.sh $<TARGET_FILE:vibra>
+           ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cli PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endif()
+
+if(VIBRA_BENCH)
+  file(GLOB VIBRA_BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.c)
+  foreach(src ${VIBRA_BENCH_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+    target_compile_options(${name} PRIVATE ${VIBRA_WARNINGS} -Wno-conversion)
+    target_link_libraries(${name} PRIVATE vibra_static)
+  endforeach()
+endif()

@@ -1,0 +1,61 @@
+# The two commands a newcomer types after cloning:
+#   make demo   install what is missing, build, run the main job on a bundled example
+#   make test   install what is missing, build, run every test (normal and ASan+UBSan builds)
+# Other targets: make build, make bench, make install PREFIX=/usr/local, make format, make clean.
+
+# Debian packages the build, tests and benchmarks need.
+PKGS = build-essential cmake pkg-config liblapacke-dev libopenblas-dev libfftw3-dev \
+       libgsl-dev libfyaml-dev libsndfile1-dev libmatio-dev libplplot-dev \
+       plplot-driver-cairo libcriterion-dev libxml2-utils chromium
+BENCH_PKGS = python3-scipy python3-numpy
+JOBS ?= 2
+PREFIX ?= /usr/local
+
+.PHONY: all demo test build build-asan deps bench-deps bench install format clean
+
+all: build
+
+# Install only what is absent; run apt-get update once, and only when something is missing.
+deps:
+	@missing=""; for p in $(PKGS) $(EXTRA_PKGS); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'install ok installed' \
+	    || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "vibra: installing Debian packages:$$missing"; \
+	  if [ "$$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi; \
+	  $$SUDO apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing \
+	    >/dev/null || { echo "vibra: apt-get install failed"; exit 1; }; \
+	fi
+
+bench-deps:
+	@$(MAKE) --no-print-directory deps EXTRA_PKGS="$(BENCH_PKGS)"
+
+build: deps
+	@cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake --build build -j$(JOBS)
+
+build-asan: deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVIBRA_SANITIZE=ON -DVIBRA_BENCH=OFF >/dev/null
+	@cmake --build build-asan -j$(JOBS)
+
+demo: build
+	./build/vibra modes examples/three-storey.yaml
+
+test: build build-asan
+	cd build && ctest --output-on-failure -j$(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
+
+bench: build bench-deps
+	sh bench/run.sh build
+
+install: build
+	cmake --install build --prefix $(PREFIX)
+
+format:
+	clang-format -i include/vibra/*.h src/*.c src/*.h src/io/*.c src/plot/*.c cli/*.c cli/*.h \
+	  tests/*.c tests/*.h bench/*.c 2>/dev/null || true
+
+clean:
+	rm -rf build build-asan

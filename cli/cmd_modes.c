@@ -1,0 +1,75 @@
+/*
+ * cmd_modes.c: `vibra modes MODEL`: natural frequencies and mode shapes.
+ */
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "load.h"
+#include "vibra/modal.h"
+#include "vibra/modal_io.h"
+
+static struct {
+    const char *format;
+    int damped;
+} opt;
+
+static const cli_option options[] = {
+    {"format", CLI_CHOICE, &opt.format, NULL, "table|csv|json",
+     "output format (default table; csv and json carry 17 significant digits)"},
+    {"damped", CLI_FLAG, &opt.damped, NULL, NULL,
+     "add damped natural frequency and damping ratio per mode (automatic when the model "
+     "has damping)"},
+};
+
+static int write_modes(const vb_model *model, const vb_modes *modes)
+{
+    if (strcmp(opt.format, "json") == 0) return vb_modes_write_json(stdout, model, modes);
+    if (strcmp(opt.format, "csv") == 0) return vb_modes_write_csv(stdout, model, modes);
+    return vb_modes_write_table(stdout, model, modes);
+}
+
+static int run(int argc, char **argv)
+{
+    opt.format = "table";
+    opt.damped = 0;
+    const char *pos[1];
+    size_t npos = 0;
+    int s = cli_parse(&cmd_modes, argc, argv, pos, 1, &npos);
+    if (s >= 0) return s;
+    if (npos != 1) return cli_fail(2, "modes: give one MODEL file (see 'vibra modes --help')");
+    vb_model *model = NULL;
+    vb_system sys;
+    if ((s = cli_load_system(pos[0], &model, &sys))) return s;
+    vb_modes modes;
+    vb_error err;
+    vb_error_clear(&err);
+    vb_modal_opts mo = vb_modal_opts_default();
+    if (vb_modal_solve(&sys, &mo, &modes, &err)) {
+        vb_error_locate(&err, pos[0], 0, 0, NULL);
+        s = cli_report(&err);
+    } else {
+        if (opt.damped && !modes.damped)
+            cli_warn("modes: '%s' has no damping; damped modes equal the undamped ones", pos[0]);
+        if (write_modes(model, &modes)) s = cli_fail(3, "modes: writing the output failed");
+        vb_modes_free(&modes);
+    }
+    vb_system_free(&sys);
+    vb_model_free(model);
+    return s;
+}
+
+const cli_command cmd_modes = {
+    .name = "modes",
+    .run = run,
+    .summary = "natural frequencies, mode shapes, damping and participation of a model",
+    .usage = "MODEL [--format table|csv|json] [--damped]",
+    .details = "Undamped modes from K phi = w^2 M phi (LAPACK), ascending and mass-normalised;\n"
+               "rigid-body and unstable (negative-stiffness) modes are labelled. With damping\n"
+               "in the model, the damped natural frequency and damping ratio of each mode come\n"
+               "from the state-space eigenproblem, so non-proportional damping works.\n"
+               "Participation and effective mass are for ground motion along every\n"
+               "translational DOF.",
+    .options = options,
+    .n_options = sizeof options / sizeof options[0],
+};

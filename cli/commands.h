@@ -1,0 +1,11 @@
+/*
+ * commands.h: one cli_command per subcommand, each defined in cli/cmd_<name>.c.
+ */
+#ifndef VIBRA_COMMANDS_H
+#define VIBRA_COMMANDS_H
+
+#include "cli.h"
+
+extern const cli_command cmd_modes;
+
+#endif

@@ -1,0 +1,23 @@
+/*
+ * load.c: reading and assembling a model file for the subcommands.
+ */
+#include <string.h>
+
+#include "cli.h"
+#include "load.h"
+#include "vibra/model_io.h"
+
+int cli_load_system(const char *path, vb_model **model, vb_system *sys)
+{
+    vb_error err;
+    vb_error_clear(&err);
+    memset(sys, 0, sizeof *sys);
+    if (vb_model_read_yaml(path, model, &err)) return cli_report(&err);
+    if (vb_model_assemble(*model, sys, &err)) {
+        if (!err.file[0]) vb_error_locate(&err, path, 0, 0, NULL);
+        vb_model_free(*model);
+        *model = NULL;
+        return cli_report(&err);
+    }
+    return 0;
+}

@@ -1,0 +1,70 @@
+/*
+ * main.c: the vibra command: the subcommand table and dispatch.
+ *
+ * `vibra <command> [args]` runs cli_commands[i].run with argv starting at the
+ * command name. Adding a command: write cli/cmd_<name>.c, declare its
+ * cli_command in commands.h, add one line to the table below.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "vibra/version.h"
+
+const cli_command *const cli_commands[] = {
+    &cmd_modes,
+};
+const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
+
+const cli_command *cli_find_command(const char *name)
+{
+    for (size_t i = 0; i < cli_n_commands; i++)
+        if (strcmp(cli_commands[i]->name, name) == 0) return cli_commands[i];
+    return NULL;
+}
+
+static void print_main_help(FILE *out)
+{
+    fprintf(out, "usage: vibra <command> [options]\n\n"
+                 "vibra: mechanical-vibration analysis of lumped models and measured signals.\n\n"
+                 "commands:\n");
+    for (size_t i = 0; i < cli_n_commands; i++)
+        fprintf(out, "  %-12s %s\n", cli_commands[i]->name, cli_commands[i]->summary);
+    fprintf(out, "  %-12s %s\n", "help", "show help for a command: vibra help <command>");
+    fprintf(out, "\n'vibra <command> --help' shows a command's options. "
+                 "vibra --version prints the version.\n");
+}
+
+static int help_command(int argc, char **argv)
+{
+    if (argc < 3) {
+        print_main_help(stdout);
+        return 0;
+    }
+    const cli_command *c = cli_find_command(argv[2]);
+    if (!c) return cli_fail(2, "help: unknown command '%s' (see 'vibra --help')", argv[2]);
+    cli_print_help(stdout, c);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        print_main_help(stderr);
+        return 2;
+    }
+    const char *name = argv[1];
+    if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0) {
+        print_main_help(stdout);
+        return 0;
+    }
+    if (strcmp(name, "--version") == 0) {
+        printf("vibra %s\n", VB_VERSION_STRING);
+        return 0;
+    }
+    if (strcmp(name, "help") == 0) return help_command(argc, argv);
+    const cli_command *c = cli_find_command(name);
+    if (!c) return cli_fail(2, "unknown command '%s' (see 'vibra --help')", name);
+    return c->run(argc - 1, argv + 1);
+}

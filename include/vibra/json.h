@@ -1,0 +1,43 @@
+/*
+ * vibra/json.h: a small streaming JSON writer for result output.
+ *
+ * Numbers are written with 17 significant digits (%.17g), so every double
+ * round-trips; non-finite numbers are written as null, never as NaN. Keys and
+ * strings are escaped. The writer writes to a stream the caller opened and
+ * owns; it keeps no other state than nesting, in the caller's vb_json.
+ */
+#ifndef VIBRA_JSON_H
+#define VIBRA_JSON_H
+
+#include <stdio.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define VB_JSON_MAX_DEPTH 32
+
+typedef struct vb_json {
+    FILE *out;
+    int depth;
+    int count[VB_JSON_MAX_DEPTH]; /* items written at each level */
+} vb_json;
+
+void vb_json_init(vb_json *j, FILE *out);
+/* key is the member name inside an object, NULL inside an array or at the top. */
+void vb_json_object_begin(vb_json *j, const char *key);
+void vb_json_object_end(vb_json *j);
+void vb_json_array_begin(vb_json *j, const char *key);
+void vb_json_array_end(vb_json *j);
+void vb_json_number(vb_json *j, const char *key, double value);
+void vb_json_integer(vb_json *j, const char *key, long long value);
+void vb_json_string(vb_json *j, const char *key, const char *value); /* NULL writes null */
+void vb_json_bool(vb_json *j, const char *key, int value);
+void vb_json_null(vb_json *j, const char *key);
+/* Ends the document with a newline. */
+void vb_json_finish(vb_json *j);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,13 @@
+/*
+ * vibra/vibra.h: the whole public API of libvibra.
+ */
+#ifndef VIBRA_VIBRA_H
+#define VIBRA_VIBRA_H
+
+#include "vibra/version.h"
+#include "vibra/error.h"
+#include "vibra/model.h"
+#include "vibra/model_io.h"
+#include "vibra/modal.h"
+
+#endif

@@ -1,0 +1,326 @@
+/*
+ * model_yaml.c: the YAML model reader (schema in docs/model-format.md).
+ *
+ * Sections are read in a fixed order whatever their order in the file:
+ * masses (which define DOFs), springs and dampers (which may name massless
+ * DOFs, created on first use), then damping. vb_model_validate then checks
+ * the rules that need the whole model. Every error carries the line.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "util_impl.h"
+#include "vibra/model_io.h"
+#include "yaml_impl.h"
+
+static const char *const top_keys[] = {"name", "masses", "springs", "dampers", "damping", NULL};
+static const char *const mass_keys[] = {"dof", "m", "J", NULL};
+static const char *const spring_keys[] = {"between", "k", "shaft", "name", NULL};
+static const char *const damper_keys[] = {"between", "c", "name", NULL};
+static const char *const shaft_keys[] = {"G", "d", "L", "d_inner", NULL};
+static const char *const damping_keys[] = {"modal", "rayleigh", NULL};
+static const char *const rayleigh_keys[] = {"alpha", "beta", "zeta", "freqs_hz", NULL};
+
+typedef struct reader {
+    vb_yaml y;
+    vb_model *model;
+} reader;
+
+/* path "section[i]" for messages (1-based i, as a person counts entries). */
+static void item_path(char *buf, size_t n, const char *section, size_t i)
+{
+    snprintf(buf, n, "%s[%zu]", section, i + 1);
+}
+
+static int read_mass(reader *r, struct fy_node *item, const char *path)
+{
+    int s;
+    if ((s = vb_yaml_expect_map(&r->y, item, path))) return s;
+    if ((s = vb_yaml_check_keys(&r->y, item, mass_keys, path))) return s;
+    struct fy_node *dof = vb_yaml_get(item, "dof");
+    if (!dof) return vb_yaml_fail(&r->y, item, path, VB_EMODEL, "missing key 'dof'");
+    struct fy_node *m = vb_yaml_get(item, "m"), *J = vb_yaml_get(item, "J");
+    if (m && J) return vb_yaml_fail(&r->y, J, path, VB_EMODEL, "give either m (kg) or J (kg·m²)");
+    if (!m && !J)
+        return vb_yaml_fail(&r->y, item, path, VB_EMODEL,
+                            "missing key 'm' (mass, kg) or 'J' (inertia, kg·m²)");
+    char key[VB_ERROR_KEY_MAX], *name = NULL;
+    snprintf(key, sizeof key, "%s.%s", path, m ? "m" : "J");
+    double value = 0;
+    if ((s = vb_yaml_number(&r->y, m ? m : J, key, &value))) return s;
+    if (!(value > 0)) return vb_yaml_fail(&r->y, m ? m : J, key, VB_EMODEL, "must be > 0");
+    char dkey[VB_ERROR_KEY_MAX];
+    snprintf(dkey, sizeof dkey, "%s.dof", path);
+    if ((s = vb_yaml_string(&r->y, dof, dkey, &name))) return s;
+    s = vb_model_add_dof(r->model, name, m ? VB_DOF_TRANSLATION : VB_DOF_ROTATION, value,
+                         vb_yaml_line(dof), NULL, r->y.err);
+    free(name);
+    if (s) vb_error_locate(r->y.err, r->y.source, vb_yaml_line(dof), 0, dkey);
+    return s;
+}
+
+/* DOF index named by node: ground, an existing DOF, or a new massless one. */
+static int resolve_dof(reader *r, struct fy_node *node, const char *key, long *index)
+{
+    char *name = NULL;
+    int s = vb_yaml_string(&r->y, node, key, &name);
+    if (s) return s;
+    if (strcmp(name, "ground") == 0) {
+        *index = VB_GROUND;
+    } else if ((*index = vb_model_find_dof(r->model, name)) < 0) {
+        s = vb_model_add_dof(r->model, name, VB_DOF_UNSET, 0.0, 0, index, r->y.err);
+        if (s == VB_OK && name[0] == '\0')
+            s = vb_yaml_fail(&r->y, node, key, VB_EMODEL, "empty DOF name");
+    }
+    free(name);
+    return s;
+}
+
+static int read_between(reader *r, struct fy_node *item, const char *path, long *a, long *b)
+{
+    char key[VB_ERROR_KEY_MAX];
+    snprintf(key, sizeof key, "%s.between", path);
+    struct fy_node *bt = vb_yaml_get(item, "between");
+    if (!bt) return vb_yaml_fail(&r->y, item, path, VB_EMODEL, "missing key 'between'");
+    int s = vb_yaml_expect_seq(&r->y, bt, key);
+    if (s) return s;
+    if (fy_node_sequence_item_count(bt) != 2)
+        return vb_yaml_fail(&r->y, bt, key, VB_EMODEL, "expected two ends [a, b]");
+    if ((s = resolve_dof(r, fy_node_sequence_get_by_index(bt, 0), key, a))) return s;
+    return resolve_dof(r, fy_node_sequence_get_by_index(bt, 1), key, b);
+}
+
+/* kt = G π (d⁴ - d_inner⁴) / (32 L) of one shaft segment. */
+static int shaft_segment(reader *r, struct fy_node *seg, const char *path, double *kt)
+{
+    int s;
+    if ((s = vb_yaml_expect_map(&r->y, seg, path))) return s;
+    if ((s = vb_yaml_check_keys(&r->y, seg, shaft_keys, path))) return s;
+    double G, d, L, di = 0;
+    if ((s = vb_yaml_required_number(&r->y, seg, "G", path, &G))) return s;
+    if ((s = vb_yaml_required_number(&r->y, seg, "d", path, &d))) return s;
+    if ((s = vb_yaml_required_number(&r->y, seg, "L", path, &L))) return s;
+    if (vb_yaml_get(seg, "d_inner") &&
+        (s = vb_yaml_required_number(&r->y, seg, "d_inner", path, &di)))
+        return s;
+    if (!(G > 0) || !(d > 0) || !(L > 0) || di < 0 || !(di < d))
+        return vb_yaml_fail(&r->y, seg, path, VB_EMODEL,
+                            "shaft needs G > 0 (Pa), d > 0 (m), L > 0 (m), 0 <= d_inner < d");
+    *kt = G * VB_PI * (pow(d, 4) - pow(di, 4)) / (32.0 * L);
+    return VB_OK;
+}
+
+/* A shaft: one segment, or a list of segments in series (1/kt = Σ 1/kt_i). */
+static int read_shaft(reader *r, struct fy_node *sh, const char *path, double *kt)
+{
+    if (!fy_node_is_sequence(sh)) return shaft_segment(r, sh, path, kt);
+    double flex = 0;
+    int count = fy_node_sequence_item_count(sh);
+    if (count < 1) return vb_yaml_fail(&r->y, sh, path, VB_EMODEL, "empty list of segments");
+    for (int i = 0; i < count; i++) {
+        char key[VB_ERROR_KEY_MAX];
+        item_path(key, sizeof key, path, (size_t)i);
+        double ki = 0;
+        int s = shaft_segment(r, fy_node_sequence_get_by_index(sh, i), key, &ki);
+        if (s) return s;
+        flex += 1.0 / ki;
+    }
+    *kt = 1.0 / flex;
+    return VB_OK;
+}
+
+static int read_element(reader *r, struct fy_node *item, const char *path, vb_element_kind kind)
+{
+    int s;
+    int spring = kind == VB_ELEMENT_SPRING;
+    if ((s = vb_yaml_expect_map(&r->y, item, path))) return s;
+    if ((s = vb_yaml_check_keys(&r->y, item, spring ? spring_keys : damper_keys, path))) return s;
+    long a, b;
+    if ((s = read_between(r, item, path, &a, &b))) return s;
+    struct fy_node *shaft = spring ? vb_yaml_get(item, "shaft") : NULL;
+    const char *vkey = spring ? "k" : "c";
+    double value = 0;
+    char key[VB_ERROR_KEY_MAX];
+    if (shaft && vb_yaml_get(item, "k"))
+        return vb_yaml_fail(&r->y, shaft, path, VB_EMODEL, "give either k or shaft, not both");
+    if (shaft) {
+        snprintf(key, sizeof key, "%s.shaft", path);
+        s = read_shaft(r, shaft, key, &value);
+    } else {
+        s = vb_yaml_required_number(&r->y, item, vkey, path, &value);
+        snprintf(key, sizeof key, "%s.%s", path, vkey);
+    }
+    if (s) return s;
+    if (value < 0)
+        return vb_yaml_fail(&r->y, vb_yaml_get(item, vkey), key, VB_EMODEL, "must be >= 0");
+    char *label = NULL;
+    struct fy_node *nm = vb_yaml_get(item, "name");
+    if (nm && (s = vb_yaml_string(&r->y, nm, path, &label))) return s;
+    s = vb_model_add_element(r->model, kind, label, a, b, value, shaft != NULL,
+                             vb_yaml_line(item), r->y.err);
+    free(label);
+    if (s) vb_error_locate(r->y.err, r->y.source, vb_yaml_line(item), 0, key);
+    return s;
+}
+
+typedef int (*item_reader)(reader *r, struct fy_node *item, const char *path, int arg);
+
+static int read_mass_item(reader *r, struct fy_node *item, const char *path, int arg)
+{
+    (void)arg;
+    return read_mass(r, item, path);
+}
+
+static int read_element_item(reader *r, struct fy_node *item, const char *path, int arg)
+{
+    return read_element(r, item, path, (vb_element_kind)arg);
+}
+
+/* Apply fn to each entry of the list under key (absent is fine). */
+static int read_list(reader *r, struct fy_node *root, const char *key, item_reader fn, int arg)
+{
+    struct fy_node *list = vb_yaml_get(root, key);
+    if (!list) return VB_OK;
+    int s = vb_yaml_expect_seq(&r->y, list, key);
+    if (s) return s;
+    void *it = NULL;
+    struct fy_node *item;
+    for (size_t i = 0; (item = fy_node_sequence_iterate(list, &it)); i++) {
+        char path[VB_ERROR_KEY_MAX];
+        item_path(path, sizeof path, key, i);
+        if ((s = fn(r, item, path, arg))) return s;
+    }
+    return VB_OK;
+}
+
+static int read_modal_damping(reader *r, struct fy_node *node)
+{
+    vb_damping *d = &r->model->damping;
+    const char *key = "damping.modal";
+    int count = fy_node_is_sequence(node) ? fy_node_sequence_item_count(node) : 1;
+    if (count < 1) return vb_yaml_fail(&r->y, node, key, VB_EMODEL, "empty list of ratios");
+    if (!(d->zeta = malloc((size_t)count * sizeof *d->zeta)))
+        return vb_error_set(r->y.err, VB_ENOMEM, "out of memory");
+    d->n_zeta = (size_t)count;
+    d->kind = VB_DAMPING_MODAL;
+    d->line = vb_yaml_line(node);
+    for (int i = 0; i < count; i++) {
+        struct fy_node *v = fy_node_is_sequence(node) ? fy_node_sequence_get_by_index(node, i) : node;
+        int s = vb_yaml_number(&r->y, v, key, &d->zeta[i]);
+        if (s) return s;
+        if (d->zeta[i] < 0)
+            return vb_yaml_fail(&r->y, v, key, VB_EMODEL, "damping ratio must be >= 0");
+    }
+    return VB_OK;
+}
+
+static int read_rayleigh(reader *r, struct fy_node *node)
+{
+    const char *key = "damping.rayleigh";
+    vb_damping *d = &r->model->damping;
+    int s;
+    if ((s = vb_yaml_expect_map(&r->y, node, key))) return s;
+    if ((s = vb_yaml_check_keys(&r->y, node, rayleigh_keys, key))) return s;
+    d->kind = VB_DAMPING_RAYLEIGH;
+    d->line = vb_yaml_line(node);
+    if (vb_yaml_get(node, "alpha") || vb_yaml_get(node, "beta")) {
+        if ((s = vb_yaml_required_number(&r->y, node, "alpha", key, &d->alpha))) return s;
+        if ((s = vb_yaml_required_number(&r->y, node, "beta", key, &d->beta))) return s;
+        if (d->alpha < 0 || d->beta < 0)
+            return vb_yaml_fail(&r->y, node, key, VB_EMODEL, "alpha and beta must be >= 0");
+        return VB_OK;
+    }
+    double zeta, f[2];
+    if ((s = vb_yaml_required_number(&r->y, node, "zeta", key, &zeta))) return s;
+    struct fy_node *fl = vb_yaml_get(node, "freqs_hz");
+    if (!fl || !fy_node_is_sequence(fl) || fy_node_sequence_item_count(fl) != 2)
+        return vb_yaml_fail(&r->y, fl ? fl : node, key, VB_EMODEL,
+                            "give {alpha, beta} or {zeta, freqs_hz: [f1, f2]}");
+    for (int i = 0; i < 2; i++)
+        if ((s = vb_yaml_number(&r->y, fy_node_sequence_get_by_index(fl, i),
+                                "damping.rayleigh.freqs_hz", &f[i])))
+            return s;
+    s = vb_rayleigh_from_zeta(zeta, f[0], f[1], &d->alpha, &d->beta, r->y.err);
+    if (s) vb_error_locate(r->y.err, r->y.source, vb_yaml_line(fl), 0, key), s = VB_EMODEL;
+    if (s) r->y.err->status = s;
+    return s;
+}
+
+static int read_damping(reader *r, struct fy_node *root)
+{
+    struct fy_node *node = vb_yaml_get(root, "damping");
+    if (!node) return VB_OK;
+    int s;
+    if ((s = vb_yaml_expect_map(&r->y, node, "damping"))) return s;
+    if ((s = vb_yaml_check_keys(&r->y, node, damping_keys, "damping"))) return s;
+    struct fy_node *modal = vb_yaml_get(node, "modal"), *ray = vb_yaml_get(node, "rayleigh");
+    if (modal && ray)
+        return vb_yaml_fail(&r->y, ray, "damping", VB_EMODEL, "give modal or rayleigh, not both");
+    if (modal) return read_modal_damping(r, modal);
+    if (ray) return read_rayleigh(r, ray);
+    return VB_OK;
+}
+
+static int read_name(reader *r, struct fy_node *root)
+{
+    struct fy_node *n = vb_yaml_get(root, "name");
+    if (!n) return VB_OK;
+    free(r->model->name);
+    r->model->name = NULL;
+    return vb_yaml_string(&r->y, n, "name", &r->model->name);
+}
+
+static int read_document(reader *r)
+{
+    struct fy_node *root = vb_yaml_root(&r->y);
+    int s;
+    if (!root) {
+        vb_error_set(r->y.err, VB_EMODEL, "the model is empty");
+        vb_error_locate(r->y.err, r->y.source, 1, 0, NULL);
+        return VB_EMODEL;
+    }
+    if ((s = vb_yaml_expect_map(&r->y, root, "model"))) return s;
+    if ((s = vb_yaml_check_keys(&r->y, root, top_keys, ""))) return s;
+    if ((s = read_name(r, root))) return s;
+    if ((s = read_list(r, root, "masses", read_mass_item, 0))) return s;
+    if ((s = read_list(r, root, "springs", read_element_item, VB_ELEMENT_SPRING))) return s;
+    if ((s = read_list(r, root, "dampers", read_element_item, VB_ELEMENT_DAMPER))) return s;
+    if ((s = read_damping(r, root))) return s;
+    return vb_model_validate(r->model, r->y.err);
+}
+
+int vb_model_parse_yaml(const char *text, size_t len, const char *source, vb_model **model,
+                        vb_error *err)
+{
+    *model = NULL;
+    reader r = {.model = vb_model_create(NULL)};
+    if (!r.model) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (source && !(r.model->source = vb_util_strdup(source))) {
+        vb_model_free(r.model);
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    }
+    int s = vb_yaml_parse(&r.y, text, len, r.model->source, err);
+    if (s == VB_OK) s = read_document(&r);
+    vb_yaml_free(&r.y);
+    if (s) {
+        if (err && !err->file[0] && source) vb_error_locate(err, source, 0, 0, NULL);
+        vb_model_free(r.model);
+        return s;
+    }
+    *model = r.model;
+    return VB_OK;
+}
+
+int vb_model_read_yaml(const char *path, vb_model **model, vb_error *err)
+{
+    *model = NULL;
+    char *text = NULL;
+    size_t len = 0;
+    int s = vb_yaml_slurp(path, &text, &len, err);
+    if (s) return s;
+    s = vb_model_parse_yaml(text, len, path, model, err);
+    free(text);
+    return s;
+}

@@ -1,0 +1,26 @@
+/*
+ * util_impl.h: small helpers shared inside the library only (not installed).
+ */
+#ifndef VIBRA_UTIL_IMPL_H
+#define VIBRA_UTIL_IMPL_H
+
+#include <stddef.h>
+
+#define VB_PI 3.14159265358979323846
+#define VB_TWO_PI (2.0 * VB_PI)
+
+/* Column-major element (i, j) of a matrix with leading dimension ld. */
+#define VB_AT(a, ld, i, j) ((a)[(size_t)(j) * (size_t)(ld) + (size_t)(i)])
+
+/* malloc'ed copy of s, NULL if s is NULL or memory is short. */
+char *vb_util_strdup(const char *s);
+
+/* Grow *p (holding *cap items of size item_size) to at least need items,
+ * doubling. Returns VB_OK or VB_ENOMEM (then *p is unchanged). */
+int vb_util_grow(void **p, size_t *cap, size_t need, size_t item_size);
+
+/* calloc of n doubles that returns NULL for n == 0 as well as for no memory;
+ * callers test n > 0 first. */
+double *vb_util_zeros(size_t n);
+
+#endif

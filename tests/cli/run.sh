@@ -1,0 +1,3 @@
+#!/bin/sh
+# Placeholder replaced below.
+exit 0
