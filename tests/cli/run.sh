@@ -1,3 +1,20 @@
 #!/bin/sh
-# Placeholder replaced below.
-exit 0
+# End-to-end CLI tests. Usage: run.sh VIBRA_BINARY SOURCE_DIR
+# Runs every tests/cli/t_*.sh with the helpers of lib.sh; each file is a list
+# of cases (`case_begin NAME`, `run ARGS...`, `expect_* ...`). Exit 1 if any fail.
+set -u
+VIBRA=$1
+SRC=$2
+export VIBRA SRC
+fails=0
+total=0
+for t in "$SRC"/tests/cli/t_*.sh; do
+  out=$(sh -c '. "$SRC/tests/cli/lib.sh"; . "$1"; case_end; summary' sh "$t" 2>&1)
+  status=$?
+  printf '%s\n' "$out" | grep -v '^ok ' | sed "s|^|$(basename "$t"): |"
+  n=$(printf '%s\n' "$out" | grep -c '^ok ')
+  total=$((total + n))
+  [ $status -ne 0 ] && fails=$((fails + 1))
+done
+echo "cli: $total cases passed, $fails files with failures"
+[ $fails -eq 0 ]
