@@ -9,5 +9,6 @@
 #include "vibra/model.h"
 #include "vibra/model_io.h"
 #include "vibra/modal.h"
+#include "vibra/sdof.h"
 
 #endif
