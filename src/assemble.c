@@ -208,6 +208,7 @@ int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err)
         condense(model, sys, Kf, Cf, work);
     }
     status = add_damping_model(model, sys, err);
+    sys->loss_factor = model->damping.loss_factor;
 done:
     free(Kf);
     free(Cf);

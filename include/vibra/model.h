@@ -68,6 +68,8 @@ typedef struct vb_damping {
     double beta;         /* Rayleigh stiffness coefficient, s */
     size_t n_zeta;       /* modal: 1 (same ratio for every mode) or one per mode */
     double *zeta;        /* modal damping ratios, owned by the model */
+    double loss_factor;  /* hysteretic loss factor eta >= 0 (frequency domain only:
+                            K -> K(1 + i eta)); 0 for none; adds to the kind above */
     long line;           /* line of the damping entry, 0 if none */
 } vb_damping;
 
@@ -124,6 +126,7 @@ typedef struct vb_system {
     double *r;         /* n: ground-motion influence vector, 1 on translational DOFs */
     int has_damping;   /* 1 if C is not identically zero */
     int damping_model_modal; /* 1 if C came (partly) from modal ratios */
+    double loss_factor;      /* hysteretic loss factor of the model (frequency domain) */
 } vb_system;
 
 /* Validate (see vb_model_validate) and assemble model into sys. Fails with

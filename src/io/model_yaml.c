@@ -15,12 +15,15 @@
 #include "vibra/model_io.h"
 #include "yaml_impl.h"
 
-static const char *const top_keys[] = {"name", "masses", "springs", "dampers", "damping", NULL};
+/* loads and initial belong to the same file but are read by vb_loads_read_yaml
+ * (src/io/load_yaml.c), so vb_model stays a structural description. */
+static const char *const top_keys[] = {"name",    "masses", "springs", "dampers",
+                                       "damping", "loads",  "initial", NULL};
 static const char *const mass_keys[] = {"dof", "m", "J", NULL};
 static const char *const spring_keys[] = {"between", "k", "shaft", "name", NULL};
 static const char *const damper_keys[] = {"between", "c", "name", NULL};
 static const char *const shaft_keys[] = {"G", "d", "L", "d_inner", NULL};
-static const char *const damping_keys[] = {"modal", "rayleigh", NULL};
+static const char *const damping_keys[] = {"modal", "rayleigh", "loss_factor", NULL};
 static const char *const rayleigh_keys[] = {"alpha", "beta", "zeta", "freqs_hz", NULL};
 
 typedef struct reader {
@@ -158,8 +161,8 @@ static int read_element(reader *r, struct fy_node *item, const char *path, vb_el
     char *label = NULL;
     struct fy_node *nm = vb_yaml_get(item, "name");
     if (nm && (s = vb_yaml_string(&r->y, nm, path, &label))) return s;
-    s = vb_model_add_element(r->model, kind, label, a, b, value, shaft != NULL,
-                             vb_yaml_line(item), r->y.err);
+    s = vb_model_add_element(r->model, kind, label, a, b, value, shaft != NULL, vb_yaml_line(item),
+                             r->y.err);
     free(label);
     if (s) vb_error_locate(r->y.err, r->y.source, vb_yaml_line(item), 0, key);
     return s;
@@ -207,7 +210,8 @@ static int read_modal_damping(reader *r, struct fy_node *node)
     d->kind = VB_DAMPING_MODAL;
     d->line = vb_yaml_line(node);
     for (int i = 0; i < count; i++) {
-        struct fy_node *v = fy_node_is_sequence(node) ? fy_node_sequence_get_by_index(node, i) : node;
+        struct fy_node *v =
+            fy_node_is_sequence(node) ? fy_node_sequence_get_by_index(node, i) : node;
         int s = vb_yaml_number(&r->y, v, key, &d->zeta[i]);
         if (s) return s;
         if (d->zeta[i] < 0)
@@ -248,6 +252,18 @@ static int read_rayleigh(reader *r, struct fy_node *node)
     return s;
 }
 
+/* Hysteretic (structural) damping: K becomes K(1 + i eta) in the frequency domain. */
+static int read_loss_factor(reader *r, struct fy_node *node)
+{
+    struct fy_node *eta = vb_yaml_get(node, "loss_factor");
+    if (!eta) return VB_OK;
+    int s = vb_yaml_number(&r->y, eta, "damping.loss_factor", &r->model->damping.loss_factor);
+    if (s) return s;
+    if (r->model->damping.loss_factor < 0)
+        return vb_yaml_fail(&r->y, eta, "damping.loss_factor", VB_EMODEL, "must be >= 0");
+    return VB_OK;
+}
+
 static int read_damping(reader *r, struct fy_node *root)
 {
     struct fy_node *node = vb_yaml_get(root, "damping");
@@ -255,6 +271,7 @@ static int read_damping(reader *r, struct fy_node *root)
     int s;
     if ((s = vb_yaml_expect_map(&r->y, node, "damping"))) return s;
     if ((s = vb_yaml_check_keys(&r->y, node, damping_keys, "damping"))) return s;
+    if ((s = read_loss_factor(r, node))) return s;
     struct fy_node *modal = vb_yaml_get(node, "modal"), *ray = vb_yaml_get(node, "rayleigh");
     if (modal && ray)
         return vb_yaml_fail(&r->y, ray, "damping", VB_EMODEL, "give modal or rayleigh, not both");
