@@ -10,5 +10,8 @@
 #include "vibra/model_io.h"
 #include "vibra/modal.h"
 #include "vibra/sdof.h"
+#include "vibra/load.h"
+#include "vibra/load_io.h"
+#include "vibra/frf.h"
 
 #endif

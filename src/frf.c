@@ -1,0 +1,276 @@
+/*
+ * frf.c: frequency response by direct solve or modal superposition, with
+ * resonance refinement and half-power peaks (see vibra/frf.h).
+ *
+ * Every quantity has the form H(ω) = a0 + g(ω) wᵀ Z(ω)⁻¹ u: the plan holds
+ * u, w, a0 and the workspaces, made once, so evaluating a frequency
+ * allocates nothing.
+ */
+#include "vibra/frf.h"
+
+#include <complex.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "frf_impl.h"
+#include "util_impl.h"
+#include "vibra/modal.h"
+
+vb_frf_opts vb_frf_opts_default(void)
+{
+    vb_frf_opts o = {.quantity = VB_FRF_RECEPTANCE,
+                     .method = VB_FRF_DIRECT,
+                     .from_hz = 0,
+                     .to_hz = 0,
+                     .points = 1000,
+                     .log_spacing = 0,
+                     .refine = 1};
+    return o;
+}
+
+const char *vb_frf_quantity_name(vb_frf_quantity q)
+{
+    static const char *const names[] = {"receptance",
+                                        "mobility",
+                                        "accelerance",
+                                        "transmissibility",
+                                        "relative-transmissibility",
+                                        "force-transmissibility"};
+    return (unsigned)q < sizeof names / sizeof names[0] ? names[q] : "unknown";
+}
+
+void vb_frf_free(vb_frf *frf)
+{
+    if (!frf) return;
+    free(frf->freq_hz);
+    free(frf->re);
+    free(frf->im);
+    free(frf->peaks);
+    memset(frf, 0, sizeof *frf);
+}
+
+void vb_frf_plan_free(vb_frf_plan *p)
+{
+    free(p->u);
+    free(p->w);
+    free(p->Z);
+    free(p->x);
+    free(p->ipiv);
+    free(p->lambda);
+    free(p->cr);
+    free(p->wphi);
+    free(p->phiu);
+    memset(p, 0, sizeof *p);
+}
+
+/* Half bandwidth of M, C, K (largest |i − j| with a non-zero entry). */
+static size_t bandwidth(const vb_system *sys)
+{
+    size_t n = sys->n, kd = 0;
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) {
+            size_t d = i > j ? i - j : j - i;
+            if (d > kd && (VB_AT(sys->M, n, i, j) != 0 || VB_AT(sys->C, n, i, j) != 0 ||
+                           VB_AT(sys->K, n, i, j) != 0))
+                kd = d;
+        }
+    return kd;
+}
+
+/* Ground-motion influence (T r)_d of model DOF d: 1 for a translational DOF. */
+static double influence(const vb_system *s, long d)
+{
+    double v = 0;
+    for (size_t j = 0; j < s->n; j++)
+        v += VB_AT(s->T, s->n_full, d, j) * s->r[j];
+    return v;
+}
+
+/* u, w and a0 of the quantity (see the file comment). */
+static int set_vectors(vb_frf_plan *p, long input, long output, vb_error *err)
+{
+    const vb_system *s = p->sys;
+    size_t n = s->n, nf = s->n_full;
+    vb_frf_quantity q = p->quantity;
+    int base = q == VB_FRF_TRANSMISSIBILITY || q == VB_FRF_RELATIVE_TRANSMISSIBILITY;
+    if (output < 0 || (size_t)output >= nf)
+        return vb_error_set(err, VB_EINVAL, "output DOF index %ld out of range", output);
+    if (!base && (input < 0 || (size_t)input >= nf))
+        return vb_error_set(err, VB_EINVAL, "input DOF index %ld out of range", input);
+    if (q == VB_FRF_FORCE_TRANSMISSIBILITY && influence(s, input) == 0)
+        return vb_error_set(err, VB_EINVAL, "force transmissibility needs a translational input");
+    for (size_t i = 0; i < n; i++) {
+        double mr = 0;
+        for (size_t j = 0; j < n; j++)
+            mr += VB_AT(s->M, n, i, j) * s->r[j];
+        double b = base ? 0 : VB_AT(s->T, nf, input, i), c = VB_AT(s->T, nf, output, i);
+        p->u[i] = base ? mr : b;
+        p->w[i] = q == VB_FRF_FORCE_TRANSMISSIBILITY ? mr : c;
+    }
+    p->a0 = q == VB_FRF_TRANSMISSIBILITY         ? influence(s, output)
+            : q == VB_FRF_FORCE_TRANSMISSIBILITY ? 1.0
+                                                 : 0.0;
+    return VB_OK;
+}
+
+/* Undamped modes and the modal projections of u, w and C. */
+static int modal_setup(vb_frf_plan *p, vb_error *err)
+{
+    const vb_system *s = p->sys;
+    size_t n = s->n;
+    vb_modal_opts mo = vb_modal_opts_default();
+    mo.damped = 0;
+    vb_modes modes;
+    int st = vb_modal_solve(s, &mo, &modes, err);
+    if (st) return st;
+    double offdiag = 0, diag = 0;
+    for (size_t r = 0; r < n; r++) {
+        const double *phi = &modes.shape[r * n];
+        p->lambda[r] = modes.kind[r] == VB_MODE_RIGID ? 0.0 : modes.lambda[r];
+        double wu = 0, ww = 0;
+        for (size_t i = 0; i < n; i++)
+            wu += phi[i] * p->u[i], ww += phi[i] * p->w[i];
+        p->phiu[r] = wu;
+        p->wphi[r] = ww;
+        for (size_t q = 0; q < n; q++) {
+            const double *psi = &modes.shape[q * n];
+            double c = 0;
+            for (size_t i = 0; i < n; i++)
+                for (size_t j = 0; j < n; j++)
+                    c += phi[i] * VB_AT(s->C, n, i, j) * psi[j];
+            if (q == r)
+                p->cr[r] = c, diag = fmax(diag, fabs(c));
+            else
+                offdiag = fmax(offdiag, fabs(c));
+        }
+    }
+    p->modal_exact = offdiag <= 1e-10 * diag;
+    vb_modes_free(&modes);
+    return VB_OK;
+}
+
+int vb_frf_plan_init(vb_frf_plan *p, const vb_system *sys, long input, long output,
+                     const vb_frf_opts *opts, vb_error *err)
+{
+    memset(p, 0, sizeof *p);
+    size_t n = sys->n;
+    p->sys = sys;
+    p->quantity = opts->quantity;
+    p->method = opts->method;
+    p->eta = sys->loss_factor;
+    if ((unsigned)p->quantity > VB_FRF_FORCE_TRANSMISSIBILITY)
+        return vb_error_set(err, VB_EINVAL, "unknown FRF quantity");
+    p->kd = bandwidth(sys);
+    p->banded = n > 4 && 3 * p->kd + 1 < n;
+    p->ldab = p->banded ? 3 * p->kd + 1 : n;
+    p->u = vb_util_zeros(n), p->w = vb_util_zeros(n);
+    p->Z = calloc(p->ldab * n, sizeof *p->Z);
+    p->x = calloc(n, sizeof *p->x);
+    p->ipiv = calloc(n, sizeof *p->ipiv);
+    p->lambda = vb_util_zeros(n), p->cr = vb_util_zeros(n);
+    p->wphi = vb_util_zeros(n), p->phiu = vb_util_zeros(n);
+    if (!p->u || !p->w || !p->Z || !p->x || !p->ipiv || !p->lambda || !p->cr || !p->wphi ||
+        !p->phiu) {
+        vb_frf_plan_free(p);
+        return vb_error_set(err, VB_ENOMEM, "out of memory for %zu DOFs", n);
+    }
+    int s = set_vectors(p, input, output, err);
+    if (s == VB_OK && p->method == VB_FRF_MODAL) s = modal_setup(p, err);
+    if (s) vb_frf_plan_free(p);
+    return s;
+}
+
+/* Z(ω) into the plan's dense or band storage. */
+static void build_z(vb_frf_plan *p, double w)
+{
+    const vb_system *s = p->sys;
+    size_t n = s->n, kd = p->kd;
+    double complex kf = 1.0 + I * p->eta;
+    for (size_t j = 0; j < n; j++) {
+        size_t i0 = p->banded ? (j > kd ? j - kd : 0) : 0;
+        size_t i1 = p->banded ? (j + kd < n - 1 ? j + kd : n - 1) : n - 1;
+        for (size_t i = i0; i <= i1; i++) {
+            double complex z = VB_AT(s->K, n, i, j) * kf + I * w * VB_AT(s->C, n, i, j) -
+                               w * w * VB_AT(s->M, n, i, j);
+            if (p->banded)
+                p->Z[(2 * kd + i - j) + j * p->ldab] = z;
+            else
+                p->Z[i + j * n] = z;
+        }
+    }
+}
+
+/* wᵀ Z⁻¹ u by a direct solve. */
+static int direct(vb_frf_plan *p, double w, double complex *h)
+{
+    size_t n = p->sys->n;
+    build_z(p, w);
+    for (size_t i = 0; i < n; i++)
+        p->x[i] = p->u[i];
+    lapack_int info, nn = (lapack_int)n, kd = (lapack_int)p->kd;
+    if (p->banded)
+        info = LAPACKE_zgbsv(LAPACK_COL_MAJOR, nn, kd, kd, 1, p->Z, (lapack_int)p->ldab, p->ipiv,
+                             p->x, nn);
+    else
+        info = LAPACKE_zgesv(LAPACK_COL_MAJOR, nn, 1, p->Z, nn, p->ipiv, p->x, nn);
+    if (info > 0) return VB_ESINGULAR;
+    if (info < 0) return VB_ELAPACK;
+    double complex acc = 0;
+    for (size_t i = 0; i < n; i++)
+        acc += p->w[i] * p->x[i];
+    *h = acc;
+    return VB_OK;
+}
+
+static int modal(vb_frf_plan *p, double w, double complex *h)
+{
+    double complex acc = 0, kf = 1.0 + I * p->eta;
+    for (size_t r = 0; r < p->sys->n; r++) {
+        double complex d = p->lambda[r] * kf - w * w + I * w * p->cr[r];
+        if (d == 0) return VB_ESINGULAR;
+        acc += p->wphi[r] * p->phiu[r] / d;
+    }
+    *h = acc;
+    return VB_OK;
+}
+
+int vb_frf_plan_eval(vb_frf_plan *p, double freq_hz, double complex *h)
+{
+    double w = VB_TWO_PI * freq_hz;
+    double complex g = 0;
+    int s = p->method == VB_FRF_MODAL ? modal(p, w, &g) : direct(p, w, &g);
+    if (s) return s;
+    switch (p->quantity) {
+    case VB_FRF_RECEPTANCE:
+        *h = g;
+        break;
+    case VB_FRF_MOBILITY:
+        *h = I * w * g;
+        break;
+    case VB_FRF_ACCELERANCE:
+        *h = -w * w * g;
+        break;
+    default:
+        *h = p->a0 + w * w * g;
+    }
+    return VB_OK;
+}
+
+int vb_frf_eval(const vb_system *sys, long input, long output, const vb_frf_opts *opts, size_t n,
+                const double *freq_hz, double *re, double *im, vb_error *err)
+{
+    vb_frf_opts def = vb_frf_opts_default();
+    vb_frf_plan p;
+    int s = vb_frf_plan_init(&p, sys, input, output, opts ? opts : &def, err);
+    for (size_t k = 0; s == VB_OK && k < n; k++) {
+        double complex h;
+        if ((s = vb_frf_plan_eval(&p, freq_hz[k], &h)))
+            vb_error_set(err, s, "Z(w) is singular at %.17g Hz (undamped resonance)", freq_hz[k]);
+        re[k] = creal(h);
+        im[k] = cimag(h);
+    }
+    if (p.u) vb_frf_plan_free(&p);
+    return s;
+}
