@@ -13,5 +13,6 @@
 #include "vibra/load.h"
 #include "vibra/load_io.h"
 #include "vibra/frf.h"
+#include "vibra/transient.h"
 
 #endif

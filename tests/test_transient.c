@@ -1,0 +1,357 @@
+/*
+ * test_transient.c: time integration against closed forms and properties.
+ *
+ * References: x = 0.01 sin 2t for m = 5, k = 20, v0 = 0.02 (the issue);
+ * free decay of m = 5, k = 10, x0 = 2 at ζ = 0.1, 1, 2 (cross-checked between
+ * the analytic closed forms and the matrix-exponential method, which share no
+ * code); the undamped resonant response F/(2k)(sin ωt − ωt cos ωt); the ramp
+ * response (r/k)(t − sin(ωt)/ω); the impulse response p/(mωd) e^{−ζωt} sin ωd t;
+ * the relative response to constant ground acceleration −A/ω² (1 − cos ωt).
+ * Properties: convergence orders, energy conservation of average acceleration.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "util_impl.h"
+#include "vibra/sdof.h"
+#include "vibra/transient.h"
+
+typedef struct rec {
+    size_t n, cap, dofs;
+    double *t, *x, *v, *a; /* sample-major: x[k*dofs + i] */
+    double energy_min, energy_max;
+    const vb_system *sys;
+} rec;
+
+static int sink(void *u, double t, size_t n, const double *x, const double *v, const double *a)
+{
+    rec *r = u;
+    if (r->n == r->cap) {
+        r->cap = r->cap ? 2 * r->cap : 256;
+        r->t = realloc(r->t, r->cap * sizeof(double));
+        r->x = realloc(r->x, r->cap * n * sizeof(double));
+        r->v = realloc(r->v, r->cap * n * sizeof(double));
+        r->a = realloc(r->a, r->cap * n * sizeof(double));
+    }
+    r->dofs = n;
+    r->t[r->n] = t;
+    memcpy(r->x + r->n * n, x, n * sizeof(double));
+    memcpy(r->v + r->n * n, v, n * sizeof(double));
+    memcpy(r->a + r->n * n, a, n * sizeof(double));
+    r->n++;
+    return 0;
+}
+
+static void rec_free(rec *r)
+{
+    free(r->t), free(r->x), free(r->v), free(r->a);
+    memset(r, 0, sizeof *r);
+}
+
+static void sdof(double m, double k, double c, vb_model **md, vb_system *s)
+{
+    *md = vb_model_create("sdof");
+    cr_assert_eq(vb_model_add_dof(*md, "x", VB_DOF_TRANSLATION, m, 0, NULL, NULL), 0);
+    cr_assert_eq(vb_model_add_element(*md, VB_ELEMENT_SPRING, NULL, VB_GROUND, 0, k, 0, 0, NULL),
+                 0);
+    if (c > 0)
+        cr_assert_eq(
+            vb_model_add_element(*md, VB_ELEMENT_DAMPER, NULL, VB_GROUND, 0, c, 0, 0, NULL), 0);
+    cr_assert_eq(vb_model_assemble(*md, s, NULL), 0);
+}
+
+static rec simulate(const vb_system *s, const vb_loads *l, vb_transient_method meth, double T,
+                    double dt)
+{
+    vb_transient_opts o = vb_transient_opts_default();
+    o.method = meth, o.duration_s = T, o.dt_s = dt, o.steps_per_period = 0;
+    o.rtol = 1e-11, o.atol = 1e-14;
+    rec r = {0};
+    vb_error e;
+    int st = vb_transient_solve(s, l, &o, sink, &r, &e);
+    cr_assert_eq(st, VB_OK, "%s: %s", vb_transient_method_name(meth), e.message);
+    return r;
+}
+
+static void initial(vb_loads *l, double x, double v)
+{
+    vb_initial ic = {.dof = 0, .x = x, .v = v};
+    cr_assert_eq(vb_loads_add_initial(l, &ic, NULL), 0);
+}
+
+Test(transient, expm_rotation_and_nilpotent)
+{
+    double w = 37.3, A[4] = {0, -w, w, 0}, E[4];
+    cr_assert_eq(vb_expm(2, A, E, NULL), 0);
+    check_close(E[0], cos(w), 0, 1e-13);
+    check_close(E[2], sin(w), 0, 1e-13);
+    check_close(E[1], -sin(w), 0, 1e-13);
+    double N[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, F[9];
+    cr_assert_eq(vb_expm(3, N, F, NULL), 0);
+    double want[9] = {1, 0, 0, 1, 1, 0, 0.5, 1, 1};
+    for (int i = 0; i < 9; i++)
+        check_close(F[i], want[i], 0, 1e-15);
+}
+
+Test(transient, issue_sdof_every_method)
+{
+    vb_model *md;
+    vb_system s;
+    sdof(5, 20, 0, &md, &s);
+    vb_loads l;
+    vb_loads_init(&l);
+    initial(&l, 0, 0.02);
+    vb_transient_method ms[] = {VB_TRANSIENT_ANALYTIC, VB_TRANSIENT_EXACT, VB_TRANSIENT_RK45,
+                                VB_TRANSIENT_NEWMARK};
+    double tol[] = {1e-16, 1e-14, 1e-11, 2e-5}; /* Newmark: phase error ~ (ωh)²/12 ωt */
+    for (int m = 0; m < 4; m++) {
+        rec r = simulate(&s, &l, ms[m], 10, 0.01);
+        cr_assert_eq(r.n, 1001);
+        for (size_t k = 0; k < r.n; k++) {
+            check_close(r.x[k], 0.01 * sin(2 * r.t[k]), 0, tol[m]);
+            check_close(r.v[k], 0.02 * cos(2 * r.t[k]), 0, 2 * tol[m]);
+        }
+        rec_free(&r);
+    }
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
+
+Test(transient, free_decay_zeta_0p1_1_2)
+{
+    double m = 5, k = 10, wn = sqrt(2.0), zetas[] = {0.1, 1.0, 2.0};
+    for (int z = 0; z < 3; z++) {
+        vb_model *md;
+        vb_system s;
+        sdof(m, k, 2 * zetas[z] * sqrt(k * m), &md, &s);
+        vb_loads l;
+        vb_loads_init(&l);
+        initial(&l, 2, 0);
+        rec an = simulate(&s, &l, VB_TRANSIENT_ANALYTIC, 30, 0.05);
+        rec ex = simulate(&s, &l, VB_TRANSIENT_EXACT, 30, 0.05);
+        rec rk = simulate(&s, &l, VB_TRANSIENT_RK45, 30, 0.05);
+        for (size_t i = 0; i < an.n; i++) {
+            check_close(ex.x[i], an.x[i], 0, 1e-12);
+            check_close(ex.v[i], an.v[i], 0, 1e-12);
+            check_close(rk.x[i], an.x[i], 0, 1e-9);
+        }
+        if (z == 1) /* critical: x = x0 e^{−ωt}(1 + ωt) */
+            for (size_t i = 0; i < an.n; i += 37)
+                check_close(an.x[i], 2 * exp(-wn * an.t[i]) * (1 + wn * an.t[i]), 1e-13, 1e-300);
+        rec_free(&an), rec_free(&ex), rec_free(&rk);
+        vb_loads_free(&l);
+        vb_system_free(&s);
+        vb_model_free(md);
+    }
+}
+
+Test(transient, forced_steady_state_amplitude_and_phase)
+{
+    double m = 1.3, k = 180, zeta = 0.1, F0 = 2.5, f = 1.9;
+    vb_model *md;
+    vb_system s;
+    sdof(m, k, 2 * zeta * sqrt(k * m), &md, &s);
+    vb_loads l;
+    vb_loads_init(&l);
+    vb_load h = {.kind = VB_LOAD_HARMONIC, .dof = 0, .amplitude = F0, .freq_hz = f};
+    cr_assert_eq(vb_loads_add(&l, &h, NULL), 0);
+    vb_sdof_params p = vb_sdof_params_default();
+    p.m_kg = m, p.k_n_m = k, p.zeta_given = 1, p.zeta = zeta, p.force_given = 1;
+    p.F0_n = F0, p.freq_hz = f;
+    vb_sdof_result sr;
+    cr_assert_eq(vb_sdof_solve(&p, &sr, NULL), 0);
+    rec an = simulate(&s, &l, VB_TRANSIENT_ANALYTIC, 60, 0.001);
+    rec ex = simulate(&s, &l, VB_TRANSIENT_EXACT, 60, 0.001);
+    /* after 60 s the transient is e^{−ζωn t} ~ 1e-30: x = X sin(Ωt − θ) */
+    double W = 2 * VB_PI * f;
+    for (size_t i = an.n - 2000; i < an.n; i++) {
+        double want = sr.steady_amplitude_m * sin(W * an.t[i] - sr.phase_lag_rad);
+        check_close(an.x[i], want, 0, 1e-12 * sr.steady_amplitude_m);
+        /* first-order hold of a sine errs by up to (Ωh)²/8 = 1.8e-5 of the force */
+        check_close(ex.x[i], want, 0, 3e-5 * sr.steady_amplitude_m);
+    }
+    rec_free(&an), rec_free(&ex);
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
+
+Test(transient, undamped_resonance_grows_linearly)
+{
+    double m = 2, k = 8 * VB_PI * VB_PI, F = 3; /* ωn = 2π */
+    vb_model *md;
+    vb_system s;
+    sdof(m, k, 0, &md, &s);
+    vb_loads l;
+    vb_loads_init(&l);
+    vb_load h = {.kind = VB_LOAD_HARMONIC, .dof = 0, .amplitude = F, .freq_hz = 1.0};
+    cr_assert_eq(vb_loads_add(&l, &h, NULL), 0);
+    rec an = simulate(&s, &l, VB_TRANSIENT_ANALYTIC, 20, 0.01);
+    rec rk = simulate(&s, &l, VB_TRANSIENT_RK45, 20, 0.01);
+    double w = 2 * VB_PI;
+    for (size_t i = 0; i < an.n; i++) {
+        double t = an.t[i], want = F / (2 * k) * (sin(w * t) - w * t * cos(w * t));
+        check_close(an.x[i], want, 0, 1e-12);
+        check_close(rk.x[i], want, 0, 1e-8);
+    }
+    rec_free(&an), rec_free(&rk);
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
+
+/* max |x − x_ref| over the samples at the coarse grid of step H. */
+static double max_err(const vb_system *s, const vb_loads *l, vb_transient_method meth,
+                      const vb_transient_opts *base, double T, double h)
+{
+    vb_transient_opts o = *base;
+    o.method = meth, o.duration_s = T, o.dt_s = h, o.steps_per_period = 0;
+    rec r = {0}, ref = {0};
+    cr_assert_eq(vb_transient_solve(s, l, &o, sink, &r, NULL), 0);
+    o.method = VB_TRANSIENT_ANALYTIC;
+    cr_assert_eq(vb_transient_solve(s, l, &o, sink, &ref, NULL), 0);
+    double e = 0;
+    for (size_t i = 0; i < r.n; i++)
+        e = fmax(e, fabs(r.x[i] - ref.x[i]));
+    rec_free(&r), rec_free(&ref);
+    return e;
+}
+
+static void order(vb_transient_method meth, vb_transient_opts o, double h, double want,
+                  const char *what)
+{
+    vb_model *md;
+    vb_system s;
+    sdof(1.0, 4 * VB_PI * VB_PI, 2 * 0.05 * 2 * VB_PI, &md, &s);
+    vb_loads l;
+    vb_loads_init(&l);
+    initial(&l, 0.01, -0.03);
+    vb_load hm = {.kind = VB_LOAD_HARMONIC, .dof = 0, .amplitude = 1.0, .freq_hz = 0.7};
+    cr_assert_eq(vb_loads_add(&l, &hm, NULL), 0);
+    double e1 = max_err(&s, &l, meth, &o, 4, h), e2 = max_err(&s, &l, meth, &o, 4, h / 2);
+    double got = log2(e1 / e2);
+    cr_log_info("%s: observed order %.3f (errors %.3g, %.3g)", what, got, e1, e2);
+    cr_assert(fabs(got - want) < 0.25, "%s: observed order %.3f, want %g (errors %g, %g)", what,
+              got, want, e1, e2);
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
+
+Test(transient, observed_orders_of_convergence)
+{
+    vb_transient_opts o = vb_transient_opts_default();
+    order(VB_TRANSIENT_NEWMARK, o, 0.01, 2, "average acceleration");
+    o.beta = 1.0 / 6;
+    order(VB_TRANSIENT_NEWMARK, o, 0.01, 2, "linear acceleration");
+    o.beta = 0.3025, o.gamma = 0.6;
+    order(VB_TRANSIENT_NEWMARK, o, 0.002, 1, "Newmark gamma = 0.6");
+    o = vb_transient_opts_default();
+    o.alpha = -0.1;
+    order(VB_TRANSIENT_HHT, o, 0.01, 2, "HHT alpha = -0.1");
+    o.adaptive = 0;
+    order(VB_TRANSIENT_RK45, o, 0.04, 5, "Dormand-Prince fixed step");
+    order(VB_TRANSIENT_EXACT, o, 0.02, 2, "exact with first-order hold of a sine");
+}
+
+Test(transient, average_acceleration_conserves_energy)
+{
+    double m[] = {1.0, 2.0, 1.5};
+    vb_model *md = vb_model_create("c");
+    const char *names[] = {"a", "b", "c"};
+    for (int i = 0; i < 3; i++) {
+        cr_assert_eq(vb_model_add_dof(md, names[i], VB_DOF_TRANSLATION, m[i], 0, NULL, NULL), 0);
+        cr_assert_eq(vb_model_add_element(md, VB_ELEMENT_SPRING, NULL, i ? i - 1 : VB_GROUND, i,
+                                          100.0 * (i + 1), 0, 0, NULL),
+                     0);
+    }
+    vb_system s;
+    cr_assert_eq(vb_model_assemble(md, &s, NULL), 0);
+    vb_loads l;
+    vb_loads_init(&l);
+    vb_initial ic = {.dof = 2, .x = 0.1, .v = 0.3};
+    cr_assert_eq(vb_loads_add_initial(&l, &ic, NULL), 0);
+    rec r = simulate(&s, &l, VB_TRANSIENT_NEWMARK, 200, 0.05); /* ~2 steps per short period */
+    double E0 = 0;
+    for (size_t k = 0; k < r.n; k++) {
+        const double *x = r.x + 3 * k, *v = r.v + 3 * k;
+        double E = 0;
+        for (int i = 0; i < 3; i++) {
+            E += 0.5 * m[i] * v[i] * v[i];
+            for (int j = 0; j < 3; j++)
+                E += 0.5 * x[i] * s.K[j * 3 + i] * x[j];
+        }
+        if (k == 0) E0 = E;
+        check_close(E, E0, 1e-12, 0);
+    }
+    rec_free(&r);
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
+
+Test(transient, exact_for_tabulated_ramp_impulse_and_ground)
+{
+    double m = 2, k = 50, wn = 5;
+    vb_model *md;
+    vb_system s;
+    sdof(m, k, 0, &md, &s);
+    vb_loads l;
+    vb_loads_init(&l);
+    double ts[] = {0, 2, 4}, fs[] = {0, 6, 12}; /* F = 3 t */
+    vb_load tb = {.kind = VB_LOAD_TABLE, .dof = 0, .n_samples = 3, .t_s = ts, .value = fs};
+    cr_assert_eq(vb_loads_add(&l, &tb, NULL), 0);
+    rec r = simulate(&s, &l, VB_TRANSIENT_EXACT, 4, 0.1);
+    for (size_t i = 0; i < r.n; i++) {
+        double t = r.t[i];
+        check_close(r.x[i], 3.0 / k * (t - sin(wn * t) / wn), 0, 1e-13);
+    }
+    rec_free(&r);
+    vb_loads_free(&l);
+    vb_load im = {.kind = VB_LOAD_IMPULSE, .dof = 0, .amplitude = 0.7};
+    cr_assert_eq(vb_loads_add(&l, &im, NULL), 0);
+    r = simulate(&s, &l, VB_TRANSIENT_EXACT, 4, 0.1);
+    for (size_t i = 0; i < r.n; i++)
+        check_close(r.x[i], 0.7 / (m * wn) * sin(wn * r.t[i]), 0, 1e-14);
+    rec_free(&r);
+    vb_loads_free(&l);
+    double ta[] = {0, 10}, ag[] = {1.5, 1.5};
+    vb_load g = {.kind = VB_LOAD_GROUND, .dof = -1, .n_samples = 2, .t_s = ta, .value = ag};
+    cr_assert_eq(vb_loads_add(&l, &g, NULL), 0);
+    r = simulate(&s, &l, VB_TRANSIENT_EXACT, 4, 0.1);
+    for (size_t i = 0; i < r.n; i++)
+        check_close(r.x[i], -1.5 / (wn * wn) * (1 - cos(wn * r.t[i])), 0, 1e-14);
+    rec_free(&r);
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
+
+Test(transient, bad_input)
+{
+    vb_model *md;
+    vb_system s;
+    sdof(1, 4e4, 0, &md, &s); /* fn = 31.8 Hz */
+    vb_transient_opts o = vb_transient_opts_default();
+    vb_error e;
+    rec r = {0};
+    o.duration_s = -1;
+    cr_assert_eq(vb_transient_solve(&s, NULL, &o, sink, &r, &e), VB_ERANGE);
+    o.duration_s = 1, o.dt_s = 0;
+    cr_assert_eq(vb_transient_solve(&s, NULL, &o, sink, &r, &e), VB_ERANGE);
+    o.dt_s = 2;
+    cr_assert_eq(vb_transient_solve(&s, NULL, &o, sink, &r, &e), VB_ERANGE);
+    o.dt_s = 0.01, o.method = VB_TRANSIENT_NEWMARK; /* 3 steps per period */
+    cr_assert_eq(vb_transient_solve(&s, NULL, &o, sink, &r, &e), VB_ERANGE);
+    cr_assert(strstr(e.message, "step too large"), "%s", e.message);
+    o.steps_per_period = 0, o.beta = 0, o.gamma = 0.5, o.dt_s = 0.015; /* central difference:
+                                                                          ωh = 3 > 2, unstable */
+    cr_assert_eq(vb_transient_solve(&s, NULL, &o, sink, &r, &e), VB_ERANGE);
+    cr_assert(strstr(e.message, "unstable"), "%s", e.message);
+    rec_free(&r);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
