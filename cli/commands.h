@@ -7,5 +7,8 @@
 #include "cli.h"
 
 extern const cli_command cmd_modes;
+extern const cli_command cmd_sdof;
+extern const cli_command cmd_frf;
+extern const cli_command cmd_simulate;
 
 #endif

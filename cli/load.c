@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "load.h"
+#include "vibra/load_io.h"
 #include "vibra/model_io.h"
 
 int cli_load_system(const char *path, vb_model **model, vb_system *sys)
@@ -20,4 +21,41 @@ int cli_load_system(const char *path, vb_model **model, vb_system *sys)
         return cli_report(&err);
     }
     return 0;
+}
+
+long cli_find_dof(const char *cmd, const char *path, const vb_model *model, const char *name)
+{
+    long d = vb_model_find_dof(model, name);
+    if (d < 0) cli_fail(2, "%s: '%s': unknown DOF '%s'", cmd, path, name);
+    return d;
+}
+
+int cli_load_loads(const char *path, const vb_model *model, vb_loads *loads)
+{
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_loads_read_yaml(path, model, loads, &err) == VB_OK) return 0;
+    vb_loads_free(loads);
+    if (!err.file[0]) vb_error_locate(&err, path, 0, 0, NULL);
+    return cli_report(&err);
+}
+
+int cli_output_open(vb_outfile *o, const char *path)
+{
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_outfile_open(o, path ? path : "-", &err) == VB_OK) return 0;
+    return cli_report(&err);
+}
+
+int cli_output_close(vb_outfile *o, int status)
+{
+    if (status) {
+        vb_outfile_abort(o);
+        return status;
+    }
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_outfile_commit(o, &err) == VB_OK) return 0;
+    return cli_report(&err);
 }

@@ -14,6 +14,9 @@
 
 const cli_command *const cli_commands[] = {
     &cmd_modes,
+    &cmd_sdof,
+    &cmd_frf,
+    &cmd_simulate,
 };
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
 

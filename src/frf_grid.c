@@ -153,7 +153,9 @@ static int bisect(vb_frf_plan *p, double lo, double hi, double target, double *f
     return s;
 }
 
-/* Half-power point on one side (dir = -1 left, +1 right) of the peak at grid index i. */
+/* Half-power point on one side (dir = -1 left, +1 right) of the peak at grid index i:
+ * walk the grid while |H| falls, then bisect the last interval. None when |H|
+ * rises again first (overlapping peaks) or the range ends. */
 static int half_power(vb_frf_plan *p, const flist *g, const double *a, size_t i, int dir,
                       double fpk, double target, double *f, int *found)
 {
@@ -161,8 +163,9 @@ static int half_power(vb_frf_plan *p, const flist *g, const double *a, size_t i,
     for (long j = (long)i + dir; j >= 0 && j < (long)g->n; j += dir) {
         if (a[j] < target) {
             *found = 1;
-            return bisect(p, g->f[j], fpk, target, f);
+            return bisect(p, g->f[j], g->f[j - dir] == g->f[i] ? fpk : g->f[j - dir], target, f);
         }
+        if (a[j] > a[j - dir]) return VB_OK; /* rising again: the next peak overlaps */
     }
     return VB_OK;
 }

@@ -1,0 +1,138 @@
+/*
+ * cmd_simulate.c: `vibra simulate MODEL --duration T`: time response to the
+ * model file's loads and initial conditions, streamed to CSV or JSON.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+#include "load.h"
+#include "vibra/transient.h"
+#include "vibra/transient_io.h"
+
+static struct {
+    double duration, dt, beta, gamma, alpha, rtol, atol, spp;
+    const char *method, *format, *write;
+    int spring_forces, reaction;
+} opt;
+
+static const cli_option options[] = {
+    {"duration", CLI_DOUBLE, &opt.duration, "T", NULL, "simulated time, s (required, > 0)"},
+    {"dt", CLI_DOUBLE, &opt.dt, "H", NULL, "output interval and fixed step, s (default T/1000)"},
+    {"method", CLI_CHOICE, &opt.method, NULL, "exact|newmark|hht|rk45|analytic",
+     "integrator (default exact; analytic: closed form, one-DOF models)"},
+    {"beta", CLI_DOUBLE, &opt.beta, "B", NULL,
+     "Newmark beta (default 1/4; 1/6 linear acceleration)"},
+    {"gamma", CLI_DOUBLE, &opt.gamma, "G", NULL, "Newmark gamma (default 1/2)"},
+    {"alpha", CLI_DOUBLE, &opt.alpha, "A", NULL, "HHT alpha in [-1/3, 0] (default -0.05)"},
+    {"rtol", CLI_DOUBLE, &opt.rtol, "R", NULL, "rk45 relative tolerance (default 1e-8)"},
+    {"atol", CLI_DOUBLE, &opt.atol, "A", NULL, "rk45 absolute tolerance (default 1e-12)"},
+    {"steps-per-period", CLI_DOUBLE, &opt.spp, "N", NULL,
+     "accuracy rule: dt <= shortest period / N for newmark and hht, and per load period "
+     "(default 10; 0 disables)"},
+    {"spring-forces", CLI_FLAG, &opt.spring_forces, NULL, NULL, "add a force column per spring"},
+    {"reaction", CLI_FLAG, &opt.reaction, NULL, NULL, "add the force on the ground"},
+    {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
+    {"write", CLI_STRING, &opt.write, "FILE", NULL, "write to FILE instead of standard output"},
+};
+
+static void defaults(void)
+{
+    vb_transient_opts d = vb_transient_opts_default();
+    memset(&opt, 0, sizeof opt);
+    opt.duration = NAN, opt.dt = NAN;
+    opt.beta = d.beta, opt.gamma = d.gamma, opt.alpha = d.alpha;
+    opt.rtol = d.rtol, opt.atol = d.atol, opt.spp = d.steps_per_period;
+    opt.method = "exact", opt.format = "csv";
+}
+
+static int build_opts(vb_transient_opts *o)
+{
+    *o = vb_transient_opts_default();
+    if (isnan(opt.duration)) return cli_fail(2, "simulate: give --duration T (s)");
+    o->method = (vb_transient_method)vb_transient_method_from_name(opt.method);
+    o->duration_s = opt.duration;
+    o->dt_s = isnan(opt.dt) ? opt.duration / 1000 : opt.dt;
+    o->beta = opt.beta, o->gamma = opt.gamma, o->alpha = opt.alpha;
+    o->rtol = opt.rtol, o->atol = opt.atol, o->steps_per_period = opt.spp;
+    return -1;
+}
+
+static int has_ground_motion(const vb_loads *l)
+{
+    for (size_t i = 0; i < l->n; i++)
+        if (l->load[i].kind == VB_LOAD_GROUND) return 1;
+    return 0;
+}
+
+static int simulate(const char *path, const vb_model *model, const vb_system *sys,
+                    const vb_loads *loads, const vb_transient_opts *to)
+{
+    vb_history_opts ho = {.json = strcmp(opt.format, "json") == 0,
+                          .spring_forces = opt.spring_forces,
+                          .reaction = opt.reaction,
+                          .method = opt.method,
+                          .dt_s = to->duration_s / ceil(to->duration_s / to->dt_s * (1 - 1e-12)),
+                          .relative = has_ground_motion(loads)};
+    vb_outfile o;
+    int s = cli_output_open(&o, opt.write);
+    if (s) return s;
+    vb_history_writer w;
+    vb_error err;
+    vb_error_clear(&err);
+    s = vb_history_writer_init(&w, o.f, model, sys, &ho, &err);
+    if (s == VB_OK) s = vb_transient_solve(sys, loads, to, vb_history_sink, &w, &err);
+    if (s == VB_OK) s = vb_history_writer_finish(&w);
+    vb_history_writer_free(&w);
+    if (s == VB_EIO && !err.message[0]) vb_error_set(&err, VB_EIO, "writing the output failed");
+    if (s) {
+        err.status = s;
+        if (!err.file[0]) vb_error_locate(&err, path, 0, 0, NULL);
+        s = cli_report(&err);
+    }
+    return cli_output_close(&o, s);
+}
+
+static int run(int argc, char **argv)
+{
+    defaults();
+    const char *pos[1];
+    size_t npos = 0;
+    int s = cli_parse(&cmd_simulate, argc, argv, pos, 1, &npos);
+    if (s >= 0) return s;
+    if (npos != 1)
+        return cli_fail(2, "simulate: give one MODEL file (see 'vibra simulate --help')");
+    vb_transient_opts to;
+    if ((s = build_opts(&to)) >= 0) return s;
+    vb_model *model = NULL;
+    vb_system sys;
+    if ((s = cli_load_system(pos[0], &model, &sys))) return s;
+    vb_loads loads;
+    vb_loads_init(&loads);
+    if ((s = cli_load_loads(pos[0], model, &loads)) == 0) {
+        if (sys.loss_factor > 0)
+            cli_warn("simulate: damping.loss_factor is a frequency-domain model and is ignored");
+        s = simulate(pos[0], model, &sys, &loads, &to);
+    }
+    vb_loads_free(&loads);
+    vb_system_free(&sys);
+    vb_model_free(model);
+    return s;
+}
+
+const cli_command cmd_simulate = {
+    .name = "simulate",
+    .run = run,
+    .summary = "time response to the model's loads and initial conditions",
+    .usage = "MODEL --duration T [--dt H] [--method exact|newmark|hht|rk45|analytic] "
+             "[--format csv|json] [--spring-forces] [--reaction] [--write FILE]",
+    .details = "Displacement, velocity and acceleration of every DOF (CSV columns\n"
+               "t_s,<dof>_x,<dof>_v,<dof>_a), streamed as they are computed. exact: state-space\n"
+               "exponential with first-order hold (exact for tabulated loads at their samples);\n"
+               "newmark: beta/gamma settable; hht: alpha-damped; rk45: adaptive Dormand-Prince\n"
+               "(as MATLAB ode45) with dense output; analytic: closed-form SDOF response. With\n"
+               "ground_acceleration the motion is relative to the ground.",
+    .options = options,
+    .n_options = sizeof options / sizeof options[0],
+};
