@@ -1,0 +1,39 @@
+# vibra sdof: the calculator against its closed forms, and bad input.
+case_begin "sdof: issue example m=5 k=20 v0=0.02 gives x = 0.01 sin 2t"
+run sdof --m 5 --k 20 --v0 0.02 --format json
+expect_status 0
+expect_number omega_n_rad_s 2 1e-15
+expect_number free_amplitude_m 0.01 1e-15
+expect_number c_critical_ns_m 20 1e-15
+expect_stdout_has '"damping_class": "undamped"'
+
+case_begin "sdof: overdamped has no damped frequency and no x/a resonance"
+run sdof --m 5 --k 10 --zeta 2 --format json
+expect_status 0
+expect_stdout_has '"omega_d_rad_s": null'
+expect_stdout_has '"omega_res_displacement_rad_s": null'
+expect_stdout_has '"omega_res_acceleration_rad_s": null'
+expect_stdout_has '"damping_class": "overdamped"'
+
+case_begin "sdof: forced response at r = sqrt(2) transmits exactly F0"
+run sdof --m 2 --k 800 --zeta 0.3 --F0 7 --freq-hz 4.5015816 --format json
+expect_status 0
+expect_number force_transmissibility 1 1e-7
+
+case_begin "sdof: table lists the log decrement"
+run sdof --m 5 --k 20 --zeta 0.1
+expect_status 0
+expect_stdout_has 'log_decrement'
+expect_stdout_has 'underdamped'
+
+case_begin "sdof: missing --k exits 2 with one line"
+run sdof --m 5
+expect_status 2
+expect_stdout_empty
+expect_stderr_one_line
+
+case_begin "sdof: negative mass exits 2"
+run sdof --m -5 --k 20
+expect_status 2
+expect_stdout_empty
+expect_stderr_has 'm must'
