@@ -8,6 +8,7 @@
  */
 #include "vibra/frf.h"
 
+#include <cblas.h>
 #include <complex.h>
 #include <lapacke.h>
 #include <math.h>
@@ -115,40 +116,51 @@ static int set_vectors(vb_frf_plan *p, long input, long output, vb_error *err)
     return VB_OK;
 }
 
-/* Undamped modes and the modal projections of u, w and C. */
+/* 1 if the n×n G is diagonal to 1e-10 of its largest diagonal entry. */
+static int is_diagonal(size_t n, const double *G)
+{
+    double off = 0, diag = 0;
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) {
+            double g = fabs(G[j * n + i]);
+            if (i == j) diag = fmax(diag, g);
+            else off = fmax(off, g);
+        }
+    return off <= 1e-10 * diag;
+}
+
+/* Undamped modes and the modal projections of u, w and C (ΦᵀCΦ by two dgemm). */
 static int modal_setup(vb_frf_plan *p, vb_error *err)
 {
     const vb_system *s = p->sys;
     size_t n = s->n;
+    int nn = (int)n;
     vb_modal_opts mo = vb_modal_opts_default();
     mo.damped = 0;
     vb_modes modes;
     int st = vb_modal_solve(s, &mo, &modes, err);
     if (st) return st;
-    double offdiag = 0, diag = 0;
-    for (size_t r = 0; r < n; r++) {
-        const double *phi = &modes.shape[r * n];
-        p->lambda[r] = modes.kind[r] == VB_MODE_RIGID ? 0.0 : modes.lambda[r];
-        double wu = 0, ww = 0;
-        for (size_t i = 0; i < n; i++)
-            wu += phi[i] * p->u[i], ww += phi[i] * p->w[i];
-        p->phiu[r] = wu;
-        p->wphi[r] = ww;
-        for (size_t q = 0; q < n; q++) {
-            const double *psi = &modes.shape[q * n];
-            double c = 0;
-            for (size_t i = 0; i < n; i++)
-                for (size_t j = 0; j < n; j++)
-                    c += phi[i] * VB_AT(s->C, n, i, j) * psi[j];
-            if (q == r)
-                p->cr[r] = c, diag = fmax(diag, fabs(c));
-            else
-                offdiag = fmax(offdiag, fabs(c));
+    double *CP = vb_util_zeros(n * n), *G = vb_util_zeros(n * n);
+    if (!CP || !G) st = vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (st == VB_OK) {
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nn, nn, nn, 1.0, s->C, nn,
+                    modes.shape, nn, 0.0, CP, nn);
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, nn, nn, nn, 1.0, modes.shape, nn, CP,
+                    nn, 0.0, G, nn);
+        cblas_dgemv(CblasColMajor, CblasTrans, nn, nn, 1.0, modes.shape, nn, p->u, 1, 0.0, p->phiu,
+                    1);
+        cblas_dgemv(CblasColMajor, CblasTrans, nn, nn, 1.0, modes.shape, nn, p->w, 1, 0.0, p->wphi,
+                    1);
+        for (size_t r = 0; r < n; r++) {
+            p->lambda[r] = modes.kind[r] == VB_MODE_RIGID ? 0.0 : modes.lambda[r];
+            p->cr[r] = G[r * n + r];
         }
+        p->modal_exact = is_diagonal(n, G);
     }
-    p->modal_exact = offdiag <= 1e-10 * diag;
+    free(CP);
+    free(G);
     vb_modes_free(&modes);
-    return VB_OK;
+    return st;
 }
 
 int vb_frf_plan_init(vb_frf_plan *p, const vb_system *sys, long input, long output,

@@ -65,9 +65,14 @@ void vb_tr_force(vb_tr_problem *pb, double t)
 
 void vb_tr_accel(vb_tr_problem *pb, double t, const double *x, const double *v, double *a)
 {
-    size_t n = pb->n;
     vb_tr_force(pb, t);
-    vb_tr_matvec(n, pb->Minv, pb->f, a);
+    vb_tr_accel_f(pb, pb->f, x, v, a);
+}
+
+void vb_tr_accel_f(vb_tr_problem *pb, const double *f, const double *x, const double *v, double *a)
+{
+    size_t n = pb->n;
+    vb_tr_matvec(n, pb->Minv, f, a);
     vb_tr_matvec(n, pb->MinvK, x, pb->tmp);
     for (size_t i = 0; i < n; i++)
         a[i] -= pb->tmp[i];

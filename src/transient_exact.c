@@ -7,6 +7,7 @@
  * augmented-matrix trick of C. Van Loan, IEEE TAC 23(3), 1978). Exact for
  * forces that are linear between steps; second order otherwise.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,6 +18,7 @@ typedef struct exact_state {
     size_t n;
     double *Phi, *G0, *G1; /* 2n×2n, 2n×n, 2n×n */
     double *z, *zn, *f0, *df;
+    double t_f0; /* time of the force cached in f0 (NAN: none) */
 } exact_state;
 
 static void exact_free(void *p)
@@ -59,6 +61,7 @@ static int exact_init(void **state, const vb_tr_problem *pb, const double *x0, c
     int st = VB_OK;
     if (s) {
         s->n = n;
+        s->t_f0 = NAN;
         s->Phi = malloc(m * m * sizeof(double));
         s->G0 = malloc(m * n * sizeof(double));
         s->G1 = malloc(m * n * sizeof(double));
@@ -116,7 +119,9 @@ static int exact_step(void *p, vb_tr_problem *pb, double t, double *x, double *v
     gemv_add(m, n, s->G1, s->df, s->zn);
     memcpy(x, s->zn, n * sizeof(double));
     memcpy(v, s->zn + n, n * sizeof(double));
-    vb_tr_accel(pb, t + pb->h, x, v, a);
+    vb_tr_accel_f(pb, pb->f, x, v, a);
+    memcpy(s->f0, pb->f, n * sizeof(double));
+    s->t_f0 = t + pb->h;
     return VB_OK;
 }
 

@@ -10,6 +10,7 @@
  * Struct. Dyn. 5, 1977.
  */
 #include <lapacke.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -22,6 +23,7 @@ typedef struct nm_state {
     double *S; /* LU factors */
     lapack_int *ipiv;
     double *xt, *vt, *rhs, *f0, *q;
+    double t_f0; /* time of the force cached in f0 (NAN: none) */
 } nm_state;
 
 static void nm_free(void *p)
@@ -46,7 +48,7 @@ static int nm_make(void **state, const vb_tr_problem *pb, double alpha, double b
     double h = pb->h;
     nm_state *s = calloc(1, sizeof *s);
     if (s) {
-        s->n = n, s->alpha = alpha, s->beta = beta, s->gamma = gamma;
+        s->n = n, s->alpha = alpha, s->beta = beta, s->gamma = gamma, s->t_f0 = NAN;
         s->S = malloc(n * n * sizeof(double));
         s->ipiv = malloc(n * sizeof(lapack_int));
         s->xt = vb_util_zeros(n), s->vt = vb_util_zeros(n), s->rhs = vb_util_zeros(n);
@@ -102,8 +104,10 @@ static int nm_step(void *p, vb_tr_problem *pb, double t, double *x, double *v, d
     nm_state *s = p;
     size_t n = s->n;
     double h = pb->h, al = s->alpha, be = s->beta, ga = s->gamma;
-    vb_tr_force(pb, t);
-    memcpy(s->f0, pb->f, n * sizeof(double));
+    if (s->t_f0 != t) { /* else f0 is the previous step's end force */
+        vb_tr_force(pb, t);
+        memcpy(s->f0, pb->f, n * sizeof(double));
+    }
     vb_tr_force(pb, t + h);
     for (size_t i = 0; i < n; i++) {
         s->xt[i] = x[i] + h * v[i] + h * h * (0.5 - be) * a[i];
@@ -120,6 +124,8 @@ static int nm_step(void *p, vb_tr_problem *pb, double t, double *x, double *v, d
         x[i] = s->xt[i] + be * h * h * a[i];
         v[i] = s->vt[i] + ga * h * a[i];
     }
+    memcpy(s->f0, pb->f, n * sizeof(double));
+    s->t_f0 = t + h;
     return VB_OK;
 }
 
