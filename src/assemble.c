@@ -33,7 +33,8 @@ void vb_system_free(vb_system *sys)
 double vb_system_total_mass(const vb_system *sys)
 {
     double total = 0;
-    for (size_t i = 0; i < sys->n; i++) total += sys->r[i] * VB_AT(sys->M, sys->n, i, i) * sys->r[i];
+    for (size_t j = 0; j < sys->n; j++)
+        for (size_t i = 0; i < sys->n; i++) total += sys->r[i] * VB_AT(sys->M, sys->n, i, j) * sys->r[j];
     return total;
 }
 

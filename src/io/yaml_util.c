@@ -73,13 +73,16 @@ static struct fy_diag *quiet_diag(void)
     return diag;
 }
 
-/* The first collected error as a vb_error. */
+/* The first collected error as a vb_error (libfyaml's line and column are
+ * 1-based here). No error collected means the text held no document at all
+ * (empty, or comments only): that is not a syntax error, the root is NULL. */
 static int syntax_error(vb_yaml *y)
 {
     void *it = NULL;
     struct fy_diag_error *e = fy_diag_errors_iterate(y->diag, &it);
-    vb_error_set(y->err, VB_EPARSE, "YAML syntax error: %s", e && e->msg ? e->msg : "unreadable");
-    vb_error_locate(y->err, y->source, e ? e->line + 1 : 0, e ? e->column + 1 : 0, NULL);
+    if (!e) return VB_OK;
+    vb_error_set(y->err, VB_EPARSE, "YAML syntax error: %s", e->msg ? e->msg : "unreadable");
+    vb_error_locate(y->err, y->source, e->line, e->column, NULL);
     return VB_EPARSE;
 }
 
