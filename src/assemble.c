@@ -3,7 +3,7 @@
  *
  * Steps: validate; stamp each element into full-size K and C (a two-node
  * element of value v adds [v -v; -v v], to ground adds v on the diagonal);
- * condense massless DOFs statically (Guyan) with T = [I; -K_mm^-1 K_mr];
+ * condense massless DOFs statically (Guyan) with T = [I; R], R = -K_mm^-1 K_mr;
  * then add the damping model (Rayleigh on the condensed M, K, or modal ratios
  * from the undamped modes). Reference: R. J. Guyan, "Reduction of stiffness
  * and mass matrices", AIAA J. 3(2), 1965.
@@ -25,7 +25,8 @@ void vb_system_free(vb_system *sys)
     free(sys->M);
     free(sys->C);
     free(sys->K);
-    free(sys->T);
+    free(sys->massless);
+    free(sys->R);
     free(sys->r);
     memset(sys, 0, sizeof *sys);
 }
@@ -49,16 +50,16 @@ static void stamp(double *A, size_t nf, long a, long b, double v)
     }
 }
 
-/* Retained-DOF bookkeeping: sys->dof, sys->kind, sys->r and the massless list. */
-static int split_dofs(const vb_model *model, vb_system *sys, size_t *massless, size_t *n_massless)
+/* Retained-DOF bookkeeping: sys->dof, sys->kind, sys->r and sys->massless. */
+static int split_dofs(const vb_model *model, vb_system *sys)
 {
     size_t nr = 0, nm = 0;
     for (size_t d = 0; d < model->n_dofs; d++) {
         if (model->dofs[d].mass > 0) sys->dof[nr++] = d;
-        else massless[nm++] = d;
+        else sys->massless[nm++] = d;
     }
     sys->n = nr;
-    *n_massless = nm;
+    sys->n_massless = nm;
     for (size_t i = 0; i < nr; i++) {
         sys->kind[i] = model->dofs[sys->dof[i]].kind;
         sys->r[i] = sys->kind[i] == VB_DOF_TRANSLATION ? 1.0 : 0.0;
@@ -75,41 +76,56 @@ static void congruence(const double *A, const double *T, size_t nf, size_t nr, d
     cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, r, r, f, 1.0, T, f, work, f, 0.0, out, r);
 }
 
-/* Build T (nf×nr): identity on retained rows, -K_mm^-1 K_mr on massless rows. */
-static int guyan_transform(const vb_model *model, vb_system *sys, const double *Kf,
-                           const size_t *massless, size_t nm, vb_error *err)
+/* R (nm×nr) = -K_mm^-1 K_mr, by Cholesky (K_mm is positive definite when every
+ * massless node has a spring path to a mass or to ground). */
+static int guyan_recovery(const vb_model *model, vb_system *sys, const double *Kf, vb_error *err)
 {
-    size_t nf = sys->n_full, nr = sys->n;
-    for (size_t j = 0; j < nr; j++) VB_AT(sys->T, nf, sys->dof[j], j) = 1.0;
-    if (nm == 0) return VB_OK;
-    double *Kmm = vb_util_zeros(nm * nm), *X = vb_util_zeros(nm * nr);
-    int status = VB_OK;
+    size_t nf = sys->n_full, nr = sys->n, nm = sys->n_massless;
+    const size_t *ms = sys->massless;
+    double *Kmm = vb_util_zeros(nm * nm), *X = sys->R = vb_util_zeros(nm * nr);
     if (!Kmm || !X) {
-        status = vb_error_set(err, VB_ENOMEM, "out of memory condensing massless DOFs");
-        goto done;
+        free(Kmm);
+        return vb_error_set(err, VB_ENOMEM, "out of memory condensing massless DOFs");
     }
     for (size_t j = 0; j < nm; j++)
-        for (size_t i = 0; i < nm; i++) VB_AT(Kmm, nm, i, j) = VB_AT(Kf, nf, massless[i], massless[j]);
+        for (size_t i = 0; i < nm; i++) VB_AT(Kmm, nm, i, j) = VB_AT(Kf, nf, ms[i], ms[j]);
     for (size_t j = 0; j < nr; j++)
-        for (size_t i = 0; i < nm; i++) VB_AT(X, nm, i, j) = VB_AT(Kf, nf, massless[i], sys->dof[j]);
+        for (size_t i = 0; i < nm; i++) VB_AT(X, nm, i, j) = -VB_AT(Kf, nf, ms[i], sys->dof[j]);
     lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', (lapack_int)nm, (lapack_int)nr, Kmm,
                                     (lapack_int)nm, X, (lapack_int)nm);
-    if (info != 0) {
-        const char *name = info > 0 ? model->dofs[massless[info - 1]].name : "?";
-        status = vb_error_set(err, VB_ESINGULAR,
-                              "massless DOFs cannot be condensed: the stiffness at massless "
-                              "DOF '%s' is singular (no spring path to a mass or ground; "
-                              "LAPACK dposv info %d)",
-                              name, (int)info);
-        vb_error_locate(err, model->source, 0, 0, NULL);
-        goto done;
-    }
-    for (size_t j = 0; j < nr; j++)
-        for (size_t i = 0; i < nm; i++) VB_AT(sys->T, nf, massless[i], j) = -VB_AT(X, nm, i, j);
-done:
     free(Kmm);
-    free(X);
-    return status;
+    if (info == 0) return VB_OK;
+    const char *name = info > 0 ? model->dofs[ms[info - 1]].name : "?";
+    vb_error_set(err, VB_ESINGULAR,
+                 "massless DOFs cannot be condensed: the stiffness at massless DOF '%s' is "
+                 "singular (no spring path to a mass or ground; LAPACK dposv info %d)",
+                 name, (int)info);
+    vb_error_locate(err, model->source, 0, 0, NULL);
+    return VB_ESINGULAR;
+}
+
+void vb_system_expand(const vb_system *sys, size_t ncols, const double *X, double *Y)
+{
+    size_t n = sys->n, nf = sys->n_full, nm = sys->n_massless;
+    for (size_t c = 0; c < ncols; c++)
+        for (size_t i = 0; i < n; i++) VB_AT(Y, nf, sys->dof[i], c) = VB_AT(X, n, i, c);
+    if (nm == 0 || ncols == 0) return;
+    double *W = malloc(nm * ncols * sizeof *W);
+    if (W) {
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)nm, (int)ncols, (int)n, 1.0,
+                    sys->R, (int)nm, X, (int)n, 0.0, W, (int)nm);
+        for (size_t c = 0; c < ncols; c++)
+            for (size_t i = 0; i < nm; i++) VB_AT(Y, nf, sys->massless[i], c) = VB_AT(W, nm, i, c);
+        free(W);
+        return;
+    }
+    /* No memory for the work array: the same product, one entry at a time. */
+    for (size_t c = 0; c < ncols; c++)
+        for (size_t i = 0; i < nm; i++) {
+            double s = 0;
+            for (size_t k = 0; k < n; k++) s += VB_AT(sys->R, nm, i, k) * VB_AT(X, n, k, c);
+            VB_AT(Y, nf, sys->massless[i], c) = s;
+        }
 }
 
 /* Stamp elements into full K and C; sets has_damping for any damper > 0. */
@@ -135,20 +151,36 @@ static int alloc_system(vb_system *sys, size_t nf)
     sys->M = vb_util_zeros(nf * nf);
     sys->C = vb_util_zeros(nf * nf);
     sys->K = vb_util_zeros(nf * nf);
-    sys->T = vb_util_zeros(nf * nf);
-    return sys->dof && sys->kind && sys->r && sys->M && sys->C && sys->K && sys->T ? VB_OK
-                                                                                 : VB_ENOMEM;
+    sys->massless = calloc(nf, sizeof *sys->massless);
+    return sys->dof && sys->kind && sys->r && sys->M && sys->C && sys->K && sys->massless
+               ? VB_OK
+               : VB_ENOMEM;
 }
 
-/* Condensed M, K, C of sys from full Kf, Cf and the transformation T. */
-static void condense(const vb_model *model, vb_system *sys, const double *Kf, const double *Cf,
-                     double *work)
+/* Condensed K = Tᵀ K_f T and C = Tᵀ C_f T with T = [I; R] in model order, and
+ * the diagonal M of the retained DOFs. */
+static int condense(const vb_model *model, vb_system *sys, const double *Kf, const double *Cf,
+                    vb_error *err)
 {
     size_t nf = sys->n_full, nr = sys->n;
-    congruence(Kf, sys->T, nf, nr, work, sys->K);
-    congruence(Cf, sys->T, nf, nr, work, sys->C);
+    double *T = vb_util_zeros(nf * nr), *work = vb_util_zeros(nf * nr);
+    if (!T || !work) {
+        free(T);
+        free(work);
+        return vb_error_set(err, VB_ENOMEM, "out of memory condensing massless DOFs");
+    }
+    for (size_t j = 0; j < nr; j++) {
+        VB_AT(T, nf, sys->dof[j], j) = 1.0;
+        for (size_t i = 0; i < sys->n_massless; i++)
+            VB_AT(T, nf, sys->massless[i], j) = VB_AT(sys->R, sys->n_massless, i, j);
+    }
+    congruence(Kf, T, nf, nr, work, sys->K);
+    congruence(Cf, T, nf, nr, work, sys->C);
     memset(sys->M, 0, nr * nr * sizeof(double));
     for (size_t i = 0; i < nr; i++) VB_AT(sys->M, nr, i, i) = model->dofs[sys->dof[i]].mass;
+    free(T);
+    free(work);
+    return VB_OK;
 }
 
 static int add_damping_model(const vb_model *model, vb_system *sys, vb_error *err)
@@ -181,39 +213,36 @@ int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err)
     memset(sys, 0, sizeof *sys);
     int status = vb_model_validate(model, err);
     if (status) return status;
-    size_t nf = model->n_dofs, nm = 0;
-    double *Kf = vb_util_zeros(nf * nf), *Cf = vb_util_zeros(nf * nf), *work = NULL;
-    size_t *massless = calloc(nf, sizeof *massless);
-    if (!Kf || !Cf || !massless || alloc_system(sys, nf)) {
+    size_t nf = model->n_dofs;
+    double *Kf = NULL, *Cf = NULL;
+    if (alloc_system(sys, nf)) {
         status = vb_error_set(err, VB_ENOMEM, "out of memory assembling %zu DOFs", nf);
         goto done;
     }
-    if (split_dofs(model, sys, massless, &nm)) {
+    if (split_dofs(model, sys)) {
         status = vb_error_set(err, VB_EMODEL, "no DOF has a mass or inertia");
         vb_error_locate(err, model->source, 0, 0, NULL);
         goto done;
     }
-    stamp_elements(model, Kf, Cf, &sys->has_damping);
-    if ((status = guyan_transform(model, sys, Kf, massless, nm, err))) goto done;
-    if (nm == 0) {
-        /* No condensation: T is the identity, copy instead of multiplying. */
-        memcpy(sys->K, Kf, nf * nf * sizeof(double));
-        memcpy(sys->C, Cf, nf * nf * sizeof(double));
-        memset(sys->M, 0, nf * nf * sizeof(double));
-        for (size_t i = 0; i < nf; i++) VB_AT(sys->M, nf, i, i) = model->dofs[sys->dof[i]].mass;
+    if (sys->n_massless == 0) {
+        /* Nothing to condense: the retained order is the model order, stamp in place. */
+        stamp_elements(model, sys->K, sys->C, &sys->has_damping);
+        for (size_t i = 0; i < nf; i++) VB_AT(sys->M, nf, i, i) = model->dofs[i].mass;
     } else {
-        if (!(work = vb_util_zeros(nf * sys->n))) {
-            status = vb_error_set(err, VB_ENOMEM, "out of memory");
+        Kf = vb_util_zeros(nf * nf), Cf = vb_util_zeros(nf * nf);
+        if (!Kf || !Cf) {
+            status = vb_error_set(err, VB_ENOMEM, "out of memory assembling %zu DOFs", nf);
             goto done;
         }
-        condense(model, sys, Kf, Cf, work);
+        stamp_elements(model, Kf, Cf, &sys->has_damping);
+        if ((status = guyan_recovery(model, sys, Kf, err)) ||
+            (status = condense(model, sys, Kf, Cf, err)))
+            goto done;
     }
     status = add_damping_model(model, sys, err);
 done:
     free(Kf);
     free(Cf);
-    free(work);
-    free(massless);
     if (status) vb_system_free(sys);
     return status;
 }

@@ -49,8 +49,8 @@ void vb_modes_free(vb_modes *m)
     free(m->omega_rad_s);
     free(m->freq_hz);
     free(m->period_s);
+    if (m->shape_full != m->shape) free(m->shape_full);
     free(m->shape);
-    free(m->shape_full);
     free(m->participation);
     free(m->effective_mass);
     free(m->damped_kind);
@@ -69,8 +69,8 @@ static int alloc_modes(vb_modes *m, size_t n, size_t nf)
     m->omega_rad_s = vb_util_zeros(n);
     m->freq_hz = vb_util_zeros(n);
     m->period_s = vb_util_zeros(n);
-    m->shape = vb_util_zeros(n * n);
-    m->shape_full = vb_util_zeros(nf * n);
+    m->shape = malloc(n * n * sizeof *m->shape);
+    m->shape_full = nf == n ? m->shape : malloc(nf * n * sizeof *m->shape_full);
     m->participation = vb_util_zeros(n);
     m->effective_mass = vb_util_zeros(n);
     return m->kind && m->lambda && m->omega_rad_s && m->freq_hz && m->period_s && m->shape &&
@@ -114,28 +114,44 @@ static void normalise_signs(double *phi, size_t n)
     }
 }
 
-/* Γ_j = φ_jᵀ M r / φ_jᵀ M φ_j and m_eff = (φ_jᵀ M r)² / φ_jᵀ M φ_j. */
+static int is_diagonal_matrix(const double *A, size_t n)
+{
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++)
+            if (i != j && VB_AT(A, n, i, j) != 0.0) return 0;
+    return 1;
+}
+
+/* Γ_j = φ_jᵀ M r / φ_jᵀ M φ_j and m_eff = (φ_jᵀ M r)² / φ_jᵀ M φ_j, in O(n²)
+ * for a diagonal M (lumped masses) and with one product M Φ otherwise. */
 static int participation(const vb_system *sys, vb_modes *m, vb_error *err)
 {
     size_t n = sys->n;
-    double *Mr = malloc(n * sizeof *Mr), *Mphi = malloc(n * sizeof *Mphi);
-    if (!Mr || !Mphi) {
+    int N = (int)n, diag = is_diagonal_matrix(sys->M, n);
+    double *Mr = malloc(n * sizeof *Mr), *MP = diag ? NULL : malloc(n * n * sizeof *MP);
+    if (!Mr || (!diag && !MP)) {
         free(Mr);
-        free(Mphi);
+        free(MP);
         return vb_error_set(err, VB_ENOMEM, "out of memory");
     }
-    int N = (int)n;
     cblas_dgemv(CblasColMajor, CblasNoTrans, N, N, 1.0, sys->M, N, sys->r, 1, 0.0, Mr, 1);
+    if (!diag)
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0, sys->M, N, m->shape,
+                    N, 0.0, MP, N);
     for (size_t j = 0; j < n; j++) {
         const double *phi = &m->shape[j * n];
-        cblas_dgemv(CblasColMajor, CblasNoTrans, N, N, 1.0, sys->M, N, phi, 1, 0.0, Mphi, 1);
-        double mj = cblas_ddot(N, phi, 1, Mphi, 1), Lj = cblas_ddot(N, phi, 1, Mr, 1);
+        double mj = 0;
+        if (diag)
+            for (size_t i = 0; i < n; i++) mj += phi[i] * VB_AT(sys->M, n, i, i) * phi[i];
+        else
+            mj = cblas_ddot(N, phi, 1, &MP[j * n], 1);
+        double Lj = cblas_ddot(N, phi, 1, Mr, 1);
         m->participation[j] = Lj / mj;
         m->effective_mass[j] = Lj * Lj / mj;
     }
     m->total_mass = vb_system_total_mass(sys);
     free(Mr);
-    free(Mphi);
+    free(MP);
     return VB_OK;
 }
 
@@ -308,8 +324,7 @@ int vb_modal_solve(const vb_system *sys, const vb_modal_opts *opts, vb_modes *mo
     if ((status = vb_modal_eig(n, sys->M, sys->K, modes->lambda, modes->shape, err))) goto done;
     classify(modes, &o);
     normalise_signs(modes->shape, n);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)nf, (int)n, (int)n, 1.0, sys->T,
-                (int)nf, modes->shape, (int)n, 0.0, modes->shape_full, (int)nf);
+    if (modes->shape_full != modes->shape) vb_system_expand(sys, n, modes->shape, modes->shape_full);
     if ((status = participation(sys, modes, err))) goto done;
     if (o.damped && sys->has_damping) status = damped_modes(sys, modes, err);
 done:

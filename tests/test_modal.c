@@ -194,8 +194,7 @@ Test(modal, full_mass_matrix_dsygvd)
     double K0[4], M0[4];
     memcpy(K0, K, sizeof K);
     memcpy(M0, M, sizeof M);
-    vb_system sys = {.n = 2, .n_full = 2, .M = M, .K = K, .C = (double[4]){0}, .r = (double[2]){1, 1},
-                     .T = (double[4]){1, 0, 0, 1}};
+    vb_system sys = {.n = 2, .n_full = 2, .dof = (size_t[2]){0, 1}, .M = M, .K = K, .C = (double[4]){0}, .r = (double[2]){1, 1}};
     vb_modes modes;
     cr_assert_eq(vb_modal_solve(&sys, NULL, &modes, NULL), VB_OK);
     /* Closed form: det(K - λM) = 0 is a quadratic a λ² + b λ + c. */
@@ -212,8 +211,7 @@ Test(modal, full_mass_matrix_dsygvd)
 Test(modal, mass_not_positive_definite)
 {
     double M[4] = {2.0, 0.0, 0.0, -1.5}, K[4] = {300, -100, -100, 100};
-    vb_system sys = {.n = 2, .n_full = 2, .M = M, .K = K, .C = (double[4]){0}, .r = (double[2]){1, 1},
-                     .T = (double[4]){1, 0, 0, 1}};
+    vb_system sys = {.n = 2, .n_full = 2, .dof = (size_t[2]){0, 1}, .M = M, .K = K, .C = (double[4]){0}, .r = (double[2]){1, 1}};
     vb_modes modes;
     vb_error err;
     vb_error_clear(&err);
@@ -256,8 +254,7 @@ Test(modal, free_free_three_rotor)
 Test(modal, negative_stiffness_unstable)
 {
     double M[1] = {2.0}, K[1] = {-8.0};
-    vb_system sys = {.n = 1, .n_full = 1, .M = M, .K = K, .C = (double[1]){0}, .r = (double[1]){1},
-                     .T = (double[1]){1}};
+    vb_system sys = {.n = 1, .n_full = 1, .dof = (size_t[1]){0}, .M = M, .K = K, .C = (double[1]){0}, .r = (double[1]){1}};
     vb_modes modes;
     cr_assert_eq(vb_modal_solve(&sys, NULL, &modes, NULL), VB_OK);
     cr_assert_eq(modes.kind[0], VB_MODE_UNSTABLE);

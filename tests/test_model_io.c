@@ -143,7 +143,9 @@ Test(model_io, builder_rejects_bad_values)
     cr_assert_eq(vb_model_add_element(m, VB_ELEMENT_SPRING, NULL, 0, VB_GROUND, INFINITY, 0, 0, &err),
                  VB_EMODEL);
     vb_system sys;
-    cr_assert_eq(vb_model_assemble(vb_model_create(NULL), &sys, &err), VB_EMODEL); /* leaks-free? */
+    vb_model *empty = vb_model_create(NULL);
+    cr_assert_eq(vb_model_assemble(empty, &sys, &err), VB_EMODEL);
+    vb_model_free(empty);
     vb_model_free(m);
 }
 

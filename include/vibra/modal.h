@@ -65,7 +65,8 @@ typedef struct vb_modes {
     double *period_s;       /* n: 1/f; 0 where there is no period (rigid, unstable) */
     double *shape;          /* n×n column-major: mode j in column j, at retained DOFs,
                                mass-normalised, largest entry positive */
-    double *shape_full;     /* n_full×n: the same modes at every model DOF (via T) */
+    double *shape_full;     /* n_full×n: the same modes at every model DOF (vb_system_expand);
+                               the same array as shape when no DOF is massless */
     double *participation;  /* n: Γ_j */
     double *effective_mass; /* n: kg (0 contribution from rotational DOFs) */
     double total_mass;      /* rᵀ M r, kg */

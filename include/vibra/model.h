@@ -12,7 +12,8 @@
  * over the DOFs that carry mass. Massless DOFs are condensed out statically
  * (Guyan): K_c = K_rr - K_rm K_mm^-1 K_mr, and C_c = T' C T with the same
  * transformation T = [I; -K_mm^-1 K_mr], which is exact for K and the usual
- * approximation for C. T is kept so responses can be recovered at every DOF.
+ * approximation for C. The recovery matrix R = -K_mm^-1 K_mr is kept so that
+ * responses can be recovered at every DOF (vb_system_expand).
  * The caller owns the vb_system and frees it with vb_system_free.
  */
 #ifndef VIBRA_MODEL_H
@@ -120,7 +121,10 @@ typedef struct vb_system {
     size_t *dof;       /* dof[i]: model DOF index of retained DOF i */
     vb_dof_kind *kind; /* kind[i] of retained DOF i */
     double *M, *C, *K; /* n×n, column-major; C includes the damping model */
-    double *T;         /* n_full×n: full displacements = T · retained displacements */
+    size_t n_massless; /* condensed (massless) DOFs */
+    size_t *massless;  /* massless[i]: model DOF index of condensed DOF i */
+    double *R;         /* n_massless×n: condensed displacements = R · retained ones
+                          (R = -K_mm^-1 K_mr); see vb_system_expand */
     double *r;         /* n: ground-motion influence vector, 1 on translational DOFs */
     int has_damping;   /* 1 if C is not identically zero */
     int damping_model_modal; /* 1 if C came (partly) from modal ratios */
@@ -132,6 +136,12 @@ typedef struct vb_system {
  * modal-damping list whose length is neither 1 nor the number of modes. */
 int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err);
 void vb_system_free(vb_system *sys);
+
+/* Responses at every model DOF from responses at the retained DOFs:
+ * Y (n_full×ncols, column-major, rows in model DOF order) = T X for X
+ * (n×ncols), where T = [I; R] in model order. Cost O(n_full·ncols) plus
+ * O(n_massless·n·ncols) for the condensed rows. */
+void vb_system_expand(const vb_system *sys, size_t ncols, const double *X, double *Y);
 
 /* Total translational mass r' M r, kg. */
 double vb_system_total_mass(const vb_system *sys);
