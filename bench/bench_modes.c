@@ -43,8 +43,8 @@ static vb_model *make_chain(size_t n, double *m, double *k)
         k[i] = 1e3 * (1 + 99 * rnd(&seed));
         snprintf(name, sizeof name, "x%zu", i + 1);
         vb_model_add_dof(model, name, VB_DOF_TRANSLATION, m[i], 0, NULL, NULL);
-        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, i ? (long)i - 1 : VB_GROUND, (long)i, k[i], 0,
-                             0, NULL);
+        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, i ? (long)i - 1 : VB_GROUND, (long)i,
+                             k[i], 0, 0, NULL);
     }
     return model;
 }
@@ -56,7 +56,8 @@ static double time_lib(vb_model *model, int runs)
         vb_system sys;
         vb_modes modes;
         double t0 = now_s();
-        if (vb_model_assemble(model, &sys, NULL) || vb_modal_solve(&sys, NULL, &modes, NULL)) exit(1);
+        if (vb_model_assemble(model, &sys, NULL) || vb_modal_solve(&sys, NULL, &modes, NULL))
+            exit(1);
         best = fmin(best, now_s() - t0);
         vb_modes_free(&modes);
         vb_system_free(&sys);
@@ -107,11 +108,14 @@ static void write_yaml(const char *path, size_t n, const double *m, const double
 {
     FILE *f = fopen(path, "w");
     fprintf(f, "name: bench chain %zu\nmasses:\n", n);
-    for (size_t i = 0; i < n; i++) fprintf(f, "  - {dof: x%zu, m: %.17g}\n", i + 1, m[i]);
+    for (size_t i = 0; i < n; i++)
+        fprintf(f, "  - {dof: x%zu, m: %.17g}\n", i + 1, m[i]);
     fprintf(f, "springs:\n");
     for (size_t i = 0; i < n; i++) {
-        if (i == 0) fprintf(f, "  - {between: [ground, x1], k: %.17g}\n", k[0]);
-        else fprintf(f, "  - {between: [x%zu, x%zu], k: %.17g}\n", i, i + 1, k[i]);
+        if (i == 0)
+            fprintf(f, "  - {between: [ground, x1], k: %.17g}\n", k[0]);
+        else
+            fprintf(f, "  - {between: [x%zu, x%zu], k: %.17g}\n", i, i + 1, k[i]);
     }
     fclose(f);
 }
@@ -120,7 +124,8 @@ static void write_raw(const char *path, size_t n, const double *m, const double 
 {
     FILE *f = fopen(path, "w");
     fprintf(f, "%zu\n", n);
-    for (size_t i = 0; i < n; i++) fprintf(f, "%.17g %.17g\n", m[i], k[i]);
+    for (size_t i = 0; i < n; i++)
+        fprintf(f, "%.17g %.17g\n", m[i], k[i]);
     fclose(f);
 }
 

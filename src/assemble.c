@@ -35,7 +35,8 @@ double vb_system_total_mass(const vb_system *sys)
 {
     double total = 0;
     for (size_t j = 0; j < sys->n; j++)
-        for (size_t i = 0; i < sys->n; i++) total += sys->r[i] * VB_AT(sys->M, sys->n, i, j) * sys->r[j];
+        for (size_t i = 0; i < sys->n; i++)
+            total += sys->r[i] * VB_AT(sys->M, sys->n, i, j) * sys->r[j];
     return total;
 }
 
@@ -55,8 +56,10 @@ static int split_dofs(const vb_model *model, vb_system *sys)
 {
     size_t nr = 0, nm = 0;
     for (size_t d = 0; d < model->n_dofs; d++) {
-        if (model->dofs[d].mass > 0) sys->dof[nr++] = d;
-        else sys->massless[nm++] = d;
+        if (model->dofs[d].mass > 0)
+            sys->dof[nr++] = d;
+        else
+            sys->massless[nm++] = d;
     }
     sys->n = nr;
     sys->n_massless = nm;
@@ -88,9 +91,11 @@ static int guyan_recovery(const vb_model *model, vb_system *sys, const double *K
         return vb_error_set(err, VB_ENOMEM, "out of memory condensing massless DOFs");
     }
     for (size_t j = 0; j < nm; j++)
-        for (size_t i = 0; i < nm; i++) VB_AT(Kmm, nm, i, j) = VB_AT(Kf, nf, ms[i], ms[j]);
+        for (size_t i = 0; i < nm; i++)
+            VB_AT(Kmm, nm, i, j) = VB_AT(Kf, nf, ms[i], ms[j]);
     for (size_t j = 0; j < nr; j++)
-        for (size_t i = 0; i < nm; i++) VB_AT(X, nm, i, j) = -VB_AT(Kf, nf, ms[i], sys->dof[j]);
+        for (size_t i = 0; i < nm; i++)
+            VB_AT(X, nm, i, j) = -VB_AT(Kf, nf, ms[i], sys->dof[j]);
     lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', (lapack_int)nm, (lapack_int)nr, Kmm,
                                     (lapack_int)nm, X, (lapack_int)nm);
     free(Kmm);
@@ -108,14 +113,16 @@ void vb_system_expand(const vb_system *sys, size_t ncols, const double *X, doubl
 {
     size_t n = sys->n, nf = sys->n_full, nm = sys->n_massless;
     for (size_t c = 0; c < ncols; c++)
-        for (size_t i = 0; i < n; i++) VB_AT(Y, nf, sys->dof[i], c) = VB_AT(X, n, i, c);
+        for (size_t i = 0; i < n; i++)
+            VB_AT(Y, nf, sys->dof[i], c) = VB_AT(X, n, i, c);
     if (nm == 0 || ncols == 0) return;
     double *W = malloc(nm * ncols * sizeof *W);
     if (W) {
         cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)nm, (int)ncols, (int)n, 1.0,
                     sys->R, (int)nm, X, (int)n, 0.0, W, (int)nm);
         for (size_t c = 0; c < ncols; c++)
-            for (size_t i = 0; i < nm; i++) VB_AT(Y, nf, sys->massless[i], c) = VB_AT(W, nm, i, c);
+            for (size_t i = 0; i < nm; i++)
+                VB_AT(Y, nf, sys->massless[i], c) = VB_AT(W, nm, i, c);
         free(W);
         return;
     }
@@ -123,7 +130,8 @@ void vb_system_expand(const vb_system *sys, size_t ncols, const double *X, doubl
     for (size_t c = 0; c < ncols; c++)
         for (size_t i = 0; i < nm; i++) {
             double s = 0;
-            for (size_t k = 0; k < n; k++) s += VB_AT(sys->R, nm, i, k) * VB_AT(X, n, k, c);
+            for (size_t k = 0; k < n; k++)
+                s += VB_AT(sys->R, nm, i, k) * VB_AT(X, n, k, c);
             VB_AT(Y, nf, sys->massless[i], c) = s;
         }
 }
@@ -134,7 +142,8 @@ static void stamp_elements(const vb_model *model, double *Kf, double *Cf, int *h
     size_t nf = model->n_dofs;
     for (size_t i = 0; i < model->n_elements; i++) {
         const vb_element *e = &model->elements[i];
-        if (e->kind == VB_ELEMENT_SPRING) stamp(Kf, nf, e->a, e->b, e->value);
+        if (e->kind == VB_ELEMENT_SPRING)
+            stamp(Kf, nf, e->a, e->b, e->value);
         else {
             stamp(Cf, nf, e->a, e->b, e->value);
             if (e->value > 0) *has_damping = 1;
@@ -177,7 +186,8 @@ static int condense(const vb_model *model, vb_system *sys, const double *Kf, con
     congruence(Kf, T, nf, nr, work, sys->K);
     congruence(Cf, T, nf, nr, work, sys->C);
     memset(sys->M, 0, nr * nr * sizeof(double));
-    for (size_t i = 0; i < nr; i++) VB_AT(sys->M, nr, i, i) = model->dofs[sys->dof[i]].mass;
+    for (size_t i = 0; i < nr; i++)
+        VB_AT(sys->M, nr, i, i) = model->dofs[sys->dof[i]].mass;
     free(T);
     free(work);
     return VB_OK;
@@ -188,7 +198,8 @@ static int add_damping_model(const vb_model *model, vb_system *sys, vb_error *er
     const vb_damping *dm = &model->damping;
     size_t n = sys->n;
     if (dm->kind == VB_DAMPING_RAYLEIGH) {
-        for (size_t k = 0; k < n * n; k++) sys->C[k] += dm->alpha * sys->M[k] + dm->beta * sys->K[k];
+        for (size_t k = 0; k < n * n; k++)
+            sys->C[k] += dm->alpha * sys->M[k] + dm->beta * sys->K[k];
         if (dm->alpha > 0 || dm->beta > 0) sys->has_damping = 1;
     } else if (dm->kind == VB_DAMPING_MODAL) {
         if (dm->n_zeta != 1 && dm->n_zeta != n) {
@@ -227,7 +238,8 @@ int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err)
     if (sys->n_massless == 0) {
         /* Nothing to condense: the retained order is the model order, stamp in place. */
         stamp_elements(model, sys->K, sys->C, &sys->has_damping);
-        for (size_t i = 0; i < nf; i++) VB_AT(sys->M, nf, i, i) = model->dofs[i].mass;
+        for (size_t i = 0; i < nf; i++)
+            VB_AT(sys->M, nf, i, i) = model->dofs[i].mass;
     } else {
         Kf = vb_util_zeros(nf * nf), Cf = vb_util_zeros(nf * nf);
         if (!Kf || !Cf) {

@@ -6,7 +6,7 @@
 
 #include <stddef.h>
 
-#define VB_PI 3.14159265358979323846
+#define VB_PI     3.14159265358979323846
 #define VB_TWO_PI (2.0 * VB_PI)
 
 /* Column-major element (i, j) of a matrix with leading dimension ld. */

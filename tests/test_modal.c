@@ -25,8 +25,9 @@ static vb_model *chain(size_t n, const double *m, const double *k, int tie_end)
         cr_assert_eq(vb_model_add_dof(model, name, VB_DOF_TRANSLATION, m[i], 0, NULL, NULL), 0);
     }
     for (size_t i = 0; i < n; i++)
-        cr_assert_eq(vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, i == 0 ? VB_GROUND : (long)i - 1,
-                                          (long)i, k[i], 0, 0, NULL),
+        cr_assert_eq(vb_model_add_element(model, VB_ELEMENT_SPRING, NULL,
+                                          i == 0 ? VB_GROUND : (long)i - 1, (long)i, k[i], 0, 0,
+                                          NULL),
                      0);
     if (tie_end)
         cr_assert_eq(vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, (long)n - 1, VB_GROUND,
@@ -48,7 +49,8 @@ static void solve(vb_model *model, vb_system *sys, vb_modes *modes)
 static double frob(const double *A, size_t n)
 {
     double s = 0;
-    for (size_t k = 0; k < n * n; k++) s += A[k] * A[k];
+    for (size_t k = 0; k < n * n; k++)
+        s += A[k] * A[k];
     return sqrt(s);
 }
 
@@ -64,18 +66,22 @@ static void check_eigen_properties(const vb_system *sys, const vb_modes *m)
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1, sys->M, N, m->shape, N, 0,
                 MP, N);
     for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++) KP[j * n + i] -= MP[j * n + i] * m->lambda[j];
+        for (size_t i = 0; i < n; i++)
+            KP[j * n + i] -= MP[j * n + i] * m->lambda[j];
     /* The residual is scaled by |K| |Φ| with Φ mass-normalised; M^-1/2 scales it. */
     double scale = frob(sys->K, n) * frob(m->shape, n) * (double)n * DBL_EPSILON;
     double resid = frob(KP, n) / scale;
     cr_assert(resid < 20, "scaled residual %g >= 20 (n = %zu)", resid, n);
     cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, N, N, N, 1, m->shape, N, MP, N, 0, G, N);
-    for (size_t i = 0; i < n; i++) G[i * n + i] -= 1;
+    for (size_t i = 0; i < n; i++)
+        G[i * n + i] -= 1;
     double orth = 0;
-    for (size_t k = 0; k < n * n; k++) orth = fmax(orth, fabs(G[k]));
+    for (size_t k = 0; k < n * n; k++)
+        orth = fmax(orth, fabs(G[k]));
     cr_assert(orth < 1e-12 * (double)n, "|PhiT M Phi - I| = %g (n = %zu)", orth, n);
     double sum = 0;
-    for (size_t j = 0; j < n; j++) sum += m->effective_mass[j];
+    for (size_t j = 0; j < n; j++)
+        sum += m->effective_mass[j];
     check_close(sum, m->total_mass, 1e-10, 0);
     free(KP);
     free(MP);
@@ -124,7 +130,8 @@ Test(modal, uniform_shear_building_n1_to_10)
 {
     for (size_t n = 1; n <= 10; n++) {
         double *m = malloc(n * sizeof *m), *k = malloc(n * sizeof *k);
-        for (size_t i = 0; i < n; i++) m[i] = 3.7e4, k[i] = 6.1e7;
+        for (size_t i = 0; i < n; i++)
+            m[i] = 3.7e4, k[i] = 6.1e7;
         vb_model *model = chain(n, m, k, 0);
         vb_system sys;
         vb_modes modes;
@@ -149,12 +156,14 @@ Test(modal, random_chain_properties)
     size_t n = 300;
     unsigned long long seed = 2385;
     double *m = malloc(n * sizeof *m), *k = malloc(n * sizeof *k);
-    for (size_t i = 0; i < n; i++) m[i] = 1 + 9 * test_rand(&seed), k[i] = 1e3 * (1 + 99 * test_rand(&seed));
+    for (size_t i = 0; i < n; i++)
+        m[i] = 1 + 9 * test_rand(&seed), k[i] = 1e3 * (1 + 99 * test_rand(&seed));
     vb_model *model = chain(n, m, k, 0);
     vb_system sys;
     vb_modes modes;
     solve(model, &sys, &modes);
-    for (size_t j = 1; j < n; j++) cr_assert(modes.lambda[j] >= modes.lambda[j - 1]);
+    for (size_t j = 1; j < n; j++)
+        cr_assert(modes.lambda[j] >= modes.lambda[j - 1]);
     check_eigen_properties(&sys, &modes);
     vb_modes_free(&modes);
     vb_system_free(&sys);
@@ -173,11 +182,13 @@ Test(modal, fully_coupled_dense_path)
     for (size_t i = 0; i < n; i++) {
         snprintf(name, sizeof name, "d%zu", i);
         vb_model_add_dof(model, name, VB_DOF_TRANSLATION, 0.5 + test_rand(&seed), 0, NULL, NULL);
-        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, (long)i, VB_GROUND, 10 * test_rand(&seed), 0, 0, NULL);
+        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, (long)i, VB_GROUND,
+                             10 * test_rand(&seed), 0, 0, NULL);
     }
     for (size_t i = 0; i < n; i++)
         for (size_t j = i + 1; j < n; j++)
-            vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, (long)i, (long)j, test_rand(&seed), 0, 0, NULL);
+            vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, (long)i, (long)j, test_rand(&seed),
+                                 0, 0, NULL);
     vb_system sys;
     vb_modes modes;
     solve(model, &sys, &modes);
@@ -194,7 +205,13 @@ Test(modal, full_mass_matrix_dsygvd)
     double K0[4], M0[4];
     memcpy(K0, K, sizeof K);
     memcpy(M0, M, sizeof M);
-    vb_system sys = {.n = 2, .n_full = 2, .dof = (size_t[2]){0, 1}, .M = M, .K = K, .C = (double[4]){0}, .r = (double[2]){1, 1}};
+    vb_system sys = {.n = 2,
+                     .n_full = 2,
+                     .dof = (size_t[2]){0, 1},
+                     .M = M,
+                     .K = K,
+                     .C = (double[4]){0},
+                     .r = (double[2]){1, 1}};
     vb_modes modes;
     cr_assert_eq(vb_modal_solve(&sys, NULL, &modes, NULL), VB_OK);
     /* Closed form: det(K - λM) = 0 is a quadratic a λ² + b λ + c. */
@@ -211,7 +228,13 @@ Test(modal, full_mass_matrix_dsygvd)
 Test(modal, mass_not_positive_definite)
 {
     double M[4] = {2.0, 0.0, 0.0, -1.5}, K[4] = {300, -100, -100, 100};
-    vb_system sys = {.n = 2, .n_full = 2, .dof = (size_t[2]){0, 1}, .M = M, .K = K, .C = (double[4]){0}, .r = (double[2]){1, 1}};
+    vb_system sys = {.n = 2,
+                     .n_full = 2,
+                     .dof = (size_t[2]){0, 1},
+                     .M = M,
+                     .K = K,
+                     .C = (double[4]){0},
+                     .r = (double[2]){1, 1}};
     vb_modes modes;
     vb_error err;
     vb_error_clear(&err);
@@ -226,8 +249,8 @@ Test(modal, free_free_three_rotor)
 {
     vb_model *model = NULL;
     vb_error err;
-    cr_assert_eq(vb_model_read_yaml(src_path("examples/torsional-three-rotor.yaml"), &model, &err), 0,
-                 "%s", err.message);
+    cr_assert_eq(vb_model_read_yaml(src_path("examples/torsional-three-rotor.yaml"), &model, &err),
+                 0, "%s", err.message);
     vb_system sys;
     vb_modes modes;
     solve(model, &sys, &modes);
@@ -235,7 +258,8 @@ Test(modal, free_free_three_rotor)
     double k1 = G * VB_PI * pow(0.05, 4) / (32 * 0.4);
     double ka = G * VB_PI * pow(0.06, 4) / (32 * 0.3), kb = G * VB_PI * pow(0.045, 4) / (32 * 0.25);
     double k2 = ka * kb / (ka + kb);
-    double a = J1 * J2 * J3, b = -(k1 * J3 * (J1 + J2) + k2 * J1 * (J2 + J3)), c = k1 * k2 * (J1 + J2 + J3);
+    double a = J1 * J2 * J3, b = -(k1 * J3 * (J1 + J2) + k2 * J1 * (J2 + J3)),
+           c = k1 * k2 * (J1 + J2 + J3);
     double d = sqrt(b * b - 4 * a * c);
     cr_assert_eq(modes.kind[0], VB_MODE_RIGID);
     cr_assert_eq(modes.omega_rad_s[0], 0.0);
@@ -254,7 +278,13 @@ Test(modal, free_free_three_rotor)
 Test(modal, negative_stiffness_unstable)
 {
     double M[1] = {2.0}, K[1] = {-8.0};
-    vb_system sys = {.n = 1, .n_full = 1, .dof = (size_t[1]){0}, .M = M, .K = K, .C = (double[1]){0}, .r = (double[1]){1}};
+    vb_system sys = {.n = 1,
+                     .n_full = 1,
+                     .dof = (size_t[1]){0},
+                     .M = M,
+                     .K = K,
+                     .C = (double[1]){0},
+                     .r = (double[1]){1}};
     vb_modes modes;
     cr_assert_eq(vb_modal_solve(&sys, NULL, &modes, NULL), VB_OK);
     cr_assert_eq(modes.kind[0], VB_MODE_UNSTABLE);
@@ -278,7 +308,8 @@ Test(modal, massless_node_series_springs)
     cr_assert_eq(sys.n, 1);
     check_close(modes.omega_rad_s[0], sqrt(700.0 * 300.0 / 1000.0 / 3.1), 1e-14, 0);
     /* The node moves k2/(k1+k2) = 0.3 of the mass's displacement. */
-    check_close(VB_AT(modes.shape_full, 2, node, 0) / VB_AT(modes.shape_full, 2, x, 0), 0.3, 1e-14, 0);
+    check_close(VB_AT(modes.shape_full, 2, node, 0) / VB_AT(modes.shape_full, 2, x, 0), 0.3, 1e-14,
+                0);
     vb_modes_free(&modes);
     vb_system_free(&sys);
     vb_model_free(model);
@@ -328,7 +359,8 @@ Test(modal, rayleigh_damping)
     vb_modes m0;
     solve(model, &sys0, &m0);
     double f1 = m0.freq_hz[0], f3 = m0.freq_hz[2];
-    cr_assert_eq(vb_rayleigh_from_zeta(0.05, f1, f3, &model->damping.alpha, &model->damping.beta, NULL), 0);
+    cr_assert_eq(
+        vb_rayleigh_from_zeta(0.05, f1, f3, &model->damping.alpha, &model->damping.beta, NULL), 0);
     vb_system sys;
     vb_modes modes;
     solve(model, &sys, &modes);
@@ -336,7 +368,8 @@ Test(modal, rayleigh_damping)
     check_close(modes.zeta[0], 0.05, 1e-12, 0);
     check_close(modes.zeta[2], 0.05, 1e-12, 0);
     double w2 = modes.omega_rad_s[1];
-    check_close(modes.zeta[1], model->damping.alpha / (2 * w2) + model->damping.beta * w2 / 2, 1e-12, 0);
+    check_close(modes.zeta[1], model->damping.alpha / (2 * w2) + model->damping.beta * w2 / 2,
+                1e-12, 0);
     vb_modes_free(&m0);
     vb_modes_free(&modes);
     vb_system_free(&sys0);
@@ -357,7 +390,8 @@ Test(modal, modal_damping_ratios)
     vb_system sys;
     vb_modes modes;
     solve(model, &sys, &modes);
-    for (int j = 0; j < 3; j++) check_close(modes.zeta[j], z[j], 1e-12, 0);
+    for (int j = 0; j < 3; j++)
+        check_close(modes.zeta[j], z[j], 1e-12, 0);
     vb_modes_free(&modes);
     vb_system_free(&sys);
     vb_model_free(model);

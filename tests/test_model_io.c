@@ -41,12 +41,13 @@ Test(model_io, three_storey_example)
 Test(model_io, shaft_stiffness)
 {
     vb_error err;
-    vb_model *m = parse("masses: [{dof: a, J: 1.5}, {dof: b, J: 2.5}, {dof: c, J: 0.5}]\n"
-                        "springs:\n"
-                        "  - {between: [a, b], shaft: {G: 79.3e9, d: 0.05, L: 0.4}}\n"
-                        "  - {between: [b, c], shaft: [{G: 80e9, d: 0.06, L: 0.3},\n"
-                        "                              {G: 80e9, d: 0.04, L: 0.2, d_inner: 0.01}]}\n",
-                        &err);
+    vb_model *m =
+        parse("masses: [{dof: a, J: 1.5}, {dof: b, J: 2.5}, {dof: c, J: 0.5}]\n"
+              "springs:\n"
+              "  - {between: [a, b], shaft: {G: 79.3e9, d: 0.05, L: 0.4}}\n"
+              "  - {between: [b, c], shaft: [{G: 80e9, d: 0.06, L: 0.3},\n"
+              "                              {G: 80e9, d: 0.04, L: 0.2, d_inner: 0.01}]}\n",
+              &err);
     cr_assert(m, "%s", err.message);
     check_close(m->elements[0].value, 79.3e9 * VB_PI * pow(0.05, 4) / (32 * 0.4), 1e-15, 0);
     double k1 = 80e9 * VB_PI * pow(0.06, 4) / (32 * 0.3);
@@ -106,7 +107,8 @@ Test(model_io, floating_massless_nodes_singular)
 Test(model_io, error_locations)
 {
     vb_error err;
-    cr_assert_null(parse("masses:\n  - {dof: a, m: 1}\nsprings:\n  - {between: [ground, a], k: 1x}\n", &err));
+    cr_assert_null(
+        parse("masses:\n  - {dof: a, m: 1}\nsprings:\n  - {between: [ground, a], k: 1x}\n", &err));
     cr_assert_eq(err.status, VB_EMODEL);
     cr_assert_eq(err.line, 4);
     cr_assert_str_eq(err.key, "springs[1].k");
@@ -140,8 +142,9 @@ Test(model_io, builder_rejects_bad_values)
     cr_assert_eq(vb_model_add_dof(m, "ground", VB_DOF_TRANSLATION, 1, 0, NULL, &err), VB_EMODEL);
     cr_assert_eq(vb_model_add_dof(m, "a", VB_DOF_TRANSLATION, 1, 0, NULL, &err), VB_OK);
     cr_assert_eq(vb_model_add_element(m, VB_ELEMENT_SPRING, NULL, 0, 5, 1, 0, 0, &err), VB_EINVAL);
-    cr_assert_eq(vb_model_add_element(m, VB_ELEMENT_SPRING, NULL, 0, VB_GROUND, INFINITY, 0, 0, &err),
-                 VB_EMODEL);
+    cr_assert_eq(
+        vb_model_add_element(m, VB_ELEMENT_SPRING, NULL, 0, VB_GROUND, INFINITY, 0, 0, &err),
+        VB_EMODEL);
     vb_system sys;
     vb_model *empty = vb_model_create(NULL);
     cr_assert_eq(vb_model_assemble(empty, &sys, &err), VB_EMODEL);
@@ -157,11 +160,16 @@ Test(model_io, large_model_2000_dofs, .timeout = 120)
     size_t n = 2000, cap = n * 160 + 100, len = 0;
     char *text = malloc(cap);
     len += (size_t)snprintf(text + len, cap - len, "name: chain2000\nmasses:\n");
-    for (size_t i = 0; i < n; i++) len += (size_t)snprintf(text + len, cap - len, "  - {dof: x%zu, m: 2.5}\n", i);
+    for (size_t i = 0; i < n; i++)
+        len += (size_t)snprintf(text + len, cap - len, "  - {dof: x%zu, m: 2.5}\n", i);
     len += (size_t)snprintf(text + len, cap - len, "springs:\n");
     for (size_t i = 0; i < n; i++) {
-        if (i == 0) len += (size_t)snprintf(text + len, cap - len, "  - {between: [ground, x0], k: 4.0e6}\n");
-        else len += (size_t)snprintf(text + len, cap - len, "  - {between: [x%zu, x%zu], k: 4.0e6}\n", i - 1, i);
+        if (i == 0)
+            len +=
+                (size_t)snprintf(text + len, cap - len, "  - {between: [ground, x0], k: 4.0e6}\n");
+        else
+            len += (size_t)snprintf(text + len, cap - len,
+                                    "  - {between: [x%zu, x%zu], k: 4.0e6}\n", i - 1, i);
     }
     vb_error err;
     vb_model *m = parse(text, &err);
@@ -179,7 +187,8 @@ Test(model_io, large_model_2000_dofs, .timeout = 120)
         check_close(modes.lambda[j - 1], w * w, 0, 100 * 2.2e-16 * lmax);
     }
     double sum = 0;
-    for (size_t j = 0; j < n; j++) sum += modes.effective_mass[j];
+    for (size_t j = 0; j < n; j++)
+        sum += modes.effective_mass[j];
     check_close(sum, 2.5 * n, 1e-9, 0);
     vb_modes_free(&modes);
     vb_system_free(&sys);
