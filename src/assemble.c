@@ -79,8 +79,10 @@ static void congruence(const double *A, const double *T, size_t nf, size_t nr, d
     cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, r, r, f, 1.0, T, f, work, f, 0.0, out, r);
 }
 
-/* R (nm×nr) = -K_mm^-1 K_mr, by Cholesky (K_mm is positive definite when every
- * massless node has a spring path to a mass or to ground). */
+/* R (nm×nr) = -K_mm^-1 K_mr by LU with partial pivoting (dgesv): K_mm is
+ * positive definite when every massless node has a spring path to a mass or
+ * ground and all springs are positive, but negative-stiffness springs may
+ * make it indefinite. Singular K_mm is an error. */
 static int guyan_recovery(const vb_model *model, vb_system *sys, const double *Kf, vb_error *err)
 {
     size_t nf = sys->n_full, nr = sys->n, nm = sys->n_massless;
@@ -96,14 +98,21 @@ static int guyan_recovery(const vb_model *model, vb_system *sys, const double *K
     for (size_t j = 0; j < nr; j++)
         for (size_t i = 0; i < nm; i++)
             VB_AT(X, nm, i, j) = -VB_AT(Kf, nf, ms[i], sys->dof[j]);
-    lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', (lapack_int)nm, (lapack_int)nr, Kmm,
-                                    (lapack_int)nm, X, (lapack_int)nm);
+    lapack_int *ipiv = malloc(nm * sizeof *ipiv);
+    if (!ipiv) {
+        free(Kmm);
+        return vb_error_set(err, VB_ENOMEM, "out of memory condensing massless DOFs");
+    }
+    lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)nm, (lapack_int)nr, Kmm,
+                                    (lapack_int)nm, ipiv, X, (lapack_int)nm);
     free(Kmm);
+    free(ipiv);
+    if (info < 0) return vb_error_set(err, VB_EINVAL, "dgesv: argument %d is illegal", (int)-info);
     if (info == 0) return VB_OK;
-    const char *name = info > 0 ? model->dofs[ms[info - 1]].name : "?";
+    const char *name = model->dofs[ms[info - 1]].name;
     vb_error_set(err, VB_ESINGULAR,
                  "massless DOFs cannot be condensed: the stiffness at massless DOF '%s' is "
-                 "singular (no spring path to a mass or ground; LAPACK dposv info %d)",
+                 "singular (no spring path to a mass or ground; LAPACK dgesv info %d)",
                  name, (int)info);
     vb_error_locate(err, model->source, 0, 0, NULL);
     return VB_ESINGULAR;

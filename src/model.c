@@ -85,9 +85,11 @@ int vb_model_add_element(vb_model *model, vb_element_kind kind, const char *labe
 {
     if (!model || !valid_end(model, a) || !valid_end(model, b))
         return vb_error_set(err, VB_EINVAL, "element ends must be DOF indices or VB_GROUND");
-    if (!isfinite(value) || value < 0)
-        return vb_error_set(err, VB_EMODEL, "%s must be finite and >= 0",
+    if (!isfinite(value))
+        return vb_error_set(err, VB_EMODEL, "%s must be a finite number",
                             kind == VB_ELEMENT_SPRING ? "stiffness" : "damping coefficient");
+    if (kind == VB_ELEMENT_DAMPER && value < 0)
+        return vb_error_set(err, VB_EMODEL, "damping coefficient must be >= 0");
     void *p = model->elements;
     if (vb_util_grow(&p, &model->cap_elements, model->n_elements + 1, sizeof *model->elements))
         return vb_error_set(err, VB_ENOMEM, "out of memory adding an element");

@@ -97,7 +97,8 @@ int vb_model_add_dof(vb_model *model, const char *name, vb_dof_kind kind, double
                      long *index, vb_error *err);
 
 /* Add a spring or damper between DOFs a and b (indices or VB_GROUND). value is
- * the stiffness or damping coefficient, finite and >= 0. label may be NULL. */
+ * the stiffness (finite; negative for a negative-stiffness element) or the
+ * damping coefficient (finite, >= 0). label may be NULL. */
 int vb_model_add_element(vb_model *model, vb_element_kind kind, const char *label, long a, long b,
                          double value, int torsional, long line, vb_error *err);
 

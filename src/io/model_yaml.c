@@ -153,7 +153,7 @@ static int read_element(reader *r, struct fy_node *item, const char *path, vb_el
         snprintf(key, sizeof key, "%s.%s", path, vkey);
     }
     if (s) return s;
-    if (value < 0)
+    if (!spring && value < 0)
         return vb_yaml_fail(&r->y, vb_yaml_get(item, vkey), key, VB_EMODEL, "must be >= 0");
     char *label = NULL;
     struct fy_node *nm = vb_yaml_get(item, "name");
@@ -242,10 +242,11 @@ static int read_rayleigh(reader *r, struct fy_node *node)
         if ((s = vb_yaml_number(&r->y, fy_node_sequence_get_by_index(fl, i),
                                 "damping.rayleigh.freqs_hz", &f[i])))
             return s;
-    s = vb_rayleigh_from_zeta(zeta, f[0], f[1], &d->alpha, &d->beta, r->y.err);
-    if (s) vb_error_locate(r->y.err, r->y.source, vb_yaml_line(fl), 0, key), s = VB_EMODEL;
-    if (s) r->y.err->status = s;
-    return s;
+    vb_error why;
+    vb_error_clear(&why);
+    if (vb_rayleigh_from_zeta(zeta, f[0], f[1], &d->alpha, &d->beta, &why))
+        return vb_yaml_fail(&r->y, fl, key, VB_EMODEL, "%s", why.message);
+    return VB_OK;
 }
 
 static int read_damping(reader *r, struct fy_node *root)
