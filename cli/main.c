@@ -50,6 +50,10 @@ static int help_command(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    /* Results can be tens of megabytes (mode shapes of large models): a large
+     * stdout buffer saves most of the per-call cost of stdio. */
+    static char out_buffer[1 << 20];
+    setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
     if (argc < 2) {
         print_main_help(stderr);
         return 2;

@@ -7,6 +7,7 @@
 #include "vibra/json.h"
 
 #include <math.h>
+#include <string.h>
 
 void vb_json_init(vb_json *j, FILE *out)
 {
@@ -15,31 +16,23 @@ void vb_json_init(vb_json *j, FILE *out)
     j->count[0] = 0;
 }
 
+/* Quoted, escaped s. Plain strings (the usual case) go out in one fwrite. */
 static void write_string(FILE *f, const char *s)
 {
+    size_t n = strcspn(s, "\"\\\x01\x02\x03\x04\x05\x06\x07\x08\t\n\x0b\x0c\r\x0e\x0f\x10\x11"
+                          "\x12\x13\x14\x15\x16\x17\x18\x19\x1a\x1b\x1c\x1d\x1e\x1f");
     fputc('"', f);
-    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+    fwrite(s, 1, n, f);
+    for (const unsigned char *p = (const unsigned char *)s + n; *p; p++) {
         switch (*p) {
-        case '"':
-            fputs("\\\"", f);
-            break;
-        case '\\':
-            fputs("\\\\", f);
-            break;
-        case '\n':
-            fputs("\\n", f);
-            break;
-        case '\r':
-            fputs("\\r", f);
-            break;
-        case '\t':
-            fputs("\\t", f);
-            break;
+        case '"': fputs("\\\"", f); break;
+        case '\\': fputs("\\\\", f); break;
+        case '\n': fputs("\\n", f); break;
+        case '\r': fputs("\\r", f); break;
+        case '\t': fputs("\\t", f); break;
         default:
-            if (*p < 0x20)
-                fprintf(f, "\\u%04x", *p);
-            else
-                fputc(*p, f);
+            if (*p < 0x20) fprintf(f, "\\u%04x", *p);
+            else fputc(*p, f);
         }
     }
     fputc('"', f);
@@ -48,15 +41,15 @@ static void write_string(FILE *f, const char *s)
 /* Separator, newline and indent before an item, then "key": when given. */
 static void item_start(vb_json *j, const char *key)
 {
+    static const char spaces[] = "\n                                                                ";
     if (j->count[j->depth]++ > 0) fputc(',', j->out);
     if (j->depth > 0) {
-        fputc('\n', j->out);
-        for (int i = 0; i < j->depth; i++)
-            fputs("  ", j->out);
+        size_t indent = 2 * (size_t)j->depth, max = sizeof spaces - 2;
+        fwrite(spaces, 1, 1 + (indent < max ? indent : max), j->out);
     }
     if (key) {
         write_string(j->out, key);
-        fputs(": ", j->out);
+        fwrite(": ", 1, 2, j->out);
     }
 }
 
