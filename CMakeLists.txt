@@ -142,3 +142,10 @@ if(VIBRA_BENCH)
     target_link_libraries(${name} PRIVATE vibra_static)
   endforeach()
 endif()
+
+# One figure of each plot kind, for docs/plots.md (docs/gen-plots.sh).
+if(VIBRA_WITH_PLOT)
+  add_executable(plot_gallery examples/plot_gallery.c)
+  target_compile_options(plot_gallery PRIVATE ${VIBRA_WARNINGS} -Wno-conversion)
+  target_link_libraries(plot_gallery PRIVATE vibra_static)
+endif()

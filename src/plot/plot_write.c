@@ -1,0 +1,296 @@
+/*
+ * plot_write.c: vb_plot_write and vb_plot_svg: output format, page layout,
+ * and the PLplot stream around one figure.
+ *
+ * The format comes from the extension and picks a cairo device (svgcairo,
+ * pngcairo, pdfcairo). PLplot writes to a FILE* and closes it when the stream
+ * ends, so vb_plot_write hands it a duplicate of the vb_outfile's descriptor
+ * and commits (renames) afterwards; vb_plot_svg hands it an open_memstream.
+ * Layout: panels in a grid of equal cells below the title; each cell's
+ * margins (in character heights) make room for tick labels, axis labels,
+ * panel title and colour bar, taken as the maximum along its row or column
+ * so frames line up.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <plplot/plplot.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "plot/plot_impl.h"
+#include "vibra/outfile.h"
+
+#define DEFAULT_W 800
+#define DEFAULT_H 500
+/* Character height: this fraction of the page diagonal-ish size, in mm. */
+#define CHAR_FRAC 0.028
+
+/* PLplot reports recoverable errors through its abort handler; the message is
+ * kept here until the figure ends (PLplot's state is global anyway). */
+static char pl_abort_message[256];
+
+static void on_abort(const char *msg)
+{
+    snprintf(pl_abort_message, sizeof pl_abort_message, "%s", msg ? msg : "PLplot error");
+}
+
+static const char *device_for(const char *path)
+{
+    static const char *const ext[][2] = {
+        {".svg", "svgcairo"}, {".png", "pngcairo"}, {".pdf", "pdfcairo"}};
+    const char *dot = path ? strrchr(path, '.') : NULL;
+    if (!dot || strchr(dot, '/')) return NULL;
+    for (size_t i = 0; i < sizeof ext / sizeof ext[0]; i++)
+        if (strcasecmp(dot, ext[i][0]) == 0) return ext[i][1];
+    return NULL;
+}
+
+int vb_plot_format_ok(const char *path)
+{
+    return device_for(path) != NULL;
+}
+
+/* ---- layout ---- */
+
+typedef struct layout {
+    size_t rows, cols;
+    double *left, *right, *top, *bottom; /* margins in mm: left/right per column,
+                                            top/bottom per row */
+} layout;
+
+static int shows_x(const vb_figure *fig, size_t p, size_t cols)
+{
+    return !fig->share_x || p + cols >= fig->n_panels;
+}
+
+static int shows_y(const vb_figure *fig, size_t p, size_t cols)
+{
+    return !fig->share_y || p % cols == 0;
+}
+
+static double max_d(double a, double b)
+{
+    return a > b ? a : b;
+}
+
+/* Widest y tick label of panel p, in characters. */
+static size_t y_label_chars(const vb_panel *pn, vb_plot_range yr)
+{
+    vb_tick t[VB_PLOT_MAX_TICKS];
+    size_t n = vb_plot_axis_ticks(&pn->y, yr, 6, t);
+    return vb_plot_widest_label(t, n);
+}
+
+static size_t map_label_chars(const vb_colormap *m)
+{
+    vb_tick t[VB_PLOT_MAX_TICKS];
+    size_t n = 0;
+    vb_plot_range z = vb_plot_map_zrange(m);
+    vb_plot_linear_ticks(z.lo, z.hi, 6, t, VB_PLOT_MAX_TICKS, &n, NULL);
+    return vb_plot_widest_label(t, n);
+}
+
+/* Distance of the y axis label from the frame, character heights. */
+static double y_label_disp(size_t chars)
+{
+    return 1.6 + 0.62 * (double)chars;
+}
+
+static void margins(const vb_figure *fig, const vb_plot_range *yr, double ch, layout *L)
+{
+    for (size_t p = 0; p < fig->n_panels; p++) {
+        const vb_panel *pn = &fig->panels[p];
+        size_t r = p / L->cols, c = p % L->cols;
+        double left = 1.0, bottom = 1.0, top = pn->title ? 2.2 : 1.0, right = 1.4;
+        if (shows_y(fig, p, L->cols))
+            left = y_label_disp(y_label_chars(pn, yr[p])) + (pn->y.label ? 1.0 : 0.0);
+        if (shows_x(fig, p, L->cols)) bottom = pn->x.label ? 4.2 : 2.6;
+        if (pn->map) right += 3.4 + 0.56 * (double)map_label_chars(pn->map) + 1.8;
+        L->left[c] = max_d(L->left[c], left * ch);
+        L->right[c] = max_d(L->right[c], right * ch);
+        L->top[r] = max_d(L->top[r], top * ch);
+        L->bottom[r] = max_d(L->bottom[r], bottom * ch);
+    }
+}
+
+static void place(const vb_figure *fig, const layout *L, const vb_plot_page *pg, double title_mm,
+                  size_t p, vb_plot_frame *f)
+{
+    size_t r = p / L->cols, c = p % L->cols;
+    double cw = 1.0 / (double)L->cols, chh = (1.0 - title_mm / pg->h_mm) / (double)L->rows;
+    double x0 = (double)c * cw, y1 = 1.0 - title_mm / pg->h_mm - (double)r * chh;
+    f->page = pg;
+    f->vx0 = x0 + L->left[c] / pg->w_mm;
+    f->vx1 = x0 + cw - L->right[c] / pg->w_mm;
+    f->vy1 = y1 - L->top[r] / pg->h_mm;
+    f->vy0 = y1 - chh + L->bottom[r] / pg->h_mm;
+    double w_mm = (f->vx1 - f->vx0) * pg->w_mm, h_mm = (f->vy1 - f->vy0) * pg->h_mm;
+    f->x_target = (size_t)fmin(10.0, fmax(3.0, w_mm / (9.0 * pg->ch_mm)));
+    f->y_target = (size_t)fmin(9.0, fmax(3.0, h_mm / (4.5 * pg->ch_mm)));
+    f->label_x = shows_x(fig, p, L->cols);
+    f->label_y = shows_y(fig, p, L->cols);
+}
+
+/* ---- drawing ---- */
+
+static size_t longest_series(const vb_figure *fig)
+{
+    size_t n = 1;
+    for (size_t p = 0; p < fig->n_panels; p++)
+        for (size_t k = 0; k < fig->panels[p].n_series; k++)
+            if (fig->panels[p].series[k].n > n) n = fig->panels[p].series[k].n;
+    return n;
+}
+
+static void page_size(vb_plot_page *pg)
+{
+    double x0, x1, y0, y1;
+    plgspa(&x0, &x1, &y0, &y1);
+    pg->w_mm = x1 - x0;
+    pg->h_mm = y1 - y0;
+    pg->ch_mm = CHAR_FRAC * fmin(pg->h_mm, 0.75 * pg->w_mm);
+    plschr(pg->ch_mm, 1.0);
+}
+
+static int draw_all(const vb_figure *fig, const vb_plot_range *xr, const vb_plot_range *yr,
+                    layout *L, double *buf)
+{
+    vb_plot_page pg;
+    page_size(&pg);
+    margins(fig, yr, pg.ch_mm, L);
+    double title_mm = fig->title ? 2.8 * pg.ch_mm : 0.0;
+    for (size_t p = 0; p < fig->n_panels; p++) {
+        vb_plot_frame f;
+        memset(&f, 0, sizeof f);
+        place(fig, L, &pg, title_mm, p, &f);
+        f.xr = xr[p];
+        f.yr = yr[p];
+        f.y_label_disp = y_label_disp(y_label_chars(&fig->panels[p], yr[p]));
+        if (f.vx1 - f.vx0 < 0.02 || f.vy1 - f.vy0 < 0.02) return VB_EINVAL;
+        int s = vb_plot_draw_panel(&f, &fig->panels[p], buf);
+        if (s) return s;
+    }
+    if (fig->title) vb_plot_title(fig->title);
+    return VB_OK;
+}
+
+/* Begin a PLplot stream on device dev writing to out (which PLplot closes). */
+static void stream_begin(const vb_figure *fig, const char *dev, FILE *out)
+{
+    PLINT strm;
+    plmkstrm(&strm);
+    plsabort(on_abort);
+    plsdev(dev);
+    plsfile(out);
+    plspage(0, 0, fig->width_px ? fig->width_px : DEFAULT_W,
+            fig->height_px ? fig->height_px : DEFAULT_H, 0, 0);
+    plscolbg(255, 255, 255);
+    plinit();
+    vb_plot_apply_theme();
+    pladv(0);
+}
+
+static int alloc_layout(const vb_figure *fig, layout *L, vb_plot_range **ranges, double **buf)
+{
+    L->cols = fig->n_cols ? fig->n_cols : 1;
+    L->rows = (fig->n_panels + L->cols - 1) / L->cols;
+    double *m = calloc(2 * (L->rows + L->cols), sizeof *m);
+    *ranges = malloc(2 * fig->n_panels * sizeof **ranges);
+    *buf = malloc(2 * longest_series(fig) * sizeof **buf);
+    if (!m || !*ranges || !*buf) {
+        free(m);
+        free(*ranges);
+        free(*buf);
+        return VB_ENOMEM;
+    }
+    L->left = m;
+    L->right = m + L->cols;
+    L->top = m + 2 * L->cols;
+    L->bottom = m + 2 * L->cols + L->rows;
+    return VB_OK;
+}
+
+/* Draw the checked fig on device dev into out; out is closed in every case. */
+static int render(const vb_figure *fig, const char *dev, FILE *out, vb_error *err)
+{
+    layout L;
+    vb_plot_range *ranges;
+    double *buf;
+    if (alloc_layout(fig, &L, &ranges, &buf)) {
+        fclose(out);
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    }
+    vb_plot_ranges(fig, ranges, ranges + fig->n_panels);
+    PLINT old;
+    plgstrm(&old);
+    pl_abort_message[0] = '\0';
+    stream_begin(fig, dev, out);
+    int s = draw_all(fig, ranges, ranges + fig->n_panels, &L, buf);
+    plend1();
+    plsstrm(old);
+    free(L.left);
+    free(ranges);
+    free(buf);
+    if (s == VB_EINVAL)
+        return vb_error_set(err, s, "figure too small for its %zu panels", fig->n_panels);
+    if (s) return vb_error_set(err, s, "out of memory");
+    if (pl_abort_message[0]) return vb_error_set(err, VB_EIO, "PLplot: %s", pl_abort_message);
+    return VB_OK;
+}
+
+int vb_plot_write(const vb_figure *fig, const char *path, vb_error *err)
+{
+    const char *dev = device_for(path);
+    if (!dev) {
+        vb_error_set(err, VB_EINVAL, "plot file must end in .svg, .png or .pdf");
+        vb_error_locate(err, path, 0, 0, NULL);
+        return VB_EINVAL;
+    }
+    int s = vb_plot_check(fig, err);
+    if (s) return s;
+    vb_outfile o;
+    if ((s = vb_outfile_open(&o, path, err))) return s;
+    int fd = dup(fileno(o.f));
+    FILE *pf = fd >= 0 ? fdopen(fd, "wb") : NULL;
+    if (!pf) {
+        if (fd >= 0) close(fd);
+        vb_outfile_abort(&o);
+        vb_error_set(err, VB_EIO, "cannot open the plot file");
+        vb_error_locate(err, path, 0, 0, NULL);
+        return VB_EIO;
+    }
+    s = render(fig, dev, pf, err);
+    struct stat st;
+    if (!s && (fstat(fileno(o.f), &st) != 0 || st.st_size == 0))
+        s = vb_error_set(err, VB_EIO, "the plot driver wrote nothing");
+    if (s) {
+        vb_error_locate(err, path, 0, 0, NULL);
+        vb_outfile_abort(&o);
+        return s;
+    }
+    return vb_outfile_commit(&o, err);
+}
+
+int vb_plot_svg(const vb_figure *fig, char **svg, size_t *len, vb_error *err)
+{
+    *svg = NULL;
+    *len = 0;
+    int s = vb_plot_check(fig, err);
+    if (s) return s;
+    char *buf = NULL;
+    size_t n = 0;
+    FILE *mf = open_memstream(&buf, &n);
+    if (!mf) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    s = render(fig, "svgcairo", mf, err);
+    if (s || !buf || n == 0) {
+        free(buf);
+        return s ? s : vb_error_set(err, VB_EIO, "the plot driver wrote nothing");
+    }
+    *svg = buf;
+    *len = n;
+    return VB_OK;
+}
