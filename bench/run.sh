@@ -1,13 +1,10 @@
 #!/bin/sh
-# Run every benchmark script in turn. Usage: sh bench/run.sh BUILD_DIR
-# Each script measures vibra and its peers in the same run and prints ratios.
-# BLAS runs single-threaded on both sides; OPENBLAS_CORETYPE/L2_SIZE are unset
-# here only (they slow current NumPy) and never in the tests.
+# Runs every benchmark script in bench/ in turn. usage: bench/run.sh BUILD_DIR
 set -eu
-BUILD=${1:-build}
-cd "$(dirname "$0")/.."
-export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
-for script in bench/*.py; do
-  echo "== $script"
-  env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE /usr/bin/python3 "$script" "$BUILD"
+B=${1:-build}
+here=$(dirname "$0")
+for s in "$here"/*.sh; do
+  [ "$(basename "$s")" = run.sh ] && continue
+  echo "== $(basename "$s" .sh)"
+  sh "$s" "$B"
 done

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "frf_impl.h"
+#include "system_impl.h"
 #include "util_impl.h"
 #include "vibra/modal.h"
 
@@ -80,15 +81,6 @@ static size_t bandwidth(const vb_system *sys)
     return kd;
 }
 
-/* Ground-motion influence (T r)_d of model DOF d: 1 for a translational DOF. */
-static double influence(const vb_system *s, long d)
-{
-    double v = 0;
-    for (size_t j = 0; j < s->n; j++)
-        v += VB_AT(s->T, s->n_full, d, j) * s->r[j];
-    return v;
-}
-
 /* u, w and a0 of the quantity (see the file comment). */
 static int set_vectors(vb_frf_plan *p, long input, long output, vb_error *err)
 {
@@ -100,17 +92,24 @@ static int set_vectors(vb_frf_plan *p, long input, long output, vb_error *err)
         return vb_error_set(err, VB_EINVAL, "output DOF index %ld out of range", output);
     if (!base && (input < 0 || (size_t)input >= nf))
         return vb_error_set(err, VB_EINVAL, "input DOF index %ld out of range", input);
-    if (q == VB_FRF_FORCE_TRANSMISSIBILITY && influence(s, input) == 0)
+    if (q == VB_FRF_FORCE_TRANSMISSIBILITY && vb_system_influence(s, input) == 0)
         return vb_error_set(err, VB_EINVAL, "force transmissibility needs a translational input");
+    double *b = vb_util_zeros(n), *c = vb_util_zeros(n);
+    if (!b || !c) {
+        free(b), free(c);
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    }
+    if (!base) vb_system_t_row(s, input, b);
+    vb_system_t_row(s, output, c);
     for (size_t i = 0; i < n; i++) {
         double mr = 0;
         for (size_t j = 0; j < n; j++)
             mr += VB_AT(s->M, n, i, j) * s->r[j];
-        double b = base ? 0 : VB_AT(s->T, nf, input, i), c = VB_AT(s->T, nf, output, i);
-        p->u[i] = base ? mr : b;
-        p->w[i] = q == VB_FRF_FORCE_TRANSMISSIBILITY ? mr : c;
+        p->u[i] = base ? mr : b[i];
+        p->w[i] = q == VB_FRF_FORCE_TRANSMISSIBILITY ? mr : c[i];
     }
-    p->a0 = q == VB_FRF_TRANSMISSIBILITY         ? influence(s, output)
+    free(b), free(c);
+    p->a0 = q == VB_FRF_TRANSMISSIBILITY         ? vb_system_influence(s, output)
             : q == VB_FRF_FORCE_TRANSMISSIBILITY ? 1.0
                                                  : 0.0;
     return VB_OK;
@@ -123,8 +122,10 @@ static int is_diagonal(size_t n, const double *G)
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < n; i++) {
             double g = fabs(G[j * n + i]);
-            if (i == j) diag = fmax(diag, g);
-            else off = fmax(off, g);
+            if (i == j)
+                diag = fmax(diag, g);
+            else
+                off = fmax(off, g);
         }
     return off <= 1e-10 * diag;
 }

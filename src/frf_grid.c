@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "frf_impl.h"
+#include "system_impl.h"
 #include "util_impl.h"
 #include "vibra/modal.h"
 
@@ -239,11 +240,9 @@ static void set_unit(vb_frf *frf, const vb_system *sys, long input, long output)
         strcpy(frf->unit, "1");
         return;
     }
-    int rot_out = 1, rot_in = 1; /* rotation unless it moves with ground translation */
-    for (size_t j = 0; j < sys->n; j++) {
-        if (VB_AT(sys->T, sys->n_full, output, j) * sys->r[j] != 0) rot_out = 0;
-        if (VB_AT(sys->T, sys->n_full, input, j) * sys->r[j] != 0) rot_in = 0;
-    }
+    /* a rotation unless it moves with a ground translation */
+    int rot_out = vb_system_influence(sys, output) == 0;
+    int rot_in = vb_system_influence(sys, input) == 0;
     const char *x = rot_out ? "rad" : "m", *f = rot_in ? "(N*m)" : "N";
     const char *fmt = q == VB_FRF_RECEPTANCE ? "%s/%s"
                       : q == VB_FRF_MOBILITY ? "(%s/s)/%s"

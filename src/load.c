@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "system_impl.h"
 #include "util_impl.h"
 
 void vb_loads_init(vb_loads *loads)
@@ -164,17 +165,6 @@ double vb_load_eval(const vb_load *l, double t)
     return 0.0;
 }
 
-/* f (n) = Tᵀ g (n_full). */
-static void to_retained(const vb_system *sys, const double *g, double *f)
-{
-    for (size_t j = 0; j < sys->n; j++) {
-        double s = 0;
-        for (size_t i = 0; i < sys->n_full; i++)
-            s += VB_AT(sys->T, sys->n_full, i, j) * g[i];
-        f[j] = s;
-    }
-}
-
 void vb_loads_eval(const vb_loads *loads, const vb_system *sys, double t, double *f, double *work)
 {
     double ag = 0;
@@ -186,7 +176,7 @@ void vb_loads_eval(const vb_loads *loads, const vb_system *sys, double t, double
         else if (l->kind != VB_LOAD_IMPULSE)
             work[l->dof] += vb_load_eval(l, t);
     }
-    to_retained(sys, work, f);
+    vb_system_t_apply_transpose(sys, work, f);
     if (ag == 0) return;
     for (size_t i = 0; i < sys->n; i++)
         for (size_t j = 0; j < sys->n; j++)
@@ -204,7 +194,7 @@ size_t vb_loads_impulses(const vb_loads *loads, const vb_system *sys, double t_a
         work[l->dof] += l->amplitude;
         count++;
     }
-    to_retained(sys, work, p);
+    vb_system_t_apply_transpose(sys, work, p);
     return count;
 }
 

@@ -49,8 +49,8 @@ void vb_modes_free(vb_modes *m)
     free(m->omega_rad_s);
     free(m->freq_hz);
     free(m->period_s);
+    if (m->shape_full != m->shape) free(m->shape_full);
     free(m->shape);
-    free(m->shape_full);
     free(m->participation);
     free(m->effective_mass);
     free(m->damped_kind);
@@ -69,8 +69,8 @@ static int alloc_modes(vb_modes *m, size_t n, size_t nf)
     m->omega_rad_s = vb_util_zeros(n);
     m->freq_hz = vb_util_zeros(n);
     m->period_s = vb_util_zeros(n);
-    m->shape = vb_util_zeros(n * n);
-    m->shape_full = vb_util_zeros(nf * n);
+    m->shape = malloc(n * n * sizeof *m->shape);
+    m->shape_full = nf == n ? m->shape : malloc(nf * n * sizeof *m->shape_full);
     m->participation = vb_util_zeros(n);
     m->effective_mass = vb_util_zeros(n);
     return m->kind && m->lambda && m->omega_rad_s && m->freq_hz && m->period_s && m->shape &&
@@ -84,7 +84,8 @@ static void classify(vb_modes *m, const vb_modal_opts *o)
 {
     size_t n = m->n;
     double big = 0;
-    for (size_t j = 0; j < n; j++) big = fmax(big, fabs(m->lambda[j]));
+    for (size_t j = 0; j < n; j++)
+        big = fmax(big, fabs(m->lambda[j]));
     double rtol = fmax(o->rigid_rtol, 100.0 * (double)n * DBL_EPSILON);
     for (size_t j = 0; j < n; j++) {
         double l = m->lambda[j];
@@ -110,32 +111,50 @@ static void normalise_signs(double *phi, size_t n)
         for (size_t i = 1; i < n; i++)
             if (fabs(VB_AT(phi, n, i, j)) > fabs(VB_AT(phi, n, imax, j))) imax = i;
         if (VB_AT(phi, n, imax, j) < 0)
-            for (size_t i = 0; i < n; i++) VB_AT(phi, n, i, j) = -VB_AT(phi, n, i, j);
+            for (size_t i = 0; i < n; i++)
+                VB_AT(phi, n, i, j) = -VB_AT(phi, n, i, j);
     }
 }
 
-/* Γ_j = φ_jᵀ M r / φ_jᵀ M φ_j and m_eff = (φ_jᵀ M r)² / φ_jᵀ M φ_j. */
+static int is_diagonal_matrix(const double *A, size_t n)
+{
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++)
+            if (i != j && VB_AT(A, n, i, j) != 0.0) return 0;
+    return 1;
+}
+
+/* Γ_j = φ_jᵀ M r / φ_jᵀ M φ_j and m_eff = (φ_jᵀ M r)² / φ_jᵀ M φ_j, in O(n²)
+ * for a diagonal M (lumped masses) and with one product M Φ otherwise. */
 static int participation(const vb_system *sys, vb_modes *m, vb_error *err)
 {
     size_t n = sys->n;
-    double *Mr = malloc(n * sizeof *Mr), *Mphi = malloc(n * sizeof *Mphi);
-    if (!Mr || !Mphi) {
+    int N = (int)n, diag = is_diagonal_matrix(sys->M, n);
+    double *Mr = malloc(n * sizeof *Mr), *MP = diag ? NULL : malloc(n * n * sizeof *MP);
+    if (!Mr || (!diag && !MP)) {
         free(Mr);
-        free(Mphi);
+        free(MP);
         return vb_error_set(err, VB_ENOMEM, "out of memory");
     }
-    int N = (int)n;
     cblas_dgemv(CblasColMajor, CblasNoTrans, N, N, 1.0, sys->M, N, sys->r, 1, 0.0, Mr, 1);
+    if (!diag)
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0, sys->M, N, m->shape, N,
+                    0.0, MP, N);
     for (size_t j = 0; j < n; j++) {
         const double *phi = &m->shape[j * n];
-        cblas_dgemv(CblasColMajor, CblasNoTrans, N, N, 1.0, sys->M, N, phi, 1, 0.0, Mphi, 1);
-        double mj = cblas_ddot(N, phi, 1, Mphi, 1), Lj = cblas_ddot(N, phi, 1, Mr, 1);
+        double mj = 0;
+        if (diag)
+            for (size_t i = 0; i < n; i++)
+                mj += phi[i] * VB_AT(sys->M, n, i, i) * phi[i];
+        else
+            mj = cblas_ddot(N, phi, 1, &MP[j * n], 1);
+        double Lj = cblas_ddot(N, phi, 1, Mr, 1);
         m->participation[j] = Lj / mj;
         m->effective_mass[j] = Lj * Lj / mj;
     }
     m->total_mass = vb_system_total_mass(sys);
     free(Mr);
-    free(Mphi);
+    free(MP);
     return VB_OK;
 }
 
@@ -158,8 +177,10 @@ static int is_classical(const double *Ct, size_t n)
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < n; i++) {
             double a = fabs(VB_AT(Ct, n, i, j));
-            if (i == j) diag = fmax(diag, a);
-            else off = fmax(off, a);
+            if (i == j)
+                diag = fmax(diag, a);
+            else
+                off = fmax(off, a);
         }
     return off <= 1e-10 * diag;
 }
@@ -190,8 +211,10 @@ static void damped_classical(vb_modes *m, const double *Ct)
         if (m->kind[j] != VB_MODE_ELASTIC) continue;
         double w = m->omega_rad_s[j], c = VB_AT(Ct, n, j, j);
         double z = c / (2 * w);
-        if (z < 1) set_damped(m, j, -z * w, w * sqrt(1 - z * z));
-        else set_overdamped(m, j, -w * (z - sqrt(z * z - 1)), -w * (z + sqrt(z * z - 1)));
+        if (z < 1)
+            set_damped(m, j, -z * w, w * sqrt(1 - z * z));
+        else
+            set_overdamped(m, j, -w * (z - sqrt(z * z - 1)), -w * (z + sqrt(z * z - 1)));
     }
 }
 
@@ -250,13 +273,14 @@ static int damped_state_space(vb_modes *m, const double *Ct, vb_error *err)
     for (size_t i = 0; i < n; i++) {
         VB_AT(A, n2, i, n + i) = 1.0;
         VB_AT(A, n2, n + i, i) = -m->lambda[i];
-        for (size_t j = 0; j < n; j++) VB_AT(A, n2, n + i, n + j) = -VB_AT(Ct, n, i, j);
+        for (size_t j = 0; j < n; j++)
+            VB_AT(A, n2, n + i, n + j) = -VB_AT(Ct, n, i, j);
     }
     lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', (lapack_int)n2, A, (lapack_int)n2,
                                     wr, wi, NULL, 1, V, (lapack_int)n2);
     if (info) {
-        status = vb_error_set(err, VB_ELAPACK, "dgeev failed for the damped modes (info %d)",
-                              (int)info);
+        status =
+            vb_error_set(err, VB_ELAPACK, "dgeev failed for the damped modes (info %d)", (int)info);
         goto done;
     }
     assign_roots(m, wr, wi, V);
@@ -282,18 +306,20 @@ static int damped_modes(const vb_system *sys, vb_modes *m, vb_error *err)
         goto done;
     }
     m->damped = 1;
-    for (size_t j = 0; j < n; j++) m->damped_kind[j] = VB_DAMPED_NOT_OSCILLATORY;
+    for (size_t j = 0; j < n; j++)
+        m->damped_kind[j] = VB_DAMPED_NOT_OSCILLATORY;
     if ((status = modal_damping_of(sys, m->shape, Ct, err))) goto done;
     m->proportional = is_classical(Ct, n);
-    if (m->proportional) damped_classical(m, Ct);
-    else status = damped_state_space(m, Ct, err);
+    if (m->proportional)
+        damped_classical(m, Ct);
+    else
+        status = damped_state_space(m, Ct, err);
 done:
     free(Ct);
     return status;
 }
 
-int vb_modal_solve(const vb_system *sys, const vb_modal_opts *opts, vb_modes *modes,
-                   vb_error *err)
+int vb_modal_solve(const vb_system *sys, const vb_modal_opts *opts, vb_modes *modes, vb_error *err)
 {
     vb_modal_opts o = opts ? *opts : vb_modal_opts_default();
     if (!sys || !modes || sys->n == 0)
@@ -308,8 +334,8 @@ int vb_modal_solve(const vb_system *sys, const vb_modal_opts *opts, vb_modes *mo
     if ((status = vb_modal_eig(n, sys->M, sys->K, modes->lambda, modes->shape, err))) goto done;
     classify(modes, &o);
     normalise_signs(modes->shape, n);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)nf, (int)n, (int)n, 1.0, sys->T,
-                (int)nf, modes->shape, (int)n, 0.0, modes->shape_full, (int)nf);
+    if (modes->shape_full != modes->shape)
+        vb_system_expand(sys, n, modes->shape, modes->shape_full);
     if ((status = participation(sys, modes, err))) goto done;
     if (o.damped && sys->has_damping) status = damped_modes(sys, modes, err);
 done:
@@ -332,8 +358,8 @@ int vb_modal_damping_matrix(vb_system *sys, const double *zeta, size_t n_zeta, v
     }
     int N = (int)n;
     /* B = M Φ, then C += B diag(2 ζ ω) Bᵀ, one rank-1 update per elastic mode. */
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0, sys->M, N, m.shape, N,
-                0.0, B, N);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0, sys->M, N, m.shape, N, 0.0,
+                B, N);
     for (size_t j = 0; j < n; j++) {
         if (m.kind[j] != VB_MODE_ELASTIC) continue;
         double d = 2.0 * zeta[n_zeta == 1 ? 0 : j] * m.omega_rad_s[j];

@@ -20,6 +20,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "system_impl.h"
 #include "transient_impl.h"
 #include "util_impl.h"
 
@@ -31,7 +32,7 @@ typedef struct an_state {
     double m, c, k, wn, zeta;
     double x0, v0;
     const vb_loads *loads;
-    const double *scale; /* T row of each model DOF: the load factor on the one DOF */
+    double *scale; /* T row of each model DOF (one entry): the load factor on the DOF */
     size_t n_full;
 } an_state;
 
@@ -123,6 +124,13 @@ static int check_supported(const vb_tr_problem *pb, vb_error *err)
     return VB_OK;
 }
 
+static void an_free(void *p)
+{
+    an_state *s = p;
+    if (s) free(s->scale);
+    free(s);
+}
+
 static int an_init(void **state, const vb_tr_problem *pb, const double *x0, const double *v0,
                    vb_error *err)
 {
@@ -136,8 +144,13 @@ static int an_init(void **state, const vb_tr_problem *pb, const double *x0, cons
     s->zeta = s->c / (2 * sqrt(s->k * s->m));
     s->x0 = x0[0], s->v0 = v0[0];
     s->loads = pb->loads;
-    s->scale = sys->T; /* n = 1: T is n_full×1, the factor of each model DOF */
     s->n_full = sys->n_full;
+    if (!(s->scale = malloc(sys->n_full * sizeof(double)))) {
+        free(s);
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    }
+    for (size_t d = 0; d < sys->n_full; d++)
+        vb_system_t_row(sys, (long)d, &s->scale[d]);
     *state = s;
     return VB_OK;
 }
@@ -156,4 +169,4 @@ const vb_integrator vb_integrator_analytic = {.name = "analytic",
                                               .init = an_init,
                                               .step = an_step,
                                               .restart = NULL,
-                                              .free = free};
+                                              .free = an_free};

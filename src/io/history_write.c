@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "system_impl.h"
 #include "util_impl.h"
 #include "vibra/transient_io.h"
 
@@ -96,17 +97,6 @@ static double reaction(const vb_history_writer *w)
     return r;
 }
 
-/* full = T · retained */
-static void expand(const vb_system *s, const double *x, double *xf)
-{
-    for (size_t i = 0; i < s->n_full; i++) {
-        double acc = 0;
-        for (size_t j = 0; j < s->n; j++)
-            acc += VB_AT(s->T, s->n_full, i, j) * x[j];
-        xf[i] = acc;
-    }
-}
-
 static void csv_row(vb_history_writer *w, double t)
 {
     const vb_model *m = w->model;
@@ -158,9 +148,9 @@ int vb_history_sink(void *user, double t, size_t n, const double *x, const doubl
         else
             csv_header(w);
     }
-    expand(w->sys, x, w->xf);
-    expand(w->sys, v, w->vf);
-    expand(w->sys, a, w->af);
+    vb_system_t_apply(w->sys, x, w->xf);
+    vb_system_t_apply(w->sys, v, w->vf);
+    vb_system_t_apply(w->sys, a, w->af);
     if (w->opts.json)
         json_row(w, t);
     else

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Linear-response benchmarks: vibra against SciPy, measured in the same run.
 
-Usage: /usr/bin/python3 bench/response.py BUILD_DIR
+Usage: /usr/bin/python3 bench/response_scipy.py BUILD_DIR (bench/response.sh runs it)
 
 (a) SDOF m = 1 kg, k = (2 pi)^2 N/m, zeta = 0.05, F = sin(2 pi 0.9 t) from rest,
     0..1000 s, samples every 0.01 s: vibra exact / Newmark / RK45 against

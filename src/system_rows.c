@@ -1,0 +1,59 @@
+/*
+ * system_rows.c: T and Tᵀ of a condensed system, vector by vector (see system_impl.h).
+ */
+#include <string.h>
+
+#include "system_impl.h"
+#include "util_impl.h"
+
+void vb_system_t_row(const vb_system *sys, long d, double *row)
+{
+    memset(row, 0, sys->n * sizeof *row);
+    for (size_t i = 0; i < sys->n; i++)
+        if ((long)sys->dof[i] == d) {
+            row[i] = 1.0;
+            return;
+        }
+    for (size_t k = 0; k < sys->n_massless; k++)
+        if ((long)sys->massless[k] == d) {
+            for (size_t i = 0; i < sys->n; i++)
+                row[i] = VB_AT(sys->R, sys->n_massless, k, i);
+            return;
+        }
+}
+
+void vb_system_t_apply_transpose(const vb_system *sys, const double *g, double *f)
+{
+    size_t nm = sys->n_massless;
+    for (size_t i = 0; i < sys->n; i++) {
+        double s = g[sys->dof[i]];
+        for (size_t k = 0; k < nm; k++)
+            s += VB_AT(sys->R, nm, k, i) * g[sys->massless[k]];
+        f[i] = s;
+    }
+}
+
+void vb_system_t_apply(const vb_system *sys, const double *x, double *xf)
+{
+    size_t nm = sys->n_massless;
+    for (size_t i = 0; i < sys->n; i++)
+        xf[sys->dof[i]] = x[i];
+    for (size_t k = 0; k < nm; k++) {
+        double s = 0;
+        for (size_t i = 0; i < sys->n; i++)
+            s += VB_AT(sys->R, nm, k, i) * x[i];
+        xf[sys->massless[k]] = s;
+    }
+}
+
+double vb_system_influence(const vb_system *sys, long d)
+{
+    for (size_t i = 0; i < sys->n; i++)
+        if ((long)sys->dof[i] == d) return sys->r[i];
+    double v = 0;
+    for (size_t k = 0; k < sys->n_massless; k++)
+        if ((long)sys->massless[k] == d)
+            for (size_t i = 0; i < sys->n; i++)
+                v += VB_AT(sys->R, sys->n_massless, k, i) * sys->r[i];
+    return v;
+}
