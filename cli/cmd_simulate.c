@@ -3,6 +3,7 @@
  * model file's loads and initial conditions, streamed to CSV or JSON.
  */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -10,10 +11,14 @@
 #include "load.h"
 #include "vibra/transient.h"
 #include "vibra/transient_io.h"
+#ifdef VIBRA_HAVE_PLOT
+#include "vibra/plot.h"
+#include "vibra/plot_response.h"
+#endif
 
 static struct {
     double duration, dt, beta, gamma, alpha, rtol, atol, spp;
-    const char *method, *format, *write;
+    const char *method, *format, *write, *plot;
     int spring_forces, reaction;
 } opt;
 
@@ -35,7 +40,76 @@ static const cli_option options[] = {
     {"reaction", CLI_FLAG, &opt.reaction, NULL, NULL, "add the force on the ground"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
     {"write", CLI_STRING, &opt.write, "FILE", NULL, "write to FILE instead of standard output"},
+    {"plot", CLI_STRING, &opt.plot, "FILE", NULL,
+     "also draw x, v, a over time into FILE (.svg, .png, .pdf; at most 20000 points per "
+     "line, evenly thinned)"},
 };
+
+#define PLOT_MAX_SAMPLES 20000
+
+/* The writer plus, with --plot, every stride-th sample of every model DOF. */
+typedef struct tee {
+    vb_history_writer w;
+    size_t stride, k, n, cap, nf;
+    double *t, *x, *v, *a; /* DOF-major: x[d * cap + sample] */
+} tee;
+
+static int tee_sink(void *user, double t, size_t n, const double *x, const double *v,
+                    const double *a)
+{
+    tee *T = user;
+    int s = vb_history_sink(&T->w, t, n, x, v, a);
+    if (s || !T->t || T->k++ % T->stride != 0 || T->n >= T->cap) return s;
+    T->t[T->n] = t;
+    for (size_t d = 0; d < T->nf; d++) {
+        T->x[d * T->cap + T->n] = T->w.xf[d];
+        T->v[d * T->cap + T->n] = T->w.vf[d];
+        T->a[d * T->cap + T->n] = T->w.af[d];
+    }
+    T->n++;
+    return 0;
+}
+
+static int tee_alloc(tee *T, size_t samples, size_t nf)
+{
+    T->stride =
+        samples > PLOT_MAX_SAMPLES ? (samples + PLOT_MAX_SAMPLES - 1) / PLOT_MAX_SAMPLES : 1;
+    T->cap = (samples + T->stride - 1) / T->stride;
+    T->nf = nf;
+    T->t = malloc(T->cap * sizeof(double));
+    T->x = malloc(T->cap * nf * sizeof(double));
+    T->v = malloc(T->cap * nf * sizeof(double));
+    T->a = malloc(T->cap * nf * sizeof(double));
+    return T->t && T->x && T->v && T->a ? 0 : cli_fail(1, "simulate: out of memory for --plot");
+}
+
+static void tee_free(tee *T)
+{
+    free(T->t), free(T->x), free(T->v), free(T->a);
+}
+
+/* Draw the kept samples; the arrays are DOF-major with stride cap, so compact them. */
+static int tee_plot(tee *T, const vb_model *model)
+{
+#ifdef VIBRA_HAVE_PLOT
+    for (size_t d = 1; d < T->nf; d++) {
+        memmove(T->x + d * T->n, T->x + d * T->cap, T->n * sizeof(double));
+        memmove(T->v + d * T->n, T->v + d * T->cap, T->n * sizeof(double));
+        memmove(T->a + d * T->n, T->a + d * T->cap, T->n * sizeof(double));
+    }
+    vb_error err;
+    vb_error_clear(&err);
+    char title[256];
+    snprintf(title, sizeof title, "time response (%s)", opt.method);
+    if (vb_plot_history_write(model, T->n, T->t, T->x, T->v, T->a, title, opt.plot, &err) == 0)
+        return 0;
+    if (!err.file[0]) vb_error_locate(&err, opt.plot, 0, 0, NULL);
+    return cli_report(&err);
+#else
+    (void)T, (void)model;
+    return cli_fail(2, "simulate: this vibra was built without PLplot: --plot is not available");
+#endif
+}
 
 static void defaults(void)
 {
@@ -75,23 +149,34 @@ static int simulate(const char *path, const vb_model *model, const vb_system *sy
                           .method = opt.method,
                           .dt_s = to->duration_s / ceil(to->duration_s / to->dt_s * (1 - 1e-12)),
                           .relative = has_ground_motion(loads)};
+    tee T = {.stride = 1};
+    size_t samples = (size_t)llround(to->duration_s / ho.dt_s) + 1;
+    if (opt.plot && tee_alloc(&T, samples, model->n_dofs)) {
+        tee_free(&T);
+        return 1;
+    }
     vb_outfile o;
     int s = cli_output_open(&o, opt.write);
-    if (s) return s;
-    vb_history_writer w;
+    if (s) {
+        tee_free(&T);
+        return s;
+    }
     vb_error err;
     vb_error_clear(&err);
-    s = vb_history_writer_init(&w, o.f, model, sys, &ho, &err);
-    if (s == VB_OK) s = vb_transient_solve(sys, loads, to, vb_history_sink, &w, &err);
-    if (s == VB_OK) s = vb_history_writer_finish(&w);
-    vb_history_writer_free(&w);
+    s = vb_history_writer_init(&T.w, o.f, model, sys, &ho, &err);
+    if (s == VB_OK) s = vb_transient_solve(sys, loads, to, tee_sink, &T, &err);
+    if (s == VB_OK) s = vb_history_writer_finish(&T.w);
+    vb_history_writer_free(&T.w);
     if (s == VB_EIO && !err.message[0]) vb_error_set(&err, VB_EIO, "writing the output failed");
     if (s) {
         err.status = s;
         if (!err.file[0]) vb_error_locate(&err, path, 0, 0, NULL);
         s = cli_report(&err);
     }
-    return cli_output_close(&o, s);
+    s = cli_output_close(&o, s);
+    if (s == 0 && opt.plot) s = tee_plot(&T, model);
+    tee_free(&T);
+    return s;
 }
 
 static int run(int argc, char **argv)
@@ -105,6 +190,11 @@ static int run(int argc, char **argv)
         return cli_fail(2, "simulate: give one MODEL file (see 'vibra simulate --help')");
     vb_transient_opts to;
     if ((s = build_opts(&to)) >= 0) return s;
+#ifdef VIBRA_HAVE_PLOT
+    if (opt.plot && !vb_plot_format_ok(opt.plot))
+        return cli_fail(2, "simulate: --plot '%s': the file must end in .svg, .png or .pdf",
+                        opt.plot);
+#endif
     vb_model *model = NULL;
     vb_system sys;
     if ((s = cli_load_system(pos[0], &model, &sys))) return s;
@@ -126,7 +216,7 @@ const cli_command cmd_simulate = {
     .run = run,
     .summary = "time response to the model's loads and initial conditions",
     .usage = "MODEL --duration T [--dt H] [--method exact|newmark|hht|rk45|analytic] "
-             "[--format csv|json] [--spring-forces] [--reaction] [--write FILE]",
+             "[--format csv|json] [--spring-forces] [--reaction] [--write FILE] [--plot F]",
     .details = "Displacement, velocity and acceleration of every DOF (CSV columns\n"
                "t_s,<dof>_x,<dof>_v,<dof>_a), streamed as they are computed. exact: state-space\n"
                "exponential with first-order hold (exact for tabulated loads at their samples);\n"

@@ -51,3 +51,15 @@ run frf "$SRC/examples/sdof-forced.yaml" --input nowhere --output x
 expect_status 2
 expect_stdout_empty
 expect_stderr_has "unknown DOF 'nowhere'"
+
+case_begin "frf: --plot draws a Bode plot, a bad extension exits 2"
+run frf "$SRC/examples/sdof-forced.yaml" --input x --output x --plot "$WORK/bode.svg"
+if grep -q 'built without PLplot' "$WORK/stderr"; then
+  expect_status 2
+else
+  expect_status 0
+  grep -q '<svg' "$WORK/bode.svg" || fail "no SVG written"
+  run frf "$SRC/examples/sdof-forced.yaml" --input x --output x --plot "$WORK/bode.txt"
+  expect_status 2
+  expect_stdout_empty
+fi

@@ -104,3 +104,12 @@ case_begin "simulate: analytic needs one DOF"
 run simulate "$SRC/examples/three-storey-loads.yaml" --duration 1 --method analytic
 expect_status 2
 expect_stdout_empty
+
+case_begin "simulate: --plot draws the time histories"
+run simulate "$SRC/examples/sdof-forced.yaml" --duration 10 --dt 0.01 --plot "$WORK/h.svg"
+if grep -q 'built without PLplot' "$WORK/stderr"; then
+  expect_status 2
+else
+  expect_status 0
+  grep -q '<svg' "$WORK/h.svg" || fail "no SVG written"
+fi
