@@ -185,7 +185,7 @@ static int check_step(const vb_system *sys, const vb_loads *loads, const vb_tran
         return vb_error_set(err, VB_ERANGE,
                             "step too large for the requested accuracy: the highest mode "
                             "(%g Hz) needs dt <= %g s (%g steps per period; lower "
-                            "steps_per_period to accept)",
+                            "steps_per_period, --steps-per-period, to accept)",
                             wmax / VB_TWO_PI, VB_TWO_PI / (wmax * spp), spp);
     return VB_OK;
 }

@@ -228,3 +228,26 @@ Test(frf, every_mode_of_a_lightly_damped_chain_is_a_peak)
     vb_system_free(&s);
     vb_model_free(md);
 }
+
+Test(frf, hysteretic_sdof_peaks_at_wn_with_height_one_over_k_eta)
+{
+    /* H = 1/(k(1 + iη) − mω²): |H| is largest at ω = ωn exactly, where it is 1/(kη),
+     * and the half-power points are ω² = ωn²(1 ∓ η). */
+    double m = 1.7, k = 3.1e4, eta = 0.02, wn = sqrt(k / m);
+    vb_model *md;
+    vb_system s;
+    chain(1, &m, k, 0, 0, 0, &md, &s);
+    s.loss_factor = eta;
+    vb_frf_opts o = vb_frf_opts_default();
+    o.points = 11;
+    vb_frf f;
+    cr_assert_eq(vb_frf_solve(&s, 0, 0, &o, &f, NULL), VB_OK);
+    cr_assert_eq(f.n_peaks, 1);
+    check_close(f.peaks[0].freq_hz, wn / (2 * VB_PI), 1e-7, 0);
+    check_close(f.peaks[0].amplitude, 1 / (k * eta), 1e-12, 0);
+    check_close(f.peaks[0].f1_hz, wn * sqrt(1 - eta) / (2 * VB_PI), 1e-8, 0);
+    check_close(f.peaks[0].f2_hz, wn * sqrt(1 + eta) / (2 * VB_PI), 1e-8, 0);
+    vb_frf_free(&f);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
