@@ -168,6 +168,9 @@ static int simulate(const char *path, const vb_model *model, const vb_system *sy
     if (s == VB_OK) s = vb_history_writer_finish(&T.w);
     vb_history_writer_free(&T.w);
     if (s == VB_EIO && !err.message[0]) vb_error_set(&err, VB_EIO, "writing the output failed");
+    if (s == VB_ENOCONV && !err.message[0])
+        vb_error_set(&err, s, "the response is not finite at t = %g s (an unstable model?)",
+                     T.w.diverged_t_s);
     if (s) {
         err.status = s;
         if (!err.file[0]) vb_error_locate(&err, path, 0, 0, NULL);

@@ -18,7 +18,6 @@
 #include "frf_impl.h"
 #include "system_impl.h"
 #include "util_impl.h"
-#include "vibra/modal.h"
 
 /* Golden section stops at this relative bracket width: amplitude errors are
  * second order in it, far below the 0.1 % the peak must meet. */
@@ -75,15 +74,10 @@ static int check_opts(const vb_frf_opts *o, vb_error *err)
 /* Natural frequencies (Hz) of the elastic modes into nat (n entries, 0 for others). */
 static int natural_hz(const vb_system *sys, double *nat, vb_error *err)
 {
-    vb_modal_opts mo = vb_modal_opts_default();
-    mo.damped = 0;
-    vb_modes m;
-    int s = vb_modal_solve(sys, &mo, &m, err);
-    if (s) return s;
-    for (size_t r = 0; r < sys->n; r++)
-        nat[r] = m.kind[r] == VB_MODE_ELASTIC ? m.freq_hz[r] : 0;
-    vb_modes_free(&m);
-    return VB_OK;
+    int s = vb_system_natural_omega(sys, nat, err);
+    for (size_t r = 0; s == VB_OK && r < sys->n; r++)
+        nat[r] /= VB_TWO_PI;
+    return s;
 }
 
 static int base_grid(const vb_frf_opts *o, const double *nat, size_t n_nat, int refine, flist *g)

@@ -26,4 +26,8 @@ void vb_system_t_apply(const vb_system *sys, const double *x, double *xf);
  * translational DOF, 0 for a rotation). */
 double vb_system_influence(const vb_system *sys, long d);
 
+/* Natural frequencies ω_r (rad/s) of the elastic undamped modes into omega
+ * (sys->n entries, ascending; 0 for rigid and unstable modes). */
+int vb_system_natural_omega(const vb_system *sys, double *omega, vb_error *err);
+
 #endif

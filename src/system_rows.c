@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "system_impl.h"
+#include "vibra/modal.h"
 #include "util_impl.h"
 
 void vb_system_t_row(const vb_system *sys, long d, double *row)
@@ -56,4 +57,17 @@ double vb_system_influence(const vb_system *sys, long d)
             for (size_t i = 0; i < sys->n; i++)
                 v += VB_AT(sys->R, sys->n_massless, k, i) * sys->r[i];
     return v;
+}
+
+int vb_system_natural_omega(const vb_system *sys, double *omega, vb_error *err)
+{
+    vb_modal_opts mo = vb_modal_opts_default();
+    mo.damped = 0;
+    vb_modes m;
+    int s = vb_modal_solve(sys, &mo, &m, err);
+    if (s) return s;
+    for (size_t r = 0; r < sys->n; r++)
+        omega[r] = m.kind[r] == VB_MODE_ELASTIC ? m.omega_rad_s[r] : 0;
+    vb_modes_free(&m);
+    return VB_OK;
 }

@@ -12,9 +12,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "system_impl.h"
 #include "transient_impl.h"
 #include "util_impl.h"
-#include "vibra/modal.h"
 
 static const vb_integrator *const integrators[] = {&vb_integrator_exact, &vb_integrator_newmark,
                                                    &vb_integrator_hht, &vb_integrator_rk45,
@@ -123,16 +123,14 @@ static int problem_init(vb_tr_problem *pb, const vb_system *sys, const vb_loads 
 /* Highest natural frequency of sys, rad/s. */
 static int omega_max(const vb_system *sys, double *w, vb_error *err)
 {
-    vb_modal_opts mo = vb_modal_opts_default();
-    mo.damped = 0;
-    vb_modes m;
-    int s = vb_modal_solve(sys, &mo, &m, err);
-    if (s) return s;
+    double *om = vb_util_zeros(sys->n);
+    if (!om) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    int s = vb_system_natural_omega(sys, om, err);
     *w = 0;
-    for (size_t r = 0; r < m.n; r++)
-        if (m.kind[r] == VB_MODE_ELASTIC && m.omega_rad_s[r] > *w) *w = m.omega_rad_s[r];
-    vb_modes_free(&m);
-    return VB_OK;
+    for (size_t r = 0; s == VB_OK && r < sys->n; r++)
+        *w = om[r] > *w ? om[r] : *w;
+    free(om);
+    return s;
 }
 
 static int check_params(const vb_transient_opts *o, vb_error *err)

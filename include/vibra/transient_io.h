@@ -46,11 +46,14 @@ typedef struct vb_history_writer {
     double *xf, *vf, *af; /* n_full each */
     vb_json j;
     size_t count;
+    double diverged_t_s; /* time of the first non-finite sample, when the sink failed */
 } vb_history_writer;
 
 int vb_history_writer_init(vb_history_writer *w, FILE *out, const vb_model *model,
                            const vb_system *sys, const vb_history_opts *opts, vb_error *err);
-/* The vb_transient_sink; user is the vb_history_writer. VB_EIO on a write error. */
+/* The vb_transient_sink; user is the vb_history_writer. VB_EIO on a write error,
+ * VB_ENOCONV (nothing written for that sample) when a value is not finite: the
+ * response diverged (an unstable model); diverged_t_s says when. */
 int vb_history_sink(void *user, double t_s, size_t n, const double *x, const double *v,
                     const double *a);
 int vb_history_writer_finish(vb_history_writer *w);

@@ -1,6 +1,7 @@
 /*
  * history_write.c: streaming time-history output (layout in vibra/transient_io.h).
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -141,13 +142,17 @@ int vb_history_sink(void *user, double t, size_t n, const double *x, const doubl
                     const double *a)
 {
     vb_history_writer *w = user;
-    (void)n;
     if (w->count++ == 0) {
         if (w->opts.json)
             json_header(w);
         else
             csv_header(w);
     }
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(x[i]) || !isfinite(v[i]) || !isfinite(a[i])) {
+            w->diverged_t_s = t;
+            return VB_ENOCONV; /* never print NaN or Inf */
+        }
     vb_system_t_apply(w->sys, x, w->xf);
     vb_system_t_apply(w->sys, v, w->vf);
     vb_system_t_apply(w->sys, a, w->af);
