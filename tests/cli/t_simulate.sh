@@ -113,3 +113,17 @@ else
   expect_status 0
   grep -q '<svg' "$WORK/h.svg" || fail "no SVG written"
 fi
+
+case_begin "simulate: a diverging response stops with exit 1 and prints no NaN"
+write_file unstable.yaml <<'EOF2'
+masses:
+  - {dof: x, m: 1.0}
+springs:
+  - {between: [ground, x], k: -400.0}
+initial:
+  - {dof: x, x: 1}
+EOF2
+run simulate "$WORK/unstable.yaml" --duration 100 --dt 0.01
+expect_status 1
+expect_stderr_has "not finite"
+if grep -qi 'nan\|inf' "$WORK/stdout"; then fail "NaN or Inf printed"; fi
