@@ -129,7 +129,8 @@ if(VIBRA_TESTS)
   endforeach()
   add_test(NAME cli COMMAND sh ${CMAKE_SOURCE_DIR}/tests/cli/run.sh $<TARGET_FILE:vibra>
            ${CMAKE_SOURCE_DIR})
-  set_tests_properties(cli PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+  set_tests_properties(cli PROPERTIES ENVIRONMENT
+    "OPENBLAS_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
 endif()
 
 if(VIBRA_BENCH)
