@@ -10,7 +10,8 @@
  * (b) receptance x1 -> x200 of a 200-DOF chain (m = 1 kg, k = 1e4 N/m,
  *     c = 2 N·s/m per link) at 2000 frequencies 0.01 .. 40 Hz: direct and modal.
  *
- * Prints one line per case: "name seconds max_abs_error_or_checksum".
+ * Prints one line per case: "name seconds max_abs_error_or_checksum", the best
+ * of three runs.
  */
 #include <math.h>
 #include <stdio.h>
@@ -61,12 +62,16 @@ static void sdof_case(const vb_system *s, const vb_loads *l, cmp *c, vb_transien
     vb_transient_opts o = vb_transient_opts_default();
     o.method = m, o.duration_s = 1000, o.dt_s = dt, o.rtol = rtol, o.atol = rtol * 1e-3;
     o.steps_per_period = 0;
-    c->k = 0, c->err = 0;
-    double t0 = now();
-    int st = vb_transient_solve(s, l, &o, compare, c, NULL);
-    double t1 = now();
-    if (st) fprintf(stderr, "%s failed: %d\n", name, st);
-    printf("%s %.6g %.3g\n", name, t1 - t0, c->err);
+    double best = INFINITY;
+    for (int rep = 0; rep < 3; rep++) { /* best of 3: the machine is shared */
+        c->k = 0, c->err = 0;
+        double t0 = now();
+        int st = vb_transient_solve(s, l, &o, compare, c, NULL);
+        double t1 = now();
+        if (st) fprintf(stderr, "%s failed: %d\n", name, st);
+        best = fmin(best, t1 - t0);
+    }
+    printf("%s %.6g %.3g\n", name, best, c->err);
 }
 
 static void bench_sdof(void)
@@ -87,7 +92,6 @@ static void bench_sdof(void)
     o.method = VB_TRANSIENT_ANALYTIC, o.duration_s = 1000, o.dt_s = 0.01;
     vb_transient_solve(&s, &l, &o, keep, &c, NULL);
     sdof_case(&s, &l, &c, VB_TRANSIENT_EXACT, 0.01, 0, "sdof_exact_dt0.01");
-    sdof_case(&s, &l, &c, VB_TRANSIENT_EXACT, 0.002, 0, "sdof_exact_dt0.002");
     sdof_case(&s, &l, &c, VB_TRANSIENT_NEWMARK, 0.01, 0, "sdof_newmark_dt0.01");
     sdof_case(&s, &l, &c, VB_TRANSIENT_NEWMARK, 0.001, 0, "sdof_newmark_dt0.001");
     sdof_case(&s, &l, &c, VB_TRANSIENT_RK45, 0.01, 1e-5, "sdof_rk45_rtol1e-5");
@@ -108,13 +112,17 @@ static void frf_case(const vb_system *s, vb_frf_method m, const char *name)
         f[k] = 0.01 + (40.0 - 0.01) * (double)k / (double)(nf - 1);
     vb_frf_opts o = vb_frf_opts_default();
     o.method = m;
-    double t0 = now();
-    int st = vb_frf_eval(s, 0, 199, &o, nf, f, re, im, NULL);
-    double t1 = now(), sum = 0;
+    double best = INFINITY, sum = 0;
+    int st = 0;
+    for (int rep = 0; rep < 3; rep++) { /* best of 3 */
+        double t0 = now();
+        st = vb_frf_eval(s, 0, 199, &o, nf, f, re, im, NULL);
+        best = fmin(best, now() - t0);
+    }
     for (size_t k = 0; k < nf; k++)
         sum += hypot(re[k], im[k]);
     if (st) fprintf(stderr, "%s failed: %d\n", name, st);
-    printf("%s %.6g %.17g\n", name, t1 - t0, sum);
+    printf("%s %.6g %.17g\n", name, best, sum);
     free(f), free(re), free(im);
 }
 

@@ -147,7 +147,7 @@ def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     print("(a) SDOF, harmonic force, 0..1000 s, 100001 samples")
     v = run_vibra(build, "sdof")
-    tsp, esp = best_of(scipy_sdof, 1)
+    tsp, esp = best_of(scipy_sdof, 2)
     line("scipy solve_ivp RK45 rtol 1e-6", tsp, f"max err {esp:.2e}")
     toc = octave_sdof()
     if toc is None:

@@ -158,8 +158,8 @@ static int check_step(const vb_system *sys, const vb_loads *loads, const vb_tran
                       double h, vb_error *err)
 {
     int fixed = o->method == VB_TRANSIENT_NEWMARK || o->method == VB_TRANSIENT_HHT;
-    int sampled = fixed || o->method == VB_TRANSIENT_EXACT ||
-                  (o->method == VB_TRANSIENT_RK45 && !o->adaptive);
+    /* exact generates harmonic loads exactly; adaptive rk45 and analytic need no rule */
+    int sampled = fixed || (o->method == VB_TRANSIENT_RK45 && !o->adaptive);
     double spp = o->steps_per_period, wmax = 0;
     for (size_t k = 0; sampled && spp > 0 && k < loads->n; k++) {
         const vb_load *l = &loads->load[k];
@@ -203,7 +203,11 @@ static int run(const vb_integrator *ig, vb_tr_problem *pb, size_t steps, double 
 {
     void *state = NULL;
     double h = pb->h;
-    if (!ig->handles_impulses) apply_impulses(pb, -0.5 * h, 0.5 * h, v);
+    int impulses = 0;
+    for (size_t i = 0; i < pb->loads->n; i++)
+        impulses |= pb->loads->load[i].kind == VB_LOAD_IMPULSE;
+    impulses = impulses && !ig->handles_impulses;
+    if (impulses) apply_impulses(pb, -0.5 * h, 0.5 * h, v);
     int s = ig->init(&state, pb, x, v, err);
     if (s) return s;
     vb_tr_accel(pb, 0, x, v, a);
@@ -211,7 +215,7 @@ static int run(const vb_integrator *ig, vb_tr_problem *pb, size_t steps, double 
     for (size_t k = 1; s == VB_OK && k <= steps; k++) {
         double t = (double)(k - 1) * h, t1 = (double)k * h;
         if ((s = ig->step(state, pb, t, x, v, a, err))) break;
-        if (!ig->handles_impulses && apply_impulses(pb, t1 - 0.5 * h, t1 + 0.5 * h, v)) {
+        if (impulses && apply_impulses(pb, t1 - 0.5 * h, t1 + 0.5 * h, v)) {
             vb_tr_accel(pb, t1, x, v, a);
             if (ig->restart) ig->restart(state, pb, t1, x, v);
         }

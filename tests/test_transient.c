@@ -170,8 +170,7 @@ Test(transient, forced_steady_state_amplitude_and_phase)
     for (size_t i = an.n - 2000; i < an.n; i++) {
         double want = sr.steady_amplitude_m * sin(W * an.t[i] - sr.phase_lag_rad);
         check_close(an.x[i], want, 0, 1e-12 * sr.steady_amplitude_m);
-        /* first-order hold of a sine errs by up to (Ωh)²/8 = 1.8e-5 of the force */
-        check_close(ex.x[i], want, 0, 3e-5 * sr.steady_amplitude_m);
+        check_close(ex.x[i], want, 0, 1e-12 * sr.steady_amplitude_m); /* generated exactly */
     }
     rec_free(&an), rec_free(&ex);
     vb_loads_free(&l);
@@ -254,7 +253,56 @@ Test(transient, observed_orders_of_convergence)
     order(VB_TRANSIENT_HHT, o, 0.01, 2, "HHT alpha = -0.1");
     o.adaptive = 0;
     order(VB_TRANSIENT_RK45, o, 0.04, 5, "Dormand-Prince fixed step");
-    order(VB_TRANSIENT_EXACT, o, 0.02, 2, "exact with first-order hold of a sine");
+}
+
+/* max |x − x_ref| at the samples of step h, reference rk45 at rtol 1e-12. */
+static double err_vs_rk45(const vb_system *s, const vb_loads *l, double T, double h)
+{
+    vb_transient_opts o = vb_transient_opts_default();
+    o.duration_s = T, o.dt_s = h, o.steps_per_period = 0;
+    rec r = {0}, ref = {0};
+    cr_assert_eq(vb_transient_solve(s, l, &o, sink, &r, NULL), 0);
+    o.method = VB_TRANSIENT_RK45, o.rtol = 1e-12, o.atol = 1e-15;
+    cr_assert_eq(vb_transient_solve(s, l, &o, sink, &ref, NULL), 0);
+    double e = 0;
+    for (size_t i = 0; i < r.n; i++)
+        e = fmax(e, fabs(r.x[i] - ref.x[i]));
+    rec_free(&r), rec_free(&ref);
+    return e;
+}
+
+Test(transient, exact_is_second_order_for_smooth_held_loads_and_exact_for_harmonic)
+{
+    vb_model *md;
+    vb_system s;
+    sdof(1.0, 4 * VB_PI * VB_PI, 2 * 0.05 * 2 * VB_PI, &md, &s);
+    vb_loads l;
+    vb_loads_init(&l);
+    /* a half-sine pulse longer than the run: smooth, held linearly between steps */
+    vb_load p = {.kind = VB_LOAD_PULSE,
+                 .dof = 0,
+                 .amplitude = 1.0,
+                 .duration_s = 10.0,
+                 .shape = VB_PULSE_HALF_SINE};
+    cr_assert_eq(vb_loads_add(&l, &p, NULL), 0);
+    double e1 = err_vs_rk45(&s, &l, 4, 0.02), e2 = err_vs_rk45(&s, &l, 4, 0.01);
+    double got = log2(e1 / e2);
+    cr_log_info(
+        "exact, first-order hold of a smooth pulse: observed order %.3f (errors %.3g, %.3g)", got,
+        e1, e2);
+    cr_assert(fabs(got - 2) < 0.25, "observed order %.3f (errors %g, %g)", got, e1, e2);
+    vb_loads_free(&l);
+    /* harmonic loads are generated exactly: error at rounding level even at 20 steps/period */
+    vb_transient_opts o = vb_transient_opts_default();
+    vb_load hm = {
+        .kind = VB_LOAD_HARMONIC, .dof = 0, .amplitude = 1.0, .freq_hz = 0.7, .phase_rad = 0.4};
+    cr_assert_eq(vb_loads_add(&l, &hm, NULL), 0);
+    initial(&l, 0.01, -0.03);
+    double e = max_err(&s, &l, VB_TRANSIENT_EXACT, &o, 20, 0.07);
+    cr_assert(e < 1e-14, "exact with a harmonic load: error %g", e);
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
 }
 
 Test(transient, average_acceleration_conserves_energy)
