@@ -80,8 +80,18 @@ static int natural_hz(const vb_system *sys, double *nat, vb_error *err)
     return s;
 }
 
+/* 1 if some mode has no natural frequency (rigid-body or unstable): then Z(0) = K is
+ * singular or indefinite and 0 Hz has no meaningful response. */
+static int has_zero_mode(const double *nat, size_t n)
+{
+    for (size_t r = 0; r < n; r++)
+        if (nat[r] == 0) return 1;
+    return 0;
+}
+
 static int base_grid(const vb_frf_opts *o, const double *nat, size_t n_nat, int refine, flist *g)
 {
+    int skip_zero = has_zero_mode(nat, n_nat);
     for (size_t k = 0; k < o->points; k++) {
         double t = (double)k / (double)(o->points - 1), f;
         if (o->log_spacing)
@@ -89,6 +99,7 @@ static int base_grid(const vb_frf_opts *o, const double *nat, size_t n_nat, int 
         else
             f = o->from_hz + (o->to_hz - o->from_hz) * t;
         if (k == o->points - 1) f = o->to_hz;
+        if (f == 0 && skip_zero) continue; /* a free-floating model has no static response */
         if (push(g, f)) return VB_ENOMEM;
     }
     for (size_t r = 0; refine && r < n_nat; r++) {

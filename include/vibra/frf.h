@@ -27,6 +27,9 @@
  * amplitude, phase and the half-power points f1 < f2 (|H| = peak/√2, found by
  * bisection on H itself), Q = f_peak/(f2 − f1) and ζ = (f2 − f1)/(2 f_peak).
  *
+ * A model with a rigid-body (or unstable) mode has no static response: 0 Hz is
+ * then left out of the grid.
+ *
  * The caller owns a vb_frf and frees it with vb_frf_free.
  *
  * Validated in tests/test_frf.c: SDOF receptance, phase and half-power points

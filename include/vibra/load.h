@@ -22,6 +22,9 @@
  *
  * Forces are given at model DOFs (massless ones too); vb_loads_eval maps them
  * to the retained DOFs of a vb_system by Tᵀ (exact for Guyan condensation).
+ * Limitation: the displacement recovered at a massless DOF (T x) leaves out
+ * the static deflection K_mm⁻¹ f_m of loads applied to massless DOFs
+ * themselves; the response of the DOFs with mass is exact.
  * The caller owns a vb_loads and frees it with vb_loads_free, which frees the
  * table samples too.
  *
