@@ -13,6 +13,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
 #include "check.h"
 #include "util_impl.h"
 #include "vibra/sdof.h"
@@ -400,6 +403,77 @@ Test(transient, bad_input)
     cr_assert_eq(vb_transient_solve(&s, NULL, &o, sink, &r, &e), VB_ERANGE);
     cr_assert(strstr(e.message, "unstable"), "%s", e.message);
     rec_free(&r);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
+
+/* GSL reference: y' = [v; M⁻¹(f − Cv − Kx)] integrated by gsl_odeiv2's rk8pd. */
+typedef struct gsl_ctx {
+    const vb_system *s;
+    const vb_loads *l;
+    double f[8], w[8];
+} gsl_ctx;
+
+static int gsl_rhs(double t, const double *y, double *dy, void *p)
+{
+    gsl_ctx *c = p;
+    size_t n = c->s->n;
+    vb_loads_eval(c->l, c->s, t, c->f, c->w);
+    for (size_t i = 0; i < n; i++) {
+        double r = c->f[i];
+        for (size_t j = 0; j < n; j++)
+            r -= c->s->C[j * n + i] * y[n + j] + c->s->K[j * n + i] * y[j];
+        dy[i] = y[n + i];
+        dy[n + i] = r / c->s->M[i * n + i]; /* lumped (diagonal) M */
+    }
+    return GSL_SUCCESS;
+}
+
+Test(transient, three_dof_nonproportional_against_gsl_rk8pd)
+{
+    double m[] = {1.3, 0.8, 2.1};
+    vb_model *md = vb_model_create("c");
+    const char *names[] = {"a", "b", "c"};
+    for (int i = 0; i < 3; i++) {
+        cr_assert_eq(vb_model_add_dof(md, names[i], VB_DOF_TRANSLATION, m[i], 0, NULL, NULL), 0);
+        long a = i ? i - 1 : VB_GROUND;
+        cr_assert_eq(
+            vb_model_add_element(md, VB_ELEMENT_SPRING, NULL, a, i, 300.0 + 70 * i, 0, 0, NULL), 0);
+    }
+    cr_assert_eq(vb_model_add_element(md, VB_ELEMENT_DAMPER, NULL, 1, 2, 2.5, 0, 0, NULL), 0);
+    vb_system s;
+    cr_assert_eq(vb_model_assemble(md, &s, NULL), 0);
+    vb_loads l;
+    vb_loads_init(&l);
+    vb_load h = {.kind = VB_LOAD_HARMONIC, .dof = 2, .amplitude = 4.0, .freq_hz = 1.7};
+    double ts[] = {0, 0.5, 1.0, 3.0}, fs[] = {0, 3, -2, 0};
+    vb_load tb = {.kind = VB_LOAD_TABLE, .dof = 0, .n_samples = 4, .t_s = ts, .value = fs};
+    vb_initial ic = {.dof = 1, .x = 0.02, .v = -0.1};
+    cr_assert_eq(vb_loads_add(&l, &h, NULL), 0);
+    cr_assert_eq(vb_loads_add(&l, &tb, NULL), 0);
+    cr_assert_eq(vb_loads_add_initial(&l, &ic, NULL), 0);
+    rec ex = simulate(&s, &l, VB_TRANSIENT_EXACT, 6, 0.05);
+    rec rk = simulate(&s, &l, VB_TRANSIENT_RK45, 6, 0.05);
+    gsl_ctx c = {.s = &s, .l = &l};
+    gsl_odeiv2_system sys = {gsl_rhs, NULL, 6, &c};
+    gsl_odeiv2_driver *d =
+        gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-4, 1e-13, 1e-13);
+    double y[6] = {0, 0.02, 0, 0, -0.1, 0}, t = 0;
+    double worst_ex = 0, worst_rk = 0;
+    for (size_t k = 1; k < ex.n; k++) {
+        /* stop at each sample so the table's kinks (on the grid) are step ends */
+        cr_assert_eq(gsl_odeiv2_driver_apply(d, &t, ex.t[k], y), GSL_SUCCESS);
+        for (int i = 0; i < 3; i++) {
+            worst_ex = fmax(worst_ex, fabs(ex.x[3 * k + i] - y[i]));
+            worst_rk = fmax(worst_rk, fabs(rk.x[3 * k + i] - y[i]));
+        }
+    }
+    gsl_odeiv2_driver_free(d);
+    cr_log_info("3-DOF vs GSL rk8pd: exact %.3g, rk45 %.3g", worst_ex, worst_rk);
+    cr_assert(worst_ex < 1e-10, "exact vs GSL: %g", worst_ex); /* loads linear or harmonic */
+    cr_assert(worst_rk < 1e-8, "rk45 vs GSL: %g", worst_rk);
+    rec_free(&ex), rec_free(&rk);
+    vb_loads_free(&l);
     vb_system_free(&s);
     vb_model_free(md);
 }
