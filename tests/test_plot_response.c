@@ -57,6 +57,12 @@ Test(plot_response, bode_nyquist_history)
     cr_assert(has_svg(hist));
     cr_assert_eq(vb_plot_history_write(md, 1, t, x, v, a, "one", hist, &e), VB_EINVAL);
     unlink(bode), unlink(nyq), unlink(hist);
+    vb_figure *fig = NULL;
+    cr_assert_eq(vb_plot_frf_figure(&f, "kept", 0, &fig, &e), 0, "%s", e.message);
+    cr_assert_eq(fig->n_panels, 2);
+    cr_assert_eq(fig->panels[0].n_markers, f.n_peaks); /* one marker per resonance */
+    cr_assert_str_eq(fig->title, "kept");
+    vb_figure_free(fig);
     vb_frf_free(&f);
     vb_system_free(&s);
     vb_model_free(md);

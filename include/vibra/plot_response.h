@@ -12,8 +12,8 @@
  * over time, one line per DOF (the first VB_PLOT_PALETTE_SIZE DOFs).
  * x, v, a hold n_samples values per DOF, DOF-major: x[d * n_samples + k].
  *
- * Both write through vb_plot_write (format from the extension; nothing is
- * left behind on failure) and keep nothing.
+ * The _write functions draw through vb_plot_write (format from the extension;
+ * nothing is left behind on failure) and keep nothing.
  */
 #ifndef VIBRA_PLOT_RESPONSE_H
 #define VIBRA_PLOT_RESPONSE_H
@@ -23,11 +23,21 @@
 #include "vibra/error.h"
 #include "vibra/frf.h"
 #include "vibra/model.h"
+#include "vibra/plot.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
+/* The figures themselves, for a report: *fig holds copies of everything it
+ * draws; the caller frees it with vb_figure_free. title may be NULL. */
+int vb_plot_frf_figure(const vb_frf *frf, const char *title, int nyquist, vb_figure **fig,
+                       vb_error *err);
+int vb_plot_history_figure(const vb_model *model, size_t n_samples, const double *t_s,
+                           const double *x, const double *v, const double *a, const char *title,
+                           vb_figure **fig, vb_error *err);
+
+/* Make the figure, draw it into path, free it. */
 int vb_plot_frf_write(const vb_frf *frf, const char *title, int nyquist, const char *path,
                       vb_error *err);
 
