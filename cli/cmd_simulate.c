@@ -222,7 +222,8 @@ const cli_command cmd_simulate = {
              "[--format csv|json] [--spring-forces] [--reaction] [--write FILE] [--plot F]",
     .details = "Displacement, velocity and acceleration of every DOF (CSV columns\n"
                "t_s,<dof>_x,<dof>_v,<dof>_a), streamed as they are computed. exact: state-space\n"
-               "exponential with first-order hold (exact for tabulated loads at their samples);\n"
+               "exponential with first-order hold (exact for tabulated loads at their samples,\n"
+               "and for harmonic and unbalance loads at any dt);\n"
                "newmark: beta/gamma settable; hht: alpha-damped; rk45: adaptive Dormand-Prince\n"
                "(as MATLAB ode45) with dense output; analytic: closed-form SDOF response. With\n"
                "ground_acceleration the motion is relative to the ground.",

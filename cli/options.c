@@ -143,7 +143,7 @@ void cli_print_help(FILE *out, const cli_command *cmd)
     fprintf(out, "\noptions:\n");
     for (size_t i = 0; i < cmd->n_options; i++) {
         const cli_option *o = &cmd->options[i];
-        char left[96];
+        char left[192];
         const char *meta = o->type == CLI_CHOICE ? o->choices : o->metavar;
         snprintf(left, sizeof left, "--%s%s%s", o->name, meta ? " " : "", meta ? meta : "");
         fprintf(out, "  %-30s %s\n", left, o->help);
