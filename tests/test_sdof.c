@@ -144,6 +144,12 @@ Test(sdof, forced_quantities_match_complex_arithmetic)
     check_close(r.unbalance_amplitude_m, cabs(me * w * w / Z), 1e-13, 0);
     check_close(r.base_amplitude_m, cabs((k + I * c * w) * Y / Z), 1e-13, 0);
     check_close(r.base_relative_ratio, cabs(m * w * w / Z), 1e-13, 0);
+    check_close(r.base_transmissibility, cabs((k + I * c * w) / Z), 1e-13, 0);
+    check_close(r.transmitted_force_n, cabs((k + I * c * w) * X), 1e-13, 0);
+    check_close(r.unbalance_ratio, cabs(m * w * w / Z), 1e-13, 0); /* m X/(me) */
+    check_close(r.freq_ratio, w / sqrt(k / m), 1e-15, 0);
+    check_close(r.half_power_bandwidth_hz, 2 * zeta * sqrt(k / m) / (2 * VB_PI), 1e-15, 0);
+    check_close(r.f_d_hz, sqrt(k / m) * sqrt(1 - zeta * zeta) / (2 * VB_PI), 1e-15, 0);
 }
 
 Test(sdof, transmissibility_is_one_at_sqrt2)
