@@ -10,9 +10,12 @@
 #include "vibra/model_io.h"
 #include "vibra/modal.h"
 #include "vibra/sdof.h"
+#include "vibra/sdof_io.h"
 #include "vibra/load.h"
 #include "vibra/load_io.h"
 #include "vibra/frf.h"
+#include "vibra/frf_io.h"
 #include "vibra/transient.h"
+#include "vibra/transient_io.h"
 
 #endif
