@@ -31,6 +31,7 @@
 typedef struct an_state {
     double m, c, k, wn, zeta;
     double x0, v0;
+    double r0; /* ground-motion influence of the DOF (1 translation, 0 rotation) */
     const vb_loads *loads;
     double *scale; /* T row of each model DOF (one entry): the load factor on the DOF */
     size_t n_full;
@@ -87,21 +88,90 @@ static void add(xva *r, xva d, double f)
     r->x += f * d.x, r->v += f * d.v, r->a += f * d.a;
 }
 
+/* Response from rest to a unit step at τ = 0: (1/k)(1 − g₁(τ)); 0 for τ < 0. */
+static xva step_resp(const an_state *s, double tau)
+{
+    if (tau < 0) return (xva){0, 0, 0};
+    xva g = free_resp(s, 1.0, 0.0, tau);
+    return (xva){(1 - g.x) / s->k, -g.v / s->k, -g.a / s->k};
+}
+
+/* Response from rest to a unit ramp F = τ: the integral of the step response,
+ * (1/k)(τ + (m g₁'(τ) + c(g₁(τ) − 1))/k) since ∫g₁ = −(m g₁' + c(g₁ − 1))/k. */
+static xva ramp_resp(const an_state *s, double tau)
+{
+    if (tau < 0) return (xva){0, 0, 0};
+    xva g = free_resp(s, 1.0, 0.0, tau);
+    double x = (tau + (s->m * g.v + s->c * (g.x - 1)) / s->k) / s->k;
+    return (xva){x, (1 - g.x) / s->k, -g.v / s->k};
+}
+
+/* A table (zero outside its samples) as steps at its ends and ramps at its kinks. */
+static void table_resp(const an_state *s, const vb_load *l, double t, double f, xva *r)
+{
+    size_t n = l->n_samples;
+    add(r, step_resp(s, t - l->t_s[0]), f * l->value[0]);
+    add(r, step_resp(s, t - l->t_s[n - 1]), -f * l->value[n - 1]);
+    double before = 0;
+    for (size_t i = 0; i < n; i++) {
+        double after =
+            i + 1 < n ? (l->value[i + 1] - l->value[i]) / (l->t_s[i + 1] - l->t_s[i]) : 0;
+        add(r, ramp_resp(s, t - l->t_s[i]), f * (after - before));
+        before = after;
+    }
+}
+
+/* Pulses as sums of steps, ramps and started sines. */
+static void pulse_resp(const an_state *s, const vb_load *l, double t, double f, xva *r)
+{
+    double a = l->amplitude * f, d = l->duration_s, tau = t - l->t0_s;
+    if (l->shape == VB_PULSE_RECTANGULAR) {
+        add(r, step_resp(s, tau), a);
+        add(r, step_resp(s, tau - d), -a);
+    } else if (l->shape == VB_PULSE_TRIANGULAR) {
+        add(r, ramp_resp(s, tau), 2 * a / d);
+        add(r, ramp_resp(s, tau - d / 2), -4 * a / d);
+        add(r, ramp_resp(s, tau - d), 2 * a / d);
+    } else { /* a sin(πτ/d) on [0, d] = started sines at 0 and d (sin(Ω(τ−d)) = −sin Ωτ) */
+        double W = VB_PI / d;
+        if (tau >= 0) add(r, harmonic(s, a, W, 0, tau), 1);
+        if (tau >= d) add(r, harmonic(s, a, W, 0, tau - d), 1);
+    }
+}
+
+static void load_resp(const an_state *s, const vb_load *l, double t, xva *r)
+{
+    double f = l->kind == VB_LOAD_GROUND ? -s->m * s->r0 : s->scale[l->dof], tau = t - l->t0_s;
+    switch (l->kind) {
+    case VB_LOAD_HARMONIC:
+    case VB_LOAD_UNBALANCE:
+        add(r, harmonic(s, l->amplitude, VB_TWO_PI * l->freq_hz, l->phase_rad, t), f);
+        break;
+    case VB_LOAD_STEP:
+        add(r, step_resp(s, tau), f * l->amplitude);
+        break;
+    case VB_LOAD_RAMP:
+        add(r, ramp_resp(s, tau), f * l->rate);
+        add(r, ramp_resp(s, t - l->t1_s), -f * l->rate);
+        break;
+    case VB_LOAD_IMPULSE:
+        if (tau >= 0) add(r, free_resp(s, 0.0, 1.0, tau), f * l->amplitude / s->m);
+        break;
+    case VB_LOAD_PULSE:
+        pulse_resp(s, l, t, f, r);
+        break;
+    case VB_LOAD_TABLE:
+    case VB_LOAD_GROUND:
+        table_resp(s, l, t, f, r);
+        break;
+    }
+}
+
 static xva response(const an_state *s, double t)
 {
     xva r = free_resp(s, s->x0, s->v0, t);
-    for (size_t i = 0; i < s->loads->n; i++) {
-        const vb_load *l = &s->loads->load[i];
-        double f = s->scale[l->dof], tau = t - l->t0_s;
-        if (l->kind == VB_LOAD_HARMONIC || l->kind == VB_LOAD_UNBALANCE) {
-            add(&r, harmonic(s, l->amplitude, VB_TWO_PI * l->freq_hz, l->phase_rad, t), f);
-        } else if (l->kind == VB_LOAD_STEP && tau >= 0) {
-            xva g = free_resp(s, 1.0, 0.0, tau);
-            add(&r, (xva){1 - g.x, -g.v, -g.a}, f * l->amplitude / s->k);
-        } else if (l->kind == VB_LOAD_IMPULSE && tau >= 0) {
-            add(&r, free_resp(s, 0.0, 1.0, tau), f * l->amplitude / s->m);
-        }
-    }
+    for (size_t i = 0; i < s->loads->n; i++)
+        load_resp(s, &s->loads->load[i], t, &r);
     return r;
 }
 
@@ -112,15 +182,6 @@ static int check_supported(const vb_tr_problem *pb, vb_error *err)
                             "the analytic method needs a one-DOF model (this one has %zu)", pb->n);
     if (!(pb->sys->K[0] > 0))
         return vb_error_set(err, VB_EUNSUPPORTED, "the analytic method needs k > 0");
-    for (size_t i = 0; i < pb->loads->n; i++) {
-        vb_load_kind k = pb->loads->load[i].kind;
-        if (k != VB_LOAD_HARMONIC && k != VB_LOAD_UNBALANCE && k != VB_LOAD_STEP &&
-            k != VB_LOAD_IMPULSE)
-            return vb_error_set(err, VB_EUNSUPPORTED,
-                                "the analytic method handles harmonic, unbalance, step and "
-                                "impulse loads, not %s",
-                                vb_load_kind_name(k));
-    }
     return VB_OK;
 }
 
@@ -142,7 +203,7 @@ static int an_init(void **state, const vb_tr_problem *pb, const double *x0, cons
     s->m = sys->M[0], s->c = sys->C[0], s->k = sys->K[0];
     s->wn = sqrt(s->k / s->m);
     s->zeta = s->c / (2 * sqrt(s->k * s->m));
-    s->x0 = x0[0], s->v0 = v0[0];
+    s->x0 = x0[0], s->v0 = v0[0], s->r0 = sys->r[0];
     s->loads = pb->loads;
     s->n_full = sys->n_full;
     if (!(s->scale = malloc(sys->n_full * sizeof(double)))) {

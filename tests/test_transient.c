@@ -477,3 +477,56 @@ Test(transient, three_dof_nonproportional_against_gsl_rk8pd)
     vb_system_free(&s);
     vb_model_free(md);
 }
+
+Test(transient, analytic_superposition_loads_against_exact_and_rk45)
+{
+    double m = 2.0, k = 50.0, c = 1.3;
+    vb_model *md;
+    vb_system s;
+    sdof(m, k, c, &md, &s);
+    double ts[] = {0.2, 0.7, 1.5, 2.0}, fs[] = {0.0, 3.0, -2.0, 0.0}; /* continuous */
+    double fj[] = {1.0, 3.0, -2.0, 0.5}; /* jumps where the table starts and ends */
+    vb_load piecewise[] = {
+        {.kind = VB_LOAD_RAMP, .dof = 0, .rate = 3.0, .t0_s = 0.3, .t1_s = 1.2},
+        {.kind = VB_LOAD_PULSE,
+         .dof = 0,
+         .amplitude = 4.0,
+         .duration_s = 1.0,
+         .t0_s = 0.5,
+         .shape = VB_PULSE_TRIANGULAR},
+        {.kind = VB_LOAD_TABLE, .dof = 0, .n_samples = 4, .t_s = ts, .value = fs},
+        {.kind = VB_LOAD_GROUND, .dof = -1, .n_samples = 4, .t_s = ts, .value = fs},
+        {.kind = VB_LOAD_PULSE,
+         .dof = 0,
+         .amplitude = 4.0,
+         .duration_s = 0.6,
+         .t0_s = 0.4,
+         .shape = VB_PULSE_RECTANGULAR},
+        {.kind = VB_LOAD_PULSE,
+         .dof = 0,
+         .amplitude = 4.0,
+         .duration_s = 0.6,
+         .t0_s = 0.4,
+         .shape = VB_PULSE_HALF_SINE},
+        {.kind = VB_LOAD_TABLE, .dof = 0, .n_samples = 4, .t_s = ts, .value = fj},
+    };
+    for (int i = 0; i < 7; i++) {
+        vb_loads l;
+        vb_loads_init(&l);
+        cr_assert_eq(vb_loads_add(&l, &piecewise[i], NULL), 0);
+        rec an = simulate(&s, &l, VB_TRANSIENT_ANALYTIC, 4, 0.1);
+        /* piecewise linear with corners on the grid: the exact method is exact;
+         * with jumps or a sine: compare with adaptive rk45 at rtol 1e-11 */
+        int linear = i < 4;
+        rec ref = simulate(&s, &l, linear ? VB_TRANSIENT_EXACT : VB_TRANSIENT_RK45, 4, 0.1);
+        for (size_t j = 0; j < an.n; j++) {
+            cr_assert(check_close_ok(an.x[j], ref.x[j], 0, linear ? 1e-13 : 1e-9),
+                      "load %d t %g: %.17g vs %.17g", i, an.t[j], an.x[j], ref.x[j]);
+            check_close(an.v[j], ref.v[j], 0, linear ? 1e-12 : 1e-8);
+        }
+        rec_free(&an), rec_free(&ref);
+        vb_loads_free(&l);
+    }
+    vb_system_free(&s);
+    vb_model_free(md);
+}

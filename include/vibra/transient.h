@@ -25,8 +25,9 @@
  *             1/(rtol |y| + atol); fixed-step 5th order when adaptive is 0
  *   analytic  the closed-form SDOF response: free (under-, critically and
  *             over-damped), harmonic and unbalance forcing (transient plus
- *             steady state; the undamped resonant case grows linearly), steps
- *             and impulses. One-DOF systems only; other loads VB_EUNSUPPORTED.
+ *             steady state; the undamped resonant case grows linearly), steps,
+ *             ramps, impulses, pulses, tables and ground acceleration (as sums
+ *             of step, ramp and started-sine responses). One-DOF systems only.
  *
  * Results stream to a sink called at t = 0, dt, 2 dt, ... duration with the
  * displacement, velocity and acceleration at the retained DOFs (the arrays
@@ -85,7 +86,7 @@ typedef int (*vb_transient_sink)(void *user, double t_s, size_t n, const double 
 
 /* Integrate and stream to sink. Errors: VB_ERANGE for duration or dt not > 0,
  * dt > duration, a step too large (see steps_per_period), bad β, γ, α;
- * VB_EUNSUPPORTED for analytic with more than one DOF or an unsupported load;
+ * VB_EUNSUPPORTED for analytic with more than one DOF (or k <= 0);
  * VB_EMAXSTEPS, VB_ENOCONV (rk45 step size underflow), VB_ESINGULAR. */
 int vb_transient_solve(const vb_system *sys, const vb_loads *loads, const vb_transient_opts *opts,
                        vb_transient_sink sink, void *user, vb_error *err);
