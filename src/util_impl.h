@@ -12,6 +12,14 @@
 /* Column-major element (i, j) of a matrix with leading dimension ld. */
 #define VB_AT(a, ld, i, j) ((a)[(size_t)(j) * (size_t)(ld) + (size_t)(i)])
 
+/* OpenMP pragmas that vanish (without unknown-pragma warnings) when the
+ * compiler has no OpenMP: VB_OMP("omp simd"). */
+#ifdef _OPENMP
+#define VB_OMP(x) _Pragma(x)
+#else
+#define VB_OMP(x)
+#endif
+
 /* malloc'ed copy of s, NULL if s is NULL or memory is short. */
 char *vb_util_strdup(const char *s);
 

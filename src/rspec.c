@@ -1,0 +1,265 @@
+/*
+ * rspec.c: elastic response spectra by the exact piecewise-linear recurrence
+ * (vibra/rspec.h).
+ *
+ * Work is cut into tasks of up to RS_BLOCK oscillators that share a damping
+ * ratio and an interpolation factor. A task keeps its oscillators' states and
+ * coefficients in small arrays (structure of arrays) and steps them together,
+ * so the inner loop runs across oscillators without dependencies and the
+ * compiler vectorises it; tasks run on OpenMP threads. Interpolated copies of
+ * the record are made once per factor before the parallel loop.
+ */
+#include "vibra/rspec.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "sdof_impl.h"
+#include "util_impl.h"
+
+#define RS_BLOCK 32
+#define RS_MAX_FACTORS 24
+
+static const double default_damping[1] = {0.05};
+
+vb_rspec_opts vb_rspec_opts_default(void)
+{
+    vb_rspec_opts o = {.n_damping = 1,
+                       .damping = default_damping,
+                       .n_periods = 0,
+                       .period_s = NULL,
+                       .max_dt_ratio = 0.1,
+                       .threads = 0};
+    return o;
+}
+
+int vb_rspec_periods_log(double t0, double t1, size_t n, double *out, vb_error *err)
+{
+    if (!(t0 > 0) || !(t1 > t0) || !isfinite(t1) || n < 2)
+        return vb_error_set(err, VB_EINVAL, "periods: need 0 < first < last and n >= 2");
+    double r = log(t1 / t0) / (double)(n - 1);
+    for (size_t i = 0; i < n; i++) out[i] = t0 * exp(r * (double)i);
+    out[n - 1] = t1;
+    return VB_OK;
+}
+
+/* One task: oscillators idx[0..nb) of damping d, run on record ag (n samples, step dt). */
+typedef struct rs_task {
+    size_t d, nb, factor_slot;
+    size_t idx[RS_BLOCK];
+} rs_task;
+
+typedef struct rs_peaks {
+    double sd[RS_BLOCK], sv[RS_BLOCK], sa[RS_BLOCK];
+    double isd[RS_BLOCK], isv[RS_BLOCK], isa[RS_BLOCK];
+} rs_peaks;
+
+static void kernel(size_t n, const double *ag, size_t nb, const vb_pl_coeffs *c,
+                   const double *w2, const double *c2, rs_peaks *pk)
+{
+    double a11[RS_BLOCK], a12[RS_BLOCK], a21[RS_BLOCK], a22[RS_BLOCK];
+    double b11[RS_BLOCK], b12[RS_BLOCK], b21[RS_BLOCK], b22[RS_BLOCK];
+    double u[RS_BLOCK] = {0}, v[RS_BLOCK] = {0};
+    for (size_t k = 0; k < nb; k++) {
+        a11[k] = c[k].a11, a12[k] = c[k].a12, a21[k] = c[k].a21, a22[k] = c[k].a22;
+        b11[k] = c[k].b11, b12[k] = c[k].b12, b21[k] = c[k].b21, b22[k] = c[k].b22;
+    }
+    memset(pk, 0, sizeof *pk);
+    for (size_t i = 0; i + 1 < n; i++) {
+        const double f0 = -ag[i], f1 = -ag[i + 1], ti = (double)(i + 1);
+        VB_OMP("omp simd")
+        for (size_t k = 0; k < nb; k++) {
+            double un = a11[k] * u[k] + a12[k] * v[k] + b11[k] * f0 + b12[k] * f1;
+            double vn = a21[k] * u[k] + a22[k] * v[k] + b21[k] * f0 + b22[k] * f1;
+            u[k] = un;
+            v[k] = vn;
+            double au = fabs(un), av = fabs(vn), aa = fabs(w2[k] * un + c2[k] * vn);
+            pk->isd[k] = au > pk->sd[k] ? ti : pk->isd[k];
+            pk->sd[k] = au > pk->sd[k] ? au : pk->sd[k];
+            pk->isv[k] = av > pk->sv[k] ? ti : pk->isv[k];
+            pk->sv[k] = av > pk->sv[k] ? av : pk->sv[k];
+            pk->isa[k] = aa > pk->sa[k] ? ti : pk->isa[k];
+            pk->sa[k] = aa > pk->sa[k] ? aa : pk->sa[k];
+        }
+    }
+}
+
+static void run_task(const rs_task *t, size_t n, const double *ag, double dt, vb_rspec *rs)
+{
+    vb_pl_coeffs c[RS_BLOCK];
+    double w2[RS_BLOCK], c2[RS_BLOCK];
+    double z = rs->damping[t->d];
+    for (size_t k = 0; k < t->nb; k++) {
+        double w = VB_TWO_PI / rs->period_s[t->idx[k]];
+        vb_sdof_pl_coeffs(w, z, dt, &c[k]);
+        w2[k] = w * w;
+        c2[k] = 2 * z * w;
+    }
+    rs_peaks pk;
+    kernel(n, ag, t->nb, c, w2, c2, &pk);
+    for (size_t k = 0; k < t->nb; k++) {
+        size_t j = t->d * rs->n_periods + t->idx[k];
+        double w = sqrt(w2[k]);
+        rs->sd_m[j] = pk.sd[k];
+        rs->sv_m_s[j] = pk.sv[k];
+        rs->sa_m_s2[j] = pk.sa[k];
+        rs->psv_m_s[j] = w * pk.sd[k];
+        rs->psa_m_s2[j] = w2[k] * pk.sd[k];
+        rs->t_sd_s[j] = pk.isd[k] * dt;
+        rs->t_sv_s[j] = pk.isv[k] * dt;
+        rs->t_sa_s[j] = pk.isa[k] * dt;
+    }
+}
+
+static int check_opts(const vb_rspec_opts *o, size_t n, double dt, vb_error *err)
+{
+    if (n < 2 || !(dt > 0) || !isfinite(dt))
+        return vb_error_set(err, VB_EINVAL, "record: need n >= 2 samples and dt > 0");
+    if (o->n_damping < 1 || !o->damping)
+        return vb_error_set(err, VB_EINVAL, "damping: give at least one ratio");
+    for (size_t i = 0; i < o->n_damping; i++)
+        if (!(o->damping[i] >= 0 && o->damping[i] < 1))
+            return vb_error_set(err, VB_EINVAL, "damping: ratio %g is not in [0, 1)",
+                                o->damping[i]);
+    for (size_t i = 0; o->period_s && i < o->n_periods; i++)
+        if (!(o->period_s[i] > 0) || !isfinite(o->period_s[i]))
+            return vb_error_set(err, VB_EINVAL, "periods: %g is not a positive period",
+                                o->period_s[i]);
+    if (!(o->max_dt_ratio > 0))
+        return vb_error_set(err, VB_EINVAL, "max_dt_ratio must be positive");
+    return VB_OK;
+}
+
+static int alloc(vb_rspec *rs, const vb_rspec_opts *o, vb_error *err)
+{
+    size_t nd = o->n_damping, np = o->period_s ? o->n_periods : 200, m = nd * np;
+    memset(rs, 0, sizeof *rs);
+    rs->n_damping = nd;
+    rs->n_periods = np;
+    rs->damping = vb_util_zeros(nd);
+    rs->period_s = vb_util_zeros(np);
+    double **arrays[] = {&rs->sd_m,   &rs->sv_m_s, &rs->sa_m_s2, &rs->psv_m_s,
+                         &rs->psa_m_s2, &rs->t_sd_s, &rs->t_sv_s, &rs->t_sa_s};
+    int bad = !rs->damping || !rs->period_s;
+    for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
+        bad |= !(*arrays[i] = vb_util_zeros(m));
+    rs->resample = calloc(np, sizeof *rs->resample);
+    if (bad || !rs->resample) {
+        vb_rspec_free(rs);
+        return vb_error_set(err, VB_ENOMEM, "out of memory for the spectrum");
+    }
+    memcpy(rs->damping, o->damping, nd * sizeof(double));
+    if (o->period_s) memcpy(rs->period_s, o->period_s, np * sizeof(double));
+    else vb_rspec_periods_log(0.01, 10.0, np, rs->period_s, NULL);
+    return VB_OK;
+}
+
+/* Power-of-two factor that brings dt under ratio·T. */
+static unsigned factor_for(double dt, double period, double ratio)
+{
+    unsigned f = 1;
+    while (dt / f > ratio * period && f < (1u << (RS_MAX_FACTORS - 1))) f *= 2;
+    return f;
+}
+
+static unsigned slot_of(unsigned f)
+{
+    unsigned s = 0;
+    while ((1u << s) < f) s++;
+    return s;
+}
+
+/* Interpolated records, one per factor in use (slot s holds factor 2^s). */
+static int make_records(size_t n, const double *ag, const vb_rspec *rs, double **rec,
+                        vb_error *err)
+{
+    for (size_t p = 0; p < rs->n_periods; p++) {
+        unsigned s = slot_of(rs->resample[p]);
+        if (s == 0 || rec[s]) continue;
+        size_t f = rs->resample[p];
+        if (!(rec[s] = malloc(sizeof(double) * (f * (n - 1) + 1))) ||
+            vb_resample_up(n, ag, f, rec[s]))
+            return vb_error_set(err, VB_ENOMEM, "out of memory interpolating the record");
+    }
+    return VB_OK;
+}
+
+/* Group the periods by factor into tasks of at most RS_BLOCK, for each damping. */
+static rs_task *make_tasks(const vb_rspec *rs, size_t *ntasks)
+{
+    size_t np = rs->n_periods, cap = rs->n_damping * (np + RS_MAX_FACTORS), nt = 0;
+    rs_task *t = malloc(cap * sizeof *t);
+    if (!t) return NULL;
+    for (size_t d = 0; d < rs->n_damping; d++)
+        for (unsigned s = 0; s < RS_MAX_FACTORS; s++) {
+            rs_task *cur = NULL;
+            for (size_t p = 0; p < np; p++) {
+                if (slot_of(rs->resample[p]) != s) continue;
+                if (!cur || cur->nb == RS_BLOCK) {
+                    cur = &t[nt++];
+                    cur->d = d;
+                    cur->nb = 0;
+                    cur->factor_slot = s;
+                }
+                cur->idx[cur->nb++] = p;
+            }
+        }
+    *ntasks = nt;
+    return t;
+}
+
+int vb_rspec_solve(size_t n, double dt, const double *ag, const vb_rspec_opts *opts,
+                   vb_rspec *rs, vb_error *err)
+{
+    vb_rspec_opts o = opts ? *opts : vb_rspec_opts_default();
+    memset(rs, 0, sizeof *rs);
+    int s = check_opts(&o, n, dt, err);
+    if (s || (s = alloc(rs, &o, err))) return s;
+    for (size_t p = 0; p < rs->n_periods; p++)
+        rs->resample[p] = factor_for(dt, rs->period_s[p], o.max_dt_ratio);
+    double *rec[RS_MAX_FACTORS] = {0}; /* owned interpolated copies, slot 0 unused */
+    size_t ntasks = 0;
+    rs_task *tasks = NULL;
+    s = make_records(n, ag, rs, rec, err);
+    if (!s && !(tasks = make_tasks(rs, &ntasks)))
+        s = vb_error_set(err, VB_ENOMEM, "out of memory for the tasks");
+    if (!s) {
+        int nth = 1;
+#ifdef _OPENMP
+        nth = o.threads > 0 ? o.threads : omp_get_max_threads();
+#endif
+        (void)nth;
+        VB_OMP("omp parallel for schedule(dynamic, 1) num_threads(nth)")
+        for (size_t i = 0; i < ntasks; i++) {
+            size_t slot = tasks[i].factor_slot, f = (size_t)1 << slot;
+            const double *x = slot ? rec[slot] : ag;
+            run_task(&tasks[i], f * (n - 1) + 1, x, dt / (double)f, rs);
+        }
+    }
+    for (unsigned k = 1; k < RS_MAX_FACTORS; k++) free(rec[k]);
+    free(tasks);
+    if (s) vb_rspec_free(rs);
+    return s;
+}
+
+void vb_rspec_free(vb_rspec *rs)
+{
+    if (!rs) return;
+    free(rs->damping);
+    free(rs->period_s);
+    free(rs->sd_m);
+    free(rs->sv_m_s);
+    free(rs->sa_m_s2);
+    free(rs->psv_m_s);
+    free(rs->psa_m_s2);
+    free(rs->t_sd_s);
+    free(rs->t_sv_s);
+    free(rs->t_sa_s);
+    free(rs->resample);
+    memset(rs, 0, sizeof *rs);
+}
