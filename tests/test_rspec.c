@@ -1,0 +1,233 @@
+/*
+ * test_rspec.c: response spectra against Chopra's published El Centro
+ * values, the SDOF steady state, a finely stepped Newmark integration, the
+ * closed-form ramp response and band-limited resampling.
+ */
+#include <math.h>
+#include <stdlib.h>
+
+#include "check.h"
+#include "refdata.h"
+#include "sdof_impl.h"
+#include "vibra/record.h"
+#include "vibra/rspec.h"
+
+#define PI 3.14159265358979323846
+
+/* Chopra, Dynamics of Structures, §6.4 (Figs. 6.4.1-6.4.2), El Centro NS with
+ * g = 386.4 in/s²; peak deformation D in inches. The record is OpenSees'
+ * elCentro.at2 (identical to Chopra's Appendix 6 table). rtol 0.5 %: the
+ * book's values are printed to 3 digits. */
+Test(rspec, chopra_el_centro_peak_deformations)
+{
+    REFDATA_OR_SKIP(path, "opensees/elCentro.at2");
+    vb_record r;
+    cr_assert_eq(vb_record_read(path, NULL, &r, NULL), VB_OK);
+    const struct {
+        double t, z, d_in;
+    } want[] = {{0.5, 0.02, 2.67}, {1.0, 0.02, 5.97}, {2.0, 0.02, 7.47}, {2.0, 0.0, 9.91},
+                {2.0, 0.05, 5.37}};
+    for (size_t i = 0; i < 5; i++) {
+        vb_rspec_opts o = vb_rspec_opts_default();
+        o.n_damping = 1;
+        o.damping = &want[i].z;
+        o.n_periods = 1;
+        o.period_s = &want[i].t;
+        vb_rspec rs;
+        cr_assert_eq(vb_rspec_solve(r.n, r.dt_s, r.accel_m_s2, &o, &rs, NULL), VB_OK);
+        double d_in = rs.sd_m[0] / VB_G_STANDARD * 386.4;
+        check_close(d_in, want[i].d_in, 5e-3, 0);
+        vb_rspec_free(&rs);
+    }
+    vb_record_free(&r);
+}
+
+/* A sine ground motion whose amplitude rises smoothly over 40 cycles has no
+ * free-vibration transient to speak of, so the peaks are the steady state:
+ * SD = A/ω² / sqrt((1-r²)² + (2ζr)²), SV = Ω SD,
+ * SA = A sqrt(1 + (2ζr)²) / sqrt((1-r²)² + (2ζr)²). rtol 2e-3 covers the
+ * remaining transient and peak sampling at 200 samples per cycle. */
+Test(rspec, harmonic_steady_state)
+{
+    double A = 2.385, f = 1.7, dt = 1.0 / (200 * f), zeta = 0.05;
+    size_t n = (size_t)(160 / (f * dt));
+    double *a = malloc(n * sizeof *a);
+    for (size_t i = 0; i < n; i++) {
+        double t = i * dt, ramp = t * f < 40 ? 0.5 - 0.5 * cos(PI * t * f / 40) : 1.0;
+        a[i] = A * ramp * sin(2 * PI * f * t);
+    }
+    double periods[] = {0.25, 0.45, 1.0, 2.3};
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.damping = &zeta;
+    o.period_s = periods;
+    o.n_periods = 4;
+    vb_rspec rs;
+    cr_assert_eq(vb_rspec_solve(n, dt, a, &o, &rs, NULL), VB_OK);
+    for (size_t p = 0; p < 4; p++) {
+        double w = 2 * PI / periods[p], W = 2 * PI * f, r = W / w;
+        double den = sqrt(pow(1 - r * r, 2) + pow(2 * zeta * r, 2));
+        check_close(rs.sd_m[p], A / (w * w) / den, 2e-3, 0);
+        check_close(rs.sv_m_s[p], W * A / (w * w) / den, 2e-3, 0);
+        check_close(rs.sa_m_s2[p], A * sqrt(1 + pow(2 * zeta * r, 2)) / den, 2e-3, 0);
+        check_close(rs.psa_m_s2[p], w * w * rs.sd_m[p], 1e-15, 0);
+    }
+    vb_rspec_free(&rs);
+    free(a);
+}
+
+/* Newmark average acceleration with 100 substeps per record step on the
+ * linearly interpolated record; the peak is taken at the record's samples,
+ * as the spectrum takes it. Newmark's period error (ωh)²/12 ~ 1e-6 per cycle
+ * accumulates over ~75 cycles to ~5e-5 in the peak: rtol 2e-4. */
+static double newmark_sd(size_t n, double dt, const double *ag, double T, double z)
+{
+    int sub = 100;
+    double h = dt / sub, w = 2 * PI / T, u = 0, v = 0, acc = -ag[0], peak = 0;
+    double keff = w * w + 2 * z * w * 2 / h + 4 / (h * h);
+    for (size_t i = 0; i + 1 < n; i++)
+        for (int s = 1; s <= sub; s++) {
+            double p = -(ag[i] + (ag[i + 1] - ag[i]) * s / sub);
+            double rhs = p + (4 / (h * h) * u + 4 / h * v + acc) + 2 * z * w * (2 / h * u + v);
+            double un = rhs / keff, vn = 2 / h * (un - u) - v;
+            acc = 4 / (h * h) * (un - u) - 4 / h * v - acc;
+            u = un, v = vn;
+            if (s == sub) peak = fmax(peak, fabs(u)); /* at the record's samples */
+        }
+    return peak;
+}
+
+Test(rspec, agrees_with_fine_newmark)
+{
+    unsigned long long seed = 2385;
+    size_t n = 1500;
+    double dt = 0.01, *a = malloc(n * sizeof *a);
+    for (size_t i = 0; i < n; i++) a[i] = (test_rand(&seed) - 0.5) * 3.0 * sin(PI * i / n);
+    double periods[] = {0.2, 0.7, 1.9}, z[] = {0.0, 0.05};
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.damping = z;
+    o.n_damping = 2;
+    o.period_s = periods;
+    o.n_periods = 3;
+    vb_rspec rs;
+    cr_assert_eq(vb_rspec_solve(n, dt, a, &o, &rs, NULL), VB_OK);
+    for (size_t d = 0; d < 2; d++)
+        for (size_t p = 0; p < 3; p++)
+            check_close(rs.sd_m[d * 3 + p], newmark_sd(n, dt, a, periods[p], z[d]), 2e-4, 0);
+    vb_rspec_free(&rs);
+    free(a);
+}
+
+/* u'' + 2ζωu' + ω²u = t from rest: u = t/ω² - 2ζ/ω³ + e^{-ζωt}(A cos ωd t + B sin ωd t),
+ * A = 2ζ/ω³, B = (ζωA - 1/ω²)/ωd. The recurrence is exact for linear loads:
+ * agreement to rounding (rtol 1e-11 after 400 steps). */
+Test(rspec, recurrence_exact_for_ramp)
+{
+    double w = 7.3, z = 0.031, dt = 0.0137, wd = w * sqrt(1 - z * z);
+    vb_pl_coeffs c;
+    vb_sdof_pl_coeffs(w, z, dt, &c);
+    double u = 0, v = 0;
+    for (int i = 0; i < 400; i++) {
+        double f0 = i * dt, f1 = (i + 1) * dt;
+        double un = c.a11 * u + c.a12 * v + c.b11 * f0 + c.b12 * f1;
+        v = c.a21 * u + c.a22 * v + c.b21 * f0 + c.b22 * f1;
+        u = un;
+    }
+    double t = 400 * dt, A = 2 * z / (w * w * w), B = (z * w * A - 1 / (w * w)) / wd;
+    double e = exp(-z * w * t);
+    double ue = t / (w * w) - 2 * z / (w * w * w) + e * (A * cos(wd * t) + B * sin(wd * t));
+    double ve = 1 / (w * w) + e * (-z * w * (A * cos(wd * t) + B * sin(wd * t)) +
+                                   wd * (-A * sin(wd * t) + B * cos(wd * t)));
+    check_close(u, ue, 1e-11, 0);
+    check_close(v, ve, 1e-11, 0);
+}
+
+/* ζ = 0: the absolute acceleration is -ω²u, so SA = PSA exactly. */
+Test(rspec, undamped_sa_equals_psa)
+{
+    REFDATA_OR_SKIP(path, "opensees/elCentro.at2");
+    vb_record r;
+    cr_assert_eq(vb_record_read(path, NULL, &r, NULL), VB_OK);
+    double z = 0;
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.damping = &z;
+    vb_rspec rs;
+    cr_assert_eq(vb_rspec_solve(r.n, r.dt_s, r.accel_m_s2, &o, &rs, NULL), VB_OK);
+    cr_assert_eq(rs.n_periods, 200);
+    check_close(rs.period_s[0], 0.01, 1e-15, 0);
+    check_close(rs.period_s[199], 10.0, 1e-15, 0);
+    for (size_t p = 0; p < rs.n_periods; p++) check_close(rs.sa_m_s2[p], rs.psa_m_s2[p], 1e-12, 0);
+    vb_rspec_free(&rs);
+    vb_record_free(&r);
+}
+
+/* A band-limited record (sines below 10 Hz under a Hann envelope) sampled at
+ * dt = 0.02 s: with interpolation its short-period spectrum matches the
+ * same motion sampled at 0.001 s (rtol 3e-3: peak sampling at T/100 and the
+ * interpolation's end effects), and without it misses by more than 2 %. */
+static double motion(double t, double dur)
+{
+    double env = 0.5 - 0.5 * cos(2 * PI * t / dur);
+    return env * (1.1 * sin(2 * PI * 9.3 * t) + 0.7 * sin(2 * PI * 4.1 * t + 0.3) +
+                  0.4 * sin(2 * PI * 1.3 * t + 1.1));
+}
+
+static void spectrum_of(double dt, double dur, double ratio, const double *periods, size_t np,
+                        vb_rspec *rs)
+{
+    size_t n = (size_t)(dur / dt) + 1;
+    double *a = malloc(n * sizeof *a), z = 0.05;
+    for (size_t i = 0; i < n; i++) a[i] = motion(i * dt, dur);
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.damping = &z;
+    o.period_s = periods;
+    o.n_periods = np;
+    o.max_dt_ratio = ratio;
+    cr_assert_eq(vb_rspec_solve(n, dt, a, &o, rs, NULL), VB_OK);
+    free(a);
+}
+
+Test(rspec, resampling_recovers_short_periods)
+{
+    double periods[] = {0.03, 0.05, 0.08, 0.107};
+    vb_rspec fine, coarse, raw;
+    spectrum_of(0.001, 12.0, 0.01, periods, 4, &fine);
+    spectrum_of(0.02, 12.0, 0.01, periods, 4, &coarse);
+    spectrum_of(0.02, 12.0, 1e6, periods, 4, &raw);
+    double worst_raw = 0;
+    for (size_t p = 0; p < 4; p++) {
+        cr_assert(coarse.resample[p] > 1);
+        check_close(coarse.sa_m_s2[p], fine.sa_m_s2[p], 3e-3, 0);
+        check_close(coarse.sd_m[p], fine.sd_m[p], 3e-3, 0);
+        worst_raw = fmax(worst_raw, fabs(raw.sa_m_s2[p] / fine.sa_m_s2[p] - 1));
+    }
+    cr_assert(worst_raw > 0.02, "unresampled error only %g", worst_raw);
+    vb_rspec_free(&fine);
+    vb_rspec_free(&coarse);
+    vb_rspec_free(&raw);
+}
+
+Test(rspec, upsampling_keeps_samples)
+{
+    unsigned long long seed = 77;
+    size_t n = 301, f = 4;
+    double x[301], *y = malloc((f * (n - 1) + 1) * sizeof *y);
+    for (size_t i = 0; i < n; i++) x[i] = test_rand(&seed) - 0.5;
+    cr_assert_eq(vb_resample_up(n, x, f, y), VB_OK);
+    for (size_t i = 0; i < n; i++) check_close(y[i * f], x[i], 0, 1e-13);
+    free(y);
+}
+
+Test(rspec, bad_arguments)
+{
+    double a[3] = {0, 1, 0}, z = 1.0, T = -1;
+    vb_rspec rs;
+    vb_error err;
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.damping = &z;
+    cr_assert_eq(vb_rspec_solve(3, 0.01, a, &o, &rs, &err), VB_EINVAL);
+    o = vb_rspec_opts_default();
+    o.period_s = &T;
+    o.n_periods = 1;
+    cr_assert_eq(vb_rspec_solve(3, 0.01, a, &o, &rs, &err), VB_EINVAL);
+    cr_assert_eq(vb_rspec_solve(1, 0.01, a, NULL, &rs, &err), VB_EINVAL);
+}
