@@ -7,5 +7,9 @@
 #include "cli.h"
 
 extern const cli_command cmd_modes;
+extern const cli_command cmd_rspec;
+extern const cli_command cmd_gm;
+extern const cli_command cmd_srs;
+extern const cli_command cmd_rsa;
 
 #endif

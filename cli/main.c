@@ -14,6 +14,10 @@
 
 const cli_command *const cli_commands[] = {
     &cmd_modes,
+    &cmd_rspec,
+    &cmd_gm,
+    &cmd_srs,
+    &cmd_rsa,
 };
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
 

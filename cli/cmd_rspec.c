@@ -1,0 +1,119 @@
+/*
+ * cmd_rspec.c: `vibra rspec RECORD`: elastic response spectra of a record.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "commands.h"
+#include "record_args.h"
+#include "vibra/rspec.h"
+#include "vibra/spectra_io.h"
+
+static struct {
+    cli_record_args rec;
+    const char *damping, *periods, *periods_file, *format;
+    double max_dt_ratio;
+} opt;
+
+static const cli_option options[] = {
+    CLI_RECORD_OPTIONS(opt.rec),
+    {"damping", CLI_STRING, &opt.damping, "Z1,Z2,...", NULL, "damping ratios (default 0.05)"},
+    {"periods", CLI_STRING, &opt.periods, "FIRST:LAST:N", NULL,
+     "N log-spaced periods, s (default 0.01:10:200)"},
+    {"periods-file", CLI_STRING, &opt.periods_file, "FILE", NULL, "periods (s) from a file, one a line"},
+    {"max-dt-ratio", CLI_DOUBLE, &opt.max_dt_ratio, "R", NULL,
+     "interpolate the record when dt > R*T (default 0.1)"},
+    {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
+};
+
+static int periods(double **t, size_t *n)
+{
+    if (opt.periods && opt.periods_file)
+        return cli_fail(2, "rspec: give --periods or --periods-file, not both");
+    vb_error err;
+    vb_error_clear(&err);
+    if (opt.periods_file) {
+        if (vb_numbers_read(opt.periods_file, t, n, &err)) return cli_report(&err);
+        return 0;
+    }
+    double v[3] = {0.01, 10, 200};
+    size_t k = 3;
+    if (opt.periods && cli_parse_range("rspec", "periods", opt.periods, v, &k)) return 2;
+    if (k != 3 || v[2] < 2 || v[2] != floor(v[2]) || v[2] > 1e6)
+        return cli_fail(2, "rspec: --periods needs FIRST:LAST:N with a whole N >= 2");
+    *n = (size_t)v[2];
+    if (!(*t = malloc(*n * sizeof **t))) return cli_fail(1, "rspec: out of memory");
+    if (vb_rspec_periods_log(v[0], v[1], *n, *t, &err)) {
+        free(*t);
+        *t = NULL;
+        return cli_fail(2, "rspec: --periods: %s", err.message);
+    }
+    return 0;
+}
+
+static int spectrum(const char *path, const vb_record *r, const double *t, size_t nt,
+                    const double *z, size_t nz)
+{
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.period_s = t;
+    o.n_periods = nt;
+    o.damping = z;
+    o.n_damping = nz;
+    o.max_dt_ratio = opt.max_dt_ratio;
+    vb_rspec rs;
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_rspec_solve(r->n, r->dt_s, r->accel_m_s2, &o, &rs, &err))
+        return cli_fail(vb_status_exit_code(err.status), "rspec: %s", err.message);
+    vb_record_info in = {path, r};
+    int s = strcmp(opt.format, "json") == 0 ? vb_rspec_write_json(stdout, &in, &rs)
+                                            : vb_rspec_write_csv(stdout, &in, &rs);
+    vb_rspec_free(&rs);
+    return s ? cli_fail(3, "rspec: writing the output failed") : 0;
+}
+
+static int run(int argc, char **argv)
+{
+    memset(&opt, 0, sizeof opt);
+    cli_record_args_reset(&opt.rec);
+    opt.format = "csv";
+    opt.max_dt_ratio = 0.1;
+    const char *pos[1];
+    size_t npos = 0;
+    int s = cli_parse(&cmd_rspec, argc, argv, pos, 1, &npos);
+    if (s >= 0) return s;
+    if (npos != 1) return cli_fail(2, "rspec: give one RECORD file (see 'vibra rspec --help')");
+    double *t = NULL, *z = NULL, z_default = 0.05;
+    size_t nt = 0, nz = 1;
+    if ((s = periods(&t, &nt))) return s;
+    if (opt.damping && (s = cli_parse_list("rspec", "damping", opt.damping, &z, &nz))) {
+        free(t);
+        return s;
+    }
+    vb_record r;
+    if (!(s = cli_load_record("rspec", pos[0], &opt.rec, &r))) {
+        s = spectrum(pos[0], &r, t, nt, z ? z : &z_default, nz);
+        vb_record_free(&r);
+    }
+    free(t);
+    free(z);
+    return s;
+}
+
+const cli_command cmd_rspec = {
+    .name = "rspec",
+    .run = run,
+    .summary = "elastic response spectra (SD, SV, SA, PSV, PSA) of a ground-motion record",
+    .usage = "RECORD [--units g|m/s2|gal] [--damping 0.02,0.05] [--periods 0.01:10:200 | "
+             "--periods-file F] [--format csv|json]",
+    .details = "Records: PEER AT2 (both header layouts), ESM/ITACA ASCII, USGS SMC, SCEC BBP,\n"
+               "and one- or multi-column text or CSV (time first). Values are converted to\n"
+               "m/s2. Each oscillator is integrated by the exact piecewise-linear recurrence\n"
+               "(Nigam-Jennings); the record is interpolated band-limitedly where dt > T/10.\n"
+               "SA is the absolute acceleration; PSV = w SD, PSA = w^2 SD. CSV columns:\n"
+               "damping,period_s,freq_hz,sd_m,sv_m_s,sa_m_s2,psv_m_s,psa_m_s2,t_sd_s,t_sv_s,t_sa_s\n"
+               "after one '#' line naming the record and its units.",
+    .options = options,
+    .n_options = sizeof options / sizeof options[0],
+};

@@ -1,0 +1,172 @@
+/*
+ * spectrum_read.c: design-spectrum CSV and plain number lists
+ * (vibra/spectra_io.h), on the record readers' line and number helpers.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "record_impl.h"
+#include "vibra/spectra_io.h"
+#include "yaml_impl.h"
+
+/* Index of column `name` in the comma-separated header, -1 if absent. */
+static long column_of(const char *s, size_t n, const char *name)
+{
+    size_t m = strlen(name);
+    const char *end = s + n;
+    for (long c = 0; s <= end; c++) {
+        const char *e = memchr(s, ',', (size_t)(end - s));
+        if (!e) e = end;
+        const char *a = s, *b = e;
+        while (a < b && (*a == ' ' || *a == '"')) a++;
+        while (b > a && (b[-1] == ' ' || b[-1] == '"')) b--;
+        if ((size_t)(b - a) == m && memcmp(a, name, m) == 0) return c;
+        if (e == end) break;
+        s = e + 1;
+    }
+    return -1;
+}
+
+typedef struct sp_rows {
+    rec_buf t, a, z;
+} sp_rows;
+
+static int read_rows(rec_lines *L, sp_rows *r, long ct, long ca, long cz)
+{
+    const char *s;
+    size_t n;
+    double v[64];
+    while (rec_next_line(L, &s, &n)) {
+        if (rec_blank(s, n) || s[0] == '#') continue;
+        size_t k = 0, bad = 0;
+        if (rec_scan(s, n, v, 64, &k, &bad))
+            return rec_fail(L, L->line, VB_EPARSE, "column %zu: not a number", bad + 1);
+        long need = ct > ca ? ct : ca;
+        if (cz > need) need = cz;
+        if ((long)k <= need || k > 64)
+            return rec_fail(L, L->line, VB_EPARSE, "%zu values, expected at least %ld", k,
+                            need + 1);
+        if (rec_push(&r->t, v[ct]) || rec_push(&r->a, v[ca]) ||
+            rec_push(&r->z, cz >= 0 ? v[cz] : -1))
+            return rec_fail(L, L->line, VB_ENOMEM, "out of memory");
+    }
+    return VB_OK;
+}
+
+static int cmp_pair(const void *x, const void *y)
+{
+    const double *a = x, *b = y;
+    return (a[0] > b[0]) - (a[0] < b[0]);
+}
+
+/* Keep the rows of damping zeta, sorted by period. */
+static int select_rows(rec_lines *L, sp_rows *r, double zeta, double **t, double **a, size_t *n)
+{
+    double z0 = r->z.n ? r->z.v[0] : -1;
+    double *pairs = malloc(2 * (r->t.n + 1) * sizeof *pairs);
+    if (!pairs) return rec_fail(L, 0, VB_ENOMEM, "out of memory");
+    size_t m = 0;
+    for (size_t i = 0; i < r->t.n; i++) {
+        if (zeta < 0 && fabs(r->z.v[i] - z0) > 1e-9) {
+            free(pairs);
+            return rec_fail(L, 0, VB_EINVAL, "the spectrum has several dampings: choose one");
+        }
+        if (zeta >= 0 && z0 >= 0 && fabs(r->z.v[i] - zeta) > 1e-9) continue;
+        pairs[2 * m] = r->t.v[i];
+        pairs[2 * m + 1] = r->a.v[i];
+        m++;
+    }
+    if (m < 2) {
+        free(pairs);
+        return rec_fail(L, 0, VB_EINVAL, "fewer than 2 spectrum rows for damping %g", zeta);
+    }
+    qsort(pairs, m, 2 * sizeof *pairs, cmp_pair);
+    *t = malloc(m * sizeof **t);
+    *a = malloc(m * sizeof **a);
+    if (!*t || !*a) {
+        free(pairs);
+        return rec_fail(L, 0, VB_ENOMEM, "out of memory");
+    }
+    for (size_t i = 0; i < m; i++) (*t)[i] = pairs[2 * i], (*a)[i] = pairs[2 * i + 1];
+    *n = m;
+    free(pairs);
+    return VB_OK;
+}
+
+static int header_row(rec_lines *L, long *ct, long *ca, long *cz)
+{
+    const char *s;
+    size_t n;
+    while (rec_next_line(L, &s, &n)) {
+        if (rec_blank(s, n) || s[0] == '#') continue;
+        *ct = column_of(s, n, "period_s");
+        *ca = column_of(s, n, "psa_m_s2");
+        *cz = column_of(s, n, "damping");
+        if (*ct < 0 || *ca < 0)
+            return rec_fail(L, L->line, VB_EPARSE,
+                            "header row must name the columns period_s and psa_m_s2");
+        return VB_OK;
+    }
+    return rec_fail(L, L->line, VB_EPARSE, "no header row");
+}
+
+int vb_design_spectrum_read(const char *path, double zeta, double **t, double **a, size_t *n,
+                            vb_error *err)
+{
+    *t = *a = NULL;
+    *n = 0;
+    char *text = NULL;
+    size_t len = 0;
+    int s = vb_yaml_slurp(path, &text, &len, err);
+    if (s) return s;
+    rec_lines L;
+    rec_lines_init(&L, text, len, path, err);
+    sp_rows r = {{0}, {0}, {0}};
+    long ct = -1, ca = -1, cz = -1;
+    s = header_row(&L, &ct, &ca, &cz);
+    if (!s) s = read_rows(&L, &r, ct, ca, cz);
+    if (!s) s = select_rows(&L, &r, zeta, t, a, n);
+    if (s) {
+        free(*t);
+        free(*a);
+        *t = *a = NULL;
+    }
+    free(r.t.v);
+    free(r.a.v);
+    free(r.z.v);
+    free(text);
+    return s;
+}
+
+int vb_numbers_read(const char *path, double **values, size_t *n, vb_error *err)
+{
+    *values = NULL;
+    *n = 0;
+    char *text = NULL;
+    size_t len = 0;
+    int s = vb_yaml_slurp(path, &text, &len, err);
+    if (s) return s;
+    rec_lines L;
+    rec_lines_init(&L, text, len, path, err);
+    rec_buf b = {0};
+    const char *line;
+    size_t ln;
+    double v[64];
+    while (!s && rec_next_line(&L, &line, &ln)) {
+        if (rec_blank(line, ln) || line[0] == '#') continue;
+        size_t k = 0, bad = 0;
+        if (rec_scan(line, ln, v, 64, &k, &bad) || k > 64)
+            s = rec_fail(&L, L.line, VB_EPARSE, "column %zu: not a number", bad + 1);
+        for (size_t i = 0; !s && i < k; i++)
+            if (rec_push(&b, v[i])) s = rec_fail(&L, L.line, VB_ENOMEM, "out of memory");
+    }
+    free(text);
+    if (s) {
+        free(b.v);
+        return s;
+    }
+    *values = b.v;
+    *n = b.n;
+    return VB_OK;
+}
