@@ -49,6 +49,9 @@ if(VIBRA_WITH_PLOT)
   file(GLOB VIBRA_PLOT_SOURCES CONFIGURE_DEPENDS src/plot/*.c)
 endif()
 set(VIBRA_SOURCES ${VIBRA_CORE_SOURCES} ${VIBRA_PLOT_SOURCES})
+# The response-spectrum kernel's running maxima vectorise only when comparisons
+# may be if-converted (no FP exceptions are relied on anywhere in vibra).
+set_source_files_properties(src/rspec.c PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 set(VIBRA_PUBLIC_DEPS PkgConfig::LAPACKE PkgConfig::BLAS PkgConfig::FYAML PkgConfig::GSL
     PkgConfig::FFTW m)
