@@ -194,17 +194,27 @@ static unsigned slot_of(unsigned f)
     return s;
 }
 
-/* Interpolated records, one per factor in use (slot s holds factor 2^s). */
+/* Interpolated records, one per factor in use (slot s holds factor 2^s).
+ * One FFT interpolation at the largest factor F; a smaller factor f takes
+ * every (F/f)-th sample of it, which is the same band-limited signal. */
 static int make_records(size_t n, const double *ag, const vb_rspec *rs, double **rec,
                         vb_error *err)
 {
+    unsigned top = 0;
+    for (size_t p = 0; p < rs->n_periods; p++)
+        if (slot_of(rs->resample[p]) > top) top = slot_of(rs->resample[p]);
+    if (top == 0) return VB_OK;
+    size_t F = (size_t)1 << top;
+    if (!(rec[top] = malloc(sizeof(double) * (F * (n - 1) + 1))) ||
+        vb_resample_up(n, ag, F, rec[top]))
+        return vb_error_set(err, VB_ENOMEM, "out of memory interpolating the record");
     for (size_t p = 0; p < rs->n_periods; p++) {
         unsigned s = slot_of(rs->resample[p]);
         if (s == 0 || rec[s]) continue;
-        size_t f = rs->resample[p];
-        if (!(rec[s] = malloc(sizeof(double) * (f * (n - 1) + 1))) ||
-            vb_resample_up(n, ag, f, rec[s]))
+        size_t f = (size_t)1 << s, step = F / f, m = f * (n - 1) + 1;
+        if (!(rec[s] = malloc(sizeof(double) * m)))
             return vb_error_set(err, VB_ENOMEM, "out of memory interpolating the record");
+        for (size_t i = 0; i < m; i++) rec[s][i] = rec[top][i * step];
     }
     return VB_OK;
 }

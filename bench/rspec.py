@@ -1,0 +1,130 @@
+#!/usr/bin/python3
+"""Response-spectrum benchmark: vibra against SciPy and NumPy peers, same run.
+
+Usage: /usr/bin/python3 bench/rspec.py BUILD_DIR
+
+Runs BUILD_DIR/bench_rspec (vibra and a plain C loop), which writes the
+40 000-sample record (dt = 0.005 s) and vibra's SD for 300 periods (0.01-10 s,
+log-spaced) x 5 dampings; then times on the same record and oscillators
+  (a) scipy.signal.lfilter with the exact (ramp-invariant) recurrence
+      coefficients, one call per oscillator, SD only;
+  (b) a NumPy frequency-domain solution (rfft, transfer function, irfft with
+      4x zero padding), vectorised over periods, SD only;
+  (c) Octave, when installed (it is not a Debian dependency of vibra).
+Prints ns per oscillator-step, the ratios, and the peers' largest SD
+difference from vibra (a check that all compute the same thing).
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+from scipy.signal import lfilter
+
+NP, ND, DT = 300, 5, 0.005
+ZETAS = [0.005, 0.02, 0.05, 0.10, 0.20]
+
+
+def coeffs(w, z, dt):
+    """Exact piecewise-linear step (Chopra Table 5.2.1 per unit mass)."""
+    s1 = np.sqrt(1 - z * z)
+    wd = w * s1
+    e, sn, cs, k = np.exp(-z * w * dt), np.sin(wd * dt), np.cos(wd * dt), w * w
+    a11 = e * (z / s1 * sn + cs)
+    a12 = e * sn / wd
+    a21 = -e * w / s1 * sn
+    a22 = e * (cs - z / s1 * sn)
+    b11 = (2 * z / (w * dt) + e * (((1 - 2 * z * z) / (wd * dt) - z / s1) * sn
+                                   - (1 + 2 * z / (w * dt)) * cs)) / k
+    b12 = (1 - 2 * z / (w * dt) + e * ((2 * z * z - 1) / (wd * dt) * sn + 2 * z / (w * dt) * cs)) / k
+    b21 = (-1 / dt + e * ((w / s1 + z / (dt * s1)) * sn + cs / dt)) / k
+    b22 = (1 - e * (z / s1 * sn + cs)) / (k * dt)
+    b = [-b12, -(b11 - a22 * b12 + a12 * b22), -(a12 * b21 - a22 * b11)]
+    a = [1.0, -(a11 + a22), a11 * a22 - a12 * a21]
+    return b, a
+
+
+def sd_lfilter(ag, periods):
+    out = np.empty((ND, NP))
+    for d, z in enumerate(ZETAS):
+        for p, t in enumerate(periods):
+            b, a = coeffs(2 * np.pi / t, z, DT)
+            out[d, p] = np.max(np.abs(lfilter(b, a, ag)))
+    return out
+
+
+def sd_fft(ag, periods, chunk=25):
+    n = len(ag)
+    nfft = 1 << int(np.ceil(np.log2(4 * n)))
+    A = np.fft.rfft(ag, nfft)
+    w = 2 * np.pi * np.fft.rfftfreq(nfft, DT)
+    out = np.empty((ND, NP))
+    for d, z in enumerate(ZETAS):
+        for p0 in range(0, NP, chunk):
+            wn = (2 * np.pi / periods[p0:p0 + chunk])[:, None]
+            U = -A[None, :] / (wn * wn - w * w + 2j * z * wn * w)
+            u = np.fft.irfft(U, nfft, axis=1)[:, :n]
+            out[d, p0:p0 + chunk] = np.max(np.abs(u), axis=1)
+    return out
+
+
+def best_of(f, reps):
+    best = 1e30
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        r = f()
+        best = min(best, time.perf_counter() - t0)
+    return best, r
+
+
+def main():
+    build = sys.argv[1] if len(sys.argv) > 1 else "build"
+    tmp = tempfile.mkdtemp(prefix="vibra-bench-")
+    try:
+        env = dict(os.environ, OMP_NUM_THREADS="2")
+        txt = subprocess.run([os.path.join(build, "bench_rspec"), tmp], check=True,
+                             capture_output=True, text=True, env=env).stdout
+        ag = np.loadtxt(os.path.join(tmp, "record.txt"))
+        sd_vibra = np.loadtxt(os.path.join(tmp, "sd.txt")).reshape(ND, NP)
+    finally:
+        shutil.rmtree(tmp)
+    ns = {m.group(1): float(m.group(2))
+          for m in re.finditer(r"^(\S+) ([0-9.]+) ns/osc-step", txt, re.M)}
+    periods = np.exp(np.linspace(np.log(0.01), np.log(10), NP))
+    periods[-1] = 10.0
+    steps = NP * ND * (len(ag) - 1)
+    t_lf, sd_lf = best_of(lambda: sd_lfilter(ag, periods), 2)
+    t_ff, sd_ff = best_of(lambda: sd_fft(ag, periods), 1)
+    ns["scipy-lfilter"] = 1e9 * t_lf / steps
+    ns["numpy-fft"] = 1e9 * t_ff / steps
+    err_lf = np.max(np.abs(sd_lf / sd_vibra - 1))
+    # The FFT method is band-limited, the recurrence piecewise-linear: they
+    # agree only where the oscillator is well resolved (T >= 10 dt).
+    ok = periods >= 10 * DT
+    err_ff = np.max(np.abs(sd_ff[:, ok] / sd_vibra[:, ok] - 1))
+    octave = shutil.which("octave")
+    print("response spectra: 40000 samples, dt 0.005 s, 300 periods 0.01-10 s, 5 dampings")
+    print("%-14s %12s  %s" % ("method", "ns/osc-step", "note"))
+    notes = {"vibra": "1 thread, no interpolation (same work as the peers), SD+SV+SA+times",
+             "vibra-interp": "1 thread, band-limited interpolation where dt > T/10",
+             "vibra-2t": "2 threads, no interpolation",
+             "c-loop": "plain scalar C loop, one oscillator at a time (the limit)",
+             "scipy-lfilter": "SD only; max |SD/vibra - 1| = %.2e" % err_lf,
+             "numpy-fft": "SD only, 4x zero padding; max |SD/vibra - 1| (T >= 10 dt) = %.2e" % err_ff}
+    for k in ["vibra", "vibra-interp", "vibra-2t", "c-loop", "scipy-lfilter", "numpy-fft"]:
+        print("%-14s %12.4f  %s" % (k, ns[k], notes[k]))
+    print("octave         not installed (add octave to BENCH_PKGS)" if not octave else
+          "octave         installed but no script yet")
+    best_py = min(ns["scipy-lfilter"], ns["numpy-fft"])
+    print("ratio best SciPy/NumPy method / vibra (1 thread): %.1fx (aim: >= 50x)"
+          % (best_py / ns["vibra"]))
+    print("ratio vibra (1 thread) / plain C loop: %.2f (below 1: faster than the scalar limit)"
+          % (ns["vibra"] / ns["c-loop"]))
+
+
+if __name__ == "__main__":
+    main()
