@@ -9,5 +9,11 @@
 #include "vibra/model.h"
 #include "vibra/model_io.h"
 #include "vibra/modal.h"
+#include "vibra/record.h"
+#include "vibra/rspec.h"
+#include "vibra/gm.h"
+#include "vibra/srs.h"
+#include "vibra/rsa.h"
+#include "vibra/spectra_io.h"
 
 #endif
