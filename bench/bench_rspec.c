@@ -44,7 +44,8 @@ static void make_record(double *a)
     }
     for (int i = 0; i < NS; i++) {
         double m = 0;
-        for (int k = 0; k < 8; k++) m += raw[i + k];
+        for (int k = 0; k < 8; k++)
+            m += raw[i + k];
         a[i] = 3.0 * m * sin(3.14159265358979 * i / NS);
     }
 }
@@ -93,9 +94,12 @@ static double run(const double *a, const double *T, const double *z, double rati
         double t = now() - t0;
         if (t < best) best = t;
         *steps = 0;
-        for (int p = 0; p < NP; p++) *steps += ND * (double)rs.resample[p] * (NS - 1);
-        if (keep && r == 0) *keep = rs;
-        else vb_rspec_free(&rs);
+        for (int p = 0; p < NP; p++)
+            *steps += ND * (double)rs.resample[p] * (NS - 1);
+        if (keep && r == 0)
+            *keep = rs;
+        else
+            vb_rspec_free(&rs);
     }
     return best;
 }
@@ -121,11 +125,13 @@ int main(int argc, char **argv)
         char path[4096];
         snprintf(path, sizeof path, "%s/record.txt", argv[1]);
         FILE *f = fopen(path, "w");
-        for (int i = 0; f && i < NS; i++) fprintf(f, "%.17g\n", a[i]);
+        for (int i = 0; f && i < NS; i++)
+            fprintf(f, "%.17g\n", a[i]);
         if (f) fclose(f);
         snprintf(path, sizeof path, "%s/sd.txt", argv[1]);
         f = fopen(path, "w");
-        for (int i = 0; f && i < NP * ND; i++) fprintf(f, "%.17g\n", keep.sd_m[i]);
+        for (int i = 0; f && i < NP * ND; i++)
+            fprintf(f, "%.17g\n", keep.sd_m[i]);
         if (f) fclose(f);
     }
     vb_rspec_free(&keep);

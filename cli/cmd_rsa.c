@@ -69,7 +69,8 @@ static int run(int argc, char **argv)
     if (s >= 0) return s;
     if (npos != 1) return cli_fail(2, "rsa: give one MODEL file (see 'vibra rsa --help')");
     if (!opt.spectrum) return cli_fail(2, "rsa: --spectrum FILE is required");
-    if (!(opt.damping >= 0 && opt.damping < 1)) return cli_fail(2, "rsa: --damping must be in [0, 1)");
+    if (!(opt.damping >= 0 && opt.damping < 1))
+        return cli_fail(2, "rsa: --damping must be in [0, 1)");
     if (opt.modes < 0 || opt.modes != floor(opt.modes) || opt.modes > 1e6)
         return cli_fail(2, "rsa: --modes must be a whole number");
     vb_error err;

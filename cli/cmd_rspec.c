@@ -21,7 +21,8 @@ static const cli_option options[] = {
     {"damping", CLI_STRING, &opt.damping, "Z1,Z2,...", NULL, "damping ratios (default 0.05)"},
     {"periods", CLI_STRING, &opt.periods, "FIRST:LAST:N", NULL,
      "N log-spaced periods, s (default 0.01:10:200)"},
-    {"periods-file", CLI_STRING, &opt.periods_file, "FILE", NULL, "periods (s) from a file, one a line"},
+    {"periods-file", CLI_STRING, &opt.periods_file, "FILE", NULL,
+     "periods (s) from a file, one a line"},
     {"max-dt-ratio", CLI_DOUBLE, &opt.max_dt_ratio, "R", NULL,
      "interpolate the record when dt > R*T (default 0.1)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
@@ -107,13 +108,14 @@ const cli_command cmd_rspec = {
     .summary = "elastic response spectra (SD, SV, SA, PSV, PSA) of a ground-motion record",
     .usage = "RECORD [--units g|m/s2|gal] [--damping 0.02,0.05] [--periods 0.01:10:200 | "
              "--periods-file F] [--format csv|json]",
-    .details = "Records: PEER AT2 (both header layouts), ESM/ITACA ASCII, USGS SMC, SCEC BBP,\n"
-               "and one- or multi-column text or CSV (time first). Values are converted to\n"
-               "m/s2. Each oscillator is integrated by the exact piecewise-linear recurrence\n"
-               "(Nigam-Jennings); the record is interpolated band-limitedly where dt > T/10.\n"
-               "SA is the absolute acceleration; PSV = w SD, PSA = w^2 SD. CSV columns:\n"
-               "damping,period_s,freq_hz,sd_m,sv_m_s,sa_m_s2,psv_m_s,psa_m_s2,t_sd_s,t_sv_s,t_sa_s\n"
-               "after one '#' line naming the record and its units.",
+    .details =
+        "Records: PEER AT2 (both header layouts), ESM/ITACA ASCII, USGS SMC, SCEC BBP,\n"
+        "and one- or multi-column text or CSV (time first). Values are converted to\n"
+        "m/s2. Each oscillator is integrated by the exact piecewise-linear recurrence\n"
+        "(Nigam-Jennings); the record is interpolated band-limitedly where dt > T/10.\n"
+        "SA is the absolute acceleration; PSV = w SD, PSA = w^2 SD. CSV columns:\n"
+        "damping,period_s,freq_hz,sd_m,sv_m_s,sa_m_s2,psv_m_s,psa_m_s2,t_sd_s,t_sv_s,t_sa_s\n"
+        "after one '#' line naming the record and its units.",
     .options = options,
     .n_options = sizeof options / sizeof options[0],
 };

@@ -56,7 +56,8 @@ static int number(const char *cmd, const char *opt, const char *s, size_t len, d
 int cli_parse_list(const char *cmd, const char *opt, const char *s, double **vals, size_t *n)
 {
     size_t cap = 1;
-    for (const char *p = s; *p; p++) cap += *p == ',';
+    for (const char *p = s; *p; p++)
+        cap += *p == ',';
     *vals = malloc(cap * sizeof **vals);
     *n = 0;
     if (!*vals) return cli_fail(1, "%s: out of memory", cmd);

@@ -18,11 +18,13 @@ typedef struct cli_record_args {
 } cli_record_args;
 
 #define CLI_RECORD_OPTIONS(a)                                                                      \
-    {"units", CLI_CHOICE, &(a).units, NULL, "g|m/s2|gal",                                          \
-     "units of the values in the file (default: as its header states)"},                          \
-        {"dt", CLI_DOUBLE, &(a).dt_s, "S", NULL, "time step of a one-column file, s"},                   \
-        {"column", CLI_DOUBLE, &(a).column, "N", NULL,                                                 \
-         "value column after the time column of a text file (default 1)"}
+    {"units", CLI_CHOICE,   &(a).units,                                                            \
+     NULL,    "g|m/s2|gal", "units of the values in the file (default: as its header states)"},    \
+        {"dt", CLI_DOUBLE, &(a).dt_s, "S", NULL, "time step of a one-column file, s"},             \
+    {                                                                                              \
+        "column", CLI_DOUBLE, &(a).column, "N", NULL,                                              \
+            "value column after the time column of a text file (default 1)"                        \
+    }
 
 void cli_record_args_reset(cli_record_args *a);
 

@@ -40,12 +40,14 @@ static int fit_baseline(size_t n, double dt, const double *v, int p, double *c, 
     }
     for (size_t i = 0; i < n; i++) {
         double x = dt * (double)i / T, xk = x;
-        for (int k = 0; k < p; k++, xk *= x) VB_AT(A, n, i, k) = xk;
+        for (int k = 0; k < p; k++, xk *= x)
+            VB_AT(A, n, i, k) = xk;
         b[i] = v[i];
     }
-    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)n, p, 1, A, (lapack_int)n,
-                                    b, (lapack_int)n);
-    for (int k = 0; k < p; k++) c[k] = b[k];
+    lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)n, p, 1, A, (lapack_int)n, b,
+                                    (lapack_int)n);
+    for (int k = 0; k < p; k++)
+        c[k] = b[k];
     free(A);
     free(b);
     return info ? vb_error_set(err, VB_ELAPACK, "baseline fit: dgels info %d", (int)info) : VB_OK;
@@ -120,8 +122,8 @@ static void energy_measures(size_t n, double dt, const double *a, double *h, vb_
     g->d5_95_s = g->t95_s - g->t5_s;
 }
 
-static int predominant_period(size_t n, double dt, const double *a, const vb_gm_opts *o,
-                              vb_gm *g, vb_error *err)
+static int predominant_period(size_t n, double dt, const double *a, const vb_gm_opts *o, vb_gm *g,
+                              vb_error *err)
 {
     double periods[200];
     int s = vb_rspec_periods_log(o->tp_min_s, o->tp_max_s, 200, periods, err);

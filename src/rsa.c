@@ -51,13 +51,15 @@ int vb_design_spectrum_eval(const vb_design_spectrum *sp, double T, double *psa,
     const double *t = sp->period_s;
     size_t n = sp->n;
     if (!(T >= t[0] && T <= t[n - 1]))
-        return vb_error_set(err, VB_ERANGE, "period %.6g s is outside the spectrum (%g to %g s)",
-                            T, t[0], t[n - 1]);
+        return vb_error_set(err, VB_ERANGE, "period %.6g s is outside the spectrum (%g to %g s)", T,
+                            t[0], t[n - 1]);
     size_t lo = 0, hi = n - 1;
     while (hi - lo > 1) {
         size_t mid = (lo + hi) / 2;
-        if (t[mid] <= T) lo = mid;
-        else hi = mid;
+        if (t[mid] <= T)
+            lo = mid;
+        else
+            hi = mid;
     }
     double w = (T - t[lo]) / (t[hi] - t[lo]);
     *psa = (1 - w) * sp->psa_m_s2[lo] + w * sp->psa_m_s2[hi];
@@ -69,8 +71,10 @@ static int check_spectrum(const vb_design_spectrum *sp, vb_error *err)
     if (!sp || sp->n < 2) return vb_error_set(err, VB_EINVAL, "spectrum: need at least 2 points");
     for (size_t i = 0; i < sp->n; i++) {
         if (!isfinite(sp->psa_m_s2[i]) || sp->psa_m_s2[i] < 0 || !(sp->period_s[i] >= 0))
-            return vb_error_set(err, VB_EINVAL, "spectrum: point %zu is not a period >= 0 and a "
-                                                "PSA >= 0", i + 1);
+            return vb_error_set(err, VB_EINVAL,
+                                "spectrum: point %zu is not a period >= 0 and a "
+                                "PSA >= 0",
+                                i + 1);
         if (i > 0 && !(sp->period_s[i] > sp->period_s[i - 1]))
             return vb_error_set(err, VB_EINVAL, "spectrum: periods must increase (point %zu)",
                                 i + 1);
@@ -83,8 +87,9 @@ static int alloc(vb_rsa *r, size_t nm, size_t nd, size_t ns)
     r->n_modes = nm;
     r->n_dofs = nd;
     r->n_springs = ns;
-    double **per_mode[] = {&r->period_s, &r->participation, &r->effective_mass_kg,
-                           &r->cumulative_mass_pct, &r->psa_m_s2, &r->sd_m, &r->modal_base_shear_n};
+    double **per_mode[] = {
+        &r->period_s, &r->participation, &r->effective_mass_kg, &r->cumulative_mass_pct,
+        &r->psa_m_s2, &r->sd_m,          &r->modal_base_shear_n};
     int bad = 0;
     for (size_t i = 0; i < sizeof per_mode / sizeof per_mode[0]; i++)
         bad |= !(*per_mode[i] = vb_util_zeros(nm));
@@ -103,7 +108,8 @@ static int alloc(vb_rsa *r, size_t nm, size_t nd, size_t ns)
 static size_t count_springs(const vb_model *model)
 {
     size_t ns = 0;
-    for (size_t e = 0; e < model->n_elements; e++) ns += model->elements[e].kind == VB_ELEMENT_SPRING;
+    for (size_t e = 0; e < model->n_elements; e++)
+        ns += model->elements[e].kind == VB_ELEMENT_SPRING;
     return ns;
 }
 
@@ -204,11 +210,13 @@ int vb_rsa_solve(const vb_model *model, const vb_system *sys, const vb_modes *mo
 void vb_rsa_free(vb_rsa *r)
 {
     if (!r) return;
-    double *arrays[] = {r->period_s,    r->participation, r->effective_mass_kg,
-                        r->cumulative_mass_pct, r->psa_m_s2, r->sd_m, r->modal_base_shear_n,
-                        r->modal_disp_m, r->modal_drift_m, r->modal_force_n,
-                        r->floor_displacement_m, r->drift_m, r->storey_shear_n};
-    for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++) free(arrays[i]);
+    double *arrays[] = {
+        r->period_s,      r->participation, r->effective_mass_kg,    r->cumulative_mass_pct,
+        r->psa_m_s2,      r->sd_m,          r->modal_base_shear_n,   r->modal_disp_m,
+        r->modal_drift_m, r->modal_force_n, r->floor_displacement_m, r->drift_m,
+        r->storey_shear_n};
+    for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
+        free(arrays[i]);
     free(r->spring);
     memset(r, 0, sizeof *r);
 }

@@ -22,7 +22,7 @@
 #include "sdof_impl.h"
 #include "util_impl.h"
 
-#define RS_BLOCK 32
+#define RS_BLOCK       32
 #define RS_MAX_FACTORS 24
 
 static const double default_damping[1] = {0.05};
@@ -43,7 +43,8 @@ int vb_rspec_periods_log(double t0, double t1, size_t n, double *out, vb_error *
     if (!(t0 > 0) || !(t1 > t0) || !isfinite(t1) || n < 2)
         return vb_error_set(err, VB_EINVAL, "periods: need 0 < first < last and n >= 2");
     double r = log(t1 / t0) / (double)(n - 1);
-    for (size_t i = 0; i < n; i++) out[i] = t0 * exp(r * (double)i);
+    for (size_t i = 0; i < n; i++)
+        out[i] = t0 * exp(r * (double)i);
     out[n - 1] = t1;
     return VB_OK;
 }
@@ -66,14 +67,14 @@ typedef struct rs_peaks {
  * with GCC the kernel is cloned for AVX-512 and AVX2 and picked at load time:
  * bench/bench_rspec measured 0.48 ns per oscillator-step against 5.4 for the
  * baseline SSE2 build. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12 &&         \
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12 &&           \
     defined(__linux__)
 #define RS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define RS_CLONES
 #endif
 RS_CLONES static void kernel(size_t n, const double *ag, size_t nb, const vb_pl_coeffs *c,
-                   const double *w2in, const double *c2in, rs_peaks *pk)
+                             const double *w2in, const double *c2in, rs_peaks *pk)
 {
     double a11[RS_BLOCK] = {0}, a12[RS_BLOCK] = {0}, a21[RS_BLOCK] = {0}, a22[RS_BLOCK] = {0};
     double b11[RS_BLOCK] = {0}, b12[RS_BLOCK] = {0}, b21[RS_BLOCK] = {0}, b22[RS_BLOCK] = {0};
@@ -163,8 +164,8 @@ static int alloc(vb_rspec *rs, const vb_rspec_opts *o, vb_error *err)
     rs->n_periods = np;
     rs->damping = vb_util_zeros(nd);
     rs->period_s = vb_util_zeros(np);
-    double **arrays[] = {&rs->sd_m,   &rs->sv_m_s, &rs->sa_m_s2, &rs->psv_m_s,
-                         &rs->psa_m_s2, &rs->t_sd_s, &rs->t_sv_s, &rs->t_sa_s};
+    double **arrays[] = {&rs->sd_m,     &rs->sv_m_s, &rs->sa_m_s2, &rs->psv_m_s,
+                         &rs->psa_m_s2, &rs->t_sd_s, &rs->t_sv_s,  &rs->t_sa_s};
     int bad = !rs->damping || !rs->period_s;
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
         bad |= !(*arrays[i] = vb_util_zeros(m));
@@ -174,8 +175,10 @@ static int alloc(vb_rspec *rs, const vb_rspec_opts *o, vb_error *err)
         return vb_error_set(err, VB_ENOMEM, "out of memory for the spectrum");
     }
     memcpy(rs->damping, o->damping, nd * sizeof(double));
-    if (o->period_s) memcpy(rs->period_s, o->period_s, np * sizeof(double));
-    else vb_rspec_periods_log(0.01, 10.0, np, rs->period_s, NULL);
+    if (o->period_s)
+        memcpy(rs->period_s, o->period_s, np * sizeof(double));
+    else
+        vb_rspec_periods_log(0.01, 10.0, np, rs->period_s, NULL);
     return VB_OK;
 }
 
@@ -183,22 +186,23 @@ static int alloc(vb_rspec *rs, const vb_rspec_opts *o, vb_error *err)
 static unsigned factor_for(double dt, double period, double ratio)
 {
     unsigned f = 1;
-    while (dt / f > ratio * period && f < (1u << (RS_MAX_FACTORS - 1))) f *= 2;
+    while (dt / f > ratio * period && f < (1u << (RS_MAX_FACTORS - 1)))
+        f *= 2;
     return f;
 }
 
 static unsigned slot_of(unsigned f)
 {
     unsigned s = 0;
-    while ((1u << s) < f) s++;
+    while ((1u << s) < f)
+        s++;
     return s;
 }
 
 /* Interpolated records, one per factor in use (slot s holds factor 2^s).
  * One FFT interpolation at the largest factor F; a smaller factor f takes
  * every (F/f)-th sample of it, which is the same band-limited signal. */
-static int make_records(size_t n, const double *ag, const vb_rspec *rs, double **rec,
-                        vb_error *err)
+static int make_records(size_t n, const double *ag, const vb_rspec *rs, double **rec, vb_error *err)
 {
     unsigned top = 0;
     for (size_t p = 0; p < rs->n_periods; p++)
@@ -214,7 +218,8 @@ static int make_records(size_t n, const double *ag, const vb_rspec *rs, double *
         size_t f = (size_t)1 << s, step = F / f, m = f * (n - 1) + 1;
         if (!(rec[s] = malloc(sizeof(double) * m)))
             return vb_error_set(err, VB_ENOMEM, "out of memory interpolating the record");
-        for (size_t i = 0; i < m; i++) rec[s][i] = rec[top][i * step];
+        for (size_t i = 0; i < m; i++)
+            rec[s][i] = rec[top][i * step];
     }
     return VB_OK;
 }
@@ -243,8 +248,8 @@ static rs_task *make_tasks(const vb_rspec *rs, size_t *ntasks)
     return t;
 }
 
-int vb_rspec_solve(size_t n, double dt, const double *ag, const vb_rspec_opts *opts,
-                   vb_rspec *rs, vb_error *err)
+int vb_rspec_solve(size_t n, double dt, const double *ag, const vb_rspec_opts *opts, vb_rspec *rs,
+                   vb_error *err)
 {
     vb_rspec_opts o = opts ? *opts : vb_rspec_opts_default();
     memset(rs, 0, sizeof *rs);
@@ -271,7 +276,8 @@ int vb_rspec_solve(size_t n, double dt, const double *ag, const vb_rspec_opts *o
             run_task(&tasks[i], f * (n - 1) + 1, x, dt / (double)f, rs);
         }
     }
-    for (unsigned k = 1; k < RS_MAX_FACTORS; k++) free(rec[k]);
+    for (unsigned k = 1; k < RS_MAX_FACTORS; k++)
+        free(rec[k]);
     free(tasks);
     if (s) vb_rspec_free(rs);
     return s;

@@ -22,8 +22,8 @@ void vb_sdof_pl_coeffs(double w, double z, double dt, vb_pl_coeffs *c)
     c->b11 = (2 * z / (w * dt) +
               e * (((1 - 2 * z * z) / (wd * dt) - z / s1) * sn - (1 + 2 * z / (w * dt)) * cs)) /
              k;
-    c->b12 = (1 - 2 * z / (w * dt) + e * ((2 * z * z - 1) / (wd * dt) * sn + 2 * z / (w * dt) * cs)) /
-             k;
+    c->b12 =
+        (1 - 2 * z / (w * dt) + e * ((2 * z * z - 1) / (wd * dt) * sn + 2 * z / (w * dt) * cs)) / k;
     c->b21 = (-1 / dt + e * ((w / s1 + z / (dt * s1)) * sn + cs / dt)) / k;
     c->b22 = (1 - e * (z / s1 * sn + cs)) / (k * dt);
 }
@@ -31,7 +31,8 @@ void vb_sdof_pl_coeffs(double w, double z, double dt, vb_pl_coeffs *c)
 int vb_resample_up(size_t n, const double *x, size_t factor, double *out)
 {
     size_t nfft = 2;
-    while (nfft < 2 * n) nfft *= 2;
+    while (nfft < 2 * n)
+        nfft *= 2;
     size_t nup = nfft * factor, nout = factor * (n - 1) + 1;
     double *buf = fftw_malloc(sizeof(double) * nup);
     fftw_complex *spec = fftw_malloc(sizeof(fftw_complex) * (nup / 2 + 1));
@@ -51,7 +52,8 @@ int vb_resample_up(size_t n, const double *x, size_t factor, double *out)
     memset(spec + half + 1, 0, sizeof(fftw_complex) * (nup / 2 - half));
     fftw_execute(inv);
     double scale = 1.0 / (double)nfft;
-    for (size_t i = 0; i < nout; i++) out[i] = buf[i] * scale;
+    for (size_t i = 0; i < nout; i++)
+        out[i] = buf[i] * scale;
     fftw_destroy_plan(fwd);
     fftw_destroy_plan(inv);
     fftw_free(buf);

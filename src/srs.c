@@ -22,8 +22,9 @@ vb_srs_opts vb_srs_opts_default(void)
 }
 
 typedef struct srs_filter {
-    double b0, b1, b2, a1, a2; /* y_i = b0 x_i + b1 x_{i-1} + b2 x_{i-2} - a1 y_{i-1} - a2 y_{i-2} */
-    double gain;               /* output scale (ω for pseudo-velocity) */
+    double b0, b1, b2, a1,
+        a2;      /* y_i = b0 x_i + b1 x_{i-1} + b2 x_{i-2} - a1 y_{i-1} - a2 y_{i-2} */
+    double gain; /* output scale (ω for pseudo-velocity) */
 } srs_filter;
 
 static void smallwood_accel(double w, double z, double T, srs_filter *f)
@@ -95,8 +96,7 @@ static int alloc(vb_srs *s, size_t nf, vb_error *err)
     s->primary_neg = vb_util_zeros(nf);
     s->residual_pos = vb_util_zeros(nf);
     s->residual_neg = vb_util_zeros(nf);
-    if (!s->freq_hz || !s->primary_pos || !s->primary_neg || !s->residual_pos ||
-        !s->residual_neg) {
+    if (!s->freq_hz || !s->primary_pos || !s->primary_neg || !s->residual_pos || !s->residual_neg) {
         vb_srs_free(s);
         return vb_error_set(err, VB_ENOMEM, "out of memory for the spectrum");
     }
@@ -117,13 +117,16 @@ int vb_srs_solve(size_t n, double fs, const double *x, size_t nf, const double *
     if (o.pulse_end_s >= 0 && o.pulse_end_s < (double)(n - 1) * T)
         n_primary = (size_t)floor(o.pulse_end_s * fs + 1e-9) + 1;
     memcpy(s->freq_hz, freq, nf * sizeof *freq);
-    for (size_t k = 0; k < nf; k++) s->n_undersampled += freq[k] > fs / 10;
+    for (size_t k = 0; k < nf; k++)
+        s->n_undersampled += freq[k] > fs / 10;
     VB_OMP("omp parallel for schedule(dynamic, 4)")
     for (size_t k = 0; k < nf; k++) {
         double w = VB_TWO_PI * freq[k], pk[4];
         srs_filter f;
-        if (o.quantity == VB_SRS_ABS_ACCEL) smallwood_accel(w, o.zeta, T, &f);
-        else ramp_invariant_disp(w, o.zeta, T, &f);
+        if (o.quantity == VB_SRS_ABS_ACCEL)
+            smallwood_accel(w, o.zeta, T, &f);
+        else
+            ramp_invariant_disp(w, o.zeta, T, &f);
         if (o.quantity == VB_SRS_PSEUDO_VEL) f.gain = w;
         size_t tail = (size_t)ceil(fs / freq[k]) + 2;
         run(&f, n, x, n_primary, tail, pk);
@@ -151,11 +154,16 @@ double vb_srs_value(const vb_srs *s, vb_srs_peak peak, size_t i)
     double pp = s->primary_pos[i], pn = s->primary_neg[i];
     double rp = s->residual_pos[i], rn = s->residual_neg[i];
     switch (peak) {
-    case VB_SRS_PRIMARY: return fmax(pp, pn);
-    case VB_SRS_RESIDUAL: return fmax(rp, rn);
-    case VB_SRS_POSITIVE: return fmax(pp, rp);
-    case VB_SRS_NEGATIVE: return fmax(pn, rn);
-    default: return fmax(fmax(pp, pn), fmax(rp, rn));
+    case VB_SRS_PRIMARY:
+        return fmax(pp, pn);
+    case VB_SRS_RESIDUAL:
+        return fmax(rp, rn);
+    case VB_SRS_POSITIVE:
+        return fmax(pp, rp);
+    case VB_SRS_NEGATIVE:
+        return fmax(pn, rn);
+    default:
+        return fmax(fmax(pp, pn), fmax(rp, rn));
     }
 }
 
@@ -172,13 +180,13 @@ int vb_srs_freqs_octave(double f0, double f1, double per_octave, double **freq, 
         return vb_error_set(err, VB_EINVAL, "frequencies: more than a million");
     size_t m = (size_t)floor(octaves * per_octave * (1 + 1e-9) + 1e-9) + 1;
     if (!(*freq = vb_util_zeros(m))) return vb_error_set(err, VB_ENOMEM, "out of memory");
-    for (size_t k = 0; k < m; k++) (*freq)[k] = f0 * exp2((double)k / per_octave);
+    for (size_t k = 0; k < m; k++)
+        (*freq)[k] = f0 * exp2((double)k / per_octave);
     *n = m;
     return VB_OK;
 }
 
-static const char *const peak_names[] = {"maximax", "primary", "residual", "positive",
-                                         "negative"};
+static const char *const peak_names[] = {"maximax", "primary", "residual", "positive", "negative"};
 static const char *const quantity_names[] = {"absolute-acceleration", "pseudo-velocity",
                                              "relative-displacement"};
 
@@ -196,14 +204,18 @@ int vb_srs_peak_parse(const char *s, vb_srs_peak *p, vb_error *err)
 {
     for (int i = 0; i < 5; i++)
         if (!strcmp(s, peak_names[i])) return *p = (vb_srs_peak)i, VB_OK;
-    return vb_error_set(err, VB_EINVAL, "peak must be maximax, primary, residual, positive or "
-                                        "negative, not '%s'", s);
+    return vb_error_set(err, VB_EINVAL,
+                        "peak must be maximax, primary, residual, positive or "
+                        "negative, not '%s'",
+                        s);
 }
 
 int vb_srs_quantity_parse(const char *s, vb_srs_quantity *q, vb_error *err)
 {
     for (int i = 0; i < 3; i++)
         if (!strcmp(s, quantity_names[i])) return *q = (vb_srs_quantity)i, VB_OK;
-    return vb_error_set(err, VB_EINVAL, "quantity must be absolute-acceleration, pseudo-velocity "
-                                        "or relative-displacement, not '%s'", s);
+    return vb_error_set(err, VB_EINVAL,
+                        "quantity must be absolute-acceleration, pseudo-velocity "
+                        "or relative-displacement, not '%s'",
+                        s);
 }

@@ -16,8 +16,10 @@ static inline const char *refdata_file(const char *rel)
 {
     static char buf[4096];
     const char *dir = getenv("VIBRA_REFDATA");
-    if (dir && *dir) snprintf(buf, sizeof buf, "%s/%s", dir, rel);
-    else snprintf(buf, sizeof buf, "%s/../shared/refdata/%s", VIBRA_SOURCE_DIR, rel);
+    if (dir && *dir)
+        snprintf(buf, sizeof buf, "%s/%s", dir, rel);
+    else
+        snprintf(buf, sizeof buf, "%s/../shared/refdata/%s", VIBRA_SOURCE_DIR, rel);
     return access(buf, R_OK) == 0 ? buf : NULL;
 }
 

@@ -17,8 +17,10 @@ static double husid_t(double frac, double W, double tend)
     double lo = 0, hi = tend, target = frac * tend / 2;
     for (int i = 0; i < 100; i++) {
         double mid = 0.5 * (lo + hi);
-        if (mid / 2 - sin(2 * W * mid) / (4 * W) < target) lo = mid;
-        else hi = mid;
+        if (mid / 2 - sin(2 * W * mid) / (4 * W) < target)
+            lo = mid;
+        else
+            hi = mid;
     }
     return lo;
 }
@@ -33,7 +35,8 @@ Test(gm, sine_closed_forms)
     double A = 2.385, f = 1.3, dt = 1 / (400 * f);
     size_t cycles = 12, n = cycles * 400 + 1;
     double *a = malloc(n * sizeof *a), W = 2 * PI * f, tend = cycles / f;
-    for (size_t i = 0; i < n; i++) a[i] = A * sin(W * i * dt);
+    for (size_t i = 0; i < n; i++)
+        a[i] = A * sin(W * i * dt);
     vb_gm_opts o = vb_gm_opts_default();
     o.baseline_order = 0;
     vb_gm g;
@@ -58,7 +61,8 @@ Test(gm, quadratic_baseline_removed)
     size_t n = 2001;
     double dt = 0.01, *a = malloc(n * sizeof *a), *v = malloc(n * sizeof *v),
            *d = malloc(n * sizeof *d);
-    for (size_t i = 0; i < n; i++) a[i] = 0.0371 - 0.0113 * i * dt;
+    for (size_t i = 0; i < n; i++)
+        a[i] = 0.0371 - 0.0113 * i * dt;
     cr_assert_eq(vb_gm_integrate(n, dt, a, 2, v, d, NULL), VB_OK);
     for (size_t i = 0; i < n; i += 50) {
         check_close(v[i], 0, 0, 1e-13);

@@ -111,7 +111,8 @@ Test(rsa, effective_mass_sums_and_warning)
     vb_rsa r;
     cr_assert_eq(vb_rsa_solve(f.model, &f.sys, &f.modes, &spectrum, NULL, &r, NULL), VB_OK);
     double s = 0;
-    for (size_t j = 0; j < r.n_modes; j++) s += r.effective_mass_kg[j];
+    for (size_t j = 0; j < r.n_modes; j++)
+        s += r.effective_mass_kg[j];
     check_close(s, 3.1e5 + 2 * 2.9e5 + 2.7e5 + 1.9e5, 1e-12, 0);
     check_close(r.cumulative_mass_pct[4], 100, 1e-12, 0);
     cr_assert_eq(r.mass_warning, 0);
@@ -135,8 +136,8 @@ Test(rsa, modal_base_shear_is_ground_spring_force)
     vb_rsa r;
     cr_assert_eq(vb_rsa_solve(f.model, &f.sys, &f.modes, &spectrum, NULL, &r, NULL), VB_OK);
     for (size_t j = 0; j < r.n_modes; j++)
-        check_close(fabs(r.modal_force_n[j * r.n_springs + 0]), fabs(r.modal_base_shear_n[j]),
-                    1e-9, 0);
+        check_close(fabs(r.modal_force_n[j * r.n_springs + 0]), fabs(r.modal_base_shear_n[j]), 1e-9,
+                    0);
     vb_rsa_free(&r);
     fixture_free(&f);
 }
@@ -163,7 +164,8 @@ Test(rsa, cqc_srss_abs)
         cr_assert(rs[2].floor_displacement_m[d] >= rs[0].floor_displacement_m[d]);
     }
     check_close(rs[1].base_shear_n, rs[0].base_shear_n, 1e-2, 0);
-    for (int i = 0; i < 3; i++) vb_rsa_free(&rs[i]);
+    for (int i = 0; i < 3; i++)
+        vb_rsa_free(&rs[i]);
     fixture_free(&f);
 }
 
@@ -172,11 +174,11 @@ Test(rsa, cqc_srss_abs)
 Test(rsa, cqc_correlation)
 {
     check_close(vb_rsa_cqc_rho(3.3, 3.3, 0.05, 0.05), 1, 0, 0);
-    check_close(vb_rsa_cqc_rho(3.3, 2.97, 0.05, 0.05), vb_rsa_cqc_rho(2.97, 3.3, 0.05, 0.05),
-                1e-14, 0);
+    check_close(vb_rsa_cqc_rho(3.3, 2.97, 0.05, 0.05), vb_rsa_cqc_rho(2.97, 3.3, 0.05, 0.05), 1e-14,
+                0);
     double b = 0.9, z = 0.05;
-    double want = 8 * z * z * (1 + b) * pow(b, 1.5) /
-                  (pow(1 - b * b, 2) + 4 * z * z * b * pow(1 + b, 2));
+    double want =
+        8 * z * z * (1 + b) * pow(b, 1.5) / (pow(1 - b * b, 2) + 4 * z * z * b * pow(1 + b, 2));
     check_close(vb_rsa_cqc_rho(1.0, 0.9, z, z), want, 1e-14, 0);
     double r[2] = {1.0, 1.0}, w[2] = {1.0, 1.0};
     check_close(vb_rsa_combine_values(VB_RSA_CQC, 2, r, 1, w, 0.05), 2.0, 1e-15, 0);

@@ -25,7 +25,10 @@ Test(rspec, chopra_el_centro_peak_deformations)
     cr_assert_eq(vb_record_read(path, NULL, &r, NULL), VB_OK);
     const struct {
         double t, z, d_in;
-    } want[] = {{0.5, 0.02, 2.67}, {1.0, 0.02, 5.97}, {2.0, 0.02, 7.47}, {2.0, 0.0, 9.91},
+    } want[] = {{0.5, 0.02, 2.67},
+                {1.0, 0.02, 5.97},
+                {2.0, 0.02, 7.47},
+                {2.0, 0.0, 9.91},
                 {2.0, 0.05, 5.37}};
     for (size_t i = 0; i < 5; i++) {
         vb_rspec_opts o = vb_rspec_opts_default();
@@ -101,7 +104,8 @@ Test(rspec, agrees_with_fine_newmark)
     unsigned long long seed = 2385;
     size_t n = 1500;
     double dt = 0.01, *a = malloc(n * sizeof *a);
-    for (size_t i = 0; i < n; i++) a[i] = (test_rand(&seed) - 0.5) * 3.0 * sin(PI * i / n);
+    for (size_t i = 0; i < n; i++)
+        a[i] = (test_rand(&seed) - 0.5) * 3.0 * sin(PI * i / n);
     double periods[] = {0.2, 0.7, 1.9}, z[] = {0.0, 0.05};
     vb_rspec_opts o = vb_rspec_opts_default();
     o.damping = z;
@@ -155,7 +159,8 @@ Test(rspec, undamped_sa_equals_psa)
     cr_assert_eq(rs.n_periods, 200);
     check_close(rs.period_s[0], 0.01, 1e-15, 0);
     check_close(rs.period_s[199], 10.0, 1e-15, 0);
-    for (size_t p = 0; p < rs.n_periods; p++) check_close(rs.sa_m_s2[p], rs.psa_m_s2[p], 1e-12, 0);
+    for (size_t p = 0; p < rs.n_periods; p++)
+        check_close(rs.sa_m_s2[p], rs.psa_m_s2[p], 1e-12, 0);
     vb_rspec_free(&rs);
     vb_record_free(&r);
 }
@@ -176,7 +181,8 @@ static void spectrum_of(double dt, double dur, double ratio, const double *perio
 {
     size_t n = (size_t)(dur / dt) + 1;
     double *a = malloc(n * sizeof *a), z = 0.05;
-    for (size_t i = 0; i < n; i++) a[i] = motion(i * dt, dur);
+    for (size_t i = 0; i < n; i++)
+        a[i] = motion(i * dt, dur);
     vb_rspec_opts o = vb_rspec_opts_default();
     o.damping = &z;
     o.period_s = periods;
@@ -211,9 +217,11 @@ Test(rspec, upsampling_keeps_samples)
     unsigned long long seed = 77;
     size_t n = 301, f = 4;
     double x[301], *y = malloc((f * (n - 1) + 1) * sizeof *y);
-    for (size_t i = 0; i < n; i++) x[i] = test_rand(&seed) - 0.5;
+    for (size_t i = 0; i < n; i++)
+        x[i] = test_rand(&seed) - 0.5;
     cr_assert_eq(vb_resample_up(n, x, f, y), VB_OK);
-    for (size_t i = 0; i < n; i++) check_close(y[i * f], x[i], 0, 1e-13);
+    for (size_t i = 0; i < n; i++)
+        check_close(y[i * f], x[i], 0, 1e-13);
     free(y);
 }
 

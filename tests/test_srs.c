@@ -18,7 +18,8 @@ static double *half_sine(size_t *n)
 {
     *n = (size_t)llround(tau * fs) + 1;
     double *x = malloc(*n * sizeof *x);
-    for (size_t i = 0; i < *n; i++) x[i] = sin(PI * (double)i / fs / tau);
+    for (size_t i = 0; i < *n; i++)
+        x[i] = sin(PI * (double)i / fs / tau);
     return x;
 }
 
@@ -52,7 +53,8 @@ Test(srs, half_sine_closed_form)
     size_t n;
     double *x = half_sine(&n);
     double fnt[] = {0.1, 0.3, 0.62, 1.37, 2.0, 3.1}, f[6];
-    for (int i = 0; i < 6; i++) f[i] = fnt[i] / tau;
+    for (int i = 0; i < 6; i++)
+        f[i] = fnt[i] / tau;
     vb_srs s;
     srs_at(x, n, 6, f, &s);
     for (int i = 0; i < 6; i++)
@@ -81,7 +83,8 @@ Test(srs, half_sine_maximax_peak)
 {
     size_t n;
     double *x = half_sine(&n), f[61];
-    for (int i = 0; i < 61; i++) f[i] = (0.75 + 0.002 * i) / tau;
+    for (int i = 0; i < 61; i++)
+        f[i] = (0.75 + 0.002 * i) / tau;
     vb_srs s;
     srs_at(x, n, 61, f, &s);
     double best = 0, at = 0;
@@ -103,8 +106,10 @@ Test(srs, rectangular_pulse)
 {
     size_t n = (size_t)llround(tau * fs);
     double *x = malloc(n * sizeof *x), fnt[] = {0.1, 0.3, 0.45, 0.7, 1.3, 2.6}, f[6];
-    for (size_t i = 0; i < n; i++) x[i] = 1.0;
-    for (int i = 0; i < 6; i++) f[i] = fnt[i] / tau;
+    for (size_t i = 0; i < n; i++)
+        x[i] = 1.0;
+    for (int i = 0; i < 6; i++)
+        f[i] = fnt[i] / tau;
     vb_srs s;
     srs_at(x, n, 6, f, &s);
     for (int i = 0; i < 6; i++) {
@@ -127,7 +132,8 @@ Test(srs, filters_match_exact_state)
     size_t n = 4000;
     double fsl = 2000, *x = malloc(n * sizeof *x), f = 37.3, z = 0.043;
     x[0] = 0;
-    for (size_t i = 1; i < n; i++) x[i] = test_rand(&seed) - 0.5;
+    for (size_t i = 1; i < n; i++)
+        x[i] = test_rand(&seed) - 0.5;
     vb_pl_coeffs c;
     double w = 2 * PI * f, u = 0, v = 0, pa = 0, na = 0, pd = 0, nd = 0;
     vb_sdof_pl_coeffs(w, z, 1 / fsl, &c);

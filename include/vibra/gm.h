@@ -35,8 +35,8 @@ extern "C" {
 #endif
 
 typedef struct vb_gm_opts {
-    int baseline_order; /* 0..3, default 2 */
-    double tp_zeta;     /* damping of the Tp spectrum, default 0.05 */
+    int baseline_order;        /* 0..3, default 2 */
+    double tp_zeta;            /* damping of the Tp spectrum, default 0.05 */
     double tp_min_s, tp_max_s; /* Tp period range, default 0.02 and 4 s */
 } vb_gm_opts;
 
@@ -53,8 +53,8 @@ typedef struct vb_gm {
     int baseline_order; /* the correction applied to PGV and PGD */
 } vb_gm;
 
-int vb_gm_solve(size_t n, double dt_s, const double *accel_m_s2, const vb_gm_opts *opts,
-                vb_gm *out, vb_error *err);
+int vb_gm_solve(size_t n, double dt_s, const double *accel_m_s2, const vb_gm_opts *opts, vb_gm *out,
+                vb_error *err);
 
 /* Velocity (m/s) and displacement (m) histories, n each (caller's arrays),
  * with the baseline correction of order p (0 = none). */

@@ -81,11 +81,11 @@ vb_record_opts vb_record_opts_default(void);
 #define VB_RECORD_TITLE_MAX 256
 
 typedef struct vb_record {
-    size_t n;                   /* number of samples, >= 2 */
-    double dt_s;                /* time step, s, > 0 */
-    double *accel_m_s2;         /* n samples, m/s² */
-    vb_accel_units file_units;  /* units the values had in the file (or as overridden) */
-    vb_record_format format;    /* format that was read */
+    size_t n;                        /* number of samples, >= 2 */
+    double dt_s;                     /* time step, s, > 0 */
+    double *accel_m_s2;              /* n samples, m/s² */
+    vb_accel_units file_units;       /* units the values had in the file (or as overridden) */
+    vb_record_format format;         /* format that was read */
     char title[VB_RECORD_TITLE_MAX]; /* first header line, "" if none */
 } vb_record;
 

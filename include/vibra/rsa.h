@@ -74,17 +74,16 @@ typedef struct vb_rsa {
     double *drift_m;              /* n_springs: deformation u_a - u_b */
     double *storey_shear_n;       /* n_springs: spring force */
     double base_shear_n;
-    size_t *spring;               /* n_springs: element index in the model */
+    size_t *spring; /* n_springs: element index in the model */
     double total_mass_kg;
     double mass_pct_included;
-    int mass_warning;             /* 1 if mass_pct_included < mass_target_pct */
+    int mass_warning; /* 1 if mass_pct_included < mass_target_pct */
 } vb_rsa;
 
 /* RSA of model (assembled into sys, modes from vb_modal_solve) under
  * spectrum sp. */
 int vb_rsa_solve(const vb_model *model, const vb_system *sys, const vb_modes *modes,
-                 const vb_design_spectrum *sp, const vb_rsa_opts *opts, vb_rsa *out,
-                 vb_error *err);
+                 const vb_design_spectrum *sp, const vb_rsa_opts *opts, vb_rsa *out, vb_error *err);
 void vb_rsa_free(vb_rsa *rsa);
 
 /* Der Kiureghian's CQC correlation coefficient of two modes (ρ = 1 for equal

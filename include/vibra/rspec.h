@@ -41,7 +41,7 @@ extern "C" {
 
 typedef struct vb_rspec_opts {
     size_t n_damping;
-    const double *damping;  /* ratios, 0 <= ζ < 1; default one value, 0.05 */
+    const double *damping; /* ratios, 0 <= ζ < 1; default one value, 0.05 */
     size_t n_periods;
     const double *period_s; /* periods > 0; default NULL: 200 log-spaced, 0.01..10 s */
     double max_dt_ratio;    /* resample when dt > ratio·T; default 0.1; > 0 */

@@ -35,7 +35,7 @@ extern "C" {
 
 /* What the outputs say about the input record. */
 typedef struct vb_record_info {
-    const char *source;        /* file name */
+    const char *source; /* file name */
     const vb_record *record;
 } vb_record_info;
 

@@ -52,23 +52,23 @@ typedef enum vb_srs_peak {
 } vb_srs_peak;
 
 typedef struct vb_srs_opts {
-    double zeta;             /* damping ratio, 0 <= ζ < 1; default 0.05 (Q = 10) */
+    double zeta;              /* damping ratio, 0 <= ζ < 1; default 0.05 (Q = 10) */
     vb_srs_quantity quantity; /* default VB_SRS_ABS_ACCEL */
-    double pulse_end_s;      /* end of the primary interval, s from the first
-                                sample; default -1: the last sample */
+    double pulse_end_s;       /* end of the primary interval, s from the first
+                                 sample; default -1: the last sample */
 } vb_srs_opts;
 
 vb_srs_opts vb_srs_opts_default(void);
 
 typedef struct vb_srs {
-    size_t n;                 /* frequencies */
-    double *freq_hz;          /* n */
+    size_t n;        /* frequencies */
+    double *freq_hz; /* n */
     vb_srs_quantity quantity;
     double zeta;
     /* n each, all >= 0: largest positive and largest negative (magnitude)
      * values during the pulse (primary) and after it (residual) */
     double *primary_pos, *primary_neg, *residual_pos, *residual_neg;
-    size_t n_undersampled;    /* frequencies above fs/10 (ISO 18431-4 asks fs >= 10 fn) */
+    size_t n_undersampled; /* frequencies above fs/10 (ISO 18431-4 asks fs >= 10 fn) */
 } vb_srs;
 
 /* SRS of n >= 2 samples x (base acceleration) at sampling rate fs_hz > 0, at
@@ -82,8 +82,8 @@ double vb_srs_value(const vb_srs *srs, vb_srs_peak peak, size_t i);
 
 /* Frequencies f0·2^(k/per_octave) up to f1 (inclusive, to 1e-9 relative):
  * malloc'ed array in *freq_hz (the caller frees it), count in *n. */
-int vb_srs_freqs_octave(double f0_hz, double f1_hz, double per_octave, double **freq_hz,
-                        size_t *n, vb_error *err);
+int vb_srs_freqs_octave(double f0_hz, double f1_hz, double per_octave, double **freq_hz, size_t *n,
+                        vb_error *err);
 
 /* "maximax", "primary", ...; and "absolute-acceleration", "pseudo-velocity",
  * "relative-displacement". Parse: VB_EINVAL for unknown names. */

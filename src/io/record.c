@@ -38,7 +38,8 @@ int rec_next_line(rec_lines *L, const char **s, size_t *n)
     const char *nl = memchr(p, '\n', L->len - L->pos);
     size_t k = nl ? (size_t)(nl - p) : L->len - L->pos;
     L->pos += k + (nl ? 1 : 0);
-    while (k > 0 && p[k - 1] == '\r') k--;
+    while (k > 0 && p[k - 1] == '\r')
+        k--;
     *s = p;
     *n = k;
     L->line++;
@@ -67,10 +68,12 @@ int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, s
     size_t i = 0, k = 0;
     char tok[64];
     while (i < n) {
-        while (i < n && is_sep(s[i])) i++;
+        while (i < n && is_sep(s[i]))
+            i++;
         if (i >= n) break;
         size_t j = i;
-        while (j < n && !is_sep(s[j]) && j - i < sizeof tok - 1) j++;
+        while (j < n && !is_sep(s[j]) && j - i < sizeof tok - 1)
+            j++;
         memcpy(tok, s + i, j - i);
         tok[j - i] = '\0';
         char *end = NULL;
@@ -121,7 +124,8 @@ const char *rec_find(const char *s, size_t n, const char *needle)
     size_t m = strlen(needle);
     for (size_t i = 0; i + m <= n; i++) {
         size_t j = 0;
-        while (j < m && tolower((unsigned char)s[i + j]) == tolower((unsigned char)needle[j])) j++;
+        while (j < m && tolower((unsigned char)s[i + j]) == tolower((unsigned char)needle[j]))
+            j++;
         if (j == m) return s + i;
     }
     return NULL;
@@ -132,13 +136,13 @@ static const struct {
     const char *text;
     vb_accel_units units;
 } unit_words[] = {
-    {"cm/s/s", VB_UNITS_GAL},     {"cm/s^2", VB_UNITS_GAL},     {"cm/s**2", VB_UNITS_GAL},
-    {"cm/sec/sec", VB_UNITS_GAL}, {"cm/sec^2", VB_UNITS_GAL},   {"cm/s2", VB_UNITS_GAL},
-    {"cm/sec2", VB_UNITS_GAL},    {"gal)", VB_UNITS_GAL},       {"gal]", VB_UNITS_GAL},
-    {"in gal", VB_UNITS_GAL},     {"of gal", VB_UNITS_GAL},     {"m/s/s", VB_UNITS_M_S2},     {"m/s^2", VB_UNITS_M_S2},
-    {"m/s**2", VB_UNITS_M_S2},    {"m/sec/sec", VB_UNITS_M_S2}, {"m/sec^2", VB_UNITS_M_S2},
-    {"m/s2", VB_UNITS_M_S2},      {"units of g", VB_UNITS_G},   {"(g)", VB_UNITS_G},
-    {"[g]", VB_UNITS_G},          {"in g ", VB_UNITS_G},
+    {"cm/s/s", VB_UNITS_GAL},     {"cm/s^2", VB_UNITS_GAL},   {"cm/s**2", VB_UNITS_GAL},
+    {"cm/sec/sec", VB_UNITS_GAL}, {"cm/sec^2", VB_UNITS_GAL}, {"cm/s2", VB_UNITS_GAL},
+    {"cm/sec2", VB_UNITS_GAL},    {"gal)", VB_UNITS_GAL},     {"gal]", VB_UNITS_GAL},
+    {"in gal", VB_UNITS_GAL},     {"of gal", VB_UNITS_GAL},   {"m/s/s", VB_UNITS_M_S2},
+    {"m/s^2", VB_UNITS_M_S2},     {"m/s**2", VB_UNITS_M_S2},  {"m/sec/sec", VB_UNITS_M_S2},
+    {"m/sec^2", VB_UNITS_M_S2},   {"m/s2", VB_UNITS_M_S2},    {"units of g", VB_UNITS_G},
+    {"(g)", VB_UNITS_G},          {"[g]", VB_UNITS_G},        {"in g ", VB_UNITS_G},
 };
 
 vb_accel_units rec_units_hint(const char *s, size_t n, int accel_context)
@@ -162,8 +166,10 @@ vb_accel_units rec_units_hint(const char *s, size_t n, int accel_context)
 
 void rec_set_title(vb_record *rec, const char *s, size_t n)
 {
-    while (n > 0 && isspace((unsigned char)*s)) s++, n--;
-    while (n > 0 && isspace((unsigned char)s[n - 1])) n--;
+    while (n > 0 && isspace((unsigned char)*s))
+        s++, n--;
+    while (n > 0 && isspace((unsigned char)s[n - 1]))
+        n--;
     if (n >= sizeof rec->title) n = sizeof rec->title - 1;
     memcpy(rec->title, s, n);
     rec->title[n] = '\0';
@@ -171,7 +177,8 @@ void rec_set_title(vb_record *rec, const char *s, size_t n)
 
 static int skip_line(const char *s, size_t n)
 {
-    while (n > 0 && isspace((unsigned char)*s)) s++, n--;
+    while (n > 0 && isspace((unsigned char)*s))
+        s++, n--;
     return n == 0 || *s == '*';
 }
 
@@ -247,7 +254,8 @@ static int finish(rec_lines *L, const vb_record_opts *o, vb_record *rec)
     if (!(rec->dt_s > 0) || !isfinite(rec->dt_s))
         return rec_fail(L, 0, VB_EPARSE, "time step must be positive, not %g", rec->dt_s);
     double f = vb_units_to_m_s2(rec->file_units);
-    for (size_t i = 0; i < rec->n; i++) rec->accel_m_s2[i] *= f;
+    for (size_t i = 0; i < rec->n; i++)
+        rec->accel_m_s2[i] *= f;
     return VB_OK;
 }
 
@@ -262,10 +270,18 @@ int vb_record_parse(const char *text, size_t len, const char *name, const vb_rec
     rec->format = o.format == VB_RECORD_AUTO ? detect(text, len) : o.format;
     int s;
     switch (rec->format) {
-    case VB_RECORD_AT2: s = rec_read_at2(&L, &o, rec); break;
-    case VB_RECORD_ESM: s = rec_read_esm(&L, &o, rec); break;
-    case VB_RECORD_SMC: s = rec_read_smc(&L, &o, rec); break;
-    default: s = rec_read_text(&L, &o, rec); break;
+    case VB_RECORD_AT2:
+        s = rec_read_at2(&L, &o, rec);
+        break;
+    case VB_RECORD_ESM:
+        s = rec_read_esm(&L, &o, rec);
+        break;
+    case VB_RECORD_SMC:
+        s = rec_read_smc(&L, &o, rec);
+        break;
+    default:
+        s = rec_read_text(&L, &o, rec);
+        break;
     }
     if (!s) s = finish(&L, &o, rec);
     if (s) vb_record_free(rec);
@@ -295,40 +311,56 @@ void vb_record_free(vb_record *rec)
 double vb_units_to_m_s2(vb_accel_units units)
 {
     switch (units) {
-    case VB_UNITS_G: return VB_G_STANDARD;
-    case VB_UNITS_M_S2: return 1.0;
-    case VB_UNITS_GAL: return 0.01;
-    default: return 0.0;
+    case VB_UNITS_G:
+        return VB_G_STANDARD;
+    case VB_UNITS_M_S2:
+        return 1.0;
+    case VB_UNITS_GAL:
+        return 0.01;
+    default:
+        return 0.0;
     }
 }
 
 const char *vb_units_name(vb_accel_units units)
 {
     switch (units) {
-    case VB_UNITS_G: return "g";
-    case VB_UNITS_M_S2: return "m/s2";
-    case VB_UNITS_GAL: return "gal";
-    default: return "auto";
+    case VB_UNITS_G:
+        return "g";
+    case VB_UNITS_M_S2:
+        return "m/s2";
+    case VB_UNITS_GAL:
+        return "gal";
+    default:
+        return "auto";
     }
 }
 
 int vb_units_parse(const char *s, vb_accel_units *units, vb_error *err)
 {
-    if (!strcmp(s, "g")) *units = VB_UNITS_G;
-    else if (!strcmp(s, "m/s2") || !strcmp(s, "m/s^2")) *units = VB_UNITS_M_S2;
+    if (!strcmp(s, "g"))
+        *units = VB_UNITS_G;
+    else if (!strcmp(s, "m/s2") || !strcmp(s, "m/s^2"))
+        *units = VB_UNITS_M_S2;
     else if (!strcmp(s, "gal") || !strcmp(s, "cm/s2") || !strcmp(s, "cm/s^2"))
         *units = VB_UNITS_GAL;
-    else return vb_error_set(err, VB_EINVAL, "units must be g, m/s2 or gal, not '%s'", s);
+    else
+        return vb_error_set(err, VB_EINVAL, "units must be g, m/s2 or gal, not '%s'", s);
     return VB_OK;
 }
 
 const char *vb_record_format_name(vb_record_format format)
 {
     switch (format) {
-    case VB_RECORD_AT2: return "AT2";
-    case VB_RECORD_ESM: return "ESM";
-    case VB_RECORD_SMC: return "SMC";
-    case VB_RECORD_TEXT: return "text";
-    default: return "auto";
+    case VB_RECORD_AT2:
+        return "AT2";
+    case VB_RECORD_ESM:
+        return "ESM";
+    case VB_RECORD_SMC:
+        return "SMC";
+    case VB_RECORD_TEXT:
+        return "text";
+    default:
+        return "auto";
     }
 }

@@ -20,9 +20,11 @@ static int value_after(const char *s, size_t n, const char *key, double *v)
     if (!p) return 1;
     p += strlen(key);
     const char *end = s + n;
-    while (p < end && (*p == ' ' || *p == '=' || *p == ':')) p++;
+    while (p < end && (*p == ' ' || *p == '=' || *p == ':'))
+        p++;
     const char *q = p;
-    while (q < end && *q != ',' && *q != ' ' && *q != '\t') q++;
+    while (q < end && *q != ',' && *q != ' ' && *q != '\t')
+        q++;
     size_t count = 0, bad = 0;
     return rec_scan(p, (size_t)(q - p), v, 1, &count, &bad) || count != 1;
 }
@@ -68,8 +70,7 @@ int rec_read_at2(rec_lines *L, const vb_record_opts *o, vb_record *rec)
                         "truncated or malformed header: no NPTS/DT line in the first 12 lines");
     if (npts < 2 || npts != floor(npts) || npts > 1e9)
         return rec_fail(L, L->line, VB_EPARSE, "NPTS must be a whole number >= 2, not %g", npts);
-    if (!(dt > 0))
-        return rec_fail(L, L->line, VB_EPARSE, "DT must be positive, not %g", dt);
+    if (!(dt > 0)) return rec_fail(L, L->line, VB_EPARSE, "DT must be positive, not %g", dt);
     rec_buf b = {0};
     int st = rec_read_values(L, (size_t)npts, &b);
     if (st) {

@@ -42,8 +42,8 @@ int rec_read_smc(rec_lines *L, const vb_record_opts *o, vb_record *rec)
             return rec_fail(L, L->line, VB_EPARSE, "truncated header: fewer than 11 text lines");
         if (i == 0) {
             if (n > 0 && (s[0] == '3' || s[0] == '4'))
-                return rec_fail(L, 1, VB_EUNSUPPORTED,
-                                "not an acceleration record (SMC type %c)", s[0]);
+                return rec_fail(L, 1, VB_EUNSUPPORTED, "not an acceleration record (SMC type %c)",
+                                s[0]);
             rec_set_title(rec, s, n);
         }
         if (i == 1 && !rec_blank(s, n)) rec_set_title(rec, s, n);

@@ -18,19 +18,20 @@
 #include "record_impl.h"
 
 typedef struct text_state {
-    double dt_hint;           /* from "dt=" in the header, 0 if none */
-    vb_accel_units units;     /* from the header text */
-    int accel;                /* the header mentions an acceleration */
-    const char *names;        /* last header line (column names) */
+    double dt_hint;       /* from "dt=" in the header, 0 if none */
+    vb_accel_units units; /* from the header text */
+    int accel;            /* the header mentions an acceleration */
+    const char *names;    /* last header line (column names) */
     size_t names_n;
-    size_t ncols;             /* values per data row, 0 before the first */
-    long first_line;          /* line of the first data row */
-    rec_buf t, a;             /* time column (if any) and the chosen column */
+    size_t ncols;    /* values per data row, 0 before the first */
+    long first_line; /* line of the first data row */
+    rec_buf t, a;    /* time column (if any) and the chosen column */
 } text_state;
 
 static int is_comment(const char *s, size_t n)
 {
-    while (n > 0 && isspace((unsigned char)*s)) s++, n--;
+    while (n > 0 && isspace((unsigned char)*s))
+        s++, n--;
     return n > 0 && (*s == '#' || *s == '%');
 }
 
@@ -39,15 +40,19 @@ static void dt_hint(const char *s, size_t n, double *dt)
     for (const char *p = s; (p = rec_find(p, (size_t)(s + n - p), "dt"));) {
         int word = p == s || !isalnum((unsigned char)p[-1]);
         const char *q = p + 2, *end = s + n;
-        while (q < end && *q == ' ') q++;
+        while (q < end && *q == ' ')
+            q++;
         if (word && q < end && (*q == '=' || *q == ':')) {
             double v;
             size_t count = 0, bad = 0;
             const char *e = ++q;
-            while (e < end && *e != ',' && *e != ';') e++;
-            while (q < e && *q == ' ') q++;
+            while (e < end && *e != ',' && *e != ';')
+                e++;
+            while (q < e && *q == ' ')
+                q++;
             const char *f = q;
-            while (f < e && *f != ' ' && *f != '\t') f++;
+            while (f < e && *f != ' ' && *f != '\t')
+                f++;
             if (!rec_scan(q, (size_t)(f - q), &v, 1, &count, &bad) && count == 1 && v > 0) {
                 *dt = v;
                 return;
@@ -90,13 +95,14 @@ static int data_row(rec_lines *L, text_state *st, const char *s, size_t n, size_
         st->ncols = k;
         st->first_line = L->line;
         if (k > 1 && col >= k)
-            return rec_fail(L, L->line, VB_EINVAL, "column %zu asked for, the rows have %zu",
-                            col, k - 1);
+            return rec_fail(L, L->line, VB_EINVAL, "column %zu asked for, the rows have %zu", col,
+                            k - 1);
     } else if (k != st->ncols) {
         return rec_fail(L, L->line, VB_EPARSE, "%zu values, the rows before have %zu", k,
                         st->ncols);
     }
-    int bad_mem = k == 1 ? rec_push(&st->a, v[0]) : rec_push(&st->t, v[0]) || rec_push(&st->a, v[col]);
+    int bad_mem =
+        k == 1 ? rec_push(&st->a, v[0]) : rec_push(&st->t, v[0]) || rec_push(&st->a, v[col]);
     return bad_mem ? rec_fail(L, L->line, VB_ENOMEM, "out of memory") : VB_OK;
 }
 

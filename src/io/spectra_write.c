@@ -28,10 +28,11 @@ static void num(FILE *out, double v, char sep)
 
 static void csv_comment(FILE *out, const vb_record_info *in)
 {
-    fprintf(out, "# record '%s' (%s, %zu samples, dt %.9g s), units in file %s, converted to "
-                 "m/s2; values in SI units\n",
-            in->source, vb_record_format_name(in->record->format), in->record->n,
-            in->record->dt_s, vb_units_name(in->record->file_units));
+    fprintf(out,
+            "# record '%s' (%s, %zu samples, dt %.9g s), units in file %s, converted to "
+            "m/s2; values in SI units\n",
+            in->source, vb_record_format_name(in->record->format), in->record->n, in->record->dt_s,
+            vb_units_name(in->record->file_units));
 }
 
 static void json_record(vb_json *js, const vb_record_info *in)
@@ -56,7 +57,8 @@ int vb_rspec_write_csv(FILE *out, const vb_record_info *in, const vb_rspec *rs)
                                   rs->sd_m[j],    rs->sv_m_s[j],   rs->sa_m_s2[j],
                                   rs->psv_m_s[j], rs->psa_m_s2[j], rs->t_sd_s[j],
                                   rs->t_sv_s[j],  rs->t_sa_s[j]};
-            for (size_t c = 0; c < 11; c++) num(out, row[c], c + 1 < 11 ? ',' : '\n');
+            for (size_t c = 0; c < 11; c++)
+                num(out, row[c], c + 1 < 11 ? ',' : '\n');
         }
     return done(out);
 }
@@ -64,7 +66,8 @@ int vb_rspec_write_csv(FILE *out, const vb_record_info *in, const vb_rspec *rs)
 static void json_array(vb_json *js, const char *key, size_t n, const double *v)
 {
     vb_json_array_begin(js, key);
-    for (size_t i = 0; i < n; i++) vb_json_number(js, NULL, v[i]);
+    for (size_t i = 0; i < n; i++)
+        vb_json_number(js, NULL, v[i]);
     vb_json_array_end(js);
 }
 
@@ -77,7 +80,8 @@ int vb_rspec_write_json(FILE *out, const vb_record_info *in, const vb_rspec *rs)
     vb_json_string(&js, "method", "exact piecewise-linear recurrence (Nigam-Jennings)");
     json_array(&js, "period_s", rs->n_periods, rs->period_s);
     vb_json_array_begin(&js, "resample_factor");
-    for (size_t p = 0; p < rs->n_periods; p++) vb_json_integer(&js, NULL, rs->resample[p]);
+    for (size_t p = 0; p < rs->n_periods; p++)
+        vb_json_integer(&js, NULL, rs->resample[p]);
     vb_json_array_end(&js);
     vb_json_array_begin(&js, "spectra");
     size_t np = rs->n_periods;
@@ -121,8 +125,8 @@ int vb_gm_write_table(FILE *out, const vb_record_info *in, const vb_gm *g)
     fprintf(out, "%-34s %s\n", "baseline (PGV, PGD)", baseline_text(g->baseline_order));
     fprintf(out, "%-34s %14.6g m/s\n", "Arias intensity", g->arias_m_s);
     fprintf(out, "%-34s %14.6g m/s\n", "cumulative absolute velocity", g->cav_m_s);
-    fprintf(out, "%-34s %14.6g s     (%.4g to %.4g s)\n", "significant duration D5-95",
-            g->d5_95_s, g->t5_s, g->t95_s);
+    fprintf(out, "%-34s %14.6g s     (%.4g to %.4g s)\n", "significant duration D5-95", g->d5_95_s,
+            g->t5_s, g->t95_s);
     fprintf(out, "%-34s %14.6g s     (5 %% damped PSA peak)\n", "predominant period",
             g->predominant_period_s);
     return done(out);
@@ -156,7 +160,7 @@ int vb_gm_write_json(FILE *out, const vb_record_info *in, const vb_gm *g)
 
 static const char *srs_unit(vb_srs_quantity q)
 {
-    return q == VB_SRS_ABS_ACCEL ? "abs_accel_m_s2"
+    return q == VB_SRS_ABS_ACCEL    ? "abs_accel_m_s2"
            : q == VB_SRS_PSEUDO_VEL ? "pseudo_vel_m_s"
                                     : "rel_disp_m";
 }
@@ -178,14 +182,16 @@ int vb_srs_write_json(FILE *out, const vb_record_info *in, const vb_srs *s, vb_s
     json_record(&js, in);
     vb_json_string(&js, "method", "ramp-invariant filter (Smallwood, ISO 18431-4)");
     vb_json_string(&js, "quantity", vb_srs_quantity_name(s->quantity));
-    vb_json_string(&js, "unit", s->quantity == VB_SRS_ABS_ACCEL  ? "m/s2"
-                                : s->quantity == VB_SRS_PSEUDO_VEL ? "m/s"
-                                                                   : "m");
+    vb_json_string(&js, "unit",
+                   s->quantity == VB_SRS_ABS_ACCEL    ? "m/s2"
+                   : s->quantity == VB_SRS_PSEUDO_VEL ? "m/s"
+                                                      : "m");
     vb_json_number(&js, "damping", s->zeta);
     vb_json_string(&js, "peak", vb_srs_peak_name(peak));
     json_array(&js, "freq_hz", s->n, s->freq_hz);
     vb_json_array_begin(&js, "value");
-    for (size_t i = 0; i < s->n; i++) vb_json_number(&js, NULL, vb_srs_value(s, peak, i));
+    for (size_t i = 0; i < s->n; i++)
+        vb_json_number(&js, NULL, vb_srs_value(s, peak, i));
     vb_json_array_end(&js);
     json_array(&js, "primary_positive", s->n, s->primary_pos);
     json_array(&js, "primary_negative", s->n, s->primary_neg);
@@ -282,7 +288,8 @@ int vb_rsa_write_json(FILE *out, const vb_model *model, const vb_rsa *r)
     json_springs(&js, model, r, "drift_m", r->drift_m);
     json_springs(&js, model, r, "storey_shear_n", r->storey_shear_n);
     vb_json_array_begin(&js, "modes");
-    for (size_t j = 0; j < r->n_modes; j++) json_mode(&js, model, r, j);
+    for (size_t j = 0; j < r->n_modes; j++)
+        json_mode(&js, model, r, j);
     vb_json_array_end(&js);
     vb_json_object_end(&js);
     vb_json_finish(&js);

@@ -19,8 +19,10 @@ static long column_of(const char *s, size_t n, const char *name)
         const char *e = memchr(s, ',', (size_t)(end - s));
         if (!e) e = end;
         const char *a = s, *b = e;
-        while (a < b && (*a == ' ' || *a == '"')) a++;
-        while (b > a && (b[-1] == ' ' || b[-1] == '"')) b--;
+        while (a < b && (*a == ' ' || *a == '"'))
+            a++;
+        while (b > a && (b[-1] == ' ' || b[-1] == '"'))
+            b--;
         if ((size_t)(b - a) == m && memcmp(a, name, m) == 0) return c;
         if (e == end) break;
         s = e + 1;
@@ -88,7 +90,8 @@ static int select_rows(rec_lines *L, sp_rows *r, double zeta, double **t, double
         free(pairs);
         return rec_fail(L, 0, VB_ENOMEM, "out of memory");
     }
-    for (size_t i = 0; i < m; i++) (*t)[i] = pairs[2 * i], (*a)[i] = pairs[2 * i + 1];
+    for (size_t i = 0; i < m; i++)
+        (*t)[i] = pairs[2 * i], (*a)[i] = pairs[2 * i + 1];
     *n = m;
     free(pairs);
     return VB_OK;
