@@ -31,6 +31,14 @@ void rec_lines_init(rec_lines *L, const char *text, size_t len, const char *name
     if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) L->pos = 3; /* UTF-8 BOM */
 }
 
+int rec_lines_open(rec_lines *L, const char *path, char **text, vb_error *err)
+{
+    size_t len = 0;
+    int s = vb_yaml_slurp(path, text, &len, err);
+    if (!s) rec_lines_init(L, *text, len, path, err);
+    return s;
+}
+
 int rec_next_line(rec_lines *L, const char **s, size_t *n)
 {
     if (L->pos >= L->len) return 0;
@@ -182,7 +190,7 @@ static int skip_line(const char *s, size_t n)
     return n == 0 || *s == '*';
 }
 
-int rec_read_values(rec_lines *L, size_t count, rec_buf *b)
+static int read_values(rec_lines *L, size_t count, rec_buf *b)
 {
     const char *s;
     size_t n;
@@ -208,6 +216,20 @@ int rec_read_values(rec_lines *L, size_t count, rec_buf *b)
         if (!skip_line(s, n) && rec_numeric(s, n))
             return rec_fail(L, L->line, VB_EPARSE, "more values than the %zu the header states",
                             count);
+    return VB_OK;
+}
+
+int rec_read_values(rec_lines *L, size_t count, double dt, vb_record *rec)
+{
+    rec_buf b = {0};
+    int st = read_values(L, count, &b);
+    if (st) {
+        free(b.v);
+        return st;
+    }
+    rec->n = b.n;
+    rec->accel_m_s2 = b.v;
+    rec->dt_s = dt;
     return VB_OK;
 }
 

@@ -71,14 +71,5 @@ int rec_read_at2(rec_lines *L, const vb_record_opts *o, vb_record *rec)
     if (npts < 2 || npts != floor(npts) || npts > 1e9)
         return rec_fail(L, L->line, VB_EPARSE, "NPTS must be a whole number >= 2, not %g", npts);
     if (!(dt > 0)) return rec_fail(L, L->line, VB_EPARSE, "DT must be positive, not %g", dt);
-    rec_buf b = {0};
-    int st = rec_read_values(L, (size_t)npts, &b);
-    if (st) {
-        free(b.v);
-        return st;
-    }
-    rec->n = b.n;
-    rec->accel_m_s2 = b.v;
-    rec->dt_s = dt;
-    return VB_OK;
+    return rec_read_values(L, (size_t)npts, dt, rec);
 }

@@ -64,14 +64,5 @@ int rec_read_esm(rec_lines *L, const vb_record_opts *o, vb_record *rec)
         return rec_fail(L, L->line, VB_EPARSE,
                         "truncated or malformed header: no number of data >= 2");
     rec->file_units = units != VB_UNITS_AUTO ? units : hint;
-    rec_buf b = {0};
-    int st = rec_read_values(L, (size_t)count, &b);
-    if (st) {
-        free(b.v);
-        return st;
-    }
-    rec->n = b.n;
-    rec->accel_m_s2 = b.v;
-    rec->dt_s = dt;
-    return VB_OK;
+    return rec_read_values(L, (size_t)count, dt, rec);
 }

@@ -32,6 +32,9 @@ typedef struct rec_buf {
 } rec_buf;
 
 void rec_lines_init(rec_lines *L, const char *text, size_t len, const char *name, vb_error *err);
+/* Read the file at path and init L over it; *text is the caller's to free
+ * (also on failure, when it is NULL). VB_EIO naming the file. */
+int rec_lines_open(rec_lines *L, const char *path, char **text, vb_error *err);
 /* Next line without its line ending (\n, \r\n, \r\r\n). 0 at the end of the text. */
 int rec_next_line(rec_lines *L, const char **s, size_t *n);
 /* Fail with status and a message at the current line (line 0: the whole file). */
@@ -61,11 +64,12 @@ const char *rec_find(const char *s, size_t n, const char *needle);
 /* Copy a trimmed line into the record's title. */
 void rec_set_title(vb_record *rec, const char *s, size_t n);
 
-/* Read `count` values (the last lines of a fixed-count format) into b, from
- * the line after the current one; blank lines and lines starting with '*'
- * are skipped. VB_EPARSE for a bad token, for fewer values than count at the
- * end of the text (truncated) and for numbers after the last value. */
-int rec_read_values(rec_lines *L, size_t count, rec_buf *b);
+/* Read `count` values (the last lines of a fixed-count format) from the line
+ * after the current one into rec (n, accel_m_s2 as in the file, dt_s = dt);
+ * blank lines and lines starting with '*' are skipped. VB_EPARSE for a bad
+ * token, for fewer values than count at the end of the text (truncated) and
+ * for numbers after the last value; nothing is kept then. */
+int rec_read_values(rec_lines *L, size_t count, double dt, vb_record *rec);
 
 /* Format readers. Each sets rec->n, dt_s, accel_m_s2 (values as in the
  * file), file_units (VB_UNITS_AUTO if the file does not say) and title. */

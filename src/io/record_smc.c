@@ -62,15 +62,6 @@ int rec_read_smc(rec_lines *L, const vb_record_opts *o, vb_record *rec)
     for (double i = 0; i < ncom; i++)
         if (!rec_next_line(L, &s, &n))
             return rec_fail(L, L->line, VB_EPARSE, "truncated: comment lines end early");
-    rec_buf b = {0};
-    st = rec_read_values(L, (size_t)count, &b);
-    if (st) {
-        free(b.v);
-        return st;
-    }
-    rec->n = b.n;
-    rec->accel_m_s2 = b.v;
-    rec->dt_s = 1.0 / sps;
     rec->file_units = VB_UNITS_GAL;
-    return VB_OK;
+    return rec_read_values(L, (size_t)count, 1.0 / sps, rec);
 }

@@ -8,7 +8,6 @@
 
 #include "record_impl.h"
 #include "vibra/spectra_io.h"
-#include "yaml_impl.h"
 
 /* Index of column `name` in the comma-separated header, -1 if absent. */
 static long column_of(const char *s, size_t n, const char *name)
@@ -120,11 +119,9 @@ int vb_design_spectrum_read(const char *path, double zeta, double **t, double **
     *t = *a = NULL;
     *n = 0;
     char *text = NULL;
-    size_t len = 0;
-    int s = vb_yaml_slurp(path, &text, &len, err);
-    if (s) return s;
     rec_lines L;
-    rec_lines_init(&L, text, len, path, err);
+    int s = rec_lines_open(&L, path, &text, err);
+    if (s) return s;
     sp_rows r = {{0}, {0}, {0}};
     long ct = -1, ca = -1, cz = -1;
     s = header_row(&L, &ct, &ca, &cz);
@@ -147,11 +144,9 @@ int vb_numbers_read(const char *path, double **values, size_t *n, vb_error *err)
     *values = NULL;
     *n = 0;
     char *text = NULL;
-    size_t len = 0;
-    int s = vb_yaml_slurp(path, &text, &len, err);
-    if (s) return s;
     rec_lines L;
-    rec_lines_init(&L, text, len, path, err);
+    int s = rec_lines_open(&L, path, &text, err);
+    if (s) return s;
     rec_buf b = {0};
     const char *line;
     size_t ln;
