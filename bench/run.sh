@@ -1,9 +1,10 @@
 #!/bin/sh
-# Runs every benchmark script (bench/bench_*.sh) in turn. Usage: sh bench/run.sh BUILD_DIR
-set -u
+# Runs every benchmark script in bench/ in turn. usage: bench/run.sh BUILD_DIR
+set -eu
 B=${1:-build}
-D=$(dirname "$0")
-for s in "$D"/bench_*.sh; do
-  echo "== $(basename "$s")"
-  sh "$s" "$B" || echo "(failed: $s)"
+here=$(dirname "$0")
+for s in "$here"/*.sh; do
+  [ "$(basename "$s")" = run.sh ] && continue
+  echo "== $(basename "$s" .sh)"
+  sh "$s" "$B"
 done
