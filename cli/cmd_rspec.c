@@ -6,13 +6,17 @@
 #include <string.h>
 
 #include "commands.h"
+#include "figure.h"
 #include "record_args.h"
+#ifdef VIBRA_HAVE_PLOT
+#include "vibra/plot_spectra.h"
+#endif
 #include "vibra/rspec.h"
 #include "vibra/spectra_io.h"
 
 static struct {
     cli_record_args rec;
-    const char *damping, *periods, *periods_file, *format;
+    const char *damping, *periods, *periods_file, *format, *plot, *plot_axes, *tripartite;
     double max_dt_ratio;
 } opt;
 
@@ -26,7 +30,50 @@ static const cli_option options[] = {
     {"max-dt-ratio", CLI_DOUBLE, &opt.max_dt_ratio, "R", NULL,
      "interpolate the record when dt > R*T (default 0.1)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
+    {"plot", CLI_STRING, &opt.plot, "FILE", NULL, "PSA vs period plot (.svg, .png or .pdf)"},
+    {"plot-axes", CLI_CHOICE, &opt.plot_axes, NULL, "log|linear", "axes of --plot (default log)"},
+    {"tripartite", CLI_STRING, &opt.tripartite, "FILE", NULL,
+     "tripartite (four-coordinate) plot of PSV, SD and PSA"},
 };
+
+#ifdef VIBRA_HAVE_PLOT
+static int plots(const char *path, const vb_rspec *rs)
+{
+    vb_error err;
+    vb_error_clear(&err);
+    vb_figure *fig = NULL;
+    char title[512];
+    const char *base = strrchr(path, '/');
+    snprintf(title, sizeof title, "Response spectrum: %s", base ? base + 1 : path);
+    int s = 0;
+    if (opt.plot) {
+        int st = vb_plot_rspec_figure(rs, title, strcmp(opt.plot_axes, "linear") != 0, &fig, &err);
+        s = cli_save_figure("rspec", st, fig, &err, opt.plot);
+    }
+    if (!s && opt.tripartite) {
+        const double *psv[64];
+        char text[64][32];
+        const char *labels[64];
+        size_t nc = rs->n_damping < 64 ? rs->n_damping : 64;
+        for (size_t d = 0; d < nc; d++) {
+            psv[d] = rs->psv_m_s + d * rs->n_periods;
+            snprintf(text[d], sizeof text[d], "ζ = %.3g %%", 100 * rs->damping[d]);
+            labels[d] = text[d];
+        }
+        vb_tripartite t = {title, rs->n_periods, rs->period_s, 0, nc, psv, labels};
+        vb_error_clear(&err);
+        int st = vb_plot_tripartite_figure(&t, &fig, &err);
+        s = cli_save_figure("rspec", st, fig, &err, opt.tripartite);
+    }
+    return s;
+}
+#else
+static int plots(const char *path, const vb_rspec *rs)
+{
+    (void)path, (void)rs;
+    return opt.plot || opt.tripartite ? cli_plots_available("rspec") : 0;
+}
+#endif
 
 static int periods(double **t, size_t *n)
 {
@@ -67,11 +114,15 @@ static int spectrum(const char *path, const vb_record *r, const double *t, size_
     vb_error_clear(&err);
     if (vb_rspec_solve(r->n, r->dt_s, r->accel_m_s2, &o, &rs, &err))
         return cli_fail(vb_status_exit_code(err.status), "rspec: %s", err.message);
-    vb_record_info in = {path, r};
-    int s = strcmp(opt.format, "json") == 0 ? vb_rspec_write_json(stdout, &in, &rs)
-                                            : vb_rspec_write_csv(stdout, &in, &rs);
+    int s = plots(path, &rs);
+    if (!s) {
+        vb_record_info in = {path, r};
+        int w = strcmp(opt.format, "json") == 0 ? vb_rspec_write_json(stdout, &in, &rs)
+                                                : vb_rspec_write_csv(stdout, &in, &rs);
+        if (w) s = cli_fail(3, "rspec: writing the output failed");
+    }
     vb_rspec_free(&rs);
-    return s ? cli_fail(3, "rspec: writing the output failed") : 0;
+    return s;
 }
 
 static int run(int argc, char **argv)
@@ -80,6 +131,7 @@ static int run(int argc, char **argv)
     cli_record_args_reset(&opt.rec);
     opt.format = "csv";
     opt.max_dt_ratio = 0.1;
+    opt.plot_axes = "log";
     const char *pos[1];
     size_t npos = 0;
     int s = cli_parse(&cmd_rspec, argc, argv, pos, 1, &npos);
@@ -107,7 +159,7 @@ const cli_command cmd_rspec = {
     .run = run,
     .summary = "elastic response spectra (SD, SV, SA, PSV, PSA) of a ground-motion record",
     .usage = "RECORD [--units g|m/s2|gal] [--damping 0.02,0.05] [--periods 0.01:10:200 | "
-             "--periods-file F] [--format csv|json]",
+             "--periods-file F] [--format csv|json] [--plot F] [--tripartite F]",
     .details =
         "Records: PEER AT2 (both header layouts), ESM/ITACA ASCII, USGS SMC, SCEC BBP,\n"
         "and one- or multi-column text or CSV (time first). Values are converted to\n"

@@ -6,14 +6,18 @@
 #include <string.h>
 
 #include "commands.h"
+#include "figure.h"
 #include "record_args.h"
+#ifdef VIBRA_HAVE_PLOT
+#include "vibra/plot_spectra.h"
+#endif
 #include "vibra/spectra_io.h"
 #include "vibra/srs.h"
 
 static struct {
     cli_record_args rec;
     double fs, q, damping, per_octave, pulse_end;
-    const char *freqs, *peak, *quantity, *format;
+    const char *freqs, *peak, *quantity, *format, *plot;
 } opt;
 
 static const cli_option options[] = {
@@ -35,7 +39,46 @@ static const cli_option options[] = {
     {"pulse-end", CLI_DOUBLE, &opt.pulse_end, "S", NULL,
      "end of the primary interval, s (default: the last sample)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
+    {"plot", CLI_STRING, &opt.plot, "FILE", NULL,
+     "pseudo-velocity SRS on four-coordinate paper (.svg, .png or .pdf)"},
 };
+
+/* The pseudo-velocity spectrum of the chosen peak on tripartite paper. */
+static int plot(const char *path, const vb_record *r, size_t nf, const double *f,
+                const vb_srs_opts *so, vb_srs_peak peak)
+{
+#ifdef VIBRA_HAVE_PLOT
+    vb_srs_opts o = *so;
+    o.quantity = VB_SRS_PSEUDO_VEL;
+    vb_srs srs;
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_srs_solve(r->n, 1 / r->dt_s, r->accel_m_s2, nf, f, &o, &srs, &err))
+        return cli_fail(vb_status_exit_code(err.status), "srs: %s", err.message);
+    double *psv = malloc(nf * sizeof *psv);
+    if (!psv) {
+        vb_srs_free(&srs);
+        return cli_fail(1, "srs: out of memory");
+    }
+    for (size_t i = 0; i < nf; i++)
+        psv[i] = vb_srs_value(&srs, peak, i);
+    const char *base = strrchr(path, '/'), *label = vb_srs_peak_name(peak);
+    char title[512];
+    snprintf(title, sizeof title, "Shock response spectrum (Q = %.3g): %s", 1 / (2 * o.zeta),
+             base ? base + 1 : path);
+    const double *curves[1] = {psv};
+    vb_tripartite t = {title, nf, f, 1, 1, curves, &label};
+    vb_figure *fig = NULL;
+    int st = vb_plot_tripartite_figure(&t, &fig, &err);
+    int s = cli_save_figure("srs", st, fig, &err, opt.plot);
+    free(psv);
+    vb_srs_free(&srs);
+    return s;
+#else
+    (void)path, (void)r, (void)nf, (void)f, (void)so, (void)peak;
+    return cli_plots_available("srs");
+#endif
+}
 
 static int frequencies(double fs, double **f, size_t *n)
 {
@@ -73,6 +116,11 @@ static int solve(const char *path, const vb_record *r)
     if (srs.n_undersampled)
         cli_warn("srs: %zu frequencies above fs/10 = %g Hz (ISO 18431-4 asks fs >= 10 fn)",
                  srs.n_undersampled, fs / 10);
+    if (opt.plot && (s = plot(path, r, nf, f, &o, peak))) {
+        vb_srs_free(&srs);
+        free(f);
+        return s;
+    }
     vb_record_info in = {path, r};
     int w = strcmp(opt.format, "json") == 0 ? vb_srs_write_json(stdout, &in, &srs, peak)
                                             : vb_srs_write_csv(stdout, &in, &srs, peak);

@@ -78,3 +78,13 @@ if [ -r "${VIBRA_REFDATA:-$SRC/../shared/refdata}/opensees/elCentro.at2" ]; then
     run rspec "$f" --periods 0.1:1:3; expect_status 0
   done
 fi
+
+case_begin "rspec: --plot and --tripartite write SVG files"
+run rspec "$WORK/sine.csv" --periods 0.1:3:30 --damping 0.02,0.05 --plot "$WORK/psa.svg" --tripartite "$WORK/tri.svg"
+expect_status 0
+grep -q '<svg' "$WORK/psa.svg" || fail "no psa.svg"
+grep -q '<svg' "$WORK/tri.svg" || fail "no tri.svg"
+run rspec "$WORK/sine.csv" --plot "$WORK/psa.bmp"
+expect_status 2
+expect_stdout_empty
+[ ! -e "$WORK/psa.bmp" ] || fail "a file was left behind"

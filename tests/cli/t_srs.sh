@@ -33,3 +33,8 @@ expect_status 2
 expect_stdout_empty
 run srs "$WORK/hs.txt" --fs 100000 --peak biggest
 expect_status 2
+
+case_begin "srs: --plot writes the pseudo-velocity SRS on tripartite paper"
+run srs "$WORK/hs.txt" --fs 100000 --freqs 10:5000 --plot "$WORK/srs.svg"
+expect_status 0
+grep -q '<svg' "$WORK/srs.svg" || fail "no srs.svg"
