@@ -128,11 +128,13 @@ if(VIBRA_TESTS)
       VIBRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}" VIBRA_BINARY_DIR="${CMAKE_BINARY_DIR}")
     target_link_libraries(${name} PRIVATE vibra_static PkgConfig::CRITERION)
     add_test(NAME ${name} COMMAND ${name} --jobs 1)
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=2")
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT
+      "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=2;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
   endforeach()
   add_test(NAME cli COMMAND sh ${CMAKE_SOURCE_DIR}/tests/cli/run.sh $<TARGET_FILE:vibra>
            ${CMAKE_SOURCE_DIR})
-  set_tests_properties(cli PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+  set_tests_properties(cli PROPERTIES ENVIRONMENT
+    "OPENBLAS_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
 endif()
 
 if(VIBRA_BENCH)
