@@ -19,7 +19,9 @@
  * (the inner loop runs across oscillators and vectorises); blocks and
  * dampings are spread over OpenMP threads.
  *
- * The caller owns the vb_rspec and frees it with vb_rspec_free.
+ * The caller owns the vb_rspec and frees it with vb_rspec_free. When
+ * interpolation is needed the call plans FFTW transforms, which is not
+ * thread-safe: do not run two such calls at once from different threads.
  *
  * Validated (tests/test_rspec.c): Chopra's El Centro peak deformations
  * (Dynamics of Structures §6.4) within 0.5 %; harmonic ground motion after
