@@ -239,3 +239,51 @@ Test(rspec, bad_arguments)
     cr_assert_eq(vb_rspec_solve(3, 0.01, a, &o, &rs, &err), VB_EINVAL);
     cr_assert_eq(vb_rspec_solve(1, 0.01, a, NULL, &rs, &err), VB_EINVAL);
 }
+
+/* A short triangular pulse at t0 (one sample of area a·dt): the oscillator
+ * then vibrates as -(a dt/ωd) e^{-ζω(t-t0)} sin ωd (t-t0), whose largest
+ * |u| is the first extremum, at tan(ωd τ) = ωd/(ζω); |u'| is largest right
+ * after the pulse. Peak times to one sample (the grid, dt = T/200). */
+Test(rspec, peak_times_after_a_pulse)
+{
+    size_t n = 4000, i0 = 1000;
+    double dt = 0.005, T = 1.0, z = 0.05, *a = calloc(n, sizeof *a);
+    a[i0] = 7.3;
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.damping = &z;
+    o.period_s = &T;
+    o.n_periods = 1;
+    vb_rspec rs;
+    cr_assert_eq(vb_rspec_solve(n, dt, a, &o, &rs, NULL), VB_OK);
+    double w = 2 * PI / T, wd = w * sqrt(1 - z * z), tau = atan(wd / (z * w)) / wd;
+    check_close(rs.t_sd_s[0], i0 * dt + tau, 0, 1.01 * dt);
+    check_close(rs.t_sv_s[0], i0 * dt, 0, 1.01 * dt);
+    check_close(rs.sd_m[0], 7.3 * dt / wd * exp(-z * w * tau) * sin(wd * tau), 2e-3, 0);
+    vb_rspec_free(&rs);
+    free(a);
+}
+
+/* One thread and two give the same spectrum (the tasks are independent). */
+Test(rspec, threads_do_not_change_results)
+{
+    unsigned long long seed = 99;
+    size_t n = 3000;
+    double *a = malloc(n * sizeof *a), z[] = {0.02, 0.1};
+    for (size_t i = 0; i < n; i++)
+        a[i] = test_rand(&seed) - 0.5;
+    vb_rspec r1, r2;
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.damping = z;
+    o.n_damping = 2;
+    o.threads = 1;
+    cr_assert_eq(vb_rspec_solve(n, 0.01, a, &o, &r1, NULL), VB_OK);
+    o.threads = 2;
+    cr_assert_eq(vb_rspec_solve(n, 0.01, a, &o, &r2, NULL), VB_OK);
+    for (size_t j = 0; j < 2 * r1.n_periods; j++) {
+        cr_assert_eq(r1.sd_m[j], r2.sd_m[j]);
+        cr_assert_eq(r1.t_sa_s[j], r2.t_sa_s[j]);
+    }
+    vb_rspec_free(&r1);
+    vb_rspec_free(&r2);
+    free(a);
+}
