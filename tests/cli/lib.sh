@@ -46,3 +46,10 @@ expect_number() {
 }
 # write_file NAME <<EOF ... EOF: a file in $WORK; prints nothing.
 write_file() { cat >"$WORK/$1"; }
+# csv_field ROW COL: field COL of data row ROW of stdout (1-based; '#' lines and the header skipped).
+csv_field() { grep -v '^#' "$WORK/stdout" | sed -n "$(($1 + 1))p" | cut -d, -f"$2"; }
+# expect_near GOT WANT RTOL NAME: |GOT - WANT| <= RTOL |WANT|.
+expect_near() {
+  awk -v g="$1" -v w="$2" -v r="$3" 'BEGIN { d = g - w; if (d < 0) d = -d; a = w < 0 ? -w : w;
+    exit !(g != "" && d <= r * a + 1e-300) }' || fail "$4 = $1, want $2 (rtol $3)"
+}

@@ -1,8 +1,4 @@
 # vibra rspec and vibra gm: synthetic records, errors; Chopra's El Centro value when refdata is present.
-# csv_field ROW COL: field COL of data row ROW (1-based, after the '#' line and the header).
-csv_field() { grep -v '^#' "$WORK/stdout" | sed -n "$(($1 + 1))p" | cut -d, -f"$2"; }
-near() { awk -v g="$1" -v w="$2" -v r="$3" 'BEGIN { d = g - w; if (d < 0) d = -d; a = w < 0 ? -w : w;
-  exit !(d <= r * a + 1e-300) }' || fail "$4 = $1, want $2 (rtol $3)"; }
 
 # A 2.385 m/s2 sine at 1.7 Hz rising over 40 cycles (see tests/test_rspec.c): SD at T = 1 s,
 # 5 % = A/w^2 / sqrt((1-r^2)^2 + (2 zeta r)^2) with r = 1.7.
@@ -16,7 +12,7 @@ run rspec "$WORK/sine.csv" --periods 1:2:2 --damping 0.05
 expect_status 0
 expect_stdout_has '^damping,period_s,freq_hz,sd_m,sv_m_s,sa_m_s2,psv_m_s,psa_m_s2'
 expect_stdout_has "^# record .*units in file m/s2"
-near "$(csv_field 1 4)" "$want" 2e-3 sd_m
+expect_near "$(csv_field 1 4)" "$want" 2e-3 sd_m
 
 case_begin "rspec: json has the spectra and the units"
 run rspec "$WORK/sine.csv" --periods 1:2:2 --damping 0.02,0.05 --format json
@@ -72,7 +68,7 @@ if [ -r "${VIBRA_REFDATA:-$SRC/../shared/refdata}/opensees/elCentro.at2" ]; then
   case_begin "rspec: Chopra El Centro D(2 s, 2 %) = 7.47 in (g = 386.4 in/s2)"
   run rspec "$R/opensees/elCentro.at2" --periods 2:3:2 --damping 0.02
   expect_status 0
-  near "$(csv_field 1 4)" "$(awk 'BEGIN { print 7.47 / 386.4 * 9.80665 }')" 5e-3 sd_m
+  expect_near "$(csv_field 1 4)" "$(awk 'BEGIN { print 7.47 / 386.4 * 9.80665 }')" 5e-3 sd_m
   case_begin "every refdata AT2 file gives a spectrum"
   for f in "$R"/*/*.[Aa][Tt]2; do
     run rspec "$f" --periods 0.1:1:3; expect_status 0

@@ -1,7 +1,4 @@
 # vibra srs: half-sine closed forms on a synthetic pulse; option errors.
-csv_field() { grep -v '^#' "$WORK/stdout" | sed -n "$(($1 + 1))p" | cut -d, -f"$2"; }
-near() { awk -v g="$1" -v w="$2" -v r="$3" 'BEGIN { d = g - w; if (d < 0) d = -d; a = w < 0 ? -w : w;
-  exit !(d <= r * a + 1e-300) }' || fail "$4 = $1, want $2 (rtol $3)"; }
 # Half sine of 1 m/s2 and 11 ms at 100 kHz, one column.
 awk 'BEGIN { pi = 3.14159265358979; print "# half sine, acceleration in m/s^2";
   for (i = 0; i <= 1100; i++) printf "%.12g\n", sin(pi * i / 1100) }' >"$WORK/hs.txt"
@@ -10,8 +7,8 @@ case_begin "srs: undamped half sine, pi/2 at fn tau = 0.5 and sqrt(3) at fn tau 
 run srs "$WORK/hs.txt" --fs 100000 --damping 0 --freqs 45.454545454545:90.909090909091 --per-octave 1
 expect_status 0
 expect_stdout_has '^freq_hz,maximax_abs_accel_m_s2'
-near "$(csv_field 1 2)" 1.5707963 1e-4 "maximax(0.5)"
-near "$(csv_field 2 2)" 1.7320508 1e-4 "maximax(1.0)"
+expect_near "$(csv_field 1 2)" 1.5707963 1e-4 "maximax(0.5)"
+expect_near "$(csv_field 2 2)" 1.7320508 1e-4 "maximax(1.0)"
 
 case_begin "srs: residual and primary, json"
 run srs "$WORK/hs.txt" --fs 100000 --damping 0 --freqs 90.909090909091:90.909090909091 --peak primary --format json
