@@ -10,7 +10,8 @@ log-spaced) x 5 dampings; then times on the same record and oscillators
       coefficients, one call per oscillator, SD only;
   (b) a NumPy frequency-domain solution (rfft, transfer function, irfft with
       4x zero padding), vectorised over periods, SD only;
-  (c) Octave, when installed (it is not a Debian dependency of vibra).
+  (c) Octave's filter() with the same coefficients (bench/rspec_octave.m),
+      when octave is installed (BENCH_PKGS lists it; it is large).
 Prints ns per oscillator-step, the ratios, and the peers' largest SD
 difference from vibra (a check that all compute the same thing).
 """
@@ -72,6 +73,17 @@ def sd_fft(ag, periods, chunk=25):
     return out
 
 
+def octave_run(octave, ag, tmp):
+    """Time Octave's filter() on the same oscillators; (ns/step, SD) or None."""
+    rec, out = os.path.join(tmp, "oct_record.txt"), os.path.join(tmp, "oct_sd.txt")
+    np.savetxt(rec, ag, fmt="%.17g")
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "rspec_octave.m")
+    subprocess.run([octave, "--no-gui", "--quiet", script, rec, out], check=True,
+                   capture_output=True)
+    v = np.loadtxt(out)
+    return v[0], v[1:].reshape(ND, NP)
+
+
 def best_of(f, reps):
     best = 1e30
     for _ in range(reps):
@@ -90,6 +102,8 @@ def main():
                              capture_output=True, text=True, env=env).stdout
         ag = np.loadtxt(os.path.join(tmp, "record.txt"))
         sd_vibra = np.loadtxt(os.path.join(tmp, "sd.txt")).reshape(ND, NP)
+        octave = shutil.which("octave")
+        oct_res = octave_run(octave, ag, tmp) if octave else None
     finally:
         shutil.rmtree(tmp)
     ns = {m.group(1): float(m.group(2))
@@ -106,7 +120,6 @@ def main():
     # agree only where the oscillator is well resolved (T >= 10 dt).
     ok = periods >= 10 * DT
     err_ff = np.max(np.abs(sd_ff[:, ok] / sd_vibra[:, ok] - 1))
-    octave = shutil.which("octave")
     print("response spectra: 40000 samples, dt 0.005 s, 300 periods 0.01-10 s, 5 dampings")
     print("%-14s %12s  %s" % ("method", "ns/osc-step", "note"))
     notes = {"vibra": "1 thread, no interpolation (same work as the peers), SD+SV+SA+times",
@@ -117,8 +130,14 @@ def main():
              "numpy-fft": "SD only, 4x zero padding; max |SD/vibra - 1| (T >= 10 dt) = %.2e" % err_ff}
     for k in ["vibra", "vibra-interp", "vibra-2t", "c-loop", "scipy-lfilter", "numpy-fft"]:
         print("%-14s %12.4f  %s" % (k, ns[k], notes[k]))
-    print("octave         not installed (add octave to BENCH_PKGS)" if not octave else
-          "octave         installed but no script yet")
+    if oct_res is None:
+        print("octave         not installed (add octave to BENCH_PKGS)")
+    else:
+        ns["octave"] = 1e9 * oct_res[0] / steps
+        print("%-14s %12.4f  %s" % ("octave", ns["octave"],
+              "filter(), SD only; max |SD/vibra - 1| = %.2e"
+              % np.max(np.abs(oct_res[1] / sd_vibra - 1))))
+        print("ratio octave / vibra (1 thread): %.1fx" % (ns["octave"] / ns["vibra"]))
     best_py = min(ns["scipy-lfilter"], ns["numpy-fft"])
     print("ratio best SciPy/NumPy method / vibra (1 thread): %.1fx (aim: >= 50x)"
           % (best_py / ns["vibra"]))
