@@ -24,6 +24,7 @@
 
 #define RS_BLOCK       32
 #define RS_MAX_FACTORS 24
+#define RS_MAX_FACTOR  256 /* largest interpolation factor accepted */
 
 static const double default_damping[1] = {0.05};
 
@@ -255,8 +256,17 @@ int vb_rspec_solve(size_t n, double dt, const double *ag, const vb_rspec_opts *o
     memset(rs, 0, sizeof *rs);
     int s = check_opts(&o, n, dt, err);
     if (s || (s = alloc(rs, &o, err))) return s;
-    for (size_t p = 0; p < rs->n_periods; p++)
+    for (size_t p = 0; p < rs->n_periods; p++) {
         rs->resample[p] = factor_for(dt, rs->period_s[p], o.max_dt_ratio);
+        if (rs->resample[p] > RS_MAX_FACTOR) {
+            double T = rs->period_s[p];
+            vb_rspec_free(rs);
+            return vb_error_set(err, VB_EINVAL,
+                                "periods: %g s is too short for dt = %g s (interpolation by more "
+                                "than %d); raise max_dt_ratio or drop the period",
+                                T, dt, RS_MAX_FACTOR);
+        }
+    }
     double *rec[RS_MAX_FACTORS] = {0}; /* owned interpolated copies, slot 0 unused */
     size_t ntasks = 0;
     rs_task *tasks = NULL;

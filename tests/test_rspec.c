@@ -5,6 +5,7 @@
  */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "check.h"
 #include "refdata.h"
@@ -238,6 +239,9 @@ Test(rspec, bad_arguments)
     o.n_periods = 1;
     cr_assert_eq(vb_rspec_solve(3, 0.01, a, &o, &rs, &err), VB_EINVAL);
     cr_assert_eq(vb_rspec_solve(1, 0.01, a, NULL, &rs, &err), VB_EINVAL);
+    T = 1e-5; /* dt/T = 1000: an interpolation by 16384 */
+    cr_assert_eq(vb_rspec_solve(3, 0.01, a, &o, &rs, &err), VB_EINVAL);
+    cr_assert(strstr(err.message, "too short"), "%s", err.message);
 }
 
 /* A short triangular pulse at t0 (one sample of area a·dt): the oscillator

@@ -15,7 +15,8 @@
  * When dt exceeds max_dt_ratio · T (default T/10), the record is first
  * interpolated band-limitedly (FFT zero padding) by the power of two that
  * brings the step under the limit, so that the peak of a short-period
- * oscillator is not missed between samples. Oscillators are run in blocks
+ * oscillator is not missed between samples (at most 256: a shorter period is
+ * VB_EINVAL). Oscillators are run in blocks
  * (the inner loop runs across oscillators and vectorises); blocks and
  * dampings are spread over OpenMP threads.
  *
