@@ -202,13 +202,20 @@ int vb_srs_write_json(FILE *out, const vb_record_info *in, const vb_srs *s, vb_s
     return done(out);
 }
 
-/* "label" or "a-b" of a spring, into buf. */
+/* "label" or "a-b" of a spring, into buf; "a-b#2", "a-b#3" for further
+ * unlabelled springs between the same DOFs, so JSON keys stay unique. */
 static const char *spring_name(const vb_model *m, size_t e, char *buf, size_t n)
 {
     const vb_element *el = &m->elements[e];
     if (el->label) return el->label;
-    snprintf(buf, n, "%s-%s", el->a == VB_GROUND ? "ground" : m->dofs[el->a].name,
-             el->b == VB_GROUND ? "ground" : m->dofs[el->b].name);
+    size_t same = 0;
+    for (size_t i = 0; i < e; i++) {
+        const vb_element *o = &m->elements[i];
+        same += o->kind == VB_ELEMENT_SPRING && !o->label && o->a == el->a && o->b == el->b;
+    }
+    int len = snprintf(buf, n, "%s-%s", el->a == VB_GROUND ? "ground" : m->dofs[el->a].name,
+                       el->b == VB_GROUND ? "ground" : m->dofs[el->b].name);
+    if (same && len > 0 && (size_t)len < n) snprintf(buf + len, n - (size_t)len, "#%zu", same + 1);
     return buf;
 }
 

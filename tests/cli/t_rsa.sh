@@ -40,3 +40,18 @@ printf 'period,psa\n1,2\n' >"$WORK/bad.csv"
 run rsa "$SRC/examples/three-storey.yaml" --spectrum "$WORK/bad.csv"
 expect_status 2
 expect_stderr_has "bad.csv' line 1"
+
+case_begin "rsa: parallel springs get distinct names; forces share the base shear"
+cat >"$WORK/par.yaml" <<'YAML'
+name: parallel
+masses:
+  - {dof: a, m: 1000}
+springs:
+  - {between: [ground, a], k: 1.0e6}
+  - {between: [ground, a], k: 2.0e6}
+YAML
+run rsa "$WORK/par.yaml" --spectrum "$WORK/flat.csv" --format json
+expect_status 0
+expect_stdout_has '"ground-a#2": '
+expect_number base_shear_n 2385 1e-12
+expect_number ground-a 795 1e-12 2
