@@ -75,8 +75,9 @@ if [ -r "${VIBRA_REFDATA:-$SRC/../shared/refdata}/opensees/elCentro.at2" ]; then
   done
 fi
 
-case_begin "rspec: --plot and --tripartite write SVG files"
+case_begin "rspec: --plot and --tripartite write SVG files (or say plots are not built)"
 run rspec "$WORK/sine.csv" --periods 0.1:3:30 --damping 0.02,0.05 --plot "$WORK/psa.svg" --tripartite "$WORK/tri.svg"
+if grep -q 'built without PLplot' "$WORK/stderr"; then expect_status 2; else
 expect_status 0
 grep -q '<svg' "$WORK/psa.svg" || fail "no psa.svg"
 grep -q '<svg' "$WORK/tri.svg" || fail "no tri.svg"
@@ -84,3 +85,4 @@ run rspec "$WORK/sine.csv" --plot "$WORK/psa.bmp"
 expect_status 2
 expect_stdout_empty
 [ ! -e "$WORK/psa.bmp" ] || fail "a file was left behind"
+fi

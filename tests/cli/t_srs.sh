@@ -33,5 +33,7 @@ expect_status 2
 
 case_begin "srs: --plot writes the pseudo-velocity SRS on tripartite paper"
 run srs "$WORK/hs.txt" --fs 100000 --freqs 10:5000 --plot "$WORK/srs.svg"
-expect_status 0
-grep -q '<svg' "$WORK/srs.svg" || fail "no srs.svg"
+if ! grep -q 'built without PLplot' "$WORK/stderr"; then
+  expect_status 0
+  grep -q '<svg' "$WORK/srs.svg" || fail "no srs.svg"
+fi
