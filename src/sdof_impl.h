@@ -13,8 +13,9 @@
  * about eps/(ω dt)² relative accuracy to cancellation when ω dt is small
  * (about 1e-10 at ω dt = 1e-3).
  *
- * vb_resample_up interpolates a record band-limitedly (FFT zero padding to
- * twice its length, unnormalised FFTW transforms scaled once) by an integer
+ * vb_resample_up interpolates a record band-limitedly (FFT over the record
+ * and max(64, n/4) zeros, rounded up to an even 2^a 3^b 5^c; the spectrum
+ * zero padded; unnormalised FFTW transforms scaled once) by an integer
  * factor: out[k·factor] = x[k] to rounding, out has factor·(n-1)+1 samples.
  */
 #ifndef VIBRA_SDOF_IMPL_H
