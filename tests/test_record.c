@@ -210,3 +210,26 @@ Test(record, units_words)
         vb_record_free(&r);
     }
 }
+
+/* ESM's own ASCII layout (the refdata file is the ITACA variant). */
+Test(record, esm_layout)
+{
+    const char *t = "EVENT_NAME: Central_Italy\nEVENT_ID: EMSC-2016\nNETWORK: IT\n"
+                    "STATION_CODE: AMT\nSTREAM: HGN\nSAMPLING_INTERVAL_S: 0.005000\n"
+                    "NDATA: 5\nUNITS: cm/s^2\nPGA_CM/S^2: 3.0\nUSER5:\n"
+                    " 1.0\n-2.0\n 3.0\n-1.5\n 0.5\n";
+    vb_record r;
+    vb_error err;
+    cr_assert_eq(parse(t, NULL, &r, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(r.format, VB_RECORD_ESM);
+    cr_assert_eq(r.n, 5);
+    cr_assert_eq(r.file_units, VB_UNITS_GAL);
+    check_close(r.dt_s, 0.005, 1e-15, 0);
+    check_close(r.accel_m_s2[2], 0.03, 1e-15, 0);
+    cr_assert_str_eq(r.title, "EVENT_NAME: Central_Italy");
+    vb_record_free(&r);
+    /* NDATA larger than the data: truncated, at the last line */
+    const char *cut = "SAMPLING_INTERVAL_S: 0.01\nNDATA: 4\nUNITS: m/s^2\n1\n2\n3\n";
+    cr_assert_eq(parse(cut, NULL, &r, &err), VB_EPARSE);
+    cr_assert_eq(err.line, 6);
+}
