@@ -20,7 +20,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "sdof_impl.h"
+#include "sdof_step_impl.h"
 #include "vibra/rspec.h"
 
 #define NS 40000

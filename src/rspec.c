@@ -19,7 +19,7 @@
 #include <omp.h>
 #endif
 
-#include "sdof_impl.h"
+#include "sdof_step_impl.h"
 #include "util_impl.h"
 
 #define RS_BLOCK       32

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "sdof_impl.h"
+#include "sdof_step_impl.h"
 #include "util_impl.h"
 
 vb_srs_opts vb_srs_opts_default(void)

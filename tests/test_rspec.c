@@ -9,7 +9,7 @@
 
 #include "check.h"
 #include "refdata.h"
-#include "sdof_impl.h"
+#include "sdof_step_impl.h"
 #include "vibra/record.h"
 #include "vibra/rspec.h"
 

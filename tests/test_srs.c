@@ -7,7 +7,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "sdof_impl.h"
+#include "sdof_step_impl.h"
 #include "vibra/srs.h"
 
 #define PI 3.14159265358979323846

@@ -1,8 +1,8 @@
 /*
- * sdof.c: the exact piecewise-linear SDOF step and band-limited upsampling
- * (sdof_impl.h).
+ * sdof_step.c: the exact piecewise-linear SDOF step and band-limited upsampling
+ * (sdof_step_impl.h).
  */
-#include "sdof_impl.h"
+#include "sdof_step_impl.h"
 
 #include <fftw3.h>
 #include <math.h>

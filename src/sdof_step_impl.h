@@ -1,5 +1,5 @@
 /*
- * sdof_impl.h: the exact single-degree-of-freedom step and band-limited
+ * sdof_step_impl.h: the exact single-degree-of-freedom step and band-limited
  * resampling shared by the response-spectrum, shock-spectrum and
  * ground-motion modules (not installed).
  *
@@ -18,8 +18,8 @@
  * zero padded; unnormalised FFTW transforms scaled once) by an integer
  * factor: out[k·factor] = x[k] to rounding, out has factor·(n-1)+1 samples.
  */
-#ifndef VIBRA_SDOF_IMPL_H
-#define VIBRA_SDOF_IMPL_H
+#ifndef VIBRA_SDOF_STEP_IMPL_H
+#define VIBRA_SDOF_STEP_IMPL_H
 
 #include <stddef.h>
 
