@@ -10,5 +10,9 @@ extern const cli_command cmd_modes;
 extern const cli_command cmd_sdof;
 extern const cli_command cmd_frf;
 extern const cli_command cmd_simulate;
+extern const cli_command cmd_rspec;
+extern const cli_command cmd_gm;
+extern const cli_command cmd_srs;
+extern const cli_command cmd_rsa;
 
 #endif

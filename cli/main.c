@@ -17,6 +17,10 @@ const cli_command *const cli_commands[] = {
     &cmd_sdof,
     &cmd_frf,
     &cmd_simulate,
+    &cmd_rspec,
+    &cmd_gm,
+    &cmd_srs,
+    &cmd_rsa,
 };
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
 

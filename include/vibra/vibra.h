@@ -17,5 +17,11 @@
 #include "vibra/frf_io.h"
 #include "vibra/transient.h"
 #include "vibra/transient_io.h"
+#include "vibra/record.h"
+#include "vibra/rspec.h"
+#include "vibra/gm.h"
+#include "vibra/srs.h"
+#include "vibra/rsa.h"
+#include "vibra/spectra_io.h"
 
 #endif
