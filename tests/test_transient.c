@@ -17,6 +17,7 @@
 #include <gsl/gsl_odeiv2.h>
 
 #include "check.h"
+#include "sdof_step_impl.h"
 #include "util_impl.h"
 #include "vibra/sdof.h"
 #include "vibra/transient.h"
@@ -527,6 +528,42 @@ Test(transient, analytic_superposition_loads_against_exact_and_rk45)
         rec_free(&an), rec_free(&ref);
         vb_loads_free(&l);
     }
+    vb_system_free(&s);
+    vb_model_free(md);
+}
+
+Test(transient, exact_sdof_equals_the_nigam_jennings_recurrence)
+{
+    /* Two independent implementations of the same exact piecewise-linear step:
+     * the matrix exponential here and the closed-form coefficients of the
+     * response-spectrum module (Nigam & Jennings 1969, Chopra Table 5.2.1). */
+    double m = 1.7, w = 2 * VB_PI * 1.3, zeta = 0.04, dt = 0.013;
+    vb_model *md;
+    vb_system s;
+    sdof(m, m * w * w, 2 * zeta * m * w, &md, &s);
+    double ts[] = {0, 0.3, 0.9, 1.3}, fs[] = {0, 2.0, -1.5, 0};
+    for (int i = 0; i < 4; i++)
+        ts[i] = dt * round(ts[i] / dt); /* corners on the grid */
+    vb_loads l;
+    vb_loads_init(&l);
+    vb_load tb = {.kind = VB_LOAD_TABLE, .dof = 0, .n_samples = 4, .t_s = ts, .value = fs};
+    cr_assert_eq(vb_loads_add(&l, &tb, NULL), 0);
+    initial(&l, 0.004, -0.02);
+    rec r = simulate(&s, &l, VB_TRANSIENT_EXACT, 2.6, dt);
+    vb_pl_coeffs c;
+    vb_sdof_pl_coeffs(w, zeta, r.t[1] - r.t[0], &c);
+    double u = 0.004, v = -0.02;
+    for (size_t k = 1; k < r.n; k++) {
+        double f0 = vb_load_eval(&l.load[0], r.t[k - 1]) / m,
+               f1 = vb_load_eval(&l.load[0], r.t[k]) / m;
+        double un = c.a11 * u + c.a12 * v + c.b11 * f0 + c.b12 * f1;
+        double vn = c.a21 * u + c.a22 * v + c.b21 * f0 + c.b22 * f1;
+        u = un, v = vn;
+        check_close(r.x[k], u, 0, 1e-13);
+        check_close(r.v[k], v, 0, 1e-12);
+    }
+    rec_free(&r);
+    vb_loads_free(&l);
     vb_system_free(&s);
     vb_model_free(md);
 }
