@@ -224,10 +224,10 @@ static int direct(vb_frf_plan *p, double w, double complex *h)
         p->x[i] = p->u[i];
     lapack_int info, nn = (lapack_int)n, kd = (lapack_int)p->kd;
     if (p->banded)
-        info = LAPACKE_zgbsv(LAPACK_COL_MAJOR, nn, kd, kd, 1, p->Z, (lapack_int)p->ldab, p->ipiv,
-                             p->x, nn);
+        info = LAPACKE_zgbsv_work(LAPACK_COL_MAJOR, nn, kd, kd, 1, p->Z, (lapack_int)p->ldab,
+                                  p->ipiv, p->x, nn);
     else
-        info = LAPACKE_zgesv(LAPACK_COL_MAJOR, nn, 1, p->Z, nn, p->ipiv, p->x, nn);
+        info = LAPACKE_zgesv_work(LAPACK_COL_MAJOR, nn, 1, p->Z, nn, p->ipiv, p->x, nn);
     if (info > 0) return VB_ESINGULAR;
     if (info < 0) return VB_ELAPACK;
     double complex acc = 0;

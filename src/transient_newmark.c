@@ -116,8 +116,8 @@ static int nm_step(void *p, vb_tr_problem *pb, double t, double *x, double *v, d
     }
     add_internal(pb->sys, -(1 + al), s->xt, s->vt, s->q, s->rhs);
     if (al != 0) add_internal(pb->sys, al, x, v, s->q, s->rhs);
-    lapack_int info = LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, s->S, (lapack_int)n,
-                                     s->ipiv, s->rhs, (lapack_int)n);
+    lapack_int info = LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', (lapack_int)n, 1, s->S,
+                                          (lapack_int)n, s->ipiv, s->rhs, (lapack_int)n);
     if (info != 0) return vb_error_set(err, VB_ELAPACK, "dgetrs failed (%d)", (int)info);
     for (size_t i = 0; i < n; i++) {
         a[i] = s->rhs[i];
