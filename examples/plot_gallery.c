@@ -79,6 +79,165 @@ static int line_plot(void)
     return save(&fig, "line");
 }
 
+static int bode_plot(void)
+{
+    static double f[NF], mag[2][NF], ph[2][NF];
+    const double zeta[2] = {0.02, 0.1};
+    for (int i = 0; i < NF; i++) {
+        f[i] = pow(10.0, 0.5 + 1.7 * i / (NF - 1.0));
+        for (int j = 0; j < 2; j++) {
+            double complex h = receptance(f[i], zeta[j]) * 4.0e4; /* dynamic compliance x k1 */
+            mag[j][i] = cabs(h);
+            ph[j][i] = carg(h) * 180.0 / PI;
+        }
+    }
+    vb_series sm[2] = {{.label = "ζ = 0.02", .n = NF, .x = f, .y = mag[0], .color = -1},
+                       {.label = "ζ = 0.1", .n = NF, .x = f, .y = mag[1], .color = -1}};
+    vb_series sp[2] = {{.label = "ζ = 0.02", .n = NF, .x = f, .y = ph[0], .color = -1},
+                       {.label = "ζ = 0.1", .n = NF, .x = f, .y = ph[1], .color = -1}};
+    vb_panel p[2] = {{.x = {.scale = VB_AXIS_LOG},
+                      .y = {.label = "|k₁ X₁/F₁| (dB)", .scale = VB_AXIS_DB},
+                      .n_series = 2,
+                      .series = sm},
+                     {.x = {.label = "frequency (Hz)", .scale = VB_AXIS_LOG},
+                      .y = {.label = "phase (°)", .min = -200, .max = 20, .n_ticks = 0},
+                      .n_series = 2,
+                      .series = sp,
+                      .legend = VB_LEGEND_NONE}};
+    vb_figure fig = {.title = "Bode plot: magnitude over phase",
+                     .n_panels = 2,
+                     .panels = p,
+                     .share_x = 1,
+                     .height_px = 600};
+    return save(&fig, "bode");
+}
+
+/* Amplitude spectrum of a machine with 1x unbalance and its harmonics, as
+ * stems, and the effective modal masses of the three-storey example as bars. */
+static int stems_bars(void)
+{
+    static double f[12], a[12], mode[3] = {1, 2, 3}, pct[3] = {82.4, 14.1, 3.5};
+    for (int k = 0; k < 12; k++) {
+        f[k] = 24.75 * (k + 1);
+        a[k] = 4.0 / pow(k + 1.0, 1.6) * (k == 1 ? 1.8 : 1.0);
+    }
+    vb_series ss = {
+        .label = "harmonics of 1x", .n = 12, .x = f, .y = a, .style = VB_SERIES_STEM, .color = -1};
+    vb_series sb = {
+        .label = "effective mass", .n = 3, .x = mode, .y = pct, .style = VB_SERIES_BAR, .color = 2};
+    static const char *mode_names[3] = {"mode 1", "mode 2", "mode 3"};
+    vb_marker mk = {.x = 50.0, .label = "line 50 Hz"};
+    vb_panel p[2] = {{.title = "vibration spectrum",
+                      .x = {.label = "frequency (Hz)", .min = 0, .max = 310},
+                      .y = {.label = "velocity amplitude (mm/s, peak)"},
+                      .n_series = 1,
+                      .series = &ss,
+                      .n_markers = 1,
+                      .markers = &mk},
+                     {.title = "effective modal mass",
+                      .x = {.label = "mode",
+                            .min = 0.4,
+                            .max = 3.6,
+                            .n_ticks = 3,
+                            .tick_at = mode,
+                            .tick_labels = mode_names},
+                      .y = {.label = "share of total mass (%)", .min = 0, .max = 100},
+                      .n_series = 1,
+                      .series = &sb}};
+    vb_figure fig = {.title = "Stems and bars", .n_panels = 2, .panels = p, .n_cols = 2};
+    return save(&fig, "stems-bars");
+}
+
+/* Bifurcation diagram of the forced Duffing oscillator
+ * x'' + 0.3 x' - x + x^3 = F cos(1.2 t): Poincaré samples of x once per
+ * forcing period after the transient, for F in [0.2, 0.5] (RK4, 200 steps/period). */
+static double duffing_rhs(double t, double x, double v, double force)
+{
+    return -0.3 * v + x - x * x * x + force * cos(1.2 * t);
+}
+
+static void rk4_period(double *t, double *x, double *v, double force, int steps)
+{
+    double h = 2 * PI / 1.2 / steps;
+    for (int i = 0; i < steps; i++) {
+        double k1x = *v, k1v = duffing_rhs(*t, *x, *v, force);
+        double k2x = *v + 0.5 * h * k1v,
+               k2v = duffing_rhs(*t + 0.5 * h, *x + 0.5 * h * k1x, *v + 0.5 * h * k1v, force);
+        double k3x = *v + 0.5 * h * k2v,
+               k3v = duffing_rhs(*t + 0.5 * h, *x + 0.5 * h * k2x, *v + 0.5 * h * k2v, force);
+        double k4x = *v + h * k3v, k4v = duffing_rhs(*t + h, *x + h * k3x, *v + h * k3v, force);
+        *x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+        *v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+        *t += h;
+    }
+}
+
+static int scatter_plot(void)
+{
+    enum { NFORCE = 240, KEEP = 60, SKIP = 150 };
+    static double fx[NFORCE * KEEP], xs[NFORCE * KEEP];
+    size_t n = 0;
+    double x = 1.0, v = 0.0;
+    for (int i = 0; i < NFORCE; i++) {
+        double force = 0.20 + 0.30 * i / (NFORCE - 1.0), t = 0.0;
+        for (int p = 0; p < SKIP + KEEP; p++) {
+            rk4_period(&t, &x, &v, force, 200);
+            if (p >= SKIP) {
+                fx[n] = force;
+                xs[n++] = x;
+            }
+        }
+    }
+    vb_series s = {.label = "x at t = 2πk/ω",
+                   .n = n,
+                   .x = fx,
+                   .y = xs,
+                   .style = VB_SERIES_SCATTER,
+                   .color = 0};
+    vb_panel p = {.x = {.label = "forcing amplitude F (N/kg)"},
+                  .y = {.label = "Poincaré section x (m)"},
+                  .n_series = 1,
+                  .series = &s};
+    vb_figure fig = {
+        .title = "Duffing oscillator: bifurcation diagram", .n_panels = 1, .panels = &p};
+    return save(&fig, "scatter");
+}
+
+/* Run-up order map: amplitude (dB) of orders 1, 2, 3 of a machine running
+ * from 600 to 3600 rpm, passing a structural resonance at 45 Hz. */
+static int color_map(void)
+{
+    enum { NX = 160, NY = 200 };
+    static double rpm[NX], fr[NY], z[NX * NY];
+    for (int i = 0; i < NX; i++)
+        rpm[i] = 600 + 3000.0 * i / (NX - 1);
+    for (int j = 0; j < NY; j++)
+        fr[j] = 200.0 * j / (NY - 1);
+    for (int i = 0; i < NX; i++)
+        for (int j = 0; j < NY; j++) {
+            double a = 1e-3;
+            for (int k = 1; k <= 3; k++) {
+                double fo = k * rpm[i] / 60.0, r = fo / 45.0;
+                double h = 1.0 / sqrt((1 - r * r) * (1 - r * r) + 0.01 * r * r);
+                a += h / k * exp(-0.5 * pow((fr[j] - fo) / 1.5, 2));
+            }
+            double rr = fr[j] / 45.0;
+            a += 0.02 / sqrt((1 - rr * rr) * (1 - rr * rr) + 0.01 * rr * rr);
+            z[i + NX * j] = 20 * log10(a);
+        }
+    vb_colormap m = {.nx = NX,
+                     .ny = NY,
+                     .x = rpm,
+                     .y = fr,
+                     .z = z,
+                     .label = "amplitude (dB re 1 mm/s)",
+                     .zmin = -40,
+                     .zmax = 20};
+    vb_panel p = {.x = {.label = "shaft speed (rpm)"}, .y = {.label = "frequency (Hz)"}, .map = &m};
+    vb_figure fig = {.title = "Run-up: order map", .n_panels = 1, .panels = &p};
+    return save(&fig, "colormap");
+}
+
 static int mode_shapes(const char *model_path)
 {
     vb_error err;
@@ -114,6 +273,10 @@ int main(int argc, char **argv)
     ext = argc > 2 ? argv[2] : "png";
     int bad = 0;
     bad |= line_plot();
+    bad |= bode_plot();
+    bad |= stems_bars();
+    bad |= scatter_plot();
+    bad |= color_map();
     if (argc > 3) bad |= mode_shapes(argv[3]);
     return bad;
 }

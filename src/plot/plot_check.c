@@ -62,7 +62,8 @@ static int check_axis(const vb_axis *a, const char *name, size_t p, vb_error *er
                             "positions and labels",
                             p, name, VB_PLOT_MAX_TICKS);
     for (size_t i = 0; i < a->n_ticks; i++)
-        if (bad_value(a, a->tick_at[i]) || !a->tick_labels[i])
+        if (!isfinite(a->tick_at[i]) || (a->scale == VB_AXIS_LOG && a->tick_at[i] <= 0) ||
+            !a->tick_labels[i])
             return vb_error_set(err, VB_EINVAL, "panel %zu: %s axis tick %zu is not drawable", p,
                                 name, i + 1);
     return VB_OK;
@@ -156,6 +157,13 @@ int vb_plot_check(const vb_figure *fig, vb_error *err)
     for (size_t p = 0; p < fig->n_panels; p++) {
         int s = check_panel(&fig->panels[p], p + 1, err);
         if (s) return s;
+        const vb_panel *a = &fig->panels[0], *b = &fig->panels[p];
+        if ((fig->share_x && a->x.scale != b->x.scale) ||
+            (fig->share_y && a->y.scale != b->y.scale))
+            return vb_error_set(err, VB_EINVAL,
+                                "panel %zu: a shared axis must have the same "
+                                "scale in every panel",
+                                p + 1);
     }
     return VB_OK;
 }
@@ -218,9 +226,12 @@ static vb_plot_range fit(const vb_axis *a, vb_plot_range r, int margin)
         r.lo -= h;
         r.hi += h;
     } else if (margin) {
+        /* a range starting or ending at exactly 0 (magnitudes, bars) keeps that end */
         double h = FIT_MARGIN * (r.hi - r.lo);
-        r.lo -= h;
-        r.hi += h;
+        int keep_lo = a->scale == VB_AXIS_LINEAR && r.lo == 0.0;
+        int keep_hi = a->scale == VB_AXIS_LINEAR && r.hi == 0.0;
+        if (!keep_lo) r.lo -= h;
+        if (!keep_hi) r.hi += h;
     }
     return r;
 }

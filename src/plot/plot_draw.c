@@ -59,12 +59,25 @@ void vb_plot_text(char *buf, size_t n, const char *s)
     buf[j] = '\0';
 }
 
-size_t vb_plot_text_chars(const char *s)
+double vb_plot_text_width(const char *s)
 {
-    size_t n = 0;
-    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++)
-        n += (*p & 0xC0) != 0x80;
-    return n;
+    /* advance widths of cairo's default sans (DejaVu Sans), in PLplot character
+     * heights, measured on pngcairo output: digit 0.82, U+2212 1.09 */
+    double w = 0;
+    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
+        if ((*p & 0xC0) == 0x80) continue;
+        if (p[0] == 0xE2 && p[1] == 0x88 && p[2] == 0x92)
+            w += 1.09; /* U+2212 minus */
+        else if (p[0] == 0xE2 && p[1] == 0x81)
+            w += 0.52; /* superscripts */
+        else if (p[0] == 0xC2 && (p[1] == 0xB9 || p[1] == 0xB2 || p[1] == 0xB3))
+            w += 0.52;
+        else if (*p == '.' || *p == ' ' || *p == ',' || *p == '-')
+            w += 0.42;
+        else
+            w += 0.82;
+    }
+    return w;
 }
 
 static void mtex(const char *side, double disp, double pos, double just, const char *s)
@@ -177,11 +190,11 @@ static void draw_tick_labels(const vb_plot_frame *f, const vb_tick *t, size_t n,
 }
 
 /* Widest labelled tick of the y axis, in characters (for the left margin). */
-size_t vb_plot_widest_label(const vb_tick *t, size_t n)
+double vb_plot_widest_label(const vb_tick *t, size_t n)
 {
-    size_t w = 0;
+    double w = 0;
     for (size_t i = 0; i < n; i++) {
-        size_t c = t[i].labelled ? vb_plot_text_chars(t[i].label) : 0;
+        double c = t[i].labelled ? vb_plot_text_width(t[i].label) : 0;
         if (c > w) w = c;
     }
     return w;
@@ -320,7 +333,7 @@ static void draw_markers(const vb_plot_frame *f, const vb_panel *pn)
         vb_plot_text(buf, sizeof buf, pn->markers[k].label);
         plschr(0, 0.8);
         plcol0(COL_INK);
-        plptex(x - 0.75 * f->page->ch_mm * wx, f->yr.hi - 1.5 * wy, 0.0, 1.0, 1.0, buf);
+        plptex(x - 0.9 * f->page->ch_mm * wx, f->yr.hi - 1.5 * wy, 0.0, 1.0, 1.0, buf);
         plschr(0, 1.0);
     }
 }
@@ -389,12 +402,13 @@ static void draw_legend(const vb_plot_frame *f, const vb_panel *pn)
     if (!wants_legend(pn)) return;
     double wx, wy, ch = f->page->ch_mm * LEGEND_SCALE;
     world_per_mm(f, &wx, &wy);
-    size_t n = legend_entries(pn), chars = 0;
+    size_t n = legend_entries(pn);
+    double chars = 0;
     for (size_t k = 0; k < pn->n_series; k++) {
-        size_t c = vb_plot_text_chars(pn->series[k].label);
+        double c = vb_plot_text_width(pn->series[k].label);
         if (c > chars) chars = c;
     }
-    double w_mm = (3.6 + 0.55 * (double)chars) * ch + 1.2 * ch, h_mm = (1.7 * (double)n + 0.6) * ch;
+    double w_mm = (3.6 + chars) * ch + 1.2 * ch, h_mm = (1.7 * (double)n + 0.6) * ch;
     double fw = w_mm / ((f->vx1 - f->vx0) * f->page->w_mm);
     double fh = h_mm / ((f->vy1 - f->vy0) * f->page->h_mm), pad = 0.02;
     double best_u = 1 - pad - fw, best_v = 1 - pad - fh;
@@ -444,14 +458,14 @@ static int draw_map(const vb_panel *pn)
         free(rows);
         return VB_ENOMEM;
     }
-    for (size_t i = 0; i < m->nx; i++) {
+    vb_plot_range z = vb_plot_map_zrange(m);
+    for (size_t i = 0; i < m->nx; i++) { /* clamped: PLplot leaves values outside blank */
         rows[i] = data + i * m->ny;
         for (size_t j = 0; j < m->ny; j++)
-            rows[i][j] = m->z[i + m->nx * j];
+            rows[i][j] = fmin(z.hi, fmax(z.lo, m->z[i + m->nx * j]));
     }
     double hx = 0.5 * (m->x[m->nx - 1] - m->x[0]) / (double)(m->nx - 1);
     double hy = 0.5 * (m->y[m->ny - 1] - m->y[0]) / (double)(m->ny - 1);
-    vb_plot_range z = vb_plot_map_zrange(m);
     plimagefr((const double *const *)rows, (PLINT)m->nx, (PLINT)m->ny, m->x[0] - hx,
               m->x[m->nx - 1] + hx, m->y[0] - hy, m->y[m->ny - 1] + hy, z.lo, z.hi, z.lo, z.hi,
               NULL, NULL);
@@ -484,14 +498,14 @@ static void draw_colorbar(const vb_plot_frame *f, const vb_panel *pn)
     plwidth(0.8);
     plbox("bc", 0, 0, "bc", 0, 0);
     plcol0(COL_INK);
-    size_t widest = 0;
+    double widest = 0;
     for (size_t i = 0; i < n; i++) {
         if (!t[i].labelled || t[i].value < z.lo || t[i].value > z.hi) continue;
         mtex("rv", 0.6, (t[i].value - z.lo) / (z.hi - z.lo), 0.0, t[i].label);
-        size_t c = vb_plot_text_chars(t[i].label);
+        double c = vb_plot_text_width(t[i].label);
         if (c > widest) widest = c;
     }
-    if (m->label) mtex("r", 1.6 + 0.62 * (double)widest, 0.5, 0.5, m->label);
+    if (m->label) mtex("r", 1.7 + widest, 0.5, 0.5, m->label);
     use_frame(f);
 }
 

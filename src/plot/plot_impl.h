@@ -70,12 +70,12 @@ void *vb_plot_owned_alloc(vb_plot_owned *o, size_t n, size_t size);
 
 /* s with PLplot's escape character '#' doubled, into buf of size n. */
 void vb_plot_text(char *buf, size_t n, const char *s);
-/* Characters (UTF-8 code points) in s. */
-size_t vb_plot_text_chars(const char *s);
+/* Approximate width of s drawn, in character heights. */
+double vb_plot_text_width(const char *s);
 /* Ticks of axis a over r, values in drawn units, inside r; t holds VB_PLOT_MAX_TICKS. */
 size_t vb_plot_axis_ticks(const vb_axis *a, vb_plot_range r, size_t target, vb_tick *t);
-/* Widest labelled tick, in characters. */
-size_t vb_plot_widest_label(const vb_tick *t, size_t n);
+/* Widest labelled tick, in character heights. */
+double vb_plot_widest_label(const vb_tick *t, size_t n);
 /* Set the house colours on the current stream (after plinit). */
 void vb_plot_apply_theme(void);
 /* Draw panel pn in frame f; buf holds 2 x the longest series. VB_ENOMEM possible. */

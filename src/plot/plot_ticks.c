@@ -43,8 +43,8 @@ void vb_plot_number_label(double v, int decimals, char *buf, size_t n)
             snprintf(buf, n, "%.3g×%s", m, p);
         return;
     }
-    if (a < 1e-12) v = 0.0; /* no "-0" */
-    snprintf(buf, n, "%.*f", decimals < 0 ? 0 : decimals, v);
+    /* typeset minus sign (U+2212); never "-0" */
+    snprintf(buf, n, "%s%.*f", v < 0 && a >= 1e-12 ? "−" : "", decimals < 0 ? 0 : decimals, a);
 }
 
 static int push(vb_tick *t, size_t max, size_t *n, double v, int labelled)
@@ -57,12 +57,22 @@ static int push(vb_tick *t, size_t max, size_t *n, double v, int labelled)
     return 1;
 }
 
-static double nice_step(double span, size_t target)
+/* The step of 1, 2 or 5 x 10ⁿ whose tick count over [lo, hi] is nearest target. */
+static double nice_step(double lo, double hi, size_t target)
 {
-    double raw = span / (double)(target > 1 ? target - 1 : 1);
-    double p = pow(10.0, floor(log10(raw)));
-    double f = raw / p;
-    return (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * p;
+    double best = hi - lo, best_miss = INFINITY;
+    double p0 = pow(10.0, floor(log10((hi - lo) / (double)target)) - 1.0);
+    for (int e = 0; e < 4; e++)
+        for (int m = 0; m < 3; m++) {
+            double step = p0 * pow(10.0, e) * (m == 0 ? 1.0 : m == 1 ? 2.0 : 5.0);
+            double count = floor(hi / step + TICK_SLACK) - ceil(lo / step - TICK_SLACK) + 1.0;
+            double miss = fabs(count - (double)target) + (count < 2 ? 100.0 : 0.0);
+            if (miss < best_miss) {
+                best_miss = miss;
+                best = step;
+            }
+        }
+    return best;
 }
 
 int vb_plot_linear_ticks(double lo, double hi, size_t target, vb_tick *ticks, size_t max, size_t *n,
@@ -72,7 +82,7 @@ int vb_plot_linear_ticks(double lo, double hi, size_t target, vb_tick *ticks, si
     if (!isfinite(lo) || !isfinite(hi) || !(lo < hi) || target < 2)
         return vb_error_set(err, VB_EINVAL, "linear ticks need finite lo < hi, not [%g, %g]", lo,
                             hi);
-    double step = nice_step(hi - lo, target);
+    double step = nice_step(lo, hi, target);
     double mant = step / pow(10.0, floor(log10(step) + TICK_SLACK));
     double minor = step / (fabs(mant - 2.0) < 0.01 ? 4.0 : 5.0);
     double slack = TICK_SLACK * (hi - lo);

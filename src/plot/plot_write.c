@@ -78,14 +78,14 @@ static double max_d(double a, double b)
 }
 
 /* Widest y tick label of panel p, in characters. */
-static size_t y_label_chars(const vb_panel *pn, vb_plot_range yr)
+static double y_label_chars(const vb_panel *pn, vb_plot_range yr)
 {
     vb_tick t[VB_PLOT_MAX_TICKS];
     size_t n = vb_plot_axis_ticks(&pn->y, yr, 6, t);
     return vb_plot_widest_label(t, n);
 }
 
-static size_t map_label_chars(const vb_colormap *m)
+static double map_label_chars(const vb_colormap *m)
 {
     vb_tick t[VB_PLOT_MAX_TICKS];
     size_t n = 0;
@@ -95,9 +95,9 @@ static size_t map_label_chars(const vb_colormap *m)
 }
 
 /* Distance of the y axis label from the frame, character heights. */
-static double y_label_disp(size_t chars)
+static double y_label_disp(double chars)
 {
-    return 1.6 + 0.62 * (double)chars;
+    return 1.5 + 0.92 * chars;
 }
 
 static void margins(const vb_figure *fig, const vb_plot_range *yr, double ch, layout *L)
@@ -109,7 +109,7 @@ static void margins(const vb_figure *fig, const vb_plot_range *yr, double ch, la
         if (shows_y(fig, p, L->cols))
             left = y_label_disp(y_label_chars(pn, yr[p])) + (pn->y.label ? 1.0 : 0.0);
         if (shows_x(fig, p, L->cols)) bottom = pn->x.label ? 4.2 : 2.6;
-        if (pn->map) right += 3.4 + 0.56 * (double)map_label_chars(pn->map) + 1.8;
+        if (pn->map) right += 3.6 + map_label_chars(pn->map) + 1.8;
         L->left[c] = max_d(L->left[c], left * ch);
         L->right[c] = max_d(L->right[c], right * ch);
         L->top[r] = max_d(L->top[r], top * ch);
