@@ -126,6 +126,10 @@ if(VIBRA_TESTS)
     target_link_libraries(${name} PRIVATE vibra_static PkgConfig::CRITERION)
     add_test(NAME ${name} COMMAND ${name} --jobs 1)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=2")
+    if(name MATCHES "^test_plot")
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT
+        "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=2;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
+    endif()
   endforeach()
   add_test(NAME cli COMMAND sh ${CMAKE_SOURCE_DIR}/tests/cli/run.sh $<TARGET_FILE:vibra>
            ${CMAKE_SOURCE_DIR})

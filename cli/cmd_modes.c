@@ -6,12 +6,14 @@
 #include "cli.h"
 #include "commands.h"
 #include "load.h"
+#include "plotopt.h"
 #include "vibra/modal.h"
 #include "vibra/modal_io.h"
 
 static struct {
     const char *format;
     int damped;
+    cli_plot_opts plot;
 } opt;
 
 static const cli_option options[] = {
@@ -20,6 +22,7 @@ static const cli_option options[] = {
     {"damped", CLI_FLAG, &opt.damped, NULL, NULL,
      "add damped natural frequency and damping ratio per mode (automatic when the model "
      "has damping)"},
+    CLI_PLOT_OPTIONS(opt.plot),
 };
 
 static int write_modes(const vb_model *model, const vb_modes *modes)
@@ -29,15 +32,36 @@ static int write_modes(const vb_model *model, const vb_modes *modes)
     return vb_modes_write_table(stdout, model, modes);
 }
 
+/* The mode-shape figure for --plot / --plot-data; 0 or an exit status. */
+static int plot_modes(const vb_model *model, const vb_modes *modes)
+{
+#ifdef VIBRA_HAVE_PLOT
+    if (!cli_plot_wanted(&opt.plot)) return 0;
+    vb_error err;
+    vb_error_clear(&err);
+    vb_figure *fig = NULL;
+    if (vb_plot_modes_figure(model, modes, NULL, &fig, &err)) return cli_report(&err);
+    int s = cli_plot_figure(&opt.plot, fig);
+    vb_figure_free(fig);
+    return s;
+#else
+    (void)model;
+    (void)modes;
+    return 0; /* cli_plot_check refused --plot already */
+#endif
+}
+
 static int run(int argc, char **argv)
 {
     opt.format = "table";
     opt.damped = 0;
+    cli_plot_reset(&opt.plot);
     const char *pos[1];
     size_t npos = 0;
     int s = cli_parse(&cmd_modes, argc, argv, pos, 1, &npos);
     if (s >= 0) return s;
     if (npos != 1) return cli_fail(2, "modes: give one MODEL file (see 'vibra modes --help')");
+    if ((s = cli_plot_check("modes", &opt.plot)) >= 0) return s;
     vb_model *model = NULL;
     vb_system sys;
     if ((s = cli_load_system(pos[0], &model, &sys))) return s;
@@ -51,7 +75,8 @@ static int run(int argc, char **argv)
     } else {
         if (opt.damped && !modes.damped)
             cli_warn("modes: '%s' has no damping; damped modes equal the undamped ones", pos[0]);
-        if (write_modes(model, &modes)) s = cli_fail(3, "modes: writing the output failed");
+        if (!(s = plot_modes(model, &modes)) && write_modes(model, &modes))
+            s = cli_fail(3, "modes: writing the output failed");
         vb_modes_free(&modes);
     }
     vb_system_free(&sys);
@@ -63,13 +88,15 @@ const cli_command cmd_modes = {
     .name = "modes",
     .run = run,
     .summary = "natural frequencies, mode shapes, damping and participation of a model",
-    .usage = "MODEL [--format table|csv|json] [--damped]",
+    .usage = "MODEL [--format table|csv|json] [--damped] [--plot FILE] [--plot-data FILE.csv]",
     .details = "Undamped modes from K phi = w^2 M phi (LAPACK), ascending and mass-normalised;\n"
                "rigid-body and unstable (negative-stiffness) modes are labelled. With damping\n"
                "in the model, the damped natural frequency and damping ratio of each mode come\n"
                "from the state-space eigenproblem, so non-proportional damping works.\n"
                "Participation and effective mass are for ground motion along every\n"
-               "translational DOF.",
+               "translational DOF.\n"
+               "--plot draws the mode shapes (each mode scaled to a largest amplitude of 1,\n"
+               "DOFs upward from the ground like floors); see docs/plots.md.",
     .options = options,
     .n_options = sizeof options / sizeof options[0],
 };

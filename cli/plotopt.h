@@ -1,0 +1,44 @@
+/*
+ * plotopt.h: the --plot FILE and --plot-data FILE.csv options shared by every
+ * command that draws its result (modes, and later frf, simulate, rspec, ...).
+ *
+ * Put CLI_PLOT_OPTIONS(var) in the command's option table, call
+ * cli_plot_reset before parsing and cli_plot_check right after it (so a bad
+ * extension exits 2 before any work), build a vb_figure, and hand it to
+ * cli_plot_figure. Without PLplot, cli_plot_check refuses --plot/--plot-data.
+ */
+#ifndef VIBRA_CLI_PLOTOPT_H
+#define VIBRA_CLI_PLOTOPT_H
+
+#include "cli.h"
+
+typedef struct cli_plot_opts {
+    const char *plot;      /* figure file (.svg, .png, .pdf), NULL: none */
+    const char *plot_data; /* CSV of the data drawn, NULL: none */
+} cli_plot_opts;
+
+/* clang-format off */
+#define CLI_PLOT_OPTIONS(o)                                                                    \
+    {"plot", CLI_STRING, &(o).plot, "FILE", NULL,                                              \
+     "draw the result into FILE; the format comes from the extension (.svg, .png, .pdf)"},    \
+    {"plot-data", CLI_STRING, &(o).plot_data, "FILE.csv", NULL,                                \
+     "write exactly the data drawn as CSV (panel,series,label,x,y,z)"}
+/* clang-format on */
+
+void cli_plot_reset(cli_plot_opts *o);
+
+/* 1 if a figure or its data was asked for. */
+int cli_plot_wanted(const cli_plot_opts *o);
+
+/* -1 if the options are usable, else the exit status after printing why
+ * (2: unknown extension, or vibra built without PLplot). */
+int cli_plot_check(const char *cmd, const cli_plot_opts *o);
+
+#ifdef VIBRA_HAVE_PLOT
+#include "vibra/plot.h"
+/* Write fig to --plot and its data to --plot-data (those given). Returns 0 or
+ * the exit status after printing the error. */
+int cli_plot_figure(const cli_plot_opts *o, const vb_figure *fig);
+#endif
+
+#endif
