@@ -40,7 +40,10 @@ build-asan: deps
 	@cmake --build build-asan -j$(JOBS)
 
 demo: build
-	./build/vibra modes examples/three-storey.yaml
+	./build/vibra modes examples/three-storey.yaml --plot build/modes.svg
+	./build/vibra report examples/three-storey.yaml -o build/report.html
+	@echo "mode shapes: $(CURDIR)/build/modes.svg"
+	@echo "report:      $(CURDIR)/build/report.html"
 
 test: build build-asan
 	cd build && ctest --output-on-failure -j$(JOBS)
@@ -54,7 +57,7 @@ install: build
 	cmake --install build --prefix $(PREFIX)
 
 format:
-	clang-format -i include/vibra/*.h src/*.c src/*.h src/io/*.c src/plot/*.c cli/*.c cli/*.h \
+	clang-format -i include/vibra/*.h src/*.c src/*.h src/io/*.c src/plot/*.c src/plot/*.h cli/*.c cli/*.h \
 	  tests/*.c tests/*.h bench/*.c 2>/dev/null || true
 
 clean:

@@ -1,7 +1,8 @@
 /*
  * options.c: the option table parser and help printer, and diagnostics.
  *
- * Accepts "--name value", "--name=value" and flags "--name". Unknown options,
+ * Accepts "--name value", "--name=value", flags "--name", and "-x value" for
+ * options with a one-letter alias. Unknown options,
  * missing values, numbers with trailing garbage and choices not in the list
  * are usage errors (exit 2) that name the option.
  */
@@ -78,6 +79,38 @@ static int set_value(const cli_command *cmd, const cli_option *o, const char *va
     return -1;
 }
 
+static const cli_option *find_option(const cli_command *cmd, const char *name, size_t len);
+
+static const char *alias_of(const cli_command *cmd, const char *long_name)
+{
+    for (size_t i = 0; i < cmd->n_aliases; i++)
+        if (strcmp(cmd->aliases[i].name, long_name) == 0) return &cmd->aliases[i].letter;
+    return NULL;
+}
+
+static const cli_option *find_short(const cli_command *cmd, char c)
+{
+    for (size_t i = 0; i < cmd->n_aliases; i++)
+        if (cmd->aliases[i].letter == c)
+            return find_option(cmd, cmd->aliases[i].name, strlen(cmd->aliases[i].name));
+    return NULL;
+}
+
+/* "-x" at argv[*i]: a one-letter alias; may consume argv[*i + 1]. */
+static int parse_short(const cli_command *cmd, int argc, char **argv, int *i)
+{
+    const cli_option *o = argv[*i][2] ? NULL : find_short(cmd, argv[*i][1]);
+    if (!o)
+        return cli_fail(2, "%s: unknown option '%s' (see 'vibra %s --help')", cmd->name, argv[*i],
+                        cmd->name);
+    if (o->type == CLI_FLAG) {
+        *(int *)o->target = 1;
+        return -1;
+    }
+    if (*i + 1 >= argc) return cli_fail(2, "%s: %s needs a value", cmd->name, argv[*i]);
+    return set_value(cmd, o, argv[++*i]);
+}
+
 static const cli_option *find_option(const cli_command *cmd, const char *name, size_t len)
 {
     for (size_t i = 0; i < cmd->n_options; i++)
@@ -125,8 +158,8 @@ int cli_parse(const cli_command *cmd, int argc, char **argv, const char **positi
             int s = parse_long(cmd, argc, argv, &i);
             if (s >= 0) return s;
         } else if (!only_positional && a[0] == '-' && a[1] != '\0') {
-            return cli_fail(2, "%s: unknown option '%s' (see 'vibra %s --help')", cmd->name, a,
-                            cmd->name);
+            int s = parse_short(cmd, argc, argv, &i);
+            if (s >= 0) return s;
         } else {
             if (*n_positional >= max_positional)
                 return cli_fail(2, "%s: unexpected argument '%s'", cmd->name, a);
@@ -145,7 +178,11 @@ void cli_print_help(FILE *out, const cli_command *cmd)
         const cli_option *o = &cmd->options[i];
         char left[96];
         const char *meta = o->type == CLI_CHOICE ? o->choices : o->metavar;
-        snprintf(left, sizeof left, "--%s%s%s", o->name, meta ? " " : "", meta ? meta : "");
+        char alias[8] = "";
+        const char *letter = alias_of(cmd, o->name);
+        if (letter) snprintf(alias, sizeof alias, "-%c, ", *letter);
+        snprintf(left, sizeof left, "%s--%s%s%s", alias, o->name, meta ? " " : "",
+                 meta ? meta : "");
         fprintf(out, "  %-30s %s\n", left, o->help);
     }
     fprintf(out, "  %-30s %s\n", "--help", "show this help");

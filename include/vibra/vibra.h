@@ -9,5 +9,9 @@
 #include "vibra/model.h"
 #include "vibra/model_io.h"
 #include "vibra/modal.h"
+#ifdef VIBRA_HAVE_PLOT
+#include "vibra/plot.h"
+#include "vibra/report.h"
+#endif
 
 #endif

@@ -35,3 +35,32 @@ expect_stdout_empty
 expect_stderr_has "m.svg"
 
 fi
+
+# vibra report
+if "$VIBRA" --help | grep -q '^  report'; then
+
+case_begin "report writes one self-contained HTML page"
+run report "$SRC/examples/three-storey.yaml" -o "$WORK/r.html"
+expect_status 0
+expect_stdout_empty
+grep -q '<svg' "$WORK/r.html" || fail "no inline SVG"
+grep -q 'Natural frequencies' "$WORK/r.html" || fail "no modes table"
+grep -qiE '<script|<img|<link' "$WORK/r.html" && fail "external resources"
+
+case_begin "report --output long form and --title"
+run report "$SRC/examples/two-dof.yaml" --output "$WORK/t.html" --title "Design review"
+expect_status 0
+grep -q '<h1>Design review</h1>' "$WORK/t.html" || fail "title not used"
+
+case_begin "report without -o exits 2"
+run report "$SRC/examples/three-storey.yaml"
+expect_status 2
+expect_stdout_empty
+expect_stderr_one_line
+
+case_begin "report of a missing model exits 3, no file"
+run report "$WORK/none.yaml" -o "$WORK/none.html"
+expect_status 3
+[ ! -e "$WORK/none.html" ] || fail "none.html was written"
+
+fi
