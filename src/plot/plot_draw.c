@@ -42,6 +42,7 @@ static const double viridis[9][3] = {
 #define TICK_MM      1.4 /* major tick length; minor ticks are half */
 #define DOT_MM       0.9 /* scatter and line-point dot radius */
 #define LEGEND_SCALE 0.9
+#define MARKER_SCALE 0.8
 #define TITLE_SCALE  1.2
 
 static int series_color(const vb_series *s, size_t k)
@@ -316,10 +317,27 @@ static void draw_series(const vb_plot_frame *f, const vb_panel *pn, size_t k, do
     if (s->style != VB_SERIES_LINE) draw_points(f, s, s->n, x, y, &pn->y);
 }
 
+/* A marker's label, reading upwards just left of the line near the top, on a
+ * white tag so curves under it do not cross the text. */
+static void marker_label(const vb_plot_frame *f, double x, const char *label)
+{
+    double wx, wy, ch = MARKER_SCALE * f->page->ch_mm;
+    world_per_mm(f, &wx, &wy);
+    double top = f->yr.hi - 1.2 * wy, len = vb_plot_text_width(label) * ch;
+    double x0 = x - 1.5 * ch * wx, x1 = x - 0.12 * ch * wx, y0 = top - (len + 0.6) * wy;
+    double bx[4] = {x0, x1, x1, x0}, by[4] = {y0, y0, top + 0.4 * wy, top + 0.4 * wy};
+    plcol0(COL_BG);
+    plfill(4, bx, by);
+    char buf[256];
+    vb_plot_text(buf, sizeof buf, label);
+    plschr(0, MARKER_SCALE);
+    plcol0(COL_INK);
+    plptex(x - 0.8 * ch * wx, top - 0.3 * wy, 0.0, 1.0, 1.0, buf);
+    plschr(0, 1.0);
+}
+
 static void draw_markers(const vb_plot_frame *f, const vb_panel *pn)
 {
-    double wx, wy;
-    world_per_mm(f, &wx, &wy);
     for (size_t k = 0; k < pn->n_markers; k++) {
         double x = vb_plot_to_axis(&pn->x, pn->markers[k].x);
         if (x < f->xr.lo || x > f->xr.hi) continue;
@@ -329,12 +347,7 @@ static void draw_markers(const vb_plot_frame *f, const vb_panel *pn)
         pljoin(x, f->yr.lo, x, f->yr.hi);
         set_dashes(0);
         if (!pn->markers[k].label) continue;
-        char buf[256];
-        vb_plot_text(buf, sizeof buf, pn->markers[k].label);
-        plschr(0, 0.8);
-        plcol0(COL_INK);
-        plptex(x - 0.9 * f->page->ch_mm * wx, f->yr.hi - 1.5 * wy, 0.0, 1.0, 1.0, buf);
-        plschr(0, 1.0);
+        marker_label(f, x, pn->markers[k].label);
     }
 }
 

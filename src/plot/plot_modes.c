@@ -6,8 +6,9 @@
  * ground point of zero amplitude when the model is grounded. Vertical layout
  * (buildings, chains): DOFs are levels up the y axis, labelled with their
  * names, one panel per mode side by side titled "mode j · f Hz", sharing y;
- * the undeformed position is a dashed line at zero. Horizontal layout: DOFs
- * along x, all modes in one panel with a legend.
+ * the undeformed position is a dashed line at zero. Horizontal layout (the
+ * default for shafts, where every DOF is a rotation): DOFs along x, all modes
+ * in one panel with a legend.
  *
  * The figure and its arrays live in one vb_plot_owned, freed by vb_figure_free.
  */
@@ -24,7 +25,7 @@
 
 vb_modeshape_opts vb_modeshape_opts_default(void)
 {
-    vb_modeshape_opts o = {.max_modes = 0, .vertical = 1, .ground = 1};
+    vb_modeshape_opts o = {.max_modes = 0, .vertical = -1, .ground = 1};
     return o;
 }
 
@@ -169,9 +170,17 @@ static void horizontal_panel(plan *P)
     pn->legend = VB_LEGEND_SHOW;
 }
 
-static int build(vb_plot_owned *o, const vb_model *model, const vb_modes *modes,
-                 const vb_modeshape_opts *opt, vb_error *err)
+static int all_rotations(const vb_model *model)
 {
+    for (size_t d = 0; d < model->n_dofs; d++)
+        if (model->dofs[d].kind != VB_DOF_ROTATION) return 0;
+    return 1;
+}
+
+static int build(vb_plot_owned *o, const vb_model *model, const vb_modes *modes,
+                 vb_modeshape_opts *opt, vb_error *err)
+{
+    if (opt->vertical < 0) opt->vertical = !all_rotations(model);
     plan P;
     memset(&P, 0, sizeof P);
     P.g = opt->ground && grounded(model);
