@@ -64,21 +64,13 @@ static int run(int argc, char **argv)
     if ((s = cli_plot_check("modes", &opt.plot)) >= 0) return s;
     vb_model *model = NULL;
     vb_system sys;
-    if ((s = cli_load_system(pos[0], &model, &sys))) return s;
     vb_modes modes;
-    vb_error err;
-    vb_error_clear(&err);
-    vb_modal_opts mo = vb_modal_opts_default();
-    if (vb_modal_solve(&sys, &mo, &modes, &err)) {
-        vb_error_locate(&err, pos[0], 0, 0, NULL);
-        s = cli_report(&err);
-    } else {
-        if (opt.damped && !modes.damped)
-            cli_warn("modes: '%s' has no damping; damped modes equal the undamped ones", pos[0]);
-        if (!(s = plot_modes(model, &modes)) && write_modes(model, &modes))
-            s = cli_fail(3, "modes: writing the output failed");
-        vb_modes_free(&modes);
-    }
+    if ((s = cli_load_modes(pos[0], &model, &sys, &modes))) return s;
+    if (opt.damped && !modes.damped)
+        cli_warn("modes: '%s' has no damping; damped modes equal the undamped ones", pos[0]);
+    if (!(s = plot_modes(model, &modes)) && write_modes(model, &modes))
+        s = cli_fail(3, "modes: writing the output failed");
+    vb_modes_free(&modes);
     vb_system_free(&sys);
     vb_model_free(model);
     return s;

@@ -64,17 +64,10 @@ static int run(int argc, char **argv)
 #else
     vb_model *model = NULL;
     vb_system sys;
-    if ((s = cli_load_system(pos[0], &model, &sys))) return s;
     vb_modes modes;
-    vb_error err;
-    vb_error_clear(&err);
-    if (vb_modal_solve(&sys, NULL, &modes, &err)) {
-        vb_error_locate(&err, pos[0], 0, 0, NULL);
-        s = cli_report(&err);
-    } else {
-        s = write_report(pos[0], model, &sys, &modes);
-        vb_modes_free(&modes);
-    }
+    if ((s = cli_load_modes(pos[0], &model, &sys, &modes))) return s;
+    s = write_report(pos[0], model, &sys, &modes);
+    vb_modes_free(&modes);
     vb_system_free(&sys);
     vb_model_free(model);
     return s;

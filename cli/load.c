@@ -21,3 +21,20 @@ int cli_load_system(const char *path, vb_model **model, vb_system *sys)
     }
     return 0;
 }
+
+int cli_load_modes(const char *path, vb_model **model, vb_system *sys, vb_modes *modes)
+{
+    int s = cli_load_system(path, model, sys);
+    if (s) return s;
+    vb_error err;
+    vb_error_clear(&err);
+    vb_modal_opts mo = vb_modal_opts_default();
+    if (vb_modal_solve(sys, &mo, modes, &err)) {
+        vb_error_locate(&err, path, 0, 0, NULL);
+        vb_system_free(sys);
+        vb_model_free(*model);
+        *model = NULL;
+        return cli_report(&err);
+    }
+    return 0;
+}

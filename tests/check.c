@@ -10,6 +10,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "vibra/model_io.h"
+
 int check_close_ok(double got, double want, double rtol, double atol)
 {
     if (isnan(got) || isnan(want)) return 0;
@@ -38,6 +40,30 @@ char *write_temp(const char *text, const char *suffix)
     fputs(text, f);
     fclose(f);
     return path;
+}
+
+char *read_text(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    cr_assert(f, "cannot open %s", path);
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *buf = malloc((size_t)n + 1);
+    cr_assert(buf && fread(buf, 1, (size_t)n, f) == (size_t)n, "cannot read %s", path);
+    buf[n] = '\0';
+    fclose(f);
+    if (len) *len = (size_t)n;
+    return buf;
+}
+
+void load_modes(const char *rel, vb_model **model, vb_system *sys, vb_modes *modes)
+{
+    vb_error err;
+    vb_error_clear(&err);
+    cr_assert_eq(vb_model_read_yaml(src_path(rel), model, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(vb_model_assemble(*model, sys, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(vb_modal_solve(sys, NULL, modes, &err), VB_OK, "%s", err.message);
 }
 
 double test_rand(unsigned long long *s)

@@ -7,6 +7,9 @@
 #include <criterion/criterion.h>
 #include <stddef.h>
 
+#include "vibra/modal.h"
+#include "vibra/model.h"
+
 /* 1 if |got - want| <= atol + rtol |want| (NaN never matches; equal infinities do). */
 int check_close_ok(double got, double want, double rtol, double atol);
 
@@ -24,6 +27,14 @@ const char *src_path(const char *rel);
 
 /* Write text to a new temporary file; returns its malloc'ed path. */
 char *write_temp(const char *text, const char *suffix);
+
+/* The whole file as a malloc'ed NUL-terminated string (asserts it is readable);
+ * *len gets its size when len is not NULL. */
+char *read_text(const char *path, size_t *len);
+
+/* Read, assemble and solve the model at src_path(rel) with default options,
+ * asserting each step succeeds. The caller frees all three. */
+void load_modes(const char *rel, vb_model **model, vb_system *sys, vb_modes *modes);
 
 /* Deterministic uniform numbers in [0, 1) (xorshift64*), for seeded random tests. */
 double test_rand(unsigned long long *state);

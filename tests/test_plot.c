@@ -70,21 +70,6 @@ static size_t files_in_dir(void)
     return n;
 }
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    cr_assert(f, "cannot open %s", path);
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    cr_assert_eq(fread(buf, 1, (size_t)n, f), (size_t)n);
-    buf[n] = '\0';
-    fclose(f);
-    if (len) *len = (size_t)n;
-    return buf;
-}
-
 /* <path> lines in svg whose style has all of a and b (b may be NULL). */
 static size_t count_paths(const char *svg, const char *a, const char *b)
 {
@@ -125,7 +110,7 @@ static char *write_svg(const vb_figure *fig, const char *name)
     int s = vb_plot_write(fig, in_dir(name), &err);
     cr_assert_eq(s, VB_OK, "vb_plot_write: %s", err.message);
     cr_assert(xml_ok(in_dir(name)), "%s does not parse as XML", name);
-    return slurp(in_dir(name), NULL);
+    return read_text(in_dir(name), NULL);
 }
 
 #define NPTS 100
@@ -251,7 +236,7 @@ Test(plot, png_has_requested_size_and_pdf_signature)
     vb_figure fig = {.n_panels = 1, .panels = &p, .width_px = 640, .height_px = 410};
     cr_assert_eq(vb_plot_write(&fig, in_dir("a.png"), NULL), VB_OK);
     size_t len;
-    unsigned char *png = (unsigned char *)slurp(in_dir("a.png"), &len);
+    unsigned char *png = (unsigned char *)read_text(in_dir("a.png"), &len);
     cr_assert(len > 24 && memcmp(png, "\x89PNG\r\n\x1a\n", 8) == 0 &&
               memcmp(png + 12, "IHDR", 4) == 0);
     unsigned w = (unsigned)png[16] << 24 | png[17] << 16 | png[18] << 8 | png[19];
@@ -260,7 +245,7 @@ Test(plot, png_has_requested_size_and_pdf_signature)
     cr_assert_eq(h, 410);
     free(png);
     cr_assert_eq(vb_plot_write(&fig, in_dir("a.PDF"), NULL), VB_OK, "extension is case-blind");
-    char *pdf = slurp(in_dir("a.PDF"), &len);
+    char *pdf = read_text(in_dir("a.PDF"), &len);
     cr_assert(len > 100 && strncmp(pdf, "%PDF", 4) == 0);
     free(pdf);
 }
@@ -328,11 +313,11 @@ Test(plot, failed_plot_keeps_the_old_file)
     vb_figure fig = one_series(&p, &s);
     cr_assert_eq(vb_plot_write(&fig, in_dir("keep.svg"), NULL), VB_OK);
     size_t n0;
-    char *before = slurp(in_dir("keep.svg"), &n0);
+    char *before = read_text(in_dir("keep.svg"), &n0);
     y[1] = NAN;
     cr_assert_eq(vb_plot_write(&fig, in_dir("keep.svg"), NULL), VB_EINVAL);
     size_t n1;
-    char *after = slurp(in_dir("keep.svg"), &n1);
+    char *after = read_text(in_dir("keep.svg"), &n1);
     cr_assert(n0 == n1 && memcmp(before, after, n0) == 0, "old file changed");
     cr_assert_eq(files_in_dir(), 1, "only the old file remains");
     free(before);
@@ -372,7 +357,7 @@ Test(plot, data_csv_is_what_is_drawn)
     vb_panel p = {.y = {.scale = VB_AXIS_DB}, .n_series = 2, .series = s};
     vb_figure fig = {.n_panels = 1, .panels = &p};
     cr_assert_eq(vb_plot_write_data(&fig, in_dir("d.csv"), NULL), VB_OK);
-    char *csv = slurp(in_dir("d.csv"), NULL);
+    char *csv = read_text(in_dir("d.csv"), NULL);
     cr_assert(strncmp(csv, "panel,series,label,x,y,z\n", 25) == 0);
     size_t rows = 0;
     for (const char *q = csv; *q; q++)
@@ -392,9 +377,7 @@ Test(plot, mode_shape_figure_of_three_storey_building)
     vb_system sys;
     vb_modes modes;
     vb_error err;
-    cr_assert_eq(vb_model_read_yaml(src_path("examples/three-storey.yaml"), &model, &err), VB_OK);
-    cr_assert_eq(vb_model_assemble(model, &sys, &err), VB_OK);
-    cr_assert_eq(vb_modal_solve(&sys, NULL, &modes, &err), VB_OK);
+    load_modes("examples/three-storey.yaml", &model, &sys, &modes);
     vb_figure *fig = NULL;
     cr_assert_eq(vb_plot_modes_figure(model, &modes, NULL, &fig, &err), VB_OK);
     cr_assert_eq(fig->n_panels, 3);

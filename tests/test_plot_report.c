@@ -14,20 +14,6 @@
 #include "vibra/model_io.h"
 #include "vibra/report.h"
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    cr_assert(f, "cannot open %s", path);
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    cr_assert_eq(fread(buf, 1, (size_t)n, f), (size_t)n);
-    buf[n] = '\0';
-    fclose(f);
-    return buf;
-}
-
 static size_t count(const char *s, const char *what)
 {
     size_t n = 0;
@@ -84,7 +70,7 @@ Test(report, sections_tables_figures_and_escaping)
     char *path = temp_html();
     cr_assert_eq(vb_report_write(rep, path, &err), VB_OK);
     vb_report_free(rep);
-    char *html = slurp(path);
+    char *html = read_text(path, NULL);
     cr_assert(strncmp(html, "<!DOCTYPE html>", 15) == 0);
     cr_assert(strstr(html, "<title>Rotor &lt;A&gt; &amp; B</title>"));
     cr_assert(strstr(html, "<p>k &lt; 2 &amp; m &gt; 1</p>"));
@@ -107,16 +93,14 @@ Test(report, model_and_modes_sections_of_three_storey)
     vb_system sys;
     vb_modes modes;
     vb_error err;
-    cr_assert_eq(vb_model_read_yaml(src_path("examples/three-storey.yaml"), &model, &err), VB_OK);
-    cr_assert_eq(vb_model_assemble(model, &sys, &err), VB_OK);
-    cr_assert_eq(vb_modal_solve(&sys, NULL, &modes, &err), VB_OK);
+    load_modes("examples/three-storey.yaml", &model, &sys, &modes);
     vb_report *rep = NULL;
     cr_assert_eq(vb_report_create(model->name, NULL, &rep, &err), VB_OK);
     cr_assert_eq(vb_report_model(rep, model, &sys, &err), VB_OK);
     cr_assert_eq(vb_report_modes(rep, model, &modes, &err), VB_OK);
     char *path = temp_html();
     cr_assert_eq(vb_report_write(rep, path, &err), VB_OK);
-    char *html = slurp(path);
+    char *html = read_text(path, NULL);
     /* total mass 2e5 + 2e5 + 1e5 kg; first frequency as the modal solver gives it */
     cr_assert(strstr(html, "<dd>500\xe2\x80\xaf"
                            "000 kg</dd>"),
