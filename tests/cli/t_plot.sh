@@ -1,5 +1,14 @@
-# --plot / --plot-data on `vibra modes` (skipped when vibra has no PLplot).
-if "$VIBRA" modes --help | grep -q -- '--plot FILE'; then
+# --plot / --plot-data on `vibra modes`, and `vibra report`. Without PLplot both
+# must refuse with exit 2 and say why; with it the cases below run.
+"$VIBRA" modes "$SRC/examples/sdof.yaml" --plot "$WORK/probe.svg" >/dev/null 2>"$WORK/probe.err"
+if grep -q 'PLplot' "$WORK/probe.err"; then
+  case_begin "without PLplot, --plot and report exit 2"
+  run modes "$SRC/examples/sdof.yaml" --plot "$WORK/m.svg"
+  expect_status 2
+  expect_stdout_empty
+  run report "$SRC/examples/sdof.yaml" -o "$WORK/r.html"
+  expect_status 2
+else
 
 case_begin "modes --plot draws three mode shapes as SVG"
 run modes "$SRC/examples/three-storey.yaml" --plot "$WORK/modes.svg" --plot-data "$WORK/modes.csv"
@@ -34,10 +43,7 @@ expect_status 3
 expect_stdout_empty
 expect_stderr_has "m.svg"
 
-fi
-
 # vibra report
-if "$VIBRA" --help | grep -q '^  report'; then
 
 case_begin "report writes one self-contained HTML page"
 run report "$SRC/examples/three-storey.yaml" -o "$WORK/r.html"
