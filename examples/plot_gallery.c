@@ -95,12 +95,19 @@ static int bode_plot(void)
                        {.label = "ζ = 0.1", .n = NF, .x = f, .y = mag[1], .color = -1}};
     vb_series sp[2] = {{.label = "ζ = 0.02", .n = NF, .x = f, .y = ph[0], .color = -1},
                        {.label = "ζ = 0.1", .n = NF, .x = f, .y = ph[1], .color = -1}};
+    static const double ph_at[3] = {-180, -90, 0};
+    static const char *const ph_labels[3] = {"−180", "−90", "0"};
     vb_panel p[2] = {{.x = {.scale = VB_AXIS_LOG},
                       .y = {.label = "|k₁ X₁/F₁| (dB)", .scale = VB_AXIS_DB},
                       .n_series = 2,
                       .series = sm},
                      {.x = {.label = "frequency (Hz)", .scale = VB_AXIS_LOG},
-                      .y = {.label = "phase (°)", .min = -200, .max = 20, .n_ticks = 0},
+                      .y = {.label = "phase (°)",
+                            .min = -195,
+                            .max = 15,
+                            .n_ticks = 3,
+                            .tick_at = ph_at,
+                            .tick_labels = ph_labels},
                       .n_series = 2,
                       .series = sp,
                       .legend = VB_LEGEND_NONE}};

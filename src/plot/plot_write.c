@@ -28,6 +28,8 @@
 #define DEFAULT_H 500
 /* Character height: this fraction of the page diagonal-ish size, in mm. */
 #define CHAR_FRAC 0.028
+/* Room for the y axis label beyond its distance from the frame, character heights. */
+#define Y_LABEL_ROOM 1.0
 
 /* PLplot reports recoverable errors through its abort handler; the message is
  * kept here until the figure ends (PLplot's state is global anyway). */
@@ -107,7 +109,7 @@ static void margins(const vb_figure *fig, const vb_plot_range *yr, double ch, la
         size_t r = p / L->cols, c = p % L->cols;
         double left = 1.0, bottom = 1.0, top = pn->title ? 2.2 : 1.0, right = 1.4;
         if (shows_y(fig, p, L->cols))
-            left = y_label_disp(y_label_chars(pn, yr[p])) + (pn->y.label ? 1.0 : 0.0);
+            left = y_label_disp(y_label_chars(pn, yr[p])) + (pn->y.label ? Y_LABEL_ROOM : 0.0);
         if (shows_x(fig, p, L->cols)) bottom = pn->x.label ? 4.2 : 2.6;
         if (pn->map) right += 3.6 + map_label_chars(pn->map) + 1.8;
         L->left[c] = max_d(L->left[c], left * ch);
@@ -169,7 +171,8 @@ static int draw_all(const vb_figure *fig, const vb_plot_range *xr, const vb_plot
         place(fig, L, &pg, title_mm, p, &f);
         f.xr = xr[p];
         f.yr = yr[p];
-        f.y_label_disp = y_label_disp(y_label_chars(&fig->panels[p], yr[p]));
+        /* the column's widest tick labels set where its y labels go, so they align */
+        f.y_label_disp = L->left[p % L->cols] / pg.ch_mm - Y_LABEL_ROOM;
         if (f.vx1 - f.vx0 < 0.02 || f.vy1 - f.vy0 < 0.02) return VB_EINVAL;
         int s = vb_plot_draw_panel(&f, &fig->panels[p], buf);
         if (s) return s;
