@@ -1,11 +1,13 @@
 /*
  * plot_gallery.c: one figure of each plot kind, for docs/plots.md.
  *
- * Usage: plot_gallery OUTDIR [EXT]   (EXT: png (default), svg or pdf)
- * The data are closed-form vibration results computed here (receptance of a
- * two-DOF system, a Bode plot, a harmonic spectrum, a Duffing bifurcation
- * diagram by RK4, a run-up order map) plus the mode shapes of
- * examples/three-storey.yaml when its path is given as a third argument.
+ * Usage: plot_gallery OUTDIR [EXT [MODEL.yaml]]   (EXT: png (default), svg or pdf)
+ * The data are computed here: the receptance of a two-DOF chain in closed form
+ * (line and Bode plots), a synthetic harmonic spectrum (amplitudes falling as
+ * k^-1.6), a Duffing bifurcation diagram (RK4), a synthetic run-up order map
+ * (orders 1-3 amplified by a resonance at 45 Hz), and the effective modal
+ * masses and mode shapes of a model (third argument, default
+ * examples/three-storey.yaml) from the modal solver.
  * docs/gen-plots.sh runs it.
  */
 #include <complex.h>
@@ -121,17 +123,23 @@ static int bode_plot(void)
 
 /* Amplitude spectrum of a machine with 1x unbalance and its harmonics, as
  * stems, and the effective modal masses of the three-storey example as bars. */
-static int stems_bars(void)
+static int stems_bars(const vb_modes *modes)
 {
-    static double f[12], a[12], mode[3] = {1, 2, 3}, pct[3] = {82.4, 14.1, 3.5};
+    static double f[12], a[12], mode[3] = {1, 2, 3}, pct[3];
+    for (size_t j = 0; j < 3 && j < modes->n; j++)
+        pct[j] = 100.0 * modes->effective_mass[j] / modes->total_mass;
     for (int k = 0; k < 12; k++) {
         f[k] = 24.75 * (k + 1);
         a[k] = 4.0 / pow(k + 1.0, 1.6) * (k == 1 ? 1.8 : 1.0);
     }
     vb_series ss = {
         .label = "harmonics of 1x", .n = 12, .x = f, .y = a, .style = VB_SERIES_STEM, .color = -1};
-    vb_series sb = {
-        .label = "effective mass", .n = 3, .x = mode, .y = pct, .style = VB_SERIES_BAR, .color = 2};
+    vb_series sb = {.label = "effective mass",
+                    .n = modes->n < 3 ? modes->n : 3,
+                    .x = mode,
+                    .y = pct,
+                    .style = VB_SERIES_BAR,
+                    .color = 2};
     static const char *mode_names[3] = {"mode 1", "mode 2", "mode 3"};
     vb_marker mk = {.x = 50.0, .label = "line 50 Hz"};
     vb_panel p[2] = {{.title = "vibration spectrum",
@@ -245,7 +253,8 @@ static int color_map(void)
     return save(&fig, "colormap");
 }
 
-static int mode_shapes(const char *model_path)
+/* Mode shapes and effective masses of the model at model_path. */
+static int modal_plots(const char *model_path)
 {
     vb_error err;
     vb_error_clear(&err);
@@ -260,7 +269,8 @@ static int mode_shapes(const char *model_path)
         return 1;
     }
     if (!vb_modal_solve(&sys, NULL, &modes, &err)) {
-        if (!vb_plot_modes_figure(model, &modes, NULL, &fig, &err)) bad = save(fig, "modes");
+        bad = stems_bars(&modes);
+        if (!vb_plot_modes_figure(model, &modes, NULL, &fig, &err)) bad |= save(fig, "modes");
         vb_figure_free(fig);
         vb_modes_free(&modes);
     }
@@ -273,7 +283,7 @@ static int mode_shapes(const char *model_path)
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        fprintf(stderr, "usage: plot_gallery OUTDIR [png|svg|pdf] [three-storey.yaml]\n");
+        fprintf(stderr, "usage: plot_gallery OUTDIR [png|svg|pdf] [MODEL.yaml]\n");
         return 2;
     }
     outdir = argv[1];
@@ -281,9 +291,8 @@ int main(int argc, char **argv)
     int bad = 0;
     bad |= line_plot();
     bad |= bode_plot();
-    bad |= stems_bars();
     bad |= scatter_plot();
     bad |= color_map();
-    if (argc > 3) bad |= mode_shapes(argv[3]);
+    bad |= modal_plots(argc > 3 ? argv[3] : "examples/three-storey.yaml");
     return bad;
 }

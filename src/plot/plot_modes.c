@@ -22,6 +22,7 @@
 
 #define DEFAULT_MAX_MODES 6
 #define LABEL_MAX         64
+#define MAX_NAMED         24 /* DOF names on the axis; longer chains name every k-th */
 
 vb_modeshape_opts vb_modeshape_opts_default(void)
 {
@@ -68,7 +69,8 @@ typedef struct plan {
     size_t *idx;
     double *amp, *pos, *tick_at;
     const char **tick_labels;
-    char *text; /* n_modes labels of LABEL_MAX */
+    size_t n_ticks; /* DOF names shown: every one, or every k-th on long chains */
+    char *text;     /* n_modes labels of LABEL_MAX */
     vb_series *series;
     vb_panel *panels;
     vb_marker *zero;
@@ -111,10 +113,12 @@ static void fill_shape(const vb_modes *modes, size_t j, size_t g, double *amp)
 
 static void fill_series(const vb_model *model, const vb_modes *modes, int vertical, plan *P)
 {
-    for (size_t i = 0; i < P->n_pts; i++) {
+    for (size_t i = 0; i < P->n_pts; i++)
         P->pos[i] = (double)i;
-        P->tick_at[i] = (double)i;
-        P->tick_labels[i] = (P->g && i == 0) ? "ground" : model->dofs[i - P->g].name;
+    size_t every = (P->n_pts + MAX_NAMED - 1) / MAX_NAMED;
+    for (size_t i = 0; i < P->n_pts; i += every) {
+        P->tick_at[P->n_ticks] = (double)i;
+        P->tick_labels[P->n_ticks++] = (P->g && i == 0) ? "ground" : model->dofs[i - P->g].name;
     }
     for (size_t m = 0; m < P->n_modes; m++) {
         size_t j = P->idx[m];
@@ -143,7 +147,7 @@ static void vertical_panels(plan *P)
         pn->x.max = 1.25;
         pn->y.min = -0.3;
         pn->y.max = (double)P->n_pts - 0.7;
-        pn->y.n_ticks = P->n_pts;
+        pn->y.n_ticks = P->n_ticks;
         pn->y.tick_at = P->tick_at;
         pn->y.tick_labels = P->tick_labels;
         pn->n_series = 1;
@@ -159,7 +163,7 @@ static void horizontal_panel(plan *P)
     vb_panel *pn = &P->panels[0];
     pn->x.min = -0.3;
     pn->x.max = (double)P->n_pts - 0.7;
-    pn->x.n_ticks = P->n_pts;
+    pn->x.n_ticks = P->n_ticks;
     pn->x.tick_at = P->tick_at;
     pn->x.tick_labels = P->tick_labels;
     pn->y.label = "normalised amplitude";
@@ -203,7 +207,7 @@ static int build(vb_plot_owned *o, const vb_model *model, const vb_modes *modes,
     fig->n_panels = opt->vertical ? P.n_modes : 1;
     fig->n_cols = fig->n_panels;
     fig->share_y = 1;
-    fig->width_px = fig->n_panels > 4 ? (int)(200 * fig->n_panels) : 0;
+    fig->width_px = fig->n_panels > 3 ? (int)(250 * fig->n_panels) : 0;
     return VB_OK;
 }
 

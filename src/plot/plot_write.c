@@ -119,20 +119,29 @@ static void margins(const vb_figure *fig, const vb_plot_range *yr, double ch, la
     }
 }
 
+/* Frames get equal widths and heights; margins differ per column and row. */
 static void place(const vb_figure *fig, const layout *L, const vb_plot_page *pg, double title_mm,
                   size_t p, vb_plot_frame *f)
 {
     size_t r = p / L->cols, c = p % L->cols;
-    double cw = 1.0 / (double)L->cols, chh = (1.0 - title_mm / pg->h_mm) / (double)L->rows;
-    double x0 = (double)c * cw, y1 = 1.0 - title_mm / pg->h_mm - (double)r * chh;
+    double margins_w = 0, margins_h = title_mm, x0 = 0, y1 = pg->h_mm - title_mm;
+    for (size_t k = 0; k < L->cols; k++)
+        margins_w += L->left[k] + L->right[k];
+    for (size_t k = 0; k < L->rows; k++)
+        margins_h += L->top[k] + L->bottom[k];
+    double fw = (pg->w_mm - margins_w) / (double)L->cols;
+    double fh = (pg->h_mm - margins_h) / (double)L->rows;
+    for (size_t k = 0; k < c; k++)
+        x0 += L->left[k] + fw + L->right[k];
+    for (size_t k = 0; k < r; k++)
+        y1 -= L->top[k] + fh + L->bottom[k];
     f->page = pg;
-    f->vx0 = x0 + L->left[c] / pg->w_mm;
-    f->vx1 = x0 + cw - L->right[c] / pg->w_mm;
-    f->vy1 = y1 - L->top[r] / pg->h_mm;
-    f->vy0 = y1 - chh + L->bottom[r] / pg->h_mm;
-    double w_mm = (f->vx1 - f->vx0) * pg->w_mm, h_mm = (f->vy1 - f->vy0) * pg->h_mm;
-    f->x_target = (size_t)fmin(10.0, fmax(3.0, w_mm / (9.0 * pg->ch_mm)));
-    f->y_target = (size_t)fmin(9.0, fmax(3.0, h_mm / (4.5 * pg->ch_mm)));
+    f->vx0 = (x0 + L->left[c]) / pg->w_mm;
+    f->vx1 = (x0 + L->left[c] + fw) / pg->w_mm;
+    f->vy1 = (y1 - L->top[r]) / pg->h_mm;
+    f->vy0 = (y1 - L->top[r] - fh) / pg->h_mm;
+    f->x_target = (size_t)fmin(10.0, fmax(3.0, fw / (9.0 * pg->ch_mm)));
+    f->y_target = (size_t)fmin(9.0, fmax(3.0, fh / (4.5 * pg->ch_mm)));
     f->label_x = shows_x(fig, p, L->cols);
     f->label_y = shows_y(fig, p, L->cols);
 }
