@@ -299,7 +299,8 @@ static const char style_sheet[] =
     "@media print{.page{max-width:none;padding:0}nav{display:none}"
     "section{break-inside:avoid-page}}\n";
 
-static void write_page(FILE *f, const vb_report *rep)
+/* The page into f; VB_ENOMEM if the head could not be built. */
+static int write_page(FILE *f, const vb_report *rep)
 {
     char when[64] = "";
     time_t now = time(NULL);
@@ -328,8 +329,10 @@ static void write_page(FILE *f, const vb_report *rep)
     if (rep->n_sections)
         sb_printf(&h, "<nav>\n<h2>Contents</h2>\n<ol>\n%s</ol>\n</nav>\n<main>\n",
                   rep->toc.s ? rep->toc.s : "");
-    fputs(h.s ? h.s : "", f);
+    int failed = h.failed;
+    if (!failed) fputs(h.s, f);
     free(h.s);
+    if (failed) return VB_ENOMEM;
     if (rep->body.s) fputs(rep->body.s, f);
     if (rep->in_section) fputs("</section>\n", f);
     if (rep->n_sections) fputs("</main>\n", f);
@@ -338,6 +341,7 @@ static void write_page(FILE *f, const vb_report *rep)
             "in Hz, angular frequencies in rad/s, masses in kg.</footer>\n</div>\n</body>\n"
             "</html>\n",
             VB_VERSION_STRING);
+    return VB_OK;
 }
 
 int vb_report_write(const vb_report *rep, const char *path, vb_error *err)
@@ -346,6 +350,9 @@ int vb_report_write(const vb_report *rep, const char *path, vb_error *err)
     if (s) return s;
     vb_outfile o;
     if ((s = vb_outfile_open(&o, path, err))) return s;
-    write_page(o.f, rep);
+    if (write_page(o.f, rep)) {
+        vb_outfile_abort(&o);
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    }
     return vb_outfile_commit(&o, err);
 }

@@ -188,10 +188,22 @@ int vb_report_model(vb_report *rep, const vb_model *m, const vb_system *sys, vb_
              m->n_dofs - sys->n);
     snprintf(v[3], sizeof v[3], "%zu (%zu spring%s, %zu damper%s)", m->n_elements, springs,
              springs == 1 ? "" : "s", dampers, dampers == 1 ? "" : "s");
-    quantity(v[4], sizeof v[4], vb_system_total_mass(sys), "kg");
+    double inertia = 0;
+    for (size_t i = 0; i < m->n_dofs; i++)
+        if (m->dofs[i].kind == VB_DOF_ROTATION) inertia += m->dofs[i].mass;
+    if (inertia > 0 && vb_system_total_mass(sys) == 0)
+        quantity(v[4], sizeof v[4], inertia, "kg·m²");
+    else
+        quantity(v[4], sizeof v[4], vb_system_total_mass(sys), "kg");
     damping_text(m, v[5], sizeof v[5]);
-    const char *keys[6] = {
-        "model", "file", "degrees of freedom", "elements", "total translational mass", "damping"};
+    const char *keys[6] = {"model",
+                           "file",
+                           "degrees of freedom",
+                           "elements",
+                           inertia > 0 && vb_system_total_mass(sys) == 0
+                               ? "total rotational inertia"
+                               : "total translational mass",
+                           "damping"};
     const char *vals[6] = {v[0], v[1], v[2], v[3], v[4], v[5]};
     int s;
     if ((s = vb_report_section(rep, "Model", err)) ||
@@ -209,73 +221,91 @@ static double cumulative_pct(const vb_modes *m, size_t upto)
     return m->total_mass > 0 ? 100.0 * sum / m->total_mass : 0.0;
 }
 
+/* Participation is reported only when some DOF translates (r ≠ 0). */
+static int has_participation(const vb_modes *m)
+{
+    return m->total_mass > 0;
+}
+
+static void dash_or(char *c, int ok, double v, const char *fmt_pct)
+{
+    if (!ok)
+        snprintf(c, CELL, "–");
+    else if (fmt_pct)
+        snprintf(c, CELL, fmt_pct, v);
+    else
+        quantity(c, CELL, v, "");
+}
+
 static void mode_row(grid *g, const vb_modes *m, size_t j)
 {
     int el = m->kind[j] == VB_MODE_ELASTIC;
     size_t c = 0;
-    snprintf(cell(g, j, c++), CELL, "%zu%s", j + 1,
-             el                            ? ""
-             : m->kind[j] == VB_MODE_RIGID ? " (rigid)"
-                                           : " (unstable)");
-    if (el) {
-        quantity(cell(g, j, c++), CELL, m->freq_hz[j], "");
-        quantity(cell(g, j, c++), CELL, m->omega_rad_s[j], "");
-        quantity(cell(g, j, c++), CELL, m->period_s[j], "");
-    } else {
-        for (int i = 0; i < 3; i++)
-            snprintf(cell(g, j, c++), CELL, "–");
-    }
+    const char *kind = el ? "" : m->kind[j] == VB_MODE_RIGID ? " (rigid)" : " (unstable)";
+    snprintf(cell(g, j, c++), CELL, "%zu%s", j + 1, kind);
+    dash_or(cell(g, j, c++), el, m->freq_hz[j], NULL);
+    dash_or(cell(g, j, c++), el, m->omega_rad_s[j], NULL);
+    dash_or(cell(g, j, c++), el, m->period_s[j], NULL);
     if (m->damped) {
         int osc = m->damped_kind[j] != VB_DAMPED_NOT_OSCILLATORY;
-        if (osc)
-            snprintf(cell(g, j, c), CELL, "%.3g", 100.0 * m->zeta[j]);
-        else
-            snprintf(cell(g, j, c), CELL, "–");
-        c++;
-        if (osc)
-            quantity(cell(g, j, c), CELL, m->damped_freq_hz[j], "");
-        else
-            snprintf(cell(g, j, c), CELL, "–");
-        c++;
+        dash_or(cell(g, j, c++), osc, 100.0 * m->zeta[j], "%.3g");
+        dash_or(cell(g, j, c++), osc, m->damped_freq_hz[j], NULL);
     }
-    quantity(cell(g, j, c++), CELL, m->participation[j], "");
-    quantity(cell(g, j, c++), CELL, m->effective_mass[j], "");
-    snprintf(cell(g, j, c), CELL, "%.1f", cumulative_pct(m, j));
+    if (has_participation(m)) {
+        quantity(cell(g, j, c++), CELL, m->participation[j], "");
+        quantity(cell(g, j, c++), CELL, m->effective_mass[j], "");
+        snprintf(cell(g, j, c), CELL, "%.1f", cumulative_pct(m, j));
+    }
 }
 
 static int modes_table(vb_report *rep, const vb_modes *m, vb_error *err)
 {
-    static const char *const plain[] = {
-        "mode", "f (Hz)", "ω (rad/s)", "T (s)", "Γ (√kg)", "effective mass (kg)", "cumulative (%)"};
-    static const char *const damped[] = {
-        "mode",     "f (Hz)",  "ω (rad/s)",           "T (s)",         "ζ (%)",
-        "f_d (Hz)", "Γ (√kg)", "effective mass (kg)", "cumulative (%)"};
+    static const char *const base[] = {"mode", "f (Hz)", "ω (rad/s)", "T (s)"};
+    static const char *const damp[] = {"ζ (%)", "f_d (Hz)"};
+    static const char *const part[] = {"Γ (√kg)", "effective mass (kg)", "cumulative (%)"};
     static const int numeric[] = {0, 1, 1, 1, 1, 1, 1, 1, 1};
+    const char *header[9];
+    size_t cols = 0;
+    for (size_t i = 0; i < 4; i++)
+        header[cols++] = base[i];
+    for (size_t i = 0; m->damped && i < 2; i++)
+        header[cols++] = damp[i];
+    for (size_t i = 0; has_participation(m) && i < 3; i++)
+        header[cols++] = part[i];
     grid g;
-    size_t cols = m->damped ? 9 : 7;
     if (grid_init(&g, m->n, cols)) return vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t j = 0; j < m->n; j++)
         mode_row(&g, m, j);
-    return add_grid(rep, &g, "Natural frequencies, damping and participation",
-                    m->damped ? damped : plain, numeric, err);
+    return add_grid(rep, &g,
+                    has_participation(m) ? "Natural frequencies, damping and participation"
+                                         : "Natural frequencies and damping",
+                    header, numeric, err);
+}
+
+static void modes_intro(const vb_modes *modes, char *text, size_t n)
+{
+    const char *damping = !modes->damped ? ""
+                          : modes->proportional
+                              ? " Damping is classical: ζ and the damped frequency f_d come "
+                                "from the modal damping matrix."
+                              : " Damping is non-proportional: ζ and the damped frequency f_d "
+                                "come from the state-space eigenproblem.";
+    const char *participation =
+        has_participation(modes)
+            ? " Participation Γ = φᵀ M r and effective mass Γ² are for ground motion along "
+              "every translational DOF (influence vector r); the effective masses sum to the "
+              "total translational mass."
+            : "";
+    snprintf(text, n, "Undamped modes of K φ = ω² M φ, mass-normalised (φᵀ M φ = 1).%s%s", damping,
+             participation);
 }
 
 int vb_report_modes(vb_report *rep, const vb_model *model, const vb_modes *modes, vb_error *err)
 {
     int s;
     if ((s = vb_report_section(rep, "Modes", err))) return s;
-    char text[512];
-    snprintf(text, sizeof text,
-             "Undamped modes of K φ = ω² M φ, mass-normalised (φᵀ M φ = 1).%s Participation "
-             "Γ = φᵀ M r and effective mass Γ² are for ground motion along every translational "
-             "DOF (influence vector r); the effective masses sum to the total translational "
-             "mass.",
-             modes->damped ? (modes->proportional
-                                  ? " Damping is classical: ζ and the damped frequency f_d "
-                                    "come from the modal damping matrix."
-                                  : " Damping is non-proportional: ζ and the damped frequency "
-                                    "f_d come from the state-space eigenproblem.")
-                           : "");
+    char text[640];
+    modes_intro(modes, text, sizeof text);
     if ((s = vb_report_paragraph(rep, text, err)) || (s = modes_table(rep, modes, err))) return s;
     vb_figure *fig = NULL;
     vb_error fig_err;
@@ -285,8 +315,8 @@ int vb_report_modes(vb_report *rep, const vb_model *model, const vb_modes *modes
         return vb_report_paragraph(rep, "No elastic mode to draw.", err);
     }
     s = vb_report_figure(rep, fig,
-                         "Mode shapes, each scaled to a largest amplitude of 1, drawn from the "
-                         "ground up in DOF order.",
+                         "Mode shapes, each scaled to a largest amplitude of 1, DOFs in model "
+                         "order.",
                          err);
     vb_figure_free(fig);
     return s;
