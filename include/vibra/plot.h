@@ -27,6 +27,12 @@
  * them when PLplot is absent (then VIBRA_HAVE_PLOT is not defined).
  * Thread safety: PLplot keeps global stream state, so draw one figure at a
  * time (each call creates and ends its own PLplot stream).
+ *
+ * Tested (tests/test_plot.c, tests/test_plot_ticks.c): every plot kind written
+ * as SVG parses as XML and has the expected paths per series colour; PNG has
+ * the requested pixel size, PDF the %PDF signature; bad data is refused with
+ * no file left and an older file untouched; tick labels for ranges of 1, 3,
+ * 3.9, 8 and 20 decades match hand-written lists. See docs/plots.md.
  */
 #ifndef VIBRA_PLOT_H
 #define VIBRA_PLOT_H
