@@ -410,36 +410,28 @@ static void legend_entry(const vb_plot_frame *f, const vb_series *s, size_t k, d
     plptex(sx + 0.6 * ch_x, y, 1.0, 0.0, 0.0, buf);
 }
 
-static void draw_legend(const vb_plot_frame *f, const vb_panel *pn)
+/* The frame corner (fractions u, v of the lower-left of a box fw x fh) with
+ * the fewest data points under it; top right wins ties. */
+static void legend_corner(const vb_plot_frame *f, const vb_panel *pn, double fw, double fh,
+                          double *u, double *v)
 {
-    if (!wants_legend(pn)) return;
-    double wx, wy, ch = f->page->ch_mm * LEGEND_SCALE;
-    world_per_mm(f, &wx, &wy);
-    size_t n = legend_entries(pn);
-    double chars = 0;
-    for (size_t k = 0; k < pn->n_series; k++) {
-        double c = vb_plot_text_width(pn->series[k].label);
-        if (c > chars) chars = c;
-    }
-    double w_mm = (3.6 + chars) * ch + 1.2 * ch, h_mm = (1.7 * (double)n + 0.6) * ch;
-    double fw = w_mm / ((f->vx1 - f->vx0) * f->page->w_mm);
-    double fh = h_mm / ((f->vy1 - f->vy0) * f->page->h_mm), pad = 0.02;
-    double best_u = 1 - pad - fw, best_v = 1 - pad - fh;
-    size_t best = (size_t)-1;
+    const double pad = 0.02;
     const double corners[4][2] = {
         {1 - pad - fw, 1 - pad - fh}, {pad, 1 - pad - fh}, {1 - pad - fw, pad}, {pad, pad}};
+    size_t best = (size_t)-1;
     for (int c = 0; c < 4; c++) {
         size_t crowd =
             crowding(f, pn, corners[c][0], corners[c][0] + fw, corners[c][1], corners[c][1] + fh);
         if (crowd < best) {
             best = crowd;
-            best_u = corners[c][0];
-            best_v = corners[c][1];
+            *u = corners[c][0];
+            *v = corners[c][1];
         }
     }
-    double x0 = f->xr.lo + best_u * (f->xr.hi - f->xr.lo),
-           y0 = f->yr.lo + best_v * (f->yr.hi - f->yr.lo);
-    double x1 = x0 + w_mm * wx, y1 = y0 + h_mm * wy;
+}
+
+static void legend_box(double x0, double y0, double x1, double y1)
+{
     double bx[4] = {x0, x1, x1, x0}, by[4] = {y0, y0, y1, y1};
     plcol0(COL_BG);
     plfill(4, bx, by);
@@ -447,14 +439,28 @@ static void draw_legend(const vb_plot_frame *f, const vb_panel *pn)
     plwidth(0.7);
     plline(4, bx, by);
     pljoin(x0, y0, x0, y1);
+}
+
+static void draw_legend(const vb_plot_frame *f, const vb_panel *pn)
+{
+    if (!wants_legend(pn)) return;
+    double wx, wy, ch = f->page->ch_mm * LEGEND_SCALE, chars = 0, u = 0, v = 0;
+    world_per_mm(f, &wx, &wy);
+    for (size_t k = 0; k < pn->n_series; k++)
+        chars = fmax(chars, vb_plot_text_width(pn->series[k].label));
+    double w_mm = (4.8 + chars) * ch, h_mm = (1.7 * (double)legend_entries(pn) + 0.6) * ch;
+    legend_corner(f, pn, w_mm / ((f->vx1 - f->vx0) * f->page->w_mm),
+                  h_mm / ((f->vy1 - f->vy0) * f->page->h_mm), &u, &v);
+    double x0 = f->xr.lo + u * (f->xr.hi - f->xr.lo), y0 = f->yr.lo + v * (f->yr.hi - f->yr.lo);
+    double y1 = y0 + h_mm * wy;
+    legend_box(x0, y0, x0 + w_mm * wx, y1);
     plschr(0, LEGEND_SCALE);
     size_t row = 0;
     for (size_t k = 0; k < pn->n_series; k++) {
         const vb_series *s = &pn->series[k];
         if (!s->label || !s->label[0]) continue;
-        double y = y1 - (1.7 * (double)row + 1.15) * ch * wy;
+        double y = y1 - (1.7 * (double)row++ + 1.15) * ch * wy;
         legend_entry(f, s, k, x0 + 0.8 * ch * wx, y, ch * wx, ch * wy);
-        row++;
     }
     plschr(0, 1.0);
 }
