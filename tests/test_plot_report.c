@@ -111,6 +111,9 @@ Test(report, model_and_modes_sections_of_three_storey)
     cr_assert(strstr(html, f1), "mode 1 frequency %s", f1);
     cr_assert(strstr(html, "<th scope=\"col\" class=\"num\">f (Hz)</th>"));
     cr_assert_eq(count(html, "<svg"), 1);
+    /* mode 2 of this building is (-1/2, -1/2, 1) in closed form: with storey
+     * stiffnesses 3k, 2k, k and masses 2m, 2m, m, K phi = 1.5 (k/m) M phi */
+    cr_assert_eq(count(html, ">−0.5000<"), 2, "mode-2 shape in the shape table");
     cr_assert(strstr(html, "Mode shapes"));
     free(html);
     /* an unwritable place is an I/O error */

@@ -282,6 +282,41 @@ static int modes_table(vb_report *rep, const vb_modes *m, vb_error *err)
                     header, numeric, err);
 }
 
+/* DOFs x (up to 8) elastic modes, each column scaled to a largest |value| of 1. */
+#define SHAPE_COLS 8
+static int shape_table(vb_report *rep, const vb_model *model, const vb_modes *m, vb_error *err)
+{
+    size_t idx[SHAPE_COLS], n = 0;
+    for (size_t j = 0; j < m->n && n < SHAPE_COLS; j++)
+        if (m->kind[j] == VB_MODE_ELASTIC) idx[n++] = j;
+    if (n == 0) return VB_OK;
+    char head[SHAPE_COLS + 1][CELL];
+    const char *header[SHAPE_COLS + 1];
+    int numeric[SHAPE_COLS + 1] = {0};
+    snprintf(head[0], CELL, "DOF");
+    for (size_t c = 0; c < n; c++) {
+        snprintf(head[c + 1], CELL, "mode %zu", idx[c] + 1);
+        numeric[c + 1] = 1;
+    }
+    for (size_t c = 0; c <= n; c++)
+        header[c] = head[c];
+    grid g;
+    if (grid_init(&g, m->n_full, n + 1)) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    for (size_t c = 0; c < n; c++) {
+        double big = 0;
+        for (size_t d = 0; d < m->n_full; d++)
+            big = fmax(big, fabs(VB_AT(m->shape_full, m->n_full, d, idx[c])));
+        for (size_t d = 0; d < m->n_full; d++) {
+            double v = big > 0 ? VB_AT(m->shape_full, m->n_full, d, idx[c]) / big : 0.0;
+            snprintf(cell(&g, d, c + 1), CELL, "%s%.4f", v < -5e-5 ? "−" : "", fabs(v));
+        }
+    }
+    for (size_t d = 0; d < m->n_full; d++)
+        snprintf(cell(&g, d, 0), CELL, "%s", model->dofs[d].name);
+    return add_grid(rep, &g, "Mode shapes, each mode scaled to a largest amplitude of 1", header,
+                    numeric, err);
+}
+
 static void modes_intro(const vb_modes *modes, char *text, size_t n)
 {
     const char *damping = !modes->damped ? ""
@@ -319,5 +354,5 @@ int vb_report_modes(vb_report *rep, const vb_model *model, const vb_modes *modes
                          "order.",
                          err);
     vb_figure_free(fig);
-    return s;
+    return s ? s : shape_table(rep, model, modes, err);
 }
