@@ -20,7 +20,7 @@ if [ -x /usr/bin/chromium ]; then
   "$BUILD/vibra" report examples/three-storey.yaml -o "$TMP/report.html"
   timeout 90 /usr/bin/chromium --headless --no-sandbox --disable-gpu \
     --disable-background-networking --disable-quic --no-first-run --disable-component-update \
-    --disable-sync --user-data-dir="$TMP/profile" --hide-scrollbars --window-size=1100,1900 \
+    --disable-sync --user-data-dir="$TMP/profile" --hide-scrollbars --window-size=1100,2500 \
     --screenshot="$OUT/report.png" "file://$TMP/report.html" >/dev/null 2>&1
 fi
 ls "$OUT"
