@@ -184,12 +184,17 @@ int vb_report_table_add(vb_report *rep, const vb_report_table *t, vb_error *err)
     if (!t || t->n_cols == 0 || !t->header || (t->n_rows && !t->cells))
         return vb_error_set(err, VB_EINVAL, "report table needs columns and cells");
     strbuf *b = &rep->body;
-    sb_puts(b, "<div class=\"table\"><table>\n");
+    /* the caption sits above the table, not in <caption>, so a narrow table does
+     * not squeeze it into several lines */
+    sb_puts(b, "<div class=\"table\">\n");
     if (t->caption) {
-        sb_printf(b, "<caption>Table %zu: ", ++rep->n_tables);
+        sb_printf(b, "<p class=\"tcap\" id=\"table%zu\">Table %zu: ", rep->n_tables + 1,
+                  rep->n_tables + 1);
+        rep->n_tables++;
         sb_text(b, t->caption);
-        sb_puts(b, "</caption>\n");
+        sb_puts(b, "</p>\n");
     }
+    sb_puts(b, "<table>\n");
     sb_puts(b, "<thead><tr>");
     for (size_t c = 0; c < t->n_cols; c++) {
         sb_printf(b, "<th scope=\"col\"%s>", col_class(t, c));
@@ -280,7 +285,7 @@ static const char style_sheet[] =
     "p{margin:.5rem 0 1rem;max-width:46rem}\n"
     ".table{overflow-x:auto;margin:.5rem 0 1.75rem}\n"
     "table{border-collapse:collapse;font-size:.92rem;font-variant-numeric:tabular-nums}\n"
-    "caption{caption-side:top;text-align:left;font-weight:600;padding:0 0 .5rem}\n"
+    ".tcap{font-weight:600;font-size:.92rem;margin:0 0 .5rem;max-width:none}\n"
     "th,td{padding:.38rem .85rem;border-bottom:1px solid var(--rule);text-align:left;"
     "vertical-align:top}\n"
     "thead th{border-bottom:2px solid var(--ink);font-weight:600;white-space:nowrap}\n"
