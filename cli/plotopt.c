@@ -47,4 +47,11 @@ int cli_plot_check(const char *cmd, const cli_plot_opts *o)
     return -1;
 }
 
+int cli_plot_figure(const cli_plot_opts *o, const vb_figure *fig)
+{
+    (void)fig;
+    return cli_plot_wanted(o) ? cli_fail(2, "--plot and --plot-data need vibra built with PLplot")
+                              : 0;
+}
+
 #endif

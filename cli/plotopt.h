@@ -4,13 +4,16 @@
  *
  * Put CLI_PLOT_OPTIONS(var) in the command's option table, call
  * cli_plot_reset before parsing and cli_plot_check right after it (so a bad
- * extension exits 2 before any work), build a vb_figure, and hand it to
- * cli_plot_figure. Without PLplot, cli_plot_check refuses --plot/--plot-data.
+ * extension exits 2 before any work), build a vb_figure (plain structs from
+ * vibra/plot.h, no PLplot needed), and hand it to cli_plot_figure when
+ * cli_plot_wanted. Without PLplot, cli_plot_check refuses --plot/--plot-data,
+ * so a command needs no #ifdef unless it calls a vb_plot_* function itself.
  */
 #ifndef VIBRA_CLI_PLOTOPT_H
 #define VIBRA_CLI_PLOTOPT_H
 
 #include "cli.h"
+#include "vibra/plot.h"
 
 typedef struct cli_plot_opts {
     const char *plot;      /* figure file (.svg, .png, .pdf), NULL: none */
@@ -34,11 +37,8 @@ int cli_plot_wanted(const cli_plot_opts *o);
  * (2: unknown extension, or vibra built without PLplot). */
 int cli_plot_check(const char *cmd, const cli_plot_opts *o);
 
-#ifdef VIBRA_HAVE_PLOT
-#include "vibra/plot.h"
 /* Write fig to --plot and its data to --plot-data (those given). Returns 0 or
  * the exit status after printing the error. */
 int cli_plot_figure(const cli_plot_opts *o, const vb_figure *fig);
-#endif
 
 #endif

@@ -23,8 +23,9 @@
  * axis, an empty series or an empty range is VB_EINVAL naming the panel,
  * series and point, and nothing is written.
  *
- * Only this header's functions need PLplot; the library is built without
- * them when PLplot is absent (then VIBRA_HAVE_PLOT is not defined).
+ * The types here need nothing; the functions need PLplot and exist only when
+ * the library was built with it (then VIBRA_HAVE_PLOT is defined), so code
+ * can describe a figure unconditionally and draw it only #ifdef VIBRA_HAVE_PLOT.
  * Thread safety: PLplot keeps global stream state, so draw one figure at a
  * time (each call creates and ends its own PLplot stream).
  *
