@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include <criterion/redirect.h>
 #include "vibra/modal.h"
 #include "vibra/model_io.h"
 #include "vibra/plot.h"
@@ -407,4 +408,74 @@ Test(plot, mode_shape_figure_of_three_storey_building)
     vb_modes_free(&modes);
     vb_system_free(&sys);
     vb_model_free(model);
+}
+
+/* Seeded random figures (kinds, scales, ranges, sizes, sometimes bad data):
+ * every call returns VB_OK or VB_EINVAL, valid ones give an SVG, and PLplot
+ * never writes to stderr (all its complaints are caught by our checks). */
+static void random_series(vb_series *s, double *x, double *y, size_t n, unsigned long long *seed,
+                          int logx, int logy)
+{
+    double base = 1e-3 + 1e3 * test_rand(seed);
+    for (size_t i = 0; i < n; i++) {
+        x[i] = logx ? base * pow(10.0, 4.0 * (double)i / (double)n) : -5 + 10 * test_rand(seed);
+        y[i] = logy ? pow(10.0, -6 + 12 * test_rand(seed)) : -1e3 + 2e3 * test_rand(seed);
+    }
+    if (test_rand(seed) < 0.1) y[n / 2] = test_rand(seed) < 0.5 ? NAN : 0.0;
+    s->n = n;
+    s->x = x;
+    s->y = y;
+    s->style = (vb_series_style)(test_rand(seed) * 5);
+    s->color = -1;
+    s->label = test_rand(seed) < 0.7 ? "series #1 <a&b>" : NULL;
+}
+
+Test(plot, random_figures_never_break_plplot, .init = cr_redirect_stderr)
+{
+    unsigned long long seed = 2385;
+    enum { N = 40 };
+    static double x[3][N], y[3][N];
+    size_t good = 0, refused = 0;
+    for (int trial = 0; trial < 60; trial++) {
+        vb_series s[3];
+        vb_panel p[2];
+        memset(s, 0, sizeof s);
+        memset(p, 0, sizeof p);
+        size_t np = 1 + (test_rand(&seed) < 0.5);
+        int logx = test_rand(&seed) < 0.5, logy = test_rand(&seed) < 0.4;
+        for (size_t k = 0; k < np; k++) {
+            p[k].x.scale = logx ? VB_AXIS_LOG : VB_AXIS_LINEAR;
+            p[k].y.scale = logy                     ? VB_AXIS_LOG
+                           : test_rand(&seed) < 0.3 ? VB_AXIS_DB
+                                                    : VB_AXIS_LINEAR;
+            p[k].x.label = "x (m)";
+            p[k].y.label = "y (#)";
+            size_t ns = 1 + (size_t)(test_rand(&seed) * 2.99);
+            if (k == 1) ns = 1;
+            for (size_t j = 0; j < ns; j++)
+                random_series(&s[k + j], x[k + j], y[k + j],
+                              1 + (size_t)(test_rand(&seed) * (N - 1)), &seed, logx, logy);
+            p[k].n_series = ns;
+            p[k].series = &s[k];
+        }
+        vb_figure fig = {.title = "random",
+                         .n_panels = np,
+                         .panels = p,
+                         .share_x = test_rand(&seed) < 0.5,
+                         .width_px = 100 + (int)(test_rand(&seed) * 1000)};
+        char *svg = NULL;
+        size_t len = 0;
+        vb_error err;
+        int st = vb_plot_svg(&fig, &svg, &len, &err);
+        cr_assert(st == VB_OK || st == VB_EINVAL, "trial %d: status %d (%s)", trial, st,
+                  err.message);
+        cr_assert(st != VB_OK || (svg && strstr(svg, "</svg>")), "trial %d: no SVG", trial);
+        free(svg);
+        good += st == VB_OK;
+        refused += st == VB_EINVAL;
+    }
+    cr_assert(good >= 20 && refused >= 3, "%zu drawn, %zu refused: both paths exercised", good,
+              refused);
+    fflush(stderr);
+    cr_assert_stderr_eq_str("", "PLplot printed something");
 }
