@@ -128,20 +128,20 @@ if(VIBRA_TESTS)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=2")
     if(name MATCHES "^test_plot")
       set_tests_properties(${name} PROPERTIES ENVIRONMENT
-        "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=2;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
+        "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=2;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
     endif()
   endforeach()
   add_test(NAME cli COMMAND sh ${CMAKE_SOURCE_DIR}/tests/cli/run.sh $<TARGET_FILE:vibra>
            ${CMAKE_SOURCE_DIR})
   set_tests_properties(cli PROPERTIES ENVIRONMENT
-    "OPENBLAS_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
+    "OPENBLAS_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
   if(VIBRA_WITH_PLOT)
     # The HTML report in headless Chromium; skipped (exit 77) when Chromium is absent.
     add_test(NAME report_browser COMMAND sh ${CMAKE_SOURCE_DIR}/tests/browser/report_browser.sh
              $<TARGET_FILE:vibra> ${CMAKE_SOURCE_DIR})
     set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
                          ENVIRONMENT
-      "OPENBLAS_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp")
+      "OPENBLAS_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
   endif()
 endif()
 
