@@ -94,6 +94,20 @@ Test(plot_ticks, twenty_decades_thinned_to_ten_labels)
     cr_assert_eq(n, 21, "every decade keeps a tick");
 }
 
+Test(plot_ticks, six_hundred_decades_fit_in_the_tick_array)
+{
+    vb_tick t[VB_PLOT_MAX_TICKS];
+    size_t n = 0;
+    cr_assert_eq(vb_plot_log_ticks(1e-300, 1e300, t, VB_PLOT_MAX_TICKS, &n, NULL), VB_OK);
+    const char *got[VB_PLOT_MAX_TICKS];
+    double v[VB_PLOT_MAX_TICKS];
+    size_t m = labelled(t, n, got, v);
+    /* 601 decades, every 61st labelled: 10^-300, 10^-239, ..., 10^249 */
+    cr_assert_eq(m, 10, "%zu labels", m);
+    cr_assert_str_eq(got[0], "10⁻³⁰⁰");
+    cr_assert_str_eq(got[9], "10²⁴⁹");
+}
+
 Test(plot_ticks, bad_log_range_is_einval)
 {
     vb_tick t[VB_PLOT_MAX_TICKS];
@@ -159,4 +173,43 @@ Test(plot_ticks, linear_large_values_use_powers)
     size_t m = labelled(t, n, got, v);
     cr_assert(m >= 3);
     cr_assert_str_eq(got[m - 1], "4×10⁵", "last label %s", got[m - 1]);
+}
+
+Test(plot_ticks, tiny_span_beside_large_values_labels_the_ends)
+{
+    vb_tick t[VB_PLOT_MAX_TICKS];
+    size_t n = 0;
+    cr_assert_eq(vb_plot_linear_ticks(1e15, 1e15 + 2.0, 5, t, VB_PLOT_MAX_TICKS, &n, NULL), VB_OK);
+    cr_assert_eq(n, 2);
+    cr_assert(strcmp(t[0].label, t[1].label) != 0, "labels '%s' and '%s' differ", t[0].label,
+              t[1].label);
+}
+
+Test(plot_ticks, large_values_keep_the_digits_that_differ)
+{
+    vb_tick t[VB_PLOT_MAX_TICKS];
+    size_t n = 0;
+    cr_assert_eq(vb_plot_linear_ticks(1e9, 1e9 + 1e6, 5, t, VB_PLOT_MAX_TICKS, &n, NULL), VB_OK);
+    const char *got[VB_PLOT_MAX_TICKS];
+    double v[VB_PLOT_MAX_TICKS];
+    size_t m = labelled(t, n, got, v);
+    cr_assert(m >= 3);
+    for (size_t i = 1; i < m; i++)
+        cr_assert(strcmp(got[i], got[i - 1]) != 0, "labels %zu and %zu both '%s'", i - 1, i,
+                  got[i]);
+    cr_assert_str_eq(got[0], "1.0000×10⁹", "first label %s", got[0]);
+}
+
+Test(plot_ticks, short_log_range_of_large_values)
+{
+    vb_tick t[VB_PLOT_MAX_TICKS];
+    size_t n = 0;
+    cr_assert_eq(vb_plot_log_ticks(1e5, 1e6, t, VB_PLOT_MAX_TICKS, &n, NULL), VB_OK);
+    const char *got[VB_PLOT_MAX_TICKS];
+    double v[VB_PLOT_MAX_TICKS];
+    size_t m = labelled(t, n, got, v);
+    const char *want[] = {"10⁵", "2×10⁵", "5×10⁵", "10⁶"};
+    cr_assert_eq(m, 4);
+    for (size_t i = 0; i < m; i++)
+        cr_assert_str_eq(got[i], want[i]);
 }

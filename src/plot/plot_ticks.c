@@ -32,19 +32,20 @@ void vb_plot_power_label(int exponent, char *buf, size_t n)
 void vb_plot_number_label(double v, int decimals, char *buf, size_t n)
 {
     double a = fabs(v);
+    const char *sign = v < 0 && a >= 1e-12 ? "−" : ""; /* typeset minus (U+2212), no "-0" */
     if (a != 0.0 && (a < 1e-3 || a >= 1e5)) {
         int e = (int)floor(log10(a) + TICK_SLACK);
-        double m = v / pow(10.0, e);
+        int dm = e + decimals < 0 ? 0 : e + decimals > 15 ? 15 : e + decimals;
+        double m = a / pow(10.0, e);
         char p[VB_PLOT_TICK_LABEL_MAX];
         vb_plot_power_label(e, p, sizeof p);
-        if (fabs(fabs(m) - 1.0) < 1e-9)
-            snprintf(buf, n, "%s%s", m < 0 ? "−" : "", p);
+        if (dm == 0 && fabs(m - 1.0) < 1e-9)
+            snprintf(buf, n, "%s%s", sign, p);
         else
-            snprintf(buf, n, "%.3g×%s", m, p);
+            snprintf(buf, n, "%s%.*f×%s", sign, dm, m, p);
         return;
     }
-    /* typeset minus sign (U+2212); never "-0" */
-    snprintf(buf, n, "%s%.*f", v < 0 && a >= 1e-12 ? "−" : "", decimals < 0 ? 0 : decimals, a);
+    snprintf(buf, n, "%s%.*f", sign, decimals < 0 ? 0 : decimals, a);
 }
 
 static int push(vb_tick *t, size_t max, size_t *n, double v, int labelled)
@@ -75,6 +76,19 @@ static double nice_step(double lo, double hi, size_t target)
     return best;
 }
 
+/* Labels lo and hi only, with enough digits to tell them apart: for a span
+ * that is tiny beside the values (1e9 .. 1e9 + 1), where stepped ticks would
+ * all read the same. */
+static void ends_only(double lo, double hi, vb_tick *ticks, size_t max, size_t *n)
+{
+    int digits = 3 + (int)ceil(log10(fmax(fabs(lo), fabs(hi)) / (hi - lo)));
+    if (digits > 17) digits = 17;
+    double v[2] = {lo, hi};
+    for (int i = 0; i < 2; i++)
+        if (push(ticks, max, n, v[i], 1))
+            snprintf(ticks[*n - 1].label, VB_PLOT_TICK_LABEL_MAX, "%.*g", digits, v[i]);
+}
+
 int vb_plot_linear_ticks(double lo, double hi, size_t target, vb_tick *ticks, size_t max, size_t *n,
                          vb_error *err)
 {
@@ -87,6 +101,10 @@ int vb_plot_linear_ticks(double lo, double hi, size_t target, vb_tick *ticks, si
     double minor = step / (fabs(mant - 2.0) < 0.01 ? 4.0 : 5.0);
     double slack = TICK_SLACK * (hi - lo);
     int decimals = (int)ceil(-log10(step) - TICK_SLACK);
+    if (fmax(fabs(lo), fabs(hi)) / minor > 1e12) { /* span tiny beside the values */
+        ends_only(lo, hi, ticks, max, n);
+        return VB_OK;
+    }
     long k0 = (long)ceil((lo - slack) / minor), k1 = (long)floor((hi + slack) / minor);
     long per = (long)floor(step / minor + 0.5);
     for (long k = k0; k <= k1; k++) {
@@ -111,9 +129,7 @@ static void short_log_ticks(double lo, double hi, vb_tick *ticks, size_t max, si
             if (v < lo * (1 - TICK_SLACK) || v > hi * (1 + TICK_SLACK)) continue;
             int labelled = m == 1 || m == 2 || m == 5;
             if (!push(ticks, max, n, v, labelled)) return;
-            if (labelled)
-                vb_plot_number_label(v, e < 0 ? -e : 0, ticks[*n - 1].label,
-                                     VB_PLOT_TICK_LABEL_MAX);
+            if (labelled) vb_plot_number_label(v, -e, ticks[*n - 1].label, VB_PLOT_TICK_LABEL_MAX);
         }
     }
 }
@@ -125,10 +141,12 @@ static void decade_ticks(double lo, double hi, vb_tick *ticks, size_t max, size_
     int first = (int)ceil(llo - TICK_SLACK);
     int decades = e1 - first + 1, every = decades > 10 ? (decades + 9) / 10 : 1;
     int minors = lhi - llo <= 6.0 + TICK_SLACK;
+    int all_decades = decades <= (int)VB_PLOT_MAX_TICKS / 2; /* else labelled ones only */
     for (int e = e0; e <= e1; e++) {
         double p = pow(10.0, e);
         if (e >= first) {
             int labelled = (e - first) % every == 0;
+            if (!labelled && !all_decades) continue;
             if (!push(ticks, max, n, p, labelled)) return;
             if (labelled) vb_plot_power_label(e, ticks[*n - 1].label, VB_PLOT_TICK_LABEL_MAX);
         }
