@@ -11,6 +11,9 @@
 
 #include "plot/plot_impl.h"
 
+/* Most points in one series: PLplot counts in a 32-bit PLINT. */
+#define MAX_POINTS 100000000
+
 /* Fraction of the data span added on each side of a fitted range. */
 #define FIT_MARGIN 0.05
 
@@ -76,6 +79,11 @@ static int check_series(const vb_panel *pn, size_t p, size_t k, vb_error *err)
     if (s->n == 0 || !s->y)
         return vb_error_set(err, VB_EINVAL, "panel %zu series %zu ('%s'): no data", p, k + 1,
                             series_name(s));
+    if (s->n > MAX_POINTS)
+        return vb_error_set(err, VB_EINVAL,
+                            "panel %zu series %zu ('%s'): %zu points, more than "
+                            "the %d a plot can take",
+                            p, k + 1, series_name(s), s->n, MAX_POINTS);
     if (s->color < -1 || s->color >= VB_PLOT_PALETTE_SIZE ||
         (unsigned)s->style > VB_SERIES_LINE_POINTS || !isfinite(s->line_width) ||
         s->line_width < 0 || !isfinite(s->bar_width) || s->bar_width < 0)

@@ -36,8 +36,6 @@ static const double viridis[9][3] = {
     {0.363, 0.786, 0.388}, {0.678, 0.864, 0.190}, {0.993, 0.906, 0.144}};
 
 /* Theme sizes. */
-#define CHAR_FRAC    0.030 /* character height as a fraction of the page height */
-#define CHAR_MIN_MM  2.6
 #define LINE_WIDTH   1.6 /* series lines, in PLplot width units */
 #define TICK_MM      1.4 /* major tick length; minor ticks are half */
 #define DOT_MM       0.9 /* scatter and line-point dot radius */
