@@ -114,8 +114,8 @@ static int check_map(const vb_panel *pn, size_t p, vb_error *err)
     const vb_colormap *m = pn->map;
     if (pn->x.scale != VB_AXIS_LINEAR || pn->y.scale != VB_AXIS_LINEAR)
         return vb_error_set(err, VB_EINVAL, "panel %zu: a colour map needs linear axes", p);
-    if (m->nx < 2 || m->ny < 2 || !m->x || !m->y || !m->z)
-        return vb_error_set(err, VB_EINVAL, "panel %zu: colour map needs at least 2 x 2 cells", p);
+    if (m->nx < 2 || m->ny < 2 || m->nx > MAX_POINTS / m->ny || !m->x || !m->y || !m->z)
+        return vb_error_set(err, VB_EINVAL, "panel %zu: colour map needs 2 x 2 to 1e8 cells", p);
     if (!ascending(m->nx, m->x) || !ascending(m->ny, m->y))
         return vb_error_set(err, VB_EINVAL,
                             "panel %zu: colour map x and y must be finite and "
