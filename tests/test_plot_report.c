@@ -78,6 +78,7 @@ Test(report, sections_tables_figures_and_escaping)
     cr_assert(strstr(html, "<td class=\"num\">2e-6</td>"));
     cr_assert_eq(count(html, "<svg"), 2, "two inline figures, the bad one left out");
     cr_assert_eq(count(html, "<?xml"), 0, "XML declarations stripped");
+    cr_assert(strstr(html, "role=\"img\"><title>one</title>"), "figure titled by its caption");
     cr_assert(strstr(html, "id=\"f1-glyph") && strstr(html, "id=\"f2-glyph"));
     cr_assert(!duplicate_ids(html), "ids of the two figures collide");
     cr_assert_eq(count(html, "xlink:href=\"#glyph"), 0, "every glyph reference prefixed");

@@ -215,32 +215,33 @@ int vb_report_table_add(vb_report *rep, const vb_report_table *t, vb_error *err)
     return nomem(rep, err);
 }
 
-/* svg without its XML declaration, ids and references to them prefixed. */
-static void inline_svg(strbuf *b, const char *svg, size_t figure)
+/* svg without its XML declaration, with an accessible <title>, and its ids and
+ * the references to them prefixed "fN-". One pass over the text. */
+static void inline_svg(strbuf *b, const char *svg, size_t figure, const char *title)
 {
-    const char *p = strstr(svg, "<svg");
-    if (!p) return;
+    const char *p = strstr(svg, "<svg"), *open_end = p ? strchr(p, '>') : NULL;
+    if (!open_end) return;
+    sb_put(b, p, (size_t)(open_end - p));
+    sb_puts(b, " role=\"img\"><title>");
+    sb_text(b, title ? title : "figure");
+    sb_puts(b, "</title>");
     char prefix[32];
     snprintf(prefix, sizeof prefix, "f%zu-", figure);
     static const char *const keys[] = {"id=\"", "href=\"#", "url(#"};
-    while (*p) {
-        const char *hit = NULL;
-        size_t klen = 0;
+    const char *run = open_end + 1;
+    for (const char *q = run; *q; q++) {
+        if (*q != 'i' && *q != 'h' && *q != 'u') continue;
         for (size_t k = 0; k < 3; k++) {
-            const char *h = strstr(p, keys[k]);
-            if (h && (!hit || h < hit)) {
-                hit = h;
-                klen = strlen(keys[k]);
-            }
+            size_t klen = strlen(keys[k]);
+            if (strncmp(q, keys[k], klen) != 0) continue;
+            sb_put(b, run, (size_t)(q - run) + klen);
+            sb_puts(b, prefix);
+            run = q + klen;
+            q = run - 1;
+            break;
         }
-        if (!hit) {
-            sb_puts(b, p);
-            return;
-        }
-        sb_put(b, p, (size_t)(hit - p) + klen);
-        sb_puts(b, prefix);
-        p = hit + klen;
     }
+    sb_puts(b, run);
 }
 
 int vb_report_figure(vb_report *rep, const vb_figure *fig, const char *caption, vb_error *err)
@@ -251,7 +252,7 @@ int vb_report_figure(vb_report *rep, const vb_figure *fig, const char *caption, 
     if (s) return s;
     size_t k = ++rep->n_figures;
     sb_printf(&rep->body, "<figure id=\"fig%zu\">\n", k);
-    inline_svg(&rep->body, svg, k);
+    inline_svg(&rep->body, svg, k, caption ? caption : fig->title);
     free(svg);
     if (caption) {
         sb_printf(&rep->body, "<figcaption><strong>Figure %zu:</strong> ", k);
