@@ -559,6 +559,6 @@ void vb_plot_title(const char *title)
     plwind(0, 1, 0, 1);
     plcol0(COL_INK);
     plschr(0, TITLE_SCALE);
-    mtex("t", -1.6, 0.5, 0.5, title);
+    mtex("t", -1.75, 0.5, 0.5, title);
     plschr(0, 1.0);
 }

@@ -173,7 +173,7 @@ static int draw_all(const vb_figure *fig, const vb_plot_range *xr, const vb_plot
     vb_plot_page pg;
     page_size(&pg);
     margins(fig, yr, pg.ch_mm, L);
-    double title_mm = fig->title ? 2.8 * pg.ch_mm : 0.0;
+    double title_mm = fig->title ? 3.2 * pg.ch_mm : 0.0;
     for (size_t p = 0; p < fig->n_panels; p++) {
         vb_plot_frame f;
         memset(&f, 0, sizeof f);
