@@ -8,5 +8,9 @@
 
 extern const cli_command cmd_modes;
 extern const cli_command cmd_report;
+extern const cli_command cmd_rspec;
+extern const cli_command cmd_gm;
+extern const cli_command cmd_srs;
+extern const cli_command cmd_rsa;
 
 #endif
