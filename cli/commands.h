@@ -10,6 +10,7 @@ extern const cli_command cmd_modes;
 extern const cli_command cmd_sdof;
 extern const cli_command cmd_frf;
 extern const cli_command cmd_simulate;
+extern const cli_command cmd_report;
 extern const cli_command cmd_rspec;
 extern const cli_command cmd_gm;
 extern const cli_command cmd_srs;

@@ -5,6 +5,7 @@
 #define VIBRA_CLI_LOAD_H
 
 #include "vibra/load.h"
+#include "vibra/modal.h"
 #include "vibra/model.h"
 #include "vibra/outfile.h"
 
@@ -26,5 +27,9 @@ int cli_output_open(vb_outfile *o, const char *path);
 /* Commit it; status is the command's status so far: on non-zero the file is
  * abandoned. Returns the final exit status. */
 int cli_output_close(vb_outfile *o, int status);
+/* cli_load_system, then the modes with default options. Returns 0, or the exit
+ * status after printing the error (then nothing is left to free). The caller
+ * frees modes, sys and model. */
+int cli_load_modes(const char *path, vb_model **model, vb_system *sys, vb_modes *modes);
 
 #endif

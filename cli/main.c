@@ -17,6 +17,7 @@ const cli_command *const cli_commands[] = {
     &cmd_sdof,
     &cmd_frf,
     &cmd_simulate,
+    &cmd_report,
     &cmd_rspec,
     &cmd_gm,
     &cmd_srs,

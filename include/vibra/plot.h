@@ -23,10 +23,17 @@
  * axis, an empty series or an empty range is VB_EINVAL naming the panel,
  * series and point, and nothing is written.
  *
- * Only this header's functions need PLplot; the library is built without
- * them when PLplot is absent (then VIBRA_HAVE_PLOT is not defined).
+ * The types here need nothing; the functions need PLplot and exist only when
+ * the library was built with it (then VIBRA_HAVE_PLOT is defined), so code
+ * can describe a figure unconditionally and draw it only #ifdef VIBRA_HAVE_PLOT.
  * Thread safety: PLplot keeps global stream state, so draw one figure at a
  * time (each call creates and ends its own PLplot stream).
+ *
+ * Tested (tests/test_plot.c, tests/test_plot_ticks.c): every plot kind written
+ * as SVG parses as XML and has the expected paths per series colour; PNG has
+ * the requested pixel size, PDF the %PDF signature; bad data is refused with
+ * no file left and an older file untouched; tick labels for ranges of 1, 3,
+ * 3.9, 8 and 20 decades match hand-written lists. See docs/plots.md.
  */
 #ifndef VIBRA_PLOT_H
 #define VIBRA_PLOT_H
@@ -180,9 +187,10 @@ int vb_plot_linear_ticks(double lo, double hi, size_t target, vb_tick *ticks, si
 typedef struct vb_modeshape_opts {
     size_t max_modes; /* draw modes 1..max_modes (elastic ones); 0: all, at most 6.
                          Default 0. */
-    int vertical;     /* 1: DOFs up the y axis like floors, one panel per mode side by
-                         side (buildings, chains); 0: DOFs along x, all modes in one
-                         panel with a legend. Default 1. */
+    int vertical; /* 1: DOFs up the y axis like floors, one panel per mode side by side
+                     (buildings, chains); 0: DOFs along x, all modes in one panel with a
+                     legend (shafts); -1: vertical unless every DOF is a rotation.
+                     Default -1. */
     int ground;       /* 1: start each shape at a ground point of zero amplitude when
                          the model has an element to ground. Default 1. */
 } vb_modeshape_opts;

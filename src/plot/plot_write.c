@@ -28,6 +28,8 @@
 #define DEFAULT_H 500
 /* Character height: this fraction of the page diagonal-ish size, in mm. */
 #define CHAR_FRAC 0.028
+/* Room for the y axis label beyond its distance from the frame, character heights. */
+#define Y_LABEL_ROOM 1.0
 
 /* PLplot reports recoverable errors through its abort handler; the message is
  * kept here until the figure ends (PLplot's state is global anyway). */
@@ -78,14 +80,14 @@ static double max_d(double a, double b)
 }
 
 /* Widest y tick label of panel p, in characters. */
-static size_t y_label_chars(const vb_panel *pn, vb_plot_range yr)
+static double y_label_chars(const vb_panel *pn, vb_plot_range yr)
 {
     vb_tick t[VB_PLOT_MAX_TICKS];
     size_t n = vb_plot_axis_ticks(&pn->y, yr, 6, t);
     return vb_plot_widest_label(t, n);
 }
 
-static size_t map_label_chars(const vb_colormap *m)
+static double map_label_chars(const vb_colormap *m)
 {
     vb_tick t[VB_PLOT_MAX_TICKS];
     size_t n = 0;
@@ -95,9 +97,9 @@ static size_t map_label_chars(const vb_colormap *m)
 }
 
 /* Distance of the y axis label from the frame, character heights. */
-static double y_label_disp(size_t chars)
+static double y_label_disp(double chars)
 {
-    return 1.6 + 0.62 * (double)chars;
+    return 1.5 + 0.92 * chars;
 }
 
 static void margins(const vb_figure *fig, const vb_plot_range *yr, double ch, layout *L)
@@ -107,9 +109,9 @@ static void margins(const vb_figure *fig, const vb_plot_range *yr, double ch, la
         size_t r = p / L->cols, c = p % L->cols;
         double left = 1.0, bottom = 1.0, top = pn->title ? 2.2 : 1.0, right = 1.4;
         if (shows_y(fig, p, L->cols))
-            left = y_label_disp(y_label_chars(pn, yr[p])) + (pn->y.label ? 1.0 : 0.0);
+            left = y_label_disp(y_label_chars(pn, yr[p])) + (pn->y.label ? Y_LABEL_ROOM : 0.0);
         if (shows_x(fig, p, L->cols)) bottom = pn->x.label ? 4.2 : 2.6;
-        if (pn->map) right += 3.4 + 0.56 * (double)map_label_chars(pn->map) + 1.8;
+        if (pn->map) right += 3.6 + map_label_chars(pn->map) + 1.8;
         L->left[c] = max_d(L->left[c], left * ch);
         L->right[c] = max_d(L->right[c], right * ch);
         L->top[r] = max_d(L->top[r], top * ch);
@@ -117,20 +119,29 @@ static void margins(const vb_figure *fig, const vb_plot_range *yr, double ch, la
     }
 }
 
+/* Frames get equal widths and heights; margins differ per column and row. */
 static void place(const vb_figure *fig, const layout *L, const vb_plot_page *pg, double title_mm,
                   size_t p, vb_plot_frame *f)
 {
     size_t r = p / L->cols, c = p % L->cols;
-    double cw = 1.0 / (double)L->cols, chh = (1.0 - title_mm / pg->h_mm) / (double)L->rows;
-    double x0 = (double)c * cw, y1 = 1.0 - title_mm / pg->h_mm - (double)r * chh;
+    double margins_w = 0, margins_h = title_mm, x0 = 0, y1 = pg->h_mm - title_mm;
+    for (size_t k = 0; k < L->cols; k++)
+        margins_w += L->left[k] + L->right[k];
+    for (size_t k = 0; k < L->rows; k++)
+        margins_h += L->top[k] + L->bottom[k];
+    double fw = (pg->w_mm - margins_w) / (double)L->cols;
+    double fh = (pg->h_mm - margins_h) / (double)L->rows;
+    for (size_t k = 0; k < c; k++)
+        x0 += L->left[k] + fw + L->right[k];
+    for (size_t k = 0; k < r; k++)
+        y1 -= L->top[k] + fh + L->bottom[k];
     f->page = pg;
-    f->vx0 = x0 + L->left[c] / pg->w_mm;
-    f->vx1 = x0 + cw - L->right[c] / pg->w_mm;
-    f->vy1 = y1 - L->top[r] / pg->h_mm;
-    f->vy0 = y1 - chh + L->bottom[r] / pg->h_mm;
-    double w_mm = (f->vx1 - f->vx0) * pg->w_mm, h_mm = (f->vy1 - f->vy0) * pg->h_mm;
-    f->x_target = (size_t)fmin(10.0, fmax(3.0, w_mm / (9.0 * pg->ch_mm)));
-    f->y_target = (size_t)fmin(9.0, fmax(3.0, h_mm / (4.5 * pg->ch_mm)));
+    f->vx0 = (x0 + L->left[c]) / pg->w_mm;
+    f->vx1 = (x0 + L->left[c] + fw) / pg->w_mm;
+    f->vy1 = (y1 - L->top[r]) / pg->h_mm;
+    f->vy0 = (y1 - L->top[r] - fh) / pg->h_mm;
+    f->x_target = (size_t)fmin(10.0, fmax(3.0, fw / (9.0 * pg->ch_mm)));
+    f->y_target = (size_t)fmin(9.0, fmax(3.0, fh / (4.5 * pg->ch_mm)));
     f->label_x = shows_x(fig, p, L->cols);
     f->label_y = shows_y(fig, p, L->cols);
 }
@@ -162,14 +173,15 @@ static int draw_all(const vb_figure *fig, const vb_plot_range *xr, const vb_plot
     vb_plot_page pg;
     page_size(&pg);
     margins(fig, yr, pg.ch_mm, L);
-    double title_mm = fig->title ? 2.8 * pg.ch_mm : 0.0;
+    double title_mm = fig->title ? 3.2 * pg.ch_mm : 0.0;
     for (size_t p = 0; p < fig->n_panels; p++) {
         vb_plot_frame f;
         memset(&f, 0, sizeof f);
         place(fig, L, &pg, title_mm, p, &f);
         f.xr = xr[p];
         f.yr = yr[p];
-        f.y_label_disp = y_label_disp(y_label_chars(&fig->panels[p], yr[p]));
+        /* the column's widest tick labels set where its y labels go, so they align */
+        f.y_label_disp = L->left[p % L->cols] / pg.ch_mm - Y_LABEL_ROOM;
         if (f.vx1 - f.vx0 < 0.02 || f.vy1 - f.vy0 < 0.02) return VB_EINVAL;
         int s = vb_plot_draw_panel(&f, &fig->panels[p], buf);
         if (s) return s;
