@@ -1,6 +1,7 @@
 /*
  * cmd_report.c: `vibra report MODEL -o report.html`: one self-contained HTML
- * page with the model summary, the modes table and the mode-shape figure.
+ * page with the model summary, the modes table and the mode-shape figure, the
+ * frequency response, and the time response when the model defines loads.
  */
 #include <stdio.h>
 
@@ -11,6 +12,7 @@
 
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/report.h"
+#include "vibra/report_response.h"
 #endif
 
 static struct {
@@ -27,22 +29,26 @@ static const cli_option options[] = {
 static const cli_alias aliases[] = {{'o', "output"}};
 
 #ifdef VIBRA_HAVE_PLOT
+/* Model and modes; then the frequency response, and the time response when the
+ * model file defines loads or initial conditions. */
 static int build(vb_report *rep, const vb_model *model, const vb_system *sys, const vb_modes *modes,
-                 vb_error *err)
+                 const vb_loads *loads, vb_error *err)
 {
     int s = vb_report_model(rep, model, sys, err);
-    return s ? s : vb_report_modes(rep, model, modes, err);
+    if (!s) s = vb_report_modes(rep, model, modes, err);
+    if (!s) s = vb_report_frf(rep, model, sys, loads, err);
+    return s ? s : vb_report_response(rep, model, sys, loads, err);
 }
 
 static int write_report(const char *path, const vb_model *model, const vb_system *sys,
-                        const vb_modes *modes)
+                        const vb_modes *modes, const vb_loads *loads)
 {
     vb_error err;
     vb_error_clear(&err);
     vb_report *rep = NULL;
     const char *title = opt.title ? opt.title : model->name ? model->name : "vibra report";
     int s = vb_report_create(title, path, &rep, &err);
-    if (!s) s = build(rep, model, sys, modes, &err);
+    if (!s) s = build(rep, model, sys, modes, loads, &err);
     if (!s) s = vb_report_write(rep, opt.output, &err);
     vb_report_free(rep);
     return s ? cli_report(&err) : 0;
@@ -66,7 +72,11 @@ static int run(int argc, char **argv)
     vb_system sys;
     vb_modes modes;
     if ((s = cli_load_modes(pos[0], &model, &sys, &modes))) return s;
-    s = write_report(pos[0], model, &sys, &modes);
+    vb_loads loads;
+    vb_loads_init(&loads);
+    s = cli_load_loads(pos[0], model, &loads);
+    if (!s) s = write_report(pos[0], model, &sys, &modes, &loads);
+    vb_loads_free(&loads);
     vb_modes_free(&modes);
     vb_system_free(&sys);
     vb_model_free(model);
@@ -77,7 +87,7 @@ static int run(int argc, char **argv)
 const cli_command cmd_report = {
     .name = "report",
     .run = run,
-    .summary = "a self-contained HTML report: model summary, modes table, mode-shape figure",
+    .summary = "a self-contained HTML report: model, modes, frequency and time response",
     .usage = "MODEL -o FILE.html [--title TEXT]",
     .details = "One HTML file with everything inline (styles and SVG figures), viewable\n"
                "offline in any browser and printable. See docs/report.md.",
