@@ -28,6 +28,28 @@ static long input_dof(const vb_system *sys, const vb_loads *loads)
     return (long)sys->dof[sys->n - 1];
 }
 
+/* Add an nr × nc table of CELL-byte strings (freed here, as is the pointer array). */
+static int cells_table(vb_report *rep, size_t nr, size_t nc, char (*cells)[CELL],
+                       const char *const *header, const char *caption, vb_error *err)
+{
+    const char **ptr = calloc(nr * nc, sizeof *ptr);
+    int *numeric = calloc(nc, sizeof *numeric);
+    int s = cells && ptr && numeric ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
+    for (size_t i = 0; s == VB_OK && i < nr * nc; i++)
+        ptr[i] = cells[i];
+    for (size_t j = 1; s == VB_OK && j < nc; j++)
+        numeric[j] = 1; /* the first column names */
+    vb_report_table t = {.caption = caption,
+                         .n_cols = nc,
+                         .n_rows = nr,
+                         .header = header,
+                         .cells = ptr,
+                         .numeric = numeric};
+    if (s == VB_OK) s = vb_report_table_add(rep, &t, err);
+    free(cells), free(ptr), free(numeric);
+    return s;
+}
+
 /* Row k of the peak table: f, |H|, phase, Q, ζ. */
 static void peak_row(const vb_frf *f, size_t k, char (*cell)[CELL])
 {
@@ -50,29 +72,15 @@ static int peak_table(vb_report *rep, const vb_frf *f, vb_error *err)
     if (f->n_peaks == 0) return vb_report_paragraph(rep, "No resonance peak in the range.", err);
     size_t nr = f->n_peaks, nc = 6;
     char(*cells)[CELL] = calloc(nr * nc, CELL);
-    const char **ptr = calloc(nr * nc, sizeof *ptr);
-    if (!cells || !ptr) {
-        free(cells), free(ptr);
-        return vb_error_set(err, VB_ENOMEM, "out of memory");
-    }
-    for (size_t k = 0; k < nr; k++)
+    for (size_t k = 0; cells && k < nr; k++)
         peak_row(f, k, cells + k * nc);
-    for (size_t i = 0; i < nr * nc; i++)
-        ptr[i] = cells[i];
     char amp[64];
     snprintf(amp, sizeof amp, "|H| (%s)", f->unit);
     const char *header[] = {"peak", "f (Hz)", amp, "phase (°)", "Q", "ζ (half-power)"};
-    const int numeric[] = {1, 1, 1, 1, 1, 1};
-    vb_report_table t = {.caption = "Resonances of the receptance, with Q and ζ from the "
-                                    "half-power bandwidth.",
-                         .n_cols = nc,
-                         .n_rows = nr,
-                         .header = header,
-                         .cells = ptr,
-                         .numeric = numeric};
-    int s = vb_report_table_add(rep, &t, err);
-    free(cells), free(ptr);
-    return s;
+    return cells_table(rep, nr, nc, cells, header,
+                       "Resonances of the receptance, with Q and ζ from the half-power "
+                       "bandwidth.",
+                       err);
 }
 
 int vb_report_frf(vb_report *rep, const vb_model *model, const vb_system *sys,
@@ -210,12 +218,7 @@ static int peaks_table(vb_report *rep, const vb_model *model, const keep *K, vb_
 {
     size_t nr = model->n_dofs, nc = 5;
     char(*cells)[CELL] = calloc(nr * nc, CELL);
-    const char **ptr = calloc(nr * nc, sizeof *ptr);
-    if (!cells || !ptr) {
-        free(cells), free(ptr);
-        return vb_error_set(err, VB_ENOMEM, "out of memory");
-    }
-    for (size_t d = 0; d < nr; d++) {
+    for (size_t d = 0; cells && d < nr; d++) {
         int rot = model->dofs[d].kind == VB_DOF_ROTATION;
         snprintf(cells[d * nc], CELL, "%s", model->dofs[d].name);
         fmt(cells[d * nc + 1], K->peak_x[d], rot ? "rad" : "m");
@@ -223,19 +226,8 @@ static int peaks_table(vb_report *rep, const vb_model *model, const keep *K, vb_
         fmt(cells[d * nc + 3], K->peak_v[d], rot ? "rad/s" : "m/s");
         fmt(cells[d * nc + 4], K->peak_a[d], rot ? "rad/s²" : "m/s²");
     }
-    for (size_t i = 0; i < nr * nc; i++)
-        ptr[i] = cells[i];
     const char *header[] = {"DOF", "max |x|", "at t", "max |v|", "max |a|"};
-    const int numeric[] = {0, 1, 1, 1, 1};
-    vb_report_table t = {.caption = "Peak response of every DOF over the run.",
-                         .n_cols = nc,
-                         .n_rows = nr,
-                         .header = header,
-                         .cells = ptr,
-                         .numeric = numeric};
-    int s = vb_report_table_add(rep, &t, err);
-    free(cells), free(ptr);
-    return s;
+    return cells_table(rep, nr, nc, cells, header, "Peak response of every DOF over the run.", err);
 }
 
 static int response_text(vb_report *rep, const vb_loads *loads, double T, double dt, vb_error *err)
