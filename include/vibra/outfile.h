@@ -5,7 +5,8 @@
  * there, and vb_outfile_commit flushes, closes and renames it over path. On
  * any failure, or after vb_outfile_abort, the temporary file is removed and
  * path is untouched, so no reader ever sees a half-written result. The path
- * "-" means standard output (written directly; commit only flushes).
+ * "-" means standard output (written directly; commit only flushes); a path
+ * naming a device or pipe (/dev/null, a FIFO) is also written directly.
  */
 #ifndef VIBRA_OUTFILE_H
 #define VIBRA_OUTFILE_H

@@ -2,7 +2,9 @@
  * outfile.c: write-to-temporary-then-rename output files (vibra/outfile.h).
  *
  * The temporary file is created with mkstemp in the target's directory, so the
- * final rename(2) stays on one file system and is atomic.
+ * final rename(2) stays on one file system and is atomic. A path that names a
+ * device or a pipe (/dev/null, a FIFO) is written directly: renaming over it
+ * would replace the device with a regular file.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "vibra/outfile.h"
@@ -27,6 +29,19 @@ int vb_outfile_open(vb_outfile *o, const char *path, vb_error *err)
     memset(o, 0, sizeof *o);
     if (strcmp(path, "-") == 0) {
         o->f = stdout;
+        return VB_OK;
+    }
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+        /* a device or pipe (/dev/null, a FIFO): write to it; renaming over it would
+         * replace the device with a regular file */
+        o->path = vb_util_strdup(path);
+        if (!o->path) return vb_error_set(err, VB_ENOMEM, "out of memory");
+        if (!(o->f = fopen(path, "w"))) {
+            int s = io_error(err, path, "cannot open the output");
+            vb_outfile_abort(o);
+            return s;
+        }
         return VB_OK;
     }
     size_t n = strlen(path);
@@ -57,10 +72,15 @@ int vb_outfile_open(vb_outfile *o, const char *path, vb_error *err)
 
 int vb_outfile_commit(vb_outfile *o, vb_error *err)
 {
-    if (!o->tmp_path) {
+    if (!o->tmp_path) { /* standard output, or a device opened directly */
         int bad = o->f && (fflush(o->f) != 0 || ferror(o->f));
+        if (o->f && o->f != stdout && fclose(o->f) != 0) bad = 1;
         o->f = NULL;
-        return bad ? io_error(err, "-", "write to standard output failed") : VB_OK;
+        const char *where = o->path ? o->path : "-";
+        int s = bad ? io_error(err, where, "write failed") : VB_OK;
+        free(o->path);
+        o->path = NULL;
+        return s;
     }
     int bad = ferror(o->f) != 0;
     if (fclose(o->f) != 0) bad = 1;

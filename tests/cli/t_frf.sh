@@ -65,3 +65,10 @@ else
   expect_status 2
   expect_stdout_empty
 fi
+
+case_begin "frf: --write to a device writes through it and leaves it a device (issue 4)"
+if [ -c /dev/null ]; then
+  run frf "$SRC/examples/sdof-forced.yaml" --input x --output x --write /dev/null
+  expect_status 0
+  [ -c /dev/null ] || fail "/dev/null is no longer a character device"
+fi
