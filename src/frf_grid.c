@@ -275,6 +275,22 @@ static int fill(vb_frf_plan *p, const flist *g, vb_frf *frf, vb_error *err)
     return VB_OK;
 }
 
+/* For the direct method on a classically damped system, a modal plan gives the
+ * same H (to rounding) at O(n) per frequency instead of a complex LU: the golden
+ * sections and bisections, hundreds of evaluations per peak, use it. *pm is left
+ * empty (pm->u NULL) when the direct plan must be used; VB_ENOMEM is the only error. */
+static int modal_search_plan(const vb_system *sys, long input, long output, const vb_frf_opts *o,
+                             vb_frf_plan *pm)
+{
+    if (o->method == VB_FRF_MODAL) return VB_OK;
+    vb_frf_opts mo = *o;
+    mo.method = VB_FRF_MODAL;
+    vb_error e;
+    int s = vb_frf_plan_init(pm, sys, input, output, &mo, &e);
+    if (s == VB_OK && !pm->modal_exact) vb_frf_plan_free(pm);
+    return s == VB_ENOMEM ? s : VB_OK;
+}
+
 /* Default upper frequency: twice the highest natural frequency. */
 static double default_to_hz(const double *nat, size_t n)
 {
@@ -302,11 +318,16 @@ int vb_frf_solve(const vb_system *sys, long input, long output, const vb_frf_opt
     flist g = {0};
     if (s == VB_OK && base_grid(&o, nat, sys->n, refine, &g))
         s = vb_error_set(err, VB_ENOMEM, "out of memory");
-    if (s == VB_OK && refine && (s = find_peaks(&p, &g, frf)))
+    vb_frf_plan pm; /* the plan the resonances are searched with */
+    memset(&pm, 0, sizeof pm);
+    if (s == VB_OK && refine && modal_search_plan(sys, input, output, &o, &pm))
+        s = vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (s == VB_OK && refine && (s = find_peaks(pm.u ? &pm : &p, &g, frf)))
         vb_error_set(err, s, "refining the resonances failed (%s)", vb_strerror(s));
     if (s == VB_OK) s = fill(&p, &g, frf, err);
     if (s == VB_OK) set_unit(frf, sys, input, output), frf->modal_exact = p.modal_exact;
     if (p.u) vb_frf_plan_free(&p);
+    if (pm.u) vb_frf_plan_free(&pm);
     free(g.f);
     free(nat);
     if (s) vb_frf_free(frf);

@@ -26,6 +26,8 @@
  * true maximum to far better than 0.1 %. Each peak reports its frequency,
  * amplitude, phase and the half-power points f1 < f2 (|H| = peak/√2, found by
  * bisection on H itself), Q = f_peak/(f2 − f1) and ζ = (f2 − f1)/(2 f_peak).
+ * With the direct method on a classically damped system the searches use the
+ * modal sum (equal to rounding, O(n) per frequency); the tabulated H is direct.
  *
  * A model with a rigid-body (or unstable) mode has no static response: 0 Hz is
  * then left out of the grid.
