@@ -251,3 +251,31 @@ Test(frf, hysteretic_sdof_peaks_at_wn_with_height_one_over_k_eta)
     vb_system_free(&s);
     vb_model_free(md);
 }
+
+Test(frf, peaks_of_a_nonclassically_damped_chain_are_true_maxima)
+{
+    /* Non-proportional dampers: the direct plan does the searches. Each peak must
+     * be at least as high as a dense sweep around it finds, and not higher than H. */
+    double m[] = {1.3, 0.7, 2.1, 0.9};
+    vb_model *md;
+    vb_system s;
+    chain(4, m, 800, 0.9, 0, 0, &md, &s);
+    vb_frf_opts o = vb_frf_opts_default();
+    o.points = 40;
+    vb_frf f;
+    cr_assert_eq(vb_frf_solve(&s, 0, 3, &o, &f, NULL), VB_OK);
+    cr_assert(f.n_peaks >= 3, "%zu peaks", f.n_peaks);
+    for (size_t k = 0; k < f.n_peaks; k++) {
+        double fp = f.peaks[k].freq_hz, best = 0;
+        for (int j = -2000; j <= 2000; j++) {
+            double fj = fp * (1 + 1e-5 * j); /* ±2 % in steps of 1e-5 */
+            best = fmax(best, cabs(at(&s, 0, 3, VB_FRF_RECEPTANCE, VB_FRF_DIRECT, fj)));
+        }
+        cr_assert(f.peaks[k].amplitude >= best * (1 - 1e-9), "peak %zu: %g < sweep %g", k,
+                  f.peaks[k].amplitude, best);
+        check_close(f.peaks[k].amplitude, best, 1e-6, 0); /* the sweep is within 1e-5 of it */
+    }
+    vb_frf_free(&f);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
