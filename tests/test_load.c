@@ -201,3 +201,42 @@ Test(load, yaml_errors_name_line_and_key)
     cr_assert_eq(read_loads(text, "0,1\n", &ls, &e), VB_EMODEL);
     vb_loads_free(&ls);
 }
+
+Test(load, yaml_more_bad_entries)
+{
+    const char *rot = "masses:\n  - {dof: r, J: 2.0}\nsprings:\n  - {between: [ground, r], k: 5}\n";
+    char text[1024];
+    vb_loads ls;
+    vb_error e;
+    snprintf(text, sizeof text, "%sloads:\n  - {dof: r, unbalance: {me: 1, speed_rpm: 60}}\n", rot);
+    cr_assert_eq(read_loads(text, "0,1\n", &ls, &e), VB_EMODEL);
+    cr_assert(strstr(e.message, "translational"), "%s", e.message);
+    vb_loads_free(&ls);
+    snprintf(text, sizeof text, "%sloads:\n  - {dof: x, ground_acceleration: {file: force.csv}}\n",
+             base);
+    cr_assert_eq(read_loads(text, "0,1\n", &ls, &e), VB_EMODEL);
+    vb_loads_free(&ls);
+    snprintf(text, sizeof text, "%sloads:\n  - {dof: x}\n", base);
+    cr_assert_eq(read_loads(text, "0,1\n", &ls, &e), VB_EMODEL);
+    cr_assert(strstr(e.message, "missing the load kind"), "%s", e.message);
+    vb_loads_free(&ls);
+    snprintf(text, sizeof text, "%sloads:\n  - {dof: x, step: {amplitude: 1, t9: 2}}\n", base);
+    cr_assert_eq(read_loads(text, "0,1\n", &ls, &e), VB_EMODEL);
+    cr_assert(strstr(e.key, "t9"), "%s", e.key);
+    vb_loads_free(&ls);
+    snprintf(text, sizeof text, "%sloads:\n  - {dof: x, table: {file: missing.csv}}\n", base);
+    cr_assert_eq(read_loads(text, "0,1\n", &ls, &e), VB_EIO);
+    cr_assert(strstr(e.file, "missing.csv"), "%s", e.file);
+    vb_loads_free(&ls);
+    snprintf(text, sizeof text, "%sinitial:\n  - {dof: x, x: abc}\n", base);
+    cr_assert_eq(read_loads(text, "0,1\n", &ls, &e), VB_EMODEL);
+    cr_assert_eq(e.line, 6);
+    vb_loads_free(&ls);
+    snprintf(text, sizeof text,
+             "%ssprings:\n  - {between: [x, mid], k: 1}\n  - {between: [mid, ground], k: 1}\n"
+             "initial:\n  - {dof: mid, x: 1}\n",
+             "masses:\n  - {dof: x, m: 5.0}\n");
+    cr_assert_eq(read_loads(text, "0,1\n", &ls, &e), VB_EMODEL);
+    cr_assert(strstr(e.message, "with mass"), "%s", e.message);
+    vb_loads_free(&ls);
+}
