@@ -567,3 +567,32 @@ Test(transient, exact_sdof_equals_the_nigam_jennings_recurrence)
     vb_system_free(&s);
     vb_model_free(md);
 }
+
+Test(transient, hht_damps_unresolved_modes_average_acceleration_does_not)
+{
+    /* ω h = 10: far beyond resolution. HHT's spectral radius is below 1 there
+     * (tending to ρ∞ = (1 + α)/(1 − α) = 0.818 for α = −0.1 as ωh → ∞; about 0.91
+     * per step is observed at ωh = 10), so 200 steps shrink the energy by more than
+     * 1e-10; average acceleration keeps it (|ρ| = 1). */
+    vb_model *md;
+    vb_system s;
+    sdof(1.0, 1.0e4, 0, &md, &s); /* ω = 100 rad/s */
+    vb_loads l;
+    vb_loads_init(&l);
+    initial(&l, 0.01, 0);
+    double E0 = 0.5 * 1.0e4 * 0.01 * 0.01;
+    vb_transient_method ms[] = {VB_TRANSIENT_HHT, VB_TRANSIENT_NEWMARK};
+    for (int i = 0; i < 2; i++) {
+        rec r = simulate(&s, &l, ms[i], 20.0, 0.1);
+        size_t k = r.n - 1;
+        double E = 0.5 * r.v[k] * r.v[k] + 0.5 * 1.0e4 * r.x[k] * r.x[k];
+        if (ms[i] == VB_TRANSIENT_HHT)
+            cr_assert(E < 1e-10 * E0, "HHT energy ratio %g", E / E0);
+        else
+            check_close(E, E0, 1e-12, 0);
+        rec_free(&r);
+    }
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
+}
