@@ -9,6 +9,7 @@
  * the relative response to constant ground acceleration −A/ω² (1 − cos ωt).
  * Properties: convergence orders, energy conservation of average acceleration.
  */
+#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -570,28 +571,40 @@ Test(transient, exact_sdof_equals_the_nigam_jennings_recurrence)
 
 Test(transient, hht_damps_unresolved_modes_average_acceleration_does_not)
 {
-    /* ω h = 10: far beyond resolution. HHT's spectral radius is below 1 there
-     * (tending to ρ∞ = (1 + α)/(1 − α) = 0.818 for α = −0.1 as ωh → ∞; about 0.91
-     * per step is observed at ωh = 10), so 200 steps shrink the energy by more than
-     * 1e-10; average acceleration keeps it (|ρ| = 1). */
+    /* ω h = 10, far beyond resolution, α = −0.05: the HHT amplification matrix
+     * A = L⁻¹R of its defining equations (x₁ = x + hv + h²((½−β)a + βa₁),
+     * v₁ = v + h((1−γ)a + γa₁), a₁ + (1+α)ω²x₁ − αω²x = 0), applied here step by
+     * step, must reproduce the integrator (spectral radius 0.913: 200 steps shrink
+     * the energy to 2e-16 of its start); average acceleration keeps the energy. */
+    double w2 = 1.0e4, h = 0.1, al = -0.05, be = (1 - al) * (1 - al) / 4, ga = 0.5 - al;
     vb_model *md;
     vb_system s;
-    sdof(1.0, 1.0e4, 0, &md, &s); /* ω = 100 rad/s */
+    sdof(1.0, w2, 0, &md, &s);
     vb_loads l;
     vb_loads_init(&l);
     initial(&l, 0.01, 0);
-    double E0 = 0.5 * 1.0e4 * 0.01 * 0.01;
-    vb_transient_method ms[] = {VB_TRANSIENT_HHT, VB_TRANSIENT_NEWMARK};
-    for (int i = 0; i < 2; i++) {
-        rec r = simulate(&s, &l, ms[i], 20.0, 0.1);
-        size_t k = r.n - 1;
-        double E = 0.5 * r.v[k] * r.v[k] + 0.5 * 1.0e4 * r.x[k] * r.x[k];
-        if (ms[i] == VB_TRANSIENT_HHT)
-            cr_assert(E < 1e-10 * E0, "HHT energy ratio %g", E / E0);
-        else
-            check_close(E, E0, 1e-12, 0);
-        rec_free(&r);
+    rec r = simulate(&s, &l, VB_TRANSIENT_HHT, 20.0, h);
+    double L[9] = {1, 0, (1 + al) * w2, 0, 1, 0, -h * h * be, -h * ga, 1}; /* column-major */
+    double A[9] = {1, 0, al * w2, h, 1, 0, h * h * (0.5 - be), h * (1 - ga), 0};
+    lapack_int piv[3];
+    cr_assert_eq(LAPACKE_dgesv(LAPACK_COL_MAJOR, 3, 3, L, 3, piv, A, 3), 0); /* A = L⁻¹R */
+    double y[3] = {0.01, 0, -w2 * 0.01};
+    for (size_t k = 1; k < r.n; k++) {
+        double z[3];
+        for (int i = 0; i < 3; i++)
+            z[i] = A[i] * y[0] + A[3 + i] * y[1] + A[6 + i] * y[2];
+        memcpy(y, z, sizeof y);
+        check_close(r.x[k], y[0], 0, 1e-15);
+        check_close(r.v[k], y[1], 0, 1e-13);
     }
+    size_t k = r.n - 1;
+    double E0 = 0.5 * w2 * 1e-4, E = 0.5 * r.v[k] * r.v[k] + 0.5 * w2 * r.x[k] * r.x[k];
+    cr_assert(E < 1e-15 * E0, "HHT energy ratio %g", E / E0);
+    rec_free(&r);
+    r = simulate(&s, &l, VB_TRANSIENT_NEWMARK, 20.0, h);
+    k = r.n - 1;
+    check_close(0.5 * r.v[k] * r.v[k] + 0.5 * w2 * r.x[k] * r.x[k], E0, 1e-12, 0);
+    rec_free(&r);
     vb_loads_free(&l);
     vb_system_free(&s);
     vb_model_free(md);
