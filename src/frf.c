@@ -268,6 +268,7 @@ int vb_frf_plan_eval(vb_frf_plan *p, double freq_hz, double complex *h)
     default:
         *h = p->a0 + w * w * g;
     }
+    if (!isfinite(creal(*h)) || !isfinite(cimag(*h))) return VB_ESINGULAR; /* overflow */
     return VB_OK;
 }
 
