@@ -188,34 +188,86 @@ static int check_step(const vb_system *sys, const vb_loads *loads, const vb_tran
     return VB_OK;
 }
 
+/* An impulse within this fraction of a step of a sample time is applied there. */
+#define ON_SAMPLE_RTOL 1e-9
+
 /* Velocity jumps of the impulses with t0 in [ta, tb). Returns 1 if any. */
 static int apply_impulses(vb_tr_problem *pb, double ta, double tb, double *v)
 {
     if (!vb_loads_impulses(pb->loads, pb->sys, ta, tb, pb->f, pb->fwork)) return 0;
     vb_tr_matvec(pb->n, pb->Minv, pb->f, pb->tmp);
-    for (size_t i = 0; i < pb->n; i++)
-        v[i] += pb->tmp[i];
+    for (size_t i = 0; i < pb->n; i++) v[i] += pb->tmp[i];
     return 1;
+}
+
+/* Earliest impulse time in (ta, tb), or tb when there is none. */
+static double next_impulse(const vb_loads *l, double ta, double tb)
+{
+    double t = tb;
+    for (size_t i = 0; i < l->n; i++)
+        if (l->load[i].kind == VB_LOAD_IMPULSE && l->load[i].t0_s > ta && l->load[i].t0_s < t)
+            t = l->load[i].t0_s;
+    return t;
+}
+
+/* One step of length h from t with a state made for it (a piece of a split step). */
+static int sub_step(const vb_integrator *ig, const vb_tr_problem *pb, double t, double h,
+                    double *x, double *v, double *a, vb_error *err)
+{
+    vb_tr_problem q = *pb;
+    q.h = h;
+    void *st = NULL;
+    int s = ig->init(&st, &q, x, v, err);
+    if (s == VB_OK && ig->restart) ig->restart(st, &q, t, x, v); /* start at t, not 0 */
+    if (s == VB_OK) s = ig->step(st, &q, t, x, v, a, err);
+    if (st) ig->free(st);
+    return s;
+}
+
+/* The step t → t + h across impulses strictly inside it: a sub-step to each
+ * impulse, its velocity jump, and on to t + h; so impulses act at their t0. */
+static int split_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, double t,
+                      double *x, double *v, double *a, vb_error *err)
+{
+    double end = t + pb->h, eps = ON_SAMPLE_RTOL * pb->h, tc = t;
+    int s = VB_OK;
+    for (double ti; s == VB_OK && (ti = next_impulse(pb->loads, tc + eps, end - eps)) < end - eps;
+         tc = ti) {
+        s = sub_step(ig, pb, tc, ti - tc, x, v, a, err);
+        if (s == VB_OK && apply_impulses(pb, ti - eps, ti + eps, v)) vb_tr_accel(pb, ti, x, v, a);
+    }
+    if (s == VB_OK) s = sub_step(ig, pb, tc, end - tc, x, v, a, err);
+    if (s == VB_OK && ig->restart) ig->restart(state, pb, end, x, v);
+    return s;
+}
+
+static int one_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, int impulses,
+                    double t, double *x, double *v, double *a, vb_error *err)
+{
+    double t1 = t + pb->h, eps = ON_SAMPLE_RTOL * pb->h;
+    if (impulses && next_impulse(pb->loads, t + eps, t1 - eps) < t1 - eps)
+        return split_step(ig, state, pb, t, x, v, a, err);
+    return ig->step(state, pb, t, x, v, a, err);
 }
 
 static int run(const vb_integrator *ig, vb_tr_problem *pb, size_t steps, double *x, double *v,
                double *a, vb_transient_sink sink, void *user, vb_error *err)
 {
     void *state = NULL;
-    double h = pb->h;
+    double h = pb->h, eps = ON_SAMPLE_RTOL * h;
     int impulses = 0;
     for (size_t i = 0; i < pb->loads->n; i++)
         impulses |= pb->loads->load[i].kind == VB_LOAD_IMPULSE;
     impulses = impulses && !ig->handles_impulses;
-    if (impulses) apply_impulses(pb, -0.5 * h, 0.5 * h, v);
+    if (impulses) apply_impulses(pb, -eps, eps, v);
     int s = ig->init(&state, pb, x, v, err);
     if (s) return s;
     vb_tr_accel(pb, 0, x, v, a);
     s = sink(user, 0.0, pb->n, x, v, a);
     for (size_t k = 1; s == VB_OK && k <= steps; k++) {
         double t = (double)(k - 1) * h, t1 = (double)k * h;
-        if ((s = ig->step(state, pb, t, x, v, a, err))) break;
-        if (impulses && apply_impulses(pb, t1 - 0.5 * h, t1 + 0.5 * h, v)) {
+        if ((s = one_step(ig, state, pb, impulses, t, x, v, a, err))) break;
+        if (impulses && apply_impulses(pb, t1 - eps, t1 + eps, v)) {
             vb_tr_accel(pb, t1, x, v, a);
             if (ig->restart) ig->restart(state, pb, t1, x, v);
         }

@@ -609,3 +609,38 @@ Test(transient, hht_damps_unresolved_modes_average_acceleration_does_not)
     vb_system_free(&s);
     vb_model_free(md);
 }
+
+Test(transient, impulses_between_samples_act_at_their_time)
+{
+    /* An impulse at t0 = 0.1234 s, between the 0.01 s samples, and one on a sample
+     * (0.5 s): each method splits its step at t0, so the response matches the
+     * closed form p/(m ωd) e^{−ζω(t−t0)} sin ωd(t − t0) (analytic method). */
+    vb_model *md;
+    vb_system s;
+    sdof(2.0, 800.0, 3.0, &md, &s);
+    vb_loads l;
+    vb_loads_init(&l);
+    vb_load p1 = {.kind = VB_LOAD_IMPULSE, .dof = 0, .amplitude = 0.7, .t0_s = 0.1234};
+    vb_load p2 = {.kind = VB_LOAD_IMPULSE, .dof = 0, .amplitude = -0.4, .t0_s = 0.5};
+    cr_assert_eq(vb_loads_add(&l, &p1, NULL), 0);
+    cr_assert_eq(vb_loads_add(&l, &p2, NULL), 0);
+    rec an = simulate(&s, &l, VB_TRANSIENT_ANALYTIC, 2, 0.01);
+    vb_transient_method ms[] = {VB_TRANSIENT_EXACT, VB_TRANSIENT_RK45, VB_TRANSIENT_NEWMARK};
+    /* Newmark at dt = 0.001 (ωh = 0.02): period error (ωh)²/12 gives a phase error of
+     * 1.3e-3 rad by 2 s; an impulse misplaced to a sample would err by ω·3.4 ms = 0.07 */
+    double tol[] = {1e-12, 1e-10, 3e-3}, dts[] = {0.01, 0.01, 0.001};
+    for (int m = 0; m < 3; m++) {
+        rec r = simulate(&s, &l, ms[m], 2, dts[m]);
+        size_t stride = (size_t)llround(0.01 / dts[m]);
+        double amp = 0.7 / (2.0 * 20.0); /* p/(m ω) */
+        for (size_t k = 0; k < an.n; k++)
+            cr_assert(check_close_ok(r.x[k * stride], an.x[k], 0, tol[m] * amp),
+                      "%s t %g: %.17g vs %.17g", vb_transient_method_name(ms[m]), an.t[k],
+                      r.x[k * stride], an.x[k]);
+        rec_free(&r);
+    }
+    rec_free(&an);
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
+}

@@ -4,8 +4,9 @@
  * M x'' + C x' + K x = f(t) over the retained DOFs, f from a vb_loads (forces
  * through Tᵀ, ground acceleration as −M r a_g, so with ground motion x is the
  * motion relative to the ground), from the initial conditions of the vb_loads.
- * Impulses are velocity jumps M⁻¹ p applied at the output time nearest their
- * t0 (exact when t0 is a multiple of dt, as t0 = 0 is).
+ * Impulses are velocity jumps M⁻¹ p at their t0: a step that contains an
+ * impulse is split there (sub-steps with their own step size), so every method
+ * applies it at its time, exactly for exact and analytic.
  *
  * Methods (a const table of integrators, as GSL's step types):
  *   exact     exact discretisation of the state-space equations for input
