@@ -28,8 +28,10 @@ run frf "$SRC/examples/three-storey-loads.yaml" --input floor1 --output floor3 -
 expect_status 0
 expect_stdout_has '"unit": "m/N"'
 expect_stdout_has '"peaks"'
-/usr/bin/python3 -c 'import json, sys; d = json.load(sys.stdin); assert len(d["abs"]) == d["points"]' \
-  <"$WORK/stdout" || fail "invalid JSON"
+if [ -x /usr/bin/python3 ]; then # JSON validity (python3 may be absent)
+  /usr/bin/python3 -c 'import json, sys; d = json.load(sys.stdin); assert len(d["abs"]) == d["points"]' \
+    <"$WORK/stdout" || fail "invalid JSON"
+fi
 
 case_begin "frf: --write puts the result in a file, nothing on stdout"
 run frf "$SRC/examples/sdof-forced.yaml" --input x --output x --write "$WORK/h.csv"

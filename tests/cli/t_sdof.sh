@@ -14,7 +14,9 @@ expect_stdout_has '"omega_d_rad_s": null'
 expect_stdout_has '"omega_res_displacement_rad_s": null'
 expect_stdout_has '"omega_res_acceleration_rad_s": null'
 expect_stdout_has '"damping_class": "overdamped"'
-/usr/bin/python3 -c 'import json, sys; json.load(sys.stdin)' <"$WORK/stdout" || fail "invalid JSON"
+if [ -x /usr/bin/python3 ]; then # JSON validity (python3 may be absent)
+  /usr/bin/python3 -c 'import json, sys; json.load(sys.stdin)' <"$WORK/stdout" || fail "invalid JSON"
+fi
 
 case_begin "sdof: forced response at r = sqrt(2) transmits exactly F0"
 run sdof --m 2 --k 800 --zeta 0.3 --F0 7 --freq-hz 4.5015816 --format json

@@ -43,8 +43,10 @@ run simulate "$SRC/examples/three-storey-loads.yaml" --duration 0.2 --dt 0.01 --
 expect_status 0
 expect_stdout_has '"samples"'
 expect_stdout_has '"ground_reaction"'
-/usr/bin/python3 -c 'import json, sys; d = json.load(sys.stdin); assert len(d["samples"]) == 21' \
-  <"$WORK/stdout" || fail "invalid JSON or wrong sample count"
+if [ -x /usr/bin/python3 ]; then # JSON validity (python3 may be absent)
+  /usr/bin/python3 -c 'import json, sys; d = json.load(sys.stdin); assert len(d["samples"]) == 21' \
+    <"$WORK/stdout" || fail "invalid JSON or wrong sample count"
+fi
 
 case_begin "simulate: ground acceleration example runs"
 run simulate "$SRC/examples/sdof-ground.yaml" --duration 1 --dt 0.005 --reaction
