@@ -1,0 +1,252 @@
+/*
+ * signal_csv.c: the text/CSV signal backend (format rules in vibra/signal_io.h).
+ *
+ * The file is streamed line by line (getline), so its length is not bounded
+ * by memory. At open it reads the header (if any) and the first two data rows
+ * ahead: they fix the separator, the column count and, with a time column,
+ * the first estimate of fs. Every error names the file, the line and the
+ * column at fault.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "signal_impl.h"
+#include "util_impl.h"
+
+#define CSV_MAX_COLS 4096
+
+struct csv_state {
+    FILE *f;
+    long line;       /* lines read so far */
+    char sep;        /* ',', ';', '\t' or ' ' (any run of blanks) */
+    size_t ncols;    /* columns per row, time column included */
+    int time_col;    /* 1 if column 1 is time */
+    char *text;      /* getline buffer */
+    size_t text_cap;
+    char *fields[CSV_MAX_COLS];
+    double pend[2][CSV_MAX_COLS]; /* rows read ahead at open */
+    long pend_line[2];
+    size_t n_pend, pend_pos;
+};
+
+static char *trim(char *s)
+{
+    while (isspace((unsigned char)*s)) s++;
+    char *e = s + strlen(s);
+    while (e > s && isspace((unsigned char)e[-1])) *--e = '\0';
+    if (e - s >= 2 && (*s == '"' || *s == '\'') && e[-1] == *s) {
+        e[-1] = '\0';
+        s++;
+    }
+    return s;
+}
+
+/* Next non-blank, non-comment line into c->text; 0 at end of file. */
+static int next_line(struct csv_state *c)
+{
+    for (;;) {
+        errno = 0;
+        if (getline(&c->text, &c->text_cap, c->f) < 0) return 0;
+        c->line++;
+        char *p = c->text;
+        while (isspace((unsigned char)*p)) p++;
+        if (*p && *p != '#') return 1;
+    }
+}
+
+static char guess_sep(const char *line)
+{
+    if (strchr(line, ',')) return ',';
+    if (strchr(line, ';')) return ';';
+    if (strchr(line, '\t')) return '\t';
+    return ' ';
+}
+
+/* Split c->text into c->fields; returns the count (CSV_MAX_COLS + 1: too many). */
+static size_t split(struct csv_state *c)
+{
+    size_t n = 0;
+    char *p = c->text;
+    if (c->sep == ' ') {
+        for (char *tok = strtok(p, " \t\r\n"); tok; tok = strtok(NULL, " \t\r\n")) {
+            if (n == CSV_MAX_COLS) return n + 1;
+            c->fields[n++] = tok;
+        }
+        return n;
+    }
+    for (;;) {
+        char *q = strchr(p, c->sep);
+        if (q) *q = '\0';
+        if (n == CSV_MAX_COLS) return n + 1;
+        c->fields[n++] = trim(p);
+        if (!q) break;
+        p = q + 1;
+    }
+    return n;
+}
+
+static int parse_number(const char *field, double *v)
+{
+    char *end = NULL;
+    errno = 0;
+    *v = strtod(field, &end);
+    return end != field && *end == '\0' && errno != ERANGE;
+}
+
+static const char *col_name(const vb_signal_reader *r, size_t j)
+{
+    struct csv_state *c = r->csv;
+    if (c->time_col && j == 0) return "time";
+    return r->names[j - (size_t)c->time_col];
+}
+
+/* Parse the current line's fields into row[0..ncols-1]. */
+static int parse_row(vb_signal_reader *r, double *row, vb_error *err)
+{
+    struct csv_state *c = r->csv;
+    size_t n = split(c);
+    if (n != c->ncols)
+        return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, NULL,
+                                   "expected %zu columns, found %zu", c->ncols, n);
+    for (size_t j = 0; j < n; j++) {
+        if (!parse_number(c->fields[j], &row[j]))
+            return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, col_name(r, j),
+                                       "'%.40s' is not a number", c->fields[j]);
+        if (!isfinite(row[j]))
+            return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, col_name(r, j),
+                                       "sample is not finite ('%.40s')", c->fields[j]);
+    }
+    return VB_OK;
+}
+
+static int is_time_name(const char *name)
+{
+    char low[16];
+    size_t i = 0;
+    for (; name[i] && i + 1 < sizeof low; i++) low[i] = (char)tolower((unsigned char)name[i]);
+    low[i] = '\0';
+    if (strncmp(low, "time", 4) == 0) return 1;
+    return low[0] == 't' && (low[1] == '\0' || low[1] == '_' || low[1] == '[' || low[1] == ' ' ||
+                             low[1] == '(');
+}
+
+/* Header row (already split into n fields): column names. */
+static int take_header(vb_signal_reader *r, size_t n, vb_error *err)
+{
+    struct csv_state *c = r->csv;
+    c->ncols = n;
+    c->time_col = n > 1 && is_time_name(c->fields[0]);
+    int s = vb_signal_reader_alloc_names(r, n - (size_t)c->time_col, err);
+    for (size_t j = (size_t)c->time_col; !s && j < n; j++) {
+        free(r->names[j - (size_t)c->time_col]);
+        if (!(r->names[j - (size_t)c->time_col] = vb_util_strdup(c->fields[j])))
+            s = vb_error_set(err, VB_ENOMEM, "out of memory");
+    }
+    return s;
+}
+
+/* First non-comment line: header or first data row; then read two rows ahead. */
+static int read_head(vb_signal_reader *r, vb_error *err)
+{
+    struct csv_state *c = r->csv;
+    if (!next_line(c))
+        return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, NULL,
+                                   "the file holds no samples");
+    c->sep = guess_sep(c->text);
+    size_t n = split(c);
+    if (n > CSV_MAX_COLS)
+        return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, NULL,
+                                   "more than %d columns", CSV_MAX_COLS);
+    double v;
+    int header = !parse_number(c->fields[0], &v);
+    int s = VB_OK;
+    if (header) {
+        if ((s = take_header(r, n, err))) return s;
+    } else {
+        c->ncols = n;
+        if ((s = vb_signal_reader_alloc_names(r, n, err))) return s;
+        c->pend_line[0] = c->line;
+        for (size_t j = 0; j < n; j++)
+            if (!parse_number(c->fields[j], &c->pend[0][j]) || !isfinite(c->pend[0][j]))
+                return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, r->names[j],
+                                           "'%.40s' is not a finite number", c->fields[j]);
+        c->n_pend = 1;
+    }
+    while (c->n_pend < 2 && next_line(c)) {
+        if ((s = parse_row(r, c->pend[c->n_pend], err))) return s;
+        c->pend_line[c->n_pend++] = c->line;
+    }
+    if (c->n_pend == 0)
+        return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, NULL,
+                                   "the file holds a header but no samples");
+    return VB_OK;
+}
+
+static int csv_open(vb_signal_reader *r, const char *path, const vb_signal_read_opts *o,
+                    vb_error *err)
+{
+    (void)o;
+    if (!(r->csv = calloc(1, sizeof *r->csv))) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (!(r->csv->f = fopen(path, "r")))
+        return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open: %s", strerror(errno));
+    int s = read_head(r, err);
+    if (s) return s;
+    struct csv_state *c = r->csv;
+    if (c->time_col && c->n_pend == 2) {
+        double dt = c->pend[1][0] - c->pend[0][0];
+        if (!(dt > 0))
+            return vb_signal_fail_line(err, VB_EPARSE, path, c->pend_line[1], "time",
+                                       "time does not increase");
+        r->fs_hz = 1.0 / dt;
+    }
+    return VB_OK;
+}
+
+/* Copy row (time column dropped) to out; keep its time when asked. */
+static int emit(vb_signal_reader *r, const double *row, double *out, vb_error *err)
+{
+    struct csv_state *c = r->csv;
+    size_t tc = (size_t)c->time_col;
+    memcpy(out, row + tc, (c->ncols - tc) * sizeof(double));
+    if (!tc || !r->keep_times) return VB_OK;
+    if (vb_util_grow((void **)&r->times, &r->cap_times, r->n_times + 1, sizeof(double)))
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    r->times[r->n_times++] = row[0];
+    return VB_OK;
+}
+
+static int csv_read(vb_signal_reader *r, size_t max_frames, double *frames, size_t *n_read,
+                    vb_error *err)
+{
+    struct csv_state *c = r->csv;
+    size_t n = 0, nc = r->n_channels;
+    double row[CSV_MAX_COLS];
+    int s = VB_OK;
+    while (!s && n < max_frames && c->pend_pos < c->n_pend)
+        s = emit(r, c->pend[c->pend_pos++], frames + nc * n++, err);
+    while (!s && n < max_frames && next_line(c)) {
+        if (!(s = parse_row(r, row, err))) s = emit(r, row, frames + nc * n++, err);
+    }
+    if (!s && ferror(c->f))
+        s = vb_signal_fail_line(err, VB_EIO, r->path, c->line, NULL, "read failed");
+    *n_read = s ? 0 : n;
+    return s;
+}
+
+static void csv_close(vb_signal_reader *r)
+{
+    if (!r->csv) return;
+    if (r->csv->f) fclose(r->csv->f);
+    free(r->csv->text);
+    free(r->csv);
+    r->csv = NULL;
+}
+
+const vb_signal_backend vb_signal_backend_csv = {
+    "csv", ".csv.txt.dat.tsv", csv_open, csv_read, csv_close, 0,
+};

@@ -1,0 +1,192 @@
+/*
+ * signal_mat.c: MATLAB .mat signals via libmatio (rules in vibra/signal_io.h).
+ *
+ * The variable is read whole at open (matio reads a variable at a time):
+ * "name" at top level or "struct.field" one level down. The sample rate is
+ * taken from a scalar sibling (sr, fs, Fs, sample_rate) when the caller gives
+ * none. Built only when libmatio is found.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "signal_impl.h"
+
+#ifdef VIBRA_HAVE_MATIO
+#include <matio.h>
+
+static const char *const fs_names[] = {"sr", "fs", "Fs", "sample_rate", "fs_hz", NULL};
+
+static int is_numeric(const matvar_t *v)
+{
+    switch (v->class_type) {
+    case MAT_C_DOUBLE: case MAT_C_SINGLE: case MAT_C_INT8: case MAT_C_UINT8:
+    case MAT_C_INT16: case MAT_C_UINT16: case MAT_C_INT32: case MAT_C_UINT32:
+    case MAT_C_INT64: case MAT_C_UINT64:
+        return !v->isComplex && v->rank == 2;
+    default:
+        return 0;
+    }
+}
+
+static size_t numel(const matvar_t *v)
+{
+    size_t n = 1;
+    for (int i = 0; i < v->rank; i++) n *= v->dims[i];
+    return n;
+}
+
+/* Element i of a numeric variable as a double. */
+static double elem(const matvar_t *v, size_t i)
+{
+    switch (v->class_type) {
+    case MAT_C_DOUBLE: return ((const double *)v->data)[i];
+    case MAT_C_SINGLE: return ((const float *)v->data)[i];
+    case MAT_C_INT8: return ((const signed char *)v->data)[i];
+    case MAT_C_UINT8: return ((const unsigned char *)v->data)[i];
+    case MAT_C_INT16: return ((const short *)v->data)[i];
+    case MAT_C_UINT16: return ((const unsigned short *)v->data)[i];
+    case MAT_C_INT32: return ((const int *)v->data)[i];
+    case MAT_C_UINT32: return ((const unsigned int *)v->data)[i];
+    case MAT_C_INT64: return (double)((const long long *)v->data)[i];
+    case MAT_C_UINT64: return (double)((const unsigned long long *)v->data)[i];
+    default: return NAN;
+    }
+}
+
+/* A scalar sample rate among the fields of st (or top-level variables of mat). */
+static double find_fs(mat_t *mat, matvar_t *st)
+{
+    for (const char *const *n = fs_names; *n; n++) {
+        matvar_t *v = st ? Mat_VarGetStructFieldByName(st, *n, 0) : Mat_VarRead(mat, *n);
+        double fs = 0;
+        if (v && is_numeric(v) && numel(v) == 1 && v->data) fs = elem(v, 0);
+        if (!st && v) Mat_VarFree(v);
+        if (fs > 0 && isfinite(fs)) return fs;
+    }
+    return 0;
+}
+
+/* First numeric vector field of struct st; NULL if none. */
+static matvar_t *first_vector_field(matvar_t *st, const char **field)
+{
+    unsigned n = Mat_VarGetNumberOfFields(st);
+    char *const *names = Mat_VarGetStructFieldnames(st);
+    for (unsigned i = 0; i < n; i++) {
+        matvar_t *f = Mat_VarGetStructFieldByName(st, names[i], 0);
+        if (f && is_numeric(f) && numel(f) > 1) {
+            *field = names[i];
+            return f;
+        }
+    }
+    return NULL;
+}
+
+/* Name of the first variable holding a numeric vector (or a struct with one). */
+static int default_name(mat_t *mat, char *buf, size_t n)
+{
+    Mat_Rewind(mat);
+    matvar_t *info;
+    int found = 0;
+    while (!found && (info = Mat_VarReadNextInfo(mat)) != NULL) {
+        if (is_numeric(info) && numel(info) > 1) {
+            snprintf(buf, n, "%s", info->name);
+            found = 1;
+        } else if (info->class_type == MAT_C_STRUCT) {
+            matvar_t *full = Mat_VarRead(mat, info->name);
+            const char *field = NULL;
+            if (full && first_vector_field(full, &field)) {
+                snprintf(buf, n, "%s.%s", info->name, field);
+                found = 1;
+            }
+            if (full) Mat_VarFree(full);
+        }
+        Mat_VarFree(info);
+    }
+    return found;
+}
+
+/* Copy the numeric matrix v (columns = channels, or a vector) into a signal. */
+static int to_signal(const matvar_t *v, const char *name, double fs, vb_signal **out,
+                     vb_error *err)
+{
+    size_t rows = v->dims[0], cols = v->dims[1];
+    if (rows == 1 || cols == 1) {
+        rows = rows * cols;
+        cols = 1;
+    }
+    int s = vb_signal_create(rows, cols, fs > 0 ? fs : 1.0, out, err);
+    if (s) return s;
+    (*out)->fs_hz = fs;
+    for (size_t j = 0; j < cols; j++)
+        for (size_t i = 0; i < rows; i++) vb_signal_channel(*out, j)[i] = elem(v, j * rows + i);
+    for (size_t j = 0; !s && j < cols; j++) {
+        char nm[256];
+        if (cols == 1) snprintf(nm, sizeof nm, "%s", name);
+        else snprintf(nm, sizeof nm, "%s(:,%zu)", name, j + 1);
+        s = vb_signal_set_name(*out, j, nm, err);
+    }
+    return s;
+}
+
+static int load_var(vb_signal_reader *r, mat_t *mat, const char *name, vb_error *err)
+{
+    char top[256];
+    snprintf(top, sizeof top, "%s", name);
+    char *dot = strchr(top, '.');
+    if (dot) *dot = '\0';
+    matvar_t *var = Mat_VarRead(mat, top);
+    if (!var)
+        return vb_signal_fail_line(err, VB_EINVAL, r->path, 0, name, "no such variable in the file");
+    matvar_t *v = var;
+    if (dot && !(v = Mat_VarGetStructFieldByName(var, dot + 1, 0))) {
+        Mat_VarFree(var);
+        return vb_signal_fail_line(err, VB_EINVAL, r->path, 0, name, "no such struct field");
+    }
+    int s = VB_OK;
+    if (!is_numeric(v) || !v->data || numel(v) < 1)
+        s = vb_signal_fail_line(err, VB_EPARSE, r->path, 0, name,
+                                "not a real numeric vector or matrix");
+    vb_signal *sig = NULL;
+    if (!s) s = to_signal(v, name, find_fs(mat, dot ? var : NULL), &sig, err);
+    if (!s) s = vb_signal_reader_adopt(r, sig, err);
+    else vb_signal_free(sig);
+    Mat_VarFree(var);
+    return s;
+}
+
+static int mat_open(vb_signal_reader *r, const char *path, const vb_signal_read_opts *o,
+                    vb_error *err)
+{
+    FILE *probe = fopen(path, "rb");
+    if (!probe) return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open the file");
+    fclose(probe);
+    mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
+    if (!mat) return vb_signal_fail_line(err, VB_EPARSE, path, 0, NULL, "not a MATLAB .mat file");
+    char name[256];
+    int s = VB_OK;
+    if (o->channel) snprintf(name, sizeof name, "%s", o->channel);
+    else if (!default_name(mat, name, sizeof name))
+        s = vb_signal_fail_line(err, VB_EPARSE, path, 0, NULL, "no numeric vector in the file");
+    if (!s) s = load_var(r, mat, name, err);
+    Mat_Close(mat);
+    return s;
+}
+
+#else
+
+static int mat_open(vb_signal_reader *r, const char *path, const vb_signal_read_opts *o,
+                    vb_error *err)
+{
+    (void)r;
+    (void)o;
+    return vb_signal_fail_line(err, VB_EUNSUPPORTED, path, 0, NULL,
+                               "built without libmatio: .mat files cannot be read");
+}
+
+#endif
+
+const vb_signal_backend vb_signal_backend_mat = {
+    "mat", ".mat", mat_open, vb_signal_mem_read, NULL, 1,
+};
