@@ -45,7 +45,8 @@ void vb_signal_free(vb_signal *sig)
 {
     if (!sig) return;
     if (sig->names)
-        for (size_t c = 0; c < sig->n_channels; c++) free(sig->names[c]);
+        for (size_t c = 0; c < sig->n_channels; c++)
+            free(sig->names[c]);
     free(sig->names);
     free(sig->data);
     free(sig);

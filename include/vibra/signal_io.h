@@ -58,8 +58,8 @@ typedef struct vb_signal_reader vb_signal_reader;
 /* Open path. VB_EIO (unreadable, naming the file), VB_EPARSE (bad content, with
  * line or byte offset), VB_EINVAL (no such channel, no fs), VB_EUNSUPPORTED
  * (format not built in). */
-int vb_signal_reader_open(const char *path, const vb_signal_read_opts *opts,
-                          vb_signal_reader **out, vb_error *err);
+int vb_signal_reader_open(const char *path, const vb_signal_read_opts *opts, vb_signal_reader **out,
+                          vb_error *err);
 /* Header information, valid after open. names[c] lives as long as the reader.
  * For a CSV time column fs comes from the first two rows (vb_signal_read
  * refines it over the whole record). */

@@ -22,11 +22,11 @@
 
 struct csv_state {
     FILE *f;
-    long line;       /* lines read so far */
-    char sep;        /* ',', ';', '\t' or ' ' (any run of blanks) */
-    size_t ncols;    /* columns per row, time column included */
-    int time_col;    /* 1 if column 1 is time */
-    char *text;      /* getline buffer */
+    long line;    /* lines read so far */
+    char sep;     /* ',', ';', '\t' or ' ' (any run of blanks) */
+    size_t ncols; /* columns per row, time column included */
+    int time_col; /* 1 if column 1 is time */
+    char *text;   /* getline buffer */
     size_t text_cap;
     char *fields[CSV_MAX_COLS];
     double pend[2][CSV_MAX_COLS]; /* rows read ahead at open */
@@ -36,9 +36,11 @@ struct csv_state {
 
 static char *trim(char *s)
 {
-    while (isspace((unsigned char)*s)) s++;
+    while (isspace((unsigned char)*s))
+        s++;
     char *e = s + strlen(s);
-    while (e > s && isspace((unsigned char)e[-1])) *--e = '\0';
+    while (e > s && isspace((unsigned char)e[-1]))
+        *--e = '\0';
     if (e - s >= 2 && (*s == '"' || *s == '\'') && e[-1] == *s) {
         e[-1] = '\0';
         s++;
@@ -54,7 +56,8 @@ static int next_line(struct csv_state *c)
         if (getline(&c->text, &c->text_cap, c->f) < 0) return 0;
         c->line++;
         char *p = c->text;
-        while (isspace((unsigned char)*p)) p++;
+        while (isspace((unsigned char)*p))
+            p++;
         if (*p && *p != '#') return 1;
     }
 }
@@ -128,11 +131,12 @@ static int is_time_name(const char *name)
 {
     char low[16];
     size_t i = 0;
-    for (; name[i] && i + 1 < sizeof low; i++) low[i] = (char)tolower((unsigned char)name[i]);
+    for (; name[i] && i + 1 < sizeof low; i++)
+        low[i] = (char)tolower((unsigned char)name[i]);
     low[i] = '\0';
     if (strncmp(low, "time", 4) == 0) return 1;
-    return low[0] == 't' && (low[1] == '\0' || low[1] == '_' || low[1] == '[' || low[1] == ' ' ||
-                             low[1] == '(');
+    return low[0] == 't' &&
+           (low[1] == '\0' || low[1] == '_' || low[1] == '[' || low[1] == ' ' || low[1] == '(');
 }
 
 /* Header row (already split into n fields): column names. */
@@ -160,8 +164,8 @@ static int read_head(vb_signal_reader *r, vb_error *err)
     c->sep = guess_sep(c->text);
     size_t n = split(c);
     if (n > CSV_MAX_COLS)
-        return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, NULL,
-                                   "more than %d columns", CSV_MAX_COLS);
+        return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, NULL, "more than %d columns",
+                                   CSV_MAX_COLS);
     double v;
     int header = !parse_number(c->fields[0], &v);
     int s = VB_OK;

@@ -18,8 +18,7 @@ struct snd_state;
 typedef struct vb_signal_backend {
     const char *name;
     const char *extensions; /* ".wav.flac": matched case-insensitively */
-    int (*open)(vb_signal_reader *r, const char *path, const vb_signal_read_opts *o,
-                vb_error *err);
+    int (*open)(vb_signal_reader *r, const char *path, const vb_signal_read_opts *o, vb_error *err);
     int (*read)(vb_signal_reader *r, size_t max_frames, double *frames, size_t *n_read,
                 vb_error *err);
     void (*close)(vb_signal_reader *r);

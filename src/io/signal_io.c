@@ -14,9 +14,7 @@
 #include "util_impl.h"
 
 static const vb_signal_backend *const backends[] = {
-    &vb_signal_backend_sndfile,
-    &vb_signal_backend_mat,
-    &vb_signal_backend_uff,
+    &vb_signal_backend_sndfile, &vb_signal_backend_mat, &vb_signal_backend_uff,
     &vb_signal_backend_csv, /* last: takes every other extension */
 };
 #define N_BACKENDS (sizeof backends / sizeof backends[0])
@@ -70,7 +68,8 @@ int vb_signal_reader_alloc_names(vb_signal_reader *r, size_t n, vb_error *err)
     for (size_t c = 0; c < n; c++) {
         char name[32];
         snprintf(name, sizeof name, "ch%zu", c + 1);
-        if (!(r->names[c] = vb_util_strdup(name))) return vb_error_set(err, VB_ENOMEM, "out of memory");
+        if (!(r->names[c] = vb_util_strdup(name)))
+            return vb_error_set(err, VB_ENOMEM, "out of memory");
     }
     return VB_OK;
 }
@@ -141,8 +140,8 @@ static int finish_open(vb_signal_reader *r, const vb_signal_read_opts *o, vb_err
     return VB_OK;
 }
 
-int vb_signal_reader_open(const char *path, const vb_signal_read_opts *opts,
-                          vb_signal_reader **out, vb_error *err)
+int vb_signal_reader_open(const char *path, const vb_signal_read_opts *opts, vb_signal_reader **out,
+                          vb_error *err)
 {
     vb_signal_read_opts o = opts ? *opts : vb_signal_read_opts_default();
     *out = NULL;
@@ -197,8 +196,7 @@ static int deliver(vb_signal_reader *r, const double *buf, size_t n, double *fra
         for (size_t c = 0; c < out_nc; c++) {
             double v = buf[i * nc + (r->has_sel ? r->sel : c)] * r->cal;
             if (!isfinite(v))
-                return vb_signal_fail_line(err, VB_EPARSE, r->path, 0,
-                                           vb_signal_reader_name(r, c),
+                return vb_signal_fail_line(err, VB_EPARSE, r->path, 0, vb_signal_reader_name(r, c),
                                            "sample is not finite after calibration");
             frames[i * out_nc + c] = v;
         }
@@ -224,7 +222,8 @@ void vb_signal_reader_close(vb_signal_reader *r)
     if (!r) return;
     if (r->be && r->be->close) r->be->close(r);
     if (r->names)
-        for (size_t c = 0; c < r->n_channels; c++) free(r->names[c]);
+        for (size_t c = 0; c < r->n_channels; c++)
+            free(r->names[c]);
     free(r->names);
     vb_signal_free(r->mem);
     free(r->buf);
@@ -271,7 +270,8 @@ static int read_all(vb_signal_reader *r, vb_signal **out, vb_error *err)
     if (!s) s = vb_signal_create(n, nc, r->fs_hz, out, err);
     for (size_t c = 0; !s && c < nc; c++) {
         double *x = vb_signal_channel(*out, c);
-        for (size_t i = 0; i < n; i++) x[i] = all[i * nc + c];
+        for (size_t i = 0; i < n; i++)
+            x[i] = all[i * nc + c];
         s = vb_signal_set_name(*out, c, vb_signal_reader_name(r, c), err);
     }
     free(all);

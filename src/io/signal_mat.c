@@ -21,9 +21,16 @@ static const char *const fs_names[] = {"sr", "fs", "Fs", "sample_rate", "fs_hz",
 static int is_numeric(const matvar_t *v)
 {
     switch (v->class_type) {
-    case MAT_C_DOUBLE: case MAT_C_SINGLE: case MAT_C_INT8: case MAT_C_UINT8:
-    case MAT_C_INT16: case MAT_C_UINT16: case MAT_C_INT32: case MAT_C_UINT32:
-    case MAT_C_INT64: case MAT_C_UINT64:
+    case MAT_C_DOUBLE:
+    case MAT_C_SINGLE:
+    case MAT_C_INT8:
+    case MAT_C_UINT8:
+    case MAT_C_INT16:
+    case MAT_C_UINT16:
+    case MAT_C_INT32:
+    case MAT_C_UINT32:
+    case MAT_C_INT64:
+    case MAT_C_UINT64:
         return !v->isComplex && v->rank == 2;
     default:
         return 0;
@@ -33,7 +40,8 @@ static int is_numeric(const matvar_t *v)
 static size_t numel(const matvar_t *v)
 {
     size_t n = 1;
-    for (int i = 0; i < v->rank; i++) n *= v->dims[i];
+    for (int i = 0; i < v->rank; i++)
+        n *= v->dims[i];
     return n;
 }
 
@@ -41,17 +49,28 @@ static size_t numel(const matvar_t *v)
 static double elem(const matvar_t *v, size_t i)
 {
     switch (v->class_type) {
-    case MAT_C_DOUBLE: return ((const double *)v->data)[i];
-    case MAT_C_SINGLE: return ((const float *)v->data)[i];
-    case MAT_C_INT8: return ((const signed char *)v->data)[i];
-    case MAT_C_UINT8: return ((const unsigned char *)v->data)[i];
-    case MAT_C_INT16: return ((const short *)v->data)[i];
-    case MAT_C_UINT16: return ((const unsigned short *)v->data)[i];
-    case MAT_C_INT32: return ((const int *)v->data)[i];
-    case MAT_C_UINT32: return ((const unsigned int *)v->data)[i];
-    case MAT_C_INT64: return (double)((const long long *)v->data)[i];
-    case MAT_C_UINT64: return (double)((const unsigned long long *)v->data)[i];
-    default: return NAN;
+    case MAT_C_DOUBLE:
+        return ((const double *)v->data)[i];
+    case MAT_C_SINGLE:
+        return ((const float *)v->data)[i];
+    case MAT_C_INT8:
+        return ((const signed char *)v->data)[i];
+    case MAT_C_UINT8:
+        return ((const unsigned char *)v->data)[i];
+    case MAT_C_INT16:
+        return ((const short *)v->data)[i];
+    case MAT_C_UINT16:
+        return ((const unsigned short *)v->data)[i];
+    case MAT_C_INT32:
+        return ((const int *)v->data)[i];
+    case MAT_C_UINT32:
+        return ((const unsigned int *)v->data)[i];
+    case MAT_C_INT64:
+        return (double)((const long long *)v->data)[i];
+    case MAT_C_UINT64:
+        return (double)((const unsigned long long *)v->data)[i];
+    default:
+        return NAN;
     }
 }
 
@@ -108,8 +127,7 @@ static int default_name(mat_t *mat, char *buf, size_t n)
 }
 
 /* Copy the numeric matrix v (columns = channels, or a vector) into a signal. */
-static int to_signal(const matvar_t *v, const char *name, double fs, vb_signal **out,
-                     vb_error *err)
+static int to_signal(const matvar_t *v, const char *name, double fs, vb_signal **out, vb_error *err)
 {
     size_t rows = v->dims[0], cols = v->dims[1];
     if (rows == 1 || cols == 1) {
@@ -120,11 +138,14 @@ static int to_signal(const matvar_t *v, const char *name, double fs, vb_signal *
     if (s) return s;
     (*out)->fs_hz = fs;
     for (size_t j = 0; j < cols; j++)
-        for (size_t i = 0; i < rows; i++) vb_signal_channel(*out, j)[i] = elem(v, j * rows + i);
+        for (size_t i = 0; i < rows; i++)
+            vb_signal_channel(*out, j)[i] = elem(v, j * rows + i);
     for (size_t j = 0; !s && j < cols; j++) {
         char nm[256];
-        if (cols == 1) snprintf(nm, sizeof nm, "%s", name);
-        else snprintf(nm, sizeof nm, "%s(:,%zu)", name, j + 1);
+        if (cols == 1)
+            snprintf(nm, sizeof nm, "%s", name);
+        else
+            snprintf(nm, sizeof nm, "%s(:,%zu)", name, j + 1);
         s = vb_signal_set_name(*out, j, nm, err);
     }
     return s;
@@ -138,7 +159,8 @@ static int load_var(vb_signal_reader *r, mat_t *mat, const char *name, vb_error 
     if (dot) *dot = '\0';
     matvar_t *var = Mat_VarRead(mat, top);
     if (!var)
-        return vb_signal_fail_line(err, VB_EINVAL, r->path, 0, name, "no such variable in the file");
+        return vb_signal_fail_line(err, VB_EINVAL, r->path, 0, name,
+                                   "no such variable in the file");
     matvar_t *v = var;
     if (dot && !(v = Mat_VarGetStructFieldByName(var, dot + 1, 0))) {
         Mat_VarFree(var);
@@ -150,8 +172,10 @@ static int load_var(vb_signal_reader *r, mat_t *mat, const char *name, vb_error 
                                 "not a real numeric vector or matrix");
     vb_signal *sig = NULL;
     if (!s) s = to_signal(v, name, find_fs(mat, dot ? var : NULL), &sig, err);
-    if (!s) s = vb_signal_reader_adopt(r, sig, err);
-    else vb_signal_free(sig);
+    if (!s)
+        s = vb_signal_reader_adopt(r, sig, err);
+    else
+        vb_signal_free(sig);
     Mat_VarFree(var);
     return s;
 }
@@ -166,7 +190,8 @@ static int mat_open(vb_signal_reader *r, const char *path, const vb_signal_read_
     if (!mat) return vb_signal_fail_line(err, VB_EPARSE, path, 0, NULL, "not a MATLAB .mat file");
     char name[256];
     int s = VB_OK;
-    if (o->channel) snprintf(name, sizeof name, "%s", o->channel);
+    if (o->channel)
+        snprintf(name, sizeof name, "%s", o->channel);
     else if (!default_name(mat, name, sizeof name))
         s = vb_signal_fail_line(err, VB_EPARSE, path, 0, NULL, "no numeric vector in the file");
     if (!s) s = load_var(r, mat, name, err);

@@ -66,7 +66,7 @@ static int snd_open(vb_signal_reader *r, const char *path, const vb_signal_read_
     return vb_signal_fail_line(err, VB_EUNSUPPORTED, path, 0, NULL,
                                "built without libsndfile: sound files cannot be read");
 }
-#define snd_read vb_signal_mem_read
+#define snd_read  vb_signal_mem_read
 #define snd_close NULL
 
 #endif

@@ -64,7 +64,8 @@ static int fail(cursor *c, const char *fmt, const char *what)
 
 static int is_delim(const char *s, size_t n)
 {
-    while (n && isspace((unsigned char)*s)) s++, n--;
+    while (n && isspace((unsigned char)*s))
+        s++, n--;
     return n == 2 && s[0] == '-' && s[1] == '1';
 }
 
@@ -90,11 +91,14 @@ static size_t numbers(const char *s, size_t n, double *v, size_t max)
 static void field(const char *s, size_t n, size_t from, size_t w, char *out, size_t cap)
 {
     size_t k = 0;
-    for (size_t i = from; i < from + w && i < n && k + 1 < cap; i++) out[k++] = s[i];
-    while (k && isspace((unsigned char)out[k - 1])) k--;
+    for (size_t i = from; i < from + w && i < n && k + 1 < cap; i++)
+        out[k++] = s[i];
+    while (k && isspace((unsigned char)out[k - 1]))
+        k--;
     out[k] = '\0';
     char *p = out;
-    while (isspace((unsigned char)*p)) p++;
+    while (isspace((unsigned char)*p))
+        p++;
     memmove(out, p, strlen(p) + 1);
 }
 
@@ -146,8 +150,7 @@ static int read_ascii(cursor *c, record *r)
             char *end = NULL;
             errno = 0;
             double x = strtod(f, &end);
-            if (end == f || *end || !isfinite(x))
-                return fail(c, "'%s' is not a finite number", f);
+            if (end == f || *end || !isfinite(x)) return fail(c, "'%s' is not a finite number", f);
             r->y[got++] = x;
         }
     }
@@ -157,7 +160,8 @@ static int read_ascii(cursor *c, record *r)
 static double load_float(const unsigned char *p, int size, int swap)
 {
     unsigned char b[8];
-    for (int i = 0; i < size; i++) b[i] = swap ? p[size - 1 - i] : p[i];
+    for (int i = 0; i < size; i++)
+        b[i] = swap ? p[size - 1 - i] : p[i];
     if (size == 4) {
         float f;
         memcpy(&f, b, 4);
@@ -240,13 +244,14 @@ static int to_signal(cursor *c, record *rec, size_t nrec, vb_signal **out)
         if (rec[k].n != rec[0].n || fabs(rec[k].dx - rec[0].dx) > 1e-9 * rec[0].dx)
             return vb_signal_fail_line(c->err, VB_EPARSE, c->path, 0, rec[k].name,
                                        "time record %zu differs in length or spacing from the "
-                                       "first", k + 1);
+                                       "first",
+                                       k + 1);
     int s = vb_signal_create(rec[0].n, nrec, 1.0 / rec[0].dx, out, c->err);
     for (size_t k = 0; !s && k < nrec; k++) {
         memcpy(vb_signal_channel(*out, k), rec[k].y, rec[0].n * sizeof(double));
         s = vb_signal_set_name(*out, k, rec[k].name, c->err);
     }
-    if (!s) snprintf((*out)->unit, sizeof (*out)->unit, "%s", rec[0].unit);
+    if (!s) snprintf((*out)->unit, sizeof(*out)->unit, "%s", rec[0].unit);
     return s;
 }
 
@@ -277,7 +282,8 @@ static int parse(cursor *c, vb_signal **out)
         st = vb_signal_fail_line(c->err, VB_EPARSE, c->path, 0, NULL,
                                  "no dataset 58 time record (function type 1, real, even)");
     if (!st) st = to_signal(c, rec, nrec, out);
-    for (size_t k = 0; k < nrec; k++) free(rec[k].y);
+    for (size_t k = 0; k < nrec; k++)
+        free(rec[k].y);
     free(rec);
     return st;
 }
@@ -285,7 +291,8 @@ static int parse(cursor *c, vb_signal **out)
 static int slurp(const char *path, char **buf, size_t *len, vb_error *err)
 {
     FILE *f = fopen(path, "rb");
-    if (!f) return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open: %s", strerror(errno));
+    if (!f)
+        return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open: %s", strerror(errno));
     size_t cap = 0;
     *buf = NULL;
     *len = 0;
@@ -314,8 +321,10 @@ static int uff_open(vb_signal_reader *r, const char *path, const vb_signal_read_
     vb_signal *sig = NULL;
     if (!s) s = parse(&c, &sig);
     free(buf);
-    if (!s) s = vb_signal_reader_adopt(r, sig, err);
-    else vb_signal_free(sig);
+    if (!s)
+        s = vb_signal_reader_adopt(r, sig, err);
+    else
+        vb_signal_free(sig);
     return s;
 }
 
