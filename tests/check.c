@@ -52,7 +52,9 @@ const char *refdata_path(const char *rel)
 {
     static char buf[4096];
     const char *root = getenv("VIBRA_REFDATA");
-    if (root && *root) snprintf(buf, sizeof buf, "%s/%s", root, rel);
-    else snprintf(buf, sizeof buf, "%s/../shared/refdata/%s", VIBRA_SOURCE_DIR, rel);
+    if (root && *root)
+        snprintf(buf, sizeof buf, "%s/%s", root, rel);
+    else
+        snprintf(buf, sizeof buf, "%s/../shared/refdata/%s", VIBRA_SOURCE_DIR, rel);
     return access(buf, R_OK) == 0 ? buf : NULL;
 }

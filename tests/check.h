@@ -15,7 +15,7 @@ int check_close_ok(double got, double want, double rtol, double atol);
     do {                                                                                           \
         double g_ = (got), w_ = (want);                                                            \
         cr_assert(check_close_ok(g_, w_, (rtol), (atol)),                                          \
-                  "%s = %.17g, want %.17g (rtol %g, atol %g)", #got, g_, w_, (double)(rtol),        \
+                  "%s = %.17g, want %.17g (rtol %g, atol %g)", #got, g_, w_, (double)(rtol),       \
                   (double)(atol));                                                                 \
     } while (0)
 

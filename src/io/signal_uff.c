@@ -66,6 +66,8 @@ static int is_delim(const char *s, size_t n)
 {
     while (n && isspace((unsigned char)*s))
         s++, n--;
+    while (n && isspace((unsigned char)s[n - 1]))
+        n--;
     return n == 2 && s[0] == '-' && s[1] == '1';
 }
 
