@@ -2,7 +2,8 @@
  * spectrum.c: Welch-averaged spectra, spectrograms, integration and peaks
  * (scaling rules in vibra/spectrum.h).
  *
- * One FFTW r2c plan is made at create time (FFTW_MEASURE) and executed per
+ * One FFTW r2c plan is made at create time (FFTW_ESTIMATE, or FFTW_MEASURE on
+ * request) and executed per
  * segment; segments are transformed straight from the caller's array when a
  * whole one is available and through an internal buffer otherwise, so push
  * accepts blocks of any size without copying the record.
@@ -35,6 +36,7 @@ vb_spectrum_opts vb_spectrum_opts_default(void)
     o.exp_count = 8;
     o.scaling = VB_SCALE_PSD;
     o.detrend = 1;
+    o.measure = 0;
     return o;
 }
 
@@ -96,7 +98,8 @@ int vb_spectrum_plan_create(const vb_spectrum_opts *opts, double fs_hz, vb_spect
     p->in = fftw_alloc_real(p->nfft);
     p->out = fftw_alloc_complex(p->n_bins);
     if (!p->win || !p->seg || !p->acc || !p->in || !p->out) goto nomem;
-    p->plan = fftw_plan_dft_r2c_1d((int)p->nfft, p->in, p->out, FFTW_MEASURE);
+    p->plan =
+        fftw_plan_dft_r2c_1d((int)p->nfft, p->in, p->out, o.measure ? FFTW_MEASURE : FFTW_ESTIMATE);
     if (!p->plan) goto nomem;
     vb_window_fill(&o.window, p->nfft, p->win);
     for (size_t i = 0; i < p->nfft; i++) {

@@ -108,7 +108,8 @@ void vb_spectrum_peaks(const vb_spectrum *s, const vb_window *w, double f_min_hz
     *n_found = n;
 }
 
-double vb_spectrum_max_near(const vb_spectrum *s, double freq_hz, double tol_hz, double *at_hz)
+double vb_spectrum_max_near(const vb_spectrum *s, const vb_window *w, double freq_hz, double tol_hz,
+                            double *at_hz)
 {
     double best = 0, at = freq_hz;
     size_t kb = 0;
@@ -119,7 +120,7 @@ double vb_spectrum_max_near(const vb_spectrum *s, double freq_hz, double tol_hz,
             kb = k;
             found = 1;
         }
-    if (found) gauss_interp(s, kb, &at, &best);
+    if (found) interp(s, w, kb, &at, &best);
     if (at_hz) *at_hz = at;
     return found ? best : 0;
 }

@@ -78,6 +78,8 @@ typedef struct vb_spectrum_opts {
                            segment, >= 1; 8 */
     vb_scaling scaling; /* VB_SCALE_PSD */
     int detrend;        /* 1: remove each segment's mean (as scipy.signal.welch); 1 */
+    int measure;        /* 1: plan with FFTW_MEASURE (slower to plan, faster for many
+                           segments); 0: FFTW_ESTIMATE; 0 */
 } vb_spectrum_opts;
 
 vb_spectrum_opts vb_spectrum_opts_default(void);
@@ -145,8 +147,11 @@ typedef struct vb_peak {
  * Validated: off-bin sines with Hann, flat-top, Blackman-Harris (tests). */
 void vb_spectrum_peaks(const vb_spectrum *s, const vb_window *w, double f_min_hz, double f_max_hz,
                        double min_value, size_t max_peaks, vb_peak *peaks, size_t *n_found);
-/* The value of s interpolated at freq_hz (largest bin within +-tol_hz; 0 if none). */
-double vb_spectrum_max_near(const vb_spectrum *s, double freq_hz, double tol_hz, double *at_hz);
+/* The largest value of s within freq_hz +- tol_hz, interpolated as in
+ * vb_spectrum_peaks (w may be NULL: Gaussian interpolation), and its frequency
+ * in *at_hz (may be NULL); 0 when no bin lies in the range. */
+double vb_spectrum_max_near(const vb_spectrum *s, const vb_window *w, double freq_hz, double tol_hz,
+                            double *at_hz);
 
 /* ---- spectrogram ------------------------------------------------------- */
 
