@@ -7,5 +7,6 @@
 #include "cli.h"
 
 extern const cli_command cmd_modes;
+extern const cli_command cmd_spectrum;
 
 #endif

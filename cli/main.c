@@ -14,6 +14,7 @@
 
 const cli_command *const cli_commands[] = {
     &cmd_modes,
+    &cmd_spectrum,
 };
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
 

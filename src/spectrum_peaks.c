@@ -5,9 +5,9 @@
  * For the cosine-sum windows the tone response is known in closed form
  * (sums of shifted sincs; Hann: |W(d)| / W(0) = sinc(d) / (1 - d^2)), so the
  * ratio of the two largest bins fixes the offset d of the tone from the
- * highest bin (solved by bisection) and the amplitude a_k / |W(d)|. Kaiser
- * windows and integrated spectra use Gaussian (log-parabolic) interpolation
- * over three bins.
+ * highest bin (solved by bisection) and the amplitude a_k / |W(d)|; an
+ * integrated spectrum is multiplied back by (2 pi f)^p for this. Kaiser
+ * windows use Gaussian (log-parabolic) interpolation over three bins.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -22,10 +22,12 @@ static int squared(const vb_spectrum *s)
     return s->scaling == VB_SCALE_PSD;
 }
 
-/* Amplitude-like value of bin k (sqrt of PSD). */
+/* Amplitude-like value of bin k before integration (sqrt of PSD, times
+ * (2 pi f)^integrated), so the window's tone shape applies. */
 static double amp(const vb_spectrum *s, size_t k)
 {
-    return squared(s) ? sqrt(fmax(s->value[k], 0.0)) : s->value[k];
+    double a = squared(s) ? sqrt(fmax(s->value[k], 0.0)) : s->value[k];
+    return a * pow(VB_TWO_PI * s->freq_hz[k], (double)s->integrated);
 }
 
 /* Offset d in [0, 0.5] bins where |W(1 - d)| / |W(d)| = r (monotonic in d),
@@ -51,8 +53,8 @@ static void exact_interp(const vb_spectrum *s, const double *coef, size_t m, siz
            ar = k + 1 < s->n_bins ? amp(s, k + 1) : 0;
     double side = ar >= al ? 1.0 : -1.0, r = (ar >= al ? ar : al) / a;
     double d = solve_offset(coef, m, r);
-    double A = a / vb_window_response(coef, m, d);
     *f = ((double)k + side * d) * s->df_hz;
+    double A = a / vb_window_response(coef, m, d) / pow(VB_TWO_PI * *f, (double)s->integrated);
     *v = squared(s) ? A * A : A;
 }
 
@@ -60,7 +62,7 @@ static void gauss_interp(const vb_spectrum *s, size_t k, double *f, double *v)
 {
     *f = (double)k * s->df_hz;
     *v = s->value[k];
-    if (k == 0 || k + 1 >= s->n_bins) return;
+    if (k == 0 || k + 1 >= s->n_bins || !(s->value[k - 1] > 0) || !(s->value[k + 1] > 0)) return;
     double l = log(fmax(s->value[k - 1], 1e-300)), c = log(fmax(s->value[k], 1e-300)),
            r = log(fmax(s->value[k + 1], 1e-300));
     double den = l - 2.0 * c + r;
@@ -75,7 +77,7 @@ static void interp(const vb_spectrum *s, const vb_window *w, size_t k, double *f
 {
     const double *coef;
     size_t m;
-    if (w && vb_window_cosine_coefs(w, &coef, &m) && !s->integrated && k > 0 && s->value[k] > 0)
+    if (w && vb_window_cosine_coefs(w, &coef, &m) && k > 0 && s->value[k] > 0)
         exact_interp(s, coef, m, k, f, v);
     else
         gauss_interp(s, k, f, v);

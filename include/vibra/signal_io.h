@@ -61,7 +61,7 @@ typedef struct vb_signal_reader vb_signal_reader;
 int vb_signal_reader_open(const char *path, const vb_signal_read_opts *opts, vb_signal_reader **out,
                           vb_error *err);
 /* Header information, valid after open. names[c] lives as long as the reader.
- * For a CSV time column fs comes from the first two rows (vb_signal_read
+ * For a CSV time column fs comes from the first 1024 rows (vb_signal_read
  * refines it over the whole record). */
 size_t vb_signal_reader_n_channels(const vb_signal_reader *r);
 double vb_signal_reader_fs_hz(const vb_signal_reader *r);

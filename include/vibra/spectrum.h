@@ -142,8 +142,9 @@ typedef struct vb_peak {
  * largest first, into peaks; *n_found set. Interpolation: for cosine-sum
  * windows (all but Kaiser) the tone offset d solves |W(1-d)|/|W(d)| = ratio of
  * the two largest bins, with W the window's closed-form tone response (Hann:
- * d = (2r - 1)/(r + 1)), and the value is a_k / |W(d)|; otherwise (Kaiser,
- * integrated spectra) a parabola through the log values of three bins.
+ * d = (2r - 1)/(r + 1)), and the value is a_k / |W(d)| (integrated spectra
+ * are multiplied back by (2 pi f)^p first); for Kaiser a parabola through
+ * the log values of three bins.
  * Validated: off-bin sines with Hann, flat-top, Blackman-Harris (tests). */
 void vb_spectrum_peaks(const vb_spectrum *s, const vb_window *w, double f_min_hz, double f_max_hz,
                        double min_value, size_t max_peaks, vb_peak *peaks, size_t *n_found);

@@ -2,9 +2,10 @@
  * signal_csv.c: the text/CSV signal backend (format rules in vibra/signal_io.h).
  *
  * The file is streamed line by line (getline), so its length is not bounded
- * by memory. At open it reads the header (if any) and the first two data rows
- * ahead: they fix the separator, the column count and, with a time column,
- * the first estimate of fs. Every error names the file, the line and the
+ * by memory. At open it reads the header (if any) and the first data rows
+ * ahead (up to CSV_AHEAD): they fix the separator and the column count and,
+ * with a time column, fs from the time span of those rows (so a time column
+ * printed with few decimals still gives fs to ~1e-6). Every error names the file, the line and the
  * column at fault.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -19,6 +20,7 @@
 #include "util_impl.h"
 
 #define CSV_MAX_COLS 4096
+#define CSV_AHEAD    1024 /* rows read at open: fs from a fit over them */
 
 struct csv_state {
     FILE *f;
@@ -29,8 +31,8 @@ struct csv_state {
     char *text;   /* getline buffer */
     size_t text_cap;
     char *fields[CSV_MAX_COLS];
-    double pend[2][CSV_MAX_COLS]; /* rows read ahead at open */
-    long pend_line[2];
+    double *pend; /* CSV_AHEAD rows of ncols, read ahead at open */
+    long pend_line[CSV_AHEAD];
     size_t n_pend, pend_pos;
 };
 
@@ -154,7 +156,7 @@ static int take_header(vb_signal_reader *r, size_t n, vb_error *err)
     return s;
 }
 
-/* First non-comment line: header or first data row; then read two rows ahead. */
+/* First non-comment line: header or first data row; then read rows ahead. */
 static int read_head(vb_signal_reader *r, vb_error *err)
 {
     struct csv_state *c = r->csv;
@@ -175,14 +177,18 @@ static int read_head(vb_signal_reader *r, vb_error *err)
         c->ncols = n;
         if ((s = vb_signal_reader_alloc_names(r, n, err))) return s;
         c->pend_line[0] = c->line;
+        if (!(c->pend = malloc(CSV_AHEAD * n * sizeof(double))))
+            return vb_error_set(err, VB_ENOMEM, "out of memory");
         for (size_t j = 0; j < n; j++)
-            if (!parse_number(c->fields[j], &c->pend[0][j]) || !isfinite(c->pend[0][j]))
+            if (!parse_number(c->fields[j], &c->pend[j]) || !isfinite(c->pend[j]))
                 return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, r->names[j],
                                            "'%.40s' is not a finite number", c->fields[j]);
         c->n_pend = 1;
     }
-    while (c->n_pend < 2 && next_line(c)) {
-        if ((s = parse_row(r, c->pend[c->n_pend], err))) return s;
+    if (!c->pend && !(c->pend = malloc(CSV_AHEAD * c->ncols * sizeof(double))))
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    while (c->n_pend < CSV_AHEAD && next_line(c)) {
+        if ((s = parse_row(r, c->pend + c->n_pend * c->ncols, err))) return s;
         c->pend_line[c->n_pend++] = c->line;
     }
     if (c->n_pend == 0)
@@ -201,10 +207,11 @@ static int csv_open(vb_signal_reader *r, const char *path, const vb_signal_read_
     int s = read_head(r, err);
     if (s) return s;
     struct csv_state *c = r->csv;
-    if (c->time_col && c->n_pend == 2) {
-        double dt = c->pend[1][0] - c->pend[0][0];
+    if (c->time_col && c->n_pend >= 2) {
+        size_t m = c->n_pend - 1;
+        double dt = (c->pend[m * c->ncols] - c->pend[0]) / (double)m;
         if (!(dt > 0))
-            return vb_signal_fail_line(err, VB_EPARSE, path, c->pend_line[1], "time",
+            return vb_signal_fail_line(err, VB_EPARSE, path, c->pend_line[m], "time",
                                        "time does not increase");
         r->fs_hz = 1.0 / dt;
     }
@@ -232,7 +239,7 @@ static int csv_read(vb_signal_reader *r, size_t max_frames, double *frames, size
     double row[CSV_MAX_COLS];
     int s = VB_OK;
     while (!s && n < max_frames && c->pend_pos < c->n_pend)
-        s = emit(r, c->pend[c->pend_pos++], frames + nc * n++, err);
+        s = emit(r, c->pend + c->ncols * c->pend_pos++, frames + nc * n++, err);
     while (!s && n < max_frames && next_line(c)) {
         if (!(s = parse_row(r, row, err))) s = emit(r, row, frames + nc * n++, err);
     }
@@ -247,6 +254,7 @@ static void csv_close(vb_signal_reader *r)
     if (!r->csv) return;
     if (r->csv->f) fclose(r->csv->f);
     free(r->csv->text);
+    free(r->csv->pend);
     free(r->csv);
     r->csv = NULL;
 }

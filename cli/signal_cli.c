@@ -1,0 +1,163 @@
+/*
+ * signal_cli.c: shared plumbing of the signal subcommands (signal_cli.h).
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "signal_cli.h"
+
+#define G_STANDARD 9.80665 /* m/s^2 per g (ISO 80000-3) */
+
+cli_signal_args cli_sig;
+
+void cli_signal_args_reset(void)
+{
+    memset(&cli_sig, 0, sizeof cli_sig);
+    cli_sig.calibration = 1.0;
+}
+
+static int parse_positive(const char *text, double *v)
+{
+    char *end = NULL;
+    errno = 0;
+    *v = strtod(text, &end);
+    return end != text && *end == '\0' && errno == 0 && isfinite(*v) && *v > 0;
+}
+
+int cli_signal_read_opts(const char *cmd, vb_signal_read_opts *o)
+{
+    *o = vb_signal_read_opts_default();
+    if (cli_sig.fs && !parse_positive(cli_sig.fs, &o->fs_hz))
+        return cli_fail(2, "%s: --fs must be a finite number > 0, not '%s'", cmd, cli_sig.fs);
+    if (cli_sig.calibration == 0) return cli_fail(2, "%s: --calibration must be non-zero", cmd);
+    o->calibration = cli_sig.calibration;
+    o->channel = cli_sig.channel;
+    o->unit = cli_sig.unit;
+    return 0;
+}
+
+int cli_load_channel(const char *cmd, const char *path, vb_signal **out)
+{
+    vb_signal_read_opts o;
+    int s = cli_signal_read_opts(cmd, &o);
+    if (s) return s;
+    vb_error err;
+    vb_error_clear(&err);
+    vb_signal *all = NULL;
+    if (vb_signal_read(path, &o, &all, &err)) return cli_report(&err);
+    if (!all->unit[0]) snprintf(all->unit, sizeof all->unit, "m/s^2");
+    if (all->n_channels == 1) {
+        *out = all;
+        return 0;
+    }
+    cli_warn("%s: '%s' has %zu channels; using '%s' (choose with --channel)", cmd, path,
+             all->n_channels, all->names[0]);
+    s = vb_signal_extract(all, 0, out, &err);
+    vb_signal_free(all);
+    return s ? cli_report(&err) : 0;
+}
+
+int cli_is_accel(const char *unit, double *to_si)
+{
+    *to_si = 1.0;
+    if (strcmp(unit, "m/s^2") == 0 || strcmp(unit, "m/s2") == 0) return 1;
+    if (strcmp(unit, "g") == 0) {
+        *to_si = G_STANDARD;
+        return 1;
+    }
+    return 0;
+}
+
+void cli_accel_to_si(vb_signal *sig)
+{
+    double k;
+    if (!cli_is_accel(sig->unit, &k) || k == 1.0) return;
+    for (size_t i = 0; i < sig->n_samples * sig->n_channels; i++)
+        sig->data[i] *= k;
+    snprintf(sig->unit, sizeof sig->unit, "m/s^2");
+}
+
+int cli_parse_size(const char *cmd, const char *opt, const char *text, size_t *v)
+{
+    if (!text) return 0;
+    char *end = NULL;
+    errno = 0;
+    unsigned long long x = strtoull(text, &end, 10);
+    if (end == text || *end || errno || x == 0 || text[0] == '-')
+        return cli_fail(2, "%s: --%s needs a positive integer, not '%s'", cmd, opt, text);
+    *v = (size_t)x;
+    return 0;
+}
+
+int cli_parse_band(const char *cmd, const char *opt, const char *text, double *lo, double *hi)
+{
+    char *end = NULL;
+    errno = 0;
+    *lo = strtod(text, &end);
+    if (end == text || *end != '-' || !isfinite(*lo)) goto bad;
+    const char *p = end + 1;
+    *hi = strtod(p, &end);
+    if (end == p || *end || !isfinite(*hi) || !(*lo >= 0) || !(*hi > *lo)) goto bad;
+    return 0;
+bad:
+    return cli_fail(2, "%s: --%s needs LO-HI in Hz with 0 <= LO < HI, not '%s'", cmd, opt, text);
+}
+
+static int kv_one(const char *cmd, const char *opt, const char *item, size_t len,
+                  const char *const *keys, double *values, int *seen)
+{
+    const char *eq = memchr(item, '=', len);
+    if (!eq) return cli_fail(2, "%s: --%s: '%.*s' is not key=value", cmd, opt, (int)len, item);
+    for (size_t i = 0; keys[i]; i++) {
+        if (strlen(keys[i]) != (size_t)(eq - item) || strncmp(keys[i], item, (size_t)(eq - item)))
+            continue;
+        char num[64];
+        size_t vl = len - (size_t)(eq - item) - 1;
+        snprintf(num, sizeof num, "%.*s", (int)(vl < 63 ? vl : 63), eq + 1);
+        char *end = NULL;
+        errno = 0;
+        values[i] = strtod(num, &end);
+        if (end == num || *end || errno || !isfinite(values[i]))
+            return cli_fail(2, "%s: --%s: %s needs a finite number, not '%s'", cmd, opt, keys[i],
+                            num);
+        seen[i] = 1;
+        return 0;
+    }
+    return cli_fail(2, "%s: --%s: unknown key '%.*s'", cmd, opt, (int)(eq - item), item);
+}
+
+int cli_parse_kv(const char *cmd, const char *opt, const char *text, const char *const *keys,
+                 double *values, int *seen)
+{
+    for (const char *p = text; *p;) {
+        const char *comma = strchr(p, ',');
+        size_t len = comma ? (size_t)(comma - p) : strlen(p);
+        int s = kv_one(cmd, opt, p, len, keys, values, seen);
+        if (s) return s;
+        if (!comma) break;
+        p = comma + 1;
+    }
+    return 0;
+}
+
+int cli_output_open(vb_outfile *o)
+{
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_outfile_open(o, cli_sig.output ? cli_sig.output : "-", &err)) return cli_report(&err);
+    return 0;
+}
+
+int cli_output_close(vb_outfile *o, int status)
+{
+    vb_error err;
+    vb_error_clear(&err);
+    if (status) {
+        vb_outfile_abort(o);
+        return cli_fail(3, "writing the output failed");
+    }
+    if (vb_outfile_commit(o, &err)) return cli_report(&err);
+    return 0;
+}
