@@ -2,9 +2,9 @@
  * cli.h: what the subcommands share: the option table, messages, output files.
  *
  * Each subcommand lives in cli/cmd_<name>.c, which defines a `const cli_command
- * cmd_<name>` whose run function returns the process exit status (0 ok, 1 numerical failure, 2
- * usage or bad input, 3 I/O failure). Options are declared once in a table of cli_option; the same
- * table parses argv and prints --help, so the two cannot disagree.
+ * cmd_<name>` whose run function returns the process exit status (0 ok, 1 numerical failure, 2 usage or bad
+ * input, 3 I/O failure). Options are declared once in a table of cli_option;
+ * the same table parses argv and prints --help, so the two cannot disagree.
  */
 #ifndef VIBRA_CLI_H
 #define VIBRA_CLI_H
@@ -22,7 +22,7 @@ typedef enum cli_opt_type {
 } cli_opt_type;
 
 typedef struct cli_option {
-    const char *name; /* long name without "--" */
+    const char *name;    /* long name without "--" */
     cli_opt_type type;
     void *target;
     const char *metavar; /* shown in help, e.g. "FORMAT"; NULL for flags */
@@ -33,9 +33,9 @@ typedef struct cli_option {
 typedef struct cli_command {
     const char *name;
     int (*run)(int argc, char **argv);
-    const char *summary; /* one line for `vibra --help` */
-    const char *usage;   /* "MODEL [options]" */
-    const char *details; /* paragraph after the usage, may be NULL */
+    const char *summary;  /* one line for `vibra --help` */
+    const char *usage;    /* "MODEL [options]" */
+    const char *details;  /* paragraph after the usage, may be NULL */
     const cli_option *options;
     size_t n_options;
 } cli_command;

@@ -33,8 +33,7 @@ void vb_system_free(vb_system *sys)
 double vb_system_total_mass(const vb_system *sys)
 {
     double total = 0;
-    for (size_t i = 0; i < sys->n; i++)
-        total += sys->r[i] * VB_AT(sys->M, sys->n, i, i) * sys->r[i];
+    for (size_t i = 0; i < sys->n; i++) total += sys->r[i] * VB_AT(sys->M, sys->n, i, i) * sys->r[i];
     return total;
 }
 
@@ -54,10 +53,8 @@ static int split_dofs(const vb_model *model, vb_system *sys, size_t *massless, s
 {
     size_t nr = 0, nm = 0;
     for (size_t d = 0; d < model->n_dofs; d++) {
-        if (model->dofs[d].mass > 0)
-            sys->dof[nr++] = d;
-        else
-            massless[nm++] = d;
+        if (model->dofs[d].mass > 0) sys->dof[nr++] = d;
+        else massless[nm++] = d;
     }
     sys->n = nr;
     *n_massless = nm;
@@ -82,8 +79,7 @@ static int guyan_transform(const vb_model *model, vb_system *sys, const double *
                            const size_t *massless, size_t nm, vb_error *err)
 {
     size_t nf = sys->n_full, nr = sys->n;
-    for (size_t j = 0; j < nr; j++)
-        VB_AT(sys->T, nf, sys->dof[j], j) = 1.0;
+    for (size_t j = 0; j < nr; j++) VB_AT(sys->T, nf, sys->dof[j], j) = 1.0;
     if (nm == 0) return VB_OK;
     double *Kmm = vb_util_zeros(nm * nm), *X = vb_util_zeros(nm * nr);
     int status = VB_OK;
@@ -92,11 +88,9 @@ static int guyan_transform(const vb_model *model, vb_system *sys, const double *
         goto done;
     }
     for (size_t j = 0; j < nm; j++)
-        for (size_t i = 0; i < nm; i++)
-            VB_AT(Kmm, nm, i, j) = VB_AT(Kf, nf, massless[i], massless[j]);
+        for (size_t i = 0; i < nm; i++) VB_AT(Kmm, nm, i, j) = VB_AT(Kf, nf, massless[i], massless[j]);
     for (size_t j = 0; j < nr; j++)
-        for (size_t i = 0; i < nm; i++)
-            VB_AT(X, nm, i, j) = VB_AT(Kf, nf, massless[i], sys->dof[j]);
+        for (size_t i = 0; i < nm; i++) VB_AT(X, nm, i, j) = VB_AT(Kf, nf, massless[i], sys->dof[j]);
     lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'L', (lapack_int)nm, (lapack_int)nr, Kmm,
                                     (lapack_int)nm, X, (lapack_int)nm);
     if (info != 0) {
@@ -110,8 +104,7 @@ static int guyan_transform(const vb_model *model, vb_system *sys, const double *
         goto done;
     }
     for (size_t j = 0; j < nr; j++)
-        for (size_t i = 0; i < nm; i++)
-            VB_AT(sys->T, nf, massless[i], j) = -VB_AT(X, nm, i, j);
+        for (size_t i = 0; i < nm; i++) VB_AT(sys->T, nf, massless[i], j) = -VB_AT(X, nm, i, j);
 done:
     free(Kmm);
     free(X);
@@ -124,8 +117,7 @@ static void stamp_elements(const vb_model *model, double *Kf, double *Cf, int *h
     size_t nf = model->n_dofs;
     for (size_t i = 0; i < model->n_elements; i++) {
         const vb_element *e = &model->elements[i];
-        if (e->kind == VB_ELEMENT_SPRING)
-            stamp(Kf, nf, e->a, e->b, e->value);
+        if (e->kind == VB_ELEMENT_SPRING) stamp(Kf, nf, e->a, e->b, e->value);
         else {
             stamp(Cf, nf, e->a, e->b, e->value);
             if (e->value > 0) *has_damping = 1;
@@ -144,7 +136,7 @@ static int alloc_system(vb_system *sys, size_t nf)
     sys->K = vb_util_zeros(nf * nf);
     sys->T = vb_util_zeros(nf * nf);
     return sys->dof && sys->kind && sys->r && sys->M && sys->C && sys->K && sys->T ? VB_OK
-                                                                                   : VB_ENOMEM;
+                                                                                 : VB_ENOMEM;
 }
 
 /* Condensed M, K, C of sys from full Kf, Cf and the transformation T. */
@@ -155,8 +147,7 @@ static void condense(const vb_model *model, vb_system *sys, const double *Kf, co
     congruence(Kf, sys->T, nf, nr, work, sys->K);
     congruence(Cf, sys->T, nf, nr, work, sys->C);
     memset(sys->M, 0, nr * nr * sizeof(double));
-    for (size_t i = 0; i < nr; i++)
-        VB_AT(sys->M, nr, i, i) = model->dofs[sys->dof[i]].mass;
+    for (size_t i = 0; i < nr; i++) VB_AT(sys->M, nr, i, i) = model->dofs[sys->dof[i]].mass;
 }
 
 static int add_damping_model(const vb_model *model, vb_system *sys, vb_error *err)
@@ -164,8 +155,7 @@ static int add_damping_model(const vb_model *model, vb_system *sys, vb_error *er
     const vb_damping *dm = &model->damping;
     size_t n = sys->n;
     if (dm->kind == VB_DAMPING_RAYLEIGH) {
-        for (size_t k = 0; k < n * n; k++)
-            sys->C[k] += dm->alpha * sys->M[k] + dm->beta * sys->K[k];
+        for (size_t k = 0; k < n * n; k++) sys->C[k] += dm->alpha * sys->M[k] + dm->beta * sys->K[k];
         if (dm->alpha > 0 || dm->beta > 0) sys->has_damping = 1;
     } else if (dm->kind == VB_DAMPING_MODAL) {
         if (dm->n_zeta != 1 && dm->n_zeta != n) {
@@ -209,8 +199,7 @@ int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err)
         memcpy(sys->K, Kf, nf * nf * sizeof(double));
         memcpy(sys->C, Cf, nf * nf * sizeof(double));
         memset(sys->M, 0, nf * nf * sizeof(double));
-        for (size_t i = 0; i < nf; i++)
-            VB_AT(sys->M, nf, i, i) = model->dofs[sys->dof[i]].mass;
+        for (size_t i = 0; i < nf; i++) VB_AT(sys->M, nf, i, i) = model->dofs[sys->dof[i]].mass;
     } else {
         if (!(work = vb_util_zeros(nf * sys->n))) {
             status = vb_error_set(err, VB_ENOMEM, "out of memory");

@@ -47,8 +47,8 @@ void vb_error_locate(vb_error *err, const char *file, long line, long column, co
 const char *vb_strerror(int status)
 {
     switch (status) {
-#define VB_STATUS_TEXT(name, value, exit_code, message)                                            \
-    case name:                                                                                     \
+#define VB_STATUS_TEXT(name, value, exit_code, message)                                     \
+    case name:                                                                             \
         return message;
         VB_STATUS_LIST(VB_STATUS_TEXT)
 #undef VB_STATUS_TEXT
@@ -59,8 +59,8 @@ const char *vb_strerror(int status)
 int vb_status_exit_code(int status)
 {
     switch (status) {
-#define VB_STATUS_EXIT(name, value, exit_code, message)                                            \
-    case name:                                                                                     \
+#define VB_STATUS_EXIT(name, value, exit_code, message)                                     \
+    case name:                                                                             \
         return exit_code;
         VB_STATUS_LIST(VB_STATUS_EXIT)
 #undef VB_STATUS_EXIT
@@ -83,9 +83,7 @@ char *vb_error_format(const vb_error *err, char *buf, size_t n)
     else if (err->line > 0)
         snprintf(where, sizeof where, "line %ld: ", err->line);
     const char *msg = err->message[0] ? err->message : vb_strerror(err->status);
-    if (err->key[0])
-        snprintf(buf, n, "%s%s: %s", where, err->key, msg);
-    else
-        snprintf(buf, n, "%s%s", where, msg);
+    if (err->key[0]) snprintf(buf, n, "%s%s: %s", where, err->key, msg);
+    else snprintf(buf, n, "%s%s", where, msg);
     return buf;
 }

@@ -84,8 +84,7 @@ static void classify(vb_modes *m, const vb_modal_opts *o)
 {
     size_t n = m->n;
     double big = 0;
-    for (size_t j = 0; j < n; j++)
-        big = fmax(big, fabs(m->lambda[j]));
+    for (size_t j = 0; j < n; j++) big = fmax(big, fabs(m->lambda[j]));
     double rtol = fmax(o->rigid_rtol, 100.0 * (double)n * DBL_EPSILON);
     for (size_t j = 0; j < n; j++) {
         double l = m->lambda[j];
@@ -111,8 +110,7 @@ static void normalise_signs(double *phi, size_t n)
         for (size_t i = 1; i < n; i++)
             if (fabs(VB_AT(phi, n, i, j)) > fabs(VB_AT(phi, n, imax, j))) imax = i;
         if (VB_AT(phi, n, imax, j) < 0)
-            for (size_t i = 0; i < n; i++)
-                VB_AT(phi, n, i, j) = -VB_AT(phi, n, i, j);
+            for (size_t i = 0; i < n; i++) VB_AT(phi, n, i, j) = -VB_AT(phi, n, i, j);
     }
 }
 
@@ -160,10 +158,8 @@ static int is_classical(const double *Ct, size_t n)
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < n; i++) {
             double a = fabs(VB_AT(Ct, n, i, j));
-            if (i == j)
-                diag = fmax(diag, a);
-            else
-                off = fmax(off, a);
+            if (i == j) diag = fmax(diag, a);
+            else off = fmax(off, a);
         }
     return off <= 1e-10 * diag;
 }
@@ -194,10 +190,8 @@ static void damped_classical(vb_modes *m, const double *Ct)
         if (m->kind[j] != VB_MODE_ELASTIC) continue;
         double w = m->omega_rad_s[j], c = VB_AT(Ct, n, j, j);
         double z = c / (2 * w);
-        if (z < 1)
-            set_damped(m, j, -z * w, w * sqrt(1 - z * z));
-        else
-            set_overdamped(m, j, -w * (z - sqrt(z * z - 1)), -w * (z + sqrt(z * z - 1)));
+        if (z < 1) set_damped(m, j, -z * w, w * sqrt(1 - z * z));
+        else set_overdamped(m, j, -w * (z - sqrt(z * z - 1)), -w * (z + sqrt(z * z - 1)));
     }
 }
 
@@ -256,14 +250,13 @@ static int damped_state_space(vb_modes *m, const double *Ct, vb_error *err)
     for (size_t i = 0; i < n; i++) {
         VB_AT(A, n2, i, n + i) = 1.0;
         VB_AT(A, n2, n + i, i) = -m->lambda[i];
-        for (size_t j = 0; j < n; j++)
-            VB_AT(A, n2, n + i, n + j) = -VB_AT(Ct, n, i, j);
+        for (size_t j = 0; j < n; j++) VB_AT(A, n2, n + i, n + j) = -VB_AT(Ct, n, i, j);
     }
     lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', (lapack_int)n2, A, (lapack_int)n2,
                                     wr, wi, NULL, 1, V, (lapack_int)n2);
     if (info) {
-        status =
-            vb_error_set(err, VB_ELAPACK, "dgeev failed for the damped modes (info %d)", (int)info);
+        status = vb_error_set(err, VB_ELAPACK, "dgeev failed for the damped modes (info %d)",
+                              (int)info);
         goto done;
     }
     assign_roots(m, wr, wi, V);
@@ -289,20 +282,18 @@ static int damped_modes(const vb_system *sys, vb_modes *m, vb_error *err)
         goto done;
     }
     m->damped = 1;
-    for (size_t j = 0; j < n; j++)
-        m->damped_kind[j] = VB_DAMPED_NOT_OSCILLATORY;
+    for (size_t j = 0; j < n; j++) m->damped_kind[j] = VB_DAMPED_NOT_OSCILLATORY;
     if ((status = modal_damping_of(sys, m->shape, Ct, err))) goto done;
     m->proportional = is_classical(Ct, n);
-    if (m->proportional)
-        damped_classical(m, Ct);
-    else
-        status = damped_state_space(m, Ct, err);
+    if (m->proportional) damped_classical(m, Ct);
+    else status = damped_state_space(m, Ct, err);
 done:
     free(Ct);
     return status;
 }
 
-int vb_modal_solve(const vb_system *sys, const vb_modal_opts *opts, vb_modes *modes, vb_error *err)
+int vb_modal_solve(const vb_system *sys, const vb_modal_opts *opts, vb_modes *modes,
+                   vb_error *err)
 {
     vb_modal_opts o = opts ? *opts : vb_modal_opts_default();
     if (!sys || !modes || sys->n == 0)
@@ -341,8 +332,8 @@ int vb_modal_damping_matrix(vb_system *sys, const double *zeta, size_t n_zeta, v
     }
     int N = (int)n;
     /* B = M Φ, then C += B diag(2 ζ ω) Bᵀ, one rank-1 update per elastic mode. */
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0, sys->M, N, m.shape, N, 0.0,
-                B, N);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0, sys->M, N, m.shape, N,
+                0.0, B, N);
     for (size_t j = 0; j < n; j++) {
         if (m.kind[j] != VB_MODE_ELASTIC) continue;
         double d = 2.0 * zeta[n_zeta == 1 ? 0 : j] * m.omega_rad_s[j];

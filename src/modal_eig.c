@@ -48,17 +48,15 @@ static int lapack_failure(vb_error *err, const char *routine, lapack_int info)
 }
 
 /* Tridiagonal A = S K S: dstevd on its diagonal and off-diagonal. */
-static int eig_tridiagonal(size_t n, const double *K, const double *s, double *lambda, double *Y,
-                           vb_error *err)
+static int eig_tridiagonal(size_t n, const double *K, const double *s, double *lambda,
+                           double *Y, vb_error *err)
 {
     double *e = n > 1 ? malloc((n - 1) * sizeof *e) : NULL;
     if (n > 1 && !e) return vb_error_set(err, VB_ENOMEM, "out of memory");
-    for (size_t i = 0; i < n; i++)
-        lambda[i] = s[i] * VB_AT(K, n, i, i) * s[i];
-    for (size_t i = 0; i + 1 < n; i++)
-        e[i] = s[i + 1] * VB_AT(K, n, i + 1, i) * s[i];
-    lapack_int info =
-        LAPACKE_dstevd(LAPACK_COL_MAJOR, 'V', (lapack_int)n, lambda, e, Y, (lapack_int)n);
+    for (size_t i = 0; i < n; i++) lambda[i] = s[i] * VB_AT(K, n, i, i) * s[i];
+    for (size_t i = 0; i + 1 < n; i++) e[i] = s[i + 1] * VB_AT(K, n, i + 1, i) * s[i];
+    lapack_int info = LAPACKE_dstevd(LAPACK_COL_MAJOR, 'V', (lapack_int)n, lambda, e, Y,
+                                     (lapack_int)n);
     free(e);
     return info ? lapack_failure(err, "dstevd", info) : VB_OK;
 }
@@ -70,22 +68,19 @@ static int eig_diagonal_mass(size_t n, const double *M, const double *K, double 
     double *s = malloc(n * sizeof *s);
     if (!s) return vb_error_set(err, VB_ENOMEM, "out of memory");
     int status = VB_OK;
-    for (size_t i = 0; i < n; i++)
-        s[i] = 1.0 / sqrt(VB_AT(M, n, i, i));
+    for (size_t i = 0; i < n; i++) s[i] = 1.0 / sqrt(VB_AT(M, n, i, i));
     if (is_tridiagonal(n, K)) {
         status = eig_tridiagonal(n, K, s, lambda, phi, err);
     } else {
         for (size_t j = 0; j < n; j++)
-            for (size_t i = 0; i < n; i++)
-                VB_AT(phi, n, i, j) = s[i] * VB_AT(K, n, i, j) * s[j];
-        lapack_int info =
-            LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)n, phi, (lapack_int)n, lambda);
+            for (size_t i = 0; i < n; i++) VB_AT(phi, n, i, j) = s[i] * VB_AT(K, n, i, j) * s[j];
+        lapack_int info = LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)n, phi,
+                                         (lapack_int)n, lambda);
         if (info) status = lapack_failure(err, "dsyevd", info);
     }
     if (status == VB_OK)
         for (size_t j = 0; j < n; j++)
-            for (size_t i = 0; i < n; i++)
-                VB_AT(phi, n, i, j) *= s[i];
+            for (size_t i = 0; i < n; i++) VB_AT(phi, n, i, j) *= s[i];
     free(s);
     return status;
 }

@@ -26,10 +26,8 @@ vb_model *vb_model_create(const char *name)
 void vb_model_free(vb_model *model)
 {
     if (!model) return;
-    for (size_t i = 0; i < model->n_dofs; i++)
-        free(model->dofs[i].name);
-    for (size_t i = 0; i < model->n_elements; i++)
-        free(model->elements[i].label);
+    for (size_t i = 0; i < model->n_dofs; i++) free(model->dofs[i].name);
+    for (size_t i = 0; i < model->n_elements; i++) free(model->elements[i].label);
     free(model->dofs);
     free(model->elements);
     free(model->damping.zeta);
@@ -45,8 +43,8 @@ long vb_model_find_dof(const vb_model *model, const char *name)
     return -1;
 }
 
-int vb_model_add_dof(vb_model *model, const char *name, vb_dof_kind kind, double mass, long line,
-                     long *index, vb_error *err)
+int vb_model_add_dof(vb_model *model, const char *name, vb_dof_kind kind, double mass,
+                     long line, long *index, vb_error *err)
 {
     if (!model || !name || !name[0])
         return vb_error_set(err, VB_EINVAL, "a DOF needs a non-empty name");
@@ -80,8 +78,8 @@ static int valid_end(const vb_model *model, long i)
     return i == VB_GROUND || (i >= 0 && (size_t)i < model->n_dofs);
 }
 
-int vb_model_add_element(vb_model *model, vb_element_kind kind, const char *label, long a, long b,
-                         double value, int torsional, long line, vb_error *err)
+int vb_model_add_element(vb_model *model, vb_element_kind kind, const char *label, long a,
+                         long b, double value, int torsional, long line, vb_error *err)
 {
     if (!model || !valid_end(model, a) || !valid_end(model, b))
         return vb_error_set(err, VB_EINVAL, "element ends must be DOF indices or VB_GROUND");
@@ -94,8 +92,7 @@ int vb_model_add_element(vb_model *model, vb_element_kind kind, const char *labe
     model->elements = p;
     vb_element *e = &model->elements[model->n_elements];
     memset(e, 0, sizeof *e);
-    if (label && !(e->label = vb_util_strdup(label)))
-        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (label && !(e->label = vb_util_strdup(label))) return vb_error_set(err, VB_ENOMEM, "out of memory");
     e->kind = kind;
     e->a = a;
     e->b = b;
@@ -106,8 +103,8 @@ int vb_model_add_element(vb_model *model, vb_element_kind kind, const char *labe
     return VB_OK;
 }
 
-int vb_rayleigh_from_zeta(double zeta, double f1_hz, double f2_hz, double *alpha, double *beta,
-                          vb_error *err)
+int vb_rayleigh_from_zeta(double zeta, double f1_hz, double f2_hz, double *alpha,
+                          double *beta, vb_error *err)
 {
     if (!(zeta >= 0) || !isfinite(zeta))
         return vb_error_set(err, VB_ERANGE, "damping ratio must be finite and >= 0");
@@ -161,10 +158,8 @@ static int infer_kinds(vb_model *model, vb_error *err)
             if (da->kind != VB_DOF_UNSET && db->kind != VB_DOF_UNSET && da->kind != db->kind)
                 return element_error(model, e, err, VB_EMODEL,
                                      "joins a rotational DOF to a translational one");
-            if (da->kind == VB_DOF_UNSET && db->kind != VB_DOF_UNSET)
-                da->kind = db->kind, changed = 1;
-            if (db->kind == VB_DOF_UNSET && da->kind != VB_DOF_UNSET)
-                db->kind = da->kind, changed = 1;
+            if (da->kind == VB_DOF_UNSET && db->kind != VB_DOF_UNSET) da->kind = db->kind, changed = 1;
+            if (db->kind == VB_DOF_UNSET && da->kind != VB_DOF_UNSET) db->kind = da->kind, changed = 1;
         }
     }
     for (size_t i = 0; i < model->n_dofs; i++)

@@ -21,8 +21,7 @@ int vb_util_grow(void **p, size_t *cap, size_t need, size_t item_size)
 {
     if (need <= *cap) return VB_OK;
     size_t ncap = *cap ? 2 * *cap : 8;
-    while (ncap < need)
-        ncap *= 2;
+    while (ncap < need) ncap *= 2;
     void *q = realloc(*p, ncap * item_size);
     if (!q) return VB_ENOMEM;
     *p = q;

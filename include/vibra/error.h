@@ -21,19 +21,19 @@ extern "C" {
 
 /* X(name, value, exit status for the CLI, message). One list, so codes, messages
  * and exit statuses cannot drift apart. */
-#define VB_STATUS_LIST(X)                                                                          \
-    X(VB_OK, 0, 0, "success")                                                                      \
-    X(VB_EINVAL, -1, 2, "invalid argument")                                                        \
-    X(VB_ENOMEM, -2, 1, "out of memory")                                                           \
-    X(VB_EIO, -3, 3, "input/output failure")                                                       \
-    X(VB_EPARSE, -4, 2, "syntax error in input")                                                   \
-    X(VB_EMODEL, -5, 2, "invalid model")                                                           \
-    X(VB_ENOTPOSDEF, -6, 1, "matrix is not positive definite")                                     \
-    X(VB_ESINGULAR, -7, 1, "matrix is singular")                                                   \
-    X(VB_ENOCONV, -8, 1, "iteration did not converge")                                             \
-    X(VB_EMAXSTEPS, -9, 1, "maximum number of steps reached")                                      \
-    X(VB_ELAPACK, -10, 1, "LAPACK reported a failure")                                             \
-    X(VB_EUNSUPPORTED, -11, 2, "unsupported feature or format")                                    \
+#define VB_STATUS_LIST(X)                                                              \
+    X(VB_OK, 0, 0, "success")                                                          \
+    X(VB_EINVAL, -1, 2, "invalid argument")                                            \
+    X(VB_ENOMEM, -2, 1, "out of memory")                                               \
+    X(VB_EIO, -3, 3, "input/output failure")                                           \
+    X(VB_EPARSE, -4, 2, "syntax error in input")                                       \
+    X(VB_EMODEL, -5, 2, "invalid model")                                               \
+    X(VB_ENOTPOSDEF, -6, 1, "matrix is not positive definite")                         \
+    X(VB_ESINGULAR, -7, 1, "matrix is singular")                                       \
+    X(VB_ENOCONV, -8, 1, "iteration did not converge")                                 \
+    X(VB_EMAXSTEPS, -9, 1, "maximum number of steps reached")                          \
+    X(VB_ELAPACK, -10, 1, "LAPACK reported a failure")                                 \
+    X(VB_EUNSUPPORTED, -11, 2, "unsupported feature or format")                        \
     X(VB_ERANGE, -12, 2, "value out of range")
 
 enum vb_status {
@@ -43,8 +43,8 @@ enum vb_status {
 };
 
 #define VB_ERROR_MESSAGE_MAX 512
-#define VB_ERROR_FILE_MAX    512
-#define VB_ERROR_KEY_MAX     128
+#define VB_ERROR_FILE_MAX 512
+#define VB_ERROR_KEY_MAX 128
 
 /* The error record. line and column are 1-based; 0 means unknown.
  * offset_bytes is a byte offset into a binary file; -1 means unknown. */

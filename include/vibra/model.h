@@ -36,10 +36,10 @@ typedef enum vb_dof_kind {
 } vb_dof_kind;
 
 typedef struct vb_dof {
-    char *name; /* unique name, owned by the model */
+    char *name;       /* unique name, owned by the model */
     vb_dof_kind kind;
-    double mass; /* kg or kg·m²; 0 for a massless node */
-    long line;   /* line in the model file that defines it, 0 if none */
+    double mass;      /* kg or kg·m²; 0 for a massless node */
+    long line;        /* line in the model file that defines it, 0 if none */
 } vb_dof;
 
 typedef enum vb_element_kind {
@@ -49,11 +49,11 @@ typedef enum vb_element_kind {
 
 typedef struct vb_element {
     vb_element_kind kind;
-    char *label;   /* optional name for messages, owned by the model; may be NULL */
-    long a, b;     /* DOF indices, or VB_GROUND */
-    double value;  /* k or c, finite and >= 0 */
-    int torsional; /* 1 if it can only join rotational DOFs (a shaft) */
-    long line;     /* line in the model file, 0 if none */
+    char *label;      /* optional name for messages, owned by the model; may be NULL */
+    long a, b;        /* DOF indices, or VB_GROUND */
+    double value;     /* k or c, finite and >= 0 */
+    int torsional;    /* 1 if it can only join rotational DOFs (a shaft) */
+    long line;        /* line in the model file, 0 if none */
 } vb_element;
 
 typedef enum vb_damping_kind {
@@ -64,16 +64,16 @@ typedef enum vb_damping_kind {
 
 typedef struct vb_damping {
     vb_damping_kind kind;
-    double alpha;  /* Rayleigh mass coefficient, 1/s */
-    double beta;   /* Rayleigh stiffness coefficient, s */
-    size_t n_zeta; /* modal: 1 (same ratio for every mode) or one per mode */
-    double *zeta;  /* modal damping ratios, owned by the model */
-    long line;     /* line of the damping entry, 0 if none */
+    double alpha;        /* Rayleigh mass coefficient, 1/s */
+    double beta;         /* Rayleigh stiffness coefficient, s */
+    size_t n_zeta;       /* modal: 1 (same ratio for every mode) or one per mode */
+    double *zeta;        /* modal damping ratios, owned by the model */
+    long line;           /* line of the damping entry, 0 if none */
 } vb_damping;
 
 typedef struct vb_model {
-    char *name;   /* model name, may be NULL */
-    char *source; /* file it was read from, NULL if built in code */
+    char *name;          /* model name, may be NULL */
+    char *source;        /* file it was read from, NULL if built in code */
     size_t n_dofs;
     vb_dof *dofs;
     size_t n_elements;
@@ -92,19 +92,19 @@ long vb_model_find_dof(const vb_model *model, const char *name);
 /* Add a DOF. mass is in kg (translation) or kg·m² (rotation), finite and > 0,
  * or exactly 0 for a massless node. Fails with VB_EMODEL if the name is taken.
  * The new DOF's index is stored in *index when index is not NULL. */
-int vb_model_add_dof(vb_model *model, const char *name, vb_dof_kind kind, double mass, long line,
-                     long *index, vb_error *err);
+int vb_model_add_dof(vb_model *model, const char *name, vb_dof_kind kind, double mass,
+                     long line, long *index, vb_error *err);
 
 /* Add a spring or damper between DOFs a and b (indices or VB_GROUND). value is
  * the stiffness or damping coefficient, finite and >= 0. label may be NULL. */
-int vb_model_add_element(vb_model *model, vb_element_kind kind, const char *label, long a, long b,
-                         double value, int torsional, long line, vb_error *err);
+int vb_model_add_element(vb_model *model, vb_element_kind kind, const char *label, long a,
+                         long b, double value, int torsional, long line, vb_error *err);
 
 /* Rayleigh coefficients that give damping ratio zeta at f1_hz and f2_hz:
  * zeta(w) = alpha/(2w) + beta w/2, so alpha = 2 zeta w1 w2/(w1+w2), beta = 2 zeta/(w1+w2).
  * f1_hz, f2_hz > 0 and distinct; zeta >= 0. */
-int vb_rayleigh_from_zeta(double zeta, double f1_hz, double f2_hz, double *alpha, double *beta,
-                          vb_error *err);
+int vb_rayleigh_from_zeta(double zeta, double f1_hz, double f2_hz, double *alpha,
+                          double *beta, vb_error *err);
 
 /* Check the model and infer the kind of massless DOFs from their elements.
  * Errors (VB_EMODEL, located at the element's line): an empty model, an element
@@ -115,14 +115,14 @@ int vb_model_validate(vb_model *model, vb_error *err);
 
 /* The assembled system over the n DOFs that carry mass (column-major n×n). */
 typedef struct vb_system {
-    size_t n;                /* retained (massive) DOFs */
-    size_t n_full;           /* all DOFs of the model */
-    size_t *dof;             /* dof[i]: model DOF index of retained DOF i */
-    vb_dof_kind *kind;       /* kind[i] of retained DOF i */
-    double *M, *C, *K;       /* n×n, column-major; C includes the damping model */
-    double *T;               /* n_full×n: full displacements = T · retained displacements */
-    double *r;               /* n: ground-motion influence vector, 1 on translational DOFs */
-    int has_damping;         /* 1 if C is not identically zero */
+    size_t n;          /* retained (massive) DOFs */
+    size_t n_full;     /* all DOFs of the model */
+    size_t *dof;       /* dof[i]: model DOF index of retained DOF i */
+    vb_dof_kind *kind; /* kind[i] of retained DOF i */
+    double *M, *C, *K; /* n×n, column-major; C includes the damping model */
+    double *T;         /* n_full×n: full displacements = T · retained displacements */
+    double *r;         /* n: ground-motion influence vector, 1 on translational DOFs */
+    int has_damping;   /* 1 if C is not identically zero */
     int damping_model_modal; /* 1 if C came (partly) from modal ratios */
 } vb_system;
 

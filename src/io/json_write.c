@@ -20,26 +20,14 @@ static void write_string(FILE *f, const char *s)
     fputc('"', f);
     for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
         switch (*p) {
-        case '"':
-            fputs("\\\"", f);
-            break;
-        case '\\':
-            fputs("\\\\", f);
-            break;
-        case '\n':
-            fputs("\\n", f);
-            break;
-        case '\r':
-            fputs("\\r", f);
-            break;
-        case '\t':
-            fputs("\\t", f);
-            break;
+        case '"': fputs("\\\"", f); break;
+        case '\\': fputs("\\\\", f); break;
+        case '\n': fputs("\\n", f); break;
+        case '\r': fputs("\\r", f); break;
+        case '\t': fputs("\\t", f); break;
         default:
-            if (*p < 0x20)
-                fprintf(f, "\\u%04x", *p);
-            else
-                fputc(*p, f);
+            if (*p < 0x20) fprintf(f, "\\u%04x", *p);
+            else fputc(*p, f);
         }
     }
     fputc('"', f);
@@ -51,8 +39,7 @@ static void item_start(vb_json *j, const char *key)
     if (j->count[j->depth]++ > 0) fputc(',', j->out);
     if (j->depth > 0) {
         fputc('\n', j->out);
-        for (int i = 0; i < j->depth; i++)
-            fputs("  ", j->out);
+        for (int i = 0; i < j->depth; i++) fputs("  ", j->out);
     }
     if (key) {
         write_string(j->out, key);
@@ -73,36 +60,21 @@ static void close_level(vb_json *j, char bracket)
     if (j->depth > 0) j->depth--;
     if (had_items) {
         fputc('\n', j->out);
-        for (int i = 0; i < j->depth; i++)
-            fputs("  ", j->out);
+        for (int i = 0; i < j->depth; i++) fputs("  ", j->out);
     }
     fputc(bracket, j->out);
 }
 
-void vb_json_object_begin(vb_json *j, const char *key)
-{
-    open_level(j, key, '{');
-}
-void vb_json_object_end(vb_json *j)
-{
-    close_level(j, '}');
-}
-void vb_json_array_begin(vb_json *j, const char *key)
-{
-    open_level(j, key, '[');
-}
-void vb_json_array_end(vb_json *j)
-{
-    close_level(j, ']');
-}
+void vb_json_object_begin(vb_json *j, const char *key) { open_level(j, key, '{'); }
+void vb_json_object_end(vb_json *j) { close_level(j, '}'); }
+void vb_json_array_begin(vb_json *j, const char *key) { open_level(j, key, '['); }
+void vb_json_array_end(vb_json *j) { close_level(j, ']'); }
 
 void vb_json_number(vb_json *j, const char *key, double value)
 {
     item_start(j, key);
-    if (isfinite(value))
-        fprintf(j->out, "%.17g", value);
-    else
-        fputs("null", j->out);
+    if (isfinite(value)) fprintf(j->out, "%.17g", value);
+    else fputs("null", j->out);
 }
 
 void vb_json_integer(vb_json *j, const char *key, long long value)
@@ -114,10 +86,8 @@ void vb_json_integer(vb_json *j, const char *key, long long value)
 void vb_json_string(vb_json *j, const char *key, const char *value)
 {
     item_start(j, key);
-    if (value)
-        write_string(j->out, value);
-    else
-        fputs("null", j->out);
+    if (value) write_string(j->out, value);
+    else fputs("null", j->out);
 }
 
 void vb_json_bool(vb_json *j, const char *key, int value)
