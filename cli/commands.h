@@ -8,5 +8,9 @@
 
 extern const cli_command cmd_modes;
 extern const cli_command cmd_spectrum;
+extern const cli_command cmd_levels;
+extern const cli_command cmd_analyze;
+extern const cli_command cmd_damping;
+extern const cli_command cmd_frf_estimate;
 
 #endif

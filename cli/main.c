@@ -15,6 +15,10 @@
 const cli_command *const cli_commands[] = {
     &cmd_modes,
     &cmd_spectrum,
+    &cmd_levels,
+    &cmd_analyze,
+    &cmd_damping,
+    &cmd_frf_estimate,
 };
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
 

@@ -156,7 +156,8 @@ static double estimate_shaft(const vb_spectrum *v)
 {
     vb_peak p;
     size_t np = 0;
-    vb_spectrum_peaks(v, NULL, 5.0, fmin(120.0, 0.25 * v->fs_hz), 0, 1, &p, &np);
+    vb_window hann = {VB_WINDOW_HANN, 0};
+    vb_spectrum_peaks(v, &hann, 5.0, fmin(120.0, 0.25 * v->fs_hz), 0, 1, &p, &np);
     return np ? p.freq_hz : 0;
 }
 

@@ -1,0 +1,155 @@
+/*
+ * cmd_levels.c: `vibra levels SIGNAL`: overall statistics, velocity RMS in
+ * the ISO band with its ISO 10816-3 zone, and fractional-octave band levels.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "commands.h"
+#include "signal_cli.h"
+#include "vibra/levels.h"
+#include "vibra/signal_write.h"
+
+static struct {
+    const char *group, *foundation, *band, *octave, *format, *nfft;
+    double db_ref;
+    int a_weight;
+} opt;
+
+static const cli_option options[] = {
+    CLI_SIGNAL_OPTIONS,
+    {"group", CLI_CHOICE, &opt.group, NULL, "1|2",
+     "ISO 10816-3 machine group: 1 large (300 kW-50 MW), 2 medium (15-300 kW)"},
+    {"foundation", CLI_CHOICE, &opt.foundation, NULL, "rigid|flexible",
+     "foundation for the ISO zone (default rigid)"},
+    {"band", CLI_STRING, &opt.band, "LO-HI", NULL,
+     "velocity band in Hz (default 10-1000; 2-1000 for machines below 600 rpm)"},
+    {"octave", CLI_CHOICE, &opt.octave, NULL, "1|3", "add 1/1- or 1/3-octave band levels"},
+    {"a-weight", CLI_FLAG, &opt.a_weight, NULL, NULL, "A-weight the band levels (IEC 61672-1)"},
+    {"db-ref", CLI_DOUBLE, &opt.db_ref, "REF", NULL,
+     "dB reference in the signal unit (default 1e-6 m/s^2, ISO 1683; 2e-5 for Pa)"},
+    {"nfft", CLI_STRING, &opt.nfft, "N", NULL,
+     "PSD segment length for the velocity (default 8192)"},
+    {"format", CLI_CHOICE, &opt.format, NULL, "table|json", "output format (default table)"},
+};
+
+static int velocity(const vb_signal *sig, vb_levels_report *r)
+{
+    vb_spectrum_opts so = vb_spectrum_opts_default();
+    so.nfft = 8192;
+    if (cli_parse_size("levels", "nfft", opt.nfft, &so.nfft)) return 2;
+    while (so.nfft > sig->n_samples && so.nfft > 8)
+        so.nfft /= 2;
+    r->band_lo_hz = 10;
+    r->band_hi_hz = 1000;
+    if (opt.band && cli_parse_band("levels", "band", opt.band, &r->band_lo_hz, &r->band_hi_hz))
+        return 2;
+    vb_error err;
+    vb_error_clear(&err);
+    vb_spectrum psd;
+    if (vb_spectrum_compute(sig->n_samples, sig->data, sig->fs_hz, &so, &psd, &err))
+        return cli_report(&err);
+    int s = vb_levels_band_rms(&psd, r->band_lo_hz, r->band_hi_hz, 1, &r->velocity_rms_mm_s, &err);
+    vb_spectrum_free(&psd);
+    if (s) return cli_fail(2, "levels: --band: %s", err.message);
+    r->velocity_rms_mm_s *= 1000;
+    r->has_velocity = 1;
+    if (!opt.group) return 0;
+    r->group = opt.group[0] - '0';
+    r->foundation = opt.foundation;
+    vb_iso_foundation fd = strcmp(opt.foundation, "rigid") == 0 ? VB_ISO_RIGID : VB_ISO_FLEXIBLE;
+    if (vb_iso10816_zone(r->velocity_rms_mm_s, (vb_iso_group)r->group, fd, &r->zone, &err))
+        return cli_report(&err);
+    r->has_zone = 1;
+    return 0;
+}
+
+static int octaves(const vb_signal *sig, vb_octave *oct, vb_levels_report *r)
+{
+    vb_octave_opts oo = vb_octave_opts_default();
+    oo.fraction = opt.octave[0] - '0';
+    oo.a_weight = opt.a_weight;
+    if (opt.db_ref > 0)
+        oo.ref = opt.db_ref;
+    else if (strcmp(sig->unit, "Pa") == 0)
+        oo.ref = 2e-5;
+    else if (strcmp(sig->unit, "g") == 0)
+        oo.ref = 1e-6 / 9.80665;
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_octave_compute(sig->n_samples, sig->data, sig->fs_hz, &oo, oct, &err))
+        return cli_report(&err);
+    r->octave = oct;
+    r->level_unit = sig->unit;
+    return 0;
+}
+
+static int report(const vb_signal *sig, const char *path)
+{
+    vb_levels_report r;
+    memset(&r, 0, sizeof r);
+    r.file = path;
+    r.channel = sig->names[0];
+    r.unit = sig->unit;
+    r.fs_hz = sig->fs_hz;
+    vb_stats st;
+    vb_stats_init(&st);
+    vb_stats_push(&st, sig->n_samples, sig->data);
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_stats_result_get(&st, &r.stats, &err)) {
+        vb_error_locate(&err, path, 0, 0, NULL);
+        return cli_report(&err);
+    }
+    double k;
+    int s = 0, accel = cli_is_accel(sig->unit, &k);
+    if (opt.group && !accel)
+        return cli_fail(2,
+                        "levels: the ISO zone needs an acceleration (--unit m/s^2 or g), not "
+                        "'%s'",
+                        sig->unit);
+    if (accel && (s = velocity(sig, &r))) return s;
+    vb_octave oct = {0};
+    if (opt.octave && (s = octaves(sig, &oct, &r))) return s;
+    vb_outfile of;
+    if (!(s = cli_output_open(&of)))
+        s = cli_output_close(&of, strcmp(opt.format, "json") == 0
+                                      ? vb_levels_write_json(of.f, &r)
+                                      : vb_levels_write_table(of.f, &r));
+    vb_octave_free(&oct);
+    return s;
+}
+
+static int run(int argc, char **argv)
+{
+    memset(&opt, 0, sizeof opt);
+    opt.format = "table";
+    opt.foundation = "rigid";
+    cli_signal_args_reset();
+    const char *pos[1];
+    size_t npos = 0;
+    int s = cli_parse(&cmd_levels, argc, argv, pos, 1, &npos);
+    if (s >= 0) return s;
+    if (npos != 1) return cli_fail(2, "levels: give one SIGNAL file (see 'vibra levels --help')");
+    if (opt.db_ref < 0) return cli_fail(2, "levels: --db-ref must be > 0");
+    vb_signal *sig = NULL;
+    if ((s = cli_load_channel("levels", pos[0], &sig))) return s;
+    s = report(sig, pos[0]);
+    vb_signal_free(sig);
+    return s;
+}
+
+const cli_command cmd_levels = {
+    .name = "levels",
+    .run = run,
+    .summary = "overall levels: rms, peak, crest, kurtosis, ISO velocity zone, octave bands",
+    .usage = "SIGNAL [--fs F] [--channel C] [--group 1|2 --foundation rigid|flexible] "
+             "[--octave 1|3 [--a-weight]] [--format table|json]",
+    .details = "Velocity RMS (mm/s) is integrated from the acceleration PSD over the band\n"
+               "(ISO 10816-3: 10-1000 Hz; 2-1000 Hz for 120-600 rpm) and rated A/B/C/D with the\n"
+               "ISO 10816-3:2009 / 20816-3:2022 boundaries for the group and foundation.\n"
+               "Octave bands: IEC 61260-1 base-10 edges, 3rd-order Butterworth band-pass filters\n"
+               "in second-order sections; dB re --db-ref (1e-6 m/s^2 by default, ISO 1683).",
+    .options = options,
+    .n_options = sizeof options / sizeof options[0],
+};
