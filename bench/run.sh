@@ -1,10 +1,10 @@
 #!/bin/sh
-# run.sh: every benchmark script in turn. Usage: sh bench/run.sh BUILD_DIR
+# Runs every benchmark script in bench/ in turn. usage: bench/run.sh BUILD_DIR
 set -eu
-build=${1:-build}
-dir=$(dirname "$0")
-for s in "$dir"/*.sh; do
+B=${1:-build}
+here=$(dirname "$0")
+for s in "$here"/*.sh; do
   [ "$(basename "$s")" = run.sh ] && continue
-  echo "== $(basename "$s")"
-  sh "$s" "$build"
+  echo "== $(basename "$s" .sh)"
+  sh "$s" "$B"
 done
