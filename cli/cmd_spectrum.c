@@ -12,13 +12,14 @@
 
 #include "commands.h"
 #include "signal_cli.h"
+#include "signal_plot.h"
 #include "vibra/signal_write.h"
 #include "vibra/spectrum.h"
 
 #define BLOCK_FRAMES 65536
 
 static struct {
-    const char *window, *nfft, *average, *scaling, *integrate, *format, *peaks;
+    const char *window, *nfft, *average, *scaling, *integrate, *format, *peaks, *plot;
     double overlap, low_cut_hz, exp_count;
     int spectrogram;
 } opt;
@@ -44,7 +45,29 @@ static const cli_option options[] = {
     {"spectrogram", CLI_FLAG, &opt.spectrogram, NULL, NULL,
      "short-time spectra per segment (CSV time_s,freq_hz,value)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
+    {"plot", CLI_STRING, &opt.plot, "FILE", NULL,
+     "also draw the spectrum (log axes, peaks marked) or spectrogram (colour map, dB) to "
+     "FILE.svg|png|pdf"},
 };
+
+/* Axis label of a spectrum in unit: "amplitude, peak (m/s)", "PSD ((m/s^2)^2/Hz)". */
+static void axis_label(vb_scaling sc, const char *unit, char *buf, size_t n)
+{
+    switch (sc) {
+    case VB_SCALE_PEAK:
+        snprintf(buf, n, "amplitude, peak (%s)", unit);
+        break;
+    case VB_SCALE_RMS:
+        snprintf(buf, n, "amplitude, rms (%s)", unit);
+        break;
+    case VB_SCALE_PSD:
+        snprintf(buf, n, "PSD ((%s)^2/Hz)", unit);
+        break;
+    case VB_SCALE_ASD:
+        snprintf(buf, n, "ASD (%s/sqrt(Hz))", unit);
+        break;
+    }
+}
 
 static int build_opts(vb_spectrum_opts *so)
 {
@@ -146,6 +169,12 @@ static int write_spectrum(const char *path, const stream *st, vb_spectrum *sp,
                                                 : vb_spectrum_write_csv(of.f, sp, &c);
         s = cli_output_close(&of, w);
     }
+    if (!s && opt.plot) {
+        char label[96], title[256];
+        axis_label(sp->scaling, unit, label, sizeof label);
+        snprintf(title, sizeof title, "%s: %s", path, st->channel);
+        s = cli_plot_spectrum(opt.plot, sp, title, label, pk, found);
+    }
     free(pk);
     return s;
 }
@@ -199,6 +228,13 @@ static int spectrogram(const char *path, const vb_spectrum_opts *so)
         vb_outfile of;
         if (!(s = cli_output_open(&of)))
             s = cli_output_close(&of, vb_spectrogram_write_csv(of.f, &g, &c));
+        if (!s && opt.plot) {
+            char label[96], title[256];
+            snprintf(label, sizeof label, "dB re 1 %s%s", sig->unit,
+                     g.scaling == VB_SCALE_PSD ? "^2/Hz" : "");
+            snprintf(title, sizeof title, "%s: %s", path, sig->names[0]);
+            s = cli_plot_spectrogram(opt.plot, &g, title, label);
+        }
         vb_spectrogram_free(&g);
     }
     vb_signal_free(sig);
@@ -228,7 +264,7 @@ static int run(int argc, char **argv)
     if (npos != 1)
         return cli_fail(2, "spectrum: give one SIGNAL file (see 'vibra spectrum --help')");
     vb_spectrum_opts so;
-    if ((s = build_opts(&so))) return s;
+    if ((s = build_opts(&so)) || (s = cli_plot_check_path("spectrum", opt.plot))) return s;
     if (opt.spectrogram) {
         if (opt.integrate)
             return cli_fail(2, "spectrum: --integrate does not apply to --spectrogram");

@@ -158,3 +158,17 @@ if [ -f "$REF/pyuff/Sample_UFF58b_bin.uff" ]; then
   expect_status 0
   expect_number rms "$a" 1e-5
 fi
+
+case_begin "plots: spectrum, spectrogram and diagnosis figures"
+run spectrum "$WORK/sine.csv" --plot "$WORK/spec.svg" --output "$WORK/s.csv"
+expect_status 0
+[ -s "$WORK/spec.svg" ] || fail "no spectrum plot"
+run spectrum "$WORK/sine.csv" --spectrogram --nfft 1024 --plot "$WORK/sg.svg" --output "$WORK/sg.csv"
+expect_status 0
+[ -s "$WORK/sg.svg" ] || fail "no spectrogram plot"
+run analyze "$WORK/machine.csv" --rpm 1480 --bearing-geometry n=9,d=0.3126,D=1.537,angle=0 --plot "$WORK/d.svg"
+expect_status 0
+[ -s "$WORK/d.svg" ] || fail "no diagnosis plot"
+run spectrum "$WORK/sine.csv" --plot "$WORK/spec.gif"
+expect_status 2
+expect_stdout_empty
