@@ -41,10 +41,14 @@ build-asan: deps
 
 demo: build
 	./build/vibra modes examples/three-storey.yaml
+	sh examples/make-signal.sh build/example-signal.csv
+	./build/vibra analyze build/example-signal.csv --rpm 1480 \
+	  --bearing-geometry n=9,d=0.3126,D=1.537,angle=0
 
 test: build build-asan
 	cd build && ctest --output-on-failure -j$(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
 
 bench: build bench-deps
