@@ -242,24 +242,26 @@ int vb_spectrum_plan_result(const vb_spectrum_plan *p, vb_spectrum *out, vb_erro
     return VB_OK;
 }
 
-static int check_samples(size_t n, const double *x, vb_error *err)
+/* A plan for a whole record x[0..n): nfft <= n and every sample finite. */
+static int record_plan(size_t n, const double *x, double fs_hz, const vb_spectrum_opts *opts,
+                       vb_spectrum_plan **p, vb_error *err)
 {
+    vb_spectrum_opts o = opts ? *opts : vb_spectrum_opts_default();
+    *p = NULL;
+    if (o.nfft > n)
+        return vb_error_set(err, VB_EINVAL, "nfft %zu is larger than the record (%zu samples)",
+                            o.nfft, n);
     for (size_t i = 0; i < n; i++)
         if (!isfinite(x[i])) return vb_error_set(err, VB_EINVAL, "sample %zu is not finite", i + 1);
-    return VB_OK;
+    return vb_spectrum_plan_create(&o, fs_hz, p, err);
 }
 
 int vb_spectrum_compute(size_t n, const double *x, double fs_hz, const vb_spectrum_opts *opts,
                         vb_spectrum *out, vb_error *err)
 {
     memset(out, 0, sizeof *out);
-    vb_spectrum_opts o = opts ? *opts : vb_spectrum_opts_default();
-    if (o.nfft > n)
-        return vb_error_set(err, VB_EINVAL, "nfft %zu is larger than the record (%zu samples)",
-                            o.nfft, n);
-    int s = check_samples(n, x, err);
     vb_spectrum_plan *p = NULL;
-    if (!s) s = vb_spectrum_plan_create(&o, fs_hz, &p, err);
+    int s = record_plan(n, x, fs_hz, opts, &p, err);
     if (s) return s;
     vb_spectrum_plan_push(p, n, x);
     s = vb_spectrum_plan_result(p, out, err);
@@ -302,13 +304,8 @@ int vb_spectrogram_compute(size_t n, const double *x, double fs_hz, const vb_spe
                            vb_spectrogram *out, vb_error *err)
 {
     memset(out, 0, sizeof *out);
-    vb_spectrum_opts o = opts ? *opts : vb_spectrum_opts_default();
-    if (o.nfft > n)
-        return vb_error_set(err, VB_EINVAL, "nfft %zu is larger than the record (%zu samples)",
-                            o.nfft, n);
     vb_spectrum_plan *p = NULL;
-    int s = check_samples(n, x, err);
-    if (!s) s = vb_spectrum_plan_create(&o, fs_hz, &p, err);
+    int s = record_plan(n, x, fs_hz, opts, &p, err);
     if (s) return s;
     size_t frames = (n - p->nfft) / p->hop + 1, nb = p->n_bins;
     out->value = malloc(frames * nb * sizeof(double));
@@ -323,7 +320,7 @@ int vb_spectrogram_compute(size_t n, const double *x, double fs_hz, const vb_spe
     out->n_bins = nb;
     out->df_hz = fs_hz / (double)p->nfft;
     out->dt_s = (double)p->hop / fs_hz;
-    out->scaling = o.scaling;
+    out->scaling = p->o.scaling;
     for (size_t k = 0; k < nb; k++)
         out->freq_hz[k] = (double)k * out->df_hz;
     for (size_t j = 0; j < frames; j++) {
