@@ -10,7 +10,8 @@
  * looseness or rub; the gear-mesh line with +-1x sidebands to gear faults;
  * envelope lines at BPFO, BPFI (+-1x sidebands), 2xBSF or FTF with
  * harmonics to an outer-race, inner-race, rolling-element or cage defect.
- * Frequencies match within max(3 lines, 2 %) to allow for slip.
+ * Frequencies match within max(2 lines, 2 %) to allow for slip; shaft-order
+ * findings also need the line above min_order_mm_s.
  */
 #include <math.h>
 #include <stdio.h>
@@ -49,6 +50,7 @@ vb_diagnose_opts vb_diagnose_opts_default(void)
     memset(&o, 0, sizeof o);
     o.envelope = vb_envelope_opts_default();
     o.snr_min = 4.0;
+    o.min_order_mm_s = 0.1;
     return o;
 }
 
@@ -78,7 +80,7 @@ static vb_line measure(const vb_spectrum *s, const char *label, double expected_
     memset(&l, 0, sizeof l);
     snprintf(l.label, sizeof l.label, "%s", label);
     l.expected_hz = expected_hz;
-    double tol = fmax(3 * s->df_hz, 0.02 * expected_hz);
+    double tol = fmax(2 * s->df_hz, 0.02 * expected_hz);
     vb_window hann = {VB_WINDOW_HANN, 0}; /* every spectrum here is Hann-windowed */
     l.amplitude = vb_spectrum_max_near(s, &hann, expected_hz, tol, &l.freq_hz);
     double fl = floor_near(s, l.freq_hz);
@@ -163,13 +165,19 @@ static double estimate_shaft(const vb_spectrum *v)
 
 /* ---- findings ------------------------------------------------------------- */
 
-static void shaft_findings(vb_diagnosis *d, double snr_min)
+/* Line l is there: snr_min above the floor and at least min_mm_s. */
+static int present(const vb_line *l, double snr_min, double min_mm_s)
+{
+    return l && l->snr >= snr_min && l->amplitude >= min_mm_s;
+}
+
+static void shaft_findings(vb_diagnosis *d, double snr_min, double min_mm_s)
 {
     const vb_line *h1 = find(d->lines, d->n_lines, "1x"), *h2 = find(d->lines, d->n_lines, "2x"),
                   *h3 = find(d->lines, d->n_lines, "3x"), *hh = find(d->lines, d->n_lines, "0.5x");
     double v = fmax(d->velocity_rms_mm_s, 1e-300);
     char ev[200];
-    if (h1 && h1->snr >= snr_min && (!h2 || h1->amplitude > 2 * h2->amplitude) &&
+    if (present(h1, snr_min, min_mm_s) && (!h2 || h1->amplitude > 2 * h2->amplitude) &&
         (!h3 || h1->amplitude > 2 * h3->amplitude) && h1->amplitude >= 0.5 * v) {
         snprintf(ev, sizeof ev,
                  "1x at %.4g Hz, %.3g mm/s rms, dominates (%.0f %% of overall "
@@ -177,7 +185,7 @@ static void shaft_findings(vb_diagnosis *d, double snr_min)
                  h1->freq_hz, h1->amplitude, 100 * h1->amplitude / v, v);
         add_finding(d, "unbalance", h1, "mm/s rms", 10 * h1->amplitude / v, ev);
     }
-    if (h1 && h2 && h2->snr >= snr_min && h2->amplitude >= 0.5 * h1->amplitude &&
+    if (h1 && present(h2, snr_min, min_mm_s) && h2->amplitude >= 0.5 * h1->amplitude &&
         h2->amplitude >= 0.3 * v) {
         snprintf(ev, sizeof ev,
                  "2x at %.4g Hz, %.3g mm/s rms, is %.0f %% of 1x: misalignment "
@@ -185,7 +193,7 @@ static void shaft_findings(vb_diagnosis *d, double snr_min)
                  h2->freq_hz, h2->amplitude, 100 * h2->amplitude / h1->amplitude);
         add_finding(d, "misalignment", h2, "mm/s rms", 10 * h2->amplitude / v, ev);
     }
-    if (h1 && hh && hh->snr >= snr_min && hh->amplitude >= 0.2 * h1->amplitude &&
+    if (h1 && present(hh, snr_min, min_mm_s) && hh->amplitude >= 0.2 * h1->amplitude &&
         hh->amplitude >= 0.1 * v) {
         snprintf(ev, sizeof ev, "0.5x at %.4g Hz, %.3g mm/s rms: looseness or rub possible",
                  hh->freq_hz, hh->amplitude);
@@ -332,7 +340,7 @@ int vb_diagnose(size_t n, const double *x, double fs_hz, const vb_diagnose_opts 
     if (!s && o.has_bearing) s = vb_envelope_compute(n, x, fs_hz, &o.envelope, &d->envelope, err);
     if (!s && o.has_bearing) envelope_lines(d, &o.bearing);
     if (!s) {
-        shaft_findings(d, o.snr_min);
+        shaft_findings(d, o.snr_min, o.min_order_mm_s);
         gear_findings(d, o.snr_min);
         bearing_findings(d, o.snr_min);
         qsort(d->findings, d->n_findings, sizeof *d->findings, cmp_finding);

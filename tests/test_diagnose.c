@@ -234,3 +234,22 @@ Test(diagnose, mfpt_inner_race_119Hz)
     check_bearing_case("mfpt/InnerRaceFault_vload_1.mat", "bearing.gs", 0, 25, mfpt, "inner race",
                        118.875, 0.02);
 }
+
+/* The CWRU normal baseline (48 kHz, see SOURCES.md) must not be called a
+ * bearing or shaft fault. */
+Test(diagnose, cwru_normal_baseline_has_no_fault)
+{
+    vb_signal *sig = load("cwru/Normal_Normal_0.mat", "X097_DE_time", 48000);
+    if (!sig) cr_skip_test("refdata cwru/ absent");
+    vb_diagnose_opts o = vb_diagnose_opts_default();
+    o.shaft_hz = 1796 / 60.0;
+    o.has_bearing = 1;
+    o.bearing = cwru;
+    vb_diagnosis d;
+    cr_assert_eq(vb_diagnose(sig->n_samples, sig->data, sig->fs_hz, &o, &d, NULL), VB_OK);
+    for (size_t i = 0; i < d.n_findings; i++)
+        cr_assert(0, "finding on a healthy record: %s: %s", d.findings[i].fault,
+                  d.findings[i].evidence);
+    vb_diagnosis_free(&d);
+    vb_signal_free(sig);
+}

@@ -252,3 +252,22 @@ Test(signal_uff, partly_filled_last_line_and_errors)
     remove(path);
     free(path);
 }
+
+/* NASA/IMS snapshot: 20480 rows of 8 tab-separated channels, no header, 20 kHz
+ * given (refdata/ims/SOURCES.md); the first row is in the file. */
+Test(signal_csv, ims_eight_channel_text)
+{
+    const char *p = refdata_path("ims/IMS_1st_test_2003.10.22.12.06.24.txt");
+    if (!p) cr_skip_test("refdata ims/ absent");
+    vb_signal_read_opts o = vb_signal_read_opts_default();
+    o.fs_hz = 20000;
+    vb_signal *sig = NULL;
+    vb_error err;
+    cr_assert_eq(vb_signal_read(p, &o, &sig, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(sig->n_channels, 8);
+    cr_assert_eq(sig->n_samples, 20480);
+    check_close(vb_signal_channel(sig, 0)[0], -0.022, 0, 0);
+    check_close(vb_signal_channel(sig, 7)[1], -0.122, 0, 0);
+    cr_assert_str_eq(sig->names[4], "ch5");
+    vb_signal_free(sig);
+}

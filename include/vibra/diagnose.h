@@ -82,10 +82,12 @@ typedef struct vb_diagnose_opts {
     int has_bearing;   /* bearing orders below are given */
     vb_bearing_orders bearing;
     vb_envelope_opts envelope;
-    size_t nfft;    /* spectrum segment length; 0 = power of 2 giving
-                       df <= shaft/20 when known, else 16384 capped by n */
-    double snr_min; /* envelope line counted when amplitude / median floor
-                       >= snr_min; 4 */
+    size_t nfft;           /* spectrum segment length; 0 = power of 2 giving
+                              df <= shaft/20 when known, else 16384 capped by n */
+    double snr_min;        /* a line counts when amplitude / median floor >= snr_min; 4 */
+    double min_order_mm_s; /* shaft-order findings need the line >= this velocity (mm/s
+                              rms): below it a machine runs smoothly whatever the
+                              pattern; 0.1 */
 } vb_diagnose_opts;
 
 vb_diagnose_opts vb_diagnose_opts_default(void);
