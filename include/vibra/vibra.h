@@ -9,5 +9,13 @@
 #include "vibra/model.h"
 #include "vibra/model_io.h"
 #include "vibra/modal.h"
+#include "vibra/signal.h"
+#include "vibra/signal_io.h"
+#include "vibra/spectrum.h"
+#include "vibra/levels.h"
+#include "vibra/diagnose.h"
+#include "vibra/damping.h"
+#include "vibra/frf_estimate.h"
+#include "vibra/signal_write.h"
 
 #endif
