@@ -1,6 +1,9 @@
 /*
  * cmd_levels.c: `vibra levels SIGNAL`: overall statistics, velocity RMS in
  * the ISO band with its ISO 10816-3 zone, and fractional-octave band levels.
+ *
+ * The file is streamed block by block into the statistics, a PSD plan and the
+ * octave filter bank, so its length is not bounded by memory.
  */
 #include <math.h>
 #include <string.h>
@@ -33,13 +36,35 @@ static const cli_option options[] = {
     {"format", CLI_CHOICE, &opt.format, NULL, "table|json", "output format (default table)"},
 };
 
-static int velocity(const vb_signal *sig, vb_levels_report *r)
+/* The sinks for a stream: stats always, a PSD plan for acceleration, a bank
+ * for --octave. */
+static int make_sinks(const cli_stream *st, cli_sinks *k, vb_octave_opts *oo, int accel)
 {
-    vb_spectrum_opts so = vb_spectrum_opts_default();
-    so.nfft = 8192;
-    if (cli_parse_size("levels", "nfft", opt.nfft, &so.nfft)) return 2;
-    while (so.nfft > sig->n_samples && so.nfft > 8)
-        so.nfft /= 2;
+    vb_error err;
+    vb_error_clear(&err);
+    if (accel) {
+        vb_spectrum_opts so = vb_spectrum_opts_default();
+        so.nfft = 8192;
+        if (cli_parse_size("levels", "nfft", opt.nfft, &so.nfft)) return 2;
+        if (vb_spectrum_plan_create(&so, st->fs_hz, &k->plan, &err)) return cli_report(&err);
+    }
+    if (!opt.octave) return 0;
+    *oo = vb_octave_opts_default();
+    oo->fraction = opt.octave[0] - '0';
+    oo->a_weight = opt.a_weight;
+    if (opt.db_ref > 0)
+        oo->ref = opt.db_ref;
+    else if (strcmp(st->unit, "Pa") == 0)
+        oo->ref = 2e-5;
+    else if (strcmp(st->unit, "g") == 0)
+        oo->ref = 1e-6 / 9.80665;
+    if (vb_octave_bank_create(oo, st->fs_hz, 0, &k->bank, &err)) return cli_report(&err);
+    return 0;
+}
+
+/* Velocity RMS in the band from the acceleration PSD (m/s^2), and the zone. */
+static int velocity(const cli_sinks *k, vb_levels_report *r)
+{
     r->band_lo_hz = 10;
     r->band_hi_hz = 1000;
     if (opt.band && cli_parse_band("levels", "band", opt.band, &r->band_lo_hz, &r->band_hi_hz))
@@ -47,8 +72,10 @@ static int velocity(const vb_signal *sig, vb_levels_report *r)
     vb_error err;
     vb_error_clear(&err);
     vb_spectrum psd;
-    if (vb_spectrum_compute(sig->n_samples, sig->data, sig->fs_hz, &so, &psd, &err))
+    if (vb_spectrum_plan_result(k->plan, &psd, &err)) {
+        vb_error_locate(&err, r->file, 0, 0, "nfft");
         return cli_report(&err);
+    }
     int s = vb_levels_band_rms(&psd, r->band_lo_hz, r->band_hi_hz, 1, &r->velocity_rms_mm_s, &err);
     vb_spectrum_free(&psd);
     if (s) return cli_fail(2, "levels: --band: %s", err.message);
@@ -64,59 +91,61 @@ static int velocity(const vb_signal *sig, vb_levels_report *r)
     return 0;
 }
 
-static int octaves(const vb_signal *sig, vb_octave *oct, vb_levels_report *r)
+static int finish(const cli_sinks *k, const vb_stats *stats, vb_levels_report *r, vb_octave *oct)
 {
-    vb_octave_opts oo = vb_octave_opts_default();
-    oo.fraction = opt.octave[0] - '0';
-    oo.a_weight = opt.a_weight;
-    if (opt.db_ref > 0)
-        oo.ref = opt.db_ref;
-    else if (strcmp(sig->unit, "Pa") == 0)
-        oo.ref = 2e-5;
-    else if (strcmp(sig->unit, "g") == 0)
-        oo.ref = 1e-6 / 9.80665;
     vb_error err;
     vb_error_clear(&err);
-    if (vb_octave_compute(sig->n_samples, sig->data, sig->fs_hz, &oo, oct, &err))
-        return cli_report(&err);
-    r->octave = oct;
-    r->level_unit = sig->unit;
-    return 0;
-}
-
-static int report(const vb_signal *sig, const char *path)
-{
-    vb_levels_report r;
-    memset(&r, 0, sizeof r);
-    r.file = path;
-    r.channel = sig->names[0];
-    r.unit = sig->unit;
-    r.fs_hz = sig->fs_hz;
-    vb_stats st;
-    vb_stats_init(&st);
-    vb_stats_push(&st, sig->n_samples, sig->data);
-    vb_error err;
-    vb_error_clear(&err);
-    if (vb_stats_result_get(&st, &r.stats, &err)) {
-        vb_error_locate(&err, path, 0, 0, NULL);
+    if (vb_stats_result_get(stats, &r->stats, &err)) {
+        vb_error_locate(&err, r->file, 0, 0, NULL);
         return cli_report(&err);
     }
-    double k;
-    int s = 0, accel = cli_is_accel(sig->unit, &k);
-    if (opt.group && !accel)
+    int s = k->plan ? velocity(k, r) : 0;
+    if (!s && k->bank) {
+        if (vb_octave_bank_result(k->bank, oct, &err)) {
+            vb_error_locate(&err, r->file, 0, 0, "octave");
+            return cli_report(&err);
+        }
+        r->octave = oct;
+        r->level_unit = r->unit;
+    }
+    if (s) return s;
+    vb_outfile of;
+    if ((s = cli_output_open(&of))) return s;
+    return cli_output_close(&of, strcmp(opt.format, "json") == 0 ? vb_levels_write_json(of.f, r)
+                                                                 : vb_levels_write_table(of.f, r));
+}
+
+static int levels(const char *path)
+{
+    cli_stream st;
+    int s = cli_stream_open("levels", path, &st);
+    if (s) return s;
+    double to_si = 1;
+    int accel = cli_is_accel(st.unit, &to_si);
+    if (opt.group && !accel) {
+        cli_stream_close(&st);
         return cli_fail(2,
                         "levels: the ISO zone needs an acceleration (--unit m/s^2 or g), not "
                         "'%s'",
-                        sig->unit);
-    if (accel && (s = velocity(sig, &r))) return s;
+                        st.unit);
+    }
+    vb_stats stats;
+    vb_stats_init(&stats);
+    cli_sinks k = {NULL, to_si, &stats, NULL};
+    vb_octave_opts oo;
     vb_octave oct = {0};
-    if (opt.octave && (s = octaves(sig, &oct, &r))) return s;
-    vb_outfile of;
-    if (!(s = cli_output_open(&of)))
-        s = cli_output_close(&of, strcmp(opt.format, "json") == 0
-                                      ? vb_levels_write_json(of.f, &r)
-                                      : vb_levels_write_table(of.f, &r));
+    vb_levels_report r;
+    memset(&r, 0, sizeof r);
+    r.file = path;
+    r.channel = st.channel;
+    r.unit = st.unit;
+    r.fs_hz = st.fs_hz;
+    if (!(s = make_sinks(&st, &k, &oo, accel)) && !(s = cli_stream_pump(&st, &k)))
+        s = finish(&k, &stats, &r, &oct);
     vb_octave_free(&oct);
+    vb_octave_bank_free(k.bank);
+    vb_spectrum_plan_free(k.plan);
+    cli_stream_close(&st);
     return s;
 }
 
@@ -132,11 +161,7 @@ static int run(int argc, char **argv)
     if (s >= 0) return s;
     if (npos != 1) return cli_fail(2, "levels: give one SIGNAL file (see 'vibra levels --help')");
     if (opt.db_ref < 0) return cli_fail(2, "levels: --db-ref must be > 0");
-    vb_signal *sig = NULL;
-    if ((s = cli_load_channel("levels", pos[0], &sig))) return s;
-    s = report(sig, pos[0]);
-    vb_signal_free(sig);
-    return s;
+    return levels(pos[0]);
 }
 
 const cli_command cmd_levels = {

@@ -16,8 +16,6 @@
 #include "vibra/signal_write.h"
 #include "vibra/spectrum.h"
 
-#define BLOCK_FRAMES 65536
-
 static struct {
     const char *window, *nfft, *average, *scaling, *integrate, *format, *peaks, *plot;
     double overlap, low_cut_hz, exp_count;
@@ -93,63 +91,7 @@ static int build_opts(vb_spectrum_opts *so)
     return 0;
 }
 
-typedef struct stream {
-    vb_signal_reader *r;
-    size_t sel, nc;
-    double scale; /* g -> m/s^2 when integrating */
-    char unit[VB_SIGNAL_UNIT_MAX];
-    char channel[128];
-} stream;
-
-static int open_stream(const char *path, stream *st)
-{
-    vb_signal_read_opts ro;
-    int s = cli_signal_read_opts("spectrum", &ro);
-    if (s) return s;
-    vb_error err;
-    vb_error_clear(&err);
-    if (vb_signal_reader_open(path, &ro, &st->r, &err)) return cli_report(&err);
-    st->nc = vb_signal_reader_n_channels(st->r);
-    st->sel = 0;
-    if (st->nc > 1)
-        cli_warn("spectrum: '%s' has %zu channels; using '%s' (choose with --channel)", path,
-                 st->nc, vb_signal_reader_name(st->r, 0));
-    snprintf(st->channel, sizeof st->channel, "%s", vb_signal_reader_name(st->r, 0));
-    const char *u = vb_signal_reader_unit(st->r);
-    snprintf(st->unit, sizeof st->unit, "%s", u[0] ? u : "m/s^2");
-    st->scale = 1;
-    if (opt.integrate && cli_is_accel(st->unit, &st->scale))
-        snprintf(st->unit, sizeof st->unit, "m/s^2");
-    else if (opt.integrate)
-        cli_warn("spectrum: unit '%s' is not an acceleration; integrating anyway", st->unit);
-    return 0;
-}
-
-/* Push every block of the selected channel into the plan. */
-static int pump(stream *st, vb_spectrum_plan *p)
-{
-    double *frames = malloc(BLOCK_FRAMES * st->nc * sizeof *frames),
-           *x = malloc(BLOCK_FRAMES * sizeof *x);
-    vb_error err;
-    vb_error_clear(&err);
-    size_t got = 0;
-    int s = frames && x ? 0 : cli_fail(1, "spectrum: out of memory");
-    while (!s) {
-        if (vb_signal_reader_read(st->r, BLOCK_FRAMES, frames, &got, &err)) {
-            s = cli_report(&err);
-            break;
-        }
-        if (got == 0) break;
-        for (size_t i = 0; i < got; i++)
-            x[i] = frames[i * st->nc + st->sel] * st->scale;
-        vb_spectrum_plan_push(p, got, x);
-    }
-    free(frames);
-    free(x);
-    return s;
-}
-
-static int write_spectrum(const char *path, const stream *st, vb_spectrum *sp,
+static int write_spectrum(const char *path, const cli_stream *st, vb_spectrum *sp,
                           const vb_spectrum_opts *so)
 {
     size_t npk = 10;
@@ -187,17 +129,20 @@ static int integrate_times(void)
 
 static int averaged(const char *path, const vb_spectrum_opts *so)
 {
-    stream st;
-    memset(&st, 0, sizeof st);
-    int s = open_stream(path, &st);
+    cli_stream st;
+    int s = cli_stream_open("spectrum", path, &st);
     if (s) return s;
+    cli_sinks k = {NULL, 1.0, NULL, NULL};
+    if (opt.integrate && cli_is_accel(st.unit, &k.plan_scale))
+        snprintf(st.unit, sizeof st.unit, "m/s^2");
+    else if (opt.integrate)
+        cli_warn("spectrum: unit '%s' is not an acceleration; integrating anyway", st.unit);
     vb_error err;
     vb_error_clear(&err);
-    vb_spectrum_plan *p = NULL;
     vb_spectrum sp = {0};
-    if (vb_spectrum_plan_create(so, vb_signal_reader_fs_hz(st.r), &p, &err)) s = cli_report(&err);
-    if (!s) s = pump(&st, p);
-    if (!s && vb_spectrum_plan_result(p, &sp, &err)) {
+    if (vb_spectrum_plan_create(so, st.fs_hz, &k.plan, &err)) s = cli_report(&err);
+    if (!s) s = cli_stream_pump(&st, &k);
+    if (!s && vb_spectrum_plan_result(k.plan, &sp, &err)) {
         vb_error_locate(&err, path, 0, 0, "nfft");
         s = cli_report(&err);
     }
@@ -206,8 +151,8 @@ static int averaged(const char *path, const vb_spectrum_opts *so)
         s = cli_report(&err);
     if (!s) s = write_spectrum(path, &st, &sp, so);
     vb_spectrum_free(&sp);
-    vb_spectrum_plan_free(p);
-    vb_signal_reader_close(st.r);
+    vb_spectrum_plan_free(k.plan);
+    cli_stream_close(&st);
     return s;
 }
 

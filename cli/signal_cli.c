@@ -161,3 +161,69 @@ int cli_output_close(vb_outfile *o, int status)
     if (vb_outfile_commit(o, &err)) return cli_report(&err);
     return 0;
 }
+
+#define BLOCK_FRAMES 65536
+
+int cli_stream_open(const char *cmd, const char *path, cli_stream *st)
+{
+    memset(st, 0, sizeof *st);
+    vb_signal_read_opts ro;
+    int s = cli_signal_read_opts(cmd, &ro);
+    if (s) return s;
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_signal_reader_open(path, &ro, &st->r, &err)) return cli_report(&err);
+    st->nc = vb_signal_reader_n_channels(st->r);
+    if (st->nc > 1)
+        cli_warn("%s: '%s' has %zu channels; using '%s' (choose with --channel)", cmd, path, st->nc,
+                 vb_signal_reader_name(st->r, 0));
+    snprintf(st->channel, sizeof st->channel, "%s", vb_signal_reader_name(st->r, 0));
+    const char *u = vb_signal_reader_unit(st->r);
+    snprintf(st->unit, sizeof st->unit, "%s", u[0] ? u : "m/s^2");
+    st->fs_hz = vb_signal_reader_fs_hz(st->r);
+    return 0;
+}
+
+static void feed(const cli_sinks *k, size_t n, const double *x, double *scaled)
+{
+    if (k->stats) vb_stats_push(k->stats, n, x);
+    if (k->bank) vb_octave_bank_push(k->bank, n, x);
+    if (!k->plan) return;
+    if (k->plan_scale == 1.0 || k->plan_scale == 0) {
+        vb_spectrum_plan_push(k->plan, n, x);
+        return;
+    }
+    for (size_t i = 0; i < n; i++)
+        scaled[i] = x[i] * k->plan_scale;
+    vb_spectrum_plan_push(k->plan, n, scaled);
+}
+
+int cli_stream_pump(cli_stream *st, const cli_sinks *sinks)
+{
+    double *frames = malloc(BLOCK_FRAMES * st->nc * sizeof *frames),
+           *x = malloc(2 * BLOCK_FRAMES * sizeof *x);
+    vb_error err;
+    vb_error_clear(&err);
+    size_t got = 0;
+    int s = frames && x ? 0 : cli_fail(1, "out of memory");
+    while (!s) {
+        if (vb_signal_reader_read(st->r, BLOCK_FRAMES, frames, &got, &err)) {
+            s = cli_report(&err);
+            break;
+        }
+        if (got == 0) break;
+        for (size_t i = 0; i < got; i++)
+            x[i] = frames[i * st->nc + st->sel];
+        feed(sinks, got, x, x + BLOCK_FRAMES);
+        st->n_read += got;
+    }
+    free(frames);
+    free(x);
+    return s;
+}
+
+void cli_stream_close(cli_stream *st)
+{
+    vb_signal_reader_close(st->r);
+    st->r = NULL;
+}

@@ -10,8 +10,10 @@
 #include <stdio.h>
 
 #include "cli.h"
+#include "vibra/levels.h"
 #include "vibra/outfile.h"
 #include "vibra/signal_io.h"
+#include "vibra/spectrum.h"
 
 typedef struct cli_signal_args {
     const char *fs; /* text, checked > 0 */
@@ -72,6 +74,33 @@ int cli_parse_band(const char *cmd, const char *opt, const char *text, double *l
  * Returns 0 or 2 after printing. */
 int cli_parse_kv(const char *cmd, const char *opt, const char *text, const char *const *keys,
                  double *values, int *seen);
+
+/* One channel of a file read block by block (bounded memory). */
+typedef struct cli_stream {
+    vb_signal_reader *r;
+    size_t nc, sel; /* channels per frame, the one used */
+    double fs_hz;
+    char unit[VB_SIGNAL_UNIT_MAX]; /* the file's or --unit's; m/s^2 when none */
+    char channel[128];
+    size_t n_read; /* samples pumped so far */
+} cli_stream;
+
+/* Where pumped blocks go (NULL members are skipped). plan receives the
+ * samples times plan_scale (g -> m/s^2 for velocity); stats and bank the
+ * samples as read. */
+typedef struct cli_sinks {
+    vb_spectrum_plan *plan;
+    double plan_scale;
+    vb_stats *stats;
+    vb_octave_bank *bank;
+} cli_sinks;
+
+/* Open path (the --channel one; the first, with a warning, when the file has
+ * several and none is named). Returns 0 or an exit status after printing. */
+int cli_stream_open(const char *cmd, const char *path, cli_stream *st);
+/* Read every block into the sinks. Returns 0 or an exit status after printing. */
+int cli_stream_pump(cli_stream *st, const cli_sinks *sinks);
+void cli_stream_close(cli_stream *st);
 
 /* Open --output (or stdout). Returns 0 or 3 after printing. */
 int cli_output_open(vb_outfile *o);

@@ -7,7 +7,8 @@
  * band-pass transform s -> (s^2 + w0^2) / (B s) with edges pre-warped for the
  * bilinear transform (w = 2 fs tan(pi f / fs)), one section per upper-half-
  * plane band-pass pole, each with zeros at z = +1 and z = -1, and the cascade
- * scaled to unit gain at the (warped) centre. Sections run in transposed
+ * scaled to unit gain at the (warped) centre. A bank keeps each band's
+ * filter state, so a record can be pushed block by block. Sections run in transposed
  * direct form II, which stays accurate for poles close to z = 1 (low bands
  * at high fs).
  */
@@ -90,25 +91,37 @@ static void design(int order, double f1, double f2, double fs, biquad *sec)
     }
 }
 
-/* Mean square of x filtered through the sections, after skip samples. */
-static double filtered_ms(size_t n, const double *x, const biquad *sec, int order, size_t skip)
+typedef struct band_state {
+    biquad sec[MAX_ORDER];
+    double z1[MAX_ORDER], z2[MAX_ORDER];
+    double sum; /* sum of squares of the output after settling */
+    size_t seen, skip;
+} band_state;
+
+struct vb_octave_bank {
+    vb_octave_opts o;
+    double fs_hz;
+    vb_octave bands; /* edges and labels filled at create; levels at result */
+    band_state *st;
+};
+
+/* Run n samples through one band's sections, summing squares after skip. */
+static void band_push(band_state *b, int order, size_t n, const double *x)
 {
-    double z1[MAX_ORDER] = {0}, z2[MAX_ORDER] = {0}, sum = 0;
     for (size_t i = 0; i < n; i++) {
         double v = x[i];
         for (int j = 0; j < order; j++) {
-            const biquad *q = &sec[j];
-            double y = q->b0 * v + z1[j];
-            z1[j] = q->b1 * v - q->a1 * y + z2[j];
-            z2[j] = q->b2 * v - q->a2 * y;
+            const biquad *q = &b->sec[j];
+            double y = q->b0 * v + b->z1[j];
+            b->z1[j] = q->b1 * v - q->a1 * y + b->z2[j];
+            b->z2[j] = q->b2 * v - q->a2 * y;
             v = y;
         }
-        if (i >= skip) sum += v * v;
+        if (b->seen++ >= b->skip) b->sum += v * v;
     }
-    return sum / (double)(n - skip);
 }
 
-static int check(const vb_octave_opts *o, size_t n, double fs, vb_error *err)
+static int check(const vb_octave_opts *o, double fs, vb_error *err)
 {
     if (o->fraction != 1 && o->fraction != 3)
         return vb_error_set(err, VB_EINVAL, "band fraction must be 1 (octave) or 3 (third)");
@@ -116,7 +129,6 @@ static int check(const vb_octave_opts *o, size_t n, double fs, vb_error *err)
         return vb_error_set(err, VB_EINVAL, "filter order must be 1..%d", MAX_ORDER);
     if (!(o->f_min_hz > 0) || !(o->ref > 0) || !(fs > 0) || !isfinite(fs))
         return vb_error_set(err, VB_EINVAL, "f_min, ref and fs must be > 0");
-    if (n < 16) return vb_error_set(err, VB_EINVAL, "record too short for band levels (%zu)", n);
     return VB_OK;
 }
 
@@ -133,50 +145,115 @@ static int alloc_bands(vb_octave *out, size_t nb, vb_error *err)
     return VB_OK;
 }
 
-int vb_octave_compute(size_t n, const double *x, double fs_hz, const vb_octave_opts *opts,
-                      vb_octave *out, vb_error *err)
+/* Band indices x0..x1 from f_min, f_max (or 0.45 fs). */
+static int band_range(const vb_octave_opts *o, double fs, int *x0, int *x1, vb_error *err)
 {
-    vb_octave_opts o = opts ? *opts : vb_octave_opts_default();
-    memset(out, 0, sizeof *out);
-    int s = check(&o, n, fs_hz, err);
-    if (s) return s;
-    int b = o.fraction;
+    int b = o->fraction;
     double c, lo, hi, G = pow(10.0, 0.3);
-    int x0 = (int)ceil(b * log(o.f_min_hz / 1000.0) / log(G) - 1e-9), x1 = x0 - 1;
-    if (o.f_max_hz > 0) {
-        x1 = (int)floor(b * log(o.f_max_hz / 1000.0) / log(G) + 1e-9);
-        vb_octave_band(x1, b, &c, &lo, &hi);
-        if (hi >= 0.5 * fs_hz)
+    *x0 = (int)ceil(b * log(o->f_min_hz / 1000.0) / log(G) - 1e-9);
+    *x1 = *x0 - 1;
+    if (o->f_max_hz > 0) {
+        *x1 = (int)floor(b * log(o->f_max_hz / 1000.0) / log(G) + 1e-9);
+        vb_octave_band(*x1, b, &c, &lo, &hi);
+        if (hi >= 0.5 * fs)
             return vb_error_set(err, VB_EINVAL,
                                 "band at %.4g Hz reaches %.4g Hz, above Nyquist (%g Hz)", c, hi,
-                                0.5 * fs_hz);
+                                0.5 * fs);
     } else {
-        for (vb_octave_band(x1 + 1, b, &c, &lo, &hi); hi <= 0.45 * fs_hz;
-             vb_octave_band(x1 + 1, b, &c, &lo, &hi))
-            x1++;
+        for (vb_octave_band(*x1 + 1, b, &c, &lo, &hi); hi <= 0.45 * fs;
+             vb_octave_band(*x1 + 1, b, &c, &lo, &hi))
+            (*x1)++;
     }
-    if (x1 < x0) return vb_error_set(err, VB_EINVAL, "no band between f_min and f_max/Nyquist");
-    if ((s = alloc_bands(out, (size_t)(x1 - x0 + 1), err))) return s;
-    out->ref = o.ref;
-    out->fraction = b;
-    out->a_weight = o.a_weight;
+    if (*x1 < *x0) return vb_error_set(err, VB_EINVAL, "no band between f_min and f_max/Nyquist");
+    return VB_OK;
+}
+
+void vb_octave_bank_free(vb_octave_bank *k)
+{
+    if (!k) return;
+    vb_octave_free(&k->bands);
+    free(k->st);
+    free(k);
+}
+
+int vb_octave_bank_create(const vb_octave_opts *opts, double fs_hz, size_t n_hint,
+                          vb_octave_bank **out, vb_error *err)
+{
+    vb_octave_opts o = opts ? *opts : vb_octave_opts_default();
+    *out = NULL;
+    int x0, x1, s = check(&o, fs_hz, err);
+    if (!s) s = band_range(&o, fs_hz, &x0, &x1, err);
+    if (s) return s;
+    vb_octave_bank *k = calloc(1, sizeof *k);
+    size_t nb = (size_t)(x1 - x0 + 1);
+    if (!k || !(k->st = calloc(nb, sizeof *k->st)) || alloc_bands(&k->bands, nb, err)) {
+        vb_octave_bank_free(k);
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    }
+    k->o = o;
+    k->fs_hz = fs_hz;
+    vb_octave *B = &k->bands;
+    for (size_t j = 0; j < nb; j++) {
+        vb_octave_band(x0 + (int)j, o.fraction, &B->centre_hz[j], &B->lower_hz[j], &B->upper_hz[j]);
+        B->nominal_hz[j] = nominal(B->centre_hz[j]);
+        design(o.order, B->lower_hz[j], B->upper_hz[j], fs_hz, k->st[j].sec);
+        double settle = 3.0 * fs_hz / (B->upper_hz[j] - B->lower_hz[j]);
+        if (n_hint > 0 && settle > (double)(n_hint / 4)) settle = (double)(n_hint / 4);
+        k->st[j].skip = (size_t)settle;
+    }
+    *out = k;
+    return VB_OK;
+}
+
+void vb_octave_bank_push(vb_octave_bank *k, size_t n, const double *x)
+{
+    for (size_t j = 0; j < k->bands.n_bands; j++)
+        band_push(&k->st[j], k->o.order, n, x);
+}
+
+int vb_octave_bank_result(const vb_octave_bank *k, vb_octave *out, vb_error *err)
+{
+    memset(out, 0, sizeof *out);
+    size_t nb = k->bands.n_bands;
+    for (size_t j = 0; j < nb; j++)
+        if (k->st[j].seen <= k->st[j].skip)
+            return vb_error_set(err, VB_EINVAL,
+                                "record too short for the %.4g Hz band: needs more than %zu "
+                                "samples to settle",
+                                k->bands.centre_hz[j], k->st[j].skip);
+    int s = alloc_bands(out, nb, err);
+    if (s) return s;
+    out->ref = k->o.ref;
+    out->fraction = k->o.fraction;
+    out->a_weight = k->o.a_weight;
     double total = 0;
-    for (int xi = x0; xi <= x1; xi++) {
-        size_t j = (size_t)(xi - x0);
-        vb_octave_band(xi, b, &out->centre_hz[j], &out->lower_hz[j], &out->upper_hz[j]);
-        out->nominal_hz[j] = nominal(out->centre_hz[j]);
-        biquad sec[MAX_ORDER];
-        design(o.order, out->lower_hz[j], out->upper_hz[j], fs_hz, sec);
-        double settle = 3.0 * fs_hz / (out->upper_hz[j] - out->lower_hz[j]);
-        size_t skip = settle < (double)(n / 4) ? (size_t)settle : n / 4;
-        out->rms[j] = sqrt(filtered_ms(n, x, sec, o.order, skip));
-        double db = 20.0 * log10(fmax(out->rms[j], 1e-300) / o.ref);
-        if (o.a_weight) db += vb_a_weight_db(out->centre_hz[j]);
+    for (size_t j = 0; j < nb; j++) {
+        out->centre_hz[j] = k->bands.centre_hz[j];
+        out->nominal_hz[j] = k->bands.nominal_hz[j];
+        out->lower_hz[j] = k->bands.lower_hz[j];
+        out->upper_hz[j] = k->bands.upper_hz[j];
+        out->rms[j] = sqrt(k->st[j].sum / (double)(k->st[j].seen - k->st[j].skip));
+        double db = 20.0 * log10(fmax(out->rms[j], 1e-300) / k->o.ref);
+        if (k->o.a_weight) db += vb_a_weight_db(out->centre_hz[j]);
         out->level_db[j] = db;
         total += pow(10.0, db / 10.0);
     }
     out->total_db = 10.0 * log10(total);
     return VB_OK;
+}
+
+int vb_octave_compute(size_t n, const double *x, double fs_hz, const vb_octave_opts *opts,
+                      vb_octave *out, vb_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (n < 16) return vb_error_set(err, VB_EINVAL, "record too short for band levels (%zu)", n);
+    vb_octave_bank *k = NULL;
+    int s = vb_octave_bank_create(opts, fs_hz, n, &k, err);
+    if (s) return s;
+    vb_octave_bank_push(k, n, x);
+    s = vb_octave_bank_result(k, out, err);
+    vb_octave_bank_free(k);
+    return s;
 }
 
 void vb_octave_free(vb_octave *o)

@@ -189,3 +189,32 @@ Test(octave, a_weighted_octaves_and_nominal_labels)
     vb_octave_free(&b);
     free(x);
 }
+
+/* The bank pushed in uneven blocks gives the one-call levels (same n_hint). */
+Test(octave, bank_blocks_equal_one_call)
+{
+    const double fs = 4096;
+    const size_t n = 4096 * 6;
+    double *x = malloc(n * sizeof *x);
+    unsigned long long st = 21;
+    for (size_t i = 0; i < n; i++)
+        x[i] = test_rand(&st) - 0.5;
+    vb_octave one, blk;
+    cr_assert_eq(vb_octave_compute(n, x, fs, NULL, &one, NULL), VB_OK);
+    vb_octave_bank *k;
+    cr_assert_eq(vb_octave_bank_create(NULL, fs, n, &k, NULL), VB_OK);
+    for (size_t i = 0; i < n;) {
+        size_t m = 1 + (size_t)(test_rand(&st) * 3000);
+        if (m > n - i) m = n - i;
+        vb_octave_bank_push(k, m, x + i);
+        i += m;
+    }
+    cr_assert_eq(vb_octave_bank_result(k, &blk, NULL), VB_OK);
+    cr_assert_eq(blk.n_bands, one.n_bands);
+    for (size_t b = 0; b < one.n_bands; b++)
+        check_close(blk.level_db[b], one.level_db[b], 0, 1e-9);
+    vb_octave_bank_free(k);
+    vb_octave_free(&one);
+    vb_octave_free(&blk);
+    free(x);
+}

@@ -118,6 +118,16 @@ int vb_octave_compute(size_t n, const double *x, double fs_hz, const vb_octave_o
                       vb_octave *out, vb_error *err);
 void vb_octave_free(vb_octave *o);
 
+/* The same, block by block in bounded memory: create (n_hint = total samples
+ * if known, else 0: then the settling time is always 3 fs / bandwidth), push
+ * blocks, take the result (VB_EINVAL when a band has not settled), free. */
+typedef struct vb_octave_bank vb_octave_bank;
+int vb_octave_bank_create(const vb_octave_opts *opts, double fs_hz, size_t n_hint,
+                          vb_octave_bank **out, vb_error *err);
+void vb_octave_bank_push(vb_octave_bank *k, size_t n, const double *x);
+int vb_octave_bank_result(const vb_octave_bank *k, vb_octave *out, vb_error *err);
+void vb_octave_bank_free(vb_octave_bank *k);
+
 #ifdef __cplusplus
 }
 #endif

@@ -172,3 +172,11 @@ expect_status 0
 run spectrum "$WORK/sine.csv" --plot "$WORK/spec.gif"
 expect_status 2
 expect_stdout_empty
+
+case_begin "levels: acceleration in g gives the same velocity as in m/s^2"
+awk -F, 'NR == 1 { print; next } { printf "%s,%.12g\n", $1, $2 / 9.80665 }' "$WORK/machine.csv" >"$WORK/machine_g.csv"
+run levels "$WORK/machine.csv" --format json
+v=$(grep -o '"velocity_rms_mm_s": [-+0-9.eE]*' "$WORK/stdout" | sed 's/.*: //')
+run levels "$WORK/machine_g.csv" --unit g --format json
+expect_status 0
+expect_number velocity_rms_mm_s "$v" 1e-9
