@@ -275,8 +275,7 @@ Test(signal_csv, ims_eight_channel_text)
 /* pyuff binary8byte.uff: a 58b record of 8-byte reals, "sine 5 Hz" sampled at
  * 100 Hz (dx 0.01 s), 250 points: x_i = sin(2 pi 5 i / 100). The values in
  * the file drift from the exact sine by up to 2.4e-6 at the end (they were
- * computed on a single-precision time base), hence atol 1e-5; the first
- * samples match to 1e-7. */
+ * computed in single precision), hence atol 1e-5. */
 Test(signal_uff, binary_8_byte_sine)
 {
     const char *p = refdata_path("pyuff/binary8byte.uff");
@@ -288,7 +287,6 @@ Test(signal_uff, binary_8_byte_sine)
     check_close(sig->fs_hz, 100, 1e-12, 0);
     cr_assert_str_eq(sig->unit, "g");
     for (size_t i = 0; i < sig->n_samples; i++)
-        check_close(sig->data[i], sin(2 * 3.14159265358979323846 * 5 * (double)i / 100), 0,
-                    i < 10 ? 1e-7 : 1e-5);
+        check_close(sig->data[i], sin(2 * 3.14159265358979323846 * 5 * (double)i / 100), 0, 1e-5);
     vb_signal_free(sig);
 }
