@@ -253,3 +253,13 @@ Test(diagnose, cwru_normal_baseline_has_no_fault)
     vb_diagnosis_free(&d);
     vb_signal_free(sig);
 }
+
+/* The other CWRU inner-race records of SOURCES.md: 0.021 in at 12 kHz and
+ * 0.007 in at 48 kHz (BPFI 162.19 and 162.09 Hz). */
+Test(diagnose, cwru_inner_race_021_and_48k)
+{
+    check_bearing_case("cwru/12k_DE_IR021_0.mat", "X209_DE_time", 12000, 1797 / 60.0, cwru,
+                       "inner race", 162.19, 5e-3);
+    check_bearing_case("cwru/48k_DE_IR007_0.mat", "X109_DE_time", 48000, 1796 / 60.0, cwru,
+                       "inner race", 162.09, 5e-3);
+}
