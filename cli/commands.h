@@ -12,5 +12,9 @@ extern const cli_command cmd_levels;
 extern const cli_command cmd_analyze;
 extern const cli_command cmd_damping;
 extern const cli_command cmd_frf_estimate;
+extern const cli_command cmd_rspec;
+extern const cli_command cmd_gm;
+extern const cli_command cmd_srs;
+extern const cli_command cmd_rsa;
 
 #endif

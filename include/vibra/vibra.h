@@ -17,5 +17,11 @@
 #include "vibra/damping.h"
 #include "vibra/frf_estimate.h"
 #include "vibra/signal_write.h"
+#include "vibra/record.h"
+#include "vibra/rspec.h"
+#include "vibra/gm.h"
+#include "vibra/srs.h"
+#include "vibra/rsa.h"
+#include "vibra/spectra_io.h"
 
 #endif
