@@ -40,15 +40,18 @@ build-asan: deps
 	@cmake --build build-asan -j$(JOBS)
 
 demo: build
-	./build/vibra modes examples/three-storey.yaml
+	./build/vibra modes examples/three-storey.yaml --plot build/modes.svg
+	./build/vibra report examples/three-storey.yaml -o build/report.html
+	@echo "mode shapes: $(CURDIR)/build/modes.svg"
+	@echo "report:      $(CURDIR)/build/report.html"
 	sh examples/make-signal.sh build/example-signal.csv
 	./build/vibra analyze build/example-signal.csv --rpm 1480 \
-	  --bearing-geometry n=9,d=0.3126,D=1.537,angle=0
+	  --bearing-geometry n=9,d=0.3126,D=1.537,angle=0 --plot build/analyze.svg
+	@echo "diagnosis:   $(CURDIR)/build/analyze.svg"
 
 test: build build-asan
 	cd build && ctest --output-on-failure -j$(JOBS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
-	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
 
 bench: build bench-deps
@@ -58,7 +61,7 @@ install: build
 	cmake --install build --prefix $(PREFIX)
 
 format:
-	clang-format -i include/vibra/*.h src/*.c src/*.h src/io/*.c src/plot/*.c cli/*.c cli/*.h \
+	clang-format -i include/vibra/*.h src/*.c src/*.h src/io/*.c src/plot/*.c src/plot/*.h cli/*.c cli/*.h \
 	  tests/*.c tests/*.h bench/*.c 2>/dev/null || true
 
 clean:

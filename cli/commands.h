@@ -12,6 +12,7 @@ extern const cli_command cmd_levels;
 extern const cli_command cmd_analyze;
 extern const cli_command cmd_damping;
 extern const cli_command cmd_frf_estimate;
+extern const cli_command cmd_report;
 extern const cli_command cmd_rspec;
 extern const cli_command cmd_gm;
 extern const cli_command cmd_srs;

@@ -19,6 +19,7 @@ const cli_command *const cli_commands[] = {
     &cmd_analyze,
     &cmd_damping,
     &cmd_frf_estimate,
+    &cmd_report,
     &cmd_rspec,
     &cmd_gm,
     &cmd_srs,

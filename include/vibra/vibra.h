@@ -23,5 +23,9 @@
 #include "vibra/srs.h"
 #include "vibra/rsa.h"
 #include "vibra/spectra_io.h"
+#ifdef VIBRA_HAVE_PLOT
+#include "vibra/plot.h"
+#include "vibra/report.h"
+#endif
 
 #endif

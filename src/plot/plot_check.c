@@ -11,6 +11,9 @@
 
 #include "plot/plot_impl.h"
 
+/* Most points in one series: PLplot counts in a 32-bit PLINT. */
+#define MAX_POINTS 100000000
+
 /* Fraction of the data span added on each side of a fitted range. */
 #define FIT_MARGIN 0.05
 
@@ -62,7 +65,8 @@ static int check_axis(const vb_axis *a, const char *name, size_t p, vb_error *er
                             "positions and labels",
                             p, name, VB_PLOT_MAX_TICKS);
     for (size_t i = 0; i < a->n_ticks; i++)
-        if (bad_value(a, a->tick_at[i]) || !a->tick_labels[i])
+        if (!isfinite(a->tick_at[i]) || (a->scale == VB_AXIS_LOG && a->tick_at[i] <= 0) ||
+            !a->tick_labels[i])
             return vb_error_set(err, VB_EINVAL, "panel %zu: %s axis tick %zu is not drawable", p,
                                 name, i + 1);
     return VB_OK;
@@ -75,6 +79,11 @@ static int check_series(const vb_panel *pn, size_t p, size_t k, vb_error *err)
     if (s->n == 0 || !s->y)
         return vb_error_set(err, VB_EINVAL, "panel %zu series %zu ('%s'): no data", p, k + 1,
                             series_name(s));
+    if (s->n > MAX_POINTS)
+        return vb_error_set(err, VB_EINVAL,
+                            "panel %zu series %zu ('%s'): %zu points, more than "
+                            "the %d a plot can take",
+                            p, k + 1, series_name(s), s->n, MAX_POINTS);
     if (s->color < -1 || s->color >= VB_PLOT_PALETTE_SIZE ||
         (unsigned)s->style > VB_SERIES_LINE_POINTS || !isfinite(s->line_width) ||
         s->line_width < 0 || !isfinite(s->bar_width) || s->bar_width < 0)
@@ -105,8 +114,8 @@ static int check_map(const vb_panel *pn, size_t p, vb_error *err)
     const vb_colormap *m = pn->map;
     if (pn->x.scale != VB_AXIS_LINEAR || pn->y.scale != VB_AXIS_LINEAR)
         return vb_error_set(err, VB_EINVAL, "panel %zu: a colour map needs linear axes", p);
-    if (m->nx < 2 || m->ny < 2 || !m->x || !m->y || !m->z)
-        return vb_error_set(err, VB_EINVAL, "panel %zu: colour map needs at least 2 x 2 cells", p);
+    if (m->nx < 2 || m->ny < 2 || m->nx > MAX_POINTS / m->ny || !m->x || !m->y || !m->z)
+        return vb_error_set(err, VB_EINVAL, "panel %zu: colour map needs 2 x 2 to 1e8 cells", p);
     if (!ascending(m->nx, m->x) || !ascending(m->ny, m->y))
         return vb_error_set(err, VB_EINVAL,
                             "panel %zu: colour map x and y must be finite and "
@@ -156,6 +165,13 @@ int vb_plot_check(const vb_figure *fig, vb_error *err)
     for (size_t p = 0; p < fig->n_panels; p++) {
         int s = check_panel(&fig->panels[p], p + 1, err);
         if (s) return s;
+        const vb_panel *a = &fig->panels[0], *b = &fig->panels[p];
+        if ((fig->share_x && a->x.scale != b->x.scale) ||
+            (fig->share_y && a->y.scale != b->y.scale))
+            return vb_error_set(err, VB_EINVAL,
+                                "panel %zu: a shared axis must have the same "
+                                "scale in every panel",
+                                p + 1);
     }
     return VB_OK;
 }
@@ -218,9 +234,12 @@ static vb_plot_range fit(const vb_axis *a, vb_plot_range r, int margin)
         r.lo -= h;
         r.hi += h;
     } else if (margin) {
+        /* a range starting or ending at exactly 0 (magnitudes, bars) keeps that end */
         double h = FIT_MARGIN * (r.hi - r.lo);
-        r.lo -= h;
-        r.hi += h;
+        int keep_lo = a->scale == VB_AXIS_LINEAR && r.lo == 0.0;
+        int keep_hi = a->scale == VB_AXIS_LINEAR && r.hi == 0.0;
+        if (!keep_lo) r.lo -= h;
+        if (!keep_hi) r.hi += h;
     }
     return r;
 }

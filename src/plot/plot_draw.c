@@ -36,12 +36,11 @@ static const double viridis[9][3] = {
     {0.363, 0.786, 0.388}, {0.678, 0.864, 0.190}, {0.993, 0.906, 0.144}};
 
 /* Theme sizes. */
-#define CHAR_FRAC    0.030 /* character height as a fraction of the page height */
-#define CHAR_MIN_MM  2.6
 #define LINE_WIDTH   1.6 /* series lines, in PLplot width units */
 #define TICK_MM      1.4 /* major tick length; minor ticks are half */
 #define DOT_MM       0.9 /* scatter and line-point dot radius */
 #define LEGEND_SCALE 0.9
+#define MARKER_SCALE 0.8
 #define TITLE_SCALE  1.2
 
 static int series_color(const vb_series *s, size_t k)
@@ -59,12 +58,25 @@ void vb_plot_text(char *buf, size_t n, const char *s)
     buf[j] = '\0';
 }
 
-size_t vb_plot_text_chars(const char *s)
+double vb_plot_text_width(const char *s)
 {
-    size_t n = 0;
-    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++)
-        n += (*p & 0xC0) != 0x80;
-    return n;
+    /* advance widths of cairo's default sans (DejaVu Sans), in PLplot character
+     * heights, measured on pngcairo output: digit 0.82, U+2212 1.09 */
+    double w = 0;
+    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
+        if ((*p & 0xC0) == 0x80) continue;
+        if (p[0] == 0xE2 && p[1] == 0x88 && p[2] == 0x92)
+            w += 1.09; /* U+2212 minus */
+        else if (p[0] == 0xE2 && p[1] == 0x81)
+            w += 0.52; /* superscripts */
+        else if (p[0] == 0xC2 && (p[1] == 0xB9 || p[1] == 0xB2 || p[1] == 0xB3))
+            w += 0.52;
+        else if (*p == '.' || *p == ' ' || *p == ',' || *p == '-')
+            w += 0.42;
+        else
+            w += 0.82;
+    }
+    return w;
 }
 
 static void mtex(const char *side, double disp, double pos, double just, const char *s)
@@ -177,11 +189,11 @@ static void draw_tick_labels(const vb_plot_frame *f, const vb_tick *t, size_t n,
 }
 
 /* Widest labelled tick of the y axis, in characters (for the left margin). */
-size_t vb_plot_widest_label(const vb_tick *t, size_t n)
+double vb_plot_widest_label(const vb_tick *t, size_t n)
 {
-    size_t w = 0;
+    double w = 0;
     for (size_t i = 0; i < n; i++) {
-        size_t c = t[i].labelled ? vb_plot_text_chars(t[i].label) : 0;
+        double c = t[i].labelled ? vb_plot_text_width(t[i].label) : 0;
         if (c > w) w = c;
     }
     return w;
@@ -303,10 +315,27 @@ static void draw_series(const vb_plot_frame *f, const vb_panel *pn, size_t k, do
     if (s->style != VB_SERIES_LINE) draw_points(f, s, s->n, x, y, &pn->y);
 }
 
+/* A marker's label, reading upwards just left of the line near the top, on a
+ * white tag so curves under it do not cross the text. */
+static void marker_label(const vb_plot_frame *f, double x, const char *label)
+{
+    double wx, wy, ch = MARKER_SCALE * f->page->ch_mm;
+    world_per_mm(f, &wx, &wy);
+    double top = f->yr.hi - 1.2 * wy, len = vb_plot_text_width(label) * ch;
+    double x0 = x - 1.5 * ch * wx, x1 = x - 0.12 * ch * wx, y0 = top - (len + 0.6) * wy;
+    double bx[4] = {x0, x1, x1, x0}, by[4] = {y0, y0, top + 0.4 * wy, top + 0.4 * wy};
+    plcol0(COL_BG);
+    plfill(4, bx, by);
+    char buf[256];
+    vb_plot_text(buf, sizeof buf, label);
+    plschr(0, MARKER_SCALE);
+    plcol0(COL_INK);
+    plptex(x - 0.8 * ch * wx, top - 0.3 * wy, 0.0, 1.0, 1.0, buf);
+    plschr(0, 1.0);
+}
+
 static void draw_markers(const vb_plot_frame *f, const vb_panel *pn)
 {
-    double wx, wy;
-    world_per_mm(f, &wx, &wy);
     for (size_t k = 0; k < pn->n_markers; k++) {
         double x = vb_plot_to_axis(&pn->x, pn->markers[k].x);
         if (x < f->xr.lo || x > f->xr.hi) continue;
@@ -316,12 +345,7 @@ static void draw_markers(const vb_plot_frame *f, const vb_panel *pn)
         pljoin(x, f->yr.lo, x, f->yr.hi);
         set_dashes(0);
         if (!pn->markers[k].label) continue;
-        char buf[256];
-        vb_plot_text(buf, sizeof buf, pn->markers[k].label);
-        plschr(0, 0.8);
-        plcol0(COL_INK);
-        plptex(x - 0.75 * f->page->ch_mm * wx, f->yr.hi - 1.5 * wy, 0.0, 1.0, 1.0, buf);
-        plschr(0, 1.0);
+        marker_label(f, x, pn->markers[k].label);
     }
 }
 
@@ -384,35 +408,28 @@ static void legend_entry(const vb_plot_frame *f, const vb_series *s, size_t k, d
     plptex(sx + 0.6 * ch_x, y, 1.0, 0.0, 0.0, buf);
 }
 
-static void draw_legend(const vb_plot_frame *f, const vb_panel *pn)
+/* The frame corner (fractions u, v of the lower-left of a box fw x fh) with
+ * the fewest data points under it; top right wins ties. */
+static void legend_corner(const vb_plot_frame *f, const vb_panel *pn, double fw, double fh,
+                          double *u, double *v)
 {
-    if (!wants_legend(pn)) return;
-    double wx, wy, ch = f->page->ch_mm * LEGEND_SCALE;
-    world_per_mm(f, &wx, &wy);
-    size_t n = legend_entries(pn), chars = 0;
-    for (size_t k = 0; k < pn->n_series; k++) {
-        size_t c = vb_plot_text_chars(pn->series[k].label);
-        if (c > chars) chars = c;
-    }
-    double w_mm = (3.6 + 0.55 * (double)chars) * ch + 1.2 * ch, h_mm = (1.7 * (double)n + 0.6) * ch;
-    double fw = w_mm / ((f->vx1 - f->vx0) * f->page->w_mm);
-    double fh = h_mm / ((f->vy1 - f->vy0) * f->page->h_mm), pad = 0.02;
-    double best_u = 1 - pad - fw, best_v = 1 - pad - fh;
-    size_t best = (size_t)-1;
+    const double pad = 0.02;
     const double corners[4][2] = {
         {1 - pad - fw, 1 - pad - fh}, {pad, 1 - pad - fh}, {1 - pad - fw, pad}, {pad, pad}};
+    size_t best = (size_t)-1;
     for (int c = 0; c < 4; c++) {
         size_t crowd =
             crowding(f, pn, corners[c][0], corners[c][0] + fw, corners[c][1], corners[c][1] + fh);
         if (crowd < best) {
             best = crowd;
-            best_u = corners[c][0];
-            best_v = corners[c][1];
+            *u = corners[c][0];
+            *v = corners[c][1];
         }
     }
-    double x0 = f->xr.lo + best_u * (f->xr.hi - f->xr.lo),
-           y0 = f->yr.lo + best_v * (f->yr.hi - f->yr.lo);
-    double x1 = x0 + w_mm * wx, y1 = y0 + h_mm * wy;
+}
+
+static void legend_box(double x0, double y0, double x1, double y1)
+{
     double bx[4] = {x0, x1, x1, x0}, by[4] = {y0, y0, y1, y1};
     plcol0(COL_BG);
     plfill(4, bx, by);
@@ -420,14 +437,28 @@ static void draw_legend(const vb_plot_frame *f, const vb_panel *pn)
     plwidth(0.7);
     plline(4, bx, by);
     pljoin(x0, y0, x0, y1);
+}
+
+static void draw_legend(const vb_plot_frame *f, const vb_panel *pn)
+{
+    if (!wants_legend(pn)) return;
+    double wx, wy, ch = f->page->ch_mm * LEGEND_SCALE, chars = 0, u = 0, v = 0;
+    world_per_mm(f, &wx, &wy);
+    for (size_t k = 0; k < pn->n_series; k++)
+        chars = fmax(chars, vb_plot_text_width(pn->series[k].label));
+    double w_mm = (4.8 + chars) * ch, h_mm = (1.7 * (double)legend_entries(pn) + 0.6) * ch;
+    legend_corner(f, pn, w_mm / ((f->vx1 - f->vx0) * f->page->w_mm),
+                  h_mm / ((f->vy1 - f->vy0) * f->page->h_mm), &u, &v);
+    double x0 = f->xr.lo + u * (f->xr.hi - f->xr.lo), y0 = f->yr.lo + v * (f->yr.hi - f->yr.lo);
+    double y1 = y0 + h_mm * wy;
+    legend_box(x0, y0, x0 + w_mm * wx, y1);
     plschr(0, LEGEND_SCALE);
     size_t row = 0;
     for (size_t k = 0; k < pn->n_series; k++) {
         const vb_series *s = &pn->series[k];
         if (!s->label || !s->label[0]) continue;
-        double y = y1 - (1.7 * (double)row + 1.15) * ch * wy;
+        double y = y1 - (1.7 * (double)row++ + 1.15) * ch * wy;
         legend_entry(f, s, k, x0 + 0.8 * ch * wx, y, ch * wx, ch * wy);
-        row++;
     }
     plschr(0, 1.0);
 }
@@ -444,14 +475,14 @@ static int draw_map(const vb_panel *pn)
         free(rows);
         return VB_ENOMEM;
     }
-    for (size_t i = 0; i < m->nx; i++) {
+    vb_plot_range z = vb_plot_map_zrange(m);
+    for (size_t i = 0; i < m->nx; i++) { /* clamped: PLplot leaves values outside blank */
         rows[i] = data + i * m->ny;
         for (size_t j = 0; j < m->ny; j++)
-            rows[i][j] = m->z[i + m->nx * j];
+            rows[i][j] = fmin(z.hi, fmax(z.lo, m->z[i + m->nx * j]));
     }
     double hx = 0.5 * (m->x[m->nx - 1] - m->x[0]) / (double)(m->nx - 1);
     double hy = 0.5 * (m->y[m->ny - 1] - m->y[0]) / (double)(m->ny - 1);
-    vb_plot_range z = vb_plot_map_zrange(m);
     plimagefr((const double *const *)rows, (PLINT)m->nx, (PLINT)m->ny, m->x[0] - hx,
               m->x[m->nx - 1] + hx, m->y[0] - hy, m->y[m->ny - 1] + hy, z.lo, z.hi, z.lo, z.hi,
               NULL, NULL);
@@ -484,14 +515,14 @@ static void draw_colorbar(const vb_plot_frame *f, const vb_panel *pn)
     plwidth(0.8);
     plbox("bc", 0, 0, "bc", 0, 0);
     plcol0(COL_INK);
-    size_t widest = 0;
+    double widest = 0;
     for (size_t i = 0; i < n; i++) {
         if (!t[i].labelled || t[i].value < z.lo || t[i].value > z.hi) continue;
         mtex("rv", 0.6, (t[i].value - z.lo) / (z.hi - z.lo), 0.0, t[i].label);
-        size_t c = vb_plot_text_chars(t[i].label);
+        double c = vb_plot_text_width(t[i].label);
         if (c > widest) widest = c;
     }
-    if (m->label) mtex("r", 1.6 + 0.62 * (double)widest, 0.5, 0.5, m->label);
+    if (m->label) mtex("r", 1.7 + widest, 0.5, 0.5, m->label);
     use_frame(f);
 }
 
@@ -528,6 +559,6 @@ void vb_plot_title(const char *title)
     plwind(0, 1, 0, 1);
     plcol0(COL_INK);
     plschr(0, TITLE_SCALE);
-    mtex("t", -1.6, 0.5, 0.5, title);
+    mtex("t", -1.75, 0.5, 0.5, title);
     plschr(0, 1.0);
 }
