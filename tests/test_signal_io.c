@@ -16,8 +16,8 @@
 #include "check.h"
 #include "vibra/signal_io.h"
 
-static vb_signal *read_text(const char *text, const char *suffix, double fs, vb_error *err,
-                            int *status)
+static vb_signal *read_signal_text(const char *text, const char *suffix, double fs, vb_error *err,
+                                   int *status)
 {
     char *path = write_temp(text, suffix);
     vb_signal_read_opts o = vb_signal_read_opts_default();
@@ -34,9 +34,10 @@ Test(signal_csv, time_column_gives_fs_and_names)
 {
     vb_error err;
     int s;
-    vb_signal *sig = read_text("# a comment\ntime_s,acc_x,acc_y\n0,1,2\n0.001,3,4\n0.002,5,6\n"
-                               "0.003,7,8\n",
-                               ".csv", 0, &err, &s);
+    vb_signal *sig =
+        read_signal_text("# a comment\ntime_s,acc_x,acc_y\n0,1,2\n0.001,3,4\n0.002,5,6\n"
+                         "0.003,7,8\n",
+                         ".csv", 0, &err, &s);
     cr_assert_eq(s, VB_OK, "%s", err.message);
     cr_assert_eq(sig->n_channels, 2);
     cr_assert_eq(sig->n_samples, 4);
@@ -56,13 +57,13 @@ Test(signal_csv, blank_separated_without_header_needs_fs)
 {
     vb_error err;
     int s;
-    vb_signal *sig = read_text("1.5\t2\n-3e-1\t4\n", ".txt", 20000, &err, &s);
+    vb_signal *sig = read_signal_text("1.5\t2\n-3e-1\t4\n", ".txt", 20000, &err, &s);
     cr_assert_eq(s, VB_OK, "%s", err.message);
     cr_assert_eq(sig->n_channels, 2);
     check_close(vb_signal_channel(sig, 0)[1], -0.3, 1e-15, 0);
     check_close(sig->fs_hz, 20000, 0, 0);
     vb_signal_free(sig);
-    sig = read_text("1.5 2\n3 4\n", ".txt", 0, &err, &s);
+    sig = read_signal_text("1.5 2\n3 4\n", ".txt", 0, &err, &s);
     cr_assert_eq(s, VB_EINVAL);
     cr_assert(strstr(err.message, "sample rate"), "%s", err.message);
 }
@@ -71,22 +72,22 @@ Test(signal_csv, errors_name_the_line)
 {
     vb_error err;
     int s;
-    read_text("t,a\n0,1\n0.1,2\n0.2,abc\n", ".csv", 0, &err, &s);
+    read_signal_text("t,a\n0,1\n0.1,2\n0.2,abc\n", ".csv", 0, &err, &s);
     cr_assert_eq(s, VB_EPARSE);
     cr_assert_eq(err.line, 4);
     cr_assert_str_eq(err.key, "a");
-    read_text("t,a\n0,1\n0.1,nan\n", ".csv", 0, &err, &s);
+    read_signal_text("t,a\n0,1\n0.1,nan\n", ".csv", 0, &err, &s);
     cr_assert_eq(s, VB_EPARSE);
     cr_assert_eq(err.line, 3);
-    read_text("", ".csv", 100, &err, &s);
+    read_signal_text("", ".csv", 100, &err, &s);
     cr_assert_eq(s, VB_EPARSE);
     cr_assert(strstr(err.message, "no samples"));
-    read_text("a,b\n", ".csv", 100, &err, &s);
+    read_signal_text("a,b\n", ".csv", 100, &err, &s);
     cr_assert_eq(s, VB_EPARSE);
-    read_text("1,2\n3\n", ".csv", 100, &err, &s);
+    read_signal_text("1,2\n3\n", ".csv", 100, &err, &s);
     cr_assert_eq(s, VB_EPARSE);
     cr_assert_eq(err.line, 2);
-    read_text("t,a\n0,1\n0.1,2\n0.35,3\n0.4,2\n", ".csv", 0, &err, &s);
+    read_signal_text("t,a\n0,1\n0.1,2\n0.35,3\n0.4,2\n", ".csv", 0, &err, &s);
     cr_assert_eq(s, VB_EPARSE); /* off the uniform grid */
     vb_signal_read_opts o = vb_signal_read_opts_default();
     vb_signal *sig = NULL;
