@@ -14,7 +14,8 @@
 #include "vibra/signal_write.h"
 
 static struct {
-    const char *rpm, *gear, *bearing, *geometry, *env_band, *nfft, *format, *plot;
+    const char *rpm, *gear, *bearing, *geometry, *env_band, *nfft, *format;
+    cli_plot_opts plot;
 } opt;
 
 static const cli_option options[] = {
@@ -31,8 +32,7 @@ static const cli_option options[] = {
      "envelope band-pass in Hz (default: chosen by spectral kurtosis)"},
     {"nfft", CLI_STRING, &opt.nfft, "N", NULL, "spectrum segment length (default from the speed)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "table|json", "output format (default table)"},
-    {"plot", CLI_STRING, &opt.plot, "FILE", NULL,
-     "also draw the spectrum and envelope spectrum with the lines marked (.svg|png|pdf)"},
+    CLI_PLOT_OPTIONS(opt.plot),
 };
 
 static int parse_gear(vb_diagnose_opts *o)
@@ -121,11 +121,11 @@ static int analyze(const char *path, const vb_signal *sig, const vb_diagnose_opt
         s = cli_output_close(&of, strcmp(opt.format, "json") == 0
                                       ? vb_diagnosis_write_json(of.f, &d, &c)
                                       : vb_diagnosis_write_table(of.f, &d, &c));
-    if (!s && opt.plot) {
+    if (!s && cli_plot_wanted(&opt.plot)) {
         char title[256];
         snprintf(title, sizeof title, "%s: %s at %.5g rpm%s", path, sig->names[0], 60 * d.shaft_hz,
                  d.shaft_estimated ? " (estimated)" : "");
-        s = cli_plot_diagnosis(opt.plot, &d, title);
+        s = cli_plot_diagnosis(&opt.plot, &d, title);
     }
     if (!s && d.shaft_estimated)
         cli_warn("analyze: running speed %.5g rpm is an estimate (give --rpm)", 60 * d.shaft_hz);
@@ -136,6 +136,7 @@ static int analyze(const char *path, const vb_signal *sig, const vb_diagnose_opt
 static int run(int argc, char **argv)
 {
     memset(&opt, 0, sizeof opt);
+    cli_plot_reset(&opt.plot);
     opt.format = "table";
     cli_signal_args_reset();
     const char *pos[1];
@@ -144,7 +145,8 @@ static int run(int argc, char **argv)
     if (s >= 0) return s;
     if (npos != 1) return cli_fail(2, "analyze: give one SIGNAL file (see 'vibra analyze --help')");
     vb_diagnose_opts o;
-    if ((s = build(&o)) || (s = cli_plot_check_path("analyze", opt.plot))) return s;
+    if ((s = build(&o))) return s;
+    if ((s = cli_plot_check("analyze", &opt.plot)) >= 0) return s;
     vb_signal *sig = NULL;
     if ((s = cli_load_channel("analyze", pos[0], &sig))) return s;
     double k;

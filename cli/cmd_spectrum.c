@@ -17,7 +17,8 @@
 #include "vibra/spectrum.h"
 
 static struct {
-    const char *window, *nfft, *average, *scaling, *integrate, *format, *peaks, *plot;
+    const char *window, *nfft, *average, *scaling, *integrate, *format, *peaks;
+    cli_plot_opts plot;
     double overlap, low_cut_hz, exp_count;
     int spectrogram;
 } opt;
@@ -43,9 +44,7 @@ static const cli_option options[] = {
     {"spectrogram", CLI_FLAG, &opt.spectrogram, NULL, NULL,
      "short-time spectra per segment (CSV time_s,freq_hz,value)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
-    {"plot", CLI_STRING, &opt.plot, "FILE", NULL,
-     "also draw the spectrum (log axes, peaks marked) or spectrogram (colour map, dB) to "
-     "FILE.svg|png|pdf"},
+    CLI_PLOT_OPTIONS(opt.plot),
 };
 
 /* Axis label of a spectrum in unit: "amplitude, peak (m/s)", "PSD ((m/s^2)^2/Hz)". */
@@ -111,11 +110,11 @@ static int write_spectrum(const char *path, const cli_stream *st, vb_spectrum *s
                                                 : vb_spectrum_write_csv(of.f, sp, &c);
         s = cli_output_close(&of, w);
     }
-    if (!s && opt.plot) {
+    if (!s && cli_plot_wanted(&opt.plot)) {
         char label[96], title[256];
         axis_label(sp->scaling, unit, label, sizeof label);
         snprintf(title, sizeof title, "%s: %s", path, st->channel);
-        s = cli_plot_spectrum(opt.plot, sp, title, label, pk, found);
+        s = cli_plot_spectrum(&opt.plot, sp, title, label, pk, found);
     }
     free(pk);
     return s;
@@ -173,12 +172,12 @@ static int spectrogram(const char *path, const vb_spectrum_opts *so)
         vb_outfile of;
         if (!(s = cli_output_open(&of)))
             s = cli_output_close(&of, vb_spectrogram_write_csv(of.f, &g, &c));
-        if (!s && opt.plot) {
+        if (!s && cli_plot_wanted(&opt.plot)) {
             char label[96], title[256];
             snprintf(label, sizeof label, "dB re 1 %s%s", sig->unit,
                      g.scaling == VB_SCALE_PSD ? "^2/Hz" : "");
             snprintf(title, sizeof title, "%s: %s", path, sig->names[0]);
-            s = cli_plot_spectrogram(opt.plot, &g, title, label);
+            s = cli_plot_spectrogram(&opt.plot, &g, title, label);
         }
         vb_spectrogram_free(&g);
     }
@@ -189,6 +188,7 @@ static int spectrogram(const char *path, const vb_spectrum_opts *so)
 static void reset(void)
 {
     memset(&opt, 0, sizeof opt);
+    cli_plot_reset(&opt.plot);
     opt.window = "hann";
     opt.average = "linear";
     opt.scaling = "peak";
@@ -209,7 +209,8 @@ static int run(int argc, char **argv)
     if (npos != 1)
         return cli_fail(2, "spectrum: give one SIGNAL file (see 'vibra spectrum --help')");
     vb_spectrum_opts so;
-    if ((s = build_opts(&so)) || (s = cli_plot_check_path("spectrum", opt.plot))) return s;
+    if ((s = build_opts(&so))) return s;
+    if ((s = cli_plot_check("spectrum", &opt.plot)) >= 0) return s;
     if (opt.spectrogram) {
         if (opt.integrate)
             return cli_fail(2, "spectrum: --integrate does not apply to --spectrogram");
