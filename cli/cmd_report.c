@@ -1,12 +1,17 @@
 /*
  * cmd_report.c: `vibra report MODEL -o report.html`: one self-contained HTML
- * page with the model summary, the modes table and the mode-shape figure.
+ * page with the model summary, the modes table and the mode-shape figure; or,
+ * for a signal file (anything not .yaml/.yml), the signal's levels, ISO zone
+ * and diagnosis (cli/report_signal.c).
  */
 #include <stdio.h>
 
 #include "cli.h"
 #include "commands.h"
 #include "load.h"
+#include "machine_args.h"
+#include "report_signal.h"
+#include "signal_cli.h"
 #include "vibra/modal.h"
 
 #ifdef VIBRA_HAVE_PLOT
@@ -16,12 +21,19 @@
 static struct {
     const char *output;
     const char *title;
+    const char *group, *foundation; /* signal reports: ISO 10816-3 zone */
 } opt;
 
 static const cli_option options[] = {
     {"output", CLI_STRING, &opt.output, "FILE.html", NULL,
      "write the report to FILE.html (required; '-' for standard output)"},
     {"title", CLI_STRING, &opt.title, "TEXT", NULL, "page title (default: the model's name)"},
+    CLI_SIGNAL_INPUT_OPTIONS,
+    CLI_MACHINE_OPTIONS,
+    {"group", CLI_CHOICE, &opt.group, NULL, "1|2",
+     "signal: ISO 10816-3 machine group for the zone of the overall velocity"},
+    {"foundation", CLI_CHOICE, &opt.foundation, NULL, "rigid|flexible",
+     "signal: foundation for the ISO zone (default rigid)"},
 };
 
 static const cli_alias aliases[] = {{'o', "output"}};
@@ -53,12 +65,18 @@ static int run(int argc, char **argv)
 {
     opt.output = NULL;
     opt.title = NULL;
+    opt.group = NULL;
+    opt.foundation = "rigid";
+    cli_signal_args_reset();
+    cli_machine_args_reset();
     const char *pos[1];
     size_t npos = 0;
     int s = cli_parse(&cmd_report, argc, argv, pos, 1, &npos);
     if (s >= 0) return s;
     if (npos != 1) return cli_fail(2, "report: give one MODEL file (see 'vibra report --help')");
     if (!opt.output) return cli_fail(2, "report: give the output file with -o FILE.html");
+    if (cli_is_signal_file(pos[0]))
+        return cli_report_signal(pos[0], opt.output, opt.title, opt.group, opt.foundation);
 #ifndef VIBRA_HAVE_PLOT
     return cli_fail(2, "report: vibra was built without PLplot, which the report needs");
 #else
@@ -78,8 +96,11 @@ const cli_command cmd_report = {
     .name = "report",
     .run = run,
     .summary = "a self-contained HTML report: model summary, modes table, mode-shape figure",
-    .usage = "MODEL -o FILE.html [--title TEXT]",
-    .details = "One HTML file with everything inline (styles and SVG figures), viewable\n"
+    .usage = "MODEL|SIGNAL -o FILE.html [--title TEXT] [signal: --fs F --unit g --rpm R "
+             "--bearing-geometry ... --group 1|2]",
+    .details = "A SIGNAL (CSV, WAV, .mat, UFF) gets the sections Signal (levels, ISO zone)\n"
+               "and Diagnosis (findings, lines, spectrum and envelope figure) of 'vibra analyze'.\n"
+               "One HTML file with everything inline (styles and SVG figures), viewable\n"
                "offline in any browser and printable. See docs/report.md.",
     .options = options,
     .n_options = sizeof options / sizeof options[0],

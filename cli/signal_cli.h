@@ -25,29 +25,23 @@ typedef struct cli_signal_args {
 
 extern cli_signal_args cli_sig;
 
-/* The option-table entries for cli_sig (place inside a command's table). */
-#define CLI_SIGNAL_OPTIONS                                                                         \
-    {"fs", CLI_STRING, &cli_sig.fs,                                                                \
-     "HZ", NULL,       "sample rate (needed when the file gives none; overrides the file)"},       \
-        {"channel",                                                                                \
-         CLI_STRING,                                                                               \
-         &cli_sig.channel,                                                                         \
-         "C",                                                                                      \
-         NULL,                                                                                     \
-         "CSV column name or 1-based number, or .mat variable (X097_DE_time, bearing.gs)"},        \
-        {"calibration", CLI_DOUBLE, &cli_sig.calibration,                                          \
-         "K",           NULL,       "multiply samples by K to get physical units (default 1)"},    \
-        {"unit",                                                                                   \
-         CLI_STRING,                                                                               \
-         &cli_sig.unit,                                                                            \
-         "UNIT",                                                                                   \
-         NULL,                                                                                     \
-         "physical unit after calibration: m/s^2, g, m/s, mm/s, m, Pa (default: the file's, "      \
-         "else m/s^2)"},                                                                           \
-    {                                                                                              \
-        "output", CLI_STRING, &cli_sig.output, "FILE", NULL,                                       \
-            "write the result to FILE (default stdout)"                                            \
-    }
+/* The option-table entries for cli_sig's input options, and with --output. */
+/* clang-format off */
+#define CLI_SIGNAL_INPUT_OPTIONS                                                               \
+    {"fs", CLI_STRING, &cli_sig.fs, "HZ", NULL,                                                \
+     "sample rate (needed when the file gives none; overrides the file)"},                    \
+    {"channel", CLI_STRING, &cli_sig.channel, "C", NULL,                                       \
+     "CSV column name or 1-based number, or .mat variable (X097_DE_time, bearing.gs)"},       \
+    {"calibration", CLI_DOUBLE, &cli_sig.calibration, "K", NULL,                               \
+     "multiply samples by K to get physical units (default 1)"},                              \
+    {"unit", CLI_STRING, &cli_sig.unit, "UNIT", NULL,                                          \
+     "physical unit after calibration: m/s^2, g, m/s, mm/s, m, Pa (default: the file's, "     \
+     "else m/s^2)"}
+#define CLI_SIGNAL_OPTIONS                                                                     \
+    CLI_SIGNAL_INPUT_OPTIONS,                                                                  \
+    {"output", CLI_STRING, &cli_sig.output, "FILE", NULL,                                      \
+     "write the result to FILE (default stdout)"}
+/* clang-format on */
 
 /* Reset cli_sig to its defaults (call before cli_parse). */
 void cli_signal_args_reset(void);

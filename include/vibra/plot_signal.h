@@ -41,6 +41,7 @@ typedef struct vb_report_signal_info {
     double fs_hz;
     vb_stats_result stats;
     int has_zone;
+    double velocity_rms_mm_s; /* the overall velocity the zone rates */
     vb_iso_zone zone;
     int group;
     const char *foundation;

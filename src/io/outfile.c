@@ -2,7 +2,9 @@
  * outfile.c: write-to-temporary-then-rename output files (vibra/outfile.h).
  *
  * The temporary file is created with mkstemp in the target's directory, so the
- * final rename(2) stays on one file system and is atomic.
+ * final rename(2) stays on one file system and is atomic. A target that
+ * exists and is not a regular file (a device such as /dev/null, a FIFO) is
+ * written directly: renaming over it would replace the device.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "vibra/outfile.h"
@@ -27,6 +29,12 @@ int vb_outfile_open(vb_outfile *o, const char *path, vb_error *err)
     memset(o, 0, sizeof *o);
     if (strcmp(path, "-") == 0) {
         o->f = stdout;
+        return VB_OK;
+    }
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+        /* a device or FIFO (/dev/null, /dev/stdout): write to it, never rename over it */
+        if (!(o->f = fopen(path, "w"))) return io_error(err, path, "cannot open the output");
         return VB_OK;
     }
     size_t n = strlen(path);
@@ -59,6 +67,7 @@ int vb_outfile_commit(vb_outfile *o, vb_error *err)
 {
     if (!o->tmp_path) {
         int bad = o->f && (fflush(o->f) != 0 || ferror(o->f));
+        if (o->f && o->f != stdout && fclose(o->f) != 0) bad = 1;
         o->f = NULL;
         return bad ? io_error(err, "-", "write to standard output failed") : VB_OK;
     }

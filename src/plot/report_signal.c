@@ -9,7 +9,7 @@
 
 #include "vibra/plot_signal.h"
 
-#define CELL 96
+#define CELL 200
 
 static int signal_facts(vb_report *rep, const vb_report_signal_info *in, vb_error *err)
 {
@@ -28,8 +28,11 @@ static int signal_facts(vb_report *rep, const vb_report_signal_info *in, vb_erro
                            "crest factor", "kurtosis", "skewness", "ISO 10816-3"};
     size_t n = 8;
     if (in->has_zone) {
-        snprintf(v[8], CELL, "zone %c (group %d, %s foundation): %s", in->zone.zone, in->group,
-                 in->foundation, in->zone.meaning);
+        snprintf(v[8], CELL,
+                 "zone %c for %.3g mm/s rms (group %d, %s foundation; A/B %.3g, B/C "
+                 "%.3g, C/D %.3g mm/s): %s",
+                 in->zone.zone, in->velocity_rms_mm_s, in->group, in->foundation, in->zone.ab_mm_s,
+                 in->zone.bc_mm_s, in->zone.cd_mm_s, in->zone.meaning);
         n = 9;
     }
     const char *vals[9] = {v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]};

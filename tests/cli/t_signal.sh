@@ -180,3 +180,21 @@ v=$(grep -o '"velocity_rms_mm_s": [-+0-9.eE]*' "$WORK/stdout" | sed 's/.*: //')
 run levels "$WORK/machine_g.csv" --unit g --format json
 expect_status 0
 expect_number velocity_rms_mm_s "$v" 1e-9
+
+case_begin "report of a signal file: levels, ISO zone, findings, figure"
+run report "$WORK/machine.csv" -o "$WORK/r.html" --rpm 1480 --bearing-geometry n=9,d=0.3126,D=1.537,angle=0 --group 2
+expect_status 0
+grep -q 'outer race' "$WORK/r.html" || fail "report lacks the outer-race finding"
+grep -q 'zone C' "$WORK/r.html" || fail "report lacks the ISO zone"
+grep -q '<svg' "$WORK/r.html" || fail "report lacks the figure"
+run report "$WORK/machine.csv" -o "$WORK/r2.html" --rpm -5
+expect_status 2
+
+case_begin "output to a FIFO writes into it and leaves it a FIFO (never renamed over)"
+mkfifo "$WORK/pipe"
+cat "$WORK/pipe" >"$WORK/pipe.out" &
+run spectrum "$WORK/sine.csv" --output "$WORK/pipe"
+wait
+expect_status 0
+[ -p "$WORK/pipe" ] || fail "the FIFO was replaced"
+grep -q '^freq_hz,' "$WORK/pipe.out" || fail "nothing came through the FIFO"
