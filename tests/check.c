@@ -73,14 +73,3 @@ double test_rand(unsigned long long *s)
     *s ^= *s >> 27;
     return (double)((*s * 2685821657736338717ULL) >> 11) * 0x1.0p-53;
 }
-
-const char *refdata_path(const char *rel)
-{
-    static char buf[4096];
-    const char *root = getenv("VIBRA_REFDATA");
-    if (root && *root)
-        snprintf(buf, sizeof buf, "%s/%s", root, rel);
-    else
-        snprintf(buf, sizeof buf, "%s/../shared/refdata/%s", VIBRA_SOURCE_DIR, rel);
-    return access(buf, R_OK) == 0 ? buf : NULL;
-}

@@ -39,9 +39,4 @@ void load_modes(const char *rel, vb_model **model, vb_system *sys, vb_modes *mod
 /* Deterministic uniform numbers in [0, 1) (xorshift64*), for seeded random tests. */
 double test_rand(unsigned long long *state);
 
-/* Path of a file under the shared reference data ($VIBRA_REFDATA, else
- * VIBRA_SOURCE_DIR/../shared/refdata), static buffer; NULL when the file is
- * absent (the caller then skips with cr_skip_test). */
-const char *refdata_path(const char *rel);
-
 #endif

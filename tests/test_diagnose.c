@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "refdata.h"
 #include "vibra/diagnose.h"
 #include "vibra/signal_io.h"
 
@@ -171,7 +172,7 @@ Test(diagnose, synthetic_gear_mesh_with_sidebands)
 
 static vb_signal *load(const char *rel, const char *var, double fs)
 {
-    const char *p = refdata_path(rel);
+    const char *p = refdata_file(rel);
     if (!p) return NULL;
     vb_signal_read_opts ro = vb_signal_read_opts_default();
     ro.channel = var;

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "refdata.h"
 #include "vibra/signal_io.h"
 
 static vb_signal *read_signal_text(const char *text, const char *suffix, double fs, vb_error *err,
@@ -164,7 +165,7 @@ Test(signal_sndfile, wav_roundtrip_with_calibration)
 
 Test(signal_mat, cwru_drive_end_variable)
 {
-    const char *p = refdata_path("cwru/12k_DE_OR007at6_0.mat");
+    const char *p = refdata_file("cwru/12k_DE_OR007at6_0.mat");
     if (!p) cr_skip_test("refdata cwru/ absent");
     vb_signal_read_opts o = vb_signal_read_opts_default();
     o.fs_hz = 12000;
@@ -188,7 +189,7 @@ Test(signal_mat, cwru_drive_end_variable)
 
 Test(signal_mat, mfpt_struct_field_and_its_sample_rate)
 {
-    const char *p = refdata_path("mfpt/OuterRaceFault_vload_1.mat");
+    const char *p = refdata_file("mfpt/OuterRaceFault_vload_1.mat");
     if (!p) cr_skip_test("refdata mfpt/ absent");
     vb_signal_read_opts o = vb_signal_read_opts_default();
     o.channel = "bearing.gs";
@@ -208,11 +209,11 @@ Test(signal_mat, mfpt_struct_field_and_its_sample_rate)
  * ASCII file (ASCII has 6 significant digits: rtol 5e-6). */
 Test(signal_uff, ascii_and_binary_58_agree)
 {
-    const char *pa = refdata_path("pyuff/Sample_UFF58_ascii.uff");
+    const char *pa = refdata_file("pyuff/Sample_UFF58_ascii.uff");
     if (!pa) cr_skip_test("refdata pyuff/ absent");
     char a_path[4096];
     snprintf(a_path, sizeof a_path, "%s", pa);
-    const char *pb = refdata_path("pyuff/Sample_UFF58b_bin.uff");
+    const char *pb = refdata_file("pyuff/Sample_UFF58b_bin.uff");
     vb_signal *a = NULL, *b = NULL;
     vb_error err;
     cr_assert_eq(vb_signal_read(a_path, NULL, &a, &err), VB_OK, "%s", err.message);
@@ -232,7 +233,7 @@ Test(signal_uff, ascii_and_binary_58_agree)
 
 Test(signal_uff, partly_filled_last_line_and_errors)
 {
-    const char *p = refdata_path("pyuff/time-history-not-all-columns-filled.uff");
+    const char *p = refdata_file("pyuff/time-history-not-all-columns-filled.uff");
     if (!p) cr_skip_test("refdata pyuff/ absent");
     vb_signal *sig = NULL;
     vb_error err;
@@ -258,7 +259,7 @@ Test(signal_uff, partly_filled_last_line_and_errors)
  * given (refdata/ims/SOURCES.md); the first row is in the file. */
 Test(signal_csv, ims_eight_channel_text)
 {
-    const char *p = refdata_path("ims/IMS_1st_test_2003.10.22.12.06.24.txt");
+    const char *p = refdata_file("ims/IMS_1st_test_2003.10.22.12.06.24.txt");
     if (!p) cr_skip_test("refdata ims/ absent");
     vb_signal_read_opts o = vb_signal_read_opts_default();
     o.fs_hz = 20000;
@@ -279,7 +280,7 @@ Test(signal_csv, ims_eight_channel_text)
  * computed in single precision), hence atol 1e-5. */
 Test(signal_uff, binary_8_byte_sine)
 {
-    const char *p = refdata_path("pyuff/binary8byte.uff");
+    const char *p = refdata_file("pyuff/binary8byte.uff");
     if (!p) cr_skip_test("refdata pyuff/ absent");
     vb_signal *sig = NULL;
     vb_error err;
