@@ -7,7 +7,7 @@
 PKGS = build-essential cmake pkg-config liblapacke-dev libopenblas-dev libfftw3-dev \
        libgsl-dev libfyaml-dev libsndfile1-dev libmatio-dev libplplot-dev \
        plplot-driver-cairo libcriterion-dev libxml2-utils chromium
-BENCH_PKGS = python3-scipy python3-numpy octave
+BENCH_PKGS = python3-scipy python3-numpy octave octave-signal
 JOBS ?= 2
 PREFIX ?= /usr/local
 

@@ -2,8 +2,8 @@
 # welch.sh: Welch PSD of 10 000 000 samples (fs 51.2 kHz, nfft 8192, Hann,
 # 50 % overlap): vibra vs a plain FFTW loop (the limit) vs scipy.signal.welch,
 # all measured in this run. Usage: sh bench/welch.sh BUILD_DIR
-# SciPy comes from Debian's /usr/bin/python3 (python3-scipy). Octave's pwelch
-# is measured only when `octave` is installed (BENCH_PKGS does not include it).
+# SciPy comes from Debian's /usr/bin/python3 (python3-scipy); Octave's pwelch
+# from octave + octave-signal (BENCH_PKGS), skipped when they are absent.
 set -eu
 build=${1:-build}
 out=$("$build/bench_welch" --repeat 3)
@@ -25,10 +25,15 @@ PY
 echo "scipy_welch $ts $(awk -v t="$ts" 'BEGIN { printf "%.4g", 1e7 / t }')"
 to=""
 if command -v octave >/dev/null 2>&1; then
-  to=$(octave -q --eval 'pkg load signal; x = rand(1e7,1) - 0.5; tic; pwelch(x, hanning(8192,"periodic"), 4096, 8192, 51200); disp(toc)' 2>/dev/null || true)
-  [ -n "$to" ] && echo "octave_pwelch $to"
+  to=$(octave -q --no-gui --eval 'pkg load signal; x = rand(1e7,1) - 0.5;
+    w = 0.5 - 0.5*cos(2*pi*(0:8191)'"'"'/8192); best = 1e30;
+    for r = 1:2, tic; [p, f] = pwelch(x, w, 0.5, 8192, 51200); best = min(best, toc); end;
+    printf("%.6f\n", best)' 2>/dev/null | grep -E '^[0-9.]+$' | head -1 || true)
+fi
+if [ -n "$to" ]; then
+  echo "octave_pwelch $to $(awk -v t="$to" 'BEGIN { printf "%.4g", 1e7 / t }')"
 else
-  echo "octave_pwelch not measured (octave not installed)"
+  echo "octave_pwelch not measured (needs octave and octave-signal: BENCH_PKGS)"
 fi
 awk -v v="$tv" -v f="$tf" -v s="$ts" 'BEGIN {
   printf "ratio vibra/fftw_loop time %.3f (aim <= 1.5)\n", v / f;
