@@ -109,8 +109,9 @@ Test(spectrum, flattop_reads_sine_amplitude_within_0p1_percent)
         size_t np = 0;
         vb_spectrum_peaks(&s, &o.window, 0, fs / 2, 0, 1, &pk, &np);
         cr_assert_eq(np, 1);
-        check_close(pk.value, A, 1e-3, 0);
-        check_close(pk.freq_hz, f, 0, 0.05 * s.df_hz);
+        /* exact tone response: limited only by leakage from -f (1e-5 measured) */
+        check_close(pk.value, A, 1e-4, 0);
+        check_close(pk.freq_hz, f, 0, 1e-3 * s.df_hz);
         vb_spectrum_free(&s);
         free(x);
     }
@@ -130,18 +131,19 @@ Test(spectrum, rms_scaling_and_hann_interpolated_peak)
     size_t np = 0;
     vb_spectrum_peaks(&s, &o.window, 1, 500, 0, 3, pk, &np);
     cr_assert(np >= 1);
-    /* frequency to 1 % of a bin, amplitude to 0.2 % (negative-frequency leakage) */
-    check_close(pk[0].freq_hz, f, 0, 0.01 * s.df_hz);
-    check_close(pk[0].value, A / sqrt(2), 2e-3, 0);
+    /* exact Hann two-bin formula: frequency to 1e-3 of a bin, amplitude to 1e-4
+     * (what is left is leakage from the image at -f) */
+    check_close(pk[0].freq_hz, f, 0, 1e-3 * s.df_hz);
+    check_close(pk[0].value, A / sqrt(2), 1e-4, 0);
     check_close(s.enbw_bins, 1.5, 1e-12, 0);
     check_close(s.coherent_gain, 0.5, 1e-12, 0);
     vb_spectrum_free(&s);
-    o.window.kind = VB_WINDOW_BLACKMAN_HARRIS; /* Gaussian interpolation */
+    o.window.kind = VB_WINDOW_BLACKMAN_HARRIS; /* 4-term closed-form response */
     o.scaling = VB_SCALE_PEAK;
     cr_assert_eq(vb_spectrum_compute(n, x, fs, &o, &s, NULL), VB_OK);
     vb_spectrum_peaks(&s, &o.window, 1, 500, 0, 3, pk, &np);
-    check_close(pk[0].freq_hz, f, 0, 0.05 * s.df_hz);
-    check_close(pk[0].value, A, 1e-2, 0);
+    check_close(pk[0].freq_hz, f, 0, 1e-3 * s.df_hz);
+    check_close(pk[0].value, A, 1e-4, 0);
     vb_spectrum_free(&s);
     free(x);
 }
