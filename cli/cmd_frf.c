@@ -93,7 +93,7 @@ static int resolve(const char *path, const vb_model *model, vb_frf_quantity q, l
 static int write(const vb_frf *f, const vb_frf_labels *l)
 {
     vb_outfile o;
-    int s = cli_output_open(&o, opt.write);
+    int s = cli_file_open(&o, opt.write);
     if (s) return s;
     if (strcmp(opt.format, "json") == 0)
         s = vb_frf_write_json(o.f, f, l);
@@ -102,7 +102,7 @@ static int write(const vb_frf *f, const vb_frf_labels *l)
     else
         s = vb_frf_write_csv(o.f, f, l);
     if (s) cli_fail(3, "frf: writing the output failed");
-    return cli_output_close(&o, s ? 3 : 0);
+    return cli_file_close(&o, s ? 3 : 0);
 }
 
 /* The --plot figure; titled "quantity input -> output". */

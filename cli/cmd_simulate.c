@@ -156,7 +156,7 @@ static int simulate(const char *path, const vb_model *model, const vb_system *sy
         return 1;
     }
     vb_outfile o;
-    int s = cli_output_open(&o, opt.write);
+    int s = cli_file_open(&o, opt.write);
     if (s) {
         tee_free(&T);
         return s;
@@ -176,7 +176,7 @@ static int simulate(const char *path, const vb_model *model, const vb_system *sy
         if (!err.file[0]) vb_error_locate(&err, path, 0, 0, NULL);
         s = cli_report(&err);
     }
-    s = cli_output_close(&o, s);
+    s = cli_file_close(&o, s);
     if (s == 0 && opt.plot) s = tee_plot(&T, model);
     tee_free(&T);
     return s;

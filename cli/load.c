@@ -40,7 +40,7 @@ int cli_load_loads(const char *path, const vb_model *model, vb_loads *loads)
     return cli_report(&err);
 }
 
-int cli_output_open(vb_outfile *o, const char *path)
+int cli_file_open(vb_outfile *o, const char *path)
 {
     vb_error err;
     vb_error_clear(&err);
@@ -48,7 +48,7 @@ int cli_output_open(vb_outfile *o, const char *path)
     return cli_report(&err);
 }
 
-int cli_output_close(vb_outfile *o, int status)
+int cli_file_close(vb_outfile *o, int status)
 {
     if (status) {
         vb_outfile_abort(o);

@@ -23,10 +23,10 @@ int cli_load_loads(const char *path, const vb_model *model, vb_loads *loads);
 
 /* Open the output: the file at path (NULL or "-": standard output), written
  * whole or not at all (vb_outfile). Returns 0 or the exit status after the message. */
-int cli_output_open(vb_outfile *o, const char *path);
+int cli_file_open(vb_outfile *o, const char *path);
 /* Commit it; status is the command's status so far: on non-zero the file is
  * abandoned. Returns the final exit status. */
-int cli_output_close(vb_outfile *o, int status);
+int cli_file_close(vb_outfile *o, int status);
 /* cli_load_system, then the modes with default options. Returns 0, or the exit
  * status after printing the error (then nothing is left to free). The caller
  * frees modes, sys and model. */
