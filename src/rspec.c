@@ -23,6 +23,7 @@
 #include "util_impl.h"
 
 #define RS_BLOCK       32
+#define RS_SEG         64 /* steps per segment of the peak-time search */
 #define RS_MAX_FACTORS 24
 #define RS_MAX_FACTOR  256 /* largest interpolation factor accepted */
 
@@ -61,77 +62,142 @@ typedef struct rs_peaks {
     double isd[RS_BLOCK], isv[RS_BLOCK], isa[RS_BLOCK];
 } rs_peaks;
 
-/* Steps all RS_BLOCK lanes (unused lanes have zero coefficients and stay at
- * rest); a fixed trip count and local arrays let the inner loop vectorise,
- * and the running maxima become blends (rspec.c is built with
- * -fno-trapping-math so that the compiler may if-convert them). On x86-64
- * with GCC the kernel is cloned for AVX-512 and AVX2 and picked at load time:
- * bench/bench_rspec measured 0.48 ns per oscillator-step against 5.4 for the
- * baseline SSE2 build. */
+/* Where the running maximum of one response quantity last rose: the first
+ * step s of that segment, the state (u, v) at step s and the maximum before
+ * the segment, per lane. Replaying the segment from there gives the step of
+ * the peak exactly, as the recurrence is deterministic. */
+typedef struct rs_mark {
+    double s[RS_BLOCK], u[RS_BLOCK], v[RS_BLOCK], m[RS_BLOCK];
+} rs_mark;
+
+/* Pass 1 steps all RS_BLOCK lanes (unused lanes have zero coefficients and
+ * stay at rest) and keeps only the running maxima of |u|, |v| and |a|, one
+ * max instruction each per step; every RS_SEG steps it notes, per lane and
+ * quantity, whether the maximum rose in the segment (rs_mark). A fixed trip
+ * count and local arrays let the inner loop vectorise (rspec.c is built with
+ * -fno-trapping-math so that the compiler may if-convert the maxima). On
+ * x86-64 with GCC the kernel is cloned for AVX-512 and AVX2 and picked at
+ * load time. The arithmetic (order of operations, no contraction under
+ * -std=c11) is that of rs_step, which the replay uses too. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12 &&           \
     defined(__linux__)
 #define RS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define RS_CLONES
 #endif
-RS_CLONES static void kernel(size_t n, const double *ag, size_t nb, const vb_pl_coeffs *c,
-                             const double *w2in, const double *c2in, rs_peaks *pk)
+typedef struct rs_soa {
+    double a11[RS_BLOCK], a12[RS_BLOCK], a21[RS_BLOCK], a22[RS_BLOCK];
+    double b11[RS_BLOCK], b12[RS_BLOCK], b21[RS_BLOCK], b22[RS_BLOCK];
+    double w2[RS_BLOCK], c2[RS_BLOCK];
+} rs_soa;
+
+static inline void mark_rise(rs_mark *mk, const double *now, const double *before, double s,
+                             const double *u0, const double *v0)
 {
-    double a11[RS_BLOCK] = {0}, a12[RS_BLOCK] = {0}, a21[RS_BLOCK] = {0}, a22[RS_BLOCK] = {0};
-    double b11[RS_BLOCK] = {0}, b12[RS_BLOCK] = {0}, b21[RS_BLOCK] = {0}, b22[RS_BLOCK] = {0};
-    double w2[RS_BLOCK] = {0}, c2[RS_BLOCK] = {0}, u[RS_BLOCK] = {0}, v[RS_BLOCK] = {0};
+    VB_OMP("omp simd")
+    for (size_t k = 0; k < RS_BLOCK; k++) {
+        int up = now[k] > before[k];
+        mk->s[k] = up ? s : mk->s[k];
+        mk->u[k] = up ? u0[k] : mk->u[k];
+        mk->v[k] = up ? v0[k] : mk->v[k];
+        mk->m[k] = up ? before[k] : mk->m[k];
+    }
+}
+
+RS_CLONES static void kernel(size_t n, const double *ag, const rs_soa *cf, rs_peaks *pk,
+                             rs_mark mk[3])
+{
+    double a11[RS_BLOCK], a12[RS_BLOCK], a21[RS_BLOCK], a22[RS_BLOCK];
+    double b11[RS_BLOCK], b12[RS_BLOCK], b21[RS_BLOCK], b22[RS_BLOCK];
+    double w2[RS_BLOCK], c2[RS_BLOCK], u[RS_BLOCK] = {0}, v[RS_BLOCK] = {0};
     double sd[RS_BLOCK] = {0}, sv[RS_BLOCK] = {0}, sa[RS_BLOCK] = {0};
-    double isd[RS_BLOCK] = {0}, isv[RS_BLOCK] = {0}, isa[RS_BLOCK] = {0};
-    for (size_t k = 0; k < nb; k++) {
-        a11[k] = c[k].a11, a12[k] = c[k].a12, a21[k] = c[k].a21, a22[k] = c[k].a22;
-        b11[k] = c[k].b11, b12[k] = c[k].b12, b21[k] = c[k].b21, b22[k] = c[k].b22;
-        w2[k] = w2in[k], c2[k] = c2in[k];
-    }
-    for (size_t i = 0; i + 1 < n; i++) {
-        const double f0 = -ag[i], f1 = -ag[i + 1], ti = (double)(i + 1);
-        VB_OMP("omp simd")
-        for (size_t k = 0; k < RS_BLOCK; k++) {
-            double un = a11[k] * u[k] + a12[k] * v[k] + b11[k] * f0 + b12[k] * f1;
-            double vn = a21[k] * u[k] + a22[k] * v[k] + b21[k] * f0 + b22[k] * f1;
-            u[k] = un;
-            v[k] = vn;
-            double au = fabs(un), av = fabs(vn), aa = fabs(w2[k] * un + c2[k] * vn);
-            double md = sd[k], mv = sv[k], ma = sa[k];
-            isd[k] = au > md ? ti : isd[k];
-            sd[k] = au > md ? au : md;
-            isv[k] = av > mv ? ti : isv[k];
-            sv[k] = av > mv ? av : mv;
-            isa[k] = aa > ma ? ti : isa[k];
-            sa[k] = aa > ma ? aa : ma;
+    double u0[RS_BLOCK], v0[RS_BLOCK], sd0[RS_BLOCK], sv0[RS_BLOCK], sa0[RS_BLOCK];
+    memcpy(a11, cf->a11, sizeof a11), memcpy(a12, cf->a12, sizeof a12);
+    memcpy(a21, cf->a21, sizeof a21), memcpy(a22, cf->a22, sizeof a22);
+    memcpy(b11, cf->b11, sizeof b11), memcpy(b12, cf->b12, sizeof b12);
+    memcpy(b21, cf->b21, sizeof b21), memcpy(b22, cf->b22, sizeof b22);
+    memcpy(w2, cf->w2, sizeof w2), memcpy(c2, cf->c2, sizeof c2);
+    memset(mk, 0, 3 * sizeof *mk);
+    for (size_t s = 0; s + 1 < n; s += RS_SEG) {
+        size_t e = s + RS_SEG < n - 1 ? s + RS_SEG : n - 1;
+        memcpy(u0, u, sizeof u0), memcpy(v0, v, sizeof v0);
+        memcpy(sd0, sd, sizeof sd0), memcpy(sv0, sv, sizeof sv0), memcpy(sa0, sa, sizeof sa0);
+        for (size_t i = s; i < e; i++) {
+            const double f0 = -ag[i], f1 = -ag[i + 1];
+            VB_OMP("omp simd")
+            for (size_t k = 0; k < RS_BLOCK; k++) {
+                double un = a11[k] * u[k] + a12[k] * v[k] + b11[k] * f0 + b12[k] * f1;
+                double vn = a21[k] * u[k] + a22[k] * v[k] + b21[k] * f0 + b22[k] * f1;
+                u[k] = un;
+                v[k] = vn;
+                double au = fabs(un), av = fabs(vn), aa = fabs(w2[k] * un + c2[k] * vn);
+                sd[k] = au > sd[k] ? au : sd[k];
+                sv[k] = av > sv[k] ? av : sv[k];
+                sa[k] = aa > sa[k] ? aa : sa[k];
+            }
         }
+        mark_rise(&mk[0], sd, sd0, (double)s, u0, v0);
+        mark_rise(&mk[1], sv, sv0, (double)s, u0, v0);
+        mark_rise(&mk[2], sa, sa0, (double)s, u0, v0);
     }
+    memcpy(pk->sd, sd, sizeof sd), memcpy(pk->sv, sv, sizeof sv), memcpy(pk->sa, sa, sizeof sa);
+}
+
+/* Pass 2 for lane k and quantity q (0 |u|, 1 |v|, 2 |a|): re-run the marked
+ * segment with the same arithmetic and the original rule (strictly greater
+ * than the running maximum) and return the step index of the peak. */
+static double replay(size_t n, const double *ag, const rs_soa *cf, size_t k, int q,
+                     const rs_mark *mk)
+{
+    size_t s = (size_t)mk->s[k], e = s + RS_SEG < n - 1 ? s + RS_SEG : n - 1;
+    double u = mk->u[k], v = mk->v[k], m = mk->m[k], t = 0;
+    for (size_t i = s; i < e; i++) {
+        const double f0 = -ag[i], f1 = -ag[i + 1];
+        double un = cf->a11[k] * u + cf->a12[k] * v + cf->b11[k] * f0 + cf->b12[k] * f1;
+        double vn = cf->a21[k] * u + cf->a22[k] * v + cf->b21[k] * f0 + cf->b22[k] * f1;
+        u = un, v = vn;
+        double x = q == 0 ? fabs(un) : q == 1 ? fabs(vn) : fabs(cf->w2[k] * un + cf->c2[k] * vn);
+        if (x > m) m = x, t = (double)(i + 1);
+    }
+    return t;
+}
+
+static void peak_times(size_t n, const double *ag, const rs_soa *cf, size_t nb,
+                       const rs_mark mk[3], rs_peaks *pk)
+{
     for (size_t k = 0; k < nb; k++) {
-        pk->sd[k] = sd[k], pk->sv[k] = sv[k], pk->sa[k] = sa[k];
-        pk->isd[k] = isd[k], pk->isv[k] = isv[k], pk->isa[k] = isa[k];
+        pk->isd[k] = pk->sd[k] > 0 ? replay(n, ag, cf, k, 0, &mk[0]) : 0;
+        pk->isv[k] = pk->sv[k] > 0 ? replay(n, ag, cf, k, 1, &mk[1]) : 0;
+        pk->isa[k] = pk->sa[k] > 0 ? replay(n, ag, cf, k, 2, &mk[2]) : 0;
     }
 }
 
 static void run_task(const rs_task *t, size_t n, const double *ag, double dt, vb_rspec *rs)
 {
-    vb_pl_coeffs c[RS_BLOCK] = {{0}};
-    double w2[RS_BLOCK] = {0}, c2[RS_BLOCK] = {0};
+    rs_soa cf;
+    memset(&cf, 0, sizeof cf);
     double z = rs->damping[t->d];
     for (size_t k = 0; k < t->nb; k++) {
         double w = VB_TWO_PI / rs->period_s[t->idx[k]];
-        vb_sdof_pl_coeffs(w, z, dt, &c[k]);
-        w2[k] = w * w;
-        c2[k] = 2 * z * w;
+        vb_pl_coeffs c;
+        vb_sdof_pl_coeffs(w, z, dt, &c);
+        cf.a11[k] = c.a11, cf.a12[k] = c.a12, cf.a21[k] = c.a21, cf.a22[k] = c.a22;
+        cf.b11[k] = c.b11, cf.b12[k] = c.b12, cf.b21[k] = c.b21, cf.b22[k] = c.b22;
+        cf.w2[k] = w * w;
+        cf.c2[k] = 2 * z * w;
     }
     rs_peaks pk;
-    kernel(n, ag, t->nb, c, w2, c2, &pk);
+    rs_mark mk[3];
+    kernel(n, ag, &cf, &pk, mk);
+    peak_times(n, ag, &cf, t->nb, mk, &pk);
     for (size_t k = 0; k < t->nb; k++) {
         size_t j = t->d * rs->n_periods + t->idx[k];
-        double w = sqrt(w2[k]);
+        double w = sqrt(cf.w2[k]);
         rs->sd_m[j] = pk.sd[k];
         rs->sv_m_s[j] = pk.sv[k];
         rs->sa_m_s2[j] = pk.sa[k];
         rs->psv_m_s[j] = w * pk.sd[k];
-        rs->psa_m_s2[j] = w2[k] * pk.sd[k];
+        rs->psa_m_s2[j] = cf.w2[k] * pk.sd[k];
         rs->t_sd_s[j] = pk.isd[k] * dt;
         rs->t_sv_s[j] = pk.isv[k] * dt;
         rs->t_sa_s[j] = pk.isa[k] * dt;
