@@ -22,7 +22,7 @@
 #include "sdof_step_impl.h"
 #include "util_impl.h"
 
-#define RS_BLOCK       32
+#define RS_BLOCK       16 /* oscillators per task: two 8-wide vectors */
 #define RS_SEG         64 /* steps per segment of the peak-time search */
 #define RS_MAX_FACTORS 24
 #define RS_MAX_FACTOR  256 /* largest interpolation factor accepted */
@@ -104,19 +104,31 @@ static inline void mark_rise(rs_mark *mk, const double *now, const double *befor
     }
 }
 
+/* GCC/Clang vector extensions: eight doubles, split by the compiler into
+ * whatever the clone's registers hold. V_MAX is x > m ? x : m per lane, the
+ * rule of the scalar replay (a NaN never becomes the maximum). */
+typedef double rs_v __attribute__((vector_size(64)));
+typedef long long rs_i __attribute__((vector_size(64)));
+#define RS_VL       (64 / sizeof(double))
+#define RS_NV       (RS_BLOCK / RS_VL)
+#define V_ABS(x)    ((rs_v)((rs_i)(x)&0x7fffffffffffffffLL))
+#define V_MAX(x, m) ((rs_v)(((rs_i)((x) > (m)) & (rs_i)(x)) | (~(rs_i)((x) > (m)) & (rs_i)(m))))
+
 RS_CLONES static void kernel(size_t n, const double *ag, const rs_soa *cf, rs_peaks *pk,
                              rs_mark mk[3])
 {
-    double a11[RS_BLOCK], a12[RS_BLOCK], a21[RS_BLOCK], a22[RS_BLOCK];
-    double b11[RS_BLOCK], b12[RS_BLOCK], b21[RS_BLOCK], b22[RS_BLOCK];
-    double w2[RS_BLOCK], c2[RS_BLOCK], u[RS_BLOCK] = {0}, v[RS_BLOCK] = {0};
-    double sd[RS_BLOCK] = {0}, sv[RS_BLOCK] = {0}, sa[RS_BLOCK] = {0};
+    rs_v a11[RS_NV], a12[RS_NV], a21[RS_NV], a22[RS_NV];
+    rs_v b11[RS_NV], b12[RS_NV], b21[RS_NV], b22[RS_NV], w2[RS_NV], c2[RS_NV];
+    rs_v u[RS_NV], v[RS_NV], sd[RS_NV], sv[RS_NV], sa[RS_NV];
     double u0[RS_BLOCK], v0[RS_BLOCK], sd0[RS_BLOCK], sv0[RS_BLOCK], sa0[RS_BLOCK];
+    double sdn[RS_BLOCK], svn[RS_BLOCK], san[RS_BLOCK];
     memcpy(a11, cf->a11, sizeof a11), memcpy(a12, cf->a12, sizeof a12);
     memcpy(a21, cf->a21, sizeof a21), memcpy(a22, cf->a22, sizeof a22);
     memcpy(b11, cf->b11, sizeof b11), memcpy(b12, cf->b12, sizeof b12);
     memcpy(b21, cf->b21, sizeof b21), memcpy(b22, cf->b22, sizeof b22);
     memcpy(w2, cf->w2, sizeof w2), memcpy(c2, cf->c2, sizeof c2);
+    memset(u, 0, sizeof u), memset(v, 0, sizeof v);
+    memset(sd, 0, sizeof sd), memset(sv, 0, sizeof sv), memset(sa, 0, sizeof sa);
     memset(mk, 0, 3 * sizeof *mk);
     for (size_t s = 0; s + 1 < n; s += RS_SEG) {
         size_t e = s + RS_SEG < n - 1 ? s + RS_SEG : n - 1;
@@ -124,21 +136,21 @@ RS_CLONES static void kernel(size_t n, const double *ag, const rs_soa *cf, rs_pe
         memcpy(sd0, sd, sizeof sd0), memcpy(sv0, sv, sizeof sv0), memcpy(sa0, sa, sizeof sa0);
         for (size_t i = s; i < e; i++) {
             const double f0 = -ag[i], f1 = -ag[i + 1];
-            VB_OMP("omp simd")
-            for (size_t k = 0; k < RS_BLOCK; k++) {
-                double un = a11[k] * u[k] + a12[k] * v[k] + b11[k] * f0 + b12[k] * f1;
-                double vn = a21[k] * u[k] + a22[k] * v[k] + b21[k] * f0 + b22[k] * f1;
-                u[k] = un;
-                v[k] = vn;
-                double au = fabs(un), av = fabs(vn), aa = fabs(w2[k] * un + c2[k] * vn);
-                sd[k] = au > sd[k] ? au : sd[k];
-                sv[k] = av > sv[k] ? av : sv[k];
-                sa[k] = aa > sa[k] ? aa : sa[k];
+            for (size_t j = 0; j < RS_NV; j++) {
+                rs_v un = a11[j] * u[j] + a12[j] * v[j] + b11[j] * f0 + b12[j] * f1;
+                rs_v vn = a21[j] * u[j] + a22[j] * v[j] + b21[j] * f0 + b22[j] * f1;
+                u[j] = un;
+                v[j] = vn;
+                rs_v au = V_ABS(un), av = V_ABS(vn), aa = V_ABS(w2[j] * un + c2[j] * vn);
+                sd[j] = V_MAX(au, sd[j]);
+                sv[j] = V_MAX(av, sv[j]);
+                sa[j] = V_MAX(aa, sa[j]);
             }
         }
-        mark_rise(&mk[0], sd, sd0, (double)s, u0, v0);
-        mark_rise(&mk[1], sv, sv0, (double)s, u0, v0);
-        mark_rise(&mk[2], sa, sa0, (double)s, u0, v0);
+        memcpy(sdn, sd, sizeof sdn), memcpy(svn, sv, sizeof svn), memcpy(san, sa, sizeof san);
+        mark_rise(&mk[0], sdn, sd0, (double)s, u0, v0);
+        mark_rise(&mk[1], svn, sv0, (double)s, u0, v0);
+        mark_rise(&mk[2], san, sa0, (double)s, u0, v0);
     }
     memcpy(pk->sd, sd, sizeof sd), memcpy(pk->sv, sv, sizeof sv), memcpy(pk->sa, sa, sizeof sa);
 }
@@ -162,8 +174,8 @@ static double replay(size_t n, const double *ag, const rs_soa *cf, size_t k, int
     return t;
 }
 
-static void peak_times(size_t n, const double *ag, const rs_soa *cf, size_t nb,
-                       const rs_mark mk[3], rs_peaks *pk)
+static void peak_times(size_t n, const double *ag, const rs_soa *cf, size_t nb, const rs_mark mk[3],
+                       rs_peaks *pk)
 {
     for (size_t k = 0; k < nb; k++) {
         pk->isd[k] = pk->sd[k] > 0 ? replay(n, ag, cf, k, 0, &mk[0]) : 0;
