@@ -291,3 +291,109 @@ Test(rspec, threads_do_not_change_results)
     vb_rspec_free(&r2);
     free(a);
 }
+
+/* The straightforward scalar recurrence, one oscillator at a time, with the
+ * running maxima and the step of each (strictly greater: the first sample of
+ * the maximum), as the kernel did before it kept only maxima per step and
+ * recovered the times by replaying a segment. */
+static void scalar_peaks(size_t n, double dt, const double *a, double T, double z, double pk[6])
+{
+    double w = 2 * PI / T, w2 = w * w, c2 = 2 * z * w, u = 0, v = 0;
+    vb_pl_coeffs c;
+    vb_sdof_pl_coeffs(w, z, dt, &c);
+    memset(pk, 0, 6 * sizeof *pk);
+    for (size_t i = 0; i + 1 < n; i++) {
+        double f0 = -a[i], f1 = -a[i + 1];
+        double un = c.a11 * u + c.a12 * v + c.b11 * f0 + c.b12 * f1;
+        double vn = c.a21 * u + c.a22 * v + c.b21 * f0 + c.b22 * f1;
+        u = un, v = vn;
+        double x[3] = {fabs(un), fabs(vn), fabs(w2 * un + c2 * vn)};
+        for (int q = 0; q < 3; q++)
+            if (x[q] > pk[q]) pk[q] = x[q], pk[3 + q] = (double)(i + 1) * dt;
+    }
+}
+
+/* Random records (lengths around the kernel's segment of 64 steps and far
+ * beyond, a zero record, lone pulses at segment edges), random periods
+ * (more than one block of oscillators) and dampings: the kernel's SD, SV, SA
+ * agree with the scalar recurrence to rtol 1e-12 (they are the same
+ * operations in the same order, so in practice bit for bit) and the peak
+ * times are identical. */
+Test(rspec, kernel_matches_scalar_recurrence)
+{
+    unsigned long long seed = 4242;
+    size_t lens[] = {2, 3, 63, 64, 65, 66, 129, 1000, 5001};
+    for (size_t r = 0; r < 14; r++) {
+        size_t n = r < 9 ? lens[r] : 2 + (size_t)(test_rand(&seed) * 4000);
+        double dt = 0.001 + 0.02 * test_rand(&seed), *a = calloc(n, sizeof *a);
+        if (r == 10) a[n / 2] = 1.0;              /* a lone pulse */
+        if (r == 11) a[(n / 64) * 64 - 1] = -2.0; /* at the end of a segment */
+        for (size_t i = 0; r != 9 && r != 10 && r != 11 && i < n; i++)
+            a[i] = (test_rand(&seed) - 0.5) * (1 + 3 * test_rand(&seed));
+        double T[37], z[3];
+        for (size_t p = 0; p < 37; p++)
+            T[p] = dt * (0.5 + 400 * test_rand(&seed));
+        for (size_t d = 0; d < 3; d++)
+            z[d] = d == 0 ? 0.0 : 0.4 * test_rand(&seed);
+        vb_rspec_opts o = vb_rspec_opts_default();
+        o.period_s = T;
+        o.n_periods = 37;
+        o.damping = z;
+        o.n_damping = 3;
+        o.max_dt_ratio = 1e9; /* no interpolation: the same record for both */
+        vb_rspec rs;
+        cr_assert_eq(vb_rspec_solve(n, dt, a, &o, &rs, NULL), VB_OK);
+        for (size_t d = 0; d < 3; d++)
+            for (size_t p = 0; p < 37; p++) {
+                double pk[6];
+                size_t j = d * 37 + p;
+                scalar_peaks(n, dt, a, T[p], z[d], pk);
+                check_close(rs.sd_m[j], pk[0], 1e-12, 0);
+                check_close(rs.sv_m_s[j], pk[1], 1e-12, 0);
+                check_close(rs.sa_m_s2[j], pk[2], 1e-12, 0);
+                cr_assert_eq(rs.t_sd_s[j], pk[3], "n %zu T %g z %g", n, T[p], z[d]);
+                cr_assert_eq(rs.t_sv_s[j], pk[4], "n %zu T %g z %g", n, T[p], z[d]);
+                cr_assert_eq(rs.t_sa_s[j], pk[5], "n %zu T %g z %g", n, T[p], z[d]);
+            }
+        vb_rspec_free(&rs);
+        free(a);
+    }
+}
+
+/* With interpolation the kernel runs on the upsampled record at dt/f: the
+ * same agreement with the scalar recurrence on vb_resample_up's output
+ * (the kernel subsamples one interpolation at the largest factor, which
+ * differs from a direct one by rounding; factor 1 is the record itself). */
+Test(rspec, kernel_matches_scalar_recurrence_interpolated)
+{
+    unsigned long long seed = 515;
+    size_t n = 700;
+    double dt = 0.01, *a = malloc(n * sizeof *a), T[] = {0.013, 0.031, 0.06, 0.5, 2.0}, z = 0.03;
+    for (size_t i = 0; i < n; i++)
+        a[i] = test_rand(&seed) - 0.5;
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.period_s = T;
+    o.n_periods = 5;
+    o.damping = &z;
+    vb_rspec rs;
+    cr_assert_eq(vb_rspec_solve(n, dt, a, &o, &rs, NULL), VB_OK);
+    for (size_t p = 0; p < 5; p++) {
+        size_t f = rs.resample[p], m = f * (n - 1) + 1;
+        double *up = malloc(m * sizeof *up), pk[6];
+        if (f > 1)
+            cr_assert_eq(vb_resample_up(n, a, f, up), VB_OK);
+        else
+            memcpy(up, a, n * sizeof *up);
+        scalar_peaks(m, dt / (double)f, up, T[p], z, pk);
+        check_close(rs.sd_m[p], pk[0], 1e-12, 0);
+        check_close(rs.sv_m_s[p], pk[1], 1e-12, 0);
+        check_close(rs.sa_m_s2[p], pk[2], 1e-12, 0);
+        check_close(rs.t_sd_s[p], pk[3], 1e-14, 0);
+        check_close(rs.t_sv_s[p], pk[4], 1e-14, 0);
+        check_close(rs.t_sa_s[p], pk[5], 1e-14, 0);
+        free(up);
+    }
+    cr_assert(rs.resample[0] > 4, "want a real interpolation, got factor %u", rs.resample[0]);
+    vb_rspec_free(&rs);
+    free(a);
+}
