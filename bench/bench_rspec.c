@@ -10,7 +10,8 @@
  *                dt > T/10 (steps counted on the interpolated grid)
  *   vibra-2t     as vibra, two threads
  *   c-loop       a plain scalar C loop of the same recurrence, one
- *                oscillator at a time, same three peaks (the limit)
+ *                oscillator at a time, same three peaks and times
+ * Each figure is the best of a few runs (the machine is shared).
  * Usage: bench_rspec [OUTDIR]; with OUTDIR it writes record.txt (the record,
  * m/s²) and sd.txt (vibra's SD, m, damping-major) for bench/rspec.py.
  */
@@ -118,7 +119,9 @@ int main(int argc, char **argv)
     printf("vibra-interp %.4f ns/osc-step (%.4f s, %.3g steps)\n", 1e9 * ti / steps, ti, steps);
     double t2 = run(a, T, z, 1e9, 2, 3, &steps, NULL);
     printf("vibra-2t %.4f ns/osc-step (%.4f s, %.3g steps)\n", 1e9 * t2 / steps, t2, steps);
-    double tc = c_loop(a, T, z, &sink);
+    double tc = 1e30;
+    for (int r = 0; r < 3; r++) /* best of 3, as for vibra */
+        tc = fmin(tc, c_loop(a, T, z, &sink));
     printf("c-loop %.4f ns/osc-step (%.4f s, %.3g steps; checksum %.6g)\n", 1e9 * tc / plain, tc,
            plain, sink);
     if (argc > 1) {

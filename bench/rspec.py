@@ -7,7 +7,8 @@ Runs BUILD_DIR/bench_rspec (vibra and a plain C loop), which writes the
 40 000-sample record (dt = 0.005 s) and vibra's SD for 300 periods (0.01-10 s,
 log-spaced) x 5 dampings; then times on the same record and oscillators
   (a) scipy.signal.lfilter with the exact (ramp-invariant) recurrence
-      coefficients, one call per oscillator, SD only;
+      coefficients, one call per oscillator, SD only (coefficients computed
+      outside the timing; best of 3 per damping);
   (b) a NumPy frequency-domain solution (rfft, transfer function, irfft with
       4x zero padding), vectorised over periods, SD only;
   (c) Octave's filter() with the same coefficients (bench/rspec_octave.m),
@@ -49,13 +50,23 @@ def coeffs(w, z, dt):
     return b, a
 
 
-def sd_lfilter(ag, periods):
+def sd_lfilter(ag, periods, reps=3):
+    """SD by lfilter, one call per oscillator (per-oscillator coefficients
+    rule out one call on a 2-D input). Timed per damping as the best of reps
+    runs, summed: on the shared machine a short best-of is what vibra gets too."""
     out = np.empty((ND, NP))
-    for d, z in enumerate(ZETAS):
-        for p, t in enumerate(periods):
-            b, a = coeffs(2 * np.pi / t, z, DT)
-            out[d, p] = np.max(np.abs(lfilter(b, a, ag)))
-    return out
+    coef = [[coeffs(2 * np.pi / t, z, DT) for t in periods] for z in ZETAS]
+    total = 0.0
+    for d in range(ND):
+        best = 1e30
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            for p in range(NP):
+                b, a = coef[d][p]
+                out[d, p] = np.max(np.abs(lfilter(b, a, ag)))
+            best = min(best, time.perf_counter() - t0)
+        total += best
+    return total, out
 
 
 def sd_fft(ag, periods, chunk=25):
@@ -111,7 +122,7 @@ def main():
     periods = np.exp(np.linspace(np.log(0.01), np.log(10), NP))
     periods[-1] = 10.0
     steps = NP * ND * (len(ag) - 1)
-    t_lf, sd_lf = best_of(lambda: sd_lfilter(ag, periods), 2)
+    t_lf, sd_lf = sd_lfilter(ag, periods)
     t_ff, sd_ff = best_of(lambda: sd_fft(ag, periods), 1)
     ns["scipy-lfilter"] = 1e9 * t_lf / steps
     ns["numpy-fft"] = 1e9 * t_ff / steps

@@ -3,11 +3,16 @@
  * (vibra/rspec.h).
  *
  * Work is cut into tasks of up to RS_BLOCK oscillators that share a damping
- * ratio and an interpolation factor. A task keeps its oscillators' states and
- * coefficients in small arrays (structure of arrays) and steps them together,
- * so the inner loop runs across oscillators without dependencies and the
- * compiler vectorises it; tasks run on OpenMP threads. Interpolated copies of
- * the record are made once per factor before the parallel loop.
+ * ratio and an interpolation factor. A task keeps its oscillators' states,
+ * coefficients and running maxima in vector registers (structure of arrays)
+ * and steps them together, so the work per step runs across oscillators
+ * without dependencies; tasks run on OpenMP threads. Per step only the maxima
+ * are updated; the step of each peak is found afterwards by replaying, for
+ * that one oscillator, the RS_SEG-step segment in which the maximum last rose
+ * (pass 2), with the same arithmetic, so the results are those of the plain
+ * one-oscillator loop bit for bit (tests/test_rspec.c checks this).
+ * Interpolated copies of the record are made once per factor before the
+ * parallel loop.
  */
 #include "vibra/rspec.h"
 
@@ -71,14 +76,15 @@ typedef struct rs_mark {
 } rs_mark;
 
 /* Pass 1 steps all RS_BLOCK lanes (unused lanes have zero coefficients and
- * stay at rest) and keeps only the running maxima of |u|, |v| and |a|, one
- * max instruction each per step; every RS_SEG steps it notes, per lane and
- * quantity, whether the maximum rose in the segment (rs_mark). A fixed trip
- * count and local arrays let the inner loop vectorise (rspec.c is built with
- * -fno-trapping-math so that the compiler may if-convert the maxima). On
- * x86-64 with GCC the kernel is cloned for AVX-512 and AVX2 and picked at
- * load time. The arithmetic (order of operations, no contraction under
- * -std=c11) is that of rs_step, which the replay uses too. */
+ * stay at rest) and keeps only the running maxima of |u|, |v| and |a| (no
+ * peak-time bookkeeping per step); every RS_SEG steps it notes, per lane and
+ * quantity, whether the maximum rose in the segment (rs_mark). On x86-64
+ * with GCC the kernel is cloned for AVX-512 and AVX2 and picked at load time
+ * (rspec.c is built with -fno-trapping-math so that the compiler may
+ * if-convert mark_rise). The arithmetic (order of operations; no contraction,
+ * as -std=c11 implies) is that of replay. Measured by bench/bench_rspec on
+ * the shared build machine (AMD EPYC, Zen 5, AVX-512), one thread: 0.50 ns per
+ * oscillator-step with per-step peak times in local arrays, 0.40 ns now. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12 &&           \
     defined(__linux__)
 #define RS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
