@@ -161,32 +161,38 @@ RS_CLONES static void kernel(size_t n, const double *ag, const rs_soa *cf, rs_pe
     memcpy(pk->sd, sd, sizeof sd), memcpy(pk->sv, sv, sizeof sv), memcpy(pk->sa, sa, sizeof sa);
 }
 
-/* Pass 2 for lane k and quantity q (0 |u|, 1 |v|, 2 |a|): re-run the marked
- * segment with the same arithmetic and the original rule (strictly greater
- * than the running maximum) and return the step index of the peak. */
-static double replay(size_t n, const double *ag, const rs_soa *cf, size_t k, int q,
-                     const rs_mark *mk)
+/* Pass 2 for lane k: re-run the segment marked for quantity q (0 |u|, 1 |v|,
+ * 2 |a|) with the same arithmetic and the original rule (strictly greater
+ * than the running maximum), and set the step of the peak, t[r], of q and of
+ * every later quantity r marked in the same segment (one run serves them). */
+static void replay(size_t n, const double *ag, const rs_soa *cf, size_t k, int q,
+                   const rs_mark mk[3], int done[3], double t[3])
 {
-    size_t s = (size_t)mk->s[k], e = s + RS_SEG < n - 1 ? s + RS_SEG : n - 1;
-    double u = mk->u[k], v = mk->v[k], m = mk->m[k], t = 0;
+    size_t s = (size_t)mk[q].s[k], e = s + RS_SEG < n - 1 ? s + RS_SEG : n - 1;
+    double u = mk[q].u[k], v = mk[q].v[k], m[3];
+    int on[3] = {0};
+    for (int r = q; r < 3; r++)
+        if (!done[r] && mk[r].s[k] == mk[q].s[k]) on[r] = done[r] = 1, m[r] = mk[r].m[k], t[r] = 0;
     for (size_t i = s; i < e; i++) {
         const double f0 = -ag[i], f1 = -ag[i + 1];
         double un = cf->a11[k] * u + cf->a12[k] * v + cf->b11[k] * f0 + cf->b12[k] * f1;
         double vn = cf->a21[k] * u + cf->a22[k] * v + cf->b21[k] * f0 + cf->b22[k] * f1;
         u = un, v = vn;
-        double x = q == 0 ? fabs(un) : q == 1 ? fabs(vn) : fabs(cf->w2[k] * un + cf->c2[k] * vn);
-        if (x > m) m = x, t = (double)(i + 1);
+        double x[3] = {fabs(un), fabs(vn), fabs(cf->w2[k] * un + cf->c2[k] * vn)};
+        for (int r = q; r < 3; r++)
+            if (on[r] && x[r] > m[r]) m[r] = x[r], t[r] = (double)(i + 1);
     }
-    return t;
 }
 
 static void peak_times(size_t n, const double *ag, const rs_soa *cf, size_t nb, const rs_mark mk[3],
                        rs_peaks *pk)
 {
     for (size_t k = 0; k < nb; k++) {
-        pk->isd[k] = pk->sd[k] > 0 ? replay(n, ag, cf, k, 0, &mk[0]) : 0;
-        pk->isv[k] = pk->sv[k] > 0 ? replay(n, ag, cf, k, 1, &mk[1]) : 0;
-        pk->isa[k] = pk->sa[k] > 0 ? replay(n, ag, cf, k, 2, &mk[2]) : 0;
+        double t[3] = {0, 0, 0};
+        int done[3] = {!(pk->sd[k] > 0), !(pk->sv[k] > 0), !(pk->sa[k] > 0)};
+        for (int q = 0; q < 3; q++)
+            if (!done[q]) replay(n, ag, cf, k, q, mk, done, t);
+        pk->isd[k] = t[0], pk->isv[k] = t[1], pk->isa[k] = t[2];
     }
 }
 
