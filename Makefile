@@ -7,7 +7,7 @@
 PKGS = build-essential cmake pkg-config liblapacke-dev libopenblas-dev libfftw3-dev \
        libgsl-dev libfyaml-dev libsndfile1-dev libmatio-dev libplplot-dev \
        plplot-driver-cairo libcriterion-dev libxml2-utils chromium
-BENCH_PKGS = python3-scipy python3-numpy octave
+BENCH_PKGS = python3-scipy python3-numpy octave octave-signal
 JOBS ?= 2
 PREFIX ?= /usr/local
 
@@ -44,6 +44,10 @@ demo: build
 	./build/vibra report examples/three-storey.yaml -o build/report.html
 	@echo "mode shapes: $(CURDIR)/build/modes.svg"
 	@echo "report:      $(CURDIR)/build/report.html"
+	sh examples/make-signal.sh build/example-signal.csv
+	./build/vibra analyze build/example-signal.csv --rpm 1480 \
+	  --bearing-geometry n=9,d=0.3126,D=1.537,angle=0 --plot build/analyze.svg
+	@echo "diagnosis:   $(CURDIR)/build/analyze.svg"
 
 test: build build-asan
 	cd build && ctest --output-on-failure -j$(JOBS)

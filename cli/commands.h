@@ -7,6 +7,11 @@
 #include "cli.h"
 
 extern const cli_command cmd_modes;
+extern const cli_command cmd_spectrum;
+extern const cli_command cmd_levels;
+extern const cli_command cmd_analyze;
+extern const cli_command cmd_damping;
+extern const cli_command cmd_frf_estimate;
 extern const cli_command cmd_report;
 extern const cli_command cmd_rspec;
 extern const cli_command cmd_gm;

@@ -14,6 +14,11 @@
 
 const cli_command *const cli_commands[] = {
     &cmd_modes,
+    &cmd_spectrum,
+    &cmd_levels,
+    &cmd_analyze,
+    &cmd_damping,
+    &cmd_frf_estimate,
     &cmd_report,
     &cmd_rspec,
     &cmd_gm,
