@@ -79,15 +79,17 @@ typedef struct rs_mark {
  * stay at rest) and keeps only the running maxima of |u|, |v| and |a| (no
  * peak-time bookkeeping per step); every RS_SEG steps it notes, per lane and
  * quantity, whether the maximum rose in the segment (rs_mark). On x86-64
- * with GCC the kernel is cloned for AVX-512 and AVX2 and picked at load time
+ * with GCC there are AVX-512, AVX2 and baseline copies, picked at run time
  * (rspec.c is built with -fno-trapping-math so that the compiler may
  * if-convert mark_rise). The arithmetic (order of operations; no contraction,
  * as -std=c11 implies) is that of replay. Measured by bench/bench_rspec on
  * the shared build machine (AMD EPYC, Zen 5, AVX-512), one thread: 0.50 ns per
- * oscillator-step with per-step peak times in local arrays, 0.40 ns now. */
+ * oscillator-step with per-step peak times in local arrays, 0.32 ns now. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12 &&           \
     defined(__linux__)
-#define RS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define RS_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define RS_X86_AVX512
+#include <immintrin.h>
 #else
 #define RS_CLONES
 #endif
@@ -111,54 +113,40 @@ static inline void mark_rise(rs_mark *mk, const double *now, const double *befor
 }
 
 /* GCC/Clang vector extensions: eight doubles, split by the compiler into
- * whatever the clone's registers hold. V_MAX is x > m ? x : m per lane, the
- * rule of the scalar replay (a NaN never becomes the maximum). */
+ * whatever the clone's registers hold. V_MAX (defined below per copy) is
+ * x > m ? x : m per lane, the rule of the scalar replay (a NaN never becomes
+ * the maximum); vmaxpd(x, m) is exactly that. */
 typedef double rs_v __attribute__((vector_size(64)));
 typedef long long rs_i __attribute__((vector_size(64)));
-#define RS_VL       (64 / sizeof(double))
-#define RS_NV       (RS_BLOCK / RS_VL)
-#define V_ABS(x)    ((rs_v)((rs_i)(x)&0x7fffffffffffffffLL))
-#define V_MAX(x, m) ((rs_v)(((rs_i)((x) > (m)) & (rs_i)(x)) | (~(rs_i)((x) > (m)) & (rs_i)(m))))
+#define RS_VL    (64 / sizeof(double))
+#define RS_NV    (RS_BLOCK / RS_VL)
+#define V_ABS(x) ((rs_v)((rs_i)(x)&0x7fffffffffffffffLL))
 
-RS_CLONES static void kernel(size_t n, const double *ag, const rs_soa *cf, rs_peaks *pk,
-                             rs_mark mk[3])
+/* Portable copy (on x86-64 with GCC: AVX2 and baseline clones picked at
+ * load time) and, where GCC can target it, an AVX-512 copy whose maxima are
+ * single max instructions (the portable compare-and-blend is 0.37 ns per
+ * oscillator-step against 0.32 with vmaxpd, same bench); kernel() picks. */
+#define RS_KERNEL_NAME kernel_vec
+#define RS_KERNEL_ATTR RS_CLONES
+#define V_MAX(x, m)    ((rs_v)(((rs_i)((x) > (m)) & (rs_i)(x)) | (~(rs_i)((x) > (m)) & (rs_i)(m))))
+#include "rspec_kernel_impl.h"
+
+#ifdef RS_X86_AVX512
+#define RS_KERNEL_NAME kernel_avx512
+#define RS_KERNEL_ATTR __attribute__((target("avx512f")))
+#define V_MAX(x, m)    ((rs_v)_mm512_max_pd((__m512d)(x), (__m512d)(m)))
+#include "rspec_kernel_impl.h"
+#endif
+
+static void kernel(size_t n, const double *ag, const rs_soa *cf, rs_peaks *pk, rs_mark mk[3])
 {
-    rs_v a11[RS_NV], a12[RS_NV], a21[RS_NV], a22[RS_NV];
-    rs_v b11[RS_NV], b12[RS_NV], b21[RS_NV], b22[RS_NV], w2[RS_NV], c2[RS_NV];
-    rs_v u[RS_NV], v[RS_NV], sd[RS_NV], sv[RS_NV], sa[RS_NV];
-    double u0[RS_BLOCK], v0[RS_BLOCK], sd0[RS_BLOCK], sv0[RS_BLOCK], sa0[RS_BLOCK];
-    double sdn[RS_BLOCK], svn[RS_BLOCK], san[RS_BLOCK];
-    memcpy(a11, cf->a11, sizeof a11), memcpy(a12, cf->a12, sizeof a12);
-    memcpy(a21, cf->a21, sizeof a21), memcpy(a22, cf->a22, sizeof a22);
-    memcpy(b11, cf->b11, sizeof b11), memcpy(b12, cf->b12, sizeof b12);
-    memcpy(b21, cf->b21, sizeof b21), memcpy(b22, cf->b22, sizeof b22);
-    memcpy(w2, cf->w2, sizeof w2), memcpy(c2, cf->c2, sizeof c2);
-    memset(u, 0, sizeof u), memset(v, 0, sizeof v);
-    memset(sd, 0, sizeof sd), memset(sv, 0, sizeof sv), memset(sa, 0, sizeof sa);
-    memset(mk, 0, 3 * sizeof *mk);
-    for (size_t s = 0; s + 1 < n; s += RS_SEG) {
-        size_t e = s + RS_SEG < n - 1 ? s + RS_SEG : n - 1;
-        memcpy(u0, u, sizeof u0), memcpy(v0, v, sizeof v0);
-        memcpy(sd0, sd, sizeof sd0), memcpy(sv0, sv, sizeof sv0), memcpy(sa0, sa, sizeof sa0);
-        for (size_t i = s; i < e; i++) {
-            const double f0 = -ag[i], f1 = -ag[i + 1];
-            for (size_t j = 0; j < RS_NV; j++) {
-                rs_v un = a11[j] * u[j] + a12[j] * v[j] + b11[j] * f0 + b12[j] * f1;
-                rs_v vn = a21[j] * u[j] + a22[j] * v[j] + b21[j] * f0 + b22[j] * f1;
-                u[j] = un;
-                v[j] = vn;
-                rs_v au = V_ABS(un), av = V_ABS(vn), aa = V_ABS(w2[j] * un + c2[j] * vn);
-                sd[j] = V_MAX(au, sd[j]);
-                sv[j] = V_MAX(av, sv[j]);
-                sa[j] = V_MAX(aa, sa[j]);
-            }
-        }
-        memcpy(sdn, sd, sizeof sdn), memcpy(svn, sv, sizeof svn), memcpy(san, sa, sizeof san);
-        mark_rise(&mk[0], sdn, sd0, (double)s, u0, v0);
-        mark_rise(&mk[1], svn, sv0, (double)s, u0, v0);
-        mark_rise(&mk[2], san, sa0, (double)s, u0, v0);
+#ifdef RS_X86_AVX512
+    if (__builtin_cpu_supports("avx512f")) {
+        kernel_avx512(n, ag, cf, pk, mk);
+        return;
     }
-    memcpy(pk->sd, sd, sizeof sd), memcpy(pk->sv, sv, sizeof sv), memcpy(pk->sa, sa, sizeof sa);
+#endif
+    kernel_vec(n, ag, cf, pk, mk);
 }
 
 /* Pass 2 for lane k: re-run the segment marked for quantity q (0 |u|, 1 |v|,
