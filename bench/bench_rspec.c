@@ -113,11 +113,11 @@ int main(int argc, char **argv)
     vb_rspec_periods_log(0.01, 10, NP, T, NULL);
     double plain = (double)NP * ND * (NS - 1);
     vb_rspec keep;
-    double t1 = run(a, T, z, 1e9, 1, 3, &steps, &keep);
+    double t1 = run(a, T, z, 1e9, 1, 5, &steps, &keep);
     printf("vibra %.4f ns/osc-step (%.4f s, %.3g steps)\n", 1e9 * t1 / steps, t1, steps);
     double ti = run(a, T, z, 0.1, 1, 2, &steps, NULL);
     printf("vibra-interp %.4f ns/osc-step (%.4f s, %.3g steps)\n", 1e9 * ti / steps, ti, steps);
-    double t2 = run(a, T, z, 1e9, 2, 3, &steps, NULL);
+    double t2 = run(a, T, z, 1e9, 2, 5, &steps, NULL);
     printf("vibra-2t %.4f ns/osc-step (%.4f s, %.3g steps)\n", 1e9 * t2 / steps, t2, steps);
     double tc = 1e30;
     for (int r = 0; r < 3; r++) /* best of 3, as for vibra */
