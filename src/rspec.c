@@ -83,8 +83,8 @@ typedef struct rs_mark {
  * (rspec.c is built with -fno-trapping-math so that the compiler may
  * if-convert mark_rise). The arithmetic (order of operations; no contraction,
  * as -std=c11 implies) is that of replay. Measured by bench/bench_rspec on
- * the shared build machine (AMD EPYC, Zen 5, AVX-512), one thread: 0.50 ns per
- * oscillator-step with per-step peak times in local arrays, 0.32 ns now. */
+ * the shared build machine (AMD EPYC, Zen 5, AVX-512), one thread: 0.53 ns per
+ * oscillator-step with per-step peak times in local arrays, 0.34 ns now. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12 &&           \
     defined(__linux__)
 #define RS_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
