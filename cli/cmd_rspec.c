@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "commands.h"
-#include "figure.h"
+#include "plotopt.h"
 #include "record_args.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot_spectra.h"
@@ -16,7 +16,8 @@
 
 static struct {
     cli_record_args rec;
-    const char *damping, *periods, *periods_file, *format, *plot, *plot_axes, *tripartite;
+    const char *damping, *periods, *periods_file, *format, *plot_axes;
+    cli_plot_opts plot, tripartite; /* tripartite uses only .plot (the file) */
     double max_dt_ratio;
 } opt;
 
@@ -30,9 +31,9 @@ static const cli_option options[] = {
     {"max-dt-ratio", CLI_DOUBLE, &opt.max_dt_ratio, "R", NULL,
      "interpolate the record when dt > R*T (default 0.1)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
-    {"plot", CLI_STRING, &opt.plot, "FILE", NULL, "PSA vs period plot (.svg, .png or .pdf)"},
+    CLI_PLOT_OPTIONS(opt.plot),
     {"plot-axes", CLI_CHOICE, &opt.plot_axes, NULL, "log|linear", "axes of --plot (default log)"},
-    {"tripartite", CLI_STRING, &opt.tripartite, "FILE", NULL,
+    {"tripartite", CLI_STRING, &opt.tripartite.plot, "FILE", NULL,
      "tripartite (four-coordinate) plot of PSV, SD and PSA"},
 };
 
@@ -46,11 +47,11 @@ static int plots(const char *path, const vb_rspec *rs)
     const char *base = strrchr(path, '/');
     snprintf(title, sizeof title, "Response spectrum: %s", base ? base + 1 : path);
     int s = 0;
-    if (opt.plot) {
+    if (cli_plot_wanted(&opt.plot)) {
         int st = vb_plot_rspec_figure(rs, title, strcmp(opt.plot_axes, "linear") != 0, &fig, &err);
-        s = cli_save_figure("rspec", st, fig, &err, opt.plot);
+        s = cli_plot_built("rspec", &opt.plot, st, fig, &err);
     }
-    if (!s && opt.tripartite) {
+    if (!s && opt.tripartite.plot) {
         const double *psv[64];
         char text[64][32];
         const char *labels[64];
@@ -63,7 +64,7 @@ static int plots(const char *path, const vb_rspec *rs)
         vb_tripartite t = {title, rs->n_periods, rs->period_s, 0, nc, psv, labels};
         vb_error_clear(&err);
         int st = vb_plot_tripartite_figure(&t, &fig, &err);
-        s = cli_save_figure("rspec", st, fig, &err, opt.tripartite);
+        s = cli_plot_built("rspec", &opt.tripartite, st, fig, &err);
     }
     return s;
 }
@@ -71,7 +72,7 @@ static int plots(const char *path, const vb_rspec *rs)
 static int plots(const char *path, const vb_rspec *rs)
 {
     (void)path, (void)rs;
-    return opt.plot || opt.tripartite ? cli_plots_available("rspec") : 0;
+    return 0; /* cli_plot_check refused --plot and --tripartite already */
 }
 #endif
 
@@ -136,6 +137,8 @@ static int run(int argc, char **argv)
     size_t npos = 0;
     int s = cli_parse(&cmd_rspec, argc, argv, pos, 1, &npos);
     if (s >= 0) return s;
+    if ((s = cli_plot_check("rspec", &opt.plot)) >= 0) return s;
+    if ((s = cli_plot_check("rspec", &opt.tripartite)) >= 0) return s;
     if (npos != 1) return cli_fail(2, "rspec: give one RECORD file (see 'vibra rspec --help')");
     double *t = NULL, *z = NULL, z_default = 0.05;
     size_t nt = 0, nz = 1;

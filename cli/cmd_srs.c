@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "commands.h"
-#include "figure.h"
+#include "plotopt.h"
 #include "record_args.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot_spectra.h"
@@ -17,7 +17,8 @@
 static struct {
     cli_record_args rec;
     double fs, q, damping, per_octave, pulse_end;
-    const char *freqs, *peak, *quantity, *format, *plot;
+    const char *freqs, *peak, *quantity, *format;
+    cli_plot_opts plot;
 } opt;
 
 static const cli_option options[] = {
@@ -39,8 +40,7 @@ static const cli_option options[] = {
     {"pulse-end", CLI_DOUBLE, &opt.pulse_end, "S", NULL,
      "end of the primary interval, s (default: the last sample)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
-    {"plot", CLI_STRING, &opt.plot, "FILE", NULL,
-     "pseudo-velocity SRS on four-coordinate paper (.svg, .png or .pdf)"},
+    CLI_PLOT_OPTIONS(opt.plot),
 };
 
 /* The pseudo-velocity spectrum of the chosen peak on tripartite paper. */
@@ -70,13 +70,13 @@ static int plot(const char *path, const vb_record *r, size_t nf, const double *f
     vb_tripartite t = {title, nf, f, 1, 1, curves, &label};
     vb_figure *fig = NULL;
     int st = vb_plot_tripartite_figure(&t, &fig, &err);
-    int s = cli_save_figure("srs", st, fig, &err, opt.plot);
+    int s = cli_plot_built("srs", &opt.plot, st, fig, &err);
     free(psv);
     vb_srs_free(&srs);
     return s;
 #else
     (void)path, (void)r, (void)nf, (void)f, (void)so, (void)peak;
-    return cli_plots_available("srs");
+    return 0; /* cli_plot_check refused --plot already */
 #endif
 }
 
@@ -116,7 +116,7 @@ static int solve(const char *path, const vb_record *r)
     if (srs.n_undersampled)
         cli_warn("srs: %zu frequencies above fs/10 = %g Hz (ISO 18431-4 asks fs >= 10 fn)",
                  srs.n_undersampled, fs / 10);
-    if (opt.plot && (s = plot(path, r, nf, f, &o, peak))) {
+    if (cli_plot_wanted(&opt.plot) && (s = plot(path, r, nf, f, &o, peak))) {
         vb_srs_free(&srs);
         free(f);
         return s;
@@ -144,6 +144,7 @@ static int run(int argc, char **argv)
     size_t npos = 0;
     int s = cli_parse(&cmd_srs, argc, argv, pos, 1, &npos);
     if (s >= 0) return s;
+    if ((s = cli_plot_check("srs", &opt.plot)) >= 0) return s;
     if (npos != 1) return cli_fail(2, "srs: give one SIGNAL file (see 'vibra srs --help')");
     if (!(opt.q > 0.5)) return cli_fail(2, "srs: --q must be above 0.5 (zeta below 1)");
     if (opt.fs < 0 || (opt.fs > 0 && !(1 / opt.fs > 0)))

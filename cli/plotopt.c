@@ -38,6 +38,19 @@ int cli_plot_figure(const cli_plot_opts *o, const vb_figure *fig)
     return 0;
 }
 
+int cli_plot_built(const char *cmd, const cli_plot_opts *o, int status, vb_figure *fig,
+                   const vb_error *err)
+{
+    int s = 0;
+    if (status)
+        s = err->file[0] ? cli_report(err)
+                         : cli_fail(vb_status_exit_code(status), "%s: plot: %s", cmd, err->message);
+    else
+        s = cli_plot_figure(o, fig);
+    vb_figure_free(fig);
+    return s;
+}
+
 #else
 
 int cli_plot_check(const char *cmd, const cli_plot_opts *o)
@@ -52,6 +65,13 @@ int cli_plot_figure(const cli_plot_opts *o, const vb_figure *fig)
     (void)fig;
     return cli_plot_wanted(o) ? cli_fail(2, "--plot and --plot-data need vibra built with PLplot")
                               : 0;
+}
+
+int cli_plot_built(const char *cmd, const cli_plot_opts *o, int status, vb_figure *fig,
+                   const vb_error *err)
+{
+    (void)status, (void)fig, (void)err;
+    return cli_plot_check(cmd, o) >= 0 ? 2 : 0;
 }
 
 #endif

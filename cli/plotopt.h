@@ -41,4 +41,10 @@ int cli_plot_check(const char *cmd, const cli_plot_opts *o);
  * the exit status after printing the error. */
 int cli_plot_figure(const cli_plot_opts *o, const vb_figure *fig);
 
+/* For a figure made by a library builder (vb_plot_*_figure) that returned
+ * status: report the builder's error (err), or draw fig like cli_plot_figure.
+ * fig (may be NULL on failure) is freed either way. */
+int cli_plot_built(const char *cmd, const cli_plot_opts *o, int status, vb_figure *fig,
+                   const vb_error *err);
+
 #endif
