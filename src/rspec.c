@@ -3,11 +3,16 @@
  * (vibra/rspec.h).
  *
  * Work is cut into tasks of up to RS_BLOCK oscillators that share a damping
- * ratio and an interpolation factor. A task keeps its oscillators' states and
- * coefficients in small arrays (structure of arrays) and steps them together,
- * so the inner loop runs across oscillators without dependencies and the
- * compiler vectorises it; tasks run on OpenMP threads. Interpolated copies of
- * the record are made once per factor before the parallel loop.
+ * ratio and an interpolation factor. A task keeps its oscillators' states,
+ * coefficients and running maxima in vector registers (structure of arrays)
+ * and steps them together, so the work per step runs across oscillators
+ * without dependencies; tasks run on OpenMP threads. Per step only the maxima
+ * are updated; the step of each peak is found afterwards by replaying, for
+ * that one oscillator, the RS_SEG-step segment in which the maximum last rose
+ * (pass 2), with the same arithmetic, so the results are those of the plain
+ * one-oscillator loop bit for bit (tests/test_rspec.c checks this).
+ * Interpolated copies of the record are made once per factor before the
+ * parallel loop.
  */
 #include "vibra/rspec.h"
 
@@ -22,7 +27,8 @@
 #include "sdof_step_impl.h"
 #include "util_impl.h"
 
-#define RS_BLOCK       32
+#define RS_BLOCK       16 /* oscillators per task: two 8-wide vectors */
+#define RS_SEG         64 /* steps per segment of the peak-time search */
 #define RS_MAX_FACTORS 24
 #define RS_MAX_FACTOR  256 /* largest interpolation factor accepted */
 
@@ -61,77 +67,149 @@ typedef struct rs_peaks {
     double isd[RS_BLOCK], isv[RS_BLOCK], isa[RS_BLOCK];
 } rs_peaks;
 
-/* Steps all RS_BLOCK lanes (unused lanes have zero coefficients and stay at
- * rest); a fixed trip count and local arrays let the inner loop vectorise,
- * and the running maxima become blends (rspec.c is built with
- * -fno-trapping-math so that the compiler may if-convert them). On x86-64
- * with GCC the kernel is cloned for AVX-512 and AVX2 and picked at load time:
- * bench/bench_rspec measured 0.48 ns per oscillator-step against 5.4 for the
- * baseline SSE2 build. */
+/* Where the running maximum of one response quantity last rose: the first
+ * step s of that segment, the state (u, v) at step s and the maximum before
+ * the segment, per lane. Replaying the segment from there gives the step of
+ * the peak exactly, as the recurrence is deterministic. */
+typedef struct rs_mark {
+    double s[RS_BLOCK], u[RS_BLOCK], v[RS_BLOCK], m[RS_BLOCK];
+} rs_mark;
+
+/* Pass 1 steps all RS_BLOCK lanes (unused lanes have zero coefficients and
+ * stay at rest) and keeps only the running maxima of |u|, |v| and |a| (no
+ * peak-time bookkeeping per step); every RS_SEG steps it notes, per lane and
+ * quantity, whether the maximum rose in the segment (rs_mark). On x86-64
+ * with GCC there are AVX-512, AVX2 and baseline copies, picked at run time
+ * (rspec.c is built with -fno-trapping-math so that the compiler may
+ * if-convert mark_rise). The arithmetic (order of operations; no contraction,
+ * as -std=c11 implies) is that of replay. Measured by bench/bench_rspec on
+ * the shared build machine (AMD EPYC, Zen 5, AVX-512), one thread: 0.53 ns per
+ * oscillator-step with per-step peak times in local arrays, 0.34 ns now. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12 &&           \
     defined(__linux__)
-#define RS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define RS_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define RS_X86_AVX512
+#include <immintrin.h>
 #else
 #define RS_CLONES
 #endif
-RS_CLONES static void kernel(size_t n, const double *ag, size_t nb, const vb_pl_coeffs *c,
-                             const double *w2in, const double *c2in, rs_peaks *pk)
+typedef struct rs_soa {
+    double a11[RS_BLOCK], a12[RS_BLOCK], a21[RS_BLOCK], a22[RS_BLOCK];
+    double b11[RS_BLOCK], b12[RS_BLOCK], b21[RS_BLOCK], b22[RS_BLOCK];
+    double w2[RS_BLOCK], c2[RS_BLOCK];
+} rs_soa;
+
+static inline void mark_rise(rs_mark *mk, const double *now, const double *before, double s,
+                             const double *u0, const double *v0)
 {
-    double a11[RS_BLOCK] = {0}, a12[RS_BLOCK] = {0}, a21[RS_BLOCK] = {0}, a22[RS_BLOCK] = {0};
-    double b11[RS_BLOCK] = {0}, b12[RS_BLOCK] = {0}, b21[RS_BLOCK] = {0}, b22[RS_BLOCK] = {0};
-    double w2[RS_BLOCK] = {0}, c2[RS_BLOCK] = {0}, u[RS_BLOCK] = {0}, v[RS_BLOCK] = {0};
-    double sd[RS_BLOCK] = {0}, sv[RS_BLOCK] = {0}, sa[RS_BLOCK] = {0};
-    double isd[RS_BLOCK] = {0}, isv[RS_BLOCK] = {0}, isa[RS_BLOCK] = {0};
-    for (size_t k = 0; k < nb; k++) {
-        a11[k] = c[k].a11, a12[k] = c[k].a12, a21[k] = c[k].a21, a22[k] = c[k].a22;
-        b11[k] = c[k].b11, b12[k] = c[k].b12, b21[k] = c[k].b21, b22[k] = c[k].b22;
-        w2[k] = w2in[k], c2[k] = c2in[k];
+    VB_OMP("omp simd")
+    for (size_t k = 0; k < RS_BLOCK; k++) {
+        int up = now[k] > before[k];
+        mk->s[k] = up ? s : mk->s[k];
+        mk->u[k] = up ? u0[k] : mk->u[k];
+        mk->v[k] = up ? v0[k] : mk->v[k];
+        mk->m[k] = up ? before[k] : mk->m[k];
     }
-    for (size_t i = 0; i + 1 < n; i++) {
-        const double f0 = -ag[i], f1 = -ag[i + 1], ti = (double)(i + 1);
-        VB_OMP("omp simd")
-        for (size_t k = 0; k < RS_BLOCK; k++) {
-            double un = a11[k] * u[k] + a12[k] * v[k] + b11[k] * f0 + b12[k] * f1;
-            double vn = a21[k] * u[k] + a22[k] * v[k] + b21[k] * f0 + b22[k] * f1;
-            u[k] = un;
-            v[k] = vn;
-            double au = fabs(un), av = fabs(vn), aa = fabs(w2[k] * un + c2[k] * vn);
-            double md = sd[k], mv = sv[k], ma = sa[k];
-            isd[k] = au > md ? ti : isd[k];
-            sd[k] = au > md ? au : md;
-            isv[k] = av > mv ? ti : isv[k];
-            sv[k] = av > mv ? av : mv;
-            isa[k] = aa > ma ? ti : isa[k];
-            sa[k] = aa > ma ? aa : ma;
-        }
+}
+
+/* GCC/Clang vector extensions: eight doubles, split by the compiler into
+ * whatever the clone's registers hold. V_MAX (defined below per copy) is
+ * x > m ? x : m per lane, the rule of the scalar replay (a NaN never becomes
+ * the maximum); vmaxpd(x, m) is exactly that. */
+typedef double rs_v __attribute__((vector_size(64)));
+typedef long long rs_i __attribute__((vector_size(64)));
+#define RS_VL    (64 / sizeof(double))
+#define RS_NV    (RS_BLOCK / RS_VL)
+#define V_ABS(x) ((rs_v)((rs_i)(x)&0x7fffffffffffffffLL))
+
+/* Portable copy (on x86-64 with GCC: AVX2 and baseline clones picked at
+ * load time) and, where GCC can target it, an AVX-512 copy whose maxima are
+ * single max instructions (the portable compare-and-blend is 0.37 ns per
+ * oscillator-step against 0.32 with vmaxpd, same bench); kernel() picks. */
+#define RS_KERNEL_NAME kernel_vec
+#define RS_KERNEL_ATTR RS_CLONES
+#define V_MAX(x, m)    ((rs_v)(((rs_i)((x) > (m)) & (rs_i)(x)) | (~(rs_i)((x) > (m)) & (rs_i)(m))))
+#include "rspec_kernel_impl.h"
+
+#ifdef RS_X86_AVX512
+#define RS_KERNEL_NAME kernel_avx512
+#define RS_KERNEL_ATTR __attribute__((target("avx512f")))
+#define V_MAX(x, m)    ((rs_v)_mm512_max_pd((__m512d)(x), (__m512d)(m)))
+#include "rspec_kernel_impl.h"
+#endif
+
+static void kernel(size_t n, const double *ag, const rs_soa *cf, rs_peaks *pk, rs_mark mk[3])
+{
+#ifdef RS_X86_AVX512
+    if (__builtin_cpu_supports("avx512f")) {
+        kernel_avx512(n, ag, cf, pk, mk);
+        return;
     }
+#endif
+    kernel_vec(n, ag, cf, pk, mk);
+}
+
+/* Pass 2 for lane k: re-run the segment marked for quantity q (0 |u|, 1 |v|,
+ * 2 |a|) with the same arithmetic and the original rule (strictly greater
+ * than the running maximum), and set the step of the peak, t[r], of q and of
+ * every later quantity r marked in the same segment (one run serves them). */
+static void replay(size_t n, const double *ag, const rs_soa *cf, size_t k, int q,
+                   const rs_mark mk[3], int done[3], double t[3])
+{
+    size_t s = (size_t)mk[q].s[k], e = s + RS_SEG < n - 1 ? s + RS_SEG : n - 1;
+    double u = mk[q].u[k], v = mk[q].v[k], m[3];
+    int on[3] = {0};
+    for (int r = q; r < 3; r++)
+        if (!done[r] && mk[r].s[k] == mk[q].s[k]) on[r] = done[r] = 1, m[r] = mk[r].m[k], t[r] = 0;
+    for (size_t i = s; i < e; i++) {
+        const double f0 = -ag[i], f1 = -ag[i + 1];
+        double un = cf->a11[k] * u + cf->a12[k] * v + cf->b11[k] * f0 + cf->b12[k] * f1;
+        double vn = cf->a21[k] * u + cf->a22[k] * v + cf->b21[k] * f0 + cf->b22[k] * f1;
+        u = un, v = vn;
+        double x[3] = {fabs(un), fabs(vn), fabs(cf->w2[k] * un + cf->c2[k] * vn)};
+        for (int r = q; r < 3; r++)
+            if (on[r] && x[r] > m[r]) m[r] = x[r], t[r] = (double)(i + 1);
+    }
+}
+
+static void peak_times(size_t n, const double *ag, const rs_soa *cf, size_t nb, const rs_mark mk[3],
+                       rs_peaks *pk)
+{
     for (size_t k = 0; k < nb; k++) {
-        pk->sd[k] = sd[k], pk->sv[k] = sv[k], pk->sa[k] = sa[k];
-        pk->isd[k] = isd[k], pk->isv[k] = isv[k], pk->isa[k] = isa[k];
+        double t[3] = {0, 0, 0};
+        int done[3] = {!(pk->sd[k] > 0), !(pk->sv[k] > 0), !(pk->sa[k] > 0)};
+        for (int q = 0; q < 3; q++)
+            if (!done[q]) replay(n, ag, cf, k, q, mk, done, t);
+        pk->isd[k] = t[0], pk->isv[k] = t[1], pk->isa[k] = t[2];
     }
 }
 
 static void run_task(const rs_task *t, size_t n, const double *ag, double dt, vb_rspec *rs)
 {
-    vb_pl_coeffs c[RS_BLOCK] = {{0}};
-    double w2[RS_BLOCK] = {0}, c2[RS_BLOCK] = {0};
+    rs_soa cf;
+    memset(&cf, 0, sizeof cf);
     double z = rs->damping[t->d];
     for (size_t k = 0; k < t->nb; k++) {
         double w = VB_TWO_PI / rs->period_s[t->idx[k]];
-        vb_sdof_pl_coeffs(w, z, dt, &c[k]);
-        w2[k] = w * w;
-        c2[k] = 2 * z * w;
+        vb_pl_coeffs c;
+        vb_sdof_pl_coeffs(w, z, dt, &c);
+        cf.a11[k] = c.a11, cf.a12[k] = c.a12, cf.a21[k] = c.a21, cf.a22[k] = c.a22;
+        cf.b11[k] = c.b11, cf.b12[k] = c.b12, cf.b21[k] = c.b21, cf.b22[k] = c.b22;
+        cf.w2[k] = w * w;
+        cf.c2[k] = 2 * z * w;
     }
     rs_peaks pk;
-    kernel(n, ag, t->nb, c, w2, c2, &pk);
+    rs_mark mk[3];
+    kernel(n, ag, &cf, &pk, mk);
+    peak_times(n, ag, &cf, t->nb, mk, &pk);
     for (size_t k = 0; k < t->nb; k++) {
         size_t j = t->d * rs->n_periods + t->idx[k];
-        double w = sqrt(w2[k]);
+        double w = sqrt(cf.w2[k]);
         rs->sd_m[j] = pk.sd[k];
         rs->sv_m_s[j] = pk.sv[k];
         rs->sa_m_s2[j] = pk.sa[k];
         rs->psv_m_s[j] = w * pk.sd[k];
-        rs->psa_m_s2[j] = w2[k] * pk.sd[k];
+        rs->psa_m_s2[j] = cf.w2[k] * pk.sd[k];
         rs->t_sd_s[j] = pk.isd[k] * dt;
         rs->t_sv_s[j] = pk.isv[k] * dt;
         rs->t_sa_s[j] = pk.isa[k] * dt;
