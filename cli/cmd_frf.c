@@ -9,15 +9,16 @@
 #include "load.h"
 #include "vibra/frf.h"
 #include "vibra/frf_io.h"
+#include "plotopt.h"
 #ifdef VIBRA_HAVE_PLOT
-#include "vibra/plot.h"
 #include "vibra/plot_response.h"
 #endif
 
 static struct {
-    const char *input, *output, *quantity, *method, *format, *write, *plot;
+    const char *input, *output, *quantity, *method, *format, *write;
     double from_hz, to_hz, points;
     int log, peaks, no_refine, nyquist;
+    cli_plot_opts plot;
 } opt;
 
 static const cli_option options[] = {
@@ -42,9 +43,9 @@ static const cli_option options[] = {
      "keep the plain grid (no resonance refinement, no peaks)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
     {"write", CLI_STRING, &opt.write, "FILE", NULL, "write to FILE instead of standard output"},
-    {"plot", CLI_STRING, &opt.plot, "FILE", NULL,
-     "also draw a Bode plot (magnitude over phase) into FILE (.svg, .png, .pdf)"},
-    {"nyquist", CLI_FLAG, &opt.nyquist, NULL, NULL, "with --plot: draw the Nyquist plot instead"},
+    CLI_PLOT_OPTIONS(opt.plot),
+    {"nyquist", CLI_FLAG, &opt.nyquist, NULL, NULL,
+     "with --plot: the Nyquist plot instead of the Bode plot (magnitude over phase)"},
 };
 
 static int build_opts(vb_frf_opts *o)
@@ -105,7 +106,7 @@ static int write(const vb_frf *f, const vb_frf_labels *l)
     return cli_file_close(&o, s ? 3 : 0);
 }
 
-/* The --plot figure; titled "quantity input -> output". */
+/* The --plot figure (Bode, or Nyquist), titled "quantity, input -> output". */
 static int plot(const vb_frf *f, const vb_frf_labels *l)
 {
 #ifdef VIBRA_HAVE_PLOT
@@ -114,23 +115,20 @@ static int plot(const vb_frf *f, const vb_frf_labels *l)
              l->input ? l->input : "ground motion", l->output ? l->output : "ground");
     vb_error err;
     vb_error_clear(&err);
-    if (vb_plot_frf_write(f, title, opt.nyquist, opt.plot, &err) == VB_OK) return 0;
-    if (!err.file[0]) vb_error_locate(&err, opt.plot, 0, 0, NULL);
-    return cli_report(&err);
+    vb_figure *fig = NULL;
+    int st = vb_plot_frf_figure(f, title, opt.nyquist, &fig, &err);
+    return cli_plot_built("frf", &opt.plot, st, fig, &err);
 #else
     (void)f, (void)l;
-    return cli_fail(2, "frf: this vibra was built without PLplot: --plot is not available");
+    return 0; /* cli_plot_check refused --plot already */
 #endif
 }
 
 static int check_plot_option(void)
 {
-    if (opt.nyquist && !opt.plot) return cli_fail(2, "frf: --nyquist needs --plot FILE");
-#ifdef VIBRA_HAVE_PLOT
-    if (opt.plot && !vb_plot_format_ok(opt.plot))
-        return cli_fail(2, "frf: --plot '%s': the file must end in .svg, .png or .pdf", opt.plot);
-#endif
-    return -1;
+    if (opt.nyquist && !cli_plot_wanted(&opt.plot))
+        return cli_fail(2, "frf: --nyquist needs --plot FILE");
+    return cli_plot_check("frf", &opt.plot);
 }
 
 static void defaults(void)
@@ -171,7 +169,7 @@ static int run(int argc, char **argv)
                                                                         : model->dofs[out].name,
                            fo.method == VB_FRF_MODAL ? "modal" : "direct"};
         s = write(&f, &l);
-        if (s == 0 && opt.plot) s = plot(&f, &l);
+        if (s == 0 && cli_plot_wanted(&opt.plot)) s = plot(&f, &l);
         vb_frf_free(&f);
     }
     vb_system_free(&sys);
@@ -185,7 +183,7 @@ const cli_command cmd_frf = {
     .summary = "frequency response: receptance, mobility, accelerance, transmissibility",
     .usage = "MODEL --input DOF --output DOF [--quantity Q] [--from-hz A --to-hz B --points N "
              "--log] [--method direct|modal] [--peaks] [--format csv|json] [--write FILE] "
-             "[--plot F [--nyquist]]",
+             "[--plot F [--nyquist]] [--plot-data F.csv]",
     .details = "H(w) = output/input from the dynamic stiffness K(1 + i eta) + i w C - w^2 M\n"
                "(eta: damping.loss_factor). The grid is refined around every resonance so the\n"
                "tabulated peak is the true maximum; --peaks lists each with Q and zeta from\n"

@@ -11,14 +11,15 @@
 #include "load.h"
 #include "vibra/transient.h"
 #include "vibra/transient_io.h"
+#include "plotopt.h"
 #ifdef VIBRA_HAVE_PLOT
-#include "vibra/plot.h"
 #include "vibra/plot_response.h"
 #endif
 
 static struct {
     double duration, dt, beta, gamma, alpha, rtol, atol, spp;
-    const char *method, *format, *write, *plot;
+    const char *method, *format, *write;
+    cli_plot_opts plot;
     int spring_forces, reaction;
 } opt;
 
@@ -40,9 +41,7 @@ static const cli_option options[] = {
     {"reaction", CLI_FLAG, &opt.reaction, NULL, NULL, "add the force on the ground"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
     {"write", CLI_STRING, &opt.write, "FILE", NULL, "write to FILE instead of standard output"},
-    {"plot", CLI_STRING, &opt.plot, "FILE", NULL,
-     "also draw x, v, a over time into FILE (.svg, .png, .pdf; at most 20000 points per "
-     "line, evenly thinned)"},
+    CLI_PLOT_OPTIONS(opt.plot), /* x, v, a over time, at most 20000 points per line */
 };
 
 #define PLOT_MAX_SAMPLES 20000
@@ -101,13 +100,12 @@ static int tee_plot(tee *T, const vb_model *model)
     vb_error_clear(&err);
     char title[256];
     snprintf(title, sizeof title, "time response (%s)", opt.method);
-    if (vb_plot_history_write(model, T->n, T->t, T->x, T->v, T->a, title, opt.plot, &err) == 0)
-        return 0;
-    if (!err.file[0]) vb_error_locate(&err, opt.plot, 0, 0, NULL);
-    return cli_report(&err);
+    vb_figure *fig = NULL;
+    int st = vb_plot_history_figure(model, T->n, T->t, T->x, T->v, T->a, title, &fig, &err);
+    return cli_plot_built("simulate", &opt.plot, st, fig, &err);
 #else
     (void)T, (void)model;
-    return cli_fail(2, "simulate: this vibra was built without PLplot: --plot is not available");
+    return 0; /* cli_plot_check refused --plot already */
 #endif
 }
 
@@ -151,7 +149,7 @@ static int simulate(const char *path, const vb_model *model, const vb_system *sy
                           .relative = has_ground_motion(loads)};
     tee T = {.stride = 1};
     size_t samples = (size_t)llround(to->duration_s / ho.dt_s) + 1;
-    if (opt.plot && tee_alloc(&T, samples, model->n_dofs)) {
+    if (cli_plot_wanted(&opt.plot) && tee_alloc(&T, samples, model->n_dofs)) {
         tee_free(&T);
         return 1;
     }
@@ -177,7 +175,7 @@ static int simulate(const char *path, const vb_model *model, const vb_system *sy
         s = cli_report(&err);
     }
     s = cli_file_close(&o, s);
-    if (s == 0 && opt.plot) s = tee_plot(&T, model);
+    if (s == 0 && cli_plot_wanted(&opt.plot)) s = tee_plot(&T, model);
     tee_free(&T);
     return s;
 }
@@ -193,11 +191,7 @@ static int run(int argc, char **argv)
         return cli_fail(2, "simulate: give one MODEL file (see 'vibra simulate --help')");
     vb_transient_opts to;
     if ((s = build_opts(&to)) >= 0) return s;
-#ifdef VIBRA_HAVE_PLOT
-    if (opt.plot && !vb_plot_format_ok(opt.plot))
-        return cli_fail(2, "simulate: --plot '%s': the file must end in .svg, .png or .pdf",
-                        opt.plot);
-#endif
+    if ((s = cli_plot_check("simulate", &opt.plot)) >= 0) return s;
     vb_model *model = NULL;
     vb_system sys;
     if ((s = cli_load_system(pos[0], &model, &sys))) return s;
@@ -219,7 +213,8 @@ const cli_command cmd_simulate = {
     .run = run,
     .summary = "time response to the model's loads and initial conditions",
     .usage = "MODEL --duration T [--dt H] [--method exact|newmark|hht|rk45|analytic] "
-             "[--format csv|json] [--spring-forces] [--reaction] [--write FILE] [--plot F]",
+             "[--format csv|json] [--spring-forces] [--reaction] [--write FILE] [--plot F] "
+             "[--plot-data F.csv]",
     .details = "Displacement, velocity and acceleration of every DOF (CSV columns\n"
                "t_s,<dof>_x,<dof>_v,<dof>_a), streamed as they are computed. exact: state-space\n"
                "exponential with first-order hold (exact for tabulated loads at their samples,\n"

@@ -58,7 +58,7 @@ expect_stderr_has "unknown DOF 'nowhere'"
 
 case_begin "frf: --plot draws a Bode plot, a bad extension exits 2"
 run frf "$SRC/examples/sdof-forced.yaml" --input x --output x --plot "$WORK/bode.svg"
-if grep -q 'built without PLplot' "$WORK/stderr"; then
+if grep -q "PLplot" "$WORK/stderr"; then
   expect_status 2
 else
   expect_status 0

@@ -111,7 +111,7 @@ expect_stdout_empty
 
 case_begin "simulate: --plot draws the time histories"
 run simulate "$SRC/examples/sdof-forced.yaml" --duration 10 --dt 0.01 --plot "$WORK/h.svg"
-if grep -q 'built without PLplot' "$WORK/stderr"; then
+if grep -q "PLplot" "$WORK/stderr"; then
   expect_status 2
 else
   expect_status 0
