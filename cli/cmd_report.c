@@ -3,9 +3,12 @@
  * page with the model summary, the modes table and the mode-shape figure, the
  * frequency response, and the time response when the model defines loads; or,
  * for a signal file (anything not .yaml/.yml), the signal's levels, ISO zone
- * and diagnosis (cli/report_signal.c).
+ * and diagnosis (cli/report_signal.c). With --spectrum, models also get the
+ * response-spectrum section (vb_report_rsa).
  */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -14,17 +17,27 @@
 #include "report_signal.h"
 #include "signal_cli.h"
 #include "vibra/modal.h"
+#include "vibra/rsa.h"
+#include "vibra/spectra_io.h"
 
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/report.h"
 #include "vibra/report_response.h"
+#include "vibra/report_rsa.h"
 #endif
 
 static struct {
     const char *output;
     const char *title;
     const char *group, *foundation; /* signal reports: ISO 10816-3 zone */
+    const char *spectrum, *combine; /* models: response-spectrum section */
+    double damping;                 /* NaN: not given (0.05) */
 } opt;
+
+#ifdef VIBRA_HAVE_PLOT
+/* The design spectrum of --spectrum, read in run(). */
+static vb_design_spectrum spectrum;
+#endif
 
 static const cli_option options[] = {
     {"output", CLI_STRING, &opt.output, "FILE.html", NULL,
@@ -36,20 +49,41 @@ static const cli_option options[] = {
      "signal: ISO 10816-3 machine group for the zone of the overall velocity"},
     {"foundation", CLI_CHOICE, &opt.foundation, NULL, "rigid|flexible",
      "signal: foundation for the ISO zone (default rigid)"},
+    {"spectrum", CLI_STRING, &opt.spectrum, "FILE", NULL,
+     "model: add a response-spectrum section for this design spectrum (CSV with period_s, "
+     "psa_m_s2; vibra rspec output works)"},
+    {"damping", CLI_DOUBLE, &opt.damping, "Z", NULL,
+     "model: damping ratio of the spectrum rows and of CQC (default 0.05)"},
+    {"combine", CLI_CHOICE, &opt.combine, NULL, "srss|cqc|abs",
+     "model: modal combination of the response-spectrum section (default cqc)"},
 };
 
 static const cli_alias aliases[] = {{'o', "output"}};
 
 #ifdef VIBRA_HAVE_PLOT
-/* Model and modes; then the frequency response, and the time response when the
- * model file defines loads or initial conditions. */
+/* The response-spectrum section of --spectrum; its errors name the spectrum file. */
+static int build_rsa(vb_report *rep, const vb_model *model, const vb_system *sys,
+                     const vb_modes *modes, vb_error *err)
+{
+    vb_rsa_opts o = vb_rsa_opts_default();
+    if (opt.combine) vb_rsa_combine_parse(opt.combine, &o.combine, NULL);
+    if (!isnan(opt.damping)) o.zeta = opt.damping;
+    int s = vb_report_rsa(rep, model, sys, modes, &spectrum, opt.spectrum, &o, err);
+    if (s && !err->file[0]) vb_error_locate(err, opt.spectrum, 0, 0, NULL);
+    return s;
+}
+
+/* Model and modes; then the frequency response, the time response when the
+ * model file defines loads or initial conditions, and the response spectrum
+ * when --spectrum is given. */
 static int build(vb_report *rep, const vb_model *model, const vb_system *sys, const vb_modes *modes,
                  const vb_loads *loads, vb_error *err)
 {
     int s = vb_report_model(rep, model, sys, err);
     if (!s) s = vb_report_modes(rep, model, modes, err);
     if (!s) s = vb_report_frf(rep, model, sys, loads, err);
-    return s ? s : vb_report_response(rep, model, sys, loads, err);
+    if (!s) s = vb_report_response(rep, model, sys, loads, err);
+    return s || !opt.spectrum ? s : build_rsa(rep, model, sys, modes, err);
 }
 
 static int write_report(const char *path, const vb_model *model, const vb_system *sys,
@@ -65,6 +99,24 @@ static int write_report(const char *path, const vb_model *model, const vb_system
     vb_report_free(rep);
     return s ? cli_report(&err) : 0;
 }
+
+static int run_model(const char *path)
+{
+    int s;
+    vb_model *model = NULL;
+    vb_system sys;
+    vb_modes modes;
+    if ((s = cli_load_modes(path, &model, &sys, &modes))) return s;
+    vb_loads loads;
+    vb_loads_init(&loads);
+    s = cli_load_loads(path, model, &loads);
+    if (!s) s = write_report(path, model, &sys, &modes, &loads);
+    vb_loads_free(&loads);
+    vb_modes_free(&modes);
+    vb_system_free(&sys);
+    vb_model_free(model);
+    return s;
+}
 #endif
 
 static int run(int argc, char **argv)
@@ -73,6 +125,8 @@ static int run(int argc, char **argv)
     opt.title = NULL;
     opt.group = NULL;
     opt.foundation = "rigid";
+    opt.spectrum = opt.combine = NULL;
+    opt.damping = NAN;
     cli_signal_args_reset();
     cli_machine_args_reset();
     const char *pos[1];
@@ -81,23 +135,34 @@ static int run(int argc, char **argv)
     if (s >= 0) return s;
     if (npos != 1) return cli_fail(2, "report: give one MODEL file (see 'vibra report --help')");
     if (!opt.output) return cli_fail(2, "report: give the output file with -o FILE.html");
-    if (cli_is_signal_file(pos[0]))
+    int rsa_opts = opt.spectrum || opt.combine || !isnan(opt.damping);
+    if (cli_is_signal_file(pos[0])) {
+        if (rsa_opts)
+            return cli_fail(2,
+                            "report: --spectrum, --damping and --combine need a MODEL file, "
+                            "not the signal '%s'",
+                            pos[0]);
         return cli_report_signal(pos[0], opt.output, opt.title, opt.group, opt.foundation);
+    }
+    if (rsa_opts && !opt.spectrum)
+        return cli_fail(2, "report: --damping and --combine need --spectrum FILE");
+    if (!isnan(opt.damping) && !(opt.damping >= 0 && opt.damping < 1))
+        return cli_fail(2, "report: --damping must be in [0, 1)");
 #ifndef VIBRA_HAVE_PLOT
     return cli_fail(2, "report: vibra was built without PLplot, which the report needs");
 #else
-    vb_model *model = NULL;
-    vb_system sys;
-    vb_modes modes;
-    if ((s = cli_load_modes(pos[0], &model, &sys, &modes))) return s;
-    vb_loads loads;
-    vb_loads_init(&loads);
-    s = cli_load_loads(pos[0], model, &loads);
-    if (!s) s = write_report(pos[0], model, &sys, &modes, &loads);
-    vb_loads_free(&loads);
-    vb_modes_free(&modes);
-    vb_system_free(&sys);
-    vb_model_free(model);
+    double *t = NULL, *a = NULL;
+    if (opt.spectrum) {
+        vb_error err;
+        vb_error_clear(&err);
+        if (vb_design_spectrum_read(opt.spectrum, isnan(opt.damping) ? 0.05 : opt.damping, &t, &a,
+                                    &spectrum.n, &err))
+            return cli_report(&err);
+        spectrum.period_s = t, spectrum.psa_m_s2 = a;
+    }
+    s = run_model(pos[0]);
+    free(t);
+    free(a);
     return s;
 #endif
 }
@@ -107,9 +172,13 @@ const cli_command cmd_report = {
     .run = run,
     .summary = "a self-contained HTML report: model, modes, frequency and time response; "
                "or a signal's levels and diagnosis",
-    .usage = "MODEL|SIGNAL -o FILE.html [--title TEXT] [signal: --fs F --unit g --rpm R "
+    .usage = "MODEL|SIGNAL -o FILE.html [--title TEXT] [model: --spectrum FILE --damping Z "
+             "--combine srss|cqc|abs] [signal: --fs F --unit g --rpm R "
              "--bearing-geometry ... --group 1|2]",
-    .details = "A SIGNAL (CSV, WAV, .mat, UFF) gets the sections Signal (levels, ISO zone)\n"
+    .details = "A MODEL with --spectrum also gets the section Response-spectrum analysis\n"
+               "(per-mode table, combined peaks, base shear, the spectrum with the modal\n"
+               "periods marked), as 'vibra rsa' computes it.\n"
+               "A SIGNAL (CSV, WAV, .mat, UFF) gets the sections Signal (levels, ISO zone)\n"
                "and Diagnosis (findings, lines, spectrum and envelope figure) of 'vibra analyze'.\n"
                "One HTML file with everything inline (styles and SVG figures), viewable\n"
                "offline in any browser and printable. See docs/report.md.",

@@ -98,6 +98,11 @@ double vb_rsa_combine_values(vb_rsa_combine rule, size_t n, const double *r, siz
 int vb_design_spectrum_eval(const vb_design_spectrum *sp, double period_s, double *psa_m_s2,
                             vb_error *err);
 
+/* Name of spring element e of model: its label, else "a-b" (DOF names or
+ * "ground"), "a-b#2", "a-b#3" for further unlabelled springs between the same
+ * DOFs, so names stay unique. Returns the label or buf (n bytes). */
+const char *vb_rsa_spring_name(const vb_model *model, size_t e, char *buf, size_t n);
+
 /* "srss", "cqc", "abs"; parse: VB_EINVAL for others. */
 const char *vb_rsa_combine_name(vb_rsa_combine rule);
 int vb_rsa_combine_parse(const char *s, vb_rsa_combine *rule, vb_error *err);

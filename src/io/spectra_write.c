@@ -202,9 +202,7 @@ int vb_srs_write_json(FILE *out, const vb_record_info *in, const vb_srs *s, vb_s
     return done(out);
 }
 
-/* "label" or "a-b" of a spring, into buf; "a-b#2", "a-b#3" for further
- * unlabelled springs between the same DOFs, so JSON keys stay unique. */
-static const char *spring_name(const vb_model *m, size_t e, char *buf, size_t n)
+const char *vb_rsa_spring_name(const vb_model *m, size_t e, char *buf, size_t n)
 {
     const vb_element *el = &m->elements[e];
     if (el->label) return el->label;
@@ -236,8 +234,9 @@ int vb_rsa_write_table(FILE *out, const vb_model *model, const vb_rsa *r)
     fprintf(out, "\nsprings: inter-storey drift and storey shear (combined):\n");
     char buf[128];
     for (size_t k = 0; k < r->n_springs; k++)
-        fprintf(out, "  %-20s %14.6g m %14.6g N\n", spring_name(model, r->spring[k], buf, 128),
-                r->drift_m[k], r->storey_shear_n[k]);
+        fprintf(out, "  %-20s %14.6g m %14.6g N\n",
+                vb_rsa_spring_name(model, r->spring[k], buf, 128), r->drift_m[k],
+                r->storey_shear_n[k]);
     fprintf(out, "\nbase shear: %.6g N\n", r->base_shear_n);
     return done(out);
 }
@@ -260,7 +259,7 @@ static void json_mode(vb_json *js, const vb_model *model, const vb_rsa *r, size_
     char buf[128];
     vb_json_object_begin(js, "storey_shear_n");
     for (size_t k = 0; k < r->n_springs; k++)
-        vb_json_number(js, spring_name(model, r->spring[k], buf, 128),
+        vb_json_number(js, vb_rsa_spring_name(model, r->spring[k], buf, 128),
                        VB_AT(r->modal_force_n, r->n_springs, k, j));
     vb_json_object_end(js);
     vb_json_object_end(js);
@@ -272,7 +271,7 @@ static void json_springs(vb_json *js, const vb_model *model, const vb_rsa *r, co
     char buf[128];
     vb_json_object_begin(js, key);
     for (size_t k = 0; k < r->n_springs; k++)
-        vb_json_number(js, spring_name(model, r->spring[k], buf, 128), v[k]);
+        vb_json_number(js, vb_rsa_spring_name(model, r->spring[k], buf, 128), v[k]);
     vb_json_object_end(js);
 }
 

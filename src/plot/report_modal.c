@@ -11,13 +11,13 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
+#include "plot/report_impl.h"
 #include "util_impl.h"
 #include "vibra/report.h"
 
-#define CELL 64
+#define CELL VB_REPORT_CELL
 
-/* v with 4 significant digits (m×10ⁿ when very small or large) and unit. */
-static void quantity(char *buf, size_t n, double v, const char *unit)
+void vb_report_quantity(char *buf, size_t n, double v, const char *unit)
 {
     double a = fabs(v);
     char num[48];
@@ -56,19 +56,12 @@ static const char *dof_name(const vb_model *m, long i)
     return i == VB_GROUND ? "ground" : m->dofs[i].name;
 }
 
-/* A table of n_rows x n_cols CELL-byte strings. */
-typedef struct grid {
-    size_t n_rows, n_cols;
-    char *text;
-    const char **cells;
-} grid;
-
-static int grid_init(grid *g, size_t rows, size_t cols)
+int vb_report_grid_init(vb_report_grid *g, size_t rows, size_t cols)
 {
     g->n_rows = rows;
     g->n_cols = cols;
     size_t n = rows * cols > 0 ? rows * cols : 1;
-    g->text = calloc(n, CELL);
+    g->text = calloc(n, VB_REPORT_CELL);
     g->cells = calloc(n, sizeof *g->cells);
     if (!g->text || !g->cells) {
         free(g->text);
@@ -76,23 +69,23 @@ static int grid_init(grid *g, size_t rows, size_t cols)
         return VB_ENOMEM;
     }
     for (size_t i = 0; i < rows * cols; i++)
-        g->cells[i] = g->text + i * CELL;
+        g->cells[i] = g->text + i * VB_REPORT_CELL;
     return VB_OK;
 }
 
-static char *cell(grid *g, size_t r, size_t c)
+char *vb_report_cell(vb_report_grid *g, size_t r, size_t c)
 {
-    return g->text + (r * g->n_cols + c) * CELL;
+    return g->text + (r * g->n_cols + c) * VB_REPORT_CELL;
 }
 
-static void grid_free(grid *g)
+void vb_report_grid_free(vb_report_grid *g)
 {
     free(g->text);
     free(g->cells);
 }
 
-static int add_grid(vb_report *rep, grid *g, const char *caption, const char *const *header,
-                    const int *numeric, vb_error *err)
+int vb_report_grid_add(vb_report *rep, vb_report_grid *g, const char *caption,
+                       const char *const *header, const int *numeric, vb_error *err)
 {
     vb_report_table t = {.caption = caption,
                          .n_cols = g->n_cols,
@@ -101,7 +94,7 @@ static int add_grid(vb_report *rep, grid *g, const char *caption, const char *co
                          .cells = g->cells,
                          .numeric = numeric};
     int s = vb_report_table_add(rep, &t, err);
-    grid_free(g);
+    vb_report_grid_free(g);
     return s;
 }
 
@@ -109,40 +102,41 @@ static int dof_table(vb_report *rep, const vb_model *m, vb_error *err)
 {
     static const char *const header[] = {"DOF", "kind", "mass or inertia"};
     static const int numeric[] = {0, 0, 1};
-    grid g;
-    if (grid_init(&g, m->n_dofs, 3)) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    vb_report_grid g;
+    if (vb_report_grid_init(&g, m->n_dofs, 3)) return vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t i = 0; i < m->n_dofs; i++) {
         const vb_dof *d = &m->dofs[i];
         int rot = d->kind == VB_DOF_ROTATION;
-        snprintf(cell(&g, i, 0), CELL, "%s", d->name);
-        snprintf(cell(&g, i, 1), CELL, "%s", rot ? "rotation" : "translation");
+        snprintf(vb_report_cell(&g, i, 0), CELL, "%s", d->name);
+        snprintf(vb_report_cell(&g, i, 1), CELL, "%s", rot ? "rotation" : "translation");
         if (d->mass > 0)
-            quantity(cell(&g, i, 2), CELL, d->mass, rot ? "kg·m²" : "kg");
+            vb_report_quantity(vb_report_cell(&g, i, 2), CELL, d->mass, rot ? "kg·m²" : "kg");
         else
-            snprintf(cell(&g, i, 2), CELL, "massless (condensed)");
+            snprintf(vb_report_cell(&g, i, 2), CELL, "massless (condensed)");
     }
-    return add_grid(rep, &g, "Degrees of freedom", header, numeric, err);
+    return vb_report_grid_add(rep, &g, "Degrees of freedom", header, numeric, err);
 }
 
 static int element_table(vb_report *rep, const vb_model *m, vb_error *err)
 {
     static const char *const header[] = {"element", "between", "value"};
     static const int numeric[] = {0, 0, 1};
-    grid g;
-    if (grid_init(&g, m->n_elements, 3)) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    vb_report_grid g;
+    if (vb_report_grid_init(&g, m->n_elements, 3))
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t i = 0; i < m->n_elements; i++) {
         const vb_element *e = &m->elements[i];
         int rot = rotational(m, e), spring = e->kind == VB_ELEMENT_SPRING;
         const char *kind = spring ? (e->torsional ? "shaft" : "spring") : "damper";
         if (e->label)
-            snprintf(cell(&g, i, 0), CELL, "%s '%s'", kind, e->label);
+            snprintf(vb_report_cell(&g, i, 0), CELL, "%s '%s'", kind, e->label);
         else
-            snprintf(cell(&g, i, 0), CELL, "%s", kind);
-        snprintf(cell(&g, i, 1), CELL, "%s – %s", dof_name(m, e->a), dof_name(m, e->b));
+            snprintf(vb_report_cell(&g, i, 0), CELL, "%s", kind);
+        snprintf(vb_report_cell(&g, i, 1), CELL, "%s – %s", dof_name(m, e->a), dof_name(m, e->b));
         const char *unit = spring ? (rot ? "N·m/rad" : "N/m") : (rot ? "N·m·s/rad" : "N·s/m");
-        quantity(cell(&g, i, 2), CELL, e->value, unit);
+        vb_report_quantity(vb_report_cell(&g, i, 2), CELL, e->value, unit);
     }
-    return add_grid(rep, &g, "Elements", header, numeric, err);
+    return vb_report_grid_add(rep, &g, "Elements", header, numeric, err);
 }
 
 static void damping_text(const vb_model *m, char *buf, size_t n)
@@ -154,8 +148,8 @@ static void damping_text(const vb_model *m, char *buf, size_t n)
     const vb_damping *d = &m->damping;
     if (d->kind == VB_DAMPING_RAYLEIGH) {
         char a[48], b[48];
-        quantity(a, sizeof a, d->alpha, "1/s");
-        quantity(b, sizeof b, d->beta, "s");
+        vb_report_quantity(a, sizeof a, d->alpha, "1/s");
+        vb_report_quantity(b, sizeof b, d->beta, "s");
         snprintf(extra, sizeof extra, "Rayleigh, α = %s, β = %s", a, b);
     } else if (d->kind == VB_DAMPING_MODAL && d->n_zeta == 1) {
         snprintf(extra, sizeof extra, "modal, ζ = %.3g %% in every mode", 100 * d->zeta[0]);
@@ -192,9 +186,9 @@ int vb_report_model(vb_report *rep, const vb_model *m, const vb_system *sys, vb_
     for (size_t i = 0; i < m->n_dofs; i++)
         if (m->dofs[i].kind == VB_DOF_ROTATION) inertia += m->dofs[i].mass;
     if (inertia > 0 && vb_system_total_mass(sys) == 0)
-        quantity(v[4], sizeof v[4], inertia, "kg·m²");
+        vb_report_quantity(v[4], sizeof v[4], inertia, "kg·m²");
     else
-        quantity(v[4], sizeof v[4], vb_system_total_mass(sys), "kg");
+        vb_report_quantity(v[4], sizeof v[4], vb_system_total_mass(sys), "kg");
     damping_text(m, v[5], sizeof v[5]);
     const char *keys[6] = {"model",
                            "file",
@@ -234,27 +228,27 @@ static void dash_or(char *c, int ok, double v, const char *fmt_pct)
     else if (fmt_pct)
         snprintf(c, CELL, fmt_pct, v);
     else
-        quantity(c, CELL, v, "");
+        vb_report_quantity(c, CELL, v, "");
 }
 
-static void mode_row(grid *g, const vb_modes *m, size_t j)
+static void mode_row(vb_report_grid *g, const vb_modes *m, size_t j)
 {
     int el = m->kind[j] == VB_MODE_ELASTIC;
     size_t c = 0;
     const char *kind = el ? "" : m->kind[j] == VB_MODE_RIGID ? " (rigid)" : " (unstable)";
-    snprintf(cell(g, j, c++), CELL, "%zu%s", j + 1, kind);
-    dash_or(cell(g, j, c++), el, m->freq_hz[j], NULL);
-    dash_or(cell(g, j, c++), el, m->omega_rad_s[j], NULL);
-    dash_or(cell(g, j, c++), el, m->period_s[j], NULL);
+    snprintf(vb_report_cell(g, j, c++), CELL, "%zu%s", j + 1, kind);
+    dash_or(vb_report_cell(g, j, c++), el, m->freq_hz[j], NULL);
+    dash_or(vb_report_cell(g, j, c++), el, m->omega_rad_s[j], NULL);
+    dash_or(vb_report_cell(g, j, c++), el, m->period_s[j], NULL);
     if (m->damped) {
         int osc = m->damped_kind[j] != VB_DAMPED_NOT_OSCILLATORY;
-        dash_or(cell(g, j, c++), osc, 100.0 * m->zeta[j], "%.3g");
-        dash_or(cell(g, j, c++), osc, m->damped_freq_hz[j], NULL);
+        dash_or(vb_report_cell(g, j, c++), osc, 100.0 * m->zeta[j], "%.3g");
+        dash_or(vb_report_cell(g, j, c++), osc, m->damped_freq_hz[j], NULL);
     }
     if (has_participation(m)) {
-        quantity(cell(g, j, c++), CELL, m->participation[j], "");
-        quantity(cell(g, j, c++), CELL, m->effective_mass[j], "");
-        snprintf(cell(g, j, c), CELL, "%.1f", cumulative_pct(m, j));
+        vb_report_quantity(vb_report_cell(g, j, c++), CELL, m->participation[j], "");
+        vb_report_quantity(vb_report_cell(g, j, c++), CELL, m->effective_mass[j], "");
+        snprintf(vb_report_cell(g, j, c), CELL, "%.1f", cumulative_pct(m, j));
     }
 }
 
@@ -272,14 +266,15 @@ static int modes_table(vb_report *rep, const vb_modes *m, vb_error *err)
         header[cols++] = damp[i];
     for (size_t i = 0; has_participation(m) && i < 3; i++)
         header[cols++] = part[i];
-    grid g;
-    if (grid_init(&g, m->n, cols)) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    vb_report_grid g;
+    if (vb_report_grid_init(&g, m->n, cols)) return vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t j = 0; j < m->n; j++)
         mode_row(&g, m, j);
-    return add_grid(rep, &g,
-                    has_participation(m) ? "Natural frequencies, damping and participation"
-                                         : "Natural frequencies and damping",
-                    header, numeric, err);
+    return vb_report_grid_add(rep, &g,
+                              has_participation(m)
+                                  ? "Natural frequencies, damping and participation"
+                                  : "Natural frequencies and damping",
+                              header, numeric, err);
 }
 
 /* DOFs x (up to 8) elastic modes, each column scaled to a largest |value| of 1. */
@@ -300,21 +295,22 @@ static int shape_table(vb_report *rep, const vb_model *model, const vb_modes *m,
     }
     for (size_t c = 0; c <= n; c++)
         header[c] = head[c];
-    grid g;
-    if (grid_init(&g, m->n_full, n + 1)) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    vb_report_grid g;
+    if (vb_report_grid_init(&g, m->n_full, n + 1))
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t c = 0; c < n; c++) {
         double big = 0;
         for (size_t d = 0; d < m->n_full; d++)
             big = fmax(big, fabs(VB_AT(m->shape_full, m->n_full, d, idx[c])));
         for (size_t d = 0; d < m->n_full; d++) {
             double v = big > 0 ? VB_AT(m->shape_full, m->n_full, d, idx[c]) / big : 0.0;
-            snprintf(cell(&g, d, c + 1), CELL, "%s%.4f", v < -5e-5 ? "−" : "", fabs(v));
+            snprintf(vb_report_cell(&g, d, c + 1), CELL, "%s%.4f", v < -5e-5 ? "−" : "", fabs(v));
         }
     }
     for (size_t d = 0; d < m->n_full; d++)
-        snprintf(cell(&g, d, 0), CELL, "%s", model->dofs[d].name);
-    return add_grid(rep, &g, "Mode shapes, each mode scaled to a largest amplitude of 1", header,
-                    numeric, err);
+        snprintf(vb_report_cell(&g, d, 0), CELL, "%s", model->dofs[d].name);
+    return vb_report_grid_add(rep, &g, "Mode shapes, each mode scaled to a largest amplitude of 1",
+                              header, numeric, err);
 }
 
 static void modes_intro(const vb_modes *modes, char *text, size_t n)
