@@ -41,7 +41,8 @@ build-asan: deps
 
 demo: build
 	./build/vibra modes examples/three-storey.yaml --plot build/modes.svg
-	./build/vibra report examples/three-storey.yaml -o build/report.html
+	./build/vibra report examples/three-storey.yaml --spectrum examples/design-spectrum.csv \
+	  -o build/report.html
 	@echo "mode shapes: $(CURDIR)/build/modes.svg"
 	@echo "report:      $(CURDIR)/build/report.html"
 	sh examples/make-signal.sh build/example-signal.csv
