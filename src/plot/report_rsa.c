@@ -106,11 +106,14 @@ static int figure(vb_report *rep, const vb_design_spectrum *sp, const vb_rsa *r,
         snprintf(text[j], LABEL, "T%zu = %.3g s", j + 1, r->period_s[j]);
         mk[j] = (vb_marker){r->period_s[j], text[j]};
     }
+    double top = 0;
+    for (size_t i = 0; i < sp->n; i++)
+        top = sp->psa_m_s2[i] > top ? sp->psa_m_s2[i] : top;
     vb_series s = {
         .label = "design spectrum", .n = sp->n, .x = sp->period_s, .y = sp->psa_m_s2, .color = -1};
     vb_panel p = {
         .x = {.label = "period (s)", .scale = sp->period_s[0] > 0 ? VB_AXIS_LOG : VB_AXIS_LINEAR},
-        .y = {.label = "pseudo-acceleration PSA (m/s²)"},
+        .y = {.label = "pseudo-acceleration PSA (m/s²)", .min = 0, .max = top > 0 ? 1.1 * top : 1},
         .n_series = 1,
         .series = &s,
         .n_markers = nm,
