@@ -18,13 +18,19 @@ void vb_error_clear(vb_error *err)
     err->offset_bytes = -1;
 }
 
-int vb_error_set(vb_error *err, int status, const char *fmt, ...)
+int vb_error_vset(vb_error *err, int status, const char *fmt, va_list ap)
 {
     if (!err) return status;
     err->status = status;
+    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    return status;
+}
+
+int vb_error_set(vb_error *err, int status, const char *fmt, ...)
+{
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    vb_error_vset(err, status, fmt, ap);
     va_end(ap);
     return status;
 }

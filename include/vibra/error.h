@@ -13,6 +13,7 @@
 #ifndef VIBRA_ERROR_H
 #define VIBRA_ERROR_H
 
+#include <stdarg.h>
 #include <stddef.h>
 
 #ifdef __cplusplus
@@ -68,6 +69,10 @@ int vb_error_set(vb_error *err, int status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+
+/* vb_error_set with a va_list, for callers that wrap it in their own
+ * printf-style reporting function. */
+int vb_error_vset(vb_error *err, int status, const char *fmt, va_list ap);
 
 /* Record where the error is: file (may be NULL), 1-based line and column (0 if
  * unknown), and the key at fault (may be NULL). Leaves status and message. */

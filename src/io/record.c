@@ -56,12 +56,10 @@ int rec_next_line(rec_lines *L, const char **s, size_t *n)
 
 int rec_fail(const rec_lines *L, long line, int status, const char *fmt, ...)
 {
-    if (!L->err) return status;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(L->err->message, sizeof L->err->message, fmt, ap);
+    vb_error_vset(L->err, status, fmt, ap);
     va_end(ap);
-    L->err->status = status;
     vb_error_locate(L->err, L->name, line, 0, NULL);
     return status;
 }

@@ -28,11 +28,9 @@ vb_signal_read_opts vb_signal_read_opts_default(void)
 int vb_signal_fail_line(vb_error *err, int status, const char *path, long line, const char *key,
                         const char *fmt, ...)
 {
-    if (!err) return status;
-    err->status = status;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err->message, sizeof err->message, fmt, ap);
+    vb_error_vset(err, status, fmt, ap);
     va_end(ap);
     vb_error_locate(err, path, line, 0, key);
     return status;

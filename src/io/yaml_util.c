@@ -135,11 +135,9 @@ long vb_yaml_line(struct fy_node *node)
 int vb_yaml_fail(const vb_yaml *y, struct fy_node *node, const char *key, int status,
                  const char *fmt, ...)
 {
-    if (!y->err) return status;
     va_list ap;
     va_start(ap, fmt);
-    y->err->status = status;
-    vsnprintf(y->err->message, sizeof y->err->message, fmt, ap);
+    vb_error_vset(y->err, status, fmt, ap);
     va_end(ap);
     vb_error_locate(y->err, y->source, vb_yaml_line(node), 0, key);
     return status;
