@@ -33,7 +33,12 @@
 #include "vibra/spectra_io.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot.h"
+#include "vibra/plot_response.h"
+#include "vibra/plot_signal.h"
+#include "vibra/plot_spectra.h"
 #include "vibra/report.h"
+#include "vibra/report_response.h"
+#include "vibra/report_rsa.h"
 #endif
 
 #endif

@@ -197,7 +197,7 @@ static int read_values(rec_lines *L, size_t count, rec_buf *b)
         if (skip_line(s, n)) continue;
         size_t k = 0, bad = 0;
         if (rec_scan(s, n, vals, 64, &k, &bad))
-            return rec_fail(L, L->line, VB_EPARSE, "column %zu: not a number: '%.20s'", bad + 1,
+            return rec_fail(L, L->line, VB_EPARSE, "character %zu: not a number: '%.20s'", bad + 1,
                             s + bad);
         if (k > 64) return rec_fail(L, L->line, VB_EPARSE, "more than 64 values on a line");
         if (b->n + k > count)

@@ -88,7 +88,7 @@ static int data_row(rec_lines *L, text_state *st, const char *s, size_t n, size_
     double v[64];
     size_t k = 0, bad = 0;
     if (rec_scan(s, n, v, 64, &k, &bad))
-        return rec_fail(L, L->line, VB_EPARSE, "column %zu: not a number: '%.20s'", bad + 1,
+        return rec_fail(L, L->line, VB_EPARSE, "character %zu: not a number: '%.20s'", bad + 1,
                         s + bad);
     if (k > 64) return rec_fail(L, L->line, VB_EPARSE, "more than 64 columns");
     if (st->ncols == 0) {

@@ -42,7 +42,7 @@ static int read_rows(rec_lines *L, sp_rows *r, long ct, long ca, long cz)
         if (rec_blank(s, n) || s[0] == '#') continue;
         size_t k = 0, bad = 0;
         if (rec_scan(s, n, v, 64, &k, &bad))
-            return rec_fail(L, L->line, VB_EPARSE, "column %zu: not a number", bad + 1);
+            return rec_fail(L, L->line, VB_EPARSE, "character %zu: not a number", bad + 1);
         long need = ct > ca ? ct : ca;
         if (cz > need) need = cz;
         if ((long)k <= need || k > 64)
@@ -155,7 +155,7 @@ int vb_numbers_read(const char *path, double **values, size_t *n, vb_error *err)
         if (rec_blank(line, ln) || line[0] == '#') continue;
         size_t k = 0, bad = 0;
         if (rec_scan(line, ln, v, 64, &k, &bad) || k > 64)
-            s = rec_fail(&L, L.line, VB_EPARSE, "column %zu: not a number", bad + 1);
+            s = rec_fail(&L, L.line, VB_EPARSE, "character %zu: not a number", bad + 1);
         for (size_t i = 0; !s && i < k; i++)
             if (rec_push(&b, v[i])) s = rec_fail(&L, L.line, VB_ENOMEM, "out of memory");
     }
