@@ -196,7 +196,8 @@ static int apply_impulses(vb_tr_problem *pb, double ta, double tb, double *v)
 {
     if (!vb_loads_impulses(pb->loads, pb->sys, ta, tb, pb->f, pb->fwork)) return 0;
     vb_tr_matvec(pb->n, pb->Minv, pb->f, pb->tmp);
-    for (size_t i = 0; i < pb->n; i++) v[i] += pb->tmp[i];
+    for (size_t i = 0; i < pb->n; i++)
+        v[i] += pb->tmp[i];
     return 1;
 }
 
@@ -211,8 +212,8 @@ static double next_impulse(const vb_loads *l, double ta, double tb)
 }
 
 /* One step of length h from t with a state made for it (a piece of a split step). */
-static int sub_step(const vb_integrator *ig, const vb_tr_problem *pb, double t, double h,
-                    double *x, double *v, double *a, vb_error *err)
+static int sub_step(const vb_integrator *ig, const vb_tr_problem *pb, double t, double h, double *x,
+                    double *v, double *a, vb_error *err)
 {
     vb_tr_problem q = *pb;
     q.h = h;
@@ -226,8 +227,8 @@ static int sub_step(const vb_integrator *ig, const vb_tr_problem *pb, double t, 
 
 /* The step t → t + h across impulses strictly inside it: a sub-step to each
  * impulse, its velocity jump, and on to t + h; so impulses act at their t0. */
-static int split_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, double t,
-                      double *x, double *v, double *a, vb_error *err)
+static int split_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, double t, double *x,
+                      double *v, double *a, vb_error *err)
 {
     double end = t + pb->h, eps = ON_SAMPLE_RTOL * pb->h, tc = t;
     int s = VB_OK;
@@ -241,8 +242,8 @@ static int split_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, d
     return s;
 }
 
-static int one_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, int impulses,
-                    double t, double *x, double *v, double *a, vb_error *err)
+static int one_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, int impulses, double t,
+                    double *x, double *v, double *a, vb_error *err)
 {
     double t1 = t + pb->h, eps = ON_SAMPLE_RTOL * pb->h;
     if (impulses && next_impulse(pb->loads, t + eps, t1 - eps) < t1 - eps)

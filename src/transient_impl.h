@@ -43,8 +43,7 @@ void vb_tr_force(vb_tr_problem *pb, double t);
 /* a = M⁻¹ (f(t) − C v − K x). */
 void vb_tr_accel(vb_tr_problem *pb, double t, const double *x, const double *v, double *a);
 /* The same for a force f already evaluated (f may be pb->f). */
-void vb_tr_accel_f(vb_tr_problem *pb, const double *f, const double *x, const double *v,
-                   double *a);
+void vb_tr_accel_f(vb_tr_problem *pb, const double *f, const double *x, const double *v, double *a);
 /* y = A x for n×n column-major A (y and x distinct). */
 void vb_tr_matvec(size_t n, const double *A, const double *x, double *y);
 

@@ -65,13 +65,13 @@ typedef enum vb_damping_kind {
 
 typedef struct vb_damping {
     vb_damping_kind kind;
-    double alpha;  /* Rayleigh mass coefficient, 1/s */
-    double beta;   /* Rayleigh stiffness coefficient, s */
-    size_t n_zeta; /* modal: 1 (same ratio for every mode) or one per mode */
-    double *zeta;  /* modal damping ratios, owned by the model */
+    double alpha;       /* Rayleigh mass coefficient, 1/s */
+    double beta;        /* Rayleigh stiffness coefficient, s */
+    size_t n_zeta;      /* modal: 1 (same ratio for every mode) or one per mode */
+    double *zeta;       /* modal damping ratios, owned by the model */
     double loss_factor; /* hysteretic loss factor eta >= 0 (frequency domain only:
                            K -> K(1 + i eta)); 0 for none; adds to the kind above */
-    long line;     /* line of the damping entry, 0 if none */
+    long line;          /* line of the damping entry, 0 if none */
 } vb_damping;
 
 typedef struct vb_model {

@@ -187,10 +187,10 @@ int vb_plot_linear_ticks(double lo, double hi, size_t target, vb_tick *ticks, si
 typedef struct vb_modeshape_opts {
     size_t max_modes; /* draw modes 1..max_modes (elastic ones); 0: all, at most 6.
                          Default 0. */
-    int vertical; /* 1: DOFs up the y axis like floors, one panel per mode side by side
-                     (buildings, chains); 0: DOFs along x, all modes in one panel with a
-                     legend (shafts); -1: vertical unless every DOF is a rotation.
-                     Default -1. */
+    int vertical;     /* 1: DOFs up the y axis like floors, one panel per mode side by side
+                         (buildings, chains); 0: DOFs along x, all modes in one panel with a
+                         legend (shafts); -1: vertical unless every DOF is a rotation.
+                         Default -1. */
     int ground;       /* 1: start each shape at a ground point of zero amplitude when
                          the model has an element to ground. Default 1. */
 } vb_modeshape_opts;

@@ -25,14 +25,26 @@ static void write_string(FILE *f, const char *s)
     fwrite(s, 1, n, f);
     for (const unsigned char *p = (const unsigned char *)s + n; *p; p++) {
         switch (*p) {
-        case '"': fputs("\\\"", f); break;
-        case '\\': fputs("\\\\", f); break;
-        case '\n': fputs("\\n", f); break;
-        case '\r': fputs("\\r", f); break;
-        case '\t': fputs("\\t", f); break;
+        case '"':
+            fputs("\\\"", f);
+            break;
+        case '\\':
+            fputs("\\\\", f);
+            break;
+        case '\n':
+            fputs("\\n", f);
+            break;
+        case '\r':
+            fputs("\\r", f);
+            break;
+        case '\t':
+            fputs("\\t", f);
+            break;
         default:
-            if (*p < 0x20) fprintf(f, "\\u%04x", *p);
-            else fputc(*p, f);
+            if (*p < 0x20)
+                fprintf(f, "\\u%04x", *p);
+            else
+                fputc(*p, f);
         }
     }
     fputc('"', f);
@@ -41,7 +53,8 @@ static void write_string(FILE *f, const char *s)
 /* Separator, newline and indent before an item, then "key": when given. */
 static void item_start(vb_json *j, const char *key)
 {
-    static const char spaces[] = "\n                                                                ";
+    static const char spaces[] =
+        "\n                                                                ";
     if (j->count[j->depth]++ > 0) fputc(',', j->out);
     if (j->depth > 0) {
         size_t indent = 2 * (size_t)j->depth, max = sizeof spaces - 2;

@@ -161,8 +161,8 @@ static int read_element(reader *r, struct fy_node *item, const char *path, vb_el
     char *label = NULL;
     struct fy_node *nm = vb_yaml_get(item, "name");
     if (nm && (s = vb_yaml_string(&r->y, nm, path, &label))) return s;
-    s = vb_model_add_element(r->model, kind, label, a, b, value, shaft != NULL,
-                             vb_yaml_line(item), r->y.err);
+    s = vb_model_add_element(r->model, kind, label, a, b, value, shaft != NULL, vb_yaml_line(item),
+                             r->y.err);
     free(label);
     if (s) vb_error_locate(r->y.err, r->y.source, vb_yaml_line(item), 0, key);
     return s;
@@ -210,7 +210,8 @@ static int read_modal_damping(reader *r, struct fy_node *node)
     d->kind = VB_DAMPING_MODAL;
     d->line = vb_yaml_line(node);
     for (int i = 0; i < count; i++) {
-        struct fy_node *v = fy_node_is_sequence(node) ? fy_node_sequence_get_by_index(node, i) : node;
+        struct fy_node *v =
+            fy_node_is_sequence(node) ? fy_node_sequence_get_by_index(node, i) : node;
         int s = vb_yaml_number(&r->y, v, key, &d->zeta[i]);
         if (s) return s;
         if (d->zeta[i] < 0)
