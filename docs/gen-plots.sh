@@ -17,10 +17,11 @@ for f in "$TMP"/*.png; do cp "$f" "$OUT/plot-$(basename "$f")"; done
 "$BUILD/vibra" modes examples/torsional-three-rotor.yaml --plot "$OUT/plot-modes-cli.png" \
   >/dev/null
 if [ -x /usr/bin/chromium ]; then
-  "$BUILD/vibra" report examples/three-storey.yaml -o "$TMP/report.html"
+  "$BUILD/vibra" report examples/three-storey.yaml --spectrum examples/design-spectrum.csv \
+    -o "$TMP/report.html"
   timeout 90 /usr/bin/chromium --headless --no-sandbox --disable-gpu \
     --disable-background-networking --disable-quic --no-first-run --disable-component-update \
-    --disable-sync --user-data-dir="$TMP/profile" --hide-scrollbars --window-size=1100,2500 \
+    --disable-sync --user-data-dir="$TMP/profile" --hide-scrollbars --window-size=1100,6200 \
     --screenshot="$OUT/report.png" "file://$TMP/report.html" >/dev/null 2>&1
 fi
 ls "$OUT"
