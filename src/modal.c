@@ -218,46 +218,91 @@ static void damped_classical(vb_modes *m, const double *Ct)
     }
 }
 
-/* Index of the largest |v_i|² + |v_{i}'|² over the displacement part of a
- * (possibly complex) eigenvector stored LAPACK-style in columns k (and k+1). */
-static size_t dominant_mode(const double *V, size_t n2, size_t k, int complex_pair)
+/* A candidate assignment of state-space root `root` to undamped mode `mode`,
+ * weighted by the mode's share of the root's displacement part. */
+typedef struct root_match {
+    double weight;
+    size_t root, mode;
+} root_match;
+
+#define VB_MATCHES_PER_ROOT 8
+
+static int by_weight_desc(const void *a, const void *b)
 {
-    size_t n = n2 / 2, best = 0;
-    double bmax = -1;
-    for (size_t i = 0; i < n; i++) {
-        double re = VB_AT(V, n2, i, k), im = complex_pair ? VB_AT(V, n2, i, k + 1) : 0;
-        double a = re * re + im * im;
-        if (a > bmax) bmax = a, best = i;
-    }
-    return best;
+    double wa = ((const root_match *)a)->weight, wb = ((const root_match *)b)->weight;
+    return (wa < wb) - (wa > wb);
 }
 
-/* Assign state-space roots (wr, wi; vectors V) to undamped modes. */
-static void assign_roots(vb_modes *m, const double *wr, const double *wi, const double *V)
+/* The VB_MATCHES_PER_ROOT elastic modes with the largest share of root k's
+ * displacement part |v_i|² (columns k, k+1 hold Re and Im of a complex pair). */
+static size_t root_candidates(const vb_modes *m, const double *V, size_t k, int pair,
+                              root_match *out)
 {
-    size_t n = m->n, n2 = 2 * n;
-    int *nreal = calloc(n, sizeof *nreal);
+    size_t n = m->n, n2 = 2 * n, count = 0;
+    double total = 0;
+    for (size_t i = 0; i < n; i++) {
+        double re = VB_AT(V, n2, i, k), im = pair ? VB_AT(V, n2, i, k + 1) : 0;
+        total += re * re + im * im;
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (m->kind[i] != VB_MODE_ELASTIC) continue;
+        double re = VB_AT(V, n2, i, k), im = pair ? VB_AT(V, n2, i, k + 1) : 0;
+        root_match c = {total > 0 ? (re * re + im * im) / total : 0, k, i};
+        size_t at = count < VB_MATCHES_PER_ROOT ? count++ : VB_MATCHES_PER_ROOT;
+        if (at == VB_MATCHES_PER_ROOT && c.weight <= out[at - 1].weight) continue;
+        if (at == VB_MATCHES_PER_ROOT) at--;
+        while (at > 0 && out[at - 1].weight < c.weight)
+            out[at] = out[at - 1], at--;
+        out[at] = c;
+    }
+    return count;
+}
+
+/* Assign state-space roots (wr, wi; vectors V) to undamped elastic modes:
+ * greedily, strongest share first, a complex pair filling a mode, two real
+ * roots filling an overdamped one. Modes of heavily non-proportional systems
+ * can share their dominant component; the greedy matching still gives each
+ * root a distinct mode. Roots of rigid and unstable modes stay unassigned. */
+static int assign_roots(vb_modes *m, const double *wr, const double *wi, const double *V,
+                        vb_error *err)
+{
+    size_t n = m->n, n2 = 2 * n, nc = 0;
+    root_match *cand = malloc(n2 * VB_MATCHES_PER_ROOT * sizeof *cand);
+    int *slots = malloc(n * sizeof *slots), *taken = calloc(n2, sizeof *taken);
     double *first = vb_util_zeros(n);
-    if (!nreal || !first) goto done;
+    int status = VB_OK;
+    if (!cand || !slots || !taken || !first) {
+        status = vb_error_set(err, VB_ENOMEM, "out of memory assigning damped modes");
+        goto done;
+    }
     for (size_t k = 0; k < n2; k++) {
         int pair = wi[k] != 0;
-        size_t j = dominant_mode(V, n2, k, pair);
-        if (m->kind[j] != VB_MODE_ELASTIC) {
-            if (pair) k++;
-            continue;
-        }
+        nc += root_candidates(m, V, k, pair, cand + nc);
+        if (pair) k++;
+    }
+    qsort(cand, nc, sizeof *cand, by_weight_desc);
+    for (size_t j = 0; j < n; j++)
+        slots[j] = 2;
+    for (size_t c = 0; c < nc; c++) {
+        size_t k = cand[c].root, j = cand[c].mode;
+        int pair = wi[k] != 0;
+        if (taken[k] || slots[j] < (pair ? 2 : 1)) continue;
+        taken[k] = 1;
         if (pair) {
+            slots[j] = 0;
             set_damped(m, j, wr[k], wi[k]);
-            k++;
-        } else if (nreal[j]++ == 0) {
+        } else if (slots[j]-- == 2) {
             first[j] = wr[k];
         } else {
             set_overdamped(m, j, first[j], wr[k]);
         }
     }
 done:
-    free(nreal);
+    free(cand);
+    free(slots);
+    free(taken);
     free(first);
+    return status;
 }
 
 static int damped_state_space(vb_modes *m, const double *Ct, vb_error *err)
@@ -283,7 +328,7 @@ static int damped_state_space(vb_modes *m, const double *Ct, vb_error *err)
             vb_error_set(err, VB_ELAPACK, "dgeev failed for the damped modes (info %d)", (int)info);
         goto done;
     }
-    assign_roots(m, wr, wi, V);
+    status = assign_roots(m, wr, wi, V, err);
 done:
     free(A);
     free(V);

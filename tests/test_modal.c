@@ -4,6 +4,7 @@
  * Sources of every reference value: tests/data/README.md, "Modal analysis".
  */
 #include <cblas.h>
+#include <complex.h>
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -428,5 +429,59 @@ Test(modal, nonproportional_two_dof_characteristic_polynomial)
     }
     vb_modes_free(&modes);
     vb_system_free(&sys);
+    vb_model_free(model);
+}
+
+/* |det(s² M + s C + K)| of a 3×3 system relative to Hadamard's bound (the
+ * product of the row norms), so it is scale-free: ~ε at a root, O(1) elsewhere. */
+static double det3_rel(const double *M, const double *C, const double *K, double complex s)
+{
+    double complex A[9];
+    for (int k = 0; k < 9; k++)
+        A[k] = s * s * M[k] + s * C[k] + K[k];
+    double complex d = A[0] * (A[4] * A[8] - A[7] * A[5]) - A[3] * (A[1] * A[8] - A[7] * A[2]) +
+                       A[6] * (A[1] * A[5] - A[4] * A[2]);
+    double bound = 1;
+    for (int i = 0; i < 3; i++)
+        bound *= sqrt(pow(cabs(A[i]), 2) + pow(cabs(A[i + 3]), 2) + pow(cabs(A[i + 6]), 2));
+    return cabs(d) / bound;
+}
+
+/* A heavily non-proportional 3-DOF chain (one large dashpot at the top):
+ * every elastic mode gets its roots (underdamped or overdamped), and each
+ * reported root satisfies det(s²M + sC + K) = 0. */
+Test(modal, heavily_nonproportional_every_mode_assigned)
+{
+    double m[3] = {1.7, 0.9, 2.3}, k[3] = {850, 430, 610};
+    vb_model *model = chain(3, m, k, 0);
+    double cs[3] = {3.0, 40.0, 160.0};
+    for (int trial = 0; trial < 3; trial++) {
+        vb_model_add_element(model, VB_ELEMENT_DAMPER, NULL, 1, 2, cs[trial], 0, 0, NULL);
+        vb_system sys;
+        vb_modes modes;
+        solve(model, &sys, &modes);
+        cr_assert_eq(modes.proportional, 0);
+        for (int j = 0; j < 3; j++) {
+            cr_assert(modes.damped_kind[j] == VB_DAMPED_UNDERDAMPED ||
+                          modes.damped_kind[j] == VB_DAMPED_OVERDAMPED,
+                      "c = %g: mode %d unassigned", cs[trial], j + 1);
+            double wn = modes.damped_omega_n_rad_s[j], z = modes.zeta[j];
+            double complex s1, s2;
+            if (z < 1) {
+                s1 = -z * wn + I * wn * sqrt(1 - z * z);
+                s2 = conj(s1);
+            } else {
+                s1 = -wn * (z - sqrt(z * z - 1));
+                s2 = -wn * (z + sqrt(z * z - 1));
+            }
+            double r1 = det3_rel(sys.M, sys.C, sys.K, s1), r2 = det3_rel(sys.M, sys.C, sys.K, s2);
+            cr_assert(r1 < 1e-10 && r2 < 1e-10, "c = %g mode %d: relative |det| %g, %g", cs[trial],
+                      j + 1, r1, r2);
+            /* A point off the roots is not a root: the check can fail. */
+            cr_assert(det3_rel(sys.M, sys.C, sys.K, 1.1 * s1 + 0.5) > 1e-6);
+        }
+        vb_modes_free(&modes);
+        vb_system_free(&sys);
+    }
     vb_model_free(model);
 }
