@@ -20,7 +20,11 @@ static void factor(char *buf, size_t n, const char *f, size_t len, int sign, int
     for (; k < len && f[k] != '^' && k + 1 < sizeof base; k++)
         base[k] = isalnum((unsigned char)f[k]) ? f[k] : '_';
     base[k] = '\0';
-    if (k < len && f[k] == '^') e = (int)strtol(f + k + 1, NULL, 10);
+    if (k < len && f[k] == '^') {
+        char *end = NULL;
+        long v = strtol(f + k + 1, &end, 10);
+        if (end != f + k + 1 && v > -100 && v < 100) e = (int)v; /* "m^x": exponent 1 */
+    }
     int p = e * power * sign;
     size_t used = strlen(buf);
     const char *sep = used ? "_" : "";
