@@ -121,28 +121,15 @@ static int guyan_recovery(const vb_model *model, vb_system *sys, const double *K
 void vb_system_expand(const vb_system *sys, size_t ncols, const double *X, double *Y)
 {
     size_t n = sys->n, nf = sys->n_full, nm = sys->n_massless;
-    for (size_t c = 0; c < ncols; c++)
+    for (size_t c = 0; c < ncols; c++) {
+        const double *x = X + c * n;
+        double *y = Y + c * nf;
         for (size_t i = 0; i < n; i++)
-            VB_AT(Y, nf, sys->dof[i], c) = VB_AT(X, n, i, c);
-    if (nm == 0 || ncols == 0) return;
-    double *W = malloc(nm * ncols * sizeof *W);
-    if (W) {
-        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)nm, (int)ncols, (int)n, 1.0,
-                    sys->R, (int)nm, X, (int)n, 0.0, W, (int)nm);
-        for (size_t c = 0; c < ncols; c++)
-            for (size_t i = 0; i < nm; i++)
-                VB_AT(Y, nf, sys->massless[i], c) = VB_AT(W, nm, i, c);
-        free(W);
-        return;
+            y[sys->dof[i]] = x[i];
+        /* Row k of R (stride nm) times x: no work array, so time steps may call it. */
+        for (size_t k = 0; k < nm; k++)
+            y[sys->massless[k]] = cblas_ddot((int)n, sys->R + k, (int)nm, x, 1);
     }
-    /* No memory for the work array: the same product, one entry at a time. */
-    for (size_t c = 0; c < ncols; c++)
-        for (size_t i = 0; i < nm; i++) {
-            double s = 0;
-            for (size_t k = 0; k < n; k++)
-                s += VB_AT(sys->R, nm, i, k) * VB_AT(X, n, k, c);
-            VB_AT(Y, nf, sys->massless[i], c) = s;
-        }
 }
 
 /* Stamp elements into full K and C; sets has_damping for any damper > 0. */

@@ -3,8 +3,9 @@
  * response modules (not installed).
  *
  * A model DOF is either retained (index i in sys->dof) or condensed (index k
- * in sys->massless, displacement R(k,:) · x). These helpers apply T and Tᵀ
- * vector by vector without allocating, for use inside time steps.
+ * in sys->massless, displacement R(k,:) · x). These helpers apply Tᵀ and
+ * rows of T vector by vector without allocating, for use inside time steps;
+ * T itself is applied by vb_system_expand (vibra/model.h).
  */
 #ifndef VIBRA_SYSTEM_IMPL_H
 #define VIBRA_SYSTEM_IMPL_H
@@ -18,9 +19,6 @@ void vb_system_t_row(const vb_system *sys, long d, double *row);
 
 /* f (n) = Tᵀ g for g at every model DOF (n_full): forces onto the retained DOFs. */
 void vb_system_t_apply_transpose(const vb_system *sys, const double *g, double *f);
-
-/* xf (n_full) = T x for x at the retained DOFs (n). */
-void vb_system_t_apply(const vb_system *sys, const double *x, double *xf);
 
 /* (T r)_d: how model DOF d moves when the ground translates by 1 (1 for a
  * translational DOF, 0 for a rotation). */

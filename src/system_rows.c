@@ -34,19 +34,6 @@ void vb_system_t_apply_transpose(const vb_system *sys, const double *g, double *
     }
 }
 
-void vb_system_t_apply(const vb_system *sys, const double *x, double *xf)
-{
-    size_t nm = sys->n_massless;
-    for (size_t i = 0; i < sys->n; i++)
-        xf[sys->dof[i]] = x[i];
-    for (size_t k = 0; k < nm; k++) {
-        double s = 0;
-        for (size_t i = 0; i < sys->n; i++)
-            s += VB_AT(sys->R, nm, k, i) * x[i];
-        xf[sys->massless[k]] = s;
-    }
-}
-
 double vb_system_influence(const vb_system *sys, long d)
 {
     for (size_t i = 0; i < sys->n; i++)

@@ -144,7 +144,7 @@ void vb_system_free(vb_system *sys);
 /* Responses at every model DOF from responses at the retained DOFs:
  * Y (n_full×ncols, column-major, rows in model DOF order) = T X for X
  * (n×ncols), where T = [I; R] in model order. Cost O(n_full·ncols) plus
- * O(n_massless·n·ncols) for the condensed rows. */
+ * O(n_massless·n·ncols) for the condensed rows; allocates nothing. */
 void vb_system_expand(const vb_system *sys, size_t ncols, const double *X, double *Y);
 
 /* Total translational mass r' M r, kg. */

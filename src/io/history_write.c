@@ -153,9 +153,9 @@ int vb_history_sink(void *user, double t, size_t n, const double *x, const doubl
             w->diverged_t_s = t;
             return VB_ENOCONV; /* never print NaN or Inf */
         }
-    vb_system_t_apply(w->sys, x, w->xf);
-    vb_system_t_apply(w->sys, v, w->vf);
-    vb_system_t_apply(w->sys, a, w->af);
+    vb_system_expand(w->sys, 1, x, w->xf);
+    vb_system_expand(w->sys, 1, v, w->vf);
+    vb_system_expand(w->sys, 1, a, w->af);
     if (w->opts.json)
         json_row(w, t);
     else

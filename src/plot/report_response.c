@@ -137,7 +137,7 @@ static int keep_sink(void *u, double t, size_t n, const double *x, const double 
     for (int j = 0; j < 3; j++) {
         for (size_t i = 0; i < n; i++)
             if (!isfinite(q[j][i])) return VB_ENOCONV;
-        vb_system_t_apply(K->sys, q[j], K->xf);
+        vb_system_expand(K->sys, 1, q[j], K->xf);
         track(K, K->xf, pk[j], j == 0 ? K->t_peak : NULL, t);
         for (size_t d = 0; store && d < K->nf; d++)
             dst[j][d * K->cap + K->n] = K->xf[d];
