@@ -1,7 +1,10 @@
 # vibra: mechanical-vibration analysis library (libvibra) and CLI (vibra).
 #
-# Sources are picked up by folder (src/*.c, src/io/*.c, src/plot/*.c, cli/*.c,
-# tests/test_*.c), so adding a module means adding files, not editing this list.
+# The library is built area by area (../DESIGN: base < model < modal < response <
+# spectra < ... ; signal uses only base; io < write < plot < report above the core).
+# Each area is one OBJECT library from src/AREA/*.c, compiled once for both the static
+# and the shared library. Sources are picked up by folder (src/AREA/*.c, cli/*.c,
+# tests/AREA/test_*.c), so adding a module means adding files, not editing this list.
 cmake_minimum_required(VERSION 3.18)
 project(vibra VERSION 0.1.0 LANGUAGES C)
 
@@ -44,14 +47,14 @@ if(VIBRA_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-file(GLOB VIBRA_CORE_SOURCES CONFIGURE_DEPENDS src/*.c src/io/*.c)
+# Areas in rank order: an area may use only those before it (tests/layering.sh).
+set(VIBRA_AREAS base model modal response spectra signal io write)
 if(VIBRA_WITH_PLOT)
-  file(GLOB VIBRA_PLOT_SOURCES CONFIGURE_DEPENDS src/plot/*.c)
+  list(APPEND VIBRA_AREAS plot report)
 endif()
-set(VIBRA_SOURCES ${VIBRA_CORE_SOURCES} ${VIBRA_PLOT_SOURCES})
 # The response-spectrum kernel's running maxima vectorise only when comparisons
 # may be if-converted (no FP exceptions are relied on anywhere in vibra).
-set_source_files_properties(src/rspec.c PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+set_source_files_properties(src/spectra/rspec.c PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 set(VIBRA_PUBLIC_DEPS PkgConfig::LAPACKE PkgConfig::BLAS PkgConfig::FYAML PkgConfig::GSL
     PkgConfig::FFTW m)
@@ -78,14 +81,26 @@ endif()
 
 configure_file(include/vibra/version.h.in ${CMAKE_BINARY_DIR}/include/vibra/version.h @ONLY)
 
+set(VIBRA_OBJECTS "")
+foreach(area ${VIBRA_AREAS})
+  file(GLOB area_sources CONFIGURE_DEPENDS src/${area}/*.c)
+  add_library(vibra_${area} OBJECT ${area_sources})
+  target_include_directories(vibra_${area}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+           $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
+    PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(vibra_${area} PRIVATE ${VIBRA_WARNINGS})
+  target_compile_definitions(vibra_${area} PUBLIC ${VIBRA_DEFS})
+  target_link_libraries(vibra_${area} PUBLIC ${VIBRA_PUBLIC_DEPS})
+  list(APPEND VIBRA_OBJECTS $<TARGET_OBJECTS:vibra_${area}>)
+endforeach()
+
 function(vibra_library target type)
-  add_library(${target} ${type} ${VIBRA_SOURCES})
+  add_library(${target} ${type} ${VIBRA_OBJECTS})
   target_include_directories(${target}
     PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
            $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
-           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${CMAKE_SOURCE_DIR}/src)
-  target_compile_options(${target} PRIVATE ${VIBRA_WARNINGS})
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_definitions(${target} PUBLIC ${VIBRA_DEFS})
   target_link_libraries(${target} PUBLIC ${VIBRA_PUBLIC_DEPS})
   set_target_properties(${target} PROPERTIES OUTPUT_NAME vibra)
@@ -115,12 +130,13 @@ install(FILES ${CMAKE_BINARY_DIR}/vibra.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/p
 enable_testing()
 if(VIBRA_TESTS)
   pkg_check_modules(CRITERION REQUIRED IMPORTED_TARGET criterion)
-  file(GLOB VIBRA_TEST_SOURCES CONFIGURE_DEPENDS tests/test_*.c)
+  set(VIBRA_TEST_SOURCES "")
+  foreach(area ${VIBRA_AREAS})
+    file(GLOB area_tests CONFIGURE_DEPENDS tests/${area}/test_*.c)
+    list(APPEND VIBRA_TEST_SOURCES ${area_tests})
+  endforeach()
   foreach(src ${VIBRA_TEST_SOURCES})
     get_filename_component(name ${src} NAME_WE)
-    if(name MATCHES "^test_plot" AND NOT VIBRA_WITH_PLOT)
-      continue()
-    endif()
     add_executable(${name} ${src} tests/check.c)
     target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
     target_compile_options(${name} PRIVATE ${VIBRA_WARNINGS} -Wno-conversion)

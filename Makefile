@@ -62,8 +62,8 @@ install: build
 	cmake --install build --prefix $(PREFIX)
 
 format:
-	clang-format -i include/vibra/*.h src/*.c src/*.h src/io/*.c src/plot/*.c src/plot/*.h cli/*.c cli/*.h \
-	  tests/*.c tests/*.h bench/*.c 2>/dev/null || true
+	clang-format -i include/vibra/*.h include/vibra/*/*.h src/*/*.c src/*/*.h cli/*.c cli/*.h \
+	  tests/*.c tests/*.h tests/*/*.c bench/*.c 2>/dev/null || true
 
 clean:
 	rm -rf build build-asan

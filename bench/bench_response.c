@@ -19,9 +19,9 @@
 #include <string.h>
 #include <time.h>
 
-#include "util_impl.h"
-#include "vibra/frf.h"
-#include "vibra/transient.h"
+#include "base/util_impl.h"
+#include "vibra/response/frf.h"
+#include "vibra/response/transient.h"
 
 static double now(void)
 {

@@ -21,8 +21,8 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "sdof_step_impl.h"
-#include "vibra/rspec.h"
+#include "response/sdof_step_impl.h"
+#include "vibra/spectra/rspec.h"
 
 #define NS 40000
 #define NP 300

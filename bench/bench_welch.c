@@ -13,7 +13,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "vibra/spectrum.h"
+#include "vibra/signal/spectrum.h"
 
 #define N_SAMPLES 10000000
 #define NFFT      8192

@@ -12,7 +12,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "vibra/error.h"
+#include "vibra/base/error.h"
 
 typedef enum cli_opt_type {
     CLI_FLAG,   /* int target set to 1 */

@@ -10,8 +10,8 @@
 #include "machine_args.h"
 #include "signal_cli.h"
 #include "signal_plot.h"
-#include "vibra/diagnose.h"
-#include "vibra/signal_write.h"
+#include "vibra/signal/diagnose.h"
+#include "vibra/write/signal_write.h"
 
 static struct {
     const char *format;

@@ -9,8 +9,8 @@
 
 #include "commands.h"
 #include "signal_cli.h"
-#include "vibra/damping.h"
-#include "vibra/signal_write.h"
+#include "vibra/signal/damping.h"
+#include "vibra/write/signal_write.h"
 
 static struct {
     const char *method, *format, *band, *skip;

@@ -6,12 +6,12 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "load.h"
-#include "vibra/frf.h"
-#include "vibra/frf_io.h"
+#include "load_args.h"
+#include "vibra/response/frf.h"
+#include "vibra/write/frf_io.h"
 #include "plotopt.h"
 #ifdef VIBRA_HAVE_PLOT
-#include "vibra/plot_response.h"
+#include "vibra/plot/plot_response.h"
 #endif
 
 static struct {

@@ -6,8 +6,8 @@
 
 #include "commands.h"
 #include "signal_cli.h"
-#include "vibra/frf_estimate.h"
-#include "vibra/signal_write.h"
+#include "vibra/signal/frf_estimate.h"
+#include "vibra/write/signal_write.h"
 
 static struct {
     const char *estimator, *window, *nfft, *format;

@@ -6,8 +6,8 @@
 
 #include "commands.h"
 #include "record_args.h"
-#include "vibra/gm.h"
-#include "vibra/spectra_io.h"
+#include "vibra/spectra/gm.h"
+#include "vibra/write/spectra_io.h"
 
 static struct {
     cli_record_args rec;

@@ -10,8 +10,8 @@
 
 #include "commands.h"
 #include "signal_cli.h"
-#include "vibra/levels.h"
-#include "vibra/signal_write.h"
+#include "vibra/signal/levels.h"
+#include "vibra/write/signal_write.h"
 
 static struct {
     const char *group, *foundation, *band, *octave, *format, *nfft;

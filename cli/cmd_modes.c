@@ -5,10 +5,10 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "load.h"
+#include "load_args.h"
 #include "plotopt.h"
-#include "vibra/modal.h"
-#include "vibra/modal_io.h"
+#include "vibra/modal/modal.h"
+#include "vibra/write/modal_io.h"
 
 static struct {
     const char *format;

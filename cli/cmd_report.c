@@ -12,18 +12,18 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "load.h"
+#include "load_args.h"
 #include "machine_args.h"
-#include "report_signal.h"
+#include "signal_report_cmd.h"
 #include "signal_cli.h"
-#include "vibra/modal.h"
-#include "vibra/rsa.h"
-#include "vibra/spectra_io.h"
+#include "vibra/modal/modal.h"
+#include "vibra/spectra/rsa.h"
+#include "vibra/write/spectra_io.h"
 
 #ifdef VIBRA_HAVE_PLOT
-#include "vibra/report.h"
-#include "vibra/report_response.h"
-#include "vibra/report_rsa.h"
+#include "vibra/report/report.h"
+#include "vibra/report/report_response.h"
+#include "vibra/report/report_rsa.h"
 #endif
 
 static struct {

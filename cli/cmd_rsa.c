@@ -6,10 +6,10 @@
 #include <string.h>
 
 #include "commands.h"
-#include "load.h"
-#include "vibra/modal.h"
-#include "vibra/rsa.h"
-#include "vibra/spectra_io.h"
+#include "load_args.h"
+#include "vibra/modal/modal.h"
+#include "vibra/spectra/rsa.h"
+#include "vibra/write/spectra_io.h"
 
 static struct {
     const char *spectrum, *combine, *format;

@@ -9,10 +9,10 @@
 #include "plotopt.h"
 #include "record_args.h"
 #ifdef VIBRA_HAVE_PLOT
-#include "vibra/plot_spectra.h"
+#include "vibra/plot/plot_spectra.h"
 #endif
-#include "vibra/rspec.h"
-#include "vibra/spectra_io.h"
+#include "vibra/spectra/rspec.h"
+#include "vibra/write/spectra_io.h"
 
 static struct {
     cli_record_args rec;

@@ -6,8 +6,8 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "vibra/sdof.h"
-#include "vibra/sdof_io.h"
+#include "vibra/response/sdof.h"
+#include "vibra/write/sdof_io.h"
 
 /* NaN marks an option that was not given (the parser only stores finite numbers). */
 static struct {

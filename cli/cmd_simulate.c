@@ -8,12 +8,12 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "load.h"
-#include "vibra/transient.h"
-#include "vibra/transient_io.h"
+#include "load_args.h"
+#include "vibra/response/transient.h"
+#include "vibra/write/transient_io.h"
 #include "plotopt.h"
 #ifdef VIBRA_HAVE_PLOT
-#include "vibra/plot_response.h"
+#include "vibra/plot/plot_response.h"
 #endif
 
 static struct {

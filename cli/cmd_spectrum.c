@@ -13,8 +13,8 @@
 #include "commands.h"
 #include "signal_cli.h"
 #include "signal_plot.h"
-#include "vibra/signal_write.h"
-#include "vibra/spectrum.h"
+#include "vibra/write/signal_write.h"
+#include "vibra/signal/spectrum.h"
 
 static struct {
     const char *window, *nfft, *average, *scaling, *integrate, *format, *peaks;

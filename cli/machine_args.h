@@ -7,7 +7,7 @@
 #define VIBRA_MACHINE_ARGS_H
 
 #include "cli.h"
-#include "vibra/diagnose.h"
+#include "vibra/signal/diagnose.h"
 
 typedef struct cli_machine_args {
     const char *rpm, *gear, *bearing, *geometry, *env_band, *nfft;

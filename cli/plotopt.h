@@ -13,7 +13,7 @@
 #define VIBRA_CLI_PLOTOPT_H
 
 #include "cli.h"
-#include "vibra/plot.h"
+#include "vibra/plot/plot.h"
 
 typedef struct cli_plot_opts {
     const char *plot;      /* figure file (.svg, .png, .pdf), NULL: none */

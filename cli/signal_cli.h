@@ -10,10 +10,10 @@
 #include <stdio.h>
 
 #include "cli.h"
-#include "vibra/levels.h"
-#include "vibra/outfile.h"
-#include "vibra/signal_io.h"
-#include "vibra/spectrum.h"
+#include "vibra/signal/levels.h"
+#include "vibra/write/outfile.h"
+#include "vibra/io/signal_io.h"
+#include "vibra/signal/spectrum.h"
 
 typedef struct cli_signal_args {
     const char *fs; /* text, checked > 0 */

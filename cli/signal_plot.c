@@ -6,7 +6,7 @@
 #include "cli.h"
 
 #ifdef VIBRA_HAVE_PLOT
-#include "vibra/plot_signal.h"
+#include "vibra/plot/plot_signal.h"
 
 /* Draw a figure a builder returned (status s), then free it. */
 static int emit(const cli_plot_opts *o, int s, vb_figure *fig, const vb_error *err)

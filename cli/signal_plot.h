@@ -8,8 +8,8 @@
 #define VIBRA_SIGNAL_PLOT_H
 
 #include "plotopt.h"
-#include "vibra/diagnose.h"
-#include "vibra/spectrum.h"
+#include "vibra/signal/diagnose.h"
+#include "vibra/signal/spectrum.h"
 
 int cli_plot_spectrum(const cli_plot_opts *o, const vb_spectrum *s, const char *title,
                       const char *ylabel, const vb_peak *peaks, size_t n_peaks);

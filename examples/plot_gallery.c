@@ -16,9 +16,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "vibra/modal.h"
-#include "vibra/model_io.h"
-#include "vibra/plot.h"
+#include "vibra/modal/modal.h"
+#include "vibra/io/model_io.h"
+#include "vibra/plot/plot.h"
 
 #define NF 600
 #define PI 3.14159265358979323846

@@ -10,7 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "vibra/model_io.h"
+#include "vibra/io/model_io.h"
 
 int check_close_ok(double got, double want, double rtol, double atol)
 {

@@ -7,8 +7,8 @@
 #include <criterion/criterion.h>
 #include <stddef.h>
 
-#include "vibra/modal.h"
-#include "vibra/model.h"
+#include "vibra/modal/modal.h"
+#include "vibra/model/model.h"
 
 /* 1 if |got - want| <= atol + rtol |want| (NaN never matches; equal infinities do). */
 int check_close_ok(double got, double want, double rtol, double atol);

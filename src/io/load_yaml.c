@@ -11,9 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "util_impl.h"
-#include "vibra/load_io.h"
-#include "yaml_impl.h"
+#include "base/util_impl.h"
+#include "vibra/io/load_io.h"
+#include "io/yaml_impl.h"
 
 static const char *const entry_keys[] = {"dof",   "harmonic",  "step",
                                          "ramp",  "impulse",   "pulse",

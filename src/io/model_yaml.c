@@ -11,9 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "util_impl.h"
-#include "vibra/model_io.h"
-#include "yaml_impl.h"
+#include "base/util_impl.h"
+#include "vibra/io/model_io.h"
+#include "io/yaml_impl.h"
 
 /* loads and initial belong to the same file but are read by vb_loads_read_yaml
  * (src/io/load_yaml.c), so vb_model stays a structural description. */

@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "record_impl.h"
-#include "yaml_impl.h"
+#include "io/record_impl.h"
+#include "io/yaml_impl.h"
 
 vb_record_opts vb_record_opts_default(void)
 {

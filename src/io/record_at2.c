@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "record_impl.h"
+#include "io/record_impl.h"
 
 /* The number after "key" and an optional '=' or ':' in s[0..n). */
 static int value_after(const char *s, size_t n, const char *key, double *v)

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "record_impl.h"
+#include "io/record_impl.h"
 
 /* The number after the first ':' of the line; 1 if there is none. */
 static int colon_value(const rec_lines *L, const char *s, size_t n, double *v)

@@ -14,8 +14,8 @@
 
 #include <stddef.h>
 
-#include "vibra/error.h"
-#include "vibra/record.h"
+#include "vibra/base/error.h"
+#include "vibra/io/record.h"
 
 typedef struct rec_lines {
     const char *text; /* whole buffer, NUL-terminated */

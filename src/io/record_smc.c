@@ -13,7 +13,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "record_impl.h"
+#include "io/record_impl.h"
 
 /* Read `lines` lines of exactly `per_line` numbers into v. */
 static int header_block(rec_lines *L, int lines, size_t per_line, double *v, const char *what)

@@ -15,7 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "record_impl.h"
+#include "io/record_impl.h"
 
 typedef struct text_state {
     double dt_hint;       /* from "dt=" in the header, 0 if none */

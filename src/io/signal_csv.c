@@ -16,8 +16,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "signal_impl.h"
-#include "util_impl.h"
+#include "io/signal_impl.h"
+#include "base/util_impl.h"
 
 #define CSV_MAX_COLS 4096
 #define CSV_AHEAD    1024 /* rows read at open: fs from a fit over them */

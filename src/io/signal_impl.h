@@ -10,7 +10,7 @@
 #ifndef VIBRA_SIGNAL_IMPL_H
 #define VIBRA_SIGNAL_IMPL_H
 
-#include "vibra/signal_io.h"
+#include "vibra/io/signal_io.h"
 
 struct csv_state;
 struct snd_state;

@@ -10,8 +10,8 @@
 #include <string.h>
 #include <strings.h>
 
-#include "signal_impl.h"
-#include "util_impl.h"
+#include "io/signal_impl.h"
+#include "base/util_impl.h"
 
 static const vb_signal_backend *const backends[] = {
     &vb_signal_backend_sndfile, &vb_signal_backend_mat, &vb_signal_backend_uff,

@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "signal_impl.h"
+#include "io/signal_impl.h"
 
 #ifdef VIBRA_HAVE_MATIO
 #include <matio.h>

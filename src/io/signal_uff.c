@@ -23,8 +23,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "signal_impl.h"
-#include "util_impl.h"
+#include "io/signal_impl.h"
+#include "base/util_impl.h"
 
 typedef struct cursor {
     const char *buf;

@@ -6,8 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "record_impl.h"
-#include "vibra/spectra_io.h"
+#include "io/record_impl.h"
+#include "vibra/write/spectra_io.h"
 
 /* Index of column `name` in the comma-separated header, -1 if absent. */
 static long column_of(const char *s, size_t n, const char *name)

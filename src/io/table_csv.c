@@ -11,9 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "util_impl.h"
-#include "vibra/load_io.h"
-#include "yaml_impl.h"
+#include "base/util_impl.h"
+#include "vibra/io/load_io.h"
+#include "io/yaml_impl.h"
 
 /* Parse one cell [s, e) as a finite number. Returns 1 on success. */
 static int cell_number(const char *s, const char *e, double *out)

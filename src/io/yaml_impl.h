@@ -12,7 +12,7 @@
 #include <libfyaml.h>
 #include <stddef.h>
 
-#include "vibra/error.h"
+#include "vibra/base/error.h"
 
 typedef struct vb_yaml {
     struct fy_document *doc;

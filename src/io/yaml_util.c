@@ -5,7 +5,7 @@
  * must never print, so the parser gets a diagnostic object that collects
  * errors, and the first one becomes the vb_error.
  */
-#include "yaml_impl.h"
+#include "io/yaml_impl.h"
 
 #include <errno.h>
 #include <math.h>
@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "util_impl.h"
+#include "base/util_impl.h"
 
 /* Swallow libfyaml's text output; errors are read back from the collection. */
 static void quiet_output(struct fy_diag *diag, void *user, const char *buf, size_t len)

@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
-#include "vibra/outfile.h"
+#include "vibra/write/outfile.h"
 
 static void csv_text(FILE *f, const char *s)
 {

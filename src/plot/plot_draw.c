@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
-#include "util_impl.h"
+#include "base/util_impl.h"
 
 /* cmap0 slots of the theme. */
 enum { COL_BG = 0, COL_INK, COL_GRID, COL_GRID_MINOR, COL_MARKER, COL_FRAME, COL_SERIES };

@@ -10,7 +10,7 @@
 
 #include <stddef.h>
 
-#include "vibra/plot.h"
+#include "vibra/plot/plot.h"
 
 /* An axis range in drawn units (log10 of the data on a log axis, dB on a dB axis). */
 typedef struct vb_plot_range {

@@ -11,8 +11,8 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
-#include "util_impl.h"
-#include "vibra/plot_response.h"
+#include "base/util_impl.h"
+#include "vibra/plot/plot_response.h"
 
 #define MAX_PEAK_MARKERS 16
 #define TEXT_MAX         96

@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
-#include "vibra/plot_signal.h"
+#include "vibra/plot/plot_signal.h"
 
 #define MAX_MARKS 16
 #define TEXT_MAX  160

@@ -14,8 +14,8 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
-#include "util_impl.h"
-#include "vibra/plot_spectra.h"
+#include "base/util_impl.h"
+#include "vibra/plot/plot_spectra.h"
 
 #define LABEL_MAX 48
 #define MAX_DIAG  40 /* diagonals per family at most */

@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
-#include "vibra/plot.h"
+#include "vibra/plot/plot.h"
 
 /* Relative slack when deciding whether a tick lies inside [lo, hi]. */
 #define TICK_SLACK 1e-9

@@ -22,7 +22,7 @@
 #include <unistd.h>
 
 #include "plot/plot_impl.h"
-#include "vibra/outfile.h"
+#include "vibra/write/outfile.h"
 
 #define DEFAULT_W 800
 #define DEFAULT_H 500

@@ -1,0 +1,176 @@
+/*
+ * vibra/spectrum.h: windows, averaged spectra (Welch), spectrograms, peaks and
+ * frequency-domain integration of one channel.
+ *
+ * Scaling, stated once for every result (x in unit U, fs in Hz, N = nfft,
+ * w the window, S1 = sum w, S2 = sum w^2, X_k the unnormalised DFT of the
+ * windowed, mean-removed segment, one-sided: bins k = 0..N/2, df = fs/N):
+ *   power P_k = c_k |X_k|^2 with c_k = 2 except c_0 = c_{N/2} = 1, averaged
+ *   over segments (linear mean, peak hold or exponential);
+ *   VB_SCALE_RMS   sqrt(P_k) / S1                  U rms    (coherent-gain corrected)
+ *   VB_SCALE_PEAK  sqrt(2 P_k) / S1 (k interior)   U peak   (a sine of amplitude A
+ *                                                  at bin k reads A)
+ *   VB_SCALE_PSD   P_k / (fs S2)                   U^2/Hz   (ENBW corrected: the sum
+ *                                                  of PSD * df is the mean square)
+ *   VB_SCALE_ASD   sqrt(PSD)                       U/sqrt(Hz)
+ * Coherent gain = S1/N; ENBW = N S2 / S1^2 bins (times df in Hz). A tone
+ * between bins reads low by the window's scallop loss (flat-top: < 0.01 dB;
+ * Hann: up to 1.42 dB), which vb_spectrum_peaks corrects by interpolation.
+ *
+ * The plan is opaque (FFTW plan, window and buffers made once at create); feed
+ * it blocks of any size with vb_spectrum_plan_push (bounded memory), then take
+ * the result. The caller frees plans (vb_spectrum_plan_free) and results
+ * (vb_spectrum_free, vb_spectrogram_free).
+ */
+#ifndef VIBRA_SPECTRUM_H
+#define VIBRA_SPECTRUM_H
+
+#include <stddef.h>
+
+#include "vibra/base/error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- windows ---------------------------------------------------------- */
+
+typedef enum vb_window_kind {
+    VB_WINDOW_RECT,
+    VB_WINDOW_HANN,
+    VB_WINDOW_HAMMING,
+    VB_WINDOW_FLATTOP,
+    VB_WINDOW_BLACKMAN_HARRIS,
+    VB_WINDOW_KAISER
+} vb_window_kind;
+
+typedef struct vb_window {
+    vb_window_kind kind;
+    double beta; /* Kaiser shape parameter, >= 0 (8.6 ~ Blackman-Harris-like) */
+} vb_window;
+
+/* Parse "rect", "hann", "hamming", "flattop", "blackman-harris" or "kaiser:B"
+ * (B finite, 0 <= B <= 50). VB_EINVAL naming the text otherwise. */
+int vb_window_parse(const char *text, vb_window *w, vb_error *err);
+/* Name as vb_window_parse accepts it ("kaiser:8.6"), into buf of size n. */
+const char *vb_window_name(const vb_window *w, char *buf, size_t n);
+/* Periodic (DFT-even) window of length n >= 1 into out: the symmetric window
+ * of length n + 1 without its last point, as scipy.signal.get_window and
+ * analysers use. Coefficients: Hann 0.5 - 0.5 cos; Hamming 0.54 - 0.46 cos;
+ * flat-top a = 0.21557895, 0.41663158, 0.277263158, 0.083578947, 0.006947368
+ * (scipy.signal.windows.flattop, D'Antona & Ferrero 2006); Blackman-Harris
+ * 4-term 0.35875, 0.48829, 0.14128, 0.01168 (Harris 1978, -92 dB); Kaiser
+ * I0(B sqrt(1 - (2i/n - 1)^2)) / I0(B).
+ * Validated: coherent gain and ENBW against closed forms (tests/test_spectrum.c). */
+void vb_window_fill(const vb_window *w, size_t n, double *out);
+
+/* ---- averaged spectra ------------------------------------------------- */
+
+typedef enum vb_scaling { VB_SCALE_PEAK, VB_SCALE_RMS, VB_SCALE_PSD, VB_SCALE_ASD } vb_scaling;
+typedef enum vb_average { VB_AVG_LINEAR, VB_AVG_PEAK_HOLD, VB_AVG_EXPONENTIAL } vb_average;
+
+typedef struct vb_spectrum_opts {
+    vb_window window;   /* default Hann */
+    size_t nfft;        /* segment length, >= 8 (any size; powers of 2 fastest); 4096 */
+    double overlap;     /* fraction of a segment shared with the next, [0, 0.95]; 0.5 */
+    vb_average average; /* linear */
+    double exp_count;   /* exponential averaging: weight 1/exp_count for a new
+                           segment, >= 1; 8 */
+    vb_scaling scaling; /* VB_SCALE_PSD */
+    int detrend;        /* 1: remove each segment's mean (as scipy.signal.welch); 1 */
+    int measure;        /* 1: plan with FFTW_MEASURE (slower to plan, faster for many
+                           segments); 0: FFTW_ESTIMATE; 0 */
+} vb_spectrum_opts;
+
+vb_spectrum_opts vb_spectrum_opts_default(void);
+
+/* Scaling names and the words for output: "peak", "rms", "psd", "asd". */
+const char *vb_scaling_name(vb_scaling s);
+const char *vb_average_name(vb_average a);
+
+typedef struct vb_spectrum {
+    size_t n_bins;   /* nfft / 2 + 1 */
+    double df_hz;    /* fs / nfft */
+    double *freq_hz; /* n_bins: k df */
+    double *value;   /* n_bins, in the scaling below */
+    vb_scaling scaling;
+    size_t n_averages; /* segments used */
+    size_t nfft;
+    double fs_hz;
+    double coherent_gain; /* S1 / N */
+    double enbw_bins;     /* N S2 / S1^2 */
+    double enbw_hz;       /* enbw_bins * df */
+    int integrated;       /* 0 none, 1 once (velocity), 2 twice (displacement) */
+    double f_low_cut_hz;  /* integration: bins below are set to 0 */
+} vb_spectrum;
+
+typedef struct vb_spectrum_plan vb_spectrum_plan;
+
+/* VB_EINVAL for bad options (nfft < 8, overlap out of range, fs <= 0). */
+int vb_spectrum_plan_create(const vb_spectrum_opts *opts, double fs_hz, vb_spectrum_plan **out,
+                            vb_error *err);
+/* Append n samples (finite) of the record; whole segments are transformed. */
+void vb_spectrum_plan_push(vb_spectrum_plan *p, size_t n, const double *x);
+/* Segments transformed so far. */
+size_t vb_spectrum_plan_count(const vb_spectrum_plan *p);
+/* The averaged spectrum so far. VB_EINVAL when not one whole segment was pushed
+ * ("nfft larger than the record"). */
+int vb_spectrum_plan_result(const vb_spectrum_plan *p, vb_spectrum *out, vb_error *err);
+void vb_spectrum_plan_free(vb_spectrum_plan *p);
+
+/* One call: plan, push x[0..n), result. VB_EINVAL also when nfft > n or a
+ * sample is not finite. */
+int vb_spectrum_compute(size_t n, const double *x, double fs_hz, const vb_spectrum_opts *opts,
+                        vb_spectrum *out, vb_error *err);
+void vb_spectrum_free(vb_spectrum *s);
+
+/* Integrate in the frequency domain: divide by (2 pi f)^times (amplitudes) or
+ * (2 pi f)^(2 times) (PSD), zero below f_low_cut_hz (> 0) and at DC. times = 1:
+ * acceleration -> velocity, 2: -> displacement. Exact for a sine at a bin
+ * centre (tests). VB_EINVAL for times not 1 or 2, f_low_cut_hz <= 0. */
+int vb_spectrum_integrate(vb_spectrum *s, int times, double f_low_cut_hz, vb_error *err);
+
+/* ---- peaks ------------------------------------------------------------- */
+
+typedef struct vb_peak {
+    double freq_hz; /* interpolated */
+    double value;   /* interpolated, in the spectrum's scaling */
+    size_t bin;     /* the local-maximum bin */
+} vb_peak;
+
+/* Up to max_peaks local maxima of s above min_value in [f_min_hz, f_max_hz],
+ * largest first, into peaks; *n_found set. Interpolation: for cosine-sum
+ * windows (all but Kaiser) the tone offset d solves |W(1-d)|/|W(d)| = ratio of
+ * the two largest bins, with W the window's closed-form tone response (Hann:
+ * d = (2r - 1)/(r + 1)), and the value is a_k / |W(d)| (integrated spectra
+ * are multiplied back by (2 pi f)^p first); for Kaiser a parabola through
+ * the log values of three bins.
+ * Validated: off-bin sines with Hann, flat-top, Blackman-Harris (tests). */
+void vb_spectrum_peaks(const vb_spectrum *s, const vb_window *w, double f_min_hz, double f_max_hz,
+                       double min_value, size_t max_peaks, vb_peak *peaks, size_t *n_found);
+/* The largest value of s within freq_hz +- tol_hz, interpolated as in
+ * vb_spectrum_peaks (w may be NULL: Gaussian interpolation), and its frequency
+ * in *at_hz (may be NULL); 0 when no bin lies in the range. */
+double vb_spectrum_max_near(const vb_spectrum *s, const vb_window *w, double freq_hz, double tol_hz,
+                            double *at_hz);
+
+/* ---- spectrogram ------------------------------------------------------- */
+
+typedef struct vb_spectrogram {
+    size_t n_frames, n_bins;
+    double df_hz, dt_s; /* bin spacing; time between frame starts */
+    double *time_s;     /* n_frames: centre time of each segment */
+    double *freq_hz;    /* n_bins */
+    double *value;      /* n_bins x n_frames column-major: value[frame * n_bins + k] */
+    vb_scaling scaling;
+} vb_spectrogram;
+
+/* Short-time spectra, one per segment (no averaging), in opts' scaling. */
+int vb_spectrogram_compute(size_t n, const double *x, double fs_hz, const vb_spectrum_opts *opts,
+                           vb_spectrogram *out, vb_error *err);
+void vb_spectrogram_free(vb_spectrogram *s);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

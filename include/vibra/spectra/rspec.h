@@ -1,0 +1,79 @@
+/*
+ * vibra/rspec.h: elastic response spectra of a ground-acceleration record.
+ *
+ * For each damping ratio ζ and period T, the linear oscillator
+ *     u'' + 2 ζ ω u' + ω² u = -a_g(t),   ω = 2π/T,
+ * starts at rest and is integrated over the record with the exact recurrence
+ * for a piecewise-linear a_g (Nigam & Jennings 1969). The spectrum holds
+ *     SD  = max |u|            (m)        relative displacement
+ *     SV  = max |u'|           (m/s)      relative velocity
+ *     SA  = max |u'' + a_g|    (m/s²)     absolute acceleration
+ *     PSV = ω SD (m/s),  PSA = ω² SD (m/s²)
+ * and the time of each peak (s from the first sample). Peaks are taken at the
+ * samples of the record, over its duration (no free-vibration tail).
+ *
+ * When dt exceeds max_dt_ratio · T (default T/10), the record is first
+ * interpolated band-limitedly (FFT zero padding) by the power of two that
+ * brings the step under the limit, so that the peak of a short-period
+ * oscillator is not missed between samples (at most 256: a shorter period is
+ * VB_EINVAL). Oscillators are run in blocks
+ * (the inner loop runs across oscillators and vectorises); blocks and
+ * dampings are spread over OpenMP threads.
+ *
+ * The caller owns the vb_rspec and frees it with vb_rspec_free. When
+ * interpolation is needed the call plans FFTW transforms, which is not
+ * thread-safe: do not run two such calls at once from different threads.
+ *
+ * Validated (tests/test_rspec.c): Chopra's El Centro peak deformations
+ * (Dynamics of Structures §6.4) within 0.5 %; harmonic ground motion after
+ * the transient has decayed against the SDOF steady-state amplitude; a
+ * finely stepped Newmark average-acceleration integration; the recurrence
+ * against the closed-form ramp response; resampled against unresampled
+ * spectra on a finely sampled record.
+ */
+#ifndef VIBRA_RSPEC_H
+#define VIBRA_RSPEC_H
+
+#include <stddef.h>
+
+#include "vibra/base/error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct vb_rspec_opts {
+    size_t n_damping;
+    const double *damping; /* ratios, 0 <= ζ < 1; default one value, 0.05 */
+    size_t n_periods;
+    const double *period_s; /* periods > 0; default NULL: 200 log-spaced, 0.01..10 s */
+    double max_dt_ratio;    /* resample when dt > ratio·T; default 0.1; > 0 */
+    int threads;            /* OpenMP threads; 0 = the OpenMP default */
+} vb_rspec_opts;
+
+vb_rspec_opts vb_rspec_opts_default(void);
+
+typedef struct vb_rspec {
+    size_t n_damping, n_periods;
+    double *damping;  /* n_damping */
+    double *period_s; /* n_periods */
+    /* n_damping × n_periods, entry [d·n_periods + p] */
+    double *sd_m, *sv_m_s, *sa_m_s2, *psv_m_s, *psa_m_s2;
+    double *t_sd_s, *t_sv_s, *t_sa_s; /* time of each peak, s */
+    unsigned *resample;               /* n_periods: interpolation factor used (1 = none) */
+} vb_rspec;
+
+/* Response spectra of n >= 2 samples of ground acceleration (m/s²) at step
+ * dt_s > 0. opts may be NULL. VB_EINVAL names a bad damping or period,
+ * VB_ENOMEM. */
+int vb_rspec_solve(size_t n, double dt_s, const double *accel_m_s2, const vb_rspec_opts *opts,
+                   vb_rspec *out, vb_error *err);
+void vb_rspec_free(vb_rspec *rs);
+
+/* n log-spaced values from t0 to t1 (both > 0, n >= 2) into out. */
+int vb_rspec_periods_log(double t0_s, double t1_s, size_t n, double *out, vb_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,65 @@
+/*
+ * vibra/transient_io.h: streaming time histories to CSV or JSON.
+ *
+ * A vb_history_writer is a vb_transient_sink: each sample is expanded from the
+ * retained DOFs to every model DOF (x_full = T x) and written at once, so no
+ * history is held. CSV: comment lines with the method and units, then the
+ * header t_s,<dof>_x,<dof>_v,<dof>_a (every model DOF), optional spring forces
+ * <spring>_force and ground_reaction, 17 significant digits.
+ * JSON: {"method", "dt_s", "relative_to_ground", "dofs": [...],
+ * "samples": [{"t_s", "x": [...], "v": [...], "a": [...], ["spring_force": [...],]
+ * ["ground_reaction": r]}]}.
+ * Spring force = k (x_b − x_a) for a spring from a to b (ground: 0), N or N·m;
+ * ground_reaction = Σ over elements with one end on ground of k x + c v at the
+ * other end: the force the structure puts on the ground, N (translational
+ * elements only).
+ * The caller owns the writer: init, pass vb_history_sink and the writer to
+ * vb_transient_solve, then vb_history_writer_finish and _free.
+ */
+#ifndef VIBRA_TRANSIENT_IO_H
+#define VIBRA_TRANSIENT_IO_H
+
+#include <stdio.h>
+
+#include "vibra/write/json.h"
+#include "vibra/model/load.h"
+#include "vibra/model/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct vb_history_opts {
+    int json;           /* 0 CSV, 1 JSON */
+    int spring_forces;  /* add spring force columns */
+    int reaction;       /* add the ground reaction column */
+    const char *method; /* for the header, may be NULL */
+    double dt_s;        /* for the header */
+    int relative;       /* 1 when the loads include ground acceleration */
+} vb_history_opts;
+
+typedef struct vb_history_writer {
+    FILE *out;
+    const vb_model *model;
+    const vb_system *sys;
+    vb_history_opts opts;
+    double *xf, *vf, *af; /* n_full each */
+    vb_json j;
+    size_t count;
+    double diverged_t_s; /* time of the first non-finite sample, when the sink failed */
+} vb_history_writer;
+
+int vb_history_writer_init(vb_history_writer *w, FILE *out, const vb_model *model,
+                           const vb_system *sys, const vb_history_opts *opts, vb_error *err);
+/* The vb_transient_sink; user is the vb_history_writer. VB_EIO on a write error,
+ * VB_ENOCONV (nothing written for that sample) when a value is not finite: the
+ * response diverged (an unstable model); diverged_t_s says when. */
+int vb_history_sink(void *user, double t_s, size_t n, const double *x, const double *v,
+                    const double *a);
+int vb_history_writer_finish(vb_history_writer *w);
+void vb_history_writer_free(vb_history_writer *w);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,36 @@
+/*
+ * util.c: memory helpers shared by the library's modules.
+ */
+#include "base/util_impl.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "vibra/base/error.h"
+
+char *vb_util_strdup(const char *s)
+{
+    if (!s) return NULL;
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d) memcpy(d, s, n);
+    return d;
+}
+
+int vb_util_grow(void **p, size_t *cap, size_t need, size_t item_size)
+{
+    if (need <= *cap) return VB_OK;
+    size_t ncap = *cap ? 2 * *cap : 8;
+    while (ncap < need)
+        ncap *= 2;
+    void *q = realloc(*p, ncap * item_size);
+    if (!q) return VB_ENOMEM;
+    *p = q;
+    *cap = ncap;
+    return VB_OK;
+}
+
+double *vb_util_zeros(size_t n)
+{
+    return n ? calloc(n, sizeof(double)) : NULL;
+}

@@ -1,0 +1,231 @@
+/*
+ * model.c: building and checking lumped models (vb_model).
+ *
+ * Assembly into M, C, K lives in assemble.c; this file owns the model's
+ * memory and the rules a model must obey before it can be assembled.
+ */
+#include "vibra/model/model.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/util_impl.h"
+
+vb_model *vb_model_create(const char *name)
+{
+    vb_model *m = calloc(1, sizeof *m);
+    if (!m) return NULL;
+    if (name && !(m->name = vb_util_strdup(name))) {
+        free(m);
+        return NULL;
+    }
+    return m;
+}
+
+void vb_model_free(vb_model *model)
+{
+    if (!model) return;
+    for (size_t i = 0; i < model->n_dofs; i++)
+        free(model->dofs[i].name);
+    for (size_t i = 0; i < model->n_elements; i++)
+        free(model->elements[i].label);
+    free(model->dofs);
+    free(model->elements);
+    free(model->damping.zeta);
+    free(model->name);
+    free(model->source);
+    free(model);
+}
+
+long vb_model_find_dof(const vb_model *model, const char *name)
+{
+    for (size_t i = 0; i < model->n_dofs; i++)
+        if (strcmp(model->dofs[i].name, name) == 0) return (long)i;
+    return -1;
+}
+
+int vb_model_add_dof(vb_model *model, const char *name, vb_dof_kind kind, double mass, long line,
+                     long *index, vb_error *err)
+{
+    if (!model || !name || !name[0])
+        return vb_error_set(err, VB_EINVAL, "a DOF needs a non-empty name");
+    if (strcmp(name, "ground") == 0)
+        return vb_error_set(err, VB_EMODEL, "'ground' is reserved and cannot be a DOF");
+    if (!isfinite(mass) || mass < 0)
+        return vb_error_set(err, VB_EMODEL, "DOF '%s': mass must be finite and >= 0", name);
+    long old = vb_model_find_dof(model, name);
+    if (old >= 0) {
+        if (model->dofs[old].line > 0)
+            return vb_error_set(err, VB_EMODEL, "DOF '%s' is defined twice (first on line %ld)",
+                                name, model->dofs[old].line);
+        return vb_error_set(err, VB_EMODEL, "DOF '%s' is defined twice", name);
+    }
+    void *p = model->dofs;
+    if (vb_util_grow(&p, &model->cap_dofs, model->n_dofs + 1, sizeof *model->dofs))
+        return vb_error_set(err, VB_ENOMEM, "out of memory adding DOF '%s'", name);
+    model->dofs = p;
+    vb_dof *d = &model->dofs[model->n_dofs];
+    if (!(d->name = vb_util_strdup(name))) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    d->kind = kind;
+    d->mass = mass;
+    d->line = line;
+    if (index) *index = (long)model->n_dofs;
+    model->n_dofs++;
+    return VB_OK;
+}
+
+static int valid_end(const vb_model *model, long i)
+{
+    return i == VB_GROUND || (i >= 0 && (size_t)i < model->n_dofs);
+}
+
+int vb_model_add_element(vb_model *model, vb_element_kind kind, const char *label, long a, long b,
+                         double value, int torsional, long line, vb_error *err)
+{
+    if (!model || !valid_end(model, a) || !valid_end(model, b))
+        return vb_error_set(err, VB_EINVAL, "element ends must be DOF indices or VB_GROUND");
+    if (!isfinite(value))
+        return vb_error_set(err, VB_EMODEL, "%s must be a finite number",
+                            kind == VB_ELEMENT_SPRING ? "stiffness" : "damping coefficient");
+    if (kind == VB_ELEMENT_DAMPER && value < 0)
+        return vb_error_set(err, VB_EMODEL, "damping coefficient must be >= 0");
+    void *p = model->elements;
+    if (vb_util_grow(&p, &model->cap_elements, model->n_elements + 1, sizeof *model->elements))
+        return vb_error_set(err, VB_ENOMEM, "out of memory adding an element");
+    model->elements = p;
+    vb_element *e = &model->elements[model->n_elements];
+    memset(e, 0, sizeof *e);
+    if (label && !(e->label = vb_util_strdup(label)))
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    e->kind = kind;
+    e->a = a;
+    e->b = b;
+    e->value = value;
+    e->torsional = torsional;
+    e->line = line;
+    model->n_elements++;
+    return VB_OK;
+}
+
+int vb_rayleigh_from_zeta(double zeta, double f1_hz, double f2_hz, double *alpha, double *beta,
+                          vb_error *err)
+{
+    if (!(zeta >= 0) || !isfinite(zeta))
+        return vb_error_set(err, VB_ERANGE, "damping ratio must be finite and >= 0");
+    if (!(f1_hz > 0) || !(f2_hz > 0) || !isfinite(f1_hz) || !isfinite(f2_hz) || f1_hz == f2_hz)
+        return vb_error_set(err, VB_ERANGE, "freqs_hz must be two distinct positive frequencies");
+    double w1 = VB_TWO_PI * f1_hz, w2 = VB_TWO_PI * f2_hz;
+    *alpha = 2 * zeta * w1 * w2 / (w1 + w2);
+    *beta = 2 * zeta / (w1 + w2);
+    return VB_OK;
+}
+
+/* Name used in messages for element e: its label, or "spring"/"damper". */
+static const char *element_word(const vb_element *e)
+{
+    return e->kind == VB_ELEMENT_SPRING ? "spring" : "damper";
+}
+
+static int element_error(const vb_model *model, const vb_element *e, vb_error *err, int status,
+                         const char *what)
+{
+    const char *na = e->a == VB_GROUND ? "ground" : model->dofs[e->a].name;
+    const char *nb = e->b == VB_GROUND ? "ground" : model->dofs[e->b].name;
+    vb_error_set(err, status, "%s between '%s' and '%s': %s", element_word(e), na, nb, what);
+    vb_error_locate(err, model->source, e->line, 0, NULL);
+    return status;
+}
+
+/* Spread known DOF kinds across elements to massless nodes; report a joint of a
+ * rotational and a translational DOF. Repeats until nothing changes (each pass
+ * settles at least one DOF, so at most n_dofs passes). */
+static int infer_kinds(vb_model *model, vb_error *err)
+{
+    for (size_t i = 0; i < model->n_elements; i++) {
+        vb_element *e = &model->elements[i];
+        if (!e->torsional) continue;
+        for (int end = 0; end < 2; end++) {
+            long d = end ? e->b : e->a;
+            if (d == VB_GROUND) continue;
+            if (model->dofs[d].kind == VB_DOF_TRANSLATION)
+                return element_error(model, e, err, VB_EMODEL,
+                                     "a torsional shaft cannot join a translational DOF");
+            model->dofs[d].kind = VB_DOF_ROTATION;
+        }
+    }
+    for (int changed = 1; changed;) {
+        changed = 0;
+        for (size_t i = 0; i < model->n_elements; i++) {
+            vb_element *e = &model->elements[i];
+            if (e->a == VB_GROUND || e->b == VB_GROUND) continue;
+            vb_dof *da = &model->dofs[e->a], *db = &model->dofs[e->b];
+            if (da->kind != VB_DOF_UNSET && db->kind != VB_DOF_UNSET && da->kind != db->kind)
+                return element_error(model, e, err, VB_EMODEL,
+                                     "joins a rotational DOF to a translational one");
+            if (da->kind == VB_DOF_UNSET && db->kind != VB_DOF_UNSET)
+                da->kind = db->kind, changed = 1;
+            if (db->kind == VB_DOF_UNSET && da->kind != VB_DOF_UNSET)
+                db->kind = da->kind, changed = 1;
+        }
+    }
+    for (size_t i = 0; i < model->n_dofs; i++)
+        if (model->dofs[i].kind == VB_DOF_UNSET) model->dofs[i].kind = VB_DOF_TRANSLATION;
+    return VB_OK;
+}
+
+/* A massless DOF must join at least two elements; one alone is most likely a typo. */
+static int check_massless(const vb_model *model, vb_error *err)
+{
+    size_t *count = calloc(model->n_dofs, sizeof *count);
+    long *first = calloc(model->n_dofs, sizeof *first);
+    int status = VB_OK;
+    if (!count || !first) {
+        status = vb_error_set(err, VB_ENOMEM, "out of memory");
+        goto done;
+    }
+    for (size_t i = 0; i < model->n_elements; i++) {
+        const vb_element *e = &model->elements[i];
+        if (e->a != VB_GROUND && count[e->a]++ == 0) first[e->a] = (long)i;
+        if (e->b != VB_GROUND && count[e->b]++ == 0) first[e->b] = (long)i;
+    }
+    for (size_t d = 0; d < model->n_dofs && status == VB_OK; d++) {
+        if (model->dofs[d].mass > 0) continue;
+        if (count[d] == 0) {
+            status = vb_error_set(err, VB_EMODEL, "DOF '%s' has no mass and no elements",
+                                  model->dofs[d].name);
+            vb_error_locate(err, model->source, model->dofs[d].line, 0, NULL);
+        } else if (count[d] == 1) {
+            const vb_element *e = &model->elements[first[d]];
+            status = vb_error_set(err, VB_EMODEL,
+                                  "DOF '%s' is named by this %s only and has no mass "
+                                  "(a typo?)",
+                                  model->dofs[d].name, element_word(e));
+            vb_error_locate(err, model->source, e->line, 0, NULL);
+        }
+    }
+done:
+    free(count);
+    free(first);
+    return status;
+}
+
+int vb_model_validate(vb_model *model, vb_error *err)
+{
+    if (!model) return vb_error_set(err, VB_EINVAL, "model is NULL");
+    if (model->n_dofs == 0) {
+        vb_error_set(err, VB_EMODEL, "the model is empty: it has no degrees of freedom");
+        vb_error_locate(err, model->source, 0, 0, NULL);
+        return VB_EMODEL;
+    }
+    for (size_t i = 0; i < model->n_elements; i++) {
+        const vb_element *e = &model->elements[i];
+        if (e->a == e->b)
+            return element_error(model, e, err, VB_EMODEL,
+                                 e->a == VB_GROUND ? "both ends are ground"
+                                                   : "both ends are the same DOF");
+    }
+    int status = infer_kinds(model, err);
+    if (status) return status;
+    return check_massless(model, err);
+}
