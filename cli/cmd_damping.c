@@ -11,6 +11,7 @@
 #include "signal_cli.h"
 #include "vibra/signal/damping.h"
 #include "vibra/write/signal_write.h"
+#include "vibra/base/alloc.h"
 
 static struct {
     const char *method, *format, *band, *skip;
@@ -40,7 +41,7 @@ static int frf_magnitude(const vb_signal *sig, double **mag)
         if (len >= 3 && strcmp(n + len - 3, "_im") == 0) cim = c;
     }
     if (cm == sig->n_channels && (cre == cm || cim == cm)) cm = 1;
-    *mag = malloc(sig->n_samples * sizeof **mag);
+    *mag = vb_malloc(sig->n_samples * sizeof **mag);
     if (!*mag) return cli_fail(1, "damping: out of memory");
     for (size_t i = 0; i < sig->n_samples; i++)
         (*mag)[i] = cm < sig->n_channels

@@ -13,6 +13,7 @@
 #endif
 #include "vibra/spectra/rspec.h"
 #include "vibra/write/spectra_io.h"
+#include "vibra/base/alloc.h"
 
 static struct {
     cli_record_args rec;
@@ -92,7 +93,7 @@ static int periods(double **t, size_t *n)
     if (k != 3 || v[2] < 2 || v[2] != floor(v[2]) || v[2] > 1e6)
         return cli_fail(2, "rspec: --periods needs FIRST:LAST:N with a whole N >= 2");
     *n = (size_t)v[2];
-    if (!(*t = malloc(*n * sizeof **t))) return cli_fail(1, "rspec: out of memory");
+    if (!(*t = vb_malloc(*n * sizeof **t))) return cli_fail(1, "rspec: out of memory");
     if (vb_rspec_periods_log(v[0], v[1], *n, *t, &err)) {
         free(*t);
         *t = NULL;

@@ -14,6 +14,7 @@
 #include "plotopt.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot_response.h"
+#include "vibra/base/alloc.h"
 #endif
 
 static struct {
@@ -75,10 +76,10 @@ static int tee_alloc(tee *T, size_t samples, size_t nf)
         samples > PLOT_MAX_SAMPLES ? (samples + PLOT_MAX_SAMPLES - 1) / PLOT_MAX_SAMPLES : 1;
     T->cap = (samples + T->stride - 1) / T->stride;
     T->nf = nf;
-    T->t = malloc(T->cap * sizeof(double));
-    T->x = malloc(T->cap * nf * sizeof(double));
-    T->v = malloc(T->cap * nf * sizeof(double));
-    T->a = malloc(T->cap * nf * sizeof(double));
+    T->t = vb_malloc(T->cap * sizeof(double));
+    T->x = vb_malloc(T->cap * nf * sizeof(double));
+    T->v = vb_malloc(T->cap * nf * sizeof(double));
+    T->a = vb_malloc(T->cap * nf * sizeof(double));
     return T->t && T->x && T->v && T->a ? 0 : cli_fail(1, "simulate: out of memory for --plot");
 }
 

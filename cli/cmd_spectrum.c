@@ -15,6 +15,7 @@
 #include "signal_plot.h"
 #include "vibra/write/signal_write.h"
 #include "vibra/signal/spectrum.h"
+#include "vibra/base/alloc.h"
 
 static struct {
     const char *window, *nfft, *average, *scaling, *integrate, *format, *peaks;
@@ -95,7 +96,7 @@ static int write_spectrum(const char *path, const cli_stream *st, vb_spectrum *s
 {
     size_t npk = 10;
     if (cli_parse_size("spectrum", "peaks", opt.peaks, &npk)) return 2;
-    vb_peak *pk = calloc(npk, sizeof *pk);
+    vb_peak *pk = vb_calloc(npk, sizeof *pk);
     size_t found = 0;
     if (!pk) return cli_fail(1, "spectrum: out of memory");
     vb_spectrum_peaks(sp, &so->window, sp->df_hz, sp->fs_hz / 2, 0, npk, pk, &found);

@@ -13,6 +13,7 @@
 #endif
 #include "vibra/write/spectra_io.h"
 #include "vibra/spectra/srs.h"
+#include "vibra/base/alloc.h"
 
 static struct {
     cli_record_args rec;
@@ -55,7 +56,7 @@ static int plot(const char *path, const vb_record *r, size_t nf, const double *f
     vb_error_clear(&err);
     if (vb_srs_solve(r->n, 1 / r->dt_s, r->accel_m_s2, nf, f, &o, &srs, &err))
         return cli_fail(vb_status_exit_code(err.status), "srs: %s", err.message);
-    double *psv = malloc(nf * sizeof *psv);
+    double *psv = vb_malloc(nf * sizeof *psv);
     if (!psv) {
         vb_srs_free(&srs);
         return cli_fail(1, "srs: out of memory");

@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "vibra/base/alloc.h"
 
 void cli_record_args_reset(cli_record_args *a)
 {
@@ -58,7 +59,7 @@ int cli_parse_list(const char *cmd, const char *opt, const char *s, double **val
     size_t cap = 1;
     for (const char *p = s; *p; p++)
         cap += *p == ',';
-    *vals = malloc(cap * sizeof **vals);
+    *vals = vb_malloc(cap * sizeof **vals);
     *n = 0;
     if (!*vals) return cli_fail(1, "%s: out of memory", cmd);
     for (const char *p = s;;) {

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "signal_cli.h"
+#include "vibra/base/alloc.h"
 
 #define G_STANDARD 9.80665 /* m/s^2 per g (ISO 80000-3) */
 
@@ -200,8 +201,8 @@ static void feed(const cli_sinks *k, size_t n, const double *x, double *scaled)
 
 int cli_stream_pump(cli_stream *st, const cli_sinks *sinks)
 {
-    double *frames = malloc(BLOCK_FRAMES * st->nc * sizeof *frames),
-           *x = malloc(2 * BLOCK_FRAMES * sizeof *x);
+    double *frames = vb_malloc(BLOCK_FRAMES * st->nc * sizeof *frames),
+           *x = vb_malloc(2 * BLOCK_FRAMES * sizeof *x);
     vb_error err;
     vb_error_clear(&err);
     size_t got = 0;

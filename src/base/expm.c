@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "vibra/response/transient.h"
+#include "vibra/base/alloc.h"
 
 static const double pade13[14] = {64764752532480000.0,
                                   32382376266240000.0,
@@ -84,8 +85,8 @@ int vb_expm(size_t n, const double *A, double *E, vb_error *err)
 {
     if (n == 0) return vb_error_set(err, VB_EINVAL, "empty matrix");
     size_t nn = n * n;
-    double *w = calloc(8 * nn, sizeof *w);
-    lapack_int *ipiv = malloc(n * sizeof *ipiv);
+    double *w = vb_calloc(8 * nn, sizeof *w);
+    lapack_int *ipiv = vb_malloc(n * sizeof *ipiv);
     if (!w || !ipiv) {
         free(w);
         free(ipiv);

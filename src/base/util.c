@@ -7,12 +7,13 @@
 #include <string.h>
 
 #include "vibra/base/error.h"
+#include "vibra/base/alloc.h"
 
 char *vb_util_strdup(const char *s)
 {
     if (!s) return NULL;
     size_t n = strlen(s) + 1;
-    char *d = malloc(n);
+    char *d = vb_malloc(n);
     if (d) memcpy(d, s, n);
     return d;
 }
@@ -23,7 +24,7 @@ int vb_util_grow(void **p, size_t *cap, size_t need, size_t item_size)
     size_t ncap = *cap ? 2 * *cap : 8;
     while (ncap < need)
         ncap *= 2;
-    void *q = realloc(*p, ncap * item_size);
+    void *q = vb_realloc(*p, ncap * item_size);
     if (!q) return VB_ENOMEM;
     *p = q;
     *cap = ncap;
@@ -32,5 +33,5 @@ int vb_util_grow(void **p, size_t *cap, size_t need, size_t item_size)
 
 double *vb_util_zeros(size_t n)
 {
-    return n ? calloc(n, sizeof(double)) : NULL;
+    return n ? vb_calloc(n, sizeof(double)) : NULL;
 }

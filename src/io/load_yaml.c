@@ -13,6 +13,7 @@
 
 #include "base/util_impl.h"
 #include "vibra/io/load_io.h"
+#include "vibra/base/alloc.h"
 #include "io/yaml_impl.h"
 
 static const char *const entry_keys[] = {"dof",   "harmonic",  "step",
@@ -103,7 +104,7 @@ static int read_pulse(lreader *r, struct fy_node *spec, const char *path, vb_loa
 static char *resolve_path(const lreader *r, const char *file)
 {
     size_t n = strlen(r->dir) + strlen(file) + 2;
-    char *p = malloc(n);
+    char *p = vb_malloc(n);
     if (!p) return NULL;
     if (file[0] == '/' || !r->dir[0])
         snprintf(p, n, "%s", file);
@@ -277,7 +278,7 @@ static char *folder_of(const char *source)
     const char *slash = source ? strrchr(source, '/') : NULL;
     size_t n = slash ? (size_t)(slash - source) : 0;
     if (slash && n == 0) n = 1; /* "/model.yaml" */
-    char *d = malloc(n + 1);
+    char *d = vb_malloc(n + 1);
     if (!d) return NULL;
     memcpy(d, source ? source : "", n);
     d[n] = '\0';

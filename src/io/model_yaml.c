@@ -13,6 +13,7 @@
 
 #include "base/util_impl.h"
 #include "vibra/io/model_io.h"
+#include "vibra/base/alloc.h"
 #include "io/yaml_impl.h"
 
 /* loads and initial belong to the same file but are read by vb_loads_read_yaml
@@ -204,7 +205,7 @@ static int read_modal_damping(reader *r, struct fy_node *node)
     const char *key = "damping.modal";
     int count = fy_node_is_sequence(node) ? fy_node_sequence_item_count(node) : 1;
     if (count < 1) return vb_yaml_fail(&r->y, node, key, VB_EMODEL, "empty list of ratios");
-    if (!(d->zeta = malloc((size_t)count * sizeof *d->zeta)))
+    if (!(d->zeta = vb_malloc((size_t)count * sizeof *d->zeta)))
         return vb_error_set(r->y.err, VB_ENOMEM, "out of memory");
     d->n_zeta = (size_t)count;
     d->kind = VB_DAMPING_MODAL;

@@ -13,6 +13,7 @@
 
 #include "io/record_impl.h"
 #include "io/yaml_impl.h"
+#include "vibra/base/alloc.h"
 
 vb_record_opts vb_record_opts_default(void)
 {
@@ -116,7 +117,7 @@ int rec_push(rec_buf *b, double v)
 {
     if (b->n == b->cap) {
         size_t cap = b->cap ? 2 * b->cap : 1024;
-        double *q = realloc(b->v, cap * sizeof *q);
+        double *q = vb_realloc(b->v, cap * sizeof *q);
         if (!q) return VB_ENOMEM;
         b->v = q;
         b->cap = cap;

@@ -18,6 +18,7 @@
 
 #include "io/signal_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 #define CSV_MAX_COLS 4096
 #define CSV_AHEAD    1024 /* rows read at open: fs from a fit over them */
@@ -177,7 +178,7 @@ static int read_head(vb_signal_reader *r, vb_error *err)
         c->ncols = n;
         if ((s = vb_signal_reader_alloc_names(r, n, err))) return s;
         c->pend_line[0] = c->line;
-        if (!(c->pend = malloc(CSV_AHEAD * n * sizeof(double))))
+        if (!(c->pend = vb_malloc(CSV_AHEAD * n * sizeof(double))))
             return vb_error_set(err, VB_ENOMEM, "out of memory");
         for (size_t j = 0; j < n; j++)
             if (!parse_number(c->fields[j], &c->pend[j]) || !isfinite(c->pend[j]))
@@ -185,7 +186,7 @@ static int read_head(vb_signal_reader *r, vb_error *err)
                                            "'%.40s' is not a finite number", c->fields[j]);
         c->n_pend = 1;
     }
-    if (!c->pend && !(c->pend = malloc(CSV_AHEAD * c->ncols * sizeof(double))))
+    if (!c->pend && !(c->pend = vb_malloc(CSV_AHEAD * c->ncols * sizeof(double))))
         return vb_error_set(err, VB_ENOMEM, "out of memory");
     while (c->n_pend < CSV_AHEAD && next_line(c)) {
         if ((s = parse_row(r, c->pend + c->n_pend * c->ncols, err))) return s;
@@ -201,7 +202,7 @@ static int csv_open(vb_signal_reader *r, const char *path, const vb_signal_read_
                     vb_error *err)
 {
     (void)o;
-    if (!(r->csv = calloc(1, sizeof *r->csv))) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (!(r->csv = vb_calloc(1, sizeof *r->csv))) return vb_error_set(err, VB_ENOMEM, "out of memory");
     if (!(r->csv->f = fopen(path, "r")))
         return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open: %s", strerror(errno));
     int s = read_head(r, err);

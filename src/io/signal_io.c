@@ -12,6 +12,7 @@
 
 #include "io/signal_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 static const vb_signal_backend *const backends[] = {
     &vb_signal_backend_sndfile, &vb_signal_backend_mat, &vb_signal_backend_uff,
@@ -60,7 +61,7 @@ static const vb_signal_backend *pick_backend(const char *path, const char *forma
 
 int vb_signal_reader_alloc_names(vb_signal_reader *r, size_t n, vb_error *err)
 {
-    r->names = calloc(n ? n : 1, sizeof(char *));
+    r->names = vb_calloc(n ? n : 1, sizeof(char *));
     if (!r->names) return vb_error_set(err, VB_ENOMEM, "out of memory");
     r->n_channels = n;
     for (size_t c = 0; c < n; c++) {
@@ -149,7 +150,7 @@ int vb_signal_reader_open(const char *path, const vb_signal_read_opts *opts, vb_
     if (!be)
         return vb_signal_fail_line(err, VB_EUNSUPPORTED, path, 0, NULL, "unknown format '%s'",
                                    o.format);
-    vb_signal_reader *r = calloc(1, sizeof *r);
+    vb_signal_reader *r = vb_calloc(1, sizeof *r);
     if (!r || !(r->path = vb_util_strdup(path))) {
         free(r);
         return vb_error_set(err, VB_ENOMEM, "out of memory");

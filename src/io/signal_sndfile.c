@@ -14,6 +14,7 @@
 
 #ifdef VIBRA_HAVE_SNDFILE
 #include <sndfile.h>
+#include "vibra/base/alloc.h"
 
 struct snd_state {
     SNDFILE *sf;
@@ -24,7 +25,7 @@ static int snd_open(vb_signal_reader *r, const char *path, const vb_signal_read_
                     vb_error *err)
 {
     (void)o;
-    if (!(r->snd = calloc(1, sizeof *r->snd))) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (!(r->snd = vb_calloc(1, sizeof *r->snd))) return vb_error_set(err, VB_ENOMEM, "out of memory");
     r->snd->sf = sf_open(path, SFM_READ, &r->snd->info);
     if (!r->snd->sf)
         return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot read as a sound file: %s",

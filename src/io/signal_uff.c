@@ -25,6 +25,7 @@
 
 #include "io/signal_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 typedef struct cursor {
     const char *buf;
@@ -229,7 +230,7 @@ static int read_58(cursor *c, const char *s, size_t n, record *r, int *kept)
         return VB_OK;
     }
     if (!(r->dx > 0)) return fail(c, "%s", "record 7: abscissa increment must be > 0");
-    if (!(r->y = malloc(r->n * sizeof(double))))
+    if (!(r->y = vb_malloc(r->n * sizeof(double))))
         return vb_error_set(c->err, VB_ENOMEM, "out of memory");
     s_ = binary ? read_binary(c, r, (int)h[0], (size_t)h[3]) : read_ascii(c, r);
     if (s_) return s_;

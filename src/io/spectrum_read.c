@@ -8,6 +8,7 @@
 
 #include "io/record_impl.h"
 #include "vibra/write/spectra_io.h"
+#include "vibra/base/alloc.h"
 
 /* Index of column `name` in the comma-separated header, -1 if absent. */
 static long column_of(const char *s, size_t n, const char *name)
@@ -65,7 +66,7 @@ static int cmp_pair(const void *x, const void *y)
 static int select_rows(rec_lines *L, sp_rows *r, double zeta, double **t, double **a, size_t *n)
 {
     double z0 = r->z.n ? r->z.v[0] : -1;
-    double *pairs = malloc(2 * (r->t.n + 1) * sizeof *pairs);
+    double *pairs = vb_malloc(2 * (r->t.n + 1) * sizeof *pairs);
     if (!pairs) return rec_fail(L, 0, VB_ENOMEM, "out of memory");
     size_t m = 0;
     for (size_t i = 0; i < r->t.n; i++) {
@@ -83,8 +84,8 @@ static int select_rows(rec_lines *L, sp_rows *r, double zeta, double **t, double
         return rec_fail(L, 0, VB_EINVAL, "fewer than 2 spectrum rows for damping %g", zeta);
     }
     qsort(pairs, m, 2 * sizeof *pairs, cmp_pair);
-    *t = malloc(m * sizeof **t);
-    *a = malloc(m * sizeof **a);
+    *t = vb_malloc(m * sizeof **t);
+    *a = vb_malloc(m * sizeof **a);
     if (!*t || !*a) {
         free(pairs);
         return rec_fail(L, 0, VB_ENOMEM, "out of memory");

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 /* Swallow libfyaml's text output; errors are read back from the collection. */
 static void quiet_output(struct fy_diag *diag, void *user, const char *buf, size_t len)
@@ -91,7 +92,7 @@ int vb_yaml_parse(vb_yaml *y, const char *text, size_t len, const char *source, 
     memset(y, 0, sizeof *y);
     y->source = source;
     y->err = err;
-    y->text = malloc(len + 1);
+    y->text = vb_malloc(len + 1);
     y->diag = quiet_diag();
     if (!y->text || !y->diag) return vb_error_set(err, VB_ENOMEM, "out of memory");
     memcpy(y->text, text, len);
@@ -192,7 +193,7 @@ int vb_yaml_string(const vb_yaml *y, struct fy_node *node, const char *key, char
     size_t len = 0;
     const char *s = node && fy_node_is_scalar(node) ? fy_node_get_scalar(node, &len) : NULL;
     if (!s) return vb_yaml_fail(y, node, key, VB_EMODEL, "expected a single value");
-    if (!(*out = malloc(len + 1))) return vb_error_set(y->err, VB_ENOMEM, "out of memory");
+    if (!(*out = vb_malloc(len + 1))) return vb_error_set(y->err, VB_ENOMEM, "out of memory");
     memcpy(*out, s, len);
     (*out)[len] = '\0';
     return VB_OK;

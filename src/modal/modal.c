@@ -22,6 +22,7 @@
 #include "modal/modal_impl.h"
 #include "base/util_impl.h"
 #include "vibra/modal/modal.h"
+#include "vibra/base/alloc.h"
 
 vb_modal_opts vb_modal_opts_default(void)
 {
@@ -64,13 +65,13 @@ static int alloc_modes(vb_modes *m, size_t n, size_t nf)
 {
     m->n = n;
     m->n_full = nf;
-    m->kind = calloc(n, sizeof *m->kind);
+    m->kind = vb_calloc(n, sizeof *m->kind);
     m->lambda = vb_util_zeros(n);
     m->omega_rad_s = vb_util_zeros(n);
     m->freq_hz = vb_util_zeros(n);
     m->period_s = vb_util_zeros(n);
-    m->shape = malloc(n * n * sizeof *m->shape);
-    m->shape_full = nf == n ? m->shape : malloc(nf * n * sizeof *m->shape_full);
+    m->shape = vb_malloc(n * n * sizeof *m->shape);
+    m->shape_full = nf == n ? m->shape : vb_malloc(nf * n * sizeof *m->shape_full);
     m->participation = vb_util_zeros(n);
     m->effective_mass = vb_util_zeros(n);
     return m->kind && m->lambda && m->omega_rad_s && m->freq_hz && m->period_s && m->shape &&
@@ -130,7 +131,7 @@ static int participation(const vb_system *sys, vb_modes *m, vb_error *err)
 {
     size_t n = sys->n;
     int N = (int)n, diag = is_diagonal_matrix(sys->M, n);
-    double *Mr = malloc(n * sizeof *Mr), *MP = diag ? NULL : malloc(n * n * sizeof *MP);
+    double *Mr = vb_malloc(n * sizeof *Mr), *MP = diag ? NULL : vb_malloc(n * n * sizeof *MP);
     if (!Mr || (!diag && !MP)) {
         free(Mr);
         free(MP);
@@ -162,7 +163,7 @@ static int participation(const vb_system *sys, vb_modes *m, vb_error *err)
 static int modal_damping_of(const vb_system *sys, const double *phi, double *out, vb_error *err)
 {
     int N = (int)sys->n;
-    double *W = malloc(sys->n * sys->n * sizeof *W);
+    double *W = vb_malloc(sys->n * sys->n * sizeof *W);
     if (!W) return vb_error_set(err, VB_ENOMEM, "out of memory");
     cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0, sys->C, N, phi, N, 0.0, W,
                 N);
@@ -267,8 +268,8 @@ static int assign_roots(vb_modes *m, const double *wr, const double *wi, const d
                         vb_error *err)
 {
     size_t n = m->n, n2 = 2 * n, nc = 0;
-    root_match *cand = malloc(n2 * VB_MATCHES_PER_ROOT * sizeof *cand);
-    int *slots = malloc(n * sizeof *slots), *taken = calloc(n2, sizeof *taken);
+    root_match *cand = vb_malloc(n2 * VB_MATCHES_PER_ROOT * sizeof *cand);
+    int *slots = vb_malloc(n * sizeof *slots), *taken = vb_calloc(n2, sizeof *taken);
     double *first = vb_util_zeros(n);
     int status = VB_OK;
     if (!cand || !slots || !taken || !first) {
@@ -340,7 +341,7 @@ done:
 static int damped_modes(const vb_system *sys, vb_modes *m, vb_error *err)
 {
     size_t n = m->n;
-    m->damped_kind = calloc(n, sizeof *m->damped_kind);
+    m->damped_kind = vb_calloc(n, sizeof *m->damped_kind);
     m->zeta = vb_util_zeros(n);
     m->damped_omega_n_rad_s = vb_util_zeros(n);
     m->damped_freq_hz = vb_util_zeros(n);
@@ -396,7 +397,7 @@ int vb_modal_damping_matrix(vb_system *sys, const double *zeta, size_t n_zeta, v
     o.damped = 0;
     int status = vb_modal_solve(sys, &o, &m, err);
     if (status) return status;
-    double *B = malloc(n * n * sizeof *B);
+    double *B = vb_malloc(n * n * sizeof *B);
     if (!B) {
         vb_modes_free(&m);
         return vb_error_set(err, VB_ENOMEM, "out of memory");

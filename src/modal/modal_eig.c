@@ -15,6 +15,7 @@
 
 #include "modal/modal_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 static int is_diagonal(size_t n, const double *A)
 {
@@ -51,7 +52,7 @@ static int lapack_failure(vb_error *err, const char *routine, lapack_int info)
 static int eig_tridiagonal(size_t n, const double *K, const double *s, double *lambda, double *Y,
                            vb_error *err)
 {
-    double *e = n > 1 ? malloc((n - 1) * sizeof *e) : NULL;
+    double *e = n > 1 ? vb_malloc((n - 1) * sizeof *e) : NULL;
     if (n > 1 && !e) return vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t i = 0; i < n; i++)
         lambda[i] = s[i] * VB_AT(K, n, i, i) * s[i];
@@ -67,7 +68,7 @@ static int eig_tridiagonal(size_t n, const double *K, const double *s, double *l
 static int eig_diagonal_mass(size_t n, const double *M, const double *K, double *lambda,
                              double *phi, vb_error *err)
 {
-    double *s = malloc(n * sizeof *s);
+    double *s = vb_malloc(n * sizeof *s);
     if (!s) return vb_error_set(err, VB_ENOMEM, "out of memory");
     int status = VB_OK;
     for (size_t i = 0; i < n; i++)
@@ -94,7 +95,7 @@ static int eig_diagonal_mass(size_t n, const double *M, const double *K, double 
 static int eig_general(size_t n, const double *M, const double *K, double *lambda, double *phi,
                        vb_error *err)
 {
-    double *B = malloc(n * n * sizeof *B);
+    double *B = vb_malloc(n * n * sizeof *B);
     if (!B) return vb_error_set(err, VB_ENOMEM, "out of memory");
     memcpy(B, M, n * n * sizeof *B);
     memcpy(phi, K, n * n * sizeof *phi);

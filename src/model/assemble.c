@@ -16,6 +16,7 @@
 #include "modal/modal_impl.h"
 #include "base/util_impl.h"
 #include "vibra/model/model.h"
+#include "vibra/base/alloc.h"
 
 void vb_system_free(vb_system *sys)
 {
@@ -98,7 +99,7 @@ static int guyan_recovery(const vb_model *model, vb_system *sys, const double *K
     for (size_t j = 0; j < nr; j++)
         for (size_t i = 0; i < nm; i++)
             VB_AT(X, nm, i, j) = -VB_AT(Kf, nf, ms[i], sys->dof[j]);
-    lapack_int *ipiv = malloc(nm * sizeof *ipiv);
+    lapack_int *ipiv = vb_malloc(nm * sizeof *ipiv);
     if (!ipiv) {
         free(Kmm);
         return vb_error_set(err, VB_ENOMEM, "out of memory condensing massless DOFs");
@@ -150,13 +151,13 @@ static void stamp_elements(const vb_model *model, double *Kf, double *Cf, int *h
 static int alloc_system(vb_system *sys, size_t nf)
 {
     sys->n_full = nf;
-    sys->dof = calloc(nf, sizeof *sys->dof);
-    sys->kind = calloc(nf, sizeof *sys->kind);
+    sys->dof = vb_calloc(nf, sizeof *sys->dof);
+    sys->kind = vb_calloc(nf, sizeof *sys->kind);
     sys->r = vb_util_zeros(nf);
     sys->M = vb_util_zeros(nf * nf);
     sys->C = vb_util_zeros(nf * nf);
     sys->K = vb_util_zeros(nf * nf);
-    sys->massless = calloc(nf, sizeof *sys->massless);
+    sys->massless = vb_calloc(nf, sizeof *sys->massless);
     return sys->dof && sys->kind && sys->r && sys->M && sys->C && sys->K && sys->massless
                ? VB_OK
                : VB_ENOMEM;

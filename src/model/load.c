@@ -3,6 +3,7 @@
  * (see vibra/load.h for the formulas).
  */
 #include "vibra/model/load.h"
+#include "vibra/base/alloc.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -69,7 +70,7 @@ static int check_load(const vb_load *l, vb_error *err)
 
 static double *copy_doubles(const double *x, size_t n)
 {
-    double *y = malloc(n * sizeof *y);
+    double *y = vb_malloc(n * sizeof *y);
     if (y) memcpy(y, x, n * sizeof *y);
     return y;
 }

@@ -5,6 +5,7 @@
  * memory and the rules a model must obey before it can be assembled.
  */
 #include "vibra/model/model.h"
+#include "vibra/base/alloc.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -14,7 +15,7 @@
 
 vb_model *vb_model_create(const char *name)
 {
-    vb_model *m = calloc(1, sizeof *m);
+    vb_model *m = vb_calloc(1, sizeof *m);
     if (!m) return NULL;
     if (name && !(m->name = vb_util_strdup(name))) {
         free(m);
@@ -177,8 +178,8 @@ static int infer_kinds(vb_model *model, vb_error *err)
 /* A massless DOF must join at least two elements; one alone is most likely a typo. */
 static int check_massless(const vb_model *model, vb_error *err)
 {
-    size_t *count = calloc(model->n_dofs, sizeof *count);
-    long *first = calloc(model->n_dofs, sizeof *first);
+    size_t *count = vb_calloc(model->n_dofs, sizeof *count);
+    long *first = vb_calloc(model->n_dofs, sizeof *first);
     int status = VB_OK;
     if (!count || !first) {
         status = vb_error_set(err, VB_ENOMEM, "out of memory");

@@ -17,6 +17,7 @@
 
 #include "plot/plot_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 /* cmap0 slots of the theme. */
 enum { COL_BG = 0, COL_INK, COL_GRID, COL_GRID_MINOR, COL_MARKER, COL_FRAME, COL_SERIES };
@@ -468,8 +469,8 @@ static void draw_legend(const vb_plot_frame *f, const vb_panel *pn)
 static int draw_map(const vb_panel *pn)
 {
     const vb_colormap *m = pn->map;
-    double *data = malloc(m->nx * m->ny * sizeof *data);
-    double **rows = malloc(m->nx * sizeof *rows);
+    double *data = vb_malloc(m->nx * m->ny * sizeof *data);
+    double **rows = vb_malloc(m->nx * sizeof *rows);
     if (!data || !rows) {
         free(data);
         free(rows);

@@ -19,6 +19,7 @@
 
 #include "plot/plot_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 #define DEFAULT_MAX_MODES 6
 #define LABEL_MAX         64
@@ -33,7 +34,7 @@ vb_modeshape_opts vb_modeshape_opts_default(void)
 void *vb_plot_owned_alloc(vb_plot_owned *o, size_t n, size_t size)
 {
     if (o->n_blocks >= VB_PLOT_OWNED_BLOCKS) return NULL;
-    void *p = calloc(n ? n : 1, size);
+    void *p = vb_calloc(n ? n : 1, size);
     if (p) o->blocks[o->n_blocks++] = p;
     return p;
 }
@@ -218,7 +219,7 @@ int vb_plot_modes_figure(const vb_model *model, const vb_modes *modes,
     vb_modeshape_opts opt = opts ? *opts : vb_modeshape_opts_default();
     if (!model || !modes || modes->n_full != model->n_dofs || !modes->shape_full)
         return vb_error_set(err, VB_EINVAL, "mode shapes do not match the model's DOFs");
-    vb_plot_owned *o = calloc(1, sizeof *o);
+    vb_plot_owned *o = vb_calloc(1, sizeof *o);
     if (!o) return vb_error_set(err, VB_ENOMEM, "out of memory");
     int s = build(o, model, modes, &opt, err);
     if (s) {

@@ -13,6 +13,7 @@
 #include "plot/plot_impl.h"
 #include "base/util_impl.h"
 #include "vibra/plot/plot_response.h"
+#include "vibra/base/alloc.h"
 
 #define MAX_PEAK_MARKERS 16
 #define TEXT_MAX         96
@@ -141,7 +142,7 @@ int vb_plot_frf_figure(const vb_frf *frf, const char *title, int nyq, vb_figure 
 {
     *fig = NULL;
     if (!frf || frf->n == 0) return vb_error_set(err, VB_EINVAL, "empty FRF");
-    vb_plot_owned *o = calloc(1, sizeof *o);
+    vb_plot_owned *o = vb_calloc(1, sizeof *o);
     if (!o) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
     o->fig.title = owned_text(o, title);
     int st = nyq ? nyquist(o, frf) : bode(o, frf);
@@ -186,7 +187,7 @@ int vb_plot_history_figure(const vb_model *model, size_t ns, const double *t_s, 
 {
     *fig = NULL;
     if (ns < 2) return vb_error_set(err, VB_EINVAL, "a time history needs two samples to plot");
-    vb_plot_owned *o = calloc(1, sizeof *o);
+    vb_plot_owned *o = vb_calloc(1, sizeof *o);
     if (!o) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
     o->fig.title = owned_text(o, title);
     const double *data[3] = {x, v, a};

@@ -10,13 +10,14 @@
 
 #include "plot/plot_impl.h"
 #include "vibra/plot/plot_signal.h"
+#include "vibra/base/alloc.h"
 
 #define MAX_MARKS 16
 #define TEXT_MAX  160
 
 static vb_plot_owned *new_owned(vb_error *err)
 {
-    vb_plot_owned *o = calloc(1, sizeof *o);
+    vb_plot_owned *o = vb_calloc(1, sizeof *o);
     if (!o) vb_error_set(err, VB_ENOMEM, "out of memory");
     return o;
 }

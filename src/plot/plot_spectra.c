@@ -16,13 +16,14 @@
 #include "plot/plot_impl.h"
 #include "base/util_impl.h"
 #include "vibra/plot/plot_spectra.h"
+#include "vibra/base/alloc.h"
 
 #define LABEL_MAX 48
 #define MAX_DIAG  40 /* diagonals per family at most */
 
 static vb_plot_owned *new_owned(vb_error *err)
 {
-    vb_plot_owned *o = calloc(1, sizeof *o);
+    vb_plot_owned *o = vb_calloc(1, sizeof *o);
     if (!o) vb_error_set(err, VB_ENOMEM, "out of memory");
     return o;
 }

@@ -23,6 +23,7 @@
 
 #include "plot/plot_impl.h"
 #include "vibra/write/outfile.h"
+#include "vibra/base/alloc.h"
 
 #define DEFAULT_W 800
 #define DEFAULT_H 500
@@ -210,9 +211,9 @@ static int alloc_layout(const vb_figure *fig, layout *L, vb_plot_range **ranges,
 {
     L->cols = fig->n_cols ? fig->n_cols : 1;
     L->rows = (fig->n_panels + L->cols - 1) / L->cols;
-    double *m = calloc(2 * (L->rows + L->cols), sizeof *m);
-    *ranges = malloc(2 * fig->n_panels * sizeof **ranges);
-    *buf = malloc(2 * longest_series(fig) * sizeof **buf);
+    double *m = vb_calloc(2 * (L->rows + L->cols), sizeof *m);
+    *ranges = vb_malloc(2 * fig->n_panels * sizeof **ranges);
+    *buf = vb_malloc(2 * longest_series(fig) * sizeof **buf);
     if (!m || !*ranges || !*buf) {
         free(m);
         free(*ranges);

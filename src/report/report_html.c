@@ -19,6 +19,7 @@
 #include "vibra/write/outfile.h"
 #include "vibra/report/report.h"
 #include "vibra/version.h"
+#include "vibra/base/alloc.h"
 
 typedef struct strbuf {
     char *s;
@@ -40,7 +41,7 @@ static void sb_grow(strbuf *b, size_t extra)
     size_t cap = b->cap ? b->cap : 4096;
     while (cap < b->len + extra + 1)
         cap *= 2;
-    char *s = realloc(b->s, cap);
+    char *s = vb_realloc(b->s, cap);
     if (!s) {
         b->failed = 1;
         return;
@@ -115,7 +116,7 @@ static int nomem(const vb_report *rep, vb_error *err)
 
 int vb_report_create(const char *title, const char *subtitle, vb_report **rep, vb_error *err)
 {
-    *rep = calloc(1, sizeof **rep);
+    *rep = vb_calloc(1, sizeof **rep);
     if (!*rep) return vb_error_set(err, VB_ENOMEM, "out of memory");
     (*rep)->title = vb_util_strdup(title ? title : "vibra report");
     (*rep)->subtitle = subtitle ? vb_util_strdup(subtitle) : NULL;

@@ -14,6 +14,7 @@
 #include "report/report_impl.h"
 #include "base/util_impl.h"
 #include "vibra/report/report.h"
+#include "vibra/base/alloc.h"
 
 #define CELL VB_REPORT_CELL
 
@@ -61,8 +62,8 @@ int vb_report_grid_init(vb_report_grid *g, size_t rows, size_t cols)
     g->n_rows = rows;
     g->n_cols = cols;
     size_t n = rows * cols > 0 ? rows * cols : 1;
-    g->text = calloc(n, VB_REPORT_CELL);
-    g->cells = calloc(n, sizeof *g->cells);
+    g->text = vb_calloc(n, VB_REPORT_CELL);
+    g->cells = vb_calloc(n, sizeof *g->cells);
     if (!g->text || !g->cells) {
         free(g->text);
         free(g->cells);

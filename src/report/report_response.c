@@ -14,6 +14,7 @@
 #include "vibra/plot/plot_response.h"
 #include "vibra/report/report_response.h"
 #include "vibra/response/transient.h"
+#include "vibra/base/alloc.h"
 
 #define CELL          48
 #define MAX_PLOT_PTS  4000
@@ -32,8 +33,8 @@ static long input_dof(const vb_system *sys, const vb_loads *loads)
 static int cells_table(vb_report *rep, size_t nr, size_t nc, char (*cells)[CELL],
                        const char *const *header, const char *caption, vb_error *err)
 {
-    const char **ptr = calloc(nr * nc, sizeof *ptr);
-    int *numeric = calloc(nc, sizeof *numeric);
+    const char **ptr = vb_calloc(nr * nc, sizeof *ptr);
+    int *numeric = vb_calloc(nc, sizeof *numeric);
     int s = cells && ptr && numeric ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t i = 0; s == VB_OK && i < nr * nc; i++)
         ptr[i] = cells[i];
@@ -71,7 +72,7 @@ static int peak_table(vb_report *rep, const vb_frf *f, vb_error *err)
 {
     if (f->n_peaks == 0) return vb_report_paragraph(rep, "No resonance peak in the range.", err);
     size_t nr = f->n_peaks, nc = 6;
-    char(*cells)[CELL] = calloc(nr * nc, CELL);
+    char(*cells)[CELL] = vb_calloc(nr * nc, CELL);
     for (size_t k = 0; cells && k < nr; k++)
         peak_row(f, k, cells + k * nc);
     char amp[64];
@@ -153,9 +154,9 @@ static int keep_alloc(keep *K, const vb_system *sys, size_t samples)
     K->stride = samples > MAX_PLOT_PTS ? (samples + MAX_PLOT_PTS - 1) / MAX_PLOT_PTS : 1;
     K->cap = (samples + K->stride - 1) / K->stride;
     size_t nf = K->nf;
-    K->t = malloc(K->cap * sizeof(double));
-    K->x = malloc(K->cap * nf * sizeof(double)), K->v = malloc(K->cap * nf * sizeof(double));
-    K->a = malloc(K->cap * nf * sizeof(double));
+    K->t = vb_malloc(K->cap * sizeof(double));
+    K->x = vb_malloc(K->cap * nf * sizeof(double)), K->v = vb_malloc(K->cap * nf * sizeof(double));
+    K->a = vb_malloc(K->cap * nf * sizeof(double));
     K->xf = vb_util_zeros(nf), K->peak_x = vb_util_zeros(nf), K->peak_v = vb_util_zeros(nf);
     K->peak_a = vb_util_zeros(nf), K->t_peak = vb_util_zeros(nf);
     return K->t && K->x && K->v && K->a && K->xf && K->peak_x && K->peak_v && K->peak_a && K->t_peak
@@ -217,7 +218,7 @@ static void fmt(char *c, double v, const char *unit)
 static int peaks_table(vb_report *rep, const vb_model *model, const keep *K, vb_error *err)
 {
     size_t nr = model->n_dofs, nc = 5;
-    char(*cells)[CELL] = calloc(nr * nc, CELL);
+    char(*cells)[CELL] = vb_calloc(nr * nc, CELL);
     for (size_t d = 0; cells && d < nr; d++) {
         int rot = model->dofs[d].kind == VB_DOF_ROTATION;
         snprintf(cells[d * nc], CELL, "%s", model->dofs[d].name);

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "vibra/plot/plot_signal.h"
+#include "vibra/base/alloc.h"
 
 #define CELL 200
 
@@ -49,8 +50,8 @@ static int findings_table(vb_report *rep, const vb_diagnosis *d, vb_error *err)
     static const char *const header[] = {"finding", "f (Hz)", "amplitude", "evidence"};
     static const int numeric[] = {0, 1, 1, 0};
     size_t nr = d->n_findings;
-    char *text = calloc(nr * 4, 256);
-    const char **cells = calloc(nr * 4, sizeof *cells);
+    char *text = vb_calloc(nr * 4, 256);
+    const char **cells = vb_calloc(nr * 4, sizeof *cells);
     if (!text || !cells) {
         free(text);
         free(cells);
@@ -81,8 +82,8 @@ static int lines_table(vb_report *rep, const char *caption, const vb_line *l, si
     snprintf(amp, sizeof amp, "amplitude (%s)", unit);
     const char *header[] = {"line", "expected (Hz)", "found (Hz)", amp, "x floor"};
     static const int numeric[] = {0, 1, 1, 1, 1};
-    char *text = calloc(n * 5, 32);
-    const char **cells = calloc(n * 5, sizeof *cells);
+    char *text = vb_calloc(n * 5, 32);
+    const char **cells = vb_calloc(n * 5, sizeof *cells);
     if (!text || !cells) {
         free(text);
         free(cells);

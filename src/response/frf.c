@@ -19,6 +19,7 @@
 #include "model/system_impl.h"
 #include "base/util_impl.h"
 #include "vibra/modal/modal.h"
+#include "vibra/base/alloc.h"
 
 vb_frf_opts vb_frf_opts_default(void)
 {
@@ -179,9 +180,9 @@ int vb_frf_plan_init(vb_frf_plan *p, const vb_system *sys, long input, long outp
     p->banded = n > 4 && 3 * p->kd + 1 < n;
     p->ldab = p->banded ? 3 * p->kd + 1 : n;
     p->u = vb_util_zeros(n), p->w = vb_util_zeros(n);
-    p->Z = calloc(p->ldab * n, sizeof *p->Z);
-    p->x = calloc(n, sizeof *p->x);
-    p->ipiv = calloc(n, sizeof *p->ipiv);
+    p->Z = vb_calloc(p->ldab * n, sizeof *p->Z);
+    p->x = vb_calloc(n, sizeof *p->x);
+    p->ipiv = vb_calloc(n, sizeof *p->ipiv);
     p->lambda = vb_util_zeros(n), p->cr = vb_util_zeros(n);
     p->wphi = vb_util_zeros(n), p->phiu = vb_util_zeros(n);
     if (!p->u || !p->w || !p->Z || !p->x || !p->ipiv || !p->lambda || !p->cr || !p->wphi ||

@@ -18,6 +18,7 @@
 #include "response/frf_impl.h"
 #include "model/system_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 /* Golden section stops at this relative bracket width: amplitude errors are
  * second order in it, far below the 0.1 % the peak must meet. */
@@ -181,7 +182,7 @@ static int add_peak(vb_frf *frf, const vb_frf_peak *pk)
     for (size_t k = 0; k < frf->n_peaks; k++)
         if (fabs(frf->peaks[k].freq_hz - pk->freq_hz) <= 1e3 * PEAK_FREQ_RTOL * pk->freq_hz)
             return VB_OK;
-    vb_frf_peak *np = realloc(frf->peaks, (frf->n_peaks + 1) * sizeof *np);
+    vb_frf_peak *np = vb_realloc(frf->peaks, (frf->n_peaks + 1) * sizeof *np);
     if (!np) return VB_ENOMEM;
     frf->peaks = np;
     frf->peaks[frf->n_peaks++] = *pk;
@@ -223,7 +224,7 @@ static int refine_peak(vb_frf_plan *p, const flist *g, const double *a, size_t i
 
 static int find_peaks(vb_frf_plan *p, flist *g, vb_frf *frf)
 {
-    double *a = malloc(g->n * sizeof *a);
+    double *a = vb_malloc(g->n * sizeof *a);
     flist extra = {0};
     int s = a ? VB_OK : VB_ENOMEM;
     for (size_t k = 0; s == VB_OK && k < g->n; k++)
@@ -258,9 +259,9 @@ static void set_unit(vb_frf *frf, const vb_system *sys, long input, long output)
 static int fill(vb_frf_plan *p, const flist *g, vb_frf *frf, vb_error *err)
 {
     frf->n = g->n;
-    frf->freq_hz = malloc(g->n * sizeof(double));
-    frf->re = malloc(g->n * sizeof(double));
-    frf->im = malloc(g->n * sizeof(double));
+    frf->freq_hz = vb_malloc(g->n * sizeof(double));
+    frf->re = vb_malloc(g->n * sizeof(double));
+    frf->im = vb_malloc(g->n * sizeof(double));
     if (!frf->freq_hz || !frf->re || !frf->im) return vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t k = 0; k < g->n; k++) {
         double complex h;

@@ -15,6 +15,7 @@
 #include "model/system_impl.h"
 #include "response/transient_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 static const vb_integrator *const integrators[] = {&vb_integrator_exact, &vb_integrator_newmark,
                                                    &vb_integrator_hht, &vb_integrator_rk45,
@@ -97,9 +98,9 @@ static int problem_init(vb_tr_problem *pb, const vb_system *sys, const vb_loads 
     size_t n = sys->n;
     memset(pb, 0, sizeof *pb);
     pb->sys = sys, pb->loads = loads, pb->opts = o, pb->n = n;
-    pb->Minv = malloc(n * n * sizeof(double));
-    pb->MinvK = malloc(n * n * sizeof(double));
-    pb->MinvC = malloc(n * n * sizeof(double));
+    pb->Minv = vb_malloc(n * n * sizeof(double));
+    pb->MinvK = vb_malloc(n * n * sizeof(double));
+    pb->MinvC = vb_malloc(n * n * sizeof(double));
     pb->f = vb_util_zeros(n), pb->tmp = vb_util_zeros(n), pb->fwork = vb_util_zeros(sys->n_full);
     if (!pb->Minv || !pb->MinvK || !pb->MinvC || !pb->f || !pb->tmp || !pb->fwork)
         return vb_error_set(err, VB_ENOMEM, "out of memory for %zu DOFs", n);

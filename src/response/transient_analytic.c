@@ -23,6 +23,7 @@
 #include "model/system_impl.h"
 #include "response/transient_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 /* |Ω − ωn| <= RESONANT_RTOL ωn with c = 0 uses the resonant particular solution:
  * the regular one loses ε/δ to cancellation, the resonant one errs by δωn t. */
@@ -197,7 +198,7 @@ static int an_init(void **state, const vb_tr_problem *pb, const double *x0, cons
 {
     int st = check_supported(pb, err);
     if (st) return st;
-    an_state *s = calloc(1, sizeof *s);
+    an_state *s = vb_calloc(1, sizeof *s);
     if (!s) return vb_error_set(err, VB_ENOMEM, "out of memory");
     const vb_system *sys = pb->sys;
     s->m = sys->M[0], s->c = sys->C[0], s->k = sys->K[0];
@@ -206,7 +207,7 @@ static int an_init(void **state, const vb_tr_problem *pb, const double *x0, cons
     s->x0 = x0[0], s->v0 = v0[0], s->r0 = sys->r[0];
     s->loads = pb->loads;
     s->n_full = sys->n_full;
-    if (!(s->scale = malloc(sys->n_full * sizeof(double)))) {
+    if (!(s->scale = vb_malloc(sys->n_full * sizeof(double)))) {
         free(s);
         return vb_error_set(err, VB_ENOMEM, "out of memory");
     }

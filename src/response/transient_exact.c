@@ -19,6 +19,7 @@
 #include "model/system_impl.h"
 #include "response/transient_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 typedef struct exact_state {
     size_t n;
@@ -66,8 +67,8 @@ static int split_loads(exact_state *s, const vb_tr_problem *pb)
     size_t n = pb->n, nh = 0;
     for (size_t i = 0; i < L->n; i++)
         nh += is_harmonic(&L->load[i]);
-    s->rest.load = malloc((L->n - nh + 1) * sizeof(vb_load));
-    s->omega = malloc((nh + 1) * sizeof(double)), s->phase = malloc((nh + 1) * sizeof(double));
+    s->rest.load = vb_malloc((L->n - nh + 1) * sizeof(vb_load));
+    s->omega = vb_malloc((nh + 1) * sizeof(double)), s->phase = vb_malloc((nh + 1) * sizeof(double));
     s->Gs = vb_util_zeros(2 * n * (nh + 1)), s->Gc = vb_util_zeros(2 * n * (nh + 1));
     s->bh = vb_util_zeros(n * (nh + 1)), s->rot = vb_util_zeros(2 * (nh + 1));
     if (!s->rest.load || !s->omega || !s->phase || !s->Gs || !s->Gc || !s->bh || !s->rot)
@@ -140,15 +141,15 @@ static int exact_init(void **state, const vb_tr_problem *pb, const double *x0, c
 {
     (void)x0, (void)v0;
     size_t n = pb->n, N = 4 * n, m = 2 * n;
-    exact_state *s = calloc(1, sizeof *s);
+    exact_state *s = vb_calloc(1, sizeof *s);
     double *E = vb_util_zeros(N * N), *X = vb_util_zeros(N * N);
     int st = VB_OK;
     if (s) {
         s->n = n;
         s->t_f0 = NAN;
-        s->Phi = malloc(m * m * sizeof(double));
-        s->G0 = malloc(m * n * sizeof(double));
-        s->G1 = malloc(m * n * sizeof(double));
+        s->Phi = vb_malloc(m * m * sizeof(double));
+        s->G0 = vb_malloc(m * n * sizeof(double));
+        s->G1 = vb_malloc(m * n * sizeof(double));
         s->z = vb_util_zeros(m), s->zn = vb_util_zeros(m);
         s->f0 = vb_util_zeros(n), s->df = vb_util_zeros(n);
     }

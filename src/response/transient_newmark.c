@@ -16,6 +16,7 @@
 
 #include "response/transient_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 typedef struct nm_state {
     size_t n;
@@ -46,11 +47,11 @@ static int nm_make(void **state, const vb_tr_problem *pb, double alpha, double b
     size_t n = pb->n;
     const vb_system *sys = pb->sys;
     double h = pb->h;
-    nm_state *s = calloc(1, sizeof *s);
+    nm_state *s = vb_calloc(1, sizeof *s);
     if (s) {
         s->n = n, s->alpha = alpha, s->beta = beta, s->gamma = gamma, s->t_f0 = NAN;
-        s->S = malloc(n * n * sizeof(double));
-        s->ipiv = malloc(n * sizeof(lapack_int));
+        s->S = vb_malloc(n * n * sizeof(double));
+        s->ipiv = vb_malloc(n * sizeof(lapack_int));
         s->xt = vb_util_zeros(n), s->vt = vb_util_zeros(n), s->rhs = vb_util_zeros(n);
         s->f0 = vb_util_zeros(n), s->q = vb_util_zeros(n);
     }

@@ -17,6 +17,7 @@
 
 #include "response/transient_impl.h"
 #include "base/util_impl.h"
+#include "vibra/base/alloc.h"
 
 static const double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
 static const double a21 = 1.0 / 5;
@@ -183,7 +184,7 @@ static int rk_init(void **state, const vb_tr_problem *pb, const double *x0, cons
                    vb_error *err)
 {
     size_t m = 2 * pb->n;
-    rk_state *s = calloc(1, sizeof *s);
+    rk_state *s = vb_calloc(1, sizeof *s);
     int ok = s != NULL;
     if (ok) {
         s->m = m;

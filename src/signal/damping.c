@@ -10,6 +10,7 @@
 
 #include "base/util_impl.h"
 #include "vibra/signal/damping.h"
+#include "vibra/base/alloc.h"
 
 vb_logdec_opts vb_logdec_opts_default(void)
 {
@@ -55,7 +56,7 @@ int vb_damping_logdec(size_t n, const double *x, double fs_hz, const vb_logdec_o
     memset(out, 0, sizeof *out);
     if (!(fs_hz > 0) || !(o.min_ratio > 0 && o.min_ratio < 1))
         return vb_error_set(err, VB_EINVAL, "fs must be > 0 and min_ratio in (0, 1)");
-    double *t = malloc((n / 2 + 1) * sizeof *t), *a = malloc((n / 2 + 1) * sizeof *a);
+    double *t = vb_malloc((n / 2 + 1) * sizeof *t), *a = vb_malloc((n / 2 + 1) * sizeof *a);
     if (!t || !a) {
         free(t);
         free(a);

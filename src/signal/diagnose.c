@@ -21,6 +21,7 @@
 #include "base/util_impl.h"
 #include "vibra/signal/diagnose.h"
 #include "vibra/signal/levels.h"
+#include "vibra/base/alloc.h"
 
 #define MAX_LINES    32
 #define MAX_FINDINGS 8
@@ -313,9 +314,9 @@ static int check_input(size_t n, const double *x, double fs, const vb_diagnose_o
 
 static int alloc_diag(vb_diagnosis *d, vb_error *err)
 {
-    d->lines = calloc(MAX_LINES, sizeof *d->lines);
-    d->env_lines = calloc(MAX_LINES, sizeof *d->env_lines);
-    d->findings = calloc(MAX_FINDINGS, sizeof *d->findings);
+    d->lines = vb_calloc(MAX_LINES, sizeof *d->lines);
+    d->env_lines = vb_calloc(MAX_LINES, sizeof *d->env_lines);
+    d->findings = vb_calloc(MAX_FINDINGS, sizeof *d->findings);
     if (d->lines && d->env_lines && d->findings) return VB_OK;
     return vb_error_set(err, VB_ENOMEM, "out of memory");
 }

@@ -14,6 +14,7 @@
 
 #include "base/util_impl.h"
 #include "vibra/signal/diagnose.h"
+#include "vibra/base/alloc.h"
 
 vb_envelope_opts vb_envelope_opts_default(void)
 {
@@ -33,9 +34,9 @@ static size_t pow2_at_least(size_t n)
 static int stft_kurtosis(size_t n, const double *x, size_t nw, double *sk)
 {
     size_t nb = nw / 2 + 1, hop = nw / 4, frames = 0;
-    double *in = fftw_alloc_real(nw), *w = malloc(nw * sizeof *w);
+    double *in = fftw_alloc_real(nw), *w = vb_malloc(nw * sizeof *w);
     fftw_complex *out = fftw_alloc_complex(nb);
-    double *m2 = calloc(nb, sizeof *m2), *m4 = calloc(nb, sizeof *m4);
+    double *m2 = vb_calloc(nb, sizeof *m2), *m4 = vb_calloc(nb, sizeof *m4);
     int ok = in && w && out && m2 && m4;
     fftw_plan p = ok ? fftw_plan_dft_r2c_1d((int)nw, in, out, FFTW_ESTIMATE) : NULL;
     if (p) {
@@ -151,7 +152,7 @@ int vb_envelope_compute(size_t n, const double *x, double fs_hz, const vb_envelo
     }
     if (!s) s = check_band(out->f_lo_hz, out->f_hi_hz, fs_hz, n, err);
     if (s) return s;
-    double *env = malloc(n * sizeof *env);
+    double *env = vb_malloc(n * sizeof *env);
     if (!env || hilbert_envelope(n, x, fs_hz, out->f_lo_hz, out->f_hi_hz, env)) {
         free(env);
         return vb_error_set(err, VB_ENOMEM, "out of memory (envelope of %zu samples)", n);

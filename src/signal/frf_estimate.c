@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "vibra/signal/frf_estimate.h"
+#include "vibra/base/alloc.h"
 
 vb_frf_estimate_opts vb_frf_estimate_opts_default(void)
 {
@@ -97,12 +98,12 @@ int vb_frf_estimate_compute(size_t n, const double *x, const double *y, double f
     int s = check(n, x, y, fs_hz, &o, err);
     if (s) return s;
     size_t N = o.nfft, nb = N / 2 + 1;
-    double *w = malloc(N * sizeof *w), *in = fftw_alloc_real(N), *buf = calloc(4 * nb, sizeof *buf);
+    double *w = vb_malloc(N * sizeof *w), *in = fftw_alloc_real(N), *buf = vb_calloc(4 * nb, sizeof *buf);
     fftw_complex *X = fftw_alloc_complex(nb), *Y = fftw_alloc_complex(nb);
-    out->freq_hz = malloc(nb * sizeof(double));
-    out->re = malloc(nb * sizeof(double));
-    out->im = malloc(nb * sizeof(double));
-    out->coherence = malloc(nb * sizeof(double));
+    out->freq_hz = vb_malloc(nb * sizeof(double));
+    out->re = vb_malloc(nb * sizeof(double));
+    out->im = vb_malloc(nb * sizeof(double));
+    out->coherence = vb_malloc(nb * sizeof(double));
     fftw_plan px = NULL, py = NULL;
     if (w && in && buf && X && Y && out->freq_hz && out->re && out->im && out->coherence) {
         px = fftw_plan_dft_r2c_1d((int)N, in, X, FFTW_ESTIMATE);

@@ -19,6 +19,7 @@
 
 #include "base/util_impl.h"
 #include "vibra/signal/levels.h"
+#include "vibra/base/alloc.h"
 
 #define MAX_ORDER 6
 
@@ -137,7 +138,7 @@ static int alloc_bands(vb_octave *out, size_t nb, vb_error *err)
     double **arrs[] = {&out->centre_hz, &out->nominal_hz, &out->lower_hz,
                        &out->upper_hz,  &out->rms,        &out->level_db};
     for (size_t i = 0; i < sizeof arrs / sizeof arrs[0]; i++)
-        if (!(*arrs[i] = calloc(nb, sizeof(double)))) {
+        if (!(*arrs[i] = vb_calloc(nb, sizeof(double)))) {
             vb_octave_free(out);
             return vb_error_set(err, VB_ENOMEM, "out of memory");
         }
@@ -184,9 +185,9 @@ int vb_octave_bank_create(const vb_octave_opts *opts, double fs_hz, size_t n_hin
     int x0, x1, s = check(&o, fs_hz, err);
     if (!s) s = band_range(&o, fs_hz, &x0, &x1, err);
     if (s) return s;
-    vb_octave_bank *k = calloc(1, sizeof *k);
+    vb_octave_bank *k = vb_calloc(1, sizeof *k);
     size_t nb = (size_t)(x1 - x0 + 1);
-    if (!k || !(k->st = calloc(nb, sizeof *k->st)) || alloc_bands(&k->bands, nb, err)) {
+    if (!k || !(k->st = vb_calloc(nb, sizeof *k->st)) || alloc_bands(&k->bands, nb, err)) {
         vb_octave_bank_free(k);
         return vb_error_set(err, VB_ENOMEM, "out of memory");
     }

@@ -5,6 +5,7 @@
  * the analyses (spectrum, levels, diagnosis) take plain arrays.
  */
 #include "vibra/signal/signal.h"
+#include "vibra/base/alloc.h"
 
 #include <errno.h>
 #include <math.h>
@@ -21,13 +22,13 @@ int vb_signal_create(size_t n_samples, size_t n_channels, double fs_hz, vb_signa
     if (!(fs_hz > 0) || !isfinite(fs_hz))
         return vb_error_set(err, VB_EINVAL, "sample rate must be > 0 and finite, not %g", fs_hz);
     if (n_channels == 0) return vb_error_set(err, VB_EINVAL, "a signal needs at least one channel");
-    vb_signal *s = calloc(1, sizeof *s);
+    vb_signal *s = vb_calloc(1, sizeof *s);
     if (!s) return vb_error_set(err, VB_ENOMEM, "out of memory");
     s->n_samples = n_samples;
     s->n_channels = n_channels;
     s->fs_hz = fs_hz;
-    s->data = calloc(n_samples * n_channels + 1, sizeof(double));
-    s->names = calloc(n_channels, sizeof(char *));
+    s->data = vb_calloc(n_samples * n_channels + 1, sizeof(double));
+    s->names = vb_calloc(n_channels, sizeof(char *));
     if (!s->data || !s->names) goto nomem;
     for (size_t c = 0; c < n_channels; c++) {
         char name[32];

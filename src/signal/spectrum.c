@@ -15,6 +15,7 @@
 
 #include "base/util_impl.h"
 #include "vibra/signal/spectrum.h"
+#include "vibra/base/alloc.h"
 
 struct vb_spectrum_plan {
     vb_spectrum_opts o;
@@ -84,7 +85,7 @@ int vb_spectrum_plan_create(const vb_spectrum_opts *opts, double fs_hz, vb_spect
     *out = NULL;
     int s = check_opts(&o, fs_hz, err);
     if (s) return s;
-    vb_spectrum_plan *p = calloc(1, sizeof *p);
+    vb_spectrum_plan *p = vb_calloc(1, sizeof *p);
     if (!p) return vb_error_set(err, VB_ENOMEM, "out of memory");
     p->o = o;
     p->fs_hz = fs_hz;
@@ -92,9 +93,9 @@ int vb_spectrum_plan_create(const vb_spectrum_opts *opts, double fs_hz, vb_spect
     p->n_bins = o.nfft / 2 + 1;
     size_t ov = (size_t)floor(o.overlap * (double)o.nfft + 0.5);
     p->hop = ov >= o.nfft ? 1 : o.nfft - ov;
-    p->win = malloc(p->nfft * sizeof(double));
-    p->seg = malloc(p->nfft * sizeof(double));
-    p->acc = calloc(p->n_bins, sizeof(double));
+    p->win = vb_malloc(p->nfft * sizeof(double));
+    p->seg = vb_malloc(p->nfft * sizeof(double));
+    p->acc = vb_calloc(p->n_bins, sizeof(double));
     p->in = fftw_alloc_real(p->nfft);
     p->out = fftw_alloc_complex(p->n_bins);
     if (!p->win || !p->seg || !p->acc || !p->in || !p->out) goto nomem;
@@ -203,8 +204,8 @@ static double scale_bin(const vb_spectrum_plan *p, double pw, size_t k)
 static int alloc_spectrum(vb_spectrum *s, size_t n_bins, vb_error *err)
 {
     memset(s, 0, sizeof *s);
-    s->freq_hz = malloc(n_bins * sizeof(double));
-    s->value = malloc(n_bins * sizeof(double));
+    s->freq_hz = vb_malloc(n_bins * sizeof(double));
+    s->value = vb_malloc(n_bins * sizeof(double));
     if (!s->freq_hz || !s->value) {
         vb_spectrum_free(s);
         return vb_error_set(err, VB_ENOMEM, "out of memory");
@@ -308,9 +309,9 @@ int vb_spectrogram_compute(size_t n, const double *x, double fs_hz, const vb_spe
     int s = record_plan(n, x, fs_hz, opts, &p, err);
     if (s) return s;
     size_t frames = (n - p->nfft) / p->hop + 1, nb = p->n_bins;
-    out->value = malloc(frames * nb * sizeof(double));
-    out->time_s = malloc(frames * sizeof(double));
-    out->freq_hz = malloc(nb * sizeof(double));
+    out->value = vb_malloc(frames * nb * sizeof(double));
+    out->time_s = vb_malloc(frames * sizeof(double));
+    out->freq_hz = vb_malloc(nb * sizeof(double));
     if (!out->value || !out->time_s || !out->freq_hz) {
         vb_spectrum_plan_free(p);
         vb_spectrogram_free(out);

@@ -11,6 +11,7 @@
 #include "base/util_impl.h"
 #include "vibra/io/record.h"
 #include "vibra/spectra/rspec.h"
+#include "vibra/base/alloc.h"
 
 vb_gm_opts vb_gm_opts_default(void)
 {
@@ -32,7 +33,7 @@ static void integrate(size_t n, double dt, const double *a, double *v, double *d
 static int fit_baseline(size_t n, double dt, const double *v, int p, double *c, vb_error *err)
 {
     double T = dt * (double)(n - 1);
-    double *A = malloc(n * (size_t)p * sizeof *A), *b = malloc(n * sizeof *b);
+    double *A = vb_malloc(n * (size_t)p * sizeof *A), *b = vb_malloc(n * sizeof *b);
     if (!A || !b) {
         free(A);
         free(b);

@@ -5,6 +5,7 @@
  * (shape_full), then one combination per response quantity.
  */
 #include "vibra/spectra/rsa.h"
+#include "vibra/base/alloc.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -100,7 +101,7 @@ static int alloc(vb_rsa *r, size_t nm, size_t nd, size_t ns)
         bad |= !(r->modal_force_n = vb_util_zeros(ns * nm));
         bad |= !(r->drift_m = vb_util_zeros(ns));
         bad |= !(r->storey_shear_n = vb_util_zeros(ns));
-        bad |= !(r->spring = calloc(ns, sizeof *r->spring));
+        bad |= !(r->spring = vb_calloc(ns, sizeof *r->spring));
     }
     return bad ? VB_ENOMEM : VB_OK;
 }

@@ -15,6 +15,7 @@
  * parallel loop.
  */
 #include "vibra/spectra/rspec.h"
+#include "vibra/base/alloc.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -248,7 +249,7 @@ static int alloc(vb_rspec *rs, const vb_rspec_opts *o, vb_error *err)
     int bad = !rs->damping || !rs->period_s;
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
         bad |= !(*arrays[i] = vb_util_zeros(m));
-    rs->resample = calloc(np, sizeof *rs->resample);
+    rs->resample = vb_calloc(np, sizeof *rs->resample);
     if (bad || !rs->resample) {
         vb_rspec_free(rs);
         return vb_error_set(err, VB_ENOMEM, "out of memory for the spectrum");
@@ -288,14 +289,14 @@ static int make_records(size_t n, const double *ag, const vb_rspec *rs, double *
         if (slot_of(rs->resample[p]) > top) top = slot_of(rs->resample[p]);
     if (top == 0) return VB_OK;
     size_t F = (size_t)1 << top;
-    if (!(rec[top] = malloc(sizeof(double) * (F * (n - 1) + 1))) ||
+    if (!(rec[top] = vb_malloc(sizeof(double) * (F * (n - 1) + 1))) ||
         vb_resample_up(n, ag, F, rec[top]))
         return vb_error_set(err, VB_ENOMEM, "out of memory interpolating the record");
     for (size_t p = 0; p < rs->n_periods; p++) {
         unsigned s = slot_of(rs->resample[p]);
         if (s == 0 || rec[s]) continue;
         size_t f = (size_t)1 << s, step = F / f, m = f * (n - 1) + 1;
-        if (!(rec[s] = malloc(sizeof(double) * m)))
+        if (!(rec[s] = vb_malloc(sizeof(double) * m)))
             return vb_error_set(err, VB_ENOMEM, "out of memory interpolating the record");
         for (size_t i = 0; i < m; i++)
             rec[s][i] = rec[top][i * step];
@@ -307,7 +308,7 @@ static int make_records(size_t n, const double *ag, const vb_rspec *rs, double *
 static rs_task *make_tasks(const vb_rspec *rs, size_t *ntasks)
 {
     size_t np = rs->n_periods, cap = rs->n_damping * (np + RS_MAX_FACTORS), nt = 0;
-    rs_task *t = malloc(cap * sizeof *t);
+    rs_task *t = vb_malloc(cap * sizeof *t);
     if (!t) return NULL;
     for (size_t d = 0; d < rs->n_damping; d++)
         for (unsigned s = 0; s < RS_MAX_FACTORS; s++) {

@@ -8,6 +8,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include "vibra/write/outfile.h"
+#include "vibra/base/alloc.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -39,7 +40,7 @@ int vb_outfile_open(vb_outfile *o, const char *path, vb_error *err)
     }
     size_t n = strlen(path);
     o->path = vb_util_strdup(path);
-    o->tmp_path = malloc(n + 16);
+    o->tmp_path = vb_malloc(n + 16);
     if (!o->path || !o->tmp_path) {
         vb_outfile_abort(o);
         return vb_error_set(err, VB_ENOMEM, "out of memory");
