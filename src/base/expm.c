@@ -13,6 +13,7 @@
 
 #include "vibra/response/transient.h"
 #include "vibra/base/alloc.h"
+#include "base/expm_impl.h"
 
 static const double pade13[14] = {64764752532480000.0,
                                   32382376266240000.0,
@@ -81,17 +82,10 @@ static void pade_uv(size_t n, const double *A, double *w, double *U, double *V)
         V[k] += T[k];
 }
 
-int vb_expm(size_t n, const double *A, double *E, vb_error *err)
+int vb_expm_work(size_t n, const double *A, double *E, double *w, lapack_int *ipiv, vb_error *err)
 {
     if (n == 0) return vb_error_set(err, VB_EINVAL, "empty matrix");
     size_t nn = n * n;
-    double *w = vb_calloc(8 * nn, sizeof *w);
-    lapack_int *ipiv = vb_malloc(n * sizeof *ipiv);
-    if (!w || !ipiv) {
-        free(w);
-        free(ipiv);
-        return vb_error_set(err, VB_ENOMEM, "out of memory for a %zu×%zu exponential", n, n);
-    }
     double nrm = norm1(n, A);
     int s = nrm > THETA13 ? (int)ceil(log2(nrm / THETA13)) : 0;
     double *As = w + 5 * nn, *U = w + 6 * nn, *V = w + 7 * nn;
@@ -103,15 +97,26 @@ int vb_expm(size_t n, const double *A, double *E, vb_error *err)
         V[k] = v - u; /* P = V − U (denominator) */
         E[k] = v + u; /* Q = V + U */
     }
-    lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, V,
-                                    (lapack_int)n, ipiv, E, (lapack_int)n);
+    lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, V,
+                                         (lapack_int)n, ipiv, E, (lapack_int)n);
     for (int k = 0; info == 0 && k < s; k++) {
         mul(n, E, E, w);
         memcpy(E, w, nn * sizeof *E);
     }
-    free(w);
-    free(ipiv);
     if (info != 0)
         return vb_error_set(err, VB_ESINGULAR, "Padé denominator singular in the exponential");
     return VB_OK;
+}
+
+int vb_expm(size_t n, const double *A, double *E, vb_error *err)
+{
+    if (n == 0) return vb_error_set(err, VB_EINVAL, "empty matrix");
+    double *w = vb_calloc(VB_EXPM_WORK(n), sizeof *w);
+    lapack_int *ipiv = vb_malloc(n * sizeof *ipiv);
+    int s = w && ipiv
+                ? vb_expm_work(n, A, E, w, ipiv, err)
+                : vb_error_set(err, VB_ENOMEM, "out of memory for a %zu×%zu exponential", n, n);
+    free(w);
+    free(ipiv);
+    return s;
 }

@@ -111,12 +111,10 @@ int vb_loads_add_initial(vb_loads *loads, const vb_initial *ic, vb_error *err)
     return VB_OK;
 }
 
-/* Linear interpolation in a strictly increasing table, 0 outside [t_0, t_last]. */
-static double table_eval(const vb_load *l, double t)
+/* Index of the table interval [t_lo, t_lo+1) holding t (t inside the table). */
+static size_t table_interval(const vb_load *l, double t)
 {
-    size_t n = l->n_samples;
-    if (t < l->t_s[0] || t > l->t_s[n - 1]) return 0.0;
-    size_t lo = 0, hi = n - 1;
+    size_t lo = 0, hi = l->n_samples - 1;
     while (hi - lo > 1) {
         size_t mid = lo + (hi - lo) / 2;
         if (l->t_s[mid] <= t)
@@ -124,9 +122,18 @@ static double table_eval(const vb_load *l, double t)
         else
             hi = mid;
     }
+    return lo;
+}
+
+/* Linear interpolation in a strictly increasing table, 0 outside [t_0, t_last]. */
+static double table_eval(const vb_load *l, double t)
+{
+    size_t n = l->n_samples;
+    if (t < l->t_s[0] || t > l->t_s[n - 1]) return 0.0;
+    size_t lo = table_interval(l, t);
     if (n == 1 || t == l->t_s[lo]) return l->value[lo];
-    double w = (t - l->t_s[lo]) / (l->t_s[hi] - l->t_s[lo]);
-    return (1.0 - w) * l->value[lo] + w * l->value[hi];
+    double w = (t - l->t_s[lo]) / (l->t_s[lo + 1] - l->t_s[lo]);
+    return (1.0 - w) * l->value[lo] + w * l->value[lo + 1];
 }
 
 static double pulse_eval(const vb_load *l, double t)
@@ -166,22 +173,122 @@ double vb_load_eval(const vb_load *l, double t)
     return 0.0;
 }
 
-void vb_loads_eval(const vb_loads *loads, const vb_system *sys, double t, double *f, double *work)
+static double table_piece(const vb_load *l, double t, double tp)
+{
+    size_t n = l->n_samples;
+    if (n < 2 || !(tp > l->t_s[0] && tp < l->t_s[n - 1])) return 0.0;
+    size_t lo = table_interval(l, tp);
+    double w = (t - l->t_s[lo]) / (l->t_s[lo + 1] - l->t_s[lo]);
+    return (1.0 - w) * l->value[lo] + w * l->value[lo + 1];
+}
+
+static double pulse_piece(const vb_load *l, double t, double tp)
+{
+    double d = l->duration_s, tau = t - l->t0_s;
+    if (!(tp > l->t0_s && tp < l->t0_s + d)) return 0.0;
+    switch (l->shape) {
+    case VB_PULSE_HALF_SINE:
+        return l->amplitude * sin(VB_PI * tau / d);
+    case VB_PULSE_RECTANGULAR:
+        return l->amplitude;
+    case VB_PULSE_TRIANGULAR:
+        return l->amplitude * 2.0 * (tp - l->t0_s < d / 2 ? tau / d : 1.0 - tau / d);
+    }
+    return 0.0;
+}
+
+double vb_load_eval_piece(const vb_load *l, double t, double tp)
+{
+    switch (l->kind) {
+    case VB_LOAD_STEP:
+        return tp > l->t0_s ? l->amplitude : 0.0;
+    case VB_LOAD_RAMP:
+        if (!(tp > l->t0_s)) return 0.0;
+        return l->rate * ((tp < l->t1_s ? t : l->t1_s) - l->t0_s);
+    case VB_LOAD_PULSE:
+        return pulse_piece(l, t, tp);
+    case VB_LOAD_TABLE:
+    case VB_LOAD_GROUND:
+        return table_piece(l, t, tp);
+    default:
+        return vb_load_eval(l, t); /* smooth everywhere, or impulse (0) */
+    }
+}
+
+/* Earliest of the candidates c[0..n) in (ta, tb), else tb. */
+static double earliest(const double *c, size_t n, double ta, double tb)
+{
+    for (size_t i = 0; i < n; i++)
+        if (c[i] > ta && c[i] < tb) tb = c[i];
+    return tb;
+}
+
+double vb_load_next_corner(const vb_load *l, double ta, double tb)
+{
+    double t0 = l->t0_s, d = l->duration_s;
+    switch (l->kind) {
+    case VB_LOAD_STEP:
+    case VB_LOAD_IMPULSE:
+        return earliest(&l->t0_s, 1, ta, tb);
+    case VB_LOAD_RAMP: {
+        double c[] = {t0, l->t1_s};
+        return earliest(c, 2, ta, tb);
+    }
+    case VB_LOAD_PULSE: {
+        double c[] = {t0, t0 + d, t0 + d / 2};
+        return earliest(c, l->shape == VB_PULSE_TRIANGULAR ? 3 : 2, ta, tb);
+    }
+    case VB_LOAD_TABLE:
+    case VB_LOAD_GROUND: {
+        size_t n = l->n_samples;
+        if (!(ta < l->t_s[n - 1])) return tb;
+        size_t i = ta < l->t_s[0] ? 0 : table_interval(l, ta) + 1; /* first sample > ta */
+        while (i < n && !(l->t_s[i] > ta))
+            i++;
+        return i < n && l->t_s[i] < tb ? l->t_s[i] : tb;
+    }
+    default:
+        return tb;
+    }
+}
+
+double vb_loads_next_corner(const vb_loads *loads, double ta, double tb)
+{
+    for (size_t k = 0; k < loads->n; k++)
+        tb = vb_load_next_corner(&loads->load[k], ta, tb);
+    return tb;
+}
+
+/* f = Tᵀ f_model − M r a_g, each load at t on its piece through tp (NAN: at t itself). */
+static void eval_all(const vb_loads *loads, const vb_system *sys, double t, double tp, double *f,
+                     double *work)
 {
     double ag = 0;
     memset(work, 0, sys->n_full * sizeof *work);
     for (size_t k = 0; k < loads->n; k++) {
         const vb_load *l = &loads->load[k];
+        double y = isnan(tp) ? vb_load_eval(l, t) : vb_load_eval_piece(l, t, tp);
         if (l->kind == VB_LOAD_GROUND)
-            ag += vb_load_eval(l, t);
+            ag += y;
         else if (l->kind != VB_LOAD_IMPULSE)
-            work[l->dof] += vb_load_eval(l, t);
+            work[l->dof] += y;
     }
     vb_system_t_apply_transpose(sys, work, f);
     if (ag == 0) return;
     for (size_t i = 0; i < sys->n; i++)
         for (size_t j = 0; j < sys->n; j++)
             f[i] -= VB_AT(sys->M, sys->n, i, j) * sys->r[j] * ag;
+}
+
+void vb_loads_eval(const vb_loads *loads, const vb_system *sys, double t, double *f, double *work)
+{
+    eval_all(loads, sys, t, NAN, f, work);
+}
+
+void vb_loads_eval_piece(const vb_loads *loads, const vb_system *sys, double t, double t_piece,
+                         double *f, double *work)
+{
+    eval_all(loads, sys, t, t_piece, f, work);
 }
 
 size_t vb_loads_impulses(const vb_loads *loads, const vb_system *sys, double t_a, double t_b,

@@ -3,10 +3,12 @@
  *
  * It checks the options, builds the problem shared by the integrators
  * (M⁻¹, M⁻¹K, M⁻¹C, force workspaces), takes the initial state from the
- * loads, and runs the chosen integrator step by step, applying impulses and
- * handing each output sample to the sink.
+ * loads, and runs the chosen integrator step by step, splitting each output
+ * step at the corners of the loads (jumps, kinks, impulses), applying impulses
+ * and handing each output sample to the sink.
  */
 #include <cblas.h>
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -50,6 +52,11 @@ int vb_transient_method_from_name(const char *name)
     return -1;
 }
 
+int vb_tr_same_h(const vb_tr_problem *pb, double h1, double h2)
+{
+    return fabs(h1 - h2) <= 16 * DBL_EPSILON * pb->opts->duration_s;
+}
+
 void vb_tr_matvec(size_t n, const double *A, const double *x, double *y)
 {
     if (n == 1) {
@@ -61,7 +68,7 @@ void vb_tr_matvec(size_t n, const double *A, const double *x, double *y)
 
 void vb_tr_force(vb_tr_problem *pb, double t)
 {
-    vb_loads_eval(pb->loads, pb->sys, t, pb->f, pb->fwork);
+    vb_loads_eval_piece(pb->loads, pb->sys, t, pb->t_piece, pb->f, pb->fwork);
 }
 
 void vb_tr_accel(vb_tr_problem *pb, double t, const double *x, const double *v, double *a)
@@ -98,6 +105,7 @@ static int problem_init(vb_tr_problem *pb, const vb_system *sys, const vb_loads 
     size_t n = sys->n;
     memset(pb, 0, sizeof *pb);
     pb->sys = sys, pb->loads = loads, pb->opts = o, pb->n = n;
+    pb->t_piece = NAN, pb->t_break = o->duration_s;
     pb->Minv = vb_malloc(n * n * sizeof(double));
     pb->MinvK = vb_malloc(n * n * sizeof(double));
     pb->MinvC = vb_malloc(n * n * sizeof(double));
@@ -189,67 +197,74 @@ static int check_step(const vb_system *sys, const vb_loads *loads, const vb_tran
     return VB_OK;
 }
 
-/* An impulse within this fraction of a step of a sample time is applied there. */
+/* A corner or impulse within this fraction of a step of a sample time is taken there. */
 #define ON_SAMPLE_RTOL 1e-9
 
-/* Velocity jumps of the impulses with t0 in [ta, tb). Returns 1 if any. */
-static int apply_impulses(vb_tr_problem *pb, double ta, double tb, double *v)
+/* Velocity jumps of the impulses with t0 in [ta, tb). */
+static void apply_impulses(vb_tr_problem *pb, double ta, double tb, double *v)
 {
-    if (!vb_loads_impulses(pb->loads, pb->sys, ta, tb, pb->f, pb->fwork)) return 0;
+    if (!vb_loads_impulses(pb->loads, pb->sys, ta, tb, pb->f, pb->fwork)) return;
     vb_tr_matvec(pb->n, pb->Minv, pb->f, pb->tmp);
     for (size_t i = 0; i < pb->n; i++)
         v[i] += pb->tmp[i];
-    return 1;
 }
 
-/* Earliest impulse time in (ta, tb), or tb when there is none. */
-static double next_impulse(const vb_loads *l, double ta, double tb)
+/* The end of the piece that starts at ta: the next corner in (ta, tb), else tb
+ * (corners within eps of either end count as at that end). */
+static double piece_end(const vb_tr_problem *pb, double ta, double tb)
 {
-    double t = tb;
-    for (size_t i = 0; i < l->n; i++)
-        if (l->load[i].kind == VB_LOAD_IMPULSE && l->load[i].t0_s > ta && l->load[i].t0_s < t)
-            t = l->load[i].t0_s;
-    return t;
+    double eps = ON_SAMPLE_RTOL * pb->h, te = vb_loads_next_corner(pb->loads, ta + eps, tb - eps);
+    return te < tb - eps ? te : tb;
 }
 
-/* One step of length h from t with a state made for it (a piece of a split step). */
-static int sub_step(const vb_integrator *ig, const vb_tr_problem *pb, double t, double h, double *x,
+/* The loads are smooth on [ta, tb]: t_piece its midpoint, t_break the next corner
+ * at or after tb (or the end of the run). */
+static void set_piece(vb_tr_problem *pb, double ta, double tb)
+{
+    double end = pb->opts->duration_s;
+    pb->t_piece = 0.5 * (ta + tb);
+    pb->t_break = fmax(tb, piece_end(pb, ta, end));
+}
+
+/* At a corner tc: impulses there, the acceleration from the force of the next
+ * piece (a(tc⁺)), and the integrator told that its state or force changed. */
+static void corner(const vb_integrator *ig, void *state, vb_tr_problem *pb, double tc, double *x,
+                   double *v, double *a)
+{
+    double eps = ON_SAMPLE_RTOL * pb->h;
+    apply_impulses(pb, tc - eps, tc + eps, v);
+    set_piece(pb, tc, piece_end(pb, tc, tc + pb->h));
+    vb_tr_accel(pb, tc, x, v, a);
+    pb->at_corner = 1;
+    if (ig->restart) ig->restart(state, pb, tc, x, v);
+}
+
+static int is_corner(const vb_tr_problem *pb, double t)
+{
+    double eps = ON_SAMPLE_RTOL * pb->h;
+    return vb_loads_next_corner(pb->loads, t - eps, t + eps) < t + eps;
+}
+
+/* The output step t → t + h in pieces between the corners of the loads inside
+ * it, so every method sees loads that are smooth over each of its steps and
+ * impulses act at their t0 (split as in GSL's evolve at a discontinuity). */
+static int one_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, double t, double *x,
                     double *v, double *a, vb_error *err)
 {
-    vb_tr_problem q = *pb;
-    q.h = h;
-    void *st = NULL;
-    int s = ig->init(&st, &q, x, v, err);
-    if (s == VB_OK && ig->restart) ig->restart(st, &q, t, x, v); /* start at t, not 0 */
-    if (s == VB_OK) s = ig->step(st, &q, t, x, v, a, err);
-    if (st) ig->free(st);
-    return s;
-}
-
-/* The step t → t + h across impulses strictly inside it: a sub-step to each
- * impulse, its velocity jump, and on to t + h; so impulses act at their t0. */
-static int split_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, double t, double *x,
-                      double *v, double *a, vb_error *err)
-{
-    double end = t + pb->h, eps = ON_SAMPLE_RTOL * pb->h, tc = t;
-    int s = VB_OK;
-    for (double ti; s == VB_OK && (ti = next_impulse(pb->loads, tc + eps, end - eps)) < end - eps;
-         tc = ti) {
-        s = sub_step(ig, pb, tc, ti - tc, x, v, a, err);
-        if (s == VB_OK && apply_impulses(pb, ti - eps, ti + eps, v)) vb_tr_accel(pb, ti, x, v, a);
+    double t1 = t + pb->h, tc = t;
+    if (ig->handles_loads) return ig->step(state, pb, t, pb->h, x, v, a, err);
+    for (;;) {
+        double te = piece_end(pb, tc, t1);
+        set_piece(pb, tc, te);
+        int s = ig->step(state, pb, tc, tc == t && te == t1 ? pb->h : te - tc, x, v, a, err);
+        pb->at_corner = 0;
+        if (s) return s;
+        if (te == t1) break;
+        corner(ig, state, pb, te, x, v, a);
+        tc = te;
     }
-    if (s == VB_OK) s = sub_step(ig, pb, tc, end - tc, x, v, a, err);
-    if (s == VB_OK && ig->restart) ig->restart(state, pb, end, x, v);
-    return s;
-}
-
-static int one_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, int impulses, double t,
-                    double *x, double *v, double *a, vb_error *err)
-{
-    double t1 = t + pb->h, eps = ON_SAMPLE_RTOL * pb->h;
-    if (impulses && next_impulse(pb->loads, t + eps, t1 - eps) < t1 - eps)
-        return split_step(ig, state, pb, t, x, v, a, err);
-    return ig->step(state, pb, t, x, v, a, err);
+    if (is_corner(pb, t1)) corner(ig, state, pb, t1, x, v, a);
+    return VB_OK;
 }
 
 static int run(const vb_integrator *ig, vb_tr_problem *pb, size_t steps, double *x, double *v,
@@ -257,22 +272,18 @@ static int run(const vb_integrator *ig, vb_tr_problem *pb, size_t steps, double 
 {
     void *state = NULL;
     double h = pb->h, eps = ON_SAMPLE_RTOL * h;
-    int impulses = 0;
-    for (size_t i = 0; i < pb->loads->n; i++)
-        impulses |= pb->loads->load[i].kind == VB_LOAD_IMPULSE;
-    impulses = impulses && !ig->handles_impulses;
-    if (impulses) apply_impulses(pb, -eps, eps, v);
+    if (!ig->handles_loads) {
+        apply_impulses(pb, -eps, eps, v);
+        set_piece(pb, 0, piece_end(pb, 0, h));
+        pb->at_corner = 1;
+    }
     int s = ig->init(&state, pb, x, v, err);
     if (s) return s;
     vb_tr_accel(pb, 0, x, v, a);
     s = sink(user, 0.0, pb->n, x, v, a);
     for (size_t k = 1; s == VB_OK && k <= steps; k++) {
         double t = (double)(k - 1) * h, t1 = (double)k * h;
-        if ((s = one_step(ig, state, pb, impulses, t, x, v, a, err))) break;
-        if (impulses && apply_impulses(pb, t1 - eps, t1 + eps, v)) {
-            vb_tr_accel(pb, t1, x, v, a);
-            if (ig->restart) ig->restart(state, pb, t1, x, v);
-        }
+        if ((s = one_step(ig, state, pb, t, x, v, a, err))) break;
         s = sink(user, t1, pb->n, x, v, a);
     }
     ig->free(state);

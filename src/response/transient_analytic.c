@@ -217,17 +217,17 @@ static int an_init(void **state, const vb_tr_problem *pb, const double *x0, cons
     return VB_OK;
 }
 
-static int an_step(void *p, vb_tr_problem *pb, double t, double *x, double *v, double *a,
+static int an_step(void *p, vb_tr_problem *pb, double t, double h, double *x, double *v, double *a,
                    vb_error *err)
 {
-    (void)err;
-    xva r = response(p, t + pb->h);
+    (void)err, (void)pb;
+    xva r = response(p, t + h);
     x[0] = r.x, v[0] = r.v, a[0] = r.a;
     return VB_OK;
 }
 
 const vb_integrator vb_integrator_analytic = {.name = "analytic",
-                                              .handles_impulses = 1,
+                                              .handles_loads = 1,
                                               .init = an_init,
                                               .step = an_step,
                                               .restart = NULL,

@@ -204,18 +204,18 @@ static int rk_init(void **state, const vb_tr_problem *pb, const double *x0, cons
     return VB_OK;
 }
 
-static int rk_step(void *p, vb_tr_problem *pb, double t, double *x, double *v, double *a,
+static int rk_step(void *p, vb_tr_problem *pb, double t, double h, double *x, double *v, double *a,
                    vb_error *err)
 {
     rk_state *s = p;
     size_t n = pb->n;
-    double t1 = t + pb->h;
+    double t1 = t + h;
     if (!pb->opts->adaptive) {
-        dp_step(s, pb, pb->h);
-        accept(s, pb->h);
+        dp_step(s, pb, h);
+        accept(s, h);
         memcpy(s->ys, s->y, s->m * sizeof(double));
-    } else {
-        int st = adaptive_to(s, pb, t1 * (1 - 4 * DBL_EPSILON), pb->opts->duration_s, err);
+    } else { /* never past the next corner of the loads */
+        int st = adaptive_to(s, pb, t1 * (1 - 4 * DBL_EPSILON), pb->t_break, err);
         if (st) return st;
         interpolate(s, t1, s->ys);
     }

@@ -131,3 +131,25 @@ run simulate "$WORK/unstable.yaml" --duration 100 --dt 0.01
 expect_status 1
 expect_stderr_has "not finite"
 if grep -qi 'nan\|inf' "$WORK/stdout"; then fail "NaN or Inf printed"; fi
+
+# Issue 9: a step at t0 = 0.0105 s and a rectangular pulse between the 0.01 s samples:
+# exact must equal the closed form (analytic) to round-off (it was 3.3 % of the peak off)
+write_file corners.yaml <<'EOF2'
+masses:
+  - {dof: x, m: 1.0}
+springs:
+  - {between: [ground, x], k: 394.784176}
+loads:
+  - {dof: x, step: {amplitude: 1.0, t0: 0.0105}}
+  - {dof: x, pulse: {shape: rectangular, amplitude: 0.7, t0: 0.3333, duration: 0.1234}}
+EOF2
+for t in 0.19 0.59 0.99; do
+  case_begin "simulate issue 9: exact = closed form at t = $t with corners between samples"
+  run simulate "$WORK/corners.yaml" --duration 1 --dt 0.01 --method analytic
+  want=$(grep -v '^#' "$WORK/stdout" | awk -F, -v t=$t '$1 + 0 > t - 1e-9 && $1 + 0 < t + 1e-9 { print $2 }')
+  run simulate "$WORK/corners.yaml" --duration 1 --dt 0.01 --method exact
+  expect_status 0
+  got=$(grep -v '^#' "$WORK/stdout" | awk -F, -v t=$t '$1 + 0 > t - 1e-9 && $1 + 0 < t + 1e-9 { print $2 }')
+  awk -v g="$got" -v w="$want" 'BEGIN { d = g - w; if (d < 0) d = -d; exit !(g != "" && w != "" && d <= 1e-14) }' \
+    || fail "x($t) = '$got', closed form '$want' (atol 1e-14, peak 5e-3)"
+done

@@ -73,6 +73,45 @@ Test(load, table_linear_between_samples_zero_outside)
     vb_loads_free(&ls);
 }
 
+Test(load, issue9_corners_and_one_sided_values)
+{
+    /* corners of every kind in (t_a, t_b), and the limits from either side */
+    vb_load s = make(VB_LOAD_STEP);
+    s.amplitude = 2.385, s.t0_s = 0.0105;
+    check_close(vb_load_next_corner(&s, 0, 0.01), 0.01, 0, 0);
+    check_close(vb_load_next_corner(&s, 0.01, 0.02), 0.0105, 0, 0);
+    check_close(vb_load_next_corner(&s, 0.0105, 0.02), 0.02, 0, 0); /* open interval */
+    check_close(vb_load_eval_piece(&s, 0.0105, 0.005), 0, 0, 0);
+    check_close(vb_load_eval_piece(&s, 0.0105, 0.015), 2.385, 0, 0);
+    vb_load r = make(VB_LOAD_RAMP);
+    r.rate = 3.7, r.t0_s = 0.1234, r.t1_s = 0.4567;
+    check_close(vb_load_next_corner(&r, 0.2, 1), 0.4567, 0, 0);
+    check_close(vb_load_eval_piece(&r, 0.5, 0.3), 3.7 * (0.5 - 0.1234), 1e-15, 0); /* continued */
+    check_close(vb_load_eval_piece(&r, 0.4567, 0.5), 3.7 * (0.4567 - 0.1234), 1e-15, 0);
+    vb_load p = make(VB_LOAD_PULSE);
+    p.amplitude = 1.7, p.t0_s = 0.2345, p.duration_s = 0.3141, p.shape = VB_PULSE_TRIANGULAR;
+    check_close(vb_load_next_corner(&p, 0.3, 1), 0.2345 + 0.3141 / 2, 1e-15, 0);
+    check_close(vb_load_eval_piece(&p, 0.2345 + 0.3141 / 2, 0.5), 1.7, 1e-14, 0);
+    p.shape = VB_PULSE_RECTANGULAR;
+    check_close(vb_load_next_corner(&p, 0.3, 1), 0.2345 + 0.3141, 1e-15, 0);
+    check_close(vb_load_eval_piece(&p, 0.5486, 0.5), 1.7, 0, 0);
+    check_close(vb_load_eval_piece(&p, 0.5486, 0.6), 0, 0, 0);
+    double t[] = {0.0333, 0.1717, 0.2571}, v[] = {0.5, 2.0, -1.0};
+    vb_load tb = make(VB_LOAD_TABLE);
+    tb.n_samples = 3, tb.t_s = t, tb.value = v;
+    check_close(vb_load_next_corner(&tb, 0, 1), 0.0333, 0, 0);
+    check_close(vb_load_next_corner(&tb, 0.0333, 1), 0.1717, 0, 0);
+    check_close(vb_load_next_corner(&tb, 0.2, 0.25), 0.25, 0, 0);
+    check_close(vb_load_next_corner(&tb, 0.2571, 1), 1, 0, 0);
+    check_close(vb_load_eval_piece(&tb, 0.0333, 0.01), 0, 0, 0);
+    check_close(vb_load_eval_piece(&tb, 0.2571, 0.2), -1.0, 1e-15, 0);
+    check_close(vb_load_eval_piece(&tb, 0.2571, 0.3), 0, 0, 0);
+    vb_load h = make(VB_LOAD_HARMONIC);
+    h.amplitude = 1.1, h.freq_hz = 3.3;
+    check_close(vb_load_next_corner(&h, 0, 1), 1, 0, 0);
+    check_close(vb_load_eval_piece(&h, 0.41, 0.2), vb_load_eval(&h, 0.41), 0, 0);
+}
+
 static const char *chain =
     "masses:\n  - {dof: a, m: 2.0}\n  - {dof: b, m: 3.0}\n"
     "springs:\n  - {between: [ground, a], k: 100}\n  - {between: [a, mid], k: 50}\n"

@@ -276,14 +276,15 @@ static double err_vs_rk45(const vb_system *s, const vb_loads *l, double T, doubl
     return e;
 }
 
-Test(transient, exact_is_second_order_for_smooth_held_loads_and_exact_for_harmonic)
+Test(transient, exact_for_half_sine_and_harmonic_loads)
 {
     vb_model *md;
     vb_system s;
     sdof(1.0, 4 * VB_PI * VB_PI, 2 * 0.05 * 2 * VB_PI, &md, &s);
     vb_loads l;
     vb_loads_init(&l);
-    /* a half-sine pulse longer than the run: smooth, held linearly between steps */
+    /* a half-sine pulse longer than the run: generated exactly by its oscillator
+     * (issue 9; it was held linearly between steps, second order) */
     vb_load p = {.kind = VB_LOAD_PULSE,
                  .dof = 0,
                  .amplitude = 1.0,
@@ -291,11 +292,8 @@ Test(transient, exact_is_second_order_for_smooth_held_loads_and_exact_for_harmon
                  .shape = VB_PULSE_HALF_SINE};
     cr_assert_eq(vb_loads_add(&l, &p, NULL), 0);
     double e1 = err_vs_rk45(&s, &l, 4, 0.02), e2 = err_vs_rk45(&s, &l, 4, 0.01);
-    double got = log2(e1 / e2);
-    cr_log_info(
-        "exact, first-order hold of a smooth pulse: observed order %.3f (errors %.3g, %.3g)", got,
-        e1, e2);
-    cr_assert(fabs(got - 2) < 0.25, "observed order %.3f (errors %g, %g)", got, e1, e2);
+    cr_log_info("exact, smooth pulse: errors %.3g, %.3g against rk45 at rtol 1e-12", e1, e2);
+    cr_assert(e1 < 1e-11 && e2 < 1e-11, "exact, half-sine pulse: errors %g, %g", e1, e2);
     vb_loads_free(&l);
     /* harmonic loads are generated exactly: error at rounding level even at 20 steps/period */
     vb_transient_opts o = vb_transient_opts_default();
@@ -643,4 +641,176 @@ Test(transient, impulses_between_samples_act_at_their_time)
     vb_loads_free(&l);
     vb_system_free(&s);
     vb_model_free(md);
+}
+
+/* Issue 9: loads whose corners (jumps and kinks) fall between the output samples.
+ * References: the SDOF closed forms from rest of a unit step g_s(τ), a unit ramp
+ * g_r(τ) = ∫g_s and a started sine, combined by superposition (Duhamel):
+ *   g_s = (1/k)[1 − e^{−ζωτ}(cos ωdτ + ζω/ωd sin ωdτ)]
+ *   g_r = (1/k)[τ − 2ζ/ω + e^{−ζωτ}(2ζ/ω cos ωdτ + (2ζ² − 1)/ωd sin ωdτ)]
+ *   sine: X sin(Ωτ − φ) + e^{−ζωτ}(A cos ωdτ + B sin ωdτ), X = (1/k)/√((1−r²)² + (2ζr)²),
+ *         φ = atan2(2ζr, 1 − r²), A = X sin φ, B = (ζωA − XΩ cos φ)/ωd
+ * A rectangular pulse is two steps, a triangle three ramps, a half sine two started
+ * sines (at t0 and t0 + d), a table a step at each end plus a ramp at each sample. */
+typedef struct i9_sdof {
+    double m, k, c, w, z, wd;
+} i9_sdof;
+
+static const i9_sdof I9 = {1.3, 287.5, 1.66, 0, 0, 0};
+
+static i9_sdof i9_make(void)
+{
+    i9_sdof s = I9;
+    s.w = sqrt(s.k / s.m), s.z = s.c / (2 * sqrt(s.k * s.m)), s.wd = s.w * sqrt(1 - s.z * s.z);
+    return s;
+}
+
+static double i9_step(const i9_sdof *s, double tau)
+{
+    if (tau <= 0) return 0;
+    double e = exp(-s->z * s->w * tau);
+    return (1 - e * (cos(s->wd * tau) + s->z * s->w / s->wd * sin(s->wd * tau))) / s->k;
+}
+
+static double i9_ramp(const i9_sdof *s, double tau)
+{
+    if (tau <= 0) return 0;
+    double e = exp(-s->z * s->w * tau), z = s->z;
+    return (tau - 2 * z / s->w +
+            e * (2 * z / s->w * cos(s->wd * tau) + (2 * z * z - 1) / s->wd * sin(s->wd * tau))) /
+           s->k;
+}
+
+static double i9_sine(const i9_sdof *s, double W, double tau)
+{
+    if (tau <= 0) return 0;
+    double r = W / s->w, X = 1 / s->k / hypot(1 - r * r, 2 * s->z * r);
+    double ph = atan2(2 * s->z * r, 1 - r * r), A = X * sin(ph);
+    double B = (s->z * s->w * A - X * W * cos(ph)) / s->wd;
+    return X * sin(W * tau - ph) +
+           exp(-s->z * s->w * tau) * (A * cos(s->wd * tau) + B * sin(s->wd * tau));
+}
+
+/* Closed-form displacement at t of one load (ground: force −m a_g). */
+static double i9_ref(const i9_sdof *s, const vb_load *l, double t)
+{
+    double A = l->amplitude, t0 = l->t0_s, d = l->duration_s;
+    switch (l->kind) {
+    case VB_LOAD_STEP:
+        return A * i9_step(s, t - t0);
+    case VB_LOAD_RAMP:
+        return l->rate * (i9_ramp(s, t - t0) - i9_ramp(s, t - l->t1_s));
+    case VB_LOAD_IMPULSE:
+        return t <= t0 ? 0
+                       : A / (s->m * s->wd) * exp(-s->z * s->w * (t - t0)) * sin(s->wd * (t - t0));
+    case VB_LOAD_HARMONIC:
+    case VB_LOAD_UNBALANCE:
+        return A * i9_sine(s, VB_TWO_PI * l->freq_hz, t);
+    case VB_LOAD_PULSE:
+        if (l->shape == VB_PULSE_RECTANGULAR)
+            return A * (i9_step(s, t - t0) - i9_step(s, t - t0 - d));
+        if (l->shape == VB_PULSE_TRIANGULAR)
+            return 2 * A / d *
+                   (i9_ramp(s, t - t0) - 2 * i9_ramp(s, t - t0 - d / 2) + i9_ramp(s, t - t0 - d));
+        return A * (i9_sine(s, VB_PI / d, t - t0) + i9_sine(s, VB_PI / d, t - t0 - d));
+    case VB_LOAD_TABLE:
+    case VB_LOAD_GROUND: {
+        size_t n = l->n_samples;
+        const double *ts = l->t_s, *v = l->value;
+        double x = v[0] * i9_step(s, t - ts[0]) - v[n - 1] * i9_step(s, t - ts[n - 1]), prev = 0;
+        for (size_t i = 0; i < n; i++) {
+            double slope = i + 1 < n ? (v[i + 1] - v[i]) / (ts[i + 1] - ts[i]) : 0;
+            x += (slope - prev) * i9_ramp(s, t - ts[i]);
+            prev = slope;
+        }
+        return l->kind == VB_LOAD_GROUND ? -s->m * x : x;
+    }
+    }
+    return 0;
+}
+
+static double i9_ts[] = {0.0333, 0.1717, 0.2571, 0.4141}, i9_vs[] = {0.5, 2.0, -1.0, 0.8};
+
+/* Every load kind of vibra/load.h with its corners off the grids of 0.01 and 0.005 s. */
+static const vb_load i9_loads[] = {
+    {.kind = VB_LOAD_STEP, .amplitude = 2.385, .t0_s = 0.0105},
+    {.kind = VB_LOAD_RAMP, .rate = 3.7, .t0_s = 0.1234, .t1_s = 0.4567},
+    {.kind = VB_LOAD_IMPULSE, .amplitude = 0.0731, .t0_s = 0.1234},
+    {.kind = VB_LOAD_PULSE,
+     .shape = VB_PULSE_RECTANGULAR,
+     .amplitude = 1.7,
+     .t0_s = 0.2345,
+     .duration_s = 0.3141},
+    {.kind = VB_LOAD_PULSE,
+     .shape = VB_PULSE_TRIANGULAR,
+     .amplitude = 1.7,
+     .t0_s = 0.2345,
+     .duration_s = 0.3141},
+    {.kind = VB_LOAD_PULSE,
+     .shape = VB_PULSE_HALF_SINE,
+     .amplitude = 1.7,
+     .t0_s = 0.2345,
+     .duration_s = 0.3141},
+    {.kind = VB_LOAD_TABLE, .n_samples = 4, .t_s = i9_ts, .value = i9_vs},
+    {.kind = VB_LOAD_GROUND, .dof = -1, .n_samples = 4, .t_s = i9_ts, .value = i9_vs},
+    {.kind = VB_LOAD_HARMONIC, .amplitude = 1.1, .freq_hz = 3.3},
+    {.kind = VB_LOAD_UNBALANCE, .amplitude = 0.9, .freq_hz = 1.9},
+};
+#define I9_N (sizeof i9_loads / sizeof i9_loads[0])
+
+/* max |x − x_ref| / max |x_ref| over the samples of step h, one load. */
+static double i9_err(const vb_load *ld, vb_transient_method meth, double h)
+{
+    i9_sdof c = i9_make();
+    vb_model *md;
+    vb_system s;
+    sdof(c.m, c.k, c.c, &md, &s);
+    vb_loads l;
+    vb_loads_init(&l);
+    cr_assert_eq(vb_loads_add(&l, ld, NULL), 0);
+    rec r = simulate(&s, &l, meth, 1.5, h);
+    double e = 0, xm = 0;
+    for (size_t i = 0; i < r.n; i++) {
+        double want = i9_ref(&c, ld, r.t[i]);
+        e = fmax(e, fabs(r.x[i] - want)), xm = fmax(xm, fabs(want));
+    }
+    rec_free(&r);
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
+    return e / xm;
+}
+
+static const char *i9_name(const vb_load *l)
+{
+    static const char *shapes[] = {"half-sine pulse", "rectangular pulse", "triangular pulse"};
+    return l->kind == VB_LOAD_PULSE ? shapes[l->shape] : vb_load_kind_name(l->kind);
+}
+
+Test(transient, issue9_exact_is_exact_for_corners_between_samples)
+{
+    /* rtol 1e-10 of the peak: round-off of a few hundred steps of the propagator
+     * (about 1e-13 each) and the closed forms' cancellation near τ = 0 */
+    for (size_t k = 0; k < I9_N; k++) {
+        double e = i9_err(&i9_loads[k], VB_TRANSIENT_EXACT, 0.01);
+        cr_log_info("exact, %s: relative error %.3g at dt = 0.01", i9_name(&i9_loads[k]), e);
+        cr_expect(e < 1e-10, "exact, %s: relative error %.3g at dt = 0.01, want < 1e-10",
+                  i9_name(&i9_loads[k]), e);
+    }
+}
+
+Test(transient, issue9_newmark_second_order_for_corners_between_samples)
+{
+    /* Average acceleration: the error must fall by 4 when dt halves (order 2 ± 0.25);
+     * a jump or kink sampled at the step ends instead of at its time errs by O(dt) */
+    for (size_t k = 0; k < I9_N; k++) {
+        double e1 = i9_err(&i9_loads[k], VB_TRANSIENT_NEWMARK, 0.01);
+        double e2 = i9_err(&i9_loads[k], VB_TRANSIENT_NEWMARK, 0.005);
+        double p = log2(e1 / e2);
+        cr_log_info("newmark, %s: errors %.3g, %.3g, observed order %.3f", i9_name(&i9_loads[k]),
+                    e1, e2, p);
+        cr_expect(fabs(p - 2) < 0.25 && e1 < 0.05,
+                  "newmark, %s: errors %.3g (dt 0.01), %.3g (0.005), observed order %.3f, want 2",
+                  i9_name(&i9_loads[k]), e1, e2, p);
+    }
 }

@@ -29,7 +29,8 @@
  * table samples too.
  *
  * Validated in tests/test_load.c: each shape at chosen times against its
- * formula, tables at and between samples, ground force = −M r a_g.
+ * formula, tables at and between samples, ground force = −M r a_g, corners and
+ * one-sided limits of every kind (issue 9).
  */
 #ifndef VIBRA_LOAD_H
 #define VIBRA_LOAD_H
@@ -106,6 +107,24 @@ double vb_load_eval(const vb_load *load, double t_s);
  * f has sys->n entries; work has sys->n_full entries. */
 void vb_loads_eval(const vb_loads *loads, const vb_system *sys, double t_s, double *f,
                    double *work);
+
+/* Corners: the times where a load's formula changes, so that it is smooth
+ * (analytic) between them: step and impulse t0; ramp t0 and t1; pulse start and
+ * end, and the apex of a triangle; every table sample. Harmonic and unbalance
+ * loads have none. Integrators split their steps there (vibra/transient.h).
+ * vb_load_next_corner returns the earliest corner in (t_a, t_b), or t_b if none;
+ * vb_loads_next_corner the earliest over all loads. */
+double vb_load_next_corner(const vb_load *load, double t_a, double t_b);
+double vb_loads_next_corner(const vb_loads *loads, double t_a, double t_b);
+
+/* The formula of the smooth piece (between two corners) that holds t_piece,
+ * evaluated at t: at a corner, the one-sided limit from the side of t_piece
+ * (e.g. a step at t0 gives 0 at t0 for t_piece < t0, its amplitude for
+ * t_piece > t0). t_piece must not be a corner itself; t is normally in the piece
+ * or at its ends. vb_loads_eval_piece maps like vb_loads_eval. */
+double vb_load_eval_piece(const vb_load *load, double t_s, double t_piece);
+void vb_loads_eval_piece(const vb_loads *loads, const vb_system *sys, double t_s, double t_piece,
+                         double *f, double *work);
 
 /* Impulses as momentum p = Tᵀ Σ magnitude e_dof for those with t0 in [t_a, t_b)
  * (p has sys->n entries, overwritten; work n_full). Returns how many there were. */
