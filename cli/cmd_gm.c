@@ -12,6 +12,7 @@
 static struct {
     cli_record_args rec;
     double baseline;
+    const char *integration;
     const char *format;
 } opt;
 
@@ -19,6 +20,9 @@ static const cli_option options[] = {
     CLI_RECORD_OPTIONS(opt.rec),
     {"baseline", CLI_DOUBLE, &opt.baseline, "P", NULL,
      "degree of the velocity baseline removed before PGV and PGD, 0 (none) to 3 (default 2)"},
+    {"integration", CLI_CHOICE, &opt.integration, NULL, "samples|linear",
+     "rule for Arias intensity, CAV and D5-95: sample sums dt*sum (a band-limited record) or "
+     "exact integrals of the linear interpolant"},
     {"format", CLI_CHOICE, &opt.format, NULL, "table|json", "output format (default table)"},
 };
 
@@ -28,6 +32,8 @@ static int run(int argc, char **argv)
     cli_record_args_reset(&opt.rec);
     opt.baseline = 2;
     opt.format = "table";
+    vb_gm_opts o = vb_gm_opts_default();
+    opt.integration = vb_gm_integration_name(o.integration);
     const char *pos[1];
     size_t npos = 0;
     int s = cli_parse(&cmd_gm, argc, argv, pos, 1, &npos);
@@ -37,8 +43,8 @@ static int run(int argc, char **argv)
         return cli_fail(2, "gm: --baseline must be 0, 1, 2 or 3");
     vb_record r;
     if ((s = cli_load_record("gm", pos[0], &opt.rec, &r))) return s;
-    vb_gm_opts o = vb_gm_opts_default();
     o.baseline_order = (int)opt.baseline;
+    o.integration = (vb_gm_integration)vb_gm_integration_from_name(opt.integration);
     vb_gm g;
     vb_error err;
     vb_error_clear(&err);
@@ -58,12 +64,15 @@ const cli_command cmd_gm = {
     .name = "gm",
     .run = run,
     .summary = "ground-motion measures: PGA, PGV, PGD, Arias intensity, CAV, D5-95, Tp",
-    .usage = "RECORD [--units g|m/s2|gal] [--baseline P] [--format table|json]",
+    .usage = "RECORD [--units g|m/s2|gal] [--baseline P] [--integration samples|linear]\n"
+             "       [--format table|json]",
     .details = "PGV and PGD come from exact integration of the piecewise-linear acceleration\n"
                "after removing the least-squares polynomial c1 t + ... + cP t^P from the\n"
                "velocity (P = 2 by default; 0 for none). Arias intensity pi/(2g) int a^2 dt\n"
-               "(g = 9.80665), CAV = int |a| dt, D5-95 from the Husid curve, Tp = period of\n"
-               "the peak 5 %-damped PSA between 0.02 and 4 s.",
+               "(g = 9.80665), CAV = int |a| dt, D5-95 from the Husid curve, the integrals\n"
+               "by sample sums dt*sum (--integration samples, the rule of PEER, Boore and\n"
+               "eqsig for band-limited records) or on the linear interpolant (linear). Tp =\n"
+               "period of the peak 5 %-damped PSA between 0.02 and 4 s.",
     .options = options,
     .n_options = sizeof options / sizeof options[0],
 };

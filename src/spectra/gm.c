@@ -1,5 +1,7 @@
 /*
- * gm.c: ground-motion intensity measures (vibra/gm.h).
+ * gm.c: ground-motion intensity measures (vibra/gm.h). Arias intensity, CAV
+ * and the Husid curve by sample sums (default) or exactly on the linear
+ * interpolant; PGV and PGD by exact integration of the linear interpolant.
  */
 #include "vibra/spectra/gm.h"
 
@@ -15,8 +17,26 @@
 
 vb_gm_opts vb_gm_opts_default(void)
 {
-    vb_gm_opts o = {.baseline_order = 2, .tp_zeta = 0.05, .tp_min_s = 0.02, .tp_max_s = 4.0};
+    vb_gm_opts o = {.baseline_order = 2,
+                    .integration = VB_GM_SAMPLES,
+                    .tp_zeta = 0.05,
+                    .tp_min_s = 0.02,
+                    .tp_max_s = 4.0};
     return o;
+}
+
+static const char *const rule_names[] = {[VB_GM_SAMPLES] = "samples", [VB_GM_LINEAR] = "linear"};
+
+const char *vb_gm_integration_name(vb_gm_integration rule)
+{
+    return (unsigned)rule < sizeof rule_names / sizeof rule_names[0] ? rule_names[rule] : "unknown";
+}
+
+int vb_gm_integration_from_name(const char *name)
+{
+    for (size_t i = 0; i < sizeof rule_names / sizeof rule_names[0]; i++)
+        if (strcmp(rule_names[i], name) == 0) return (int)i;
+    return -1;
 }
 
 /* Exact integrals of a piecewise-linear acceleration from rest. */
@@ -95,7 +115,8 @@ static double abs_step(double a0, double a1, double dt)
     return 0.5 * dt * (a0 * a0 + a1 * a1) / (fabs(a0) + fabs(a1));
 }
 
-/* Time at which the Husid curve h (cumulative ∫a²) reaches frac of its end. */
+/* Time at which the Husid curve h (cumulative ∫a² at the samples) reaches
+ * frac of its end, linear between samples (0 if h[0] already does). */
 static double husid_time(size_t n, const double *h, double dt, double frac)
 {
     double target = frac * h[n - 1];
@@ -107,17 +128,34 @@ static double husid_time(size_t n, const double *h, double dt, double frac)
     return dt * (double)(n - 1);
 }
 
-static void energy_measures(size_t n, double dt, const double *a, double *h, vb_gm *g)
+/* Husid curve h (cumulative ∫a²) and ∫|a| by the rule of vibra/gm.h. */
+static double energy_integrals(size_t n, double dt, const double *a, vb_gm_integration rule,
+                               double *h)
 {
     double cav = 0;
+    if (rule == VB_GM_SAMPLES) {
+        h[0] = dt * a[0] * a[0], cav = dt * fabs(a[0]);
+        for (size_t i = 1; i < n; i++) {
+            h[i] = h[i - 1] + dt * a[i] * a[i];
+            cav += dt * fabs(a[i]);
+        }
+        return cav;
+    }
     h[0] = 0;
     for (size_t i = 1; i < n; i++) {
         double a0 = a[i - 1], a1 = a[i];
         h[i] = h[i - 1] + dt * (a0 * a0 + a0 * a1 + a1 * a1) / 3; /* exact for linear a */
         cav += abs_step(a0, a1, dt);
     }
+    return cav;
+}
+
+static void energy_measures(size_t n, double dt, const double *a, vb_gm_integration rule, double *h,
+                            vb_gm *g)
+{
+    g->integration = rule;
+    g->cav_m_s = energy_integrals(n, dt, a, rule, h);
     g->arias_m_s = VB_PI / (2 * VB_G_STANDARD) * h[n - 1];
-    g->cav_m_s = cav;
     g->t5_s = husid_time(n, h, dt, 0.05);
     g->t95_s = husid_time(n, h, dt, 0.95);
     g->d5_95_s = g->t95_s - g->t5_s;
@@ -150,13 +188,15 @@ int vb_gm_solve(size_t n, double dt, const double *a, const vb_gm_opts *opts, vb
     memset(g, 0, sizeof *g);
     double *v = vb_util_zeros(n), *d = vb_util_zeros(n), *h = vb_util_zeros(n);
     int s = (!v || !d || !h) ? vb_error_set(err, VB_ENOMEM, "out of memory") : VB_OK;
+    if (!s && (unsigned)o.integration > VB_GM_LINEAR)
+        s = vb_error_set(err, VB_EINVAL, "unknown integration rule %d", (int)o.integration);
     if (!s) s = vb_gm_integrate(n, dt, a, o.baseline_order, v, d, err);
     if (!s) {
         g->baseline_order = o.baseline_order;
         g->pga_m_s2 = peak(n, a, dt, &g->t_pga_s);
         g->pgv_m_s = peak(n, v, dt, &g->t_pgv_s);
         g->pgd_m = peak(n, d, dt, &g->t_pgd_s);
-        energy_measures(n, dt, a, h, g);
+        energy_measures(n, dt, a, o.integration, h, g);
         s = predominant_period(n, dt, a, &o, g, err);
     }
     free(v);

@@ -113,6 +113,12 @@ static const char *baseline_text(int p)
     return p >= 0 && p <= 3 ? t[p] : "?";
 }
 
+static const char *integration_text(vb_gm_integration rule)
+{
+    return rule == VB_GM_LINEAR ? "linear (exact on the linear interpolant)"
+                                : "samples (rectangle rule dt*sum)";
+}
+
 int vb_gm_write_table(FILE *out, const vb_record_info *in, const vb_gm *g)
 {
     fprintf(out, "record: %s (%s, %zu samples, dt %.6g s, units in file %s)\n", in->source,
@@ -123,6 +129,7 @@ int vb_gm_write_table(FILE *out, const vb_record_info *in, const vb_gm *g)
     fprintf(out, "%-34s %14.6g m/s   at %.4g s\n", "PGV", g->pgv_m_s, g->t_pgv_s);
     fprintf(out, "%-34s %14.6g m     at %.4g s\n", "PGD", g->pgd_m, g->t_pgd_s);
     fprintf(out, "%-34s %s\n", "baseline (PGV, PGD)", baseline_text(g->baseline_order));
+    fprintf(out, "%-34s %s\n", "integration (Arias, CAV, D5-95)", integration_text(g->integration));
     fprintf(out, "%-34s %14.6g m/s\n", "Arias intensity", g->arias_m_s);
     fprintf(out, "%-34s %14.6g m/s\n", "cumulative absolute velocity", g->cav_m_s);
     fprintf(out, "%-34s %14.6g s     (%.4g to %.4g s)\n", "significant duration D5-95", g->d5_95_s,
@@ -147,6 +154,7 @@ int vb_gm_write_json(FILE *out, const vb_record_info *in, const vb_gm *g)
     vb_json_number(&js, "t_pgd_s", g->t_pgd_s);
     vb_json_integer(&js, "baseline_order", g->baseline_order);
     vb_json_string(&js, "baseline", baseline_text(g->baseline_order));
+    vb_json_string(&js, "integration", vb_gm_integration_name(g->integration));
     vb_json_number(&js, "arias_intensity_m_s", g->arias_m_s);
     vb_json_number(&js, "cav_m_s", g->cav_m_s);
     vb_json_number(&js, "d5_95_s", g->d5_95_s);

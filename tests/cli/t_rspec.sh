@@ -62,6 +62,16 @@ case_begin "gm: table"
 run gm "$WORK/sine.csv"
 expect_status 0
 expect_stdout_has 'Arias intensity'
+expect_stdout_has 'samples (rectangle rule'
+
+case_begin "gm issue 9: sample sums by default, the linear interpolant on request"
+run gm "$WORK/sine.csv" --format json
+expect_stdout_has '"integration": "samples"'
+run gm "$WORK/sine.csv" --format json --integration linear
+expect_status 0
+expect_stdout_has '"integration": "linear"'
+run gm "$WORK/sine.csv" --integration simpson
+expect_status 2
 
 if [ -r "${VIBRA_REFDATA:-$SRC/../shared/refdata}/opensees/elCentro.at2" ]; then
   R=${VIBRA_REFDATA:-$SRC/../shared/refdata}

@@ -94,3 +94,51 @@ Test(gm, eqsig_pgv_pgd)
     check_close(g.pgd_m, 0.0728, 1e-2, 0);
     vb_record_free(&r);
 }
+
+/* Issue 9: the eqsig test record (4684 samples at 0.01 s, m/s²) by the sample-sum
+ * rule of PEER, Boore and eqsig. eqsig (eqsig/im.py: Ia = π/(2·9.81)·cumtrapz(a², dt),
+ * CAV = cumtrapz(|a|, dt), D5-95 from cumsum(a²)) gives Ia 0.633981 m/s with its
+ * g = 9.81, i.e. 0.634197 m/s with g = 9.80665 (the value in refdata SOURCES.md),
+ * CAV 8.538724 m/s and D5-95 = 25.66 − 4.67 = 20.99 s (first and last samples
+ * strictly inside 5 % and 95 %, so each end is quantised to one dt). The trapezoid
+ * differs from the rectangle rule dt·Σ only by half of the end samples (1e-12 here):
+ * rtol 1e-6 for Ia and CAV, atol 2 dt for D5-95. The exact integral of the linear
+ * interpolant is 0.7 % lower: Σ dt (Δa)²/6. */
+Test(gm, issue9_eqsig_record_arias_cav_d595_by_sample_sums)
+{
+    REFDATA_OR_SKIP(path, "eqsig/test_motion_dt0p01.txt");
+    vb_record_opts ro = vb_record_opts_default();
+    ro.units = VB_UNITS_M_S2;
+    vb_record r;
+    cr_assert_eq(vb_record_read(path, &ro, &r, NULL), VB_OK);
+    cr_assert_eq(r.n, 4684);
+    vb_gm_opts o = vb_gm_opts_default();
+    vb_gm g;
+    cr_assert_eq(vb_gm_solve(r.n, r.dt_s, r.accel_m_s2, &o, &g, NULL), VB_OK);
+    cr_log_info("samples: Ia %.7g m/s (eqsig 0.634197), CAV %.7g, D5-95 %.5g s", g.arias_m_s,
+                g.cav_m_s, g.d5_95_s);
+    check_close(g.arias_m_s, 0.633981 * 9.81 / VB_G_STANDARD, 1e-6, 0);
+    check_close(g.cav_m_s, 8.538724, 1e-6, 0);
+    check_close(g.d5_95_s, 20.99, 0, 2 * r.dt_s);
+    cr_assert_eq(g.integration, VB_GM_SAMPLES);
+    /* the other rule on request: the linear interpolant, lower by Σ dt (Δa)²/6 */
+    double bias = 0;
+    for (size_t i = 1; i < r.n; i++) {
+        double da = r.accel_m_s2[i] - r.accel_m_s2[i - 1];
+        bias += r.dt_s * da * da / 6;
+    }
+    vb_gm gl;
+    o.integration = VB_GM_LINEAR;
+    cr_assert_eq(vb_gm_solve(r.n, r.dt_s, r.accel_m_s2, &o, &gl, NULL), VB_OK);
+    cr_log_info("linear: Ia %.7g m/s, %.3g %% below", gl.arias_m_s,
+                100 * (1 - gl.arias_m_s / g.arias_m_s));
+    check_close(gl.arias_m_s,
+                g.arias_m_s - PI / (2 * VB_G_STANDARD) *
+                                  (bias + 0.5 * r.dt_s *
+                                              (r.accel_m_s2[0] * r.accel_m_s2[0] +
+                                               r.accel_m_s2[r.n - 1] * r.accel_m_s2[r.n - 1])),
+                1e-12, 0);
+    o.integration = (vb_gm_integration)7;
+    cr_assert_eq(vb_gm_solve(r.n, r.dt_s, r.accel_m_s2, &o, &gl, NULL), VB_EINVAL);
+    vb_record_free(&r);
+}

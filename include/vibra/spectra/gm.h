@@ -13,15 +13,26 @@
  *   Arias intensity  Ia = π/(2g) ∫ a² dt  (m/s, g = 9.80665 m/s²)
  *   CAV   ∫ |a| dt  (m/s)
  *   D5-95 significant duration: time between 5 % and 95 % of the final
- *         Arias intensity on the Husid curve (linear interpolation)
+ *         Arias intensity on the Husid curve H(t) = ∫₀ᵗ a² dt (linear
+ *         interpolation between samples)
  *   Tp    predominant period: the period of the largest 5 %-damped PSA on
  *         200 log-spaced periods from 0.02 to 4 s (vibra/rspec.h).
- * Integrals use the piecewise-linear acceleration (∫|a| splits steps whose
- * ends differ in sign at the zero crossing).
+ * The integrals of a² and |a| follow opts.integration:
+ *   VB_GM_SAMPLES (default) sample sums, the rectangle rule: ∫a² dt = dt Σ a_i²,
+ *         ∫|a| dt = dt Σ |a_i|, H(t_i) = dt Σ_{j<=i} a_j². The record is taken
+ *         as band-limited (samples of a smooth signal, as vibra rspec does),
+ *         for which this is the accurate rule; it is the one of PEER's and
+ *         D. M. Boore's programs and of eqsig (trapezoid, the same but for
+ *         half the end samples).
+ *   VB_GM_LINEAR  exact integrals of the linear interpolant between samples:
+ *         dt (a0² + a0 a1 + a1²)/3 per step (∫|a| split at zero crossings).
+ *         It is lower than the sample sum by Σ dt (Δa)²/6, 0.7 % on the eqsig
+ *         test record.
  *
  * Validated (tests/test_gm.c): a sine record's closed-form PGV, PGD, Arias
- * intensity, CAV and D5-95; a pure polynomial baseline error removed to
- * rounding; Tp of a harmonic record.
+ * intensity, CAV and D5-95 under both rules; a pure polynomial baseline error
+ * removed to rounding; Tp of a harmonic record; on the eqsig test record,
+ * Arias intensity, CAV and D5-95 against eqsig's values (issue 9).
  */
 #ifndef VIBRA_GM_H
 #define VIBRA_GM_H
@@ -34,10 +45,16 @@
 extern "C" {
 #endif
 
+typedef enum vb_gm_integration {
+    VB_GM_SAMPLES, /* rectangle rule dt Σ (default) */
+    VB_GM_LINEAR   /* exact on the linear interpolant */
+} vb_gm_integration;
+
 typedef struct vb_gm_opts {
-    int baseline_order;        /* 0..3, default 2 */
-    double tp_zeta;            /* damping of the Tp spectrum, default 0.05 */
-    double tp_min_s, tp_max_s; /* Tp period range, default 0.02 and 4 s */
+    int baseline_order;            /* 0..3, default 2 */
+    vb_gm_integration integration; /* of a² and |a|: default VB_GM_SAMPLES */
+    double tp_zeta;                /* damping of the Tp spectrum, default 0.05 */
+    double tp_min_s, tp_max_s;     /* Tp period range, default 0.02 and 4 s */
 } vb_gm_opts;
 
 vb_gm_opts vb_gm_opts_default(void);
@@ -50,8 +67,13 @@ typedef struct vb_gm {
     double cav_m_s;
     double d5_95_s, t5_s, t95_s;
     double predominant_period_s;
-    int baseline_order; /* the correction applied to PGV and PGD */
+    int baseline_order;            /* the correction applied to PGV and PGD */
+    vb_gm_integration integration; /* the rule of Arias intensity, CAV and D5-95 */
 } vb_gm;
+
+/* "samples", "linear"; lookup returns -1 if unknown. */
+const char *vb_gm_integration_name(vb_gm_integration rule);
+int vb_gm_integration_from_name(const char *name);
 
 int vb_gm_solve(size_t n, double dt_s, const double *accel_m_s2, const vb_gm_opts *opts, vb_gm *out,
                 vb_error *err);
