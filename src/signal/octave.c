@@ -102,7 +102,9 @@ typedef struct band_state {
 struct vb_octave_bank {
     vb_octave_opts o;
     double fs_hz;
-    vb_octave bands; /* edges and labels filled at create; levels at result */
+    size_t n_all;         /* broadband: samples seen, */
+    double shift, s1, s2; /* Σ (x − shift), Σ (x − shift)², shift = the first sample */
+    vb_octave bands;      /* edges and labels filled at create; levels at result */
     band_state *st;
 };
 
@@ -206,8 +208,22 @@ int vb_octave_bank_create(const vb_octave_opts *opts, double fs_hz, size_t n_hin
     return VB_OK;
 }
 
+/* The broadband sums for the overall level (shifted by the first sample, so a
+ * large mean does not cancel the variance). */
+static void broadband_push(vb_octave_bank *k, size_t n, const double *x)
+{
+    if (n > 0 && k->n_all == 0) k->shift = x[0];
+    for (size_t i = 0; i < n; i++) {
+        double d = x[i] - k->shift;
+        k->s1 += d;
+        k->s2 += d * d;
+    }
+    k->n_all += n;
+}
+
 void vb_octave_bank_push(vb_octave_bank *k, size_t n, const double *x)
 {
+    broadband_push(k, n, x);
     for (size_t j = 0; j < k->bands.n_bands; j++)
         band_push(&k->st[j], k->o.order, n, x);
 }
@@ -239,7 +255,10 @@ int vb_octave_bank_result(const vb_octave_bank *k, vb_octave *out, vb_error *err
         out->level_db[j] = db;
         total += pow(10.0, db / 10.0);
     }
-    out->total_db = 10.0 * log10(total);
+    out->band_sum_db = 10.0 * log10(total);
+    double mean = k->s1 / (double)k->n_all, ms = k->s2 / (double)k->n_all - mean * mean;
+    out->overall_rms = sqrt(fmax(ms, 0.0));
+    out->overall_db = k->o.a_weight ? NAN : 20.0 * log10(fmax(out->overall_rms, 1e-300) / k->o.ref);
     return VB_OK;
 }
 

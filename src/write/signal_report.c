@@ -47,7 +47,14 @@ int vb_levels_write_table(FILE *out, const vb_levels_report *r)
     for (size_t b = 0; b < o->n_bands; b++)
         fprintf(out, "%10g %12.5g %12.5g %12.5g %10.2f\n", o->nominal_hz[b], o->lower_hz[b],
                 o->upper_hz[b], o->rms[b], o->level_db[b]);
-    fprintf(out, "%10s %38s %10.2f\n", "total", "", o->total_db);
+    fprintf(out, "%10s %38s %10.2f  (energy sum of the bands; overlapping skirts count twice)\n",
+            "band sum", "", o->band_sum_db);
+    if (isnan(o->overall_db))
+        fprintf(out, "%10s %38s %10s  (broadband, not A-weighted here: %.5g %s rms unweighted)\n",
+                "overall", "", "n/a", o->overall_rms, r->level_unit);
+    else
+        fprintf(out, "%10s %38s %10.2f  (broadband rms %.5g %s, mean removed)\n", "overall", "",
+                o->overall_db, o->overall_rms, r->level_unit);
     return ferror(out) ? VB_EIO : VB_OK;
 }
 
@@ -60,7 +67,9 @@ static void octave_json(vb_json *j, const vb_levels_report *r)
     vb_json_bool(j, "a_weighted", o->a_weight);
     vb_json_number(j, "db_ref", o->ref);
     vb_json_string(j, "db_ref_unit", r->level_unit);
-    vb_json_number(j, "total_db", o->total_db);
+    vb_json_number(j, "overall_rms", o->overall_rms);
+    vb_json_number(j, "overall_db", o->overall_db); /* null when A-weighted */
+    vb_json_number(j, "band_sum_db", o->band_sum_db);
     vb_json_array_begin(j, "bands");
     for (size_t b = 0; b < o->n_bands; b++) {
         vb_json_object_begin(j, NULL);

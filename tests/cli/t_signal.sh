@@ -45,6 +45,8 @@ expect_number velocity_rms_mm_s 4.05 0.01
 expect_stdout_has '"zone": "C"'
 run levels "$WORK/sine.csv" --format json --octave 3
 expect_status 0
+expect_number overall_db 124.9485 1e-4
+expect_stdout_has '"band_sum_db"'
 expect_number rms 1.767767 1e-4
 expect_number crest_factor 1.41421 1e-3
 expect_number kurtosis 1.5 1e-3

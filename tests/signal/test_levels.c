@@ -218,3 +218,32 @@ Test(octave, bank_blocks_equal_one_call)
     vb_octave_free(&blk);
     free(x);
 }
+
+/* Issue 9: the overall of a pure tone at 120.00 dB re 1e-6 m/s² (rms 1 m/s², with a
+ * 0.37 m/s² offset) in 1/3-octave bands. The bands' filter skirts overlap, so their
+ * energy sum counts the tone about 3 % more (120.13 dB, what "total" printed); the
+ * overall comes from the broadband signal: 120.00 dB to rounding (the tone is
+ * sampled over whole cycles). */
+Test(octave, issue9_overall_is_broadband_not_band_sum)
+{
+    const double fs = 12800, f = 1000;
+    const size_t n = 64000;
+    double *x = malloc(n * sizeof *x);
+    for (size_t i = 0; i < n; i++)
+        x[i] = 0.37 + sqrt(2) * sin(2 * PI * f * (double)i / fs + 0.3);
+    vb_octave_opts o = vb_octave_opts_default();
+    vb_octave b;
+    cr_assert_eq(vb_octave_compute(n, x, fs, &o, &b, NULL), VB_OK);
+    cr_log_info("overall %.4f dB, band sum %.4f dB", b.overall_db, b.band_sum_db);
+    check_close(b.overall_rms, 1.0, 1e-9, 0);
+    check_close(b.overall_db, 120.0, 0, 1e-6);
+    cr_assert(b.band_sum_db > b.overall_db + 0.05, "band sum %.4f dB should exceed the overall",
+              b.band_sum_db);
+    vb_octave_free(&b);
+    o.a_weight = 1; /* no A-weighted broadband level: not a number, not the band sum */
+    cr_assert_eq(vb_octave_compute(n, x, fs, &o, &b, NULL), VB_OK);
+    cr_assert(isnan(b.overall_db));
+    check_close(b.overall_rms, 1.0, 1e-9, 0);
+    vb_octave_free(&b);
+    free(x);
+}

@@ -100,7 +100,14 @@ typedef struct vb_octave {
     double *lower_hz, *upper_hz; /* band edges f_m * G^(-+1/(2b)), G = 10^(3/10) */
     double *rms;                 /* band RMS, U (unweighted) */
     double *level_db;            /* 20 log10(rms / ref) (+ A(f_m) when a_weight) */
-    double total_db;             /* energy sum of level_db */
+    double overall_rms;          /* broadband RMS of the whole signal, mean removed, U */
+    double overall_db;           /* 20 log10(overall_rms / ref): the overall level; NAN when
+                                    a_weight (no time-domain A-weighting filter here) */
+    double band_sum_db;          /* 10 log10 Σ 10^(level_db/10), the energy sum of the bands: not
+                                    the overall level, since adjacent bands overlap in their
+                                    filter skirts and count energy near an edge twice (+0.13 dB
+                                    for a 1 kHz tone in 1/3 octaves), and content outside the
+                                    bands is left out */
     double ref;
     int fraction, a_weight;
 } vb_octave;
