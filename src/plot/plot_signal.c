@@ -139,7 +139,7 @@ static vb_marker *line_marks(vb_plot_owned *o, const vb_line *l, size_t n, size_
         if (l[i].snr >= 4 || strcmp(l[i].label, "1x") == 0) {
             char *t = text + VB_LABEL_MAX * *nm;
             snprintf(t, VB_LABEL_MAX, "%s", l[i].label);
-            mk[(*nm)++] = (vb_marker){l[i].freq_hz, t};
+            mk[(*nm)++] = (vb_marker){l[i].found ? l[i].freq_hz : l[i].expected_hz, t};
         }
     return mk;
 }

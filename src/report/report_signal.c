@@ -93,7 +93,10 @@ static int lines_table(vb_report *rep, const char *caption, const vb_line *l, si
         char *c = text + i * 5 * 32;
         snprintf(c, 32, "%s", l[i].label);
         snprintf(c + 32, 32, "%.5g", l[i].expected_hz);
-        snprintf(c + 64, 32, "%.5g", l[i].freq_hz);
+        if (l[i].found)
+            snprintf(c + 64, 32, "%.5g", l[i].freq_hz);
+        else
+            snprintf(c + 64, 32, "- (%s)", l[i].claimed_by[0] ? l[i].claimed_by : "no peak");
         snprintf(c + 96, 32, "%.4g", l[i].amplitude);
         snprintf(c + 128, 32, "%.1f", l[i].snr);
         for (int j = 0; j < 5; j++)

@@ -10,8 +10,12 @@
  * looseness or rub; the gear-mesh line with +-1x sidebands to gear faults;
  * envelope lines at BPFO, BPFI (+-1x sidebands), 2xBSF or FTF with
  * harmonics to an outer-race, inner-race, rolling-element or cage defect.
- * Frequencies match within max(2 lines, 2 %) to allow for slip; shaft-order
- * findings also need the line above min_order_mm_s.
+ * Frequencies match within max(2 lines, 2 %) to allow for slip: a line is the
+ * largest spectral peak inside that window (never a skirt reaching into it from
+ * a line outside), and a peak found by an earlier label (GMF before its
+ * sidebands, a defect frequency before its harmonics) is not reported again
+ * under a later one. Shaft-order findings also need the line above
+ * min_order_mm_s.
  */
 #include <math.h>
 #include <stdio.h>
@@ -74,7 +78,8 @@ static double floor_near(const vb_spectrum *s, double f)
     return buf[m / 2];
 }
 
-/* Measure one line near expected_hz in s. */
+/* Measure one line near expected_hz in s: the largest peak within max(2 lines,
+ * 2 %) (vb_spectrum_max_near never returns one outside it). */
 static vb_line measure(const vb_spectrum *s, const char *label, double expected_hz)
 {
     vb_line l;
@@ -84,15 +89,34 @@ static vb_line measure(const vb_spectrum *s, const char *label, double expected_
     double tol = fmax(2 * s->df_hz, 0.02 * expected_hz);
     vb_window hann = {VB_WINDOW_HANN, 0}; /* every spectrum here is Hann-windowed */
     l.amplitude = vb_spectrum_max_near(s, &hann, expected_hz, tol, &l.freq_hz);
-    double fl = floor_near(s, l.freq_hz);
+    l.found = !isnan(l.freq_hz);
+    double fl = l.found ? floor_near(s, l.freq_hz) : 0;
     l.snr = fl > 0 ? l.amplitude / fl : 0;
     return l;
 }
 
-static void add_line(vb_line *lines, size_t *n, const vb_spectrum *s, const char *label, double f)
+/* Not found, with the earlier label that holds the peak (if any). */
+static void lose(vb_line *l, const char *claimed_by)
+{
+    l->found = 0;
+    l->freq_hz = NAN;
+    l->amplitude = l->snr = 0;
+    snprintf(l->claimed_by, sizeof l->claimed_by, "%s", claimed_by ? claimed_by : "");
+}
+
+/* Lines measured on one spectrum, in the order of their labels' rank: the
+ * primary line before its harmonics, GMF before its sidebands. A peak belongs to
+ * the first label that finds it; a later window that reaches it (within one
+ * line) reports nothing rather than the same line under another name. */
+static void add_line(vb_line *lines, size_t *n, size_t first, const vb_spectrum *s,
+                     const char *label, double f)
 {
     if (*n >= MAX_LINES || !(f > s->df_hz) || f > 0.45 * s->fs_hz) return;
-    lines[(*n)++] = measure(s, label, f);
+    vb_line l = measure(s, label, f);
+    for (size_t i = first; l.found && i < *n; i++)
+        if (lines[i].found && fabs(lines[i].freq_hz - l.freq_hz) < s->df_hz)
+            lose(&l, lines[i].label);
+    lines[(*n)++] = l;
 }
 
 static const vb_line *find(const vb_line *lines, size_t n, const char *label)
@@ -202,18 +226,30 @@ static void shaft_findings(vb_diagnosis *d, double snr_min, double min_mm_s)
     }
 }
 
+/* 1 if the lines labelled a or b stand snr_min above the floor. */
+static int either_present(const vb_diagnosis *d, const char *a, const char *b, double snr_min)
+{
+    const vb_line *lo = find(d->lines, d->n_lines, a), *hi = find(d->lines, d->n_lines, b);
+    return (lo && lo->snr >= snr_min) || (hi && hi->snr >= snr_min);
+}
+
 static void gear_findings(vb_diagnosis *d, double snr_min)
 {
     const vb_line *g = find(d->lines, d->n_lines, "GMF");
     if (!g || g->snr < snr_min) return;
-    const vb_line *lo = find(d->lines, d->n_lines, "GMF-1x"),
-                  *hi = find(d->lines, d->n_lines, "GMF+1x");
-    int sb = (lo && lo->snr >= snr_min) || (hi && hi->snr >= snr_min);
+    int sb1 = either_present(d, "GMF-1x", "GMF+1x", snr_min);
+    int sb2 = either_present(d, "GMF-1x(Z2)", "GMF+1x(Z2)", snr_min);
+    const char *which = sb1 && sb2 ? " of both shafts" : sb2 ? " of the mating shaft (Z2)" : "";
     char ev[200];
-    snprintf(ev, sizeof ev, "gear mesh at %.5g Hz, %.3g m/s^2 rms, %.0f x floor%s", g->freq_hz,
-             g->amplitude, g->snr,
-             sb ? "; +-1x sidebands present: eccentricity, wear or a local tooth fault"
-                : "; no +-1x sidebands");
+    if (sb1 || sb2)
+        snprintf(ev, sizeof ev,
+                 "gear mesh at %.5g Hz, %.3g m/s^2 rms, %.0f x floor; +-1x sidebands%s present: "
+                 "eccentricity, wear or a local tooth fault",
+                 g->freq_hz, g->amplitude, g->snr, which);
+    else
+        snprintf(ev, sizeof ev,
+                 "gear mesh at %.5g Hz, %.3g m/s^2 rms, %.0f x floor; no +-1x sidebands",
+                 g->freq_hz, g->amplitude, g->snr);
     add_finding(d, "gear mesh", g, "m/s^2 rms", g->snr / snr_min, ev);
 }
 
@@ -261,18 +297,19 @@ static void order_lines(vb_diagnosis *d, const vb_spectrum *acc, const vb_diagno
     static const char *const lab[] = {"0.5x", "1x", "2x", "3x"};
     double fr = d->shaft_hz;
     for (int i = 0; i < 4; i++)
-        add_line(d->lines, &d->n_lines, &d->velocity, lab[i], h[i] * fr);
+        add_line(d->lines, &d->n_lines, 0, &d->velocity, lab[i], h[i] * fr);
     if (o->gear_teeth[0] <= 0) return;
+    size_t g0 = d->n_lines; /* the gear lines, on the acceleration spectrum */
     double gmf = o->gear_teeth[0] * fr;
-    add_line(d->lines, &d->n_lines, acc, "GMF", gmf);
-    add_line(d->lines, &d->n_lines, acc, "2xGMF", 2 * gmf);
-    add_line(d->lines, &d->n_lines, acc, "3xGMF", 3 * gmf);
-    add_line(d->lines, &d->n_lines, acc, "GMF-1x", gmf - fr);
-    add_line(d->lines, &d->n_lines, acc, "GMF+1x", gmf + fr);
+    add_line(d->lines, &d->n_lines, g0, acc, "GMF", gmf);
+    add_line(d->lines, &d->n_lines, g0, acc, "2xGMF", 2 * gmf);
+    add_line(d->lines, &d->n_lines, g0, acc, "3xGMF", 3 * gmf);
+    add_line(d->lines, &d->n_lines, g0, acc, "GMF-1x", gmf - fr);
+    add_line(d->lines, &d->n_lines, g0, acc, "GMF+1x", gmf + fr);
     if (o->gear_teeth[1] > 0) {
         double f2 = fr * o->gear_teeth[0] / o->gear_teeth[1];
-        add_line(d->lines, &d->n_lines, acc, "GMF-1x(Z2)", gmf - f2);
-        add_line(d->lines, &d->n_lines, acc, "GMF+1x(Z2)", gmf + f2);
+        add_line(d->lines, &d->n_lines, g0, acc, "GMF-1x(Z2)", gmf - f2);
+        add_line(d->lines, &d->n_lines, g0, acc, "GMF+1x(Z2)", gmf + f2);
     }
 }
 
@@ -291,11 +328,11 @@ static void envelope_lines(vb_diagnosis *d, const vb_bearing_orders *b)
                 snprintf(lab, sizeof lab, "%s", base[i].name);
             else
                 snprintf(lab, sizeof lab, "%dx%s", h, base[i].name);
-            add_line(d->env_lines, &d->n_env_lines, e, lab, h * base[i].order * fr);
+            add_line(d->env_lines, &d->n_env_lines, 0, e, lab, h * base[i].order * fr);
         }
     }
-    add_line(d->env_lines, &d->n_env_lines, e, "BPFI-1x", b->bpfi * fr - fr);
-    add_line(d->env_lines, &d->n_env_lines, e, "BPFI+1x", b->bpfi * fr + fr);
+    add_line(d->env_lines, &d->n_env_lines, 0, e, "BPFI-1x", b->bpfi * fr - fr);
+    add_line(d->env_lines, &d->n_env_lines, 0, e, "BPFI+1x", b->bpfi * fr + fr);
 }
 
 /* ---- driver --------------------------------------------------------------- */

@@ -110,19 +110,23 @@ void vb_spectrum_peaks(const vb_spectrum *s, const vb_window *w, double f_min_hz
     *n_found = n;
 }
 
+/* 1 if bin k is a peak: above its lower neighbour, not below its upper one. */
+static int is_peak(const vb_spectrum *s, size_t k)
+{
+    return k > 0 && k + 1 < s->n_bins && s->value[k] > s->value[k - 1] &&
+           s->value[k] >= s->value[k + 1];
+}
+
 double vb_spectrum_max_near(const vb_spectrum *s, const vb_window *w, double freq_hz, double tol_hz,
                             double *at_hz)
 {
-    double best = 0, at = freq_hz;
-    size_t kb = 0;
-    int found = 0;
-    for (size_t k = 0; k < s->n_bins; k++)
-        if (fabs(s->freq_hz[k] - freq_hz) <= tol_hz && (!found || s->value[k] > best)) {
-            best = s->value[k];
-            kb = k;
-            found = 1;
-        }
-    if (found) interp(s, w, kb, &at, &best);
+    double best = 0, at = NAN;
+    for (size_t k = 1; k + 1 < s->n_bins; k++) {
+        if (!(fabs(s->freq_hz[k] - freq_hz) <= tol_hz) || !is_peak(s, k)) continue;
+        double f, v;
+        interp(s, w, k, &f, &v);
+        if (fabs(f - freq_hz) <= tol_hz && (isnan(at) || v > best)) best = v, at = f;
+    }
     if (at_hz) *at_hz = at;
-    return found ? best : 0;
+    return isnan(at) ? 0 : best;
 }

@@ -133,9 +133,16 @@ static void lines_table(FILE *out, const char *title, const vb_line *l, size_t n
     if (n == 0) return;
     fprintf(out, "\n%s:\n%-12s %12s %12s %12s %8s\n", title, "line", "expected_hz", "found_hz",
             unit, "x_floor");
-    for (size_t i = 0; i < n; i++)
-        fprintf(out, "%-12s %12.5g %12.5g %12.4g %8.1f\n", l[i].label, l[i].expected_hz,
-                l[i].freq_hz, l[i].amplitude, l[i].snr);
+    for (size_t i = 0; i < n; i++) {
+        if (l[i].found) {
+            fprintf(out, "%-12s %12.5g %12.5g %12.4g %8.1f\n", l[i].label, l[i].expected_hz,
+                    l[i].freq_hz, l[i].amplitude, l[i].snr);
+            continue;
+        }
+        fprintf(out, "%-12s %12.5g %12s %12s %8s  %s%s\n", l[i].label, l[i].expected_hz, "-", "-",
+                "-", l[i].claimed_by[0] ? "no other peak: the line is " : "no peak in the window",
+                l[i].claimed_by);
+    }
 }
 
 int vb_diagnosis_write_table(FILE *out, const vb_diagnosis *d, const vb_diagnosis_context *c)
@@ -166,7 +173,9 @@ static void lines_json(vb_json *j, const char *key, const vb_line *l, size_t n)
         vb_json_object_begin(j, NULL);
         vb_json_string(j, "label", l[i].label);
         vb_json_number(j, "expected_hz", l[i].expected_hz);
-        vb_json_number(j, "freq_hz", l[i].freq_hz);
+        vb_json_bool(j, "found", l[i].found);
+        vb_json_string(j, "claimed_by", l[i].claimed_by[0] ? l[i].claimed_by : NULL);
+        vb_json_number(j, "freq_hz", l[i].freq_hz); /* null when not found */
         vb_json_number(j, "amplitude", l[i].amplitude);
         vb_json_number(j, "snr", l[i].snr);
         vb_json_object_end(j);

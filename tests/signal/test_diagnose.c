@@ -264,3 +264,92 @@ Test(diagnose, cwru_inner_race_021_and_48k)
     check_bearing_case("cwru/48k_DE_IR007_0.mat", "X109_DE_time", 48000, 1796 / 60.0, cwru,
                        "inner race", 162.09, 5e-3);
 }
+
+/* Issue 9: shaft 24.68 Hz, Z1 = 23, Z2 = 48: GMF 567.64 Hz and the second shaft at
+ * 11.826 Hz, so the ±2 % window of GMF+1x(Z2) (579.47 ± 11.59 Hz) ends 0.24 Hz above
+ * the GMF, inside its Hann main lobe (±2 lines of 1.22 Hz). x = (1 + m1 cos 2π fr t +
+ * m2 cos 2π f2 t) sin 2π GMF t + noise: sidebands of m/2 each. */
+static double *gear_signal(size_t n, double fs, double m1, double m2)
+{
+    const double fr = 24.68, f2 = fr * 23 / 48, gmf = 23 * fr;
+    double *x = malloc(n * sizeof *x);
+    unsigned long long st = 11;
+    for (size_t i = 0; i < n; i++) {
+        double t = (double)i / fs;
+        x[i] = (1 + m1 * cos(2 * PI * fr * t) + m2 * cos(2 * PI * f2 * t)) * sin(2 * PI * gmf * t) +
+               0.05 * (test_rand(&st) - 0.5);
+    }
+    return x;
+}
+
+static void gear_diagnose(double m1, double m2, vb_diagnosis *d)
+{
+    const double fs = 20000;
+    const size_t n = 20000 * 4;
+    double *x = gear_signal(n, fs, m1, m2);
+    vb_diagnose_opts o = vb_diagnose_opts_default();
+    o.shaft_hz = 24.68;
+    o.gear_teeth[0] = 23;
+    o.gear_teeth[1] = 48;
+    cr_assert_eq(vb_diagnose(n, x, fs, &o, d, NULL), VB_OK);
+    free(x);
+}
+
+static int is_sideband(const vb_line *l)
+{
+    return strncmp(l->label, "GMF-", 4) == 0 || strncmp(l->label, "GMF+", 4) == 0;
+}
+
+Test(diagnose, issue9_no_sideband_reported_without_sidebands)
+{
+    vb_diagnosis d;
+    gear_diagnose(0, 0, &d);
+    double df = d.velocity.df_hz;
+    for (size_t i = 0; i < d.n_lines; i++) {
+        const vb_line *l = &d.lines[i];
+        if (!is_sideband(l)) continue;
+        double tol = fmax(2 * df, 0.02 * l->expected_hz);
+        cr_log_info("%s: expected %.5g Hz, found %.5g Hz, %.4g x floor (claimed by '%s')", l->label,
+                    l->expected_hz, l->freq_hz, l->snr, l->claimed_by);
+        cr_expect(isnan(l->freq_hz) || fabs(l->freq_hz - l->expected_hz) <= tol,
+                  "%s: found %.5g Hz, outside %.5g +- %.3g Hz", l->label, l->freq_hz,
+                  l->expected_hz, tol);
+        cr_expect(l->snr < 4, "%s: %.4g x floor on a signal without sidebands", l->label, l->snr);
+    }
+    for (size_t i = 4; i < d.n_lines; i++) /* the gear lines: no peak under two labels */
+        for (size_t j = 4; j < i; j++)
+            cr_expect(!d.lines[i].found || !d.lines[j].found ||
+                          fabs(d.lines[i].freq_hz - d.lines[j].freq_hz) >= df,
+                      "%s and %s both report %.5g Hz", d.lines[j].label, d.lines[i].label,
+                      d.lines[i].freq_hz);
+    const vb_line *g = NULL;
+    for (size_t i = 0; i < d.n_lines; i++)
+        if (strcmp(d.lines[i].label, "GMF") == 0) g = &d.lines[i];
+    cr_assert(g && g->snr > 100);
+    cr_assert_str_eq(top(&d)->fault, "gear mesh");
+    cr_expect(strstr(top(&d)->evidence, "no +-1x sidebands"), "%s", top(&d)->evidence);
+    vb_diagnosis_free(&d);
+}
+
+Test(diagnose, issue9_sidebands_found_at_their_frequencies)
+{
+    vb_diagnosis d;
+    gear_diagnose(0.3, 0.25, &d);
+    const double fr = 24.68, f2 = fr * 23 / 48, gmf = 23 * fr;
+    const double want[] = {gmf - fr, gmf + fr, gmf - f2, gmf + f2},
+                 amp[] = {0.15, 0.15, 0.125, 0.125};
+    const char *labels[] = {"GMF-1x", "GMF+1x", "GMF-1x(Z2)", "GMF+1x(Z2)"};
+    for (int k = 0; k < 4; k++) {
+        const vb_line *l = NULL;
+        for (size_t i = 0; i < d.n_lines; i++)
+            if (strcmp(d.lines[i].label, labels[k]) == 0) l = &d.lines[i];
+        cr_assert(l, "no %s line", labels[k]);
+        /* frequency to a tenth of a line, rms amplitude (m/2)/√2 to 2 % (Hann interpolation) */
+        check_close(l->freq_hz, want[k], 0, 0.1 * d.velocity.df_hz);
+        check_close(l->amplitude, amp[k] / sqrt(2), 2e-2, 0);
+        cr_assert(l->snr > 4, "%s: %.4g x floor", labels[k], l->snr);
+    }
+    cr_assert(strstr(top(&d)->evidence, "sidebands of both shafts present"), "%s",
+              top(&d)->evidence);
+    vb_diagnosis_free(&d);
+}

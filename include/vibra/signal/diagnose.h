@@ -95,12 +95,16 @@ vb_diagnose_opts vb_diagnose_opts_default(void);
 #define VB_LABEL_MAX 32
 
 typedef struct vb_line {
-    char label[VB_LABEL_MAX]; /* "1x", "2x", "0.5x", "GMF", "GMF-1x", "BPFO", "2xBPFI" */
-    double expected_hz;       /* computed frequency */
-    double freq_hz;           /* measured peak near it (interpolated) */
-    double amplitude;         /* velocity mm/s rms (orders), acceleration m/s^2 rms
-                                 (gear), envelope m/s^2 rms (bearing) */
-    double snr;               /* amplitude / median spectral floor around it */
+    char label[VB_LABEL_MAX];      /* "1x", "2x", "0.5x", "GMF", "GMF-1x", "BPFO", "2xBPFI" */
+    double expected_hz;            /* computed frequency */
+    int found;                     /* 1: a peak lies within max(2 lines, 2 %) of expected_hz
+                                      and no earlier label of the list has it */
+    double freq_hz;                /* measured peak near it (interpolated); NAN if not found */
+    double amplitude;              /* velocity mm/s rms (orders), acceleration m/s^2 rms
+                                      (gear), envelope m/s^2 rms (bearing); 0 if not found */
+    double snr;                    /* amplitude / median spectral floor around it; 0 if not found */
+    char claimed_by[VB_LABEL_MAX]; /* the earlier label whose peak this window holds ("" if
+                                      none): e.g. "GMF" for a sideband window reaching it */
 } vb_line;
 
 typedef struct vb_finding {

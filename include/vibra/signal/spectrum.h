@@ -148,9 +148,12 @@ typedef struct vb_peak {
  * Validated: off-bin sines with Hann, flat-top, Blackman-Harris (tests). */
 void vb_spectrum_peaks(const vb_spectrum *s, const vb_window *w, double f_min_hz, double f_max_hz,
                        double min_value, size_t max_peaks, vb_peak *peaks, size_t *n_found);
-/* The largest value of s within freq_hz +- tol_hz, interpolated as in
- * vb_spectrum_peaks (w may be NULL: Gaussian interpolation), and its frequency
- * in *at_hz (may be NULL); 0 when no bin lies in the range. */
+/* The largest peak of s within freq_hz +- tol_hz: a bin above its lower and not
+ * below its upper neighbour, interpolated as in vb_spectrum_peaks (w may be
+ * NULL: Gaussian interpolation), whose interpolated frequency is in the window
+ * too; its value, and its frequency in *at_hz (may be NULL). A window that only
+ * holds the skirt of a line outside it has no peak: then 0 and *at_hz = NAN, so
+ * the result never lies outside the window (issue 9). */
 double vb_spectrum_max_near(const vb_spectrum *s, const vb_window *w, double freq_hz, double tol_hz,
                             double *at_hz);
 
