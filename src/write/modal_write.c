@@ -30,8 +30,11 @@ static void table_header(FILE *out, const vb_modes *m)
 
 static void table_row(FILE *out, const vb_modes *m, size_t j)
 {
-    fprintf(out, "%4zu  %-9s %12.6g %12.6g ", j + 1, vb_mode_kind_name(m->kind[j]), m->freq_hz[j],
-            m->omega_rad_s[j]);
+    fprintf(out, "%4zu  %-9s ", j + 1, vb_mode_kind_name(m->kind[j]));
+    if (m->kind[j] == VB_MODE_UNSTABLE) /* no frequency: omega is the growth rate */
+        fprintf(out, "%12s %12.6g ", "-", m->omega_rad_s[j]);
+    else
+        fprintf(out, "%12.6g %12.6g ", m->freq_hz[j], m->omega_rad_s[j]);
     if (m->kind[j] == VB_MODE_ELASTIC)
         fprintf(out, "%11.5g", m->period_s[j]);
     else
@@ -94,8 +97,9 @@ int vb_modes_write_csv(FILE *out, const vb_model *model, const vb_modes *m)
         fprintf(out, ",shape_%s", model->dofs[d].name);
     fputc('\n', out);
     for (size_t j = 0; j < m->n; j++) {
-        fprintf(out, "%zu,%s,%.17g,%.17g,", j + 1, vb_mode_kind_name(m->kind[j]), m->omega_rad_s[j],
-                m->freq_hz[j]);
+        fprintf(out, "%zu,%s,%.17g,", j + 1, vb_mode_kind_name(m->kind[j]), m->omega_rad_s[j]);
+        if (m->kind[j] != VB_MODE_UNSTABLE) fprintf(out, "%.17g", m->freq_hz[j]);
+        fputc(',', out);
         if (m->kind[j] == VB_MODE_ELASTIC) fprintf(out, "%.17g", m->period_s[j]);
         if (m->damped) fprintf(out, ",%.17g,%.17g", m->zeta[j], m->damped_freq_hz[j]);
         fprintf(out, ",%.17g,%.17g,%.17g", m->participation[j], m->effective_mass[j],
@@ -113,7 +117,10 @@ static void json_mode(vb_json *js, const vb_model *model, const vb_modes *m, siz
     vb_json_integer(js, "mode", (long long)(j + 1));
     vb_json_string(js, "kind", vb_mode_kind_name(m->kind[j]));
     vb_json_number(js, "omega_rad_s", m->omega_rad_s[j]);
-    vb_json_number(js, "freq_hz", m->freq_hz[j]);
+    if (m->kind[j] == VB_MODE_UNSTABLE) /* it diverges: no frequency */
+        vb_json_null(js, "freq_hz");
+    else
+        vb_json_number(js, "freq_hz", m->freq_hz[j]);
     if (m->kind[j] == VB_MODE_ELASTIC)
         vb_json_number(js, "period_s", m->period_s[j]);
     else

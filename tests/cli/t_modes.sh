@@ -44,6 +44,11 @@ expect_status 0
 expect_stdout_has '"kind": "unstable"'
 expect_number omega_rad_s 2 1e-14
 if grep -qi nan "$WORK/stdout"; then fail "NaN in output"; fi
+# issue 9: an unstable mode has no frequency (it was "freq_hz": 0)
+expect_stdout_has '"freq_hz": null'
+if grep -q '"freq_hz": 0' "$WORK/stdout"; then fail "unstable mode printed with freq_hz 0"; fi
+run modes "$WORK/neg.yaml" --format csv
+expect_stdout_has '^1,unstable,[0-9.]*,,,'
 
 case_begin "rigid-body mode of the free-free rotor: period null, frequency 0"
 run modes "$SRC/examples/torsional-three-rotor.yaml" --format json

@@ -61,7 +61,8 @@ typedef struct vb_modes {
     vb_mode_kind *kind;          /* n */
     double *lambda;              /* n: eigenvalues ω², rad²/s², ascending */
     double *omega_rad_s;         /* n: sqrt(|ω²|); 0 for rigid; growth rate for unstable */
-    double *freq_hz;             /* n: ω/2π; 0 for rigid and unstable */
+    double *freq_hz;             /* n: ω/2π; 0 for rigid and unstable (writers print no
+                                    frequency, JSON null, for an unstable mode) */
     double *period_s;            /* n: 1/f; 0 where there is no period (rigid, unstable) */
     double *shape;               /* n×n column-major: mode j in column j, at retained DOFs,
                                     mass-normalised, largest entry positive */
