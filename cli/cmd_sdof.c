@@ -11,7 +11,7 @@
 
 /* NaN marks an option that was not given (the parser only stores finite numbers). */
 static struct {
-    double m, k, c, zeta, x0, v0, F0, freq_hz, me, Y, g;
+    double m, k, c, zeta, x0, v0, F0, freq_hz, me, Y, g, friction, eta;
     const char *format;
 } opt;
 
@@ -26,6 +26,10 @@ static const cli_option options[] = {
     {"freq-hz", CLI_DOUBLE, &opt.freq_hz, "HZ", NULL, "forcing frequency, Hz"},
     {"me", CLI_DOUBLE, &opt.me, "KG*M", NULL, "rotating unbalance m*e at --freq-hz, kg*m"},
     {"Y", CLI_DOUBLE, &opt.Y, "M", NULL, "base displacement amplitude at --freq-hz, m"},
+    {"friction", CLI_DOUBLE, &opt.friction, "N", NULL,
+     "Coulomb friction force, N (forced response by equivalent viscous damping)"},
+    {"loss-factor", CLI_DOUBLE, &opt.eta, "ETA", NULL,
+     "hysteretic loss factor eta (forced response: c_eq = eta*k/w)"},
     {"g", CLI_DOUBLE, &opt.g, "M/S2", NULL, "gravity for the static deflection (9.80665)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "table|json", "output format (default table)"},
 };
@@ -48,9 +52,10 @@ static int build_params(vb_sdof_params *p)
         p->x0_m = given(opt.x0) ? opt.x0 : 0;
         p->v0_m_s = given(opt.v0) ? opt.v0 : 0;
     }
-    int forced = given(opt.F0) || given(opt.me) || given(opt.Y);
+    int forced =
+        given(opt.F0) || given(opt.me) || given(opt.Y) || given(opt.friction) || given(opt.eta);
     if (forced && !given(opt.freq_hz))
-        return cli_fail(2, "sdof: --F0, --me and --Y need --freq-hz");
+        return cli_fail(2, "sdof: --F0, --me, --Y, --friction and --loss-factor need --freq-hz");
     if (given(opt.freq_hz)) {
         p->force_given = 1;
         p->freq_hz = opt.freq_hz;
@@ -59,13 +64,15 @@ static int build_params(vb_sdof_params *p)
     if (given(opt.me)) p->me_kg_m = opt.me;
     if (given(opt.Y)) p->Y_m = opt.Y;
     if (given(opt.g)) p->g_m_s2 = opt.g;
+    if (given(opt.friction)) p->friction_n = opt.friction;
+    if (given(opt.eta)) p->loss_factor = opt.eta;
     return -1;
 }
 
 static int run(int argc, char **argv)
 {
     opt.m = opt.k = opt.c = opt.zeta = opt.x0 = opt.v0 = NAN;
-    opt.F0 = opt.freq_hz = opt.me = opt.Y = opt.g = NAN;
+    opt.F0 = opt.freq_hz = opt.me = opt.Y = opt.g = opt.friction = opt.eta = NAN;
     opt.format = "table";
     const char *pos[1];
     size_t npos = 0;
@@ -91,14 +98,18 @@ const cli_command cmd_sdof = {
     .run = run,
     .summary = "every textbook quantity of a single-degree-of-freedom oscillator",
     .usage = "--m M --k K [--c C | --zeta Z] [--x0 X --v0 V] [--F0 F --freq-hz f] "
-             "[--me ME] [--Y Y] [--format table|json]",
+             "[--me ME] [--Y Y]\n       [--friction F --loss-factor ETA] [--format table|json]",
     .details = "Natural and damped frequencies, critical damping, damping class, logarithmic\n"
-               "decrement, Q, half-power bandwidth, static deflection and the displacement,\n"
-               "velocity and acceleration resonances (none where they do not exist: zeta >=\n"
-               "1/sqrt(2)). With --x0/--v0, the free-response amplitude and phase; with\n"
-               "--freq-hz, the steady-state amplitude (of --F0, default 1 N), phase lag,\n"
-               "magnification factor, force transmissibility, and the unbalance (--me) and\n"
-               "base-excitation (--Y) responses. Closed forms: Rao, Mechanical Vibrations.",
+               "decrement, Q and half-power bandwidth of the velocity response (exact: 2 zeta\n"
+               "wn) and the displacement half-power bandwidth, static deflection and the\n"
+               "displacement, velocity and acceleration resonances (none where they do not\n"
+               "exist: zeta >= 1/sqrt(2)). With --x0/--v0, the free response of the damping\n"
+               "class (under-, critically or overdamped closed form); with --freq-hz, the\n"
+               "steady-state amplitude (of --F0, default 1 N), phase lag (undefined at\n"
+               "undamped resonance), magnification factor, force transmissibility, energy\n"
+               "dissipated per cycle, the unbalance (--me) and base-excitation (--Y)\n"
+               "responses, and with --friction or --loss-factor their equivalent viscous\n"
+               "damping. Closed forms: Rao, Mechanical Vibrations; Den Hartog (friction).",
     .options = options,
     .n_options = sizeof options / sizeof options[0],
 };
