@@ -126,7 +126,10 @@ static void fill_series(const vb_model *model, const vb_modes *modes, int vertic
         double *amp = P->amp + m * P->n_pts;
         char *label = P->text + m * LABEL_MAX;
         fill_shape(modes, j, P->g, amp);
-        snprintf(label, LABEL_MAX, "mode %zu · %.4g Hz", j + 1, modes->freq_hz[j]);
+        if (modes->kind[j] == VB_MODE_UNSTABLE) /* no frequency: a growth rate */
+            snprintf(label, LABEL_MAX, "mode %zu · unstable", j + 1);
+        else
+            snprintf(label, LABEL_MAX, "mode %zu · %.4g Hz", j + 1, modes->freq_hz[j]);
         vb_series *s = &P->series[m];
         s->label = label;
         s->n = P->n_pts;
