@@ -136,19 +136,26 @@ static double table_eval(const vb_load *l, double t)
     return (1.0 - w) * l->value[lo] + w * l->value[lo + 1];
 }
 
-static double pulse_eval(const vb_load *l, double t)
+/* The pulse formula at t on the side of tp (the triangle's rising or falling edge),
+ * without its bounds. */
+static double pulse_shape(const vb_load *l, double t, double tp)
 {
-    double tau = t - l->t0_s, d = l->duration_s;
-    if (tau < 0 || tau > d) return 0.0;
+    double d = l->duration_s, tau = t - l->t0_s;
     switch (l->shape) {
     case VB_PULSE_HALF_SINE:
         return l->amplitude * sin(VB_PI * tau / d);
     case VB_PULSE_RECTANGULAR:
         return l->amplitude;
     case VB_PULSE_TRIANGULAR:
-        return l->amplitude * (1.0 - fabs(2.0 * tau / d - 1.0));
+        return l->amplitude * 2.0 * (tp - l->t0_s < d / 2 ? tau / d : 1.0 - tau / d);
     }
     return 0.0;
+}
+
+static double pulse_eval(const vb_load *l, double t)
+{
+    double tau = t - l->t0_s;
+    return tau < 0 || tau > l->duration_s ? 0.0 : pulse_shape(l, t, t);
 }
 
 double vb_load_eval(const vb_load *l, double t)
@@ -184,17 +191,7 @@ static double table_piece(const vb_load *l, double t, double tp)
 
 static double pulse_piece(const vb_load *l, double t, double tp)
 {
-    double d = l->duration_s, tau = t - l->t0_s;
-    if (!(tp > l->t0_s && tp < l->t0_s + d)) return 0.0;
-    switch (l->shape) {
-    case VB_PULSE_HALF_SINE:
-        return l->amplitude * sin(VB_PI * tau / d);
-    case VB_PULSE_RECTANGULAR:
-        return l->amplitude;
-    case VB_PULSE_TRIANGULAR:
-        return l->amplitude * 2.0 * (tp - l->t0_s < d / 2 ? tau / d : 1.0 - tau / d);
-    }
-    return 0.0;
+    return tp > l->t0_s && tp < l->t0_s + l->duration_s ? pulse_shape(l, t, tp) : 0.0;
 }
 
 double vb_load_eval_piece(const vb_load *l, double t, double tp)
