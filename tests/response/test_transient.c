@@ -21,6 +21,7 @@
 #include "response/sdof_step_impl.h"
 #include "base/util_impl.h"
 #include "vibra/response/sdof.h"
+#include "vibra/base/alloc.h"
 #include "vibra/response/transient.h"
 
 typedef struct rec {
@@ -813,4 +814,53 @@ Test(transient, issue9_newmark_second_order_for_corners_between_samples)
                   "newmark, %s: errors %.3g (dt 0.01), %.3g (0.005), observed order %.3f, want 2",
                   i9_name(&i9_loads[k]), e1, e2, p);
     }
+}
+
+/* Issue 9: the split steps allocate nothing and every allocation of a run (workspaces
+ * of the propagators and LU factors made in init) fails cleanly: each of them made to
+ * fail in turn gives VB_ENOMEM and no leak (LeakSanitizer in the sanitizer build). */
+Test(transient, issue9_every_allocation_fails_cleanly)
+{
+    vb_model *md;
+    vb_system s;
+    sdof(1.3, 287.5, 1.66, &md, &s);
+    vb_loads l;
+    vb_loads_init(&l);
+    for (size_t k = 0; k < I9_N; k++) {
+        vb_load ld = i9_loads[k];
+        ld.dof = ld.kind == VB_LOAD_GROUND ? -1 : 0;
+        cr_assert_eq(vb_loads_add(&l, &ld, NULL), 0);
+    }
+    vb_transient_method ms[] = {VB_TRANSIENT_EXACT, VB_TRANSIENT_NEWMARK, VB_TRANSIENT_HHT,
+                                VB_TRANSIENT_RK45};
+    for (int m = 0; m < 4; m++) {
+        vb_transient_opts o = vb_transient_opts_default();
+        o.method = ms[m], o.duration_s = 0.6, o.dt_s = 0.01, o.steps_per_period = 0;
+        rec r = {0};
+        vb_alloc_fail_at(0, 0);
+        cr_assert_eq(vb_transient_solve(&s, &l, &o, sink, &r, NULL), VB_OK);
+        long n = vb_alloc_count();
+        rec_free(&r);
+        o.duration_s = 1.2; /* twice the steps (and pieces): the same allocations */
+        vb_alloc_fail_at(0, 0);
+        cr_assert_eq(vb_transient_solve(&s, &l, &o, sink, &r, NULL), VB_OK);
+        cr_assert_eq(vb_alloc_count(), n, "%s: %ld allocations for 1.2 s, %ld for 0.6 s",
+                     vb_transient_method_name(ms[m]), vb_alloc_count(), n);
+        rec_free(&r);
+        o.duration_s = 0.6;
+        for (long i = 1; i <= n; i++) {
+            vb_alloc_fail_at(i, 0);
+            vb_error e;
+            int st = vb_transient_solve(&s, &l, &o, sink, &r, &e);
+            vb_alloc_fail_at(0, 0);
+            cr_assert(st == VB_ENOMEM, "%s: allocation %ld of %ld: status %d",
+                      vb_transient_method_name(ms[m]), i, n, st);
+            rec_free(&r);
+        }
+        cr_log_info("%s: %ld allocations per run, none in the steps",
+                    vb_transient_method_name(ms[m]), n);
+    }
+    vb_loads_free(&l);
+    vb_system_free(&s);
+    vb_model_free(md);
 }
