@@ -9,7 +9,7 @@
 
 #include "commands.h"
 #include "signal_cli.h"
-#include "vibra/signal/damping.h"
+#include "vibra/signal/damping_id.h"
 #include "vibra/write/signal_write.h"
 #include "vibra/base/alloc.h"
 

@@ -22,7 +22,7 @@
 #include "vibra/signal/spectrum.h"
 #include "vibra/signal/levels.h"
 #include "vibra/signal/diagnose.h"
-#include "vibra/signal/damping.h"
+#include "vibra/signal/damping_id.h"
 #include "vibra/signal/frf_estimate.h"
 #include "vibra/write/signal_write.h"
 #include "vibra/io/record.h"

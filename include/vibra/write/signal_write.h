@@ -14,7 +14,7 @@
 
 #include <stdio.h>
 
-#include "vibra/signal/damping.h"
+#include "vibra/signal/damping_id.h"
 #include "vibra/signal/diagnose.h"
 #include "vibra/signal/frf_estimate.h"
 #include "vibra/signal/levels.h"

@@ -1,12 +1,12 @@
 /*
- * vibra/damping.h: damping identified from measurements: logarithmic
+ * vibra/signal/damping_id.h: damping identified from measurements: logarithmic
  * decrement of a free decay, half-power bandwidth of a resonance, and a
  * least-squares fit of one exponentially decaying sinusoid.
  *
  * Results are plain structs with no owned memory.
  */
-#ifndef VIBRA_DAMPING_H
-#define VIBRA_DAMPING_H
+#ifndef VIBRA_DAMPING_ID_H
+#define VIBRA_DAMPING_ID_H
 
 #include <stddef.h>
 

@@ -1,6 +1,6 @@
 /*
- * damping.c: damping from a measured free decay or resonance
- * (vibra/damping.h): logarithmic decrement, half-power bandwidth, and a
+ * damping_id.c: damping from a measured free decay or resonance
+ * (vibra/signal/damping_id.h): logarithmic decrement, half-power bandwidth, and a
  * linear-prediction fit of one damped sinusoid.
  */
 #include <complex.h>
@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "base/util_impl.h"
-#include "vibra/signal/damping.h"
+#include "vibra/signal/damping_id.h"
 #include "vibra/base/alloc.h"
 
 vb_logdec_opts vb_logdec_opts_default(void)

@@ -1,5 +1,5 @@
 /*
- * test_damping.c: damping from a free decay (log decrement, decay fit) and
+ * test_damping_id.c: damping from a free decay (log decrement, decay fit) and
  * from a resonance (half-power), and H1/H2 FRF estimates of a simulated SDOF.
  *
  * References: successive peaks of A e^(-zeta wn t) sin(wd t) are one damped
@@ -13,7 +13,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "vibra/signal/damping.h"
+#include "vibra/signal/damping_id.h"
 #include "vibra/signal/frf_estimate.h"
 
 #define PI 3.14159265358979323846
