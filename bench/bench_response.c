@@ -19,7 +19,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/response/frf.h"
 #include "vibra/response/transient.h"
 

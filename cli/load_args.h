@@ -6,7 +6,7 @@
 
 #include "vibra/model/load.h"
 #include "vibra/modal/modal.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 #include "vibra/write/outfile.h"
 
 /* Read path and assemble it. Returns 0, or the exit status after printing the

@@ -8,7 +8,7 @@
 #include <stddef.h>
 
 #include "vibra/modal/modal.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
 /* 1 if |got - want| <= atol + rtol |want| (NaN never matches; equal infinities do). */
 int check_close_ok(double got, double want, double rtol, double atol);

@@ -7,6 +7,7 @@
 #include "vibra/version.h"
 #include "vibra/base/error.h"
 #include "vibra/model/model.h"
+#include "vibra/model/system.h"
 #include "vibra/io/model_io.h"
 #include "vibra/modal/modal.h"
 #include "vibra/response/sdof.h"

@@ -1,8 +1,9 @@
 /*
  * util.c: memory helpers shared by the library's modules.
  */
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -34,4 +35,18 @@ int vb_util_grow(void **p, size_t *cap, size_t need, size_t item_size)
 double *vb_util_zeros(size_t n)
 {
     return n ? vb_calloc(n, sizeof(double)) : NULL;
+}
+
+int vb_util_is_diagonal(size_t n, const double *A, double rtol)
+{
+    double off = 0, diag = 0;
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++) {
+            double a = fabs(VB_AT(A, n, i, j));
+            if (i == j)
+                diag = fmax(diag, a);
+            else
+                off = fmax(off, a);
+        }
+    return off <= rtol * diag;
 }

@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/io/model_io.h"
 #include "vibra/base/alloc.h"
 #include "io/yaml_impl.h"

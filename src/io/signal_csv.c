@@ -17,7 +17,7 @@
 #include <string.h>
 
 #include "io/signal_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 #define CSV_MAX_COLS 4096

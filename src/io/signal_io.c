@@ -11,7 +11,7 @@
 #include <strings.h>
 
 #include "io/signal_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 static const vb_signal_backend *const backends[] = {

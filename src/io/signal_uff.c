@@ -24,7 +24,7 @@
 #include <string.h>
 
 #include "io/signal_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 typedef struct cursor {

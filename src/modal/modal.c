@@ -1,7 +1,7 @@
 /*
- * modal.c: undamped and damped modes, participation factors, modal damping.
+ * modal.c: undamped and damped modes, participation factors.
  *
- * Undamped: vb_modal_eig (modal_eig.c), then classification, sign
+ * Undamped: vb_eig_sym_solve (base/eig_sym.c), then classification, sign
  * normalisation, participation and recovery at massless DOFs.
  *
  * Damped: in modal coordinates q (x = Φ q) the free motion is
@@ -19,14 +19,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "modal/modal_impl.h"
-#include "base/util_impl.h"
+#include "base/eig_sym_internal.h"
+#include "base/util_internal.h"
 #include "vibra/modal/modal.h"
 #include "vibra/base/alloc.h"
 
 vb_modal_opts vb_modal_opts_default(void)
 {
-    vb_modal_opts o = {.rigid_rtol = 1e-10, .damped = 1};
+    vb_modal_opts o = {.rigid_rtol = VB_EIG_RIGID_RTOL, .damped = 1};
     return o;
 }
 
@@ -84,13 +84,10 @@ static int alloc_modes(vb_modes *m, size_t n, size_t nf)
 static void classify(vb_modes *m, const vb_modal_opts *o)
 {
     size_t n = m->n;
-    double big = 0;
-    for (size_t j = 0; j < n; j++)
-        big = fmax(big, fabs(m->lambda[j]));
-    double rtol = fmax(o->rigid_rtol, 100.0 * (double)n * DBL_EPSILON);
+    double tol = vb_eig_sym_zero_tol(n, m->lambda, o->rigid_rtol);
     for (size_t j = 0; j < n; j++) {
         double l = m->lambda[j];
-        if (fabs(l) <= rtol * big || big == 0) {
+        if (fabs(l) <= tol) {
             m->kind[j] = VB_MODE_RIGID;
         } else if (l < 0) {
             m->kind[j] = VB_MODE_UNSTABLE;
@@ -117,20 +114,12 @@ static void normalise_signs(double *phi, size_t n)
     }
 }
 
-static int is_diagonal_matrix(const double *A, size_t n)
-{
-    for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++)
-            if (i != j && VB_AT(A, n, i, j) != 0.0) return 0;
-    return 1;
-}
-
 /* Γ_j = φ_jᵀ M r / φ_jᵀ M φ_j and m_eff = (φ_jᵀ M r)² / φ_jᵀ M φ_j, in O(n²)
  * for a diagonal M (lumped masses) and with one product M Φ otherwise. */
 static int participation(const vb_system *sys, vb_modes *m, vb_error *err)
 {
     size_t n = sys->n;
-    int N = (int)n, diag = is_diagonal_matrix(sys->M, n);
+    int N = (int)n, diag = vb_util_is_diagonal(n, sys->M, 0);
     double *Mr = vb_malloc(n * sizeof *Mr), *MP = diag ? NULL : vb_malloc(n * n * sizeof *MP);
     if (!Mr || (!diag && !MP)) {
         free(Mr);
@@ -174,16 +163,7 @@ static int modal_damping_of(const vb_system *sys, const double *phi, double *out
 
 static int is_classical(const double *Ct, size_t n)
 {
-    double diag = 0, off = 0;
-    for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++) {
-            double a = fabs(VB_AT(Ct, n, i, j));
-            if (i == j)
-                diag = fmax(diag, a);
-            else
-                off = fmax(off, a);
-        }
-    return off <= 1e-10 * diag;
+    return vb_util_is_diagonal(n, Ct, 1e-10);
 }
 
 /* Fill mode j's damped values from its real or complex roots. */
@@ -377,7 +357,7 @@ int vb_modal_solve(const vb_system *sys, const vb_modal_opts *opts, vb_modes *mo
         status = vb_error_set(err, VB_ENOMEM, "out of memory for %zu modes", n);
         goto done;
     }
-    if ((status = vb_modal_eig(n, sys->M, sys->K, modes->lambda, modes->shape, err))) goto done;
+    if ((status = vb_eig_sym_solve(n, sys->M, sys->K, modes->lambda, modes->shape, err))) goto done;
     classify(modes, &o);
     normalise_signs(modes->shape, n);
     if (modes->shape_full != modes->shape)
@@ -387,31 +367,4 @@ int vb_modal_solve(const vb_system *sys, const vb_modal_opts *opts, vb_modes *mo
 done:
     if (status) vb_modes_free(modes);
     return status;
-}
-
-int vb_modal_damping_matrix(vb_system *sys, const double *zeta, size_t n_zeta, vb_error *err)
-{
-    size_t n = sys->n;
-    vb_modes m;
-    vb_modal_opts o = vb_modal_opts_default();
-    o.damped = 0;
-    int status = vb_modal_solve(sys, &o, &m, err);
-    if (status) return status;
-    double *B = vb_malloc(n * n * sizeof *B);
-    if (!B) {
-        vb_modes_free(&m);
-        return vb_error_set(err, VB_ENOMEM, "out of memory");
-    }
-    int N = (int)n;
-    /* B = M Φ, then C += B diag(2 ζ ω) Bᵀ, one rank-1 update per elastic mode. */
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, N, N, N, 1.0, sys->M, N, m.shape, N, 0.0,
-                B, N);
-    for (size_t j = 0; j < n; j++) {
-        if (m.kind[j] != VB_MODE_ELASTIC) continue;
-        double d = 2.0 * zeta[n_zeta == 1 ? 0 : j] * m.omega_rad_s[j];
-        cblas_dger(CblasColMajor, N, N, d, &B[j * n], 1, &B[j * n], 1, sys->C, N);
-    }
-    free(B);
-    vb_modes_free(&m);
-    return VB_OK;
 }

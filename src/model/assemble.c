@@ -13,33 +13,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "modal/modal_impl.h"
-#include "base/util_impl.h"
-#include "vibra/model/model.h"
+#include "base/util_internal.h"
+#include "model/damping_impl.h"
+#include "vibra/model/system.h"
 #include "vibra/base/alloc.h"
-
-void vb_system_free(vb_system *sys)
-{
-    if (!sys) return;
-    free(sys->dof);
-    free(sys->kind);
-    free(sys->M);
-    free(sys->C);
-    free(sys->K);
-    free(sys->massless);
-    free(sys->R);
-    free(sys->r);
-    memset(sys, 0, sizeof *sys);
-}
-
-double vb_system_total_mass(const vb_system *sys)
-{
-    double total = 0;
-    for (size_t j = 0; j < sys->n; j++)
-        for (size_t i = 0; i < sys->n; i++)
-            total += sys->r[i] * VB_AT(sys->M, sys->n, i, j) * sys->r[j];
-    return total;
-}
 
 /* Add element value v between full DOFs a and b (or ground) into matrix A (nf×nf). */
 static void stamp(double *A, size_t nf, long a, long b, double v)
@@ -119,20 +96,6 @@ static int guyan_recovery(const vb_model *model, vb_system *sys, const double *K
     return VB_ESINGULAR;
 }
 
-void vb_system_expand(const vb_system *sys, size_t ncols, const double *X, double *Y)
-{
-    size_t n = sys->n, nf = sys->n_full, nm = sys->n_massless;
-    for (size_t c = 0; c < ncols; c++) {
-        const double *x = X + c * n;
-        double *y = Y + c * nf;
-        for (size_t i = 0; i < n; i++)
-            y[sys->dof[i]] = x[i];
-        /* Row k of R (stride nm) times x: no work array, so time steps may call it. */
-        for (size_t k = 0; k < nm; k++)
-            y[sys->massless[k]] = cblas_ddot((int)n, sys->R + k, (int)nm, x, 1);
-    }
-}
-
 /* Stamp elements into full K and C; sets has_damping for any damper > 0. */
 static void stamp_elements(const vb_model *model, double *Kf, double *Cf, int *has_damping)
 {
@@ -190,31 +153,6 @@ static int condense(const vb_model *model, vb_system *sys, const double *Kf, con
     return VB_OK;
 }
 
-static int add_damping_model(const vb_model *model, vb_system *sys, vb_error *err)
-{
-    const vb_damping *dm = &model->damping;
-    size_t n = sys->n;
-    if (dm->kind == VB_DAMPING_RAYLEIGH) {
-        for (size_t k = 0; k < n * n; k++)
-            sys->C[k] += dm->alpha * sys->M[k] + dm->beta * sys->K[k];
-        if (dm->alpha > 0 || dm->beta > 0) sys->has_damping = 1;
-    } else if (dm->kind == VB_DAMPING_MODAL) {
-        if (dm->n_zeta != 1 && dm->n_zeta != n) {
-            vb_error_set(err, VB_EMODEL,
-                         "modal damping lists %zu ratios but the model has %zu modes "
-                         "(give one value, or one per mode)",
-                         dm->n_zeta, n);
-            vb_error_locate(err, model->source, dm->line, 0, "damping.modal");
-            return VB_EMODEL;
-        }
-        int status = vb_modal_damping_matrix(sys, dm->zeta, dm->n_zeta, err);
-        if (status) return status;
-        sys->has_damping = 1;
-        sys->damping_model_modal = 1;
-    }
-    return VB_OK;
-}
-
 int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err)
 {
     if (!sys) return vb_error_set(err, VB_EINVAL, "sys is NULL");
@@ -248,7 +186,7 @@ int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err)
             (status = condense(model, sys, Kf, Cf, err)))
             goto done;
     }
-    status = add_damping_model(model, sys, err);
+    status = vb_damping_apply(model, sys, err);
     sys->loss_factor = model->damping.loss_factor;
 done:
     free(Kf);

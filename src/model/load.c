@@ -9,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/system_impl.h"
-#include "base/util_impl.h"
+#include "vibra/model/system.h"
+#include "base/util_internal.h"
 
 void vb_loads_init(vb_loads *loads)
 {

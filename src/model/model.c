@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 
 vb_model *vb_model_create(const char *name)
 {

@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 /* cmap0 slots of the theme. */

@@ -18,7 +18,7 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 #define DEFAULT_MAX_MODES 6

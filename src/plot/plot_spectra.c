@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "plot/plot_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/plot/plot_spectra.h"
 #include "vibra/base/alloc.h"
 

@@ -15,7 +15,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/write/outfile.h"
 #include "vibra/report/report.h"
 #include "vibra/version.h"

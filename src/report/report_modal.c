@@ -12,7 +12,7 @@
 
 #include "plot/plot_impl.h"
 #include "report/report_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/report/report.h"
 #include "vibra/base/alloc.h"
 

@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/system_impl.h"
-#include "base/util_impl.h"
+#include "vibra/model/system.h"
+#include "base/util_internal.h"
 #include "vibra/response/frf.h"
 #include "vibra/plot/plot_response.h"
 #include "vibra/report/report_response.h"

@@ -16,8 +16,8 @@
 #include <string.h>
 
 #include "response/frf_impl.h"
-#include "model/system_impl.h"
-#include "base/util_impl.h"
+#include "vibra/model/system.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 /* Golden section stops at this relative bracket width: amplitude errors are

@@ -11,7 +11,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 
 vb_sdof_params vb_sdof_params_default(void)
 {

@@ -12,9 +12,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/system_impl.h"
+#include "vibra/model/system.h"
 #include "response/transient_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 static const vb_integrator *const integrators[] = {&vb_integrator_exact, &vb_integrator_newmark,

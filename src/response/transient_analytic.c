@@ -20,9 +20,9 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "model/system_impl.h"
+#include "vibra/model/system.h"
 #include "response/transient_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 /* |Ω − ωn| <= RESONANT_RTOL ωn with c = 0 uses the resonant particular solution:

@@ -16,9 +16,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/system_impl.h"
+#include "vibra/model/system.h"
 #include "response/transient_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 typedef struct exact_state {

@@ -15,7 +15,7 @@
 #include <string.h>
 
 #include "response/transient_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 typedef struct nm_state {

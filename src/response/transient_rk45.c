@@ -16,7 +16,7 @@
 #include <string.h>
 
 #include "response/transient_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 static const double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/signal/diagnose.h"
 #include "vibra/base/alloc.h"
 

@@ -9,7 +9,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/signal/levels.h"
 
 void vb_stats_init(vb_stats *s)

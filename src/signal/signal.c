@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 
 int vb_signal_create(size_t n_samples, size_t n_channels, double fs_hz, vb_signal **out,
                      vb_error *err)

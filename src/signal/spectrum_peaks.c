@@ -14,7 +14,7 @@
 #include <string.h>
 
 #include "signal/spectrum_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/signal/spectrum.h"
 
 static int squared(const vb_spectrum *s)

@@ -14,7 +14,7 @@
 #include <gsl/gsl_sf_bessel.h>
 
 #include "signal/spectrum_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/signal/spectrum.h"
 
 typedef struct window_entry {

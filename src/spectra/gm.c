@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/io/record.h"
 #include "vibra/spectra/rspec.h"
 #include "vibra/base/alloc.h"

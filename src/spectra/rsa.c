@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 
 vb_rsa_opts vb_rsa_opts_default(void)
 {

@@ -26,7 +26,7 @@
 #endif
 
 #include "response/sdof_step_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 
 #define RS_BLOCK       16 /* oscillators per task: two 8-wide vectors */
 #define RS_SEG         64 /* steps per segment of the peak-time search */

@@ -13,7 +13,7 @@
 #include <string.h>
 
 #include "response/sdof_step_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 
 vb_srs_opts vb_srs_opts_default(void)
 {

@@ -3,7 +3,7 @@
  */
 #include <math.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/write/frf_io.h"
 #include "vibra/write/json.h"
 

@@ -5,8 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/system_impl.h"
-#include "base/util_impl.h"
+#include "vibra/model/system.h"
+#include "base/util_internal.h"
 #include "vibra/write/transient_io.h"
 
 int vb_history_writer_init(vb_history_writer *w, FILE *out, const vb_model *model,

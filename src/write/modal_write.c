@@ -4,7 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/write/json.h"
 #include "vibra/write/modal_io.h"
 

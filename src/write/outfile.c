@@ -16,7 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 
 static int io_error(vb_error *err, const char *path, const char *what)
 {

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/write/json.h"
 #include "vibra/write/sdof_io.h"
 

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/write/json.h"
 #include "vibra/write/signal_write.h"
 

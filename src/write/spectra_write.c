@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/write/json.h"
 #include "vibra/write/spectra_io.h"
 

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/vibra.h"
 
 static vb_model *parse(const char *text, vb_error *err)

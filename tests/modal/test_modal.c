@@ -12,7 +12,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/vibra.h"
 
 /* A chain ground - k[0] - dof0 - k[1] - dof1 ... with masses m[i]; if free_end

@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "check.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/model/load.h"
 #include "vibra/io/load_io.h"
 #include "vibra/io/model_io.h"

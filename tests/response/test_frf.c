@@ -11,7 +11,7 @@
 #include <stdio.h>
 
 #include "check.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/response/frf.h"
 
 /* Chain ground–k–m1–k–m2 ... –mn with dampers c along it (rayleigh alpha, beta). */

@@ -12,7 +12,7 @@
 #include <math.h>
 
 #include "check.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/response/sdof.h"
 
 static vb_sdof_result solve(double m, double k, double zeta)

@@ -19,7 +19,7 @@
 
 #include "check.h"
 #include "response/sdof_step_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/response/sdof.h"
 #include "vibra/response/transient.h"
 

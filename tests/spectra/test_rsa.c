@@ -10,7 +10,7 @@
 
 #include "check.h"
 #include "vibra/modal/modal.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 #include "vibra/spectra/rsa.h"
 
 typedef struct fixture {

@@ -37,7 +37,7 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -1,5 +1,6 @@
 /*
- * vibra/model.h: lumped-parameter models and their assembly into M, C, K.
+ * vibra/model/model.h: lumped-parameter models (their assembly into M, C, K is
+ * vibra/model/system.h).
  *
  * A vb_model is a plain description: named degrees of freedom (translation or
  * rotation, each with a mass in kg or an inertia in kg·m², or massless), and
@@ -7,14 +8,7 @@
  * Build one in code with vb_model_create / vb_model_add_dof /
  * vb_model_add_element, or read one from YAML with vb_model_read_yaml
  * (vibra/io.h). The caller owns the model and frees it with vb_model_free.
- *
- * vb_model_assemble turns a model into a vb_system: dense column-major M, C, K
- * over the DOFs that carry mass. Massless DOFs are condensed out statically
- * (Guyan): K_c = K_rr - K_rm K_mm^-1 K_mr, and C_c = T' C T with the same
- * transformation T = [I; -K_mm^-1 K_mr], which is exact for K and the usual
- * approximation for C. The recovery matrix R = -K_mm^-1 K_mr is kept so that
- * responses can be recovered at every DOF (vb_system_expand).
- * The caller owns the vb_system and frees it with vb_system_free.
+ * vb_model_assemble (vibra/model/system.h) turns it into a vb_system.
  */
 #ifndef VIBRA_MODEL_H
 #define VIBRA_MODEL_H
@@ -116,39 +110,6 @@ int vb_rayleigh_from_zeta(double zeta, double f1_hz, double f2_hz, double *alpha
  * likely), a rotational DOF joined to a translational one, a shaft on a
  * translational DOF, a DOF that no element and no mass defines. */
 int vb_model_validate(vb_model *model, vb_error *err);
-
-/* The assembled system over the n DOFs that carry mass (column-major n×n). */
-typedef struct vb_system {
-    size_t n;                /* retained (massive) DOFs */
-    size_t n_full;           /* all DOFs of the model */
-    size_t *dof;             /* dof[i]: model DOF index of retained DOF i */
-    vb_dof_kind *kind;       /* kind[i] of retained DOF i */
-    double *M, *C, *K;       /* n×n, column-major; C includes the damping model */
-    size_t n_massless;       /* condensed (massless) DOFs */
-    size_t *massless;        /* massless[i]: model DOF index of condensed DOF i */
-    double *R;               /* n_massless×n: condensed displacements = R · retained ones
-                                (R = -K_mm^-1 K_mr); see vb_system_expand */
-    double *r;               /* n: ground-motion influence vector, 1 on translational DOFs */
-    int has_damping;         /* 1 if C is not identically zero */
-    int damping_model_modal; /* 1 if C came (partly) from modal ratios */
-    double loss_factor;      /* hysteretic loss factor of the model (frequency domain) */
-} vb_system;
-
-/* Validate (see vb_model_validate) and assemble model into sys. Fails with
- * VB_ESINGULAR if the massless part cannot be condensed (a massless node with
- * no path to a massive DOF or ground), VB_EMODEL for an invalid model or a
- * modal-damping list whose length is neither 1 nor the number of modes. */
-int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err);
-void vb_system_free(vb_system *sys);
-
-/* Responses at every model DOF from responses at the retained DOFs:
- * Y (n_full×ncols, column-major, rows in model DOF order) = T X for X
- * (n×ncols), where T = [I; R] in model order. Cost O(n_full·ncols) plus
- * O(n_massless·n·ncols) for the condensed rows; allocates nothing. */
-void vb_system_expand(const vb_system *sys, size_t ncols, const double *X, double *Y);
-
-/* Total translational mass r' M r, kg. */
-double vb_system_total_mass(const vb_system *sys);
 
 #ifdef __cplusplus
 }

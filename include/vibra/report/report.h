@@ -28,7 +28,7 @@
 
 #include "vibra/base/error.h"
 #include "vibra/modal/modal.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 #include "vibra/plot/plot.h"
 
 #ifdef __cplusplus

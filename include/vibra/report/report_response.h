@@ -21,7 +21,7 @@
 
 #include "vibra/base/error.h"
 #include "vibra/model/load.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 #include "vibra/report/report.h"
 
 #ifdef __cplusplus

@@ -20,7 +20,7 @@
 
 #include "vibra/base/error.h"
 #include "vibra/modal/modal.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 #include "vibra/report/report.h"
 #include "vibra/spectra/rsa.h"
 

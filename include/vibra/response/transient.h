@@ -47,7 +47,7 @@
 
 #include "vibra/base/error.h"
 #include "vibra/model/load.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -33,7 +33,7 @@
 
 #include "vibra/base/error.h"
 #include "vibra/modal/modal.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -23,7 +23,7 @@
 
 #include "vibra/write/json.h"
 #include "vibra/model/load.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
 #ifdef __cplusplus
 extern "C" {

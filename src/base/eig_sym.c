@@ -1,5 +1,6 @@
 /*
- * modal_eig.c: the generalised symmetric eigenproblem K φ = λ M φ.
+ * eig_sym.c: the generalised symmetric eigenproblem K φ = λ M φ, for the modal
+ * area and for the model's modal damping (base/eig_sym_internal.h).
  *
  * Lumped models almost always have a diagonal M; then S = M^-1/2 turns the
  * problem into the standard one A y = λ y with A = S K S, φ = S y, which skips
@@ -8,22 +9,15 @@
  * conquer, O(n²) for the values). A full M goes to dsygvd. All three give
  * ascending λ and φᵀ M φ = I.
  */
+#include <float.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "modal/modal_impl.h"
-#include "base/util_impl.h"
+#include "base/eig_sym_internal.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
-
-static int is_diagonal(size_t n, const double *A)
-{
-    for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++)
-            if (i != j && VB_AT(A, n, i, j) != 0.0) return 0;
-    return 1;
-}
 
 static int positive_diagonal(size_t n, const double *A)
 {
@@ -110,15 +104,34 @@ static int eig_general(size_t n, const double *M, const double *K, double *lambd
     return info ? lapack_failure(err, "dsygvd", info) : VB_OK;
 }
 
-int vb_modal_eig(size_t n, const double *M, const double *K, double *lambda, double *phi,
-                 vb_error *err)
+int vb_eig_sym_solve(size_t n, const double *M, const double *K, double *lambda, double *phi,
+                     vb_error *err)
 {
     if (n == 0) return vb_error_set(err, VB_EINVAL, "eigenproblem of order 0");
     for (size_t k = 0; k < n * n; k++)
         if (!isfinite(M[k]) || !isfinite(K[k]))
             return vb_error_set(err, VB_EINVAL, "mass or stiffness matrix has a non-finite entry");
     /* A diagonal M with a non-positive entry goes to dsygvd, whose dpotrf names the minor. */
-    if (is_diagonal(n, M) && positive_diagonal(n, M))
+    if (vb_util_is_diagonal(n, M, 0) && positive_diagonal(n, M))
         return eig_diagonal_mass(n, M, K, lambda, phi, err);
     return eig_general(n, M, K, lambda, phi, err);
+}
+
+double vb_eig_sym_zero_tol(size_t n, const double *lambda, double rigid_rtol)
+{
+    double big = 0;
+    for (size_t j = 0; j < n; j++)
+        big = fmax(big, fabs(lambda[j]));
+    return fmax(rigid_rtol, 100.0 * (double)n * DBL_EPSILON) * big;
+}
+
+int vb_eig_sym_omega(size_t n, const double *M, const double *K, double rigid_rtol,
+                     double *omega, double *phi, vb_error *err)
+{
+    int status = vb_eig_sym_solve(n, M, K, omega, phi, err);
+    if (status) return status;
+    double tol = vb_eig_sym_zero_tol(n, omega, rigid_rtol);
+    for (size_t j = 0; j < n; j++)
+        omega[j] = omega[j] > tol ? sqrt(omega[j]) : 0;
+    return VB_OK;
 }
