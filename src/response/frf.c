@@ -116,21 +116,6 @@ static int set_vectors(vb_frf_plan *p, long input, long output, vb_error *err)
     return VB_OK;
 }
 
-/* 1 if the n×n G is diagonal to 1e-10 of its largest diagonal entry. */
-static int is_diagonal(size_t n, const double *G)
-{
-    double off = 0, diag = 0;
-    for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++) {
-            double g = fabs(G[j * n + i]);
-            if (i == j)
-                diag = fmax(diag, g);
-            else
-                off = fmax(off, g);
-        }
-    return off <= 1e-10 * diag;
-}
-
 /* Undamped modes and the modal projections of u, w and C (ΦᵀCΦ by two dgemm). */
 static int modal_setup(vb_frf_plan *p, vb_error *err)
 {
@@ -157,7 +142,7 @@ static int modal_setup(vb_frf_plan *p, vb_error *err)
             p->lambda[r] = modes.kind[r] == VB_MODE_RIGID ? 0.0 : modes.lambda[r];
             p->cr[r] = G[r * n + r];
         }
-        p->modal_exact = is_diagonal(n, G);
+        p->modal_exact = vb_util_is_diagonal(n, G, 1e-10);
     }
     free(CP);
     free(G);
