@@ -21,7 +21,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "response/sdof_step_impl.h"
+#include "response/sdof_step_internal.h"
 #include "vibra/spectra/rspec.h"
 
 #define NS 40000

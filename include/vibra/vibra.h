@@ -6,6 +6,7 @@
 
 #include "vibra/version.h"
 #include "vibra/base/error.h"
+#include "vibra/base/expm.h"
 #include "vibra/model/model.h"
 #include "vibra/model/system.h"
 #include "vibra/io/model_io.h"

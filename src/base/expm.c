@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "vibra/response/transient.h"
+#include "vibra/base/expm.h"
 #include "vibra/base/alloc.h"
 
 static const double pade13[14] = {64764752532480000.0,

@@ -1,8 +1,8 @@
 /*
  * sdof_step.c: the exact piecewise-linear SDOF step and band-limited upsampling
- * (sdof_step_impl.h).
+ * (sdof_step_internal.h).
  */
-#include "response/sdof_step_impl.h"
+#include "response/sdof_step_internal.h"
 
 #include <fftw3.h>
 #include <math.h>

@@ -20,6 +20,7 @@
 #include "response/transient_impl.h"
 #include "base/util_internal.h"
 #include "vibra/base/alloc.h"
+#include "vibra/base/expm.h"
 
 typedef struct exact_state {
     size_t n;

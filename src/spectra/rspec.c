@@ -25,7 +25,7 @@
 #include <omp.h>
 #endif
 
-#include "response/sdof_step_impl.h"
+#include "response/sdof_step_internal.h"
 #include "base/util_internal.h"
 
 #define RS_BLOCK       16 /* oscillators per task: two 8-wide vectors */

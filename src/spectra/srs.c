@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "response/sdof_step_impl.h"
+#include "response/sdof_step_internal.h"
 #include "base/util_internal.h"
 
 vb_srs_opts vb_srs_opts_default(void)

@@ -18,9 +18,10 @@
 #include <gsl/gsl_odeiv2.h>
 
 #include "check.h"
-#include "response/sdof_step_impl.h"
+#include "response/sdof_step_internal.h"
 #include "base/util_internal.h"
 #include "vibra/response/sdof.h"
+#include "vibra/base/expm.h"
 #include "vibra/response/transient.h"
 
 typedef struct rec {

@@ -9,7 +9,7 @@
 
 #include "check.h"
 #include "refdata.h"
-#include "response/sdof_step_impl.h"
+#include "response/sdof_step_internal.h"
 #include "vibra/io/record.h"
 #include "vibra/spectra/rspec.h"
 

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "response/sdof_step_impl.h"
+#include "response/sdof_step_internal.h"
 #include "vibra/spectra/srs.h"
 
 #define PI 3.14159265358979323846

@@ -96,11 +96,6 @@ int vb_transient_solve(const vb_system *sys, const vb_loads *loads, const vb_tra
 const char *vb_transient_method_name(vb_transient_method m);
 int vb_transient_method_from_name(const char *name);
 
-/* e^A of the n×n column-major A into E (Higham's Padé 13 with scaling and
- * squaring, N. J. Higham, SIAM J. Matrix Anal. Appl. 26(4), 2005). Validated
- * against rotations and nilpotent matrices (tests/test_transient.c). */
-int vb_expm(size_t n, const double *A, double *E, vb_error *err);
-
 #ifdef __cplusplus
 }
 #endif

@@ -1,7 +1,8 @@
 /*
- * sdof_step_impl.h: the exact single-degree-of-freedom step and band-limited
+ * sdof_step_internal.h: the exact single-degree-of-freedom step and band-limited
  * resampling shared by the response-spectrum, shock-spectrum and
- * ground-motion modules (not installed).
+ * ground-motion modules (library-internal, not installed; see
+ * base/util_internal.h).
  *
  * vb_sdof_pl_coeffs gives the exact one-step map of
  *     u'' + 2 ζ ω u' + ω² u = f(t),   0 <= ζ < 1, ω > 0,
@@ -18,8 +19,8 @@
  * zero padded; unnormalised FFTW transforms scaled once) by an integer
  * factor: out[k·factor] = x[k] to rounding, out has factor·(n-1)+1 samples.
  */
-#ifndef VIBRA_SDOF_STEP_IMPL_H
-#define VIBRA_SDOF_STEP_IMPL_H
+#ifndef VIBRA_SDOF_STEP_INTERNAL_H
+#define VIBRA_SDOF_STEP_INTERNAL_H
 
 #include <stddef.h>
 
