@@ -8,7 +8,7 @@
 #include "commands.h"
 #include "load_args.h"
 #include "vibra/response/frf.h"
-#include "vibra/write/frf_io.h"
+#include "vibra/write/response_write.h"
 #include "plotopt.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot_response.h"

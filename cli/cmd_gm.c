@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "record_args.h"
 #include "vibra/spectra/gm.h"
-#include "vibra/write/spectra_io.h"
+#include "vibra/write/spectra_write.h"
 
 static struct {
     cli_record_args rec;

@@ -8,7 +8,7 @@
 #include "load_args.h"
 #include "plotopt.h"
 #include "vibra/modal/modal.h"
-#include "vibra/write/modal_io.h"
+#include "vibra/write/modal_write.h"
 
 static struct {
     const char *format;

@@ -18,7 +18,8 @@
 #include "signal_cli.h"
 #include "vibra/modal/modal.h"
 #include "vibra/spectra/rsa.h"
-#include "vibra/write/spectra_io.h"
+#include "vibra/io/spectrum_read.h"
+#include "vibra/write/spectra_write.h"
 
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/report/report.h"

@@ -9,7 +9,8 @@
 #include "load_args.h"
 #include "vibra/modal/modal.h"
 #include "vibra/spectra/rsa.h"
-#include "vibra/write/spectra_io.h"
+#include "vibra/io/spectrum_read.h"
+#include "vibra/write/spectra_write.h"
 
 static struct {
     const char *spectrum, *combine, *format;

@@ -12,7 +12,8 @@
 #include "vibra/plot/plot_spectra.h"
 #endif
 #include "vibra/spectra/rspec.h"
-#include "vibra/write/spectra_io.h"
+#include "vibra/io/spectrum_read.h"
+#include "vibra/write/spectra_write.h"
 #include "vibra/base/alloc.h"
 
 static struct {

@@ -7,7 +7,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "vibra/response/sdof.h"
-#include "vibra/write/sdof_io.h"
+#include "vibra/write/response_write.h"
 
 /* NaN marks an option that was not given (the parser only stores finite numbers). */
 static struct {

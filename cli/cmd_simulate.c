@@ -10,7 +10,7 @@
 #include "commands.h"
 #include "load_args.h"
 #include "vibra/response/transient.h"
-#include "vibra/write/transient_io.h"
+#include "vibra/write/response_write.h"
 #include "plotopt.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot_response.h"

@@ -11,7 +11,7 @@
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot_spectra.h"
 #endif
-#include "vibra/write/spectra_io.h"
+#include "vibra/write/spectra_write.h"
 #include "vibra/spectra/srs.h"
 #include "vibra/base/alloc.h"
 

@@ -9,7 +9,7 @@
 #include <stddef.h>
 
 #include "cli.h"
-#include "vibra/io/record.h"
+#include "vibra/io/record_read.h"
 
 typedef struct cli_record_args {
     const char *units; /* NULL: from the file */

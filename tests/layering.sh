@@ -147,6 +147,8 @@ if [ -n "$BUILD" ] && [ -d "$BUILD/CMakeFiles" ]; then
     objs=$(find "$d" -name '*.o' | sort)
     [ -n "$objs" ] || continue
     for o in $objs; do
+      # an object left over from a source that is gone (renamed) is not part of the build
+      rel=${o#"$d"/}; [ -f "${rel%.o}" ] || continue
       nm -P "$o" | awk -v a="$area" -v o="${o#"$BUILD"/}" '$1 ~ /^vb_/ {
         if ($2 == "U") print "U", a, $1, o; else if ($2 ~ /[TDBRCGS]/) print "D", a, $1, o }'
     done >>"$tmp/syms"

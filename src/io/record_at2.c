@@ -1,5 +1,5 @@
 /*
- * record_at2.c: PEER NGA AT2 accelerograms (vibra/record.h).
+ * record_at2.c: PEER NGA AT2 accelerograms (vibra/io/record_read.h).
  *
  * Header lines until the one with NPTS and DT (within the first 12 lines),
  * in either layout:

@@ -1,5 +1,5 @@
 /*
- * record_esm.c: ESM / ITACA ASCII accelerograms (vibra/record.h).
+ * record_esm.c: ESM / ITACA ASCII accelerograms (vibra/io/record_read.h).
  *
  * "KEY: value" header lines up to the first line of numbers. The time step is
  * SAMPLING_INTERVAL_S (ESM) or "Time Increment (s)" (ITACA), the count NDATA

@@ -1,5 +1,5 @@
 /*
- * record_smc.c: USGS SMC accelerograms (vibra/record.h).
+ * record_smc.c: USGS SMC accelerograms (vibra/io/record_read.h).
  *
  * Layout (USGS Open-File Report "SMC format"): 11 text lines (the first
  * starts with the data-type code: 0 unknown, 1 uncorrected or 2 corrected

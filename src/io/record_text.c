@@ -1,6 +1,6 @@
 /*
  * record_text.c: one- or multi-column text and CSV records, SCEC BBP files
- * (vibra/record.h).
+ * (vibra/io/record_read.h).
  *
  * Header: lines starting with '#' or '%' anywhere, and the non-numeric lines
  * before the first row of numbers. It is searched for "dt = VALUE" (or

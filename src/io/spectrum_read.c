@@ -1,13 +1,13 @@
 /*
  * spectrum_read.c: design-spectrum CSV and plain number lists
- * (vibra/spectra_io.h), on the record readers' line and number helpers.
+ * (vibra/io/spectrum_read.h), on the text readers' line and number helpers (text_lines.c).
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "io/record_impl.h"
-#include "vibra/write/spectra_io.h"
+#include "io/text_lines_impl.h"
+#include "vibra/io/spectrum_read.h"
 #include "vibra/base/alloc.h"
 
 /* Index of column `name` in the comma-separated header, -1 if absent. */

@@ -26,10 +26,6 @@ typedef struct vb_yaml {
  * error. An empty document gives a NULL root, not an error. */
 int vb_yaml_parse(vb_yaml *y, const char *text, size_t len, const char *source, vb_error *err);
 
-/* Read the whole file at path into a malloc'ed NUL-terminated buffer. VB_EIO
- * naming the file and the system's reason when it cannot be read. */
-int vb_yaml_slurp(const char *path, char **text, size_t *len, vb_error *err);
-
 void vb_yaml_free(vb_yaml *y);
 struct fy_node *vb_yaml_root(const vb_yaml *y);
 

@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "base/util_internal.h"
-#include "vibra/io/record.h"
+#include "vibra/spectra/record.h"
 #include "vibra/spectra/rspec.h"
 #include "vibra/base/alloc.h"
 

@@ -4,7 +4,7 @@
 #include <math.h>
 
 #include "base/util_internal.h"
-#include "vibra/write/frf_io.h"
+#include "vibra/write/response_write.h"
 #include "vibra/write/json.h"
 
 static double phase_deg(double re, double im)

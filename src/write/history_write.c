@@ -7,7 +7,7 @@
 
 #include "vibra/model/system.h"
 #include "base/util_internal.h"
-#include "vibra/write/transient_io.h"
+#include "vibra/write/response_write.h"
 
 int vb_history_writer_init(vb_history_writer *w, FILE *out, const vb_model *model,
                            const vb_system *sys, const vb_history_opts *opts, vb_error *err)

@@ -6,7 +6,7 @@
 
 #include "base/util_internal.h"
 #include "vibra/write/json.h"
-#include "vibra/write/modal_io.h"
+#include "vibra/write/modal_write.h"
 
 static const char *dof_kind_name(vb_dof_kind k)
 {

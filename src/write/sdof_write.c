@@ -8,7 +8,7 @@
 
 #include "base/util_internal.h"
 #include "vibra/write/json.h"
-#include "vibra/write/sdof_io.h"
+#include "vibra/write/response_write.h"
 
 typedef struct row {
     const char *key;   /* JSON key, with the unit */

@@ -8,7 +8,7 @@
 
 #include "base/util_internal.h"
 #include "vibra/write/json.h"
-#include "vibra/write/spectra_io.h"
+#include "vibra/write/spectra_write.h"
 
 static int done(FILE *out)
 {

@@ -16,7 +16,8 @@
 #include "report/report_impl.h"
 #include "vibra/modal/modal.h"
 #include "vibra/report/report_rsa.h"
-#include "vibra/write/spectra_io.h"
+#include "vibra/io/spectrum_read.h"
+#include "vibra/write/spectra_write.h"
 
 static size_t count(const char *s, const char *what)
 {

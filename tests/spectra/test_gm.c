@@ -8,7 +8,7 @@
 #include "check.h"
 #include "refdata.h"
 #include "vibra/spectra/gm.h"
-#include "vibra/io/record.h"
+#include "vibra/io/record_read.h"
 
 #define PI 3.14159265358979323846
 

@@ -10,7 +10,7 @@
 #include "check.h"
 #include "refdata.h"
 #include "response/sdof_step_internal.h"
-#include "vibra/io/record.h"
+#include "vibra/io/record_read.h"
 #include "vibra/spectra/rspec.h"
 
 #define PI 3.14159265358979323846

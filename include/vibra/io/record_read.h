@@ -1,5 +1,6 @@
 /*
- * vibra/record.h: reading ground-motion records (accelerograms) from files.
+ * vibra/io/record_read.h: reading ground-motion records (accelerograms) from
+ * files into a vb_record (vibra/spectra/record.h).
  *
  * vb_record_read reads one acceleration component from a file and converts it
  * to m/s² (g = 9.80665 m/s², 1 gal = 0.01 m/s²). Formats (detected from the
@@ -35,39 +36,23 @@
  * VB_EIO (cannot read), VB_EPARSE (bad number, truncated data, missing
  * NPTS/DT), VB_EINVAL (units unknown, bad dt).
  *
- * The caller owns the vb_record and frees it with vb_record_free.
- * Validated (tests/test_record.c) on every record in ../shared/refdata of a
+ * The caller owns the vb_record and frees it with vb_record_free
+ * (vibra/spectra/record.h).
+ * Validated (tests/io/test_record_read.c) on every record in ../shared/refdata of a
  * supported format against the point counts, time steps and peak values
  * stated in their SOURCES.md, and on malformed inputs.
  */
-#ifndef VIBRA_RECORD_H
-#define VIBRA_RECORD_H
+#ifndef VIBRA_RECORD_READ_H
+#define VIBRA_RECORD_READ_H
 
 #include <stddef.h>
 
 #include "vibra/base/error.h"
+#include "vibra/spectra/record.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* Standard gravity, m/s², used for records in g. */
-#define VB_G_STANDARD 9.80665
-
-typedef enum vb_accel_units {
-    VB_UNITS_AUTO = 0, /* from the file's header */
-    VB_UNITS_G,        /* standard gravity */
-    VB_UNITS_M_S2,     /* m/s² */
-    VB_UNITS_GAL       /* cm/s² */
-} vb_accel_units;
-
-typedef enum vb_record_format {
-    VB_RECORD_AUTO = 0,
-    VB_RECORD_AT2,
-    VB_RECORD_ESM,
-    VB_RECORD_SMC,
-    VB_RECORD_TEXT
-} vb_record_format;
 
 typedef struct vb_record_opts {
     vb_record_format format; /* default VB_RECORD_AUTO */
@@ -78,34 +63,12 @@ typedef struct vb_record_opts {
 
 vb_record_opts vb_record_opts_default(void);
 
-#define VB_RECORD_TITLE_MAX 256
-
-typedef struct vb_record {
-    size_t n;                        /* number of samples, >= 2 */
-    double dt_s;                     /* time step, s, > 0 */
-    double *accel_m_s2;              /* n samples, m/s² */
-    vb_accel_units file_units;       /* units the values had in the file (or as overridden) */
-    vb_record_format format;         /* format that was read */
-    char title[VB_RECORD_TITLE_MAX]; /* first header line, "" if none */
-} vb_record;
-
 /* Read path into rec. opts may be NULL for the defaults. */
 int vb_record_read(const char *path, const vb_record_opts *opts, vb_record *rec, vb_error *err);
 
 /* The same from len bytes of text in memory; name is used in messages. */
 int vb_record_parse(const char *text, size_t len, const char *name, const vb_record_opts *opts,
                     vb_record *rec, vb_error *err);
-
-void vb_record_free(vb_record *rec);
-
-/* m/s² per unit: 9.80665, 1, 0.01 (0 for VB_UNITS_AUTO). */
-double vb_units_to_m_s2(vb_accel_units units);
-/* "g", "m/s2", "gal", "auto". */
-const char *vb_units_name(vb_accel_units units);
-/* Parse "g", "m/s2" (or "m/s^2"), "gal" (or "cm/s2"); VB_EINVAL otherwise. */
-int vb_units_parse(const char *s, vb_accel_units *units, vb_error *err);
-/* "AT2", "ESM", "SMC", "text". */
-const char *vb_record_format_name(vb_record_format format);
 
 #ifdef __cplusplus
 }

@@ -1,7 +1,7 @@
 /*
- * record.c: reading ground-motion records (vibra/record.h): format
- * detection, unit conversion, and the line and number helpers the format
- * readers share (record_impl.h).
+ * record_read.c: reading ground-motion records (vibra/io/record_read.h):
+ * format detection, unit conversion, and the helpers the format readers share
+ * (record_impl.h); lines and numbers come from text_lines.c.
  */
 #include <ctype.h>
 #include <errno.h>
@@ -12,130 +12,12 @@
 #include <string.h>
 
 #include "io/record_impl.h"
-#include "io/yaml_impl.h"
 #include "vibra/base/alloc.h"
 
 vb_record_opts vb_record_opts_default(void)
 {
     vb_record_opts o = {.format = VB_RECORD_AUTO, .units = VB_UNITS_AUTO, .dt_s = 0, .column = 1};
     return o;
-}
-
-void rec_lines_init(rec_lines *L, const char *text, size_t len, const char *name, vb_error *err)
-{
-    L->text = text;
-    L->len = len;
-    L->pos = 0;
-    L->line = 0;
-    L->name = name;
-    L->err = err;
-    if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) L->pos = 3; /* UTF-8 BOM */
-}
-
-int rec_lines_open(rec_lines *L, const char *path, char **text, vb_error *err)
-{
-    size_t len = 0;
-    int s = vb_yaml_slurp(path, text, &len, err);
-    if (!s) rec_lines_init(L, *text, len, path, err);
-    return s;
-}
-
-int rec_next_line(rec_lines *L, const char **s, size_t *n)
-{
-    if (L->pos >= L->len) return 0;
-    const char *p = L->text + L->pos;
-    const char *nl = memchr(p, '\n', L->len - L->pos);
-    size_t k = nl ? (size_t)(nl - p) : L->len - L->pos;
-    L->pos += k + (nl ? 1 : 0);
-    while (k > 0 && p[k - 1] == '\r')
-        k--;
-    *s = p;
-    *n = k;
-    L->line++;
-    return 1;
-}
-
-int rec_fail(const rec_lines *L, long line, int status, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vb_error_vset(L->err, status, fmt, ap);
-    va_end(ap);
-    vb_error_locate(L->err, L->name, line, 0, NULL);
-    return status;
-}
-
-static int is_sep(char c)
-{
-    return c == ' ' || c == '\t' || c == ',' || c == ';';
-}
-
-int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, size_t *bad)
-{
-    size_t i = 0, k = 0;
-    char tok[64];
-    while (i < n) {
-        while (i < n && is_sep(s[i]))
-            i++;
-        if (i >= n) break;
-        size_t j = i;
-        while (j < n && !is_sep(s[j]) && j - i < sizeof tok - 1)
-            j++;
-        memcpy(tok, s + i, j - i);
-        tok[j - i] = '\0';
-        char *end = NULL;
-        errno = 0;
-        double v = strtod(tok, &end);
-        if (end == tok || !isfinite(v) || errno == ERANGE) {
-            *bad = i;
-            *count = k;
-            return 1;
-        }
-        if (k < max) vals[k] = v;
-        k++;
-        i += (size_t)(end - tok); /* a sign right after a number starts the next one */
-    }
-    *count = k;
-    return 0;
-}
-
-int rec_blank(const char *s, size_t n)
-{
-    for (size_t i = 0; i < n; i++)
-        if (!isspace((unsigned char)s[i])) return 0;
-    return 1;
-}
-
-int rec_numeric(const char *s, size_t n)
-{
-    size_t count = 0, bad = 0;
-    double v;
-    return rec_scan(s, n, &v, 1, &count, &bad) == 0 && count > 0;
-}
-
-int rec_push(rec_buf *b, double v)
-{
-    if (b->n == b->cap) {
-        size_t cap = b->cap ? 2 * b->cap : 1024;
-        double *q = vb_realloc(b->v, cap * sizeof *q);
-        if (!q) return VB_ENOMEM;
-        b->v = q;
-        b->cap = cap;
-    }
-    b->v[b->n++] = v;
-    return VB_OK;
-}
-
-const char *rec_find(const char *s, size_t n, const char *needle)
-{
-    size_t m = strlen(needle);
-    for (size_t i = 0; i + m <= n; i++) {
-        size_t j = 0;
-        while (j < m && tolower((unsigned char)s[i + j]) == tolower((unsigned char)needle[j]))
-            j++;
-        if (j == m) return s + i;
-    }
-    return NULL;
 }
 
 /* Unit spellings, longest first within a family so "cm/s/s" wins over "m/s/s". */
@@ -314,74 +196,9 @@ int vb_record_read(const char *path, const vb_record_opts *opts, vb_record *rec,
     char *text = NULL;
     size_t len = 0;
     memset(rec, 0, sizeof *rec);
-    int s = vb_yaml_slurp(path, &text, &len, err);
+    int s = vb_text_slurp(path, &text, &len, err);
     if (s) return s;
     s = vb_record_parse(text, len, path, opts, rec, err);
     free(text);
     return s;
-}
-
-void vb_record_free(vb_record *rec)
-{
-    if (!rec) return;
-    free(rec->accel_m_s2);
-    rec->accel_m_s2 = NULL;
-    rec->n = 0;
-}
-
-double vb_units_to_m_s2(vb_accel_units units)
-{
-    switch (units) {
-    case VB_UNITS_G:
-        return VB_G_STANDARD;
-    case VB_UNITS_M_S2:
-        return 1.0;
-    case VB_UNITS_GAL:
-        return 0.01;
-    default:
-        return 0.0;
-    }
-}
-
-const char *vb_units_name(vb_accel_units units)
-{
-    switch (units) {
-    case VB_UNITS_G:
-        return "g";
-    case VB_UNITS_M_S2:
-        return "m/s2";
-    case VB_UNITS_GAL:
-        return "gal";
-    default:
-        return "auto";
-    }
-}
-
-int vb_units_parse(const char *s, vb_accel_units *units, vb_error *err)
-{
-    if (!strcmp(s, "g"))
-        *units = VB_UNITS_G;
-    else if (!strcmp(s, "m/s2") || !strcmp(s, "m/s^2"))
-        *units = VB_UNITS_M_S2;
-    else if (!strcmp(s, "gal") || !strcmp(s, "cm/s2") || !strcmp(s, "cm/s^2"))
-        *units = VB_UNITS_GAL;
-    else
-        return vb_error_set(err, VB_EINVAL, "units must be g, m/s2 or gal, not '%s'", s);
-    return VB_OK;
-}
-
-const char *vb_record_format_name(vb_record_format format)
-{
-    switch (format) {
-    case VB_RECORD_AT2:
-        return "AT2";
-    case VB_RECORD_ESM:
-        return "ESM";
-    case VB_RECORD_SMC:
-        return "SMC";
-    case VB_RECORD_TEXT:
-        return "text";
-    default:
-        return "auto";
-    }
 }

@@ -1,6 +1,22 @@
 /*
- * vibra/transient_io.h: streaming time histories to CSV or JSON.
+ * vibra/write/response_write.h: the response area's results written out.
+ * Writers write to a stream the caller owns and return VB_EIO if the stream
+ * reports an error.
  *
+ * FRFs as CSV or JSON.
+ * CSV: comment lines (quantity, DOFs, the unit of abs), then the header row
+ * freq_hz,re,im,abs,phase_deg and one row per frequency, 17 significant
+ * digits. Peaks CSV: peak,freq_hz,amplitude,phase_deg,f1_hz,f2_hz,q,zeta
+ * (the last four empty when a half-power point lies outside the range).
+ * JSON: {"quantity", "input", "output", "unit", "method", "freq_hz": [...],
+ * "re": [...], "im": [...], "abs": [...], "phase_deg": [...], "peaks": [{...}]}.
+ *
+ * The SDOF calculator's results as a table or JSON.
+ * JSON keys are the snake_case names of vb_sdof_result with their units
+ * (omega_n_rad_s, f_n_hz, log_decrement, ...); a quantity that does not
+ * exist is null, the table shows "none".
+ *
+ * Time histories streamed to CSV or JSON.
  * A vb_history_writer is a vb_transient_sink: each sample is expanded from the
  * retained DOFs to every model DOF (x_full = T x) and written at once, so no
  * history is held. CSV: comment lines with the method and units, then the
@@ -16,18 +32,32 @@
  * The caller owns the writer: init, pass vb_history_sink and the writer to
  * vb_transient_solve, then vb_history_writer_finish and _free.
  */
-#ifndef VIBRA_TRANSIENT_IO_H
-#define VIBRA_TRANSIENT_IO_H
+#ifndef VIBRA_RESPONSE_WRITE_H
+#define VIBRA_RESPONSE_WRITE_H
 
 #include <stdio.h>
 
-#include "vibra/write/json.h"
 #include "vibra/model/load.h"
 #include "vibra/model/system.h"
+#include "vibra/response/frf.h"
+#include "vibra/response/sdof.h"
+#include "vibra/write/json.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* What the writers name in their headers; input is NULL for base excitation. */
+typedef struct vb_frf_labels {
+    const char *input, *output, *method;
+} vb_frf_labels;
+
+int vb_frf_write_csv(FILE *out, const vb_frf *frf, const vb_frf_labels *labels);
+int vb_frf_write_peaks_csv(FILE *out, const vb_frf *frf, const vb_frf_labels *labels);
+int vb_frf_write_json(FILE *out, const vb_frf *frf, const vb_frf_labels *labels);
+
+int vb_sdof_write_table(FILE *out, const vb_sdof_result *r);
+int vb_sdof_write_json(FILE *out, const vb_sdof_result *r);
 
 typedef struct vb_history_opts {
     int json;           /* 0 CSV, 1 JSON */

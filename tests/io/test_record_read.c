@@ -8,7 +8,7 @@
 
 #include "check.h"
 #include "refdata.h"
-#include "vibra/io/record.h"
+#include "vibra/io/record_read.h"
 
 typedef struct ref_rec {
     const char *rel;

@@ -1,6 +1,7 @@
 /*
- * vibra/spectra_io.h: reading design spectra and writing response spectra,
- * ground-motion measures, shock spectra and RSA results.
+ * vibra/write/spectra_write.h: writing response spectra, ground-motion
+ * measures, shock spectra and RSA results (design spectra are read by
+ * vibra/io/spectrum_read.h).
  *
  * Writers write to a stream the caller owns (17 significant digits in CSV
  * and JSON) and return VB_EIO if the stream reports an error. Every output
@@ -16,15 +17,15 @@
  *   "floor_displacement_m": {dof: m}, "drift_m", "storey_shear_n": {spring: ...}),
  *   per-mode values in "modes": [...], and "mass_warning".
  */
-#ifndef VIBRA_SPECTRA_IO_H
-#define VIBRA_SPECTRA_IO_H
+#ifndef VIBRA_SPECTRA_WRITE_H
+#define VIBRA_SPECTRA_WRITE_H
 
 #include <stdio.h>
 
 #include "vibra/base/error.h"
 #include "vibra/spectra/gm.h"
 #include "vibra/model/model.h"
-#include "vibra/io/record.h"
+#include "vibra/spectra/record.h"
 #include "vibra/spectra/rsa.h"
 #include "vibra/spectra/rspec.h"
 #include "vibra/spectra/srs.h"
@@ -48,19 +49,6 @@ int vb_srs_write_csv(FILE *out, const vb_record_info *in, const vb_srs *s, vb_sr
 int vb_srs_write_json(FILE *out, const vb_record_info *in, const vb_srs *s, vb_srs_peak peak);
 int vb_rsa_write_table(FILE *out, const vb_model *model, const vb_rsa *r);
 int vb_rsa_write_json(FILE *out, const vb_model *model, const vb_rsa *r);
-
-/* Read a design spectrum CSV with a header row naming the columns period_s
- * and psa_m_s2 (others ignored; '#' lines skipped). With a "damping" column,
- * only rows whose damping equals zeta (to 1e-9) are used; zeta < 0 accepts a
- * file with a single damping only. Rows are sorted by period. The arrays are
- * malloc'ed into *period_s and *psa_m_s2 (the caller frees both).
- * VB_EIO, VB_EPARSE (file and line), VB_EINVAL (no rows for zeta). */
-int vb_design_spectrum_read(const char *path, double zeta, double **period_s, double **psa_m_s2,
-                            size_t *n, vb_error *err);
-
-/* Numbers from a text file (blank-, comma- or newline-separated; '#' lines
- * skipped) into a malloc'ed array the caller frees. VB_EPARSE names the line. */
-int vb_numbers_read(const char *path, double **values, size_t *n, vb_error *err);
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,5 @@
 /*
- * vibra/modal_io.h: writing modal results as a table, CSV or JSON.
+ * vibra/write/modal_write.h: writing modal results as a table, CSV or JSON.
  *
  * Tables are for people (rounded, aligned); CSV and JSON carry 17 significant
  * digits so every double round-trips. Shapes are the mass-normalised modes at
@@ -12,8 +12,8 @@
  * "effective_mass_kg", "effective_mass_cumulative_pct", "shape": {dof: value}}]}.
  * period_s is null for rigid and unstable modes.
  */
-#ifndef VIBRA_MODAL_IO_H
-#define VIBRA_MODAL_IO_H
+#ifndef VIBRA_MODAL_WRITE_H
+#define VIBRA_MODAL_WRITE_H
 
 #include <stdio.h>
 
