@@ -56,7 +56,7 @@ test: build build-asan
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
 
 bench: build bench-deps
-	sh bench/run.sh build
+	sh bench/run_bench.sh build
 
 install: build
 	cmake --install build --prefix $(PREFIX)

@@ -1,5 +1,5 @@
 /*
- * report_signal.c: the HTML report of a measured signal (report_signal.h):
+ * signal_report_cmd.c: the HTML report of a measured signal (signal_report_cmd.h):
  * statistics and the ISO zone, then the diagnosis, drawn with
  * vb_report_signal.
  */
@@ -13,6 +13,7 @@
 
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot_signal.h"
+#include "vibra/report/report_signal.h"
 #endif
 
 int cli_is_signal_file(const char *path)

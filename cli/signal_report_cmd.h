@@ -1,10 +1,10 @@
 /*
- * report_signal.h: `vibra report SIGNAL -o FILE.html`: the report of a
+ * signal_report_cmd.h: `vibra report SIGNAL -o FILE.html`: the report of a
  * measured signal (sections Signal and Diagnosis), options from cli_sig and
  * cli_mach plus the ISO group and foundation.
  */
-#ifndef VIBRA_REPORT_SIGNAL_H
-#define VIBRA_REPORT_SIGNAL_H
+#ifndef VIBRA_SIGNAL_REPORT_CMD_H
+#define VIBRA_SIGNAL_REPORT_CMD_H
 
 /* 1 if path names a signal file rather than a model (not .yaml/.yml). */
 int cli_is_signal_file(const char *path);

@@ -11,6 +11,7 @@
 #include <stddef.h>
 
 #include "vibra/plot/plot.h"
+#include "plot/plot_label_internal.h"
 
 /* An axis range in drawn units (log10 of the data on a log axis, dB on a dB axis). */
 typedef struct vb_plot_range {
@@ -31,11 +32,6 @@ typedef struct vb_plot_frame {
     int label_x, label_y;      /* draw tick labels and the axis label */
     double y_label_disp;       /* y label distance from the frame, character heights */
 } vb_plot_frame;
-
-/* "10⁻²" for exponent -2, into buf of size n. */
-void vb_plot_power_label(int exponent, char *buf, size_t n);
-/* v with the given decimals, or m×10ⁿ outside [1e-3, 1e5). */
-void vb_plot_number_label(double v, int decimals, char *buf, size_t n);
 
 /* Every check vb_plot_write promises; VB_EINVAL naming panel, series and point. */
 int vb_plot_check(const vb_figure *fig, vb_error *err);

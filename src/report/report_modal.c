@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "plot/plot_impl.h"
+#include "plot/plot_label_internal.h"
 #include "report/report_impl.h"
 #include "base/util_internal.h"
 #include "vibra/report/report.h"

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "vibra/plot/plot_signal.h"
+#include "vibra/report/report_signal.h"
 #include "vibra/base/alloc.h"
 
 #define CELL 200

@@ -1,5 +1,5 @@
 /*
- * test_record.c: the record readers on every supported file of
+ * test_record_read.c: the record readers on every supported file of
  * ../shared/refdata (counts, steps and peaks from each folder's SOURCES.md)
  * and on malformed inputs (clear errors with the line).
  */

@@ -1,5 +1,5 @@
 /*
- * vibra/error.h: status codes and the error record every fallible call fills.
+ * vibra/base/error.h: status codes and the error record every fallible call fills.
  *
  * Every fallible libvibra function returns an int status: VB_OK (0) on success,
  * a negative VB_E* code on failure. When the caller passes a vb_error, the

@@ -1,5 +1,5 @@
 /*
- * vibra/load_io.h: reading loads and initial conditions from a model file,
+ * vibra/io/load_io.h: reading loads and initial conditions from a model file,
  * and two-column tables (time, value) from CSV.
  *
  * The `loads:` and `initial:` sections of a model file (docs/model-format.md):

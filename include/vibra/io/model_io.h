@@ -1,5 +1,5 @@
 /*
- * vibra/model_io.h: reading models from YAML files.
+ * vibra/io/model_io.h: reading models from YAML files.
  *
  * The schema (docs/model-format.md) has the top-level keys name, masses,
  * springs, dampers and damping. Every error names the file, the 1-based line

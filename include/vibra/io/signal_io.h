@@ -1,5 +1,5 @@
 /*
- * vibra/signal_io.h: reading measured signals from files.
+ * vibra/io/signal_io.h: reading measured signals from files.
  *
  * Formats (chosen by opts.format, else by the file name's extension):
  *   "csv"  text with one or more numeric columns (.csv .txt .dat .tsv, and any

@@ -1,5 +1,5 @@
 /*
- * vibra/modal.h: natural frequencies, mode shapes, damped modes, participation.
+ * vibra/modal/modal.h: natural frequencies, mode shapes, damped modes, participation.
  *
  * vb_modal_solve takes an assembled vb_system and fills a vb_modes: the
  * undamped modes of K φ = ω² M φ, ascending, mass-normalised (φᵀ M φ = 1),

@@ -1,5 +1,5 @@
 /*
- * vibra/load.h: excitations and initial conditions of a lumped model.
+ * vibra/model/load.h: excitations and initial conditions of a lumped model.
  *
  * A vb_loads is a set of forces on DOFs, ground accelerations and initial
  * conditions, kept apart from vb_model so the model stays a pure structural

@@ -1,5 +1,5 @@
 /*
- * vibra/plot.h: figures of results as SVG, PNG or PDF files (PLplot + cairo).
+ * vibra/plot/plot.h: figures of results as SVG, PNG or PDF files (PLplot + cairo).
  *
  * A figure is plain data: a title and one or more panels laid out in a grid
  * (stacked panels sharing the x axis give a Bode plot: magnitude over phase).

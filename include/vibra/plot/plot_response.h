@@ -1,5 +1,5 @@
 /*
- * vibra/plot_response.h: figures of frequency and time responses (needs PLplot).
+ * vibra/plot/plot_response.h: figures of frequency and time responses (needs PLplot).
  *
  * vb_plot_frf_write draws a Bode plot of a vb_frf (|H| on a log axis over
  * the phase in degrees, sharing the frequency axis, a marker at each peak) or,

@@ -1,9 +1,9 @@
 /*
- * vibra/plot_signal.h: figures and report sections of the signal analyses:
- * a spectrum on log axes with its largest peaks marked, a spectrogram as a
- * colour map in dB, the diagnosis (velocity spectrum with the shaft and gear
- * lines over the envelope spectrum with the bearing lines), and the report
- * sections "Signal" and "Diagnosis".
+ * vibra/plot/plot_signal.h: figures of the signal analyses: a spectrum on
+ * log axes with its largest peaks marked, a spectrogram as a colour map in
+ * dB, the diagnosis (velocity spectrum with the shaft and gear lines over the
+ * envelope spectrum with the bearing lines). The report sections "Signal" and
+ * "Diagnosis" are vibra/report/report_signal.h.
  *
  * Figures are made by the library: the caller frees them with vb_figure_free.
  * Lines of zero value (below an integration cut, DC) are left out of the log
@@ -15,7 +15,6 @@
 #include "vibra/signal/diagnose.h"
 #include "vibra/signal/levels.h"
 #include "vibra/plot/plot.h"
-#include "vibra/report/report.h"
 #include "vibra/signal/spectrum.h"
 
 #ifdef __cplusplus
@@ -34,24 +33,6 @@ int vb_plot_spectrogram_figure(const vb_spectrogram *g, const char *title, const
  * present marked; below it the envelope spectrum when d has one. */
 int vb_plot_diagnosis_figure(const vb_diagnosis *d, const char *title, vb_figure **fig,
                              vb_error *err);
-
-/* What the "Signal" section states about a record. */
-typedef struct vb_report_signal_info {
-    const char *file, *channel, *unit;
-    double fs_hz;
-    vb_stats_result stats;
-    int has_zone;
-    double velocity_rms_mm_s; /* the overall velocity the zone rates */
-    vb_iso_zone zone;
-    int group;
-    const char *foundation;
-} vb_report_signal_info;
-
-/* Sections "Signal" (record facts, overall levels, ISO zone) and, when d is
- * not NULL, "Diagnosis" (running speed, findings with their evidence, the
- * line tables and the diagnosis figure). */
-int vb_report_signal(vb_report *rep, const vb_report_signal_info *info, const vb_diagnosis *d,
-                     vb_error *err);
 
 #ifdef __cplusplus
 }

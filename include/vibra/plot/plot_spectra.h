@@ -1,5 +1,5 @@
 /*
- * vibra/plot_spectra.h: figures of response and shock spectra (built on
+ * vibra/plot/plot_spectra.h: figures of response and shock spectra (built on
  * vibra/plot.h; present only when vibra is built with PLplot, VIBRA_HAVE_PLOT).
  *
  * vb_plot_rspec_figure: PSA (m/s²) against period (s), one line per damping

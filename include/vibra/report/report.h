@@ -1,5 +1,5 @@
 /*
- * vibra/report.h: a self-contained HTML report of an analysis.
+ * vibra/report/report.h: a self-contained HTML report of an analysis.
  *
  * A vb_report is a document built section by section: vb_report_section
  * opens a numbered section (listed in the contents at the top), and the

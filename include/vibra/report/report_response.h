@@ -1,5 +1,5 @@
 /*
- * vibra/report_response.h: the report's frequency-response and time-response
+ * vibra/report/report_response.h: the report's frequency-response and time-response
  * sections (needs PLplot, like vibra/report.h).
  *
  * vb_report_frf adds "Frequency response": the receptance at the DOF where

@@ -1,5 +1,5 @@
 /*
- * vibra/report_rsa.h: the report's response-spectrum section (needs PLplot,
+ * vibra/report/report_rsa.h: the report's response-spectrum section (needs PLplot,
  * like vibra/report.h).
  *
  * vb_report_rsa runs vb_rsa_solve (vibra/rsa.h) on the model under the design

@@ -1,5 +1,5 @@
 /*
- * vibra/frf.h: frequency response functions of an assembled system.
+ * vibra/response/frf.h: frequency response functions of an assembled system.
  *
  * The dynamic stiffness Z(ω) = K(1 + iη) + iωC − ω²M (η: the model's
  * hysteretic loss factor) gives the receptance H = cᵀ Z⁻¹ b between an input

@@ -1,5 +1,5 @@
 /*
- * vibra/sdof.h: every textbook quantity of a single-degree-of-freedom oscillator.
+ * vibra/response/sdof.h: every textbook quantity of a single-degree-of-freedom oscillator.
  *
  * m x'' + c x' + k x = F(t). vb_sdof_solve takes m, k and either c or ζ, and
  * optionally initial conditions (x0, v0) and a harmonic force F0 sin(Ωt) at

@@ -1,5 +1,5 @@
 /*
- * vibra/transient.h: time response of an assembled system to loads.
+ * vibra/response/transient.h: time response of an assembled system to loads.
  *
  * M x'' + C x' + K x = f(t) over the retained DOFs, f from a vb_loads (forces
  * through Tᵀ, ground acceleration as −M r a_g, so with ground motion x is the

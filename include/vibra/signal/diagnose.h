@@ -1,5 +1,5 @@
 /*
- * vibra/diagnose.h: machine-fault diagnosis from one vibration channel:
+ * vibra/signal/diagnose.h: machine-fault diagnosis from one vibration channel:
  * bearing defect frequencies, the envelope spectrum (Hilbert envelope of a
  * band chosen by the user or by spectral kurtosis), shaft-order, gear-mesh
  * and bearing lines, and a short list of findings with their evidence.

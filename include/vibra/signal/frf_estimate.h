@@ -1,5 +1,5 @@
 /*
- * vibra/frf_estimate.h: frequency response functions estimated from measured
+ * vibra/signal/frf_estimate.h: frequency response functions estimated from measured
  * excitation and response records (impact hammer or shaker): H1, H2 and the
  * ordinary coherence, Welch-averaged.
  *

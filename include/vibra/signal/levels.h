@@ -1,5 +1,5 @@
 /*
- * vibra/levels.h: overall levels of a signal: statistics, band RMS from a
+ * vibra/signal/levels.h: overall levels of a signal: statistics, band RMS from a
  * spectrum, ISO 10816-3 / 20816-3 zones, fractional-octave band levels with
  * optional A-weighting.
  *

@@ -1,5 +1,5 @@
 /*
- * vibra/signal.h: a sampled, uniformly spaced, possibly multi-channel record.
+ * vibra/signal/signal.h: a sampled, uniformly spaced, possibly multi-channel record.
  *
  * A vb_signal holds n_channels channels of n_samples samples each, as doubles
  * in physical units (after any calibration), sampled at fs_hz. Samples are

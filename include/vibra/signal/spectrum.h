@@ -1,5 +1,5 @@
 /*
- * vibra/spectrum.h: windows, averaged spectra (Welch), spectrograms, peaks and
+ * vibra/signal/spectrum.h: windows, averaged spectra (Welch), spectrograms, peaks and
  * frequency-domain integration of one channel.
  *
  * Scaling, stated once for every result (x in unit U, fs in Hz, N = nfft,

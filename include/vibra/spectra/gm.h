@@ -1,5 +1,5 @@
 /*
- * vibra/gm.h: ground-motion intensity measures of an acceleration record.
+ * vibra/spectra/gm.h: ground-motion intensity measures of an acceleration record.
  *
  * For n samples of ground acceleration a (m/s²) at step dt:
  *   PGA   max |a| (the record as given, uncorrected)

@@ -1,5 +1,5 @@
 /*
- * vibra/rsa.h: modal response-spectrum analysis (RSA) of a lumped model.
+ * vibra/spectra/rsa.h: modal response-spectrum analysis (RSA) of a lumped model.
  *
  * Given the modes of an assembled model and a pseudo-acceleration spectrum
  * PSA(T) for ground motion along every translational DOF, each mode j

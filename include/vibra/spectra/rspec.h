@@ -1,5 +1,5 @@
 /*
- * vibra/rspec.h: elastic response spectra of a ground-acceleration record.
+ * vibra/spectra/rspec.h: elastic response spectra of a ground-acceleration record.
  *
  * For each damping ratio ζ and period T, the linear oscillator
  *     u'' + 2 ζ ω u' + ω² u = -a_g(t),   ω = 2π/T,

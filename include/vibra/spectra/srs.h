@@ -1,5 +1,5 @@
 /*
- * vibra/srs.h: shock response spectra (SRS) of a base-acceleration pulse.
+ * vibra/spectra/srs.h: shock response spectra (SRS) of a base-acceleration pulse.
  *
  * For each natural frequency fn, a single-degree-of-freedom oscillator with
  * damping ratio ζ (ζ = 1/(2Q)) is driven by the base acceleration x(t) by the

@@ -1,5 +1,5 @@
 /*
- * vibra/json.h: a small streaming JSON writer for result output.
+ * vibra/write/json.h: a small streaming JSON writer for result output.
  *
  * Numbers are written with 17 significant digits (%.17g), so every double
  * round-trips; non-finite numbers are written as null, never as NaN. Keys and

@@ -1,5 +1,5 @@
 /*
- * vibra/outfile.h: output files that appear whole or not at all.
+ * vibra/write/outfile.h: output files that appear whole or not at all.
  *
  * vb_outfile_open creates a temporary file beside path; everything is written
  * there, and vb_outfile_commit flushes, closes and renames it over path. On

@@ -1,5 +1,5 @@
 /*
- * vibra/signal_write.h: output of the signal analyses (spectrum, spectrogram,
+ * vibra/write/signal_write.h: output of the signal analyses (spectrum, spectrogram,
  * levels, diagnosis, damping, FRF estimates) as CSV, JSON or a table.
  *
  * CSV files start with '#' comment lines stating the scaling (vibra's own
