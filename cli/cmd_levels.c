@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "signal_cli.h"
 #include "vibra/signal/levels.h"
+#include "vibra/signal/octave.h"
 #include "vibra/write/signal_write.h"
 
 static struct {

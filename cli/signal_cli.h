@@ -11,6 +11,7 @@
 
 #include "cli.h"
 #include "vibra/signal/levels.h"
+#include "vibra/signal/octave.h"
 #include "vibra/write/outfile.h"
 #include "vibra/io/signal_io.h"
 #include "vibra/signal/spectrum.h"

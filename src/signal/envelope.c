@@ -13,7 +13,7 @@
 #include <string.h>
 
 #include "base/util_internal.h"
-#include "vibra/signal/diagnose.h"
+#include "vibra/signal/envelope.h"
 #include "vibra/base/alloc.h"
 
 vb_envelope_opts vb_envelope_opts_default(void)

@@ -18,7 +18,7 @@
 #include <string.h>
 
 #include "base/util_internal.h"
-#include "vibra/signal/levels.h"
+#include "vibra/signal/octave.h"
 #include "vibra/base/alloc.h"
 
 #define MAX_ORDER 6

@@ -15,7 +15,7 @@
 
 #include "signal/spectrum_impl.h"
 #include "base/util_internal.h"
-#include "vibra/signal/spectrum.h"
+#include "vibra/signal/window.h"
 
 typedef struct window_entry {
     vb_window_kind kind;

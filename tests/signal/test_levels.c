@@ -12,6 +12,7 @@
 
 #include "check.h"
 #include "vibra/signal/levels.h"
+#include "vibra/signal/octave.h"
 
 #define PI 3.14159265358979323846
 

@@ -1,11 +1,11 @@
 /*
  * vibra/signal/diagnose.h: machine-fault diagnosis from one vibration channel:
- * bearing defect frequencies, the envelope spectrum (Hilbert envelope of a
- * band chosen by the user or by spectral kurtosis), shaft-order, gear-mesh
- * and bearing lines, and a short list of findings with their evidence.
+ * bearing defect frequencies, shaft-order, gear-mesh and bearing lines (the
+ * latter in the envelope spectrum of vibra/signal/envelope.h), and a short
+ * list of findings with their evidence.
  *
  * Input is acceleration in m/s^2 (scale g by 9.80665 first). The caller frees
- * results with vb_envelope_free / vb_diagnosis_free.
+ * results with vb_diagnosis_free.
  */
 #ifndef VIBRA_DIAGNOSE_H
 #define VIBRA_DIAGNOSE_H
@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
+#include "vibra/signal/envelope.h"
 #include "vibra/signal/spectrum.h"
 
 #ifdef __cplusplus
@@ -39,40 +40,6 @@ typedef struct vb_bearing_geometry {
  * BSF = D/(2d) (1 - r^2). Validated against the CWRU 6205 multipliers. */
 int vb_bearing_orders_from_geometry(const vb_bearing_geometry *g, vb_bearing_orders *out,
                                     vb_error *err);
-
-/* ---- envelope ------------------------------------------------------------ */
-
-typedef struct vb_envelope_opts {
-    double f_lo_hz, f_hi_hz; /* band-pass edges; both 0 = choose by spectral kurtosis */
-    double min_bandwidth_hz; /* SK choice: narrowest band allowed (keeps the fault
-                                sidebands), > 0; 1000 */
-    double min_freq_hz;      /* SK choice: lowest band edge (above the shaft
-                                harmonics); 500 */
-    size_t nfft;             /* envelope spectrum segment length; 0 = the largest
-                                power of 2 <= n/2 (finest resolution, >= 2 averages) */
-} vb_envelope_opts;
-
-vb_envelope_opts vb_envelope_opts_default(void);
-
-typedef struct vb_envelope {
-    double f_lo_hz, f_hi_hz; /* band used */
-    int by_kurtosis;         /* 1 if chosen by spectral kurtosis */
-    double kurtosis;         /* spectral kurtosis of the chosen band (SK, Gaussian 0) */
-    vb_spectrum spectrum;    /* envelope spectrum, Hann, RMS scaling, envelope mean
-                                removed: unit of the signal, rms */
-} vb_envelope;
-
-/* Band-pass x in [f_lo, f_hi] by zeroing FFT bins of the whole record
- * (zero-padded to a power of 2), take the analytic signal's modulus (Hilbert
- * envelope), and Welch-average its spectrum. Spectral-kurtosis choice: STFT
- * kurtosis SK(f) = <|X|^4>/<|X|^2>^2 - 2 for Hann windows of 16..256 samples;
- * the (window, frequency) of largest SK gives the band f +- 2 fs / Nw
- * (Antoni, MSSP 20 (2006) 282-307, simplified to one STFT per level).
- * Validated: envelope of an AM carrier; CWRU and MFPT fault records (tests).
- * VB_EINVAL for a band above Nyquist or narrower than two bins. */
-int vb_envelope_compute(size_t n, const double *x, double fs_hz, const vb_envelope_opts *opts,
-                        vb_envelope *out, vb_error *err);
-void vb_envelope_free(vb_envelope *e);
 
 /* ---- diagnosis ------------------------------------------------------------ */
 

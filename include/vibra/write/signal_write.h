@@ -18,6 +18,7 @@
 #include "vibra/signal/diagnose.h"
 #include "vibra/signal/frf_estimate.h"
 #include "vibra/signal/levels.h"
+#include "vibra/signal/octave.h"
 #include "vibra/signal/spectrum.h"
 
 #ifdef __cplusplus
