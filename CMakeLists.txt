@@ -47,7 +47,8 @@ if(VIBRA_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Areas in rank order: an area may use only those before it (tests/layering.sh).
+# Areas in rank order: an area may use only those before it (signal: only base);
+# tests/layering.sh checks it.
 set(VIBRA_AREAS base model modal response spectra signal io write)
 if(VIBRA_WITH_PLOT)
   list(APPEND VIBRA_AREAS plot report)
@@ -90,6 +91,9 @@ foreach(area ${VIBRA_AREAS})
            $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
     PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_compile_options(vibra_${area} PRIVATE ${VIBRA_WARNINGS})
+  # Only what the public headers declare is exported: each header in include/vibra/
+  # wraps its declarations in #pragma GCC visibility push(default) / pop.
+  set_target_properties(vibra_${area} PROPERTIES C_VISIBILITY_PRESET hidden)
   target_compile_definitions(vibra_${area} PUBLIC ${VIBRA_DEFS})
   target_link_libraries(vibra_${area} PUBLIC ${VIBRA_PUBLIC_DEPS})
   list(APPEND VIBRA_OBJECTS $<TARGET_OBJECTS:vibra_${area}>)
@@ -128,6 +132,14 @@ configure_file(vibra.pc.in ${CMAKE_BINARY_DIR}/vibra.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/vibra.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 enable_testing()
+# The area layering (DESIGN.md, Layout: areas): includes, *_impl.h privacy, cycles, unique
+# file names, the area objects' vb_* symbols and libvibra.so's exports; and the check's
+# own test on temporary copies with one deliberate fault each.
+add_test(NAME layering COMMAND sh ${CMAKE_SOURCE_DIR}/tests/layering.sh ${CMAKE_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR})
+add_test(NAME layering_selftest COMMAND sh ${CMAKE_SOURCE_DIR}/tests/layering_selftest.sh
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(layering_selftest PROPERTIES ENVIRONMENT "CC=${CMAKE_C_COMPILER}")
 if(VIBRA_TESTS)
   pkg_check_modules(CRITERION REQUIRED IMPORTED_TARGET criterion)
   set(VIBRA_TEST_SOURCES "")

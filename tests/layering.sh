@@ -108,16 +108,18 @@ else
   echo "layering: ok: every include goes to the same or a lower area; *_impl.h stay in their folders"
 fi
 
-# Cycles: peel off files that include nothing left (Kahn); what remains is on a cycle.
+# Cycles: peel off files that include nothing left or that nothing left includes
+# (Kahn, both ways); what remains is on a cycle.
 awk '
-$2 != "?" && $1 != $2 { if (!((($1) SUBSEP ($2)) in seen)) { seen[$1, $2] = 1; out[$1]++; src[++n] = $1; dst[n] = $2 } }
+$2 != "?" && $1 != $2 { if (!((($1) SUBSEP ($2)) in seen)) { seen[$1, $2] = 1; out[$1]++; in_[$2]++; src[++n] = $1; dst[n] = $2 } }
 $2 != "?" { node[$1] = 1; node[$2] = 1 }
 END {
     changed = 1;
     while (changed) {
         changed = 0;
-        for (v in node) if (!(v in gone) && out[v] == 0) { gone[v] = 1; changed = 1;
-            for (i = 1; i <= n; i++) if (dst[i] == v && !(i in cut)) { cut[i] = 1; out[src[i]]-- } }
+        for (v in node) if (!(v in gone) && (out[v] == 0 || in_[v] == 0)) { gone[v] = 1; changed = 1;
+            for (i = 1; i <= n; i++) if (!(i in cut) && (dst[i] == v || src[i] == v)) {
+                cut[i] = 1; out[src[i]]--; in_[dst[i]]-- } }
     }
     for (i = 1; i <= n; i++) if (!(i in cut) && !(src[i] in gone) && !(dst[i] in gone)) {
         print "  on a cycle: " src[i] " includes " dst[i]; bad++ }
@@ -174,7 +176,7 @@ if [ -n "$BUILD" ] && [ -d "$BUILD/CMakeFiles" ]; then
 
   so=$(ls "$BUILD"/libvibra.so 2>/dev/null)
   if [ -n "$so" ]; then
-    nm -D --defined-only "$so" | awk '$2 ~ /[TDBRVWGSi]/ && $3 !~ /^(_init|_fini|_edata|_end|__bss_start)$/ { print $3 }' |
+    nm -D --defined-only "$so" | awk '$2 ~ /[TDBRVWGSi]/ && $3 !~ /^(_init|_fini|_edata|_end|__bss_start)$/ && $3 !~ /^__(asan|ubsan|sanitizer|odr_asan|lsan)/ { print $3 }' |
       sed 's/@.*//' | sort -u >"$tmp/exports"
     find include/vibra -name '*.h' | xargs cat |
       sed -n 's/.*\<\(vb_[A-Za-z0-9_]*\)[[:space:]]*(.*/\1/p; s/^extern .*\<\(vb_[A-Za-z0-9_]*\)[[:space:]]*[;[].*/\1/p' |

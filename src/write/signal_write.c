@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "vibra/write/json.h"
+#include "write/signal_write_impl.h"
 #include "vibra/write/signal_write.h"
 
 /* Append factor "base^exp" (exp * power) to buf as "base" or "base<k>". */

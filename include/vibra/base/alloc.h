@@ -21,6 +21,7 @@
 
 #include <stddef.h>
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -42,4 +43,5 @@ long vb_alloc_failed(void);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -28,6 +28,7 @@
 #include "vibra/model/load.h"
 #include "vibra/model/model.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -55,4 +56,5 @@ int vb_table_read_csv(const char *path, double **t, double **v, size_t *n, vb_er
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

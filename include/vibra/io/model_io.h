@@ -14,6 +14,7 @@
 #include "vibra/base/error.h"
 #include "vibra/model/model.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -30,4 +31,5 @@ int vb_model_parse_yaml(const char *text, size_t len, const char *source, vb_mod
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -50,6 +50,7 @@
 #include "vibra/base/error.h"
 #include "vibra/spectra/record.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -73,4 +74,5 @@ int vb_record_parse(const char *text, size_t len, const char *name, const vb_rec
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

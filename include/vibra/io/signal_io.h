@@ -37,6 +37,7 @@
 #include "vibra/base/error.h"
 #include "vibra/signal/signal.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -83,4 +84,5 @@ int vb_signal_read(const char *path, const vb_signal_read_opts *opts, vb_signal 
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

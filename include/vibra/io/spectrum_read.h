@@ -14,6 +14,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -34,4 +35,5 @@ int vb_numbers_read(const char *path, double **values, size_t *n, vb_error *err)
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

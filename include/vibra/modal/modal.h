@@ -28,6 +28,7 @@
 #include "vibra/base/error.h"
 #include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -92,4 +93,5 @@ const char *vb_damped_kind_name(vb_damped_kind kind);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -39,6 +39,7 @@
 #include "vibra/base/error.h"
 #include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -123,4 +124,5 @@ const char *vb_load_kind_name(vb_load_kind kind);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

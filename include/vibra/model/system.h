@@ -24,6 +24,7 @@
 #include "vibra/base/error.h"
 #include "vibra/model/model.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -78,4 +79,5 @@ int vb_system_natural_omega(const vb_system *sys, double *omega, vb_error *err);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -44,6 +44,7 @@
 #include "vibra/modal/modal.h"
 #include "vibra/model/model.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -209,4 +210,5 @@ void vb_figure_free(vb_figure *fig);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

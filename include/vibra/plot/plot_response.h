@@ -25,6 +25,7 @@
 #include "vibra/model/model.h"
 #include "vibra/plot/plot.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -48,4 +49,5 @@ int vb_plot_history_write(const vb_model *model, size_t n_samples, const double 
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -17,6 +17,7 @@
 #include "vibra/plot/plot.h"
 #include "vibra/signal/spectrum.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -37,4 +38,5 @@ int vb_plot_diagnosis_figure(const vb_diagnosis *d, const char *title, vb_figure
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

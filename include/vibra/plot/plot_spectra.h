@@ -23,6 +23,7 @@
 #include "vibra/plot/plot.h"
 #include "vibra/spectra/rspec.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -46,4 +47,5 @@ int vb_plot_tripartite_figure(const vb_tripartite *t, vb_figure **fig, vb_error 
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

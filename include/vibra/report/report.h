@@ -31,6 +31,7 @@
 #include "vibra/model/system.h"
 #include "vibra/plot/plot.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -82,4 +83,5 @@ int vb_report_modes(vb_report *rep, const vb_model *model, const vb_modes *modes
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -24,6 +24,7 @@
 #include "vibra/model/system.h"
 #include "vibra/report/report.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -37,4 +38,5 @@ int vb_report_response(vb_report *rep, const vb_model *model, const vb_system *s
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -24,6 +24,7 @@
 #include "vibra/report/report.h"
 #include "vibra/spectra/rsa.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -35,4 +36,5 @@ int vb_report_rsa(vb_report *rep, const vb_model *model, const vb_system *sys,
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -14,6 +14,7 @@
 #include "vibra/signal/levels.h"
 #include "vibra/signal/signal.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -39,4 +40,5 @@ int vb_report_signal(vb_report *rep, const vb_report_signal_info *info, const vb
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -47,6 +47,7 @@
 #include "vibra/base/error.h"
 #include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -111,4 +112,5 @@ const char *vb_frf_quantity_name(vb_frf_quantity q);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

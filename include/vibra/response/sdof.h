@@ -28,6 +28,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -100,4 +101,5 @@ const char *vb_damping_class_name(vb_damping_class c);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

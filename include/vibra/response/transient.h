@@ -49,6 +49,7 @@
 #include "vibra/model/load.h"
 #include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -99,4 +100,5 @@ int vb_transient_method_from_name(const char *name);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

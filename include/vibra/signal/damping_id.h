@@ -12,6 +12,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -76,4 +77,5 @@ int vb_damping_fit(size_t n, const double *x, double fs_hz, vb_decay_fit *out, v
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

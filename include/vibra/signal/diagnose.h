@@ -16,6 +16,7 @@
 #include "vibra/signal/envelope.h"
 #include "vibra/signal/spectrum.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -101,4 +102,5 @@ void vb_diagnosis_free(vb_diagnosis *d);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

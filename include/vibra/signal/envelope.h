@@ -12,6 +12,7 @@
 #include "vibra/base/error.h"
 #include "vibra/signal/spectrum.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -51,4 +52,5 @@ void vb_envelope_free(vb_envelope *e);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -19,6 +19,7 @@
 #include "vibra/base/error.h"
 #include "vibra/signal/spectrum.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -53,4 +54,5 @@ void vb_frf_estimate_free(vb_frf_estimate *f);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -14,6 +14,7 @@
 #include "vibra/base/error.h"
 #include "vibra/signal/spectrum.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -78,4 +79,5 @@ int vb_iso10816_zone(double v_rms_mm_s, vb_iso_group group, vb_iso_foundation fo
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

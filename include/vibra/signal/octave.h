@@ -13,6 +13,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -71,4 +72,5 @@ void vb_octave_bank_free(vb_octave_bank *k);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

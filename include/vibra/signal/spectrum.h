@@ -31,6 +31,7 @@
 #include "vibra/base/error.h"
 #include "vibra/signal/window.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -144,4 +145,5 @@ void vb_spectrogram_free(vb_spectrogram *s);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

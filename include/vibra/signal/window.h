@@ -11,6 +11,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -47,4 +48,5 @@ void vb_window_fill(const vb_window *w, size_t n, double *out);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -30,6 +30,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -64,4 +65,5 @@ int vb_gm_integrate(size_t n, double dt_s, const double *accel_m_s2, int baselin
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

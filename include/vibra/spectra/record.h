@@ -13,6 +13,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -61,4 +62,5 @@ const char *vb_record_format_name(vb_record_format format);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

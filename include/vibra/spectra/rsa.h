@@ -35,6 +35,7 @@
 #include "vibra/modal/modal.h"
 #include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -110,4 +111,5 @@ int vb_rsa_combine_parse(const char *s, vb_rsa_combine *rule, vb_error *err);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

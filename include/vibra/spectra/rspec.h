@@ -38,6 +38,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -76,4 +77,5 @@ int vb_rspec_periods_log(double t0_s, double t1_s, size_t n, double *out, vb_err
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

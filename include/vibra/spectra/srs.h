@@ -33,6 +33,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -95,4 +96,5 @@ int vb_srs_quantity_parse(const char *s, vb_srs_quantity *q, vb_error *err);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -11,6 +11,7 @@
 
 #include <stdio.h>
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -40,4 +41,5 @@ void vb_json_finish(vb_json *j);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -20,6 +20,7 @@
 #include "vibra/modal/modal.h"
 #include "vibra/model/model.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -31,4 +32,5 @@ int vb_modes_write_json(FILE *out, const vb_model *model, const vb_modes *modes)
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -15,6 +15,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -34,4 +35,5 @@ void vb_outfile_abort(vb_outfile *o);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

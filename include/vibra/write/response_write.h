@@ -43,6 +43,7 @@
 #include "vibra/response/sdof.h"
 #include "vibra/write/json.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -92,4 +93,5 @@ void vb_history_writer_free(vb_history_writer *w);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

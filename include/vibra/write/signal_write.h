@@ -21,17 +21,14 @@
 #include "vibra/signal/octave.h"
 #include "vibra/signal/spectrum.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* "m/s^2" with power 1 -> "m_s2", power 2 -> "m2_s4"; "" -> "u" (no unit). */
-char *vb_unit_token(const char *unit, int power, char *buf, size_t n);
 /* Unit after integrating `times` times in time: "m/s^2" -> "m/s" -> "m";
  * "mm/s" -> "mm"; otherwise unit + "*s" or "*s^2". */
 char *vb_unit_integrated(const char *unit, int times, char *buf, size_t n);
-/* Column name of a spectrum's values: "amplitude_peak_m_s2", "psd_m2_s4_per_hz". */
-char *vb_spectrum_column(const vb_spectrum *s, const char *unit, char *buf, size_t n);
 
 /* What a spectrum came from, for the scaling statement. */
 typedef struct vb_spectrum_context {
@@ -85,4 +82,5 @@ int vb_frf_estimate_write_json(FILE *out, const vb_frf_estimate *f, const char *
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

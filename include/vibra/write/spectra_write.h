@@ -30,6 +30,7 @@
 #include "vibra/spectra/rspec.h"
 #include "vibra/spectra/srs.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -53,4 +54,5 @@ int vb_rsa_write_json(FILE *out, const vb_model *model, const vb_rsa *r);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif
