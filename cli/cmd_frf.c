@@ -51,14 +51,9 @@ static const cli_option options[] = {
 static int build_opts(vb_frf_opts *o)
 {
     *o = vb_frf_opts_default();
-    static const char *const q[] = {"receptance",
-                                    "mobility",
-                                    "accelerance",
-                                    "transmissibility",
-                                    "relative-transmissibility",
-                                    "force-transmissibility"};
-    for (int i = 0; i < 6; i++)
-        if (strcmp(opt.quantity, q[i]) == 0) o->quantity = (vb_frf_quantity)i;
+    vb_error err;
+    if (vb_frf_quantity_parse(opt.quantity, &o->quantity, &err))
+        return cli_fail(2, "frf: --quantity: %s", err.message);
     o->method = strcmp(opt.method, "modal") == 0 ? VB_FRF_MODAL : VB_FRF_DIRECT;
     o->from_hz = opt.from_hz;
     o->to_hz = opt.to_hz;

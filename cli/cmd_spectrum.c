@@ -51,20 +51,8 @@ static const cli_option options[] = {
 /* Axis label of a spectrum in unit: "amplitude, peak (m/s)", "PSD ((m/s^2)^2/Hz)". */
 static void axis_label(vb_scaling sc, const char *unit, char *buf, size_t n)
 {
-    switch (sc) {
-    case VB_SCALE_PEAK:
-        snprintf(buf, n, "amplitude, peak (%s)", unit);
-        break;
-    case VB_SCALE_RMS:
-        snprintf(buf, n, "amplitude, rms (%s)", unit);
-        break;
-    case VB_SCALE_PSD:
-        snprintf(buf, n, "PSD ((%s)^2/Hz)", unit);
-        break;
-    case VB_SCALE_ASD:
-        snprintf(buf, n, "ASD (%s/sqrt(Hz))", unit);
-        break;
-    }
+    const vb_scaling_info *d = vb_scaling_describe(sc);
+    snprintf(buf, n, d ? d->axis : "%s", unit);
 }
 
 static int build_opts(vb_spectrum_opts *so)
@@ -78,12 +66,10 @@ static int build_opts(vb_spectrum_opts *so)
     if (cli_parse_size("spectrum", "nfft", opt.nfft, &so->nfft)) return 2;
     so->overlap = opt.overlap;
     so->exp_count = opt.exp_count;
-    static const char *const avg[] = {"linear", "peak-hold", "exponential"};
-    static const char *const sc[] = {"peak", "rms", "psd", "asd"};
-    for (int i = 0; i < 3; i++)
-        if (strcmp(opt.average, avg[i]) == 0) so->average = (vb_average)i;
-    for (int i = 0; i < 4; i++)
-        if (strcmp(opt.scaling, sc[i]) == 0) so->scaling = (vb_scaling)i;
+    if (vb_average_parse(opt.average, &so->average, &err))
+        return cli_fail(2, "spectrum: --average: %s", err.message);
+    if (vb_scaling_parse(opt.scaling, &so->scaling, &err))
+        return cli_fail(2, "spectrum: --scaling: %s", err.message);
     if (!(opt.overlap >= 0 && opt.overlap <= 0.95))
         return cli_fail(2, "spectrum: --overlap must be in [0, 0.95], not %g", opt.overlap);
     if (!(opt.low_cut_hz > 0)) return cli_fail(2, "spectrum: --low-cut must be > 0");

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/enum_internal.h"
 #include "base/eig_sym_internal.h"
 #include "base/util_internal.h"
 #include "vibra/modal/modal.h"
@@ -30,16 +31,22 @@ vb_modal_opts vb_modal_opts_default(void)
     return o;
 }
 
+static const vb_enum_entry mode_kind_names[] = {
+    {"elastic", VB_MODE_ELASTIC}, {"rigid", VB_MODE_RIGID}, {"unstable", VB_MODE_UNSTABLE}};
+
 const char *vb_mode_kind_name(vb_mode_kind kind)
 {
-    static const char *names[] = {"elastic", "rigid", "unstable"};
-    return kind <= VB_MODE_UNSTABLE ? names[kind] : "?";
+    return vb_enum_name(mode_kind_names, VB_ENUM_COUNT(mode_kind_names), (int)kind, "?");
 }
+
+static const vb_enum_entry damped_kind_names[] = {{"none", VB_DAMPED_NONE},
+                                                   {"underdamped", VB_DAMPED_UNDERDAMPED},
+                                                   {"overdamped", VB_DAMPED_OVERDAMPED},
+                                                   {"not oscillatory", VB_DAMPED_NOT_OSCILLATORY}};
 
 const char *vb_damped_kind_name(vb_damped_kind kind)
 {
-    static const char *names[] = {"none", "underdamped", "overdamped", "not oscillatory"};
-    return kind <= VB_DAMPED_NOT_OSCILLATORY ? names[kind] : "?";
+    return vb_enum_name(damped_kind_names, VB_ENUM_COUNT(damped_kind_names), (int)kind, "?");
 }
 
 void vb_modes_free(vb_modes *m)

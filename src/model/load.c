@@ -2,6 +2,7 @@
  * load.c: excitation functions and their mapping to the retained DOFs
  * (see vibra/load.h for the formulas).
  */
+#include "base/enum_internal.h"
 #include "vibra/model/load.h"
 #include "vibra/base/alloc.h"
 
@@ -29,11 +30,16 @@ void vb_loads_free(vb_loads *loads)
     vb_loads_init(loads);
 }
 
+static const vb_enum_entry load_kind_names[] = {
+    {"harmonic", VB_LOAD_HARMONIC}, {"step", VB_LOAD_STEP},
+    {"ramp", VB_LOAD_RAMP},         {"impulse", VB_LOAD_IMPULSE},
+    {"pulse", VB_LOAD_PULSE},       {"table", VB_LOAD_TABLE},
+    {"unbalance", VB_LOAD_UNBALANCE}, {"ground_acceleration", VB_LOAD_GROUND},
+};
+
 const char *vb_load_kind_name(vb_load_kind kind)
 {
-    static const char *const names[] = {"harmonic", "step",  "ramp",      "impulse",
-                                        "pulse",    "table", "unbalance", "ground_acceleration"};
-    return (unsigned)kind < sizeof names / sizeof names[0] ? names[kind] : "unknown";
+    return vb_enum_name(load_kind_names, VB_ENUM_COUNT(load_kind_names), (int)kind, "unknown");
 }
 
 static int all_finite(const vb_load *l)

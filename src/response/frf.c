@@ -6,6 +6,7 @@
  * u, w, a0 and the workspaces, made once, so evaluating a frequency
  * allocates nothing.
  */
+#include "base/enum_internal.h"
 #include "vibra/response/frf.h"
 
 #include <cblas.h>
@@ -33,15 +34,26 @@ vb_frf_opts vb_frf_opts_default(void)
     return o;
 }
 
+static const vb_enum_entry quantity_names[] = {
+    {"receptance", VB_FRF_RECEPTANCE},
+    {"mobility", VB_FRF_MOBILITY},
+    {"accelerance", VB_FRF_ACCELERANCE},
+    {"transmissibility", VB_FRF_TRANSMISSIBILITY},
+    {"relative-transmissibility", VB_FRF_RELATIVE_TRANSMISSIBILITY},
+    {"force-transmissibility", VB_FRF_FORCE_TRANSMISSIBILITY},
+};
+
 const char *vb_frf_quantity_name(vb_frf_quantity q)
 {
-    static const char *const names[] = {"receptance",
-                                        "mobility",
-                                        "accelerance",
-                                        "transmissibility",
-                                        "relative-transmissibility",
-                                        "force-transmissibility"};
-    return (unsigned)q < sizeof names / sizeof names[0] ? names[q] : "unknown";
+    return vb_enum_name(quantity_names, VB_ENUM_COUNT(quantity_names), (int)q, "unknown");
+}
+
+int vb_frf_quantity_parse(const char *s, vb_frf_quantity *q, vb_error *err)
+{
+    int v;
+    int st = vb_enum_parse(quantity_names, VB_ENUM_COUNT(quantity_names), s, "quantity", &v, err);
+    if (st == VB_OK) *q = (vb_frf_quantity)v;
+    return st;
 }
 
 void vb_frf_free(vb_frf *frf)

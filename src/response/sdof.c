@@ -5,6 +5,7 @@
  * ones listed in the header. ζ within 4 ε of 1 counts as critical damping, so
  * c = 2√(km) entered by hand is classified as a person expects.
  */
+#include "base/enum_internal.h"
 #include "vibra/response/sdof.h"
 
 #include <float.h>
@@ -23,11 +24,15 @@ vb_sdof_params vb_sdof_params_default(void)
     return p;
 }
 
+static const vb_enum_entry damping_class_names[] = {{"undamped", VB_UNDAMPED},
+                                                     {"underdamped", VB_UNDERDAMPED},
+                                                     {"critically damped", VB_CRITICALLY_DAMPED},
+                                                     {"overdamped", VB_OVERDAMPED}};
+
 const char *vb_damping_class_name(vb_damping_class c)
 {
-    static const char *const names[] = {"undamped", "underdamped", "critically damped",
-                                        "overdamped"};
-    return (unsigned)c < 4 ? names[c] : "unknown";
+    return vb_enum_name(damping_class_names, VB_ENUM_COUNT(damping_class_names), (int)c,
+                        "unknown");
 }
 
 static int check_params(const vb_sdof_params *p, vb_error *err)

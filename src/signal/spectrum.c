@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/enum_internal.h"
 #include "base/util_internal.h"
 #include "vibra/signal/spectrum.h"
 #include "vibra/base/alloc.h"
@@ -41,16 +42,53 @@ vb_spectrum_opts vb_spectrum_opts_default(void)
     return o;
 }
 
+/* The one table of spectral scalings, indexed by vb_scaling (the formulas of
+ * vibra/signal/spectrum.h). */
+static const vb_scaling_info scalings[] = {
+    [VB_SCALE_PEAK] = {VB_SCALE_PEAK, "peak", 0, 1, 1, 1, "amplitude_peak_%s",
+                       "amplitude, peak (%s)", "peak amplitude (a sine of amplitude A reads A)"},
+    [VB_SCALE_RMS] = {VB_SCALE_RMS, "rms", 0, 1, 0, 1, "amplitude_rms_%s", "amplitude, rms (%s)",
+                      "RMS amplitude (a sine of amplitude A reads A/sqrt(2))"},
+    [VB_SCALE_PSD] = {VB_SCALE_PSD, "psd", 1, 0, 0, 2, "psd_%s_per_hz", "PSD ((%s)^2/Hz)",
+                      "power spectral density, unit^2/Hz (sum * df = mean square)"},
+    [VB_SCALE_ASD] = {VB_SCALE_ASD, "asd", 1, 1, 0, 1, "asd_%s_per_sqrt_hz", "ASD (%s/sqrt(Hz))",
+                      "amplitude spectral density, unit/sqrt(Hz)"},
+};
+
+static const vb_enum_entry scaling_names[] = {
+    {"peak", VB_SCALE_PEAK}, {"rms", VB_SCALE_RMS}, {"psd", VB_SCALE_PSD}, {"asd", VB_SCALE_ASD}};
+static const vb_enum_entry average_names[] = {
+    {"linear", VB_AVG_LINEAR}, {"peak-hold", VB_AVG_PEAK_HOLD}, {"exponential", VB_AVG_EXPONENTIAL}};
+
+const vb_scaling_info *vb_scaling_describe(vb_scaling s)
+{
+    return (unsigned)s < sizeof scalings / sizeof scalings[0] ? &scalings[s] : NULL;
+}
+
 const char *vb_scaling_name(vb_scaling s)
 {
-    static const char *const names[] = {"peak", "rms", "psd", "asd"};
-    return names[s];
+    return vb_enum_name(scaling_names, VB_ENUM_COUNT(scaling_names), (int)s, "unknown");
 }
 
 const char *vb_average_name(vb_average a)
 {
-    static const char *const names[] = {"linear", "peak-hold", "exponential"};
-    return names[a];
+    return vb_enum_name(average_names, VB_ENUM_COUNT(average_names), (int)a, "unknown");
+}
+
+int vb_scaling_parse(const char *s, vb_scaling *scaling, vb_error *err)
+{
+    int v;
+    int st = vb_enum_parse(scaling_names, VB_ENUM_COUNT(scaling_names), s, "scaling", &v, err);
+    if (st == VB_OK) *scaling = (vb_scaling)v;
+    return st;
+}
+
+int vb_average_parse(const char *s, vb_average *average, vb_error *err)
+{
+    int v;
+    int st = vb_enum_parse(average_names, VB_ENUM_COUNT(average_names), s, "averaging", &v, err);
+    if (st == VB_OK) *average = (vb_average)v;
+    return st;
 }
 
 static int check_opts(const vb_spectrum_opts *o, double fs_hz, vb_error *err)
@@ -61,6 +99,8 @@ static int check_opts(const vb_spectrum_opts *o, double fs_hz, vb_error *err)
         return vb_error_set(err, VB_EINVAL, "nfft must be in [8, 2^28], not %zu", o->nfft);
     if (!(o->overlap >= 0 && o->overlap <= 0.95))
         return vb_error_set(err, VB_EINVAL, "overlap must be in [0, 0.95], not %g", o->overlap);
+    if (!vb_scaling_describe(o->scaling))
+        return vb_error_set(err, VB_EINVAL, "unknown spectral scaling %d", (int)o->scaling);
     if (o->average == VB_AVG_EXPONENTIAL && !(o->exp_count >= 1))
         return vb_error_set(err, VB_EINVAL, "exponential averaging count must be >= 1");
     return VB_OK;
@@ -188,17 +228,10 @@ static double scale_bin(const vb_spectrum_plan *p, double pw, size_t k)
 {
     double c = (k == 0 || (2 * k == p->nfft)) ? 1.0 : 2.0;
     double P = c * pw;
-    switch (p->o.scaling) {
-    case VB_SCALE_RMS:
-        return sqrt(P) / p->s1;
-    case VB_SCALE_PEAK:
-        return sqrt(c * P) / p->s1;
-    case VB_SCALE_PSD:
-        return P / (p->fs_hz * p->s2);
-    case VB_SCALE_ASD:
-        return sqrt(P / (p->fs_hz * p->s2));
-    }
-    return P;
+    const vb_scaling_info *d = &scalings[p->o.scaling];
+    if (!d->density) return sqrt(d->peak ? c * P : P) / p->s1;
+    double q = P / (p->fs_hz * p->s2);
+    return d->root ? sqrt(q) : q;
 }
 
 static int alloc_spectrum(vb_spectrum *s, size_t n_bins, vb_error *err)

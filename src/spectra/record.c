@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/enum_internal.h"
 #include "vibra/spectra/record.h"
 
 void vb_record_free(vb_record *rec)
@@ -29,45 +30,29 @@ double vb_units_to_m_s2(vb_accel_units units)
     }
 }
 
+/* Names first, then aliases (see enum_internal.h). */
+static const vb_enum_entry unit_names[] = {
+    {"g", VB_UNITS_G},          {"m/s2", VB_UNITS_M_S2},  {"gal", VB_UNITS_GAL},
+    {"m/s^2", VB_UNITS_M_S2},   {"cm/s2", VB_UNITS_GAL},  {"cm/s^2", VB_UNITS_GAL},
+};
+
 const char *vb_units_name(vb_accel_units units)
 {
-    switch (units) {
-    case VB_UNITS_G:
-        return "g";
-    case VB_UNITS_M_S2:
-        return "m/s2";
-    case VB_UNITS_GAL:
-        return "gal";
-    default:
-        return "auto";
-    }
+    return vb_enum_name(unit_names, VB_ENUM_COUNT(unit_names), (int)units, "auto");
 }
 
 int vb_units_parse(const char *s, vb_accel_units *units, vb_error *err)
 {
-    if (!strcmp(s, "g"))
-        *units = VB_UNITS_G;
-    else if (!strcmp(s, "m/s2") || !strcmp(s, "m/s^2"))
-        *units = VB_UNITS_M_S2;
-    else if (!strcmp(s, "gal") || !strcmp(s, "cm/s2") || !strcmp(s, "cm/s^2"))
-        *units = VB_UNITS_GAL;
-    else
-        return vb_error_set(err, VB_EINVAL, "units must be g, m/s2 or gal, not '%s'", s);
-    return VB_OK;
+    int v;
+    int st = vb_enum_parse(unit_names, VB_ENUM_COUNT(unit_names), s, "units", &v, err);
+    if (st == VB_OK) *units = (vb_accel_units)v;
+    return st;
 }
+
+static const vb_enum_entry format_names[] = {
+    {"AT2", VB_RECORD_AT2}, {"ESM", VB_RECORD_ESM}, {"SMC", VB_RECORD_SMC}, {"text", VB_RECORD_TEXT}};
 
 const char *vb_record_format_name(vb_record_format format)
 {
-    switch (format) {
-    case VB_RECORD_AT2:
-        return "AT2";
-    case VB_RECORD_ESM:
-        return "ESM";
-    case VB_RECORD_SMC:
-        return "SMC";
-    case VB_RECORD_TEXT:
-        return "text";
-    default:
-        return "auto";
-    }
+    return vb_enum_name(format_names, VB_ENUM_COUNT(format_names), (int)format, "auto");
 }

@@ -4,6 +4,7 @@
  * Peak modal responses from the mass-normalised modes at every model DOF
  * (shape_full), then one combination per response quantity.
  */
+#include "base/enum_internal.h"
 #include "vibra/spectra/rsa.h"
 #include "vibra/base/alloc.h"
 
@@ -222,16 +223,18 @@ void vb_rsa_free(vb_rsa *r)
     memset(r, 0, sizeof *r);
 }
 
-static const char *const combine_names[] = {"srss", "cqc", "abs"};
+static const vb_enum_entry combine_names[] = {
+    {"srss", VB_RSA_SRSS}, {"cqc", VB_RSA_CQC}, {"abs", VB_RSA_ABS}};
 
 const char *vb_rsa_combine_name(vb_rsa_combine rule)
 {
-    return (unsigned)rule < 3 ? combine_names[rule] : "unknown";
+    return vb_enum_name(combine_names, VB_ENUM_COUNT(combine_names), (int)rule, "unknown");
 }
 
 int vb_rsa_combine_parse(const char *s, vb_rsa_combine *rule, vb_error *err)
 {
-    for (int i = 0; i < 3; i++)
-        if (!strcmp(s, combine_names[i])) return *rule = (vb_rsa_combine)i, VB_OK;
-    return vb_error_set(err, VB_EINVAL, "combination must be srss, cqc or abs, not '%s'", s);
+    int v;
+    int st = vb_enum_parse(combine_names, VB_ENUM_COUNT(combine_names), s, "combination", &v, err);
+    if (st == VB_OK) *rule = (vb_rsa_combine)v;
+    return st;
 }

@@ -6,6 +6,7 @@
  * over OpenMP threads. The filter input is the signal followed by zeros for
  * one natural period (plus two samples), so residual peaks are seen.
  */
+#include "base/enum_internal.h"
 #include "vibra/spectra/srs.h"
 
 #include <math.h>
@@ -186,36 +187,38 @@ int vb_srs_freqs_octave(double f0, double f1, double per_octave, double **freq, 
     return VB_OK;
 }
 
-static const char *const peak_names[] = {"maximax", "primary", "residual", "positive", "negative"};
-static const char *const quantity_names[] = {"absolute-acceleration", "pseudo-velocity",
-                                             "relative-displacement"};
+static const vb_enum_entry peak_names[] = {
+    {"maximax", VB_SRS_MAXIMAX},   {"primary", VB_SRS_PRIMARY},   {"residual", VB_SRS_RESIDUAL},
+    {"positive", VB_SRS_POSITIVE}, {"negative", VB_SRS_NEGATIVE},
+};
+static const vb_enum_entry quantity_names[] = {
+    {"absolute-acceleration", VB_SRS_ABS_ACCEL},
+    {"pseudo-velocity", VB_SRS_PSEUDO_VEL},
+    {"relative-displacement", VB_SRS_REL_DISP},
+};
 
 const char *vb_srs_peak_name(vb_srs_peak p)
 {
-    return (unsigned)p < 5 ? peak_names[p] : "unknown";
+    return vb_enum_name(peak_names, VB_ENUM_COUNT(peak_names), (int)p, "unknown");
 }
 
 const char *vb_srs_quantity_name(vb_srs_quantity q)
 {
-    return (unsigned)q < 3 ? quantity_names[q] : "unknown";
+    return vb_enum_name(quantity_names, VB_ENUM_COUNT(quantity_names), (int)q, "unknown");
 }
 
 int vb_srs_peak_parse(const char *s, vb_srs_peak *p, vb_error *err)
 {
-    for (int i = 0; i < 5; i++)
-        if (!strcmp(s, peak_names[i])) return *p = (vb_srs_peak)i, VB_OK;
-    return vb_error_set(err, VB_EINVAL,
-                        "peak must be maximax, primary, residual, positive or "
-                        "negative, not '%s'",
-                        s);
+    int v;
+    int st = vb_enum_parse(peak_names, VB_ENUM_COUNT(peak_names), s, "peak", &v, err);
+    if (st == VB_OK) *p = (vb_srs_peak)v;
+    return st;
 }
 
 int vb_srs_quantity_parse(const char *s, vb_srs_quantity *q, vb_error *err)
 {
-    for (int i = 0; i < 3; i++)
-        if (!strcmp(s, quantity_names[i])) return *q = (vb_srs_quantity)i, VB_OK;
-    return vb_error_set(err, VB_EINVAL,
-                        "quantity must be absolute-acceleration, pseudo-velocity "
-                        "or relative-displacement, not '%s'",
-                        s);
+    int v;
+    int st = vb_enum_parse(quantity_names, VB_ENUM_COUNT(quantity_names), s, "quantity", &v, err);
+    if (st == VB_OK) *q = (vb_srs_quantity)v;
+    return st;
 }

@@ -69,36 +69,19 @@ char *vb_spectrum_column(const vb_spectrum *s, const char *unit, char *buf, size
     char t1[64], t2[64];
     vb_unit_token(unit, 1, t1, sizeof t1);
     vb_unit_token(unit, 2, t2, sizeof t2);
-    switch (s->scaling) {
-    case VB_SCALE_PEAK:
-        snprintf(buf, n, "amplitude_peak_%s", t1);
-        break;
-    case VB_SCALE_RMS:
-        snprintf(buf, n, "amplitude_rms_%s", t1);
-        break;
-    case VB_SCALE_PSD:
-        snprintf(buf, n, "psd_%s_per_hz", t2);
-        break;
-    case VB_SCALE_ASD:
-        snprintf(buf, n, "asd_%s_per_sqrt_hz", t1);
-        break;
+    const vb_scaling_info *d = vb_scaling_describe(s->scaling);
+    if (!d) {
+        if (n) buf[0] = '\0';
+        return buf;
     }
+    snprintf(buf, n, d->column, d->unit_power == 2 ? t2 : t1);
     return buf;
 }
 
 static const char *scaling_words(vb_scaling s)
 {
-    switch (s) {
-    case VB_SCALE_PEAK:
-        return "peak amplitude (a sine of amplitude A reads A)";
-    case VB_SCALE_RMS:
-        return "RMS amplitude (a sine of amplitude A reads A/sqrt(2))";
-    case VB_SCALE_PSD:
-        return "power spectral density, unit^2/Hz (sum * df = mean square)";
-    case VB_SCALE_ASD:
-        return "amplitude spectral density, unit/sqrt(Hz)";
-    }
-    return "";
+    const vb_scaling_info *d = vb_scaling_describe(s);
+    return d ? d->words : "";
 }
 
 static void statement(FILE *out, const vb_spectrum *s, const vb_spectrum_context *c)
@@ -142,9 +125,9 @@ static void scaling_json(vb_json *j, const vb_spectrum *s, const vb_spectrum_con
     vb_json_number(j, "coherent_gain", s->coherent_gain);
     vb_json_number(j, "enbw_bins", s->enbw_bins);
     vb_json_number(j, "enbw_hz", s->enbw_hz);
-    vb_json_bool(j, "coherent_gain_corrected",
-                 s->scaling == VB_SCALE_PEAK || s->scaling == VB_SCALE_RMS);
-    vb_json_bool(j, "enbw_corrected", s->scaling == VB_SCALE_PSD || s->scaling == VB_SCALE_ASD);
+    const vb_scaling_info *d = vb_scaling_describe(s->scaling);
+    vb_json_bool(j, "coherent_gain_corrected", d && !d->density);
+    vb_json_bool(j, "enbw_corrected", d && d->density);
     vb_json_object_end(j);
 }
 

@@ -108,6 +108,8 @@ void vb_frf_free(vb_frf *frf);
 
 /* "receptance", "mobility", ... as accepted by --quantity. */
 const char *vb_frf_quantity_name(vb_frf_quantity q);
+/* The quantity named s (as vb_frf_quantity_name gives it); VB_EINVAL otherwise. */
+int vb_frf_quantity_parse(const char *s, vb_frf_quantity *q, vb_error *err);
 
 #ifdef __cplusplus
 }

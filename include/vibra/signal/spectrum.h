@@ -56,9 +56,32 @@ typedef struct vb_spectrum_opts {
 
 vb_spectrum_opts vb_spectrum_opts_default(void);
 
+/* What a scaling is, stated once for every writer and label (the formulas
+ * above): one entry per vb_scaling. */
+typedef struct vb_scaling_info {
+    vb_scaling scaling;
+    const char *name;   /* "peak", "rms", "psd", "asd" */
+    int density;        /* 1: per Hz, ENBW corrected (PSD, ASD); 0: an amplitude,
+                           coherent-gain corrected (peak, RMS) */
+    int root;           /* 1: square root of power (amplitudes, ASD); 0: power (PSD) */
+    int peak;           /* 1: a sine's amplitude (sqrt 2 times the RMS on interior bins) */
+    int unit_power;     /* power of the signal unit in the values: 2 for the PSD, else 1 */
+    const char *column; /* CSV column, %s = the unit token of power unit_power:
+                           "amplitude_peak_%s", "psd_%s_per_hz" */
+    const char *axis;   /* axis label, %s = the unit: "amplitude, peak (%s)" */
+    const char *words;  /* one line for output headers */
+} vb_scaling_info;
+
+/* The entry of s, NULL if s is not a vb_scaling. */
+const vb_scaling_info *vb_scaling_describe(vb_scaling s);
+
 /* Scaling names and the words for output: "peak", "rms", "psd", "asd". */
 const char *vb_scaling_name(vb_scaling s);
 const char *vb_average_name(vb_average a);
+/* The scaling or averaging named s (as the _name functions give them);
+ * VB_EINVAL naming the choices otherwise. */
+int vb_scaling_parse(const char *s, vb_scaling *scaling, vb_error *err);
+int vb_average_parse(const char *s, vb_average *average, vb_error *err);
 
 typedef struct vb_spectrum {
     size_t n_bins;   /* nfft / 2 + 1 */
