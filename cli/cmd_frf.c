@@ -54,7 +54,8 @@ static int build_opts(vb_frf_opts *o)
     vb_error err;
     if (vb_frf_quantity_parse(opt.quantity, &o->quantity, &err))
         return cli_fail(2, "frf: --quantity: %s", err.message);
-    o->method = strcmp(opt.method, "modal") == 0 ? VB_FRF_MODAL : VB_FRF_DIRECT;
+    if (vb_frf_method_parse(opt.method, &o->method, &err))
+        return cli_fail(2, "frf: --method: %s", err.message);
     o->from_hz = opt.from_hz;
     o->to_hz = opt.to_hz;
     o->log_spacing = opt.log;
@@ -162,7 +163,7 @@ static int run(int argc, char **argv)
         vb_frf_labels l = {in >= 0 ? model->dofs[in].name : NULL,
                            fo.quantity == VB_FRF_FORCE_TRANSMISSIBILITY ? NULL
                                                                         : model->dofs[out].name,
-                           fo.method == VB_FRF_MODAL ? "modal" : "direct"};
+                           vb_frf_method_name(fo.method)};
         s = write(&f, &l);
         if (s == 0 && cli_plot_wanted(&opt.plot)) s = plot(&f, &l);
         vb_frf_free(&f);

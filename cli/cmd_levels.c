@@ -85,7 +85,8 @@ static int velocity(const cli_sinks *k, vb_levels_report *r)
     if (!opt.group) return 0;
     r->group = opt.group[0] - '0';
     r->foundation = opt.foundation;
-    vb_iso_foundation fd = strcmp(opt.foundation, "rigid") == 0 ? VB_ISO_RIGID : VB_ISO_FLEXIBLE;
+    vb_iso_foundation fd;
+    if (vb_iso_foundation_parse(opt.foundation, &fd, &err)) return cli_report(&err);
     if (vb_iso10816_zone(r->velocity_rms_mm_s, (vb_iso_group)r->group, fd, &r->zone, &err))
         return cli_report(&err);
     r->has_zone = 1;

@@ -36,7 +36,8 @@ static int levels(const vb_signal *sig, const vb_diagnosis *d, const char *group
     if (!group) return 0;
     in->group = group[0] - '0';
     in->foundation = foundation;
-    vb_iso_foundation fd = strcmp(foundation, "rigid") == 0 ? VB_ISO_RIGID : VB_ISO_FLEXIBLE;
+    vb_iso_foundation fd;
+    if (vb_iso_foundation_parse(foundation, &fd, &err)) return cli_report(&err);
     if (vb_iso10816_zone(d->velocity_rms_mm_s, (vb_iso_group)in->group, fd, &in->zone, &err))
         return cli_report(&err);
     in->has_zone = 1;

@@ -4,6 +4,7 @@
  * Assembly into M, C, K lives in assemble.c; this file owns the model's
  * memory and the rules a model must obey before it can be assembled.
  */
+#include "base/enum_internal.h"
 #include "vibra/model/model.h"
 #include "vibra/base/alloc.h"
 
@@ -120,6 +121,14 @@ int vb_rayleigh_from_zeta(double zeta, double f1_hz, double f2_hz, double *alpha
     *alpha = 2 * zeta * w1 * w2 / (w1 + w2);
     *beta = 2 * zeta / (w1 + w2);
     return VB_OK;
+}
+
+static const vb_enum_entry dof_kind_names[] = {
+    {"unset", VB_DOF_UNSET}, {"translation", VB_DOF_TRANSLATION}, {"rotation", VB_DOF_ROTATION}};
+
+const char *vb_dof_kind_name(vb_dof_kind kind)
+{
+    return vb_enum_name(dof_kind_names, VB_ENUM_COUNT(dof_kind_names), (int)kind, "unknown");
 }
 
 /* Name used in messages for element e: its label, or "spring"/"damper". */

@@ -109,7 +109,8 @@ static int dof_table(vb_report *rep, const vb_model *m, vb_error *err)
         const vb_dof *d = &m->dofs[i];
         int rot = d->kind == VB_DOF_ROTATION;
         snprintf(vb_report_cell(&g, i, 0), CELL, "%s", d->name);
-        snprintf(vb_report_cell(&g, i, 1), CELL, "%s", rot ? "rotation" : "translation");
+        snprintf(vb_report_cell(&g, i, 1), CELL, "%s",
+                 vb_dof_kind_name(rot ? VB_DOF_ROTATION : VB_DOF_TRANSLATION));
         if (d->mass > 0)
             vb_report_quantity(vb_report_cell(&g, i, 2), CELL, d->mass, rot ? "kg·m²" : "kg");
         else

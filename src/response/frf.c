@@ -56,6 +56,21 @@ int vb_frf_quantity_parse(const char *s, vb_frf_quantity *q, vb_error *err)
     return st;
 }
 
+static const vb_enum_entry method_names[] = {{"direct", VB_FRF_DIRECT}, {"modal", VB_FRF_MODAL}};
+
+const char *vb_frf_method_name(vb_frf_method m)
+{
+    return vb_enum_name(method_names, VB_ENUM_COUNT(method_names), (int)m, "unknown");
+}
+
+int vb_frf_method_parse(const char *s, vb_frf_method *m, vb_error *err)
+{
+    int v;
+    int st = vb_enum_parse(method_names, VB_ENUM_COUNT(method_names), s, "method", &v, err);
+    if (st == VB_OK) *m = (vb_frf_method)v;
+    return st;
+}
+
 void vb_frf_free(vb_frf *frf)
 {
     if (!frf) return;

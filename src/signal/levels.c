@@ -9,6 +9,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "base/enum_internal.h"
 #include "base/util_internal.h"
 #include "vibra/signal/levels.h"
 
@@ -117,4 +118,21 @@ int vb_iso10816_zone(double v_rms_mm_s, vb_iso_group group, vb_iso_foundation fo
     out->cd_mm_s = b[2];
     out->meaning = iso_meaning[z];
     return VB_OK;
+}
+
+static const vb_enum_entry foundation_names[] = {{"rigid", VB_ISO_RIGID},
+                                                  {"flexible", VB_ISO_FLEXIBLE}};
+
+const char *vb_iso_foundation_name(vb_iso_foundation f)
+{
+    return vb_enum_name(foundation_names, VB_ENUM_COUNT(foundation_names), (int)f, "unknown");
+}
+
+int vb_iso_foundation_parse(const char *s, vb_iso_foundation *f, vb_error *err)
+{
+    int v;
+    int st = vb_enum_parse(foundation_names, VB_ENUM_COUNT(foundation_names), s, "foundation", &v,
+                           err);
+    if (st == VB_OK) *f = (vb_iso_foundation)v;
+    return st;
 }

@@ -8,9 +8,10 @@
 #include "vibra/write/json.h"
 #include "vibra/write/modal_write.h"
 
+/* Every DOF of an assembled model has a kind (VB_DOF_UNSET is inferred away). */
 static const char *dof_kind_name(vb_dof_kind k)
 {
-    return k == VB_DOF_ROTATION ? "rotation" : "translation";
+    return vb_dof_kind_name(k == VB_DOF_ROTATION ? k : VB_DOF_TRANSLATION);
 }
 
 static double cumulative_pct(const vb_modes *m, size_t upto)

@@ -84,6 +84,9 @@ typedef struct vb_model {
 vb_model *vb_model_create(const char *name);
 void vb_model_free(vb_model *model);
 
+/* "translation", "rotation" ("unset" for a massless DOF not yet inferred). */
+const char *vb_dof_kind_name(vb_dof_kind kind);
+
 /* Index of the DOF called name, or -1 if there is none. */
 long vb_model_find_dof(const vb_model *model, const char *name);
 

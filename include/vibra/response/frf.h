@@ -110,6 +110,9 @@ void vb_frf_free(vb_frf *frf);
 const char *vb_frf_quantity_name(vb_frf_quantity q);
 /* The quantity named s (as vb_frf_quantity_name gives it); VB_EINVAL otherwise. */
 int vb_frf_quantity_parse(const char *s, vb_frf_quantity *q, vb_error *err);
+/* "direct", "modal" as accepted by --method; parse gives VB_EINVAL otherwise. */
+const char *vb_frf_method_name(vb_frf_method m);
+int vb_frf_method_parse(const char *s, vb_frf_method *m, vb_error *err);
 
 #ifdef __cplusplus
 }

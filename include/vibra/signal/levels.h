@@ -76,6 +76,10 @@ typedef struct vb_iso_zone {
 int vb_iso10816_zone(double v_rms_mm_s, vb_iso_group group, vb_iso_foundation foundation,
                      vb_iso_zone *out, vb_error *err);
 
+/* "rigid", "flexible"; parse gives VB_EINVAL naming the choices for any other text. */
+const char *vb_iso_foundation_name(vb_iso_foundation f);
+int vb_iso_foundation_parse(const char *s, vb_iso_foundation *f, vb_error *err);
+
 #ifdef __cplusplus
 }
 #endif
