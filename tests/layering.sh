@@ -12,7 +12,8 @@
 #  2. a *_impl.h is included only from its own folder (src/AREA/);
 #  3. no cycle between files in the include graph;
 #  4. every file name (with its extension) is unique in src/, include/, cli/,
-#     tests/, bench/ and examples/.
+#     tests/, bench/ and examples/; every public header include/vibra/AREA/*.h
+#     wraps its declarations in #pragma GCC visibility push(default) / pop.
 # From the build (when BUILD_DIR holds one):
 #  5. every undefined vb_* symbol of an area's objects (CMakeFiles/vibra_AREA.dir)
 #     is defined in the same or a lower area;
@@ -139,6 +140,17 @@ if [ -s "$tmp/out3" ]; then
   echo "layering: FAIL: file names used more than once:"; cat "$tmp/out3"; fail=1
 else
   echo "layering: ok: every file name is unique"
+fi
+
+# --- 4b: every public header marks its declarations for export -------------
+for h in $(find include/vibra -mindepth 2 -name '*.h' | sort); do
+  grep -q '^#pragma GCC visibility push(default)' "$h" && grep -q '^#pragma GCC visibility pop' "$h" ||
+    echo "  $h: no #pragma GCC visibility push(default) / pop around its declarations"
+done >"$tmp/out4"
+if [ -s "$tmp/out4" ]; then
+  echo "layering: FAIL: public headers that do not mark their symbols for export:"; cat "$tmp/out4"; fail=1
+else
+  echo "layering: ok: every public header exports its declarations (visibility push/pop)"
 fi
 
 # --- 5-6: symbols of the build ----------------------------------------------

@@ -2,7 +2,8 @@
 # layering_selftest.sh: tests/layering.sh must pass on the tree as it is and fail,
 # naming the fault, on a temporary copy with one deliberate fault each: an upward
 # include, a *_impl.h used outside its folder, an include cycle, a file name used
-# twice, an upward symbol in the area objects, an export that is not public API.
+# twice, a public header without visibility marks, an upward symbol in the area
+# objects, an export that is not public API.
 # Usage: layering_selftest.sh SOURCE_DIR
 set -u
 SRC=${1:?usage: layering_selftest.sh SOURCE_DIR}
@@ -58,6 +59,10 @@ expect_fail "include cycle" "on a cycle: src/base/"
 fresh
 cp "$tmp/tree/src/base/util.c" "$tmp/tree/src/model/util.c"
 expect_fail "file name used twice" "util.c: "
+
+fresh
+sed -i '/^#pragma GCC visibility/d' "$tmp/tree/include/vibra/signal/octave.h"
+expect_fail "public header without visibility marks" "include/vibra/signal/octave.h: no #pragma GCC visibility"
 
 # Symbols: a model object calling a modal function, and a library exporting a helper.
 if command -v "$CC" >/dev/null 2>&1 && command -v nm >/dev/null 2>&1; then
