@@ -5,6 +5,7 @@
 #define VIBRA_VIBRA_H
 
 #include "vibra/version.h"
+#include "vibra/base/alloc.h"
 #include "vibra/base/error.h"
 #include "vibra/base/expm.h"
 #include "vibra/model/model.h"
@@ -37,6 +38,8 @@
 #include "vibra/spectra/srs.h"
 #include "vibra/spectra/rsa.h"
 #include "vibra/write/spectra_write.h"
+#include "vibra/write/json.h"
+#include "vibra/write/outfile.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot.h"
 #include "vibra/plot/plot_response.h"
