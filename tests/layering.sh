@@ -13,7 +13,8 @@
 #  3. no cycle between files in the include graph;
 #  4. every file name (with its extension) is unique in src/, include/, cli/,
 #     tests/, bench/ and examples/; every public header include/vibra/AREA/*.h
-#     wraps its declarations in #pragma GCC visibility push(default) / pop.
+#     wraps its declarations in #pragma GCC visibility push(default) / pop and
+#     is included by the umbrella header include/vibra/vibra.h.
 # From the build (when BUILD_DIR holds one):
 #  5. every undefined vb_* symbol of an area's objects (CMakeFiles/vibra_AREA.dir)
 #     is defined in the same or a lower area;
@@ -147,10 +148,14 @@ for h in $(find include/vibra -mindepth 2 -name '*.h' | sort); do
   grep -q '^#pragma GCC visibility push(default)' "$h" && grep -q '^#pragma GCC visibility pop' "$h" ||
     echo "  $h: no #pragma GCC visibility push(default) / pop around its declarations"
 done >"$tmp/out4"
+for h in $(cd include && find vibra -mindepth 2 -name '*.h' | sort); do
+  grep -q "^#include \"$h\"" include/vibra/vibra.h ||
+    echo "  include/$h: not included by the umbrella header include/vibra/vibra.h"
+done >>"$tmp/out4"
 if [ -s "$tmp/out4" ]; then
-  echo "layering: FAIL: public headers that do not mark their symbols for export:"; cat "$tmp/out4"; fail=1
+  echo "layering: FAIL: public headers not marked for export or not in vibra/vibra.h:"; cat "$tmp/out4"; fail=1
 else
-  echo "layering: ok: every public header exports its declarations (visibility push/pop)"
+  echo "layering: ok: every public header exports its declarations (visibility push/pop) and is in vibra/vibra.h"
 fi
 
 # --- 5-6: symbols of the build ----------------------------------------------
