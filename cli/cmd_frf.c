@@ -8,7 +8,7 @@
 #include "commands.h"
 #include "load_args.h"
 #include "vibra/response/frf.h"
-#include "vibra/write/frf_io.h"
+#include "vibra/write/response_write.h"
 #include "plotopt.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot_response.h"
@@ -51,15 +51,11 @@ static const cli_option options[] = {
 static int build_opts(vb_frf_opts *o)
 {
     *o = vb_frf_opts_default();
-    static const char *const q[] = {"receptance",
-                                    "mobility",
-                                    "accelerance",
-                                    "transmissibility",
-                                    "relative-transmissibility",
-                                    "force-transmissibility"};
-    for (int i = 0; i < 6; i++)
-        if (strcmp(opt.quantity, q[i]) == 0) o->quantity = (vb_frf_quantity)i;
-    o->method = strcmp(opt.method, "modal") == 0 ? VB_FRF_MODAL : VB_FRF_DIRECT;
+    vb_error err;
+    if (vb_frf_quantity_parse(opt.quantity, &o->quantity, &err))
+        return cli_fail(2, "frf: --quantity: %s", err.message);
+    if (vb_frf_method_parse(opt.method, &o->method, &err))
+        return cli_fail(2, "frf: --method: %s", err.message);
     o->from_hz = opt.from_hz;
     o->to_hz = opt.to_hz;
     o->log_spacing = opt.log;
@@ -167,7 +163,7 @@ static int run(int argc, char **argv)
         vb_frf_labels l = {in >= 0 ? model->dofs[in].name : NULL,
                            fo.quantity == VB_FRF_FORCE_TRANSMISSIBILITY ? NULL
                                                                         : model->dofs[out].name,
-                           fo.method == VB_FRF_MODAL ? "modal" : "direct"};
+                           vb_frf_method_name(fo.method)};
         s = write(&f, &l);
         if (s == 0 && cli_plot_wanted(&opt.plot)) s = plot(&f, &l);
         vb_frf_free(&f);

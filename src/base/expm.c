@@ -11,9 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "vibra/response/transient.h"
+#include "vibra/base/expm.h"
 #include "vibra/base/alloc.h"
-#include "base/expm_impl.h"
+#include "base/expm_internal.h"
 
 static const double pade13[14] = {64764752532480000.0,
                                   32382376266240000.0,

@@ -6,6 +6,7 @@
  * u, w, a0 and the workspaces, made once, so evaluating a frequency
  * allocates nothing.
  */
+#include "base/enum_internal.h"
 #include "vibra/response/frf.h"
 
 #include <cblas.h>
@@ -16,8 +17,8 @@
 #include <string.h>
 
 #include "response/frf_impl.h"
-#include "model/system_impl.h"
-#include "base/util_impl.h"
+#include "vibra/model/system.h"
+#include "base/util_internal.h"
 #include "vibra/modal/modal.h"
 #include "vibra/base/alloc.h"
 
@@ -33,15 +34,41 @@ vb_frf_opts vb_frf_opts_default(void)
     return o;
 }
 
+static const vb_enum_entry quantity_names[] = {
+    {"receptance", VB_FRF_RECEPTANCE},
+    {"mobility", VB_FRF_MOBILITY},
+    {"accelerance", VB_FRF_ACCELERANCE},
+    {"transmissibility", VB_FRF_TRANSMISSIBILITY},
+    {"relative-transmissibility", VB_FRF_RELATIVE_TRANSMISSIBILITY},
+    {"force-transmissibility", VB_FRF_FORCE_TRANSMISSIBILITY},
+};
+
 const char *vb_frf_quantity_name(vb_frf_quantity q)
 {
-    static const char *const names[] = {"receptance",
-                                        "mobility",
-                                        "accelerance",
-                                        "transmissibility",
-                                        "relative-transmissibility",
-                                        "force-transmissibility"};
-    return (unsigned)q < sizeof names / sizeof names[0] ? names[q] : "unknown";
+    return vb_enum_name(quantity_names, VB_ENUM_COUNT(quantity_names), (int)q, "unknown");
+}
+
+int vb_frf_quantity_parse(const char *s, vb_frf_quantity *q, vb_error *err)
+{
+    int v;
+    int st = vb_enum_parse(quantity_names, VB_ENUM_COUNT(quantity_names), s, "quantity", &v, err);
+    if (st == VB_OK) *q = (vb_frf_quantity)v;
+    return st;
+}
+
+static const vb_enum_entry method_names[] = {{"direct", VB_FRF_DIRECT}, {"modal", VB_FRF_MODAL}};
+
+const char *vb_frf_method_name(vb_frf_method m)
+{
+    return vb_enum_name(method_names, VB_ENUM_COUNT(method_names), (int)m, "unknown");
+}
+
+int vb_frf_method_parse(const char *s, vb_frf_method *m, vb_error *err)
+{
+    int v;
+    int st = vb_enum_parse(method_names, VB_ENUM_COUNT(method_names), s, "method", &v, err);
+    if (st == VB_OK) *m = (vb_frf_method)v;
+    return st;
 }
 
 void vb_frf_free(vb_frf *frf)
@@ -116,21 +143,6 @@ static int set_vectors(vb_frf_plan *p, long input, long output, vb_error *err)
     return VB_OK;
 }
 
-/* 1 if the n×n G is diagonal to 1e-10 of its largest diagonal entry. */
-static int is_diagonal(size_t n, const double *G)
-{
-    double off = 0, diag = 0;
-    for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++) {
-            double g = fabs(G[j * n + i]);
-            if (i == j)
-                diag = fmax(diag, g);
-            else
-                off = fmax(off, g);
-        }
-    return off <= 1e-10 * diag;
-}
-
 /* Undamped modes and the modal projections of u, w and C (ΦᵀCΦ by two dgemm). */
 static int modal_setup(vb_frf_plan *p, vb_error *err)
 {
@@ -157,7 +169,7 @@ static int modal_setup(vb_frf_plan *p, vb_error *err)
             p->lambda[r] = modes.kind[r] == VB_MODE_RIGID ? 0.0 : modes.lambda[r];
             p->cr[r] = G[r * n + r];
         }
-        p->modal_exact = is_diagonal(n, G);
+        p->modal_exact = vb_util_is_diagonal(n, G, 1e-10);
     }
     free(CP);
     free(G);

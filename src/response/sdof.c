@@ -6,13 +6,14 @@
  * response as equivalent viscous dampers (energy per cycle matched). ζ within 4 ε of 1 counts as
  * critical damping, so c = 2√(km) entered by hand is classified as a person expects.
  */
+#include "base/enum_internal.h"
 #include "vibra/response/sdof.h"
 
 #include <float.h>
 #include <math.h>
 #include <string.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 
 vb_sdof_params vb_sdof_params_default(void)
 {
@@ -24,11 +25,15 @@ vb_sdof_params vb_sdof_params_default(void)
     return p;
 }
 
+static const vb_enum_entry damping_class_names[] = {{"undamped", VB_UNDAMPED},
+                                                     {"underdamped", VB_UNDERDAMPED},
+                                                     {"critically damped", VB_CRITICALLY_DAMPED},
+                                                     {"overdamped", VB_OVERDAMPED}};
+
 const char *vb_damping_class_name(vb_damping_class c)
 {
-    static const char *const names[] = {"undamped", "underdamped", "critically damped",
-                                        "overdamped"};
-    return (unsigned)c < 4 ? names[c] : "unknown";
+    return vb_enum_name(damping_class_names, VB_ENUM_COUNT(damping_class_names), (int)c,
+                        "unknown");
 }
 
 static int check_params(const vb_sdof_params *p, vb_error *err)

@@ -24,11 +24,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/system_impl.h"
+#include "vibra/model/system.h"
 #include "response/transient_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
-#include "base/expm_impl.h"
+#include "base/expm_internal.h"
+#include "vibra/base/expm.h"
 
 /* The propagator of one step length. */
 typedef struct exact_prop {

@@ -17,7 +17,7 @@
 #include <string.h>
 
 #include "response/transient_impl.h"
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
 /* Slots of LU factors: the output step and pieces of split steps (round robin). */

@@ -12,8 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
-#include "vibra/signal/diagnose.h"
+#include "base/util_internal.h"
+#include "vibra/signal/envelope.h"
 #include "vibra/base/alloc.h"
 
 vb_envelope_opts vb_envelope_opts_default(void)

@@ -17,8 +17,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
-#include "vibra/signal/levels.h"
+#include "base/util_internal.h"
+#include "vibra/signal/octave.h"
 #include "vibra/base/alloc.h"
 
 #define MAX_ORDER 6

@@ -14,8 +14,8 @@
 #include <gsl/gsl_sf_bessel.h>
 
 #include "signal/spectrum_impl.h"
-#include "base/util_impl.h"
-#include "vibra/signal/spectrum.h"
+#include "base/util_internal.h"
+#include "vibra/signal/window.h"
 
 typedef struct window_entry {
     vb_window_kind kind;

@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/util_impl.h"
-#include "vibra/io/record.h"
+#include "base/util_internal.h"
+#include "vibra/spectra/record.h"
 #include "vibra/spectra/rspec.h"
 #include "vibra/base/alloc.h"
 

@@ -25,8 +25,8 @@
 #include <omp.h>
 #endif
 
-#include "response/sdof_step_impl.h"
-#include "base/util_impl.h"
+#include "response/sdof_step_internal.h"
+#include "base/util_internal.h"
 
 #define RS_BLOCK       16 /* oscillators per task: two 8-wide vectors */
 #define RS_SEG         64 /* steps per segment of the peak-time search */

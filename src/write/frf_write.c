@@ -3,8 +3,8 @@
  */
 #include <math.h>
 
-#include "base/util_impl.h"
-#include "vibra/write/frf_io.h"
+#include "base/util_internal.h"
+#include "vibra/write/response_write.h"
 #include "vibra/write/json.h"
 
 static double phase_deg(double re, double im)

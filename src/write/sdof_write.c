@@ -6,9 +6,9 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "base/util_impl.h"
+#include "base/util_internal.h"
 #include "vibra/write/json.h"
-#include "vibra/write/sdof_io.h"
+#include "vibra/write/response_write.h"
 
 typedef struct row {
     const char *key;   /* JSON key, with the unit */

@@ -1,5 +1,5 @@
 /*
- * vibra/error.h: status codes and the error record every fallible call fills.
+ * vibra/base/error.h: status codes and the error record every fallible call fills.
  *
  * Every fallible libvibra function returns an int status: VB_OK (0) on success,
  * a negative VB_E* code on failure. When the caller passes a vb_error, the
@@ -16,6 +16,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -92,4 +93,5 @@ char *vb_error_format(const vb_error *err, char *buf, size_t n);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,5 +1,5 @@
 /*
- * vibra/load_io.h: reading loads and initial conditions from a model file,
+ * vibra/io/load_io.h: reading loads and initial conditions from a model file,
  * and two-column tables (time, value) from CSV.
  *
  * The `loads:` and `initial:` sections of a model file (docs/model-format.md):
@@ -28,6 +28,7 @@
 #include "vibra/model/load.h"
 #include "vibra/model/model.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -55,4 +56,5 @@ int vb_table_read_csv(const char *path, double **t, double **v, size_t *n, vb_er
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,5 +1,5 @@
 /*
- * vibra/model_io.h: reading models from YAML files.
+ * vibra/io/model_io.h: reading models from YAML files.
  *
  * The schema (docs/model-format.md) has the top-level keys name, masses,
  * springs, dampers and damping. Every error names the file, the 1-based line
@@ -14,6 +14,7 @@
 #include "vibra/base/error.h"
 #include "vibra/model/model.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -30,4 +31,5 @@ int vb_model_parse_yaml(const char *text, size_t len, const char *source, vb_mod
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

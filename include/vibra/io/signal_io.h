@@ -1,5 +1,5 @@
 /*
- * vibra/signal_io.h: reading measured signals from files.
+ * vibra/io/signal_io.h: reading measured signals from files.
  *
  * Formats (chosen by opts.format, else by the file name's extension):
  *   "csv"  text with one or more numeric columns (.csv .txt .dat .tsv, and any
@@ -37,6 +37,7 @@
 #include "vibra/base/error.h"
 #include "vibra/signal/signal.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -83,4 +84,5 @@ int vb_signal_read(const char *path, const vb_signal_read_opts *opts, vb_signal 
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,5 +1,5 @@
 /*
- * vibra/modal.h: natural frequencies, mode shapes, damped modes, participation.
+ * vibra/modal/modal.h: natural frequencies, mode shapes, damped modes, participation.
  *
  * vb_modal_solve takes an assembled vb_system and fills a vb_modes: the
  * undamped modes of K φ = ω² M φ, ascending, mass-normalised (φᵀ M φ = 1),
@@ -26,8 +26,9 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -93,4 +94,5 @@ const char *vb_damped_kind_name(vb_damped_kind kind);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

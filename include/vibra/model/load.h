@@ -1,5 +1,5 @@
 /*
- * vibra/load.h: excitations and initial conditions of a lumped model.
+ * vibra/model/load.h: excitations and initial conditions of a lumped model.
  *
  * A vb_loads is a set of forces on DOFs, ground accelerations and initial
  * conditions, kept apart from vb_model so the model stays a pure structural
@@ -38,8 +38,9 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -142,4 +143,5 @@ const char *vb_load_kind_name(vb_load_kind kind);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

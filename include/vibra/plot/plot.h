@@ -1,5 +1,5 @@
 /*
- * vibra/plot.h: figures of results as SVG, PNG or PDF files (PLplot + cairo).
+ * vibra/plot/plot.h: figures of results as SVG, PNG or PDF files (PLplot + cairo).
  *
  * A figure is plain data: a title and one or more panels laid out in a grid
  * (stacked panels sharing the x axis give a Bode plot: magnitude over phase).
@@ -44,6 +44,7 @@
 #include "vibra/modal/modal.h"
 #include "vibra/model/model.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -209,4 +210,5 @@ void vb_figure_free(vb_figure *fig);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

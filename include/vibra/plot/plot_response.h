@@ -1,5 +1,5 @@
 /*
- * vibra/plot_response.h: figures of frequency and time responses (needs PLplot).
+ * vibra/plot/plot_response.h: figures of frequency and time responses (needs PLplot).
  *
  * vb_plot_frf_write draws a Bode plot of a vb_frf (|H| on a log axis over
  * the phase in degrees, sharing the frequency axis, a marker at each peak) or,
@@ -25,6 +25,7 @@
 #include "vibra/model/model.h"
 #include "vibra/plot/plot.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -48,4 +49,5 @@ int vb_plot_history_write(const vb_model *model, size_t n_samples, const double 
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

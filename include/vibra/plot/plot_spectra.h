@@ -1,5 +1,5 @@
 /*
- * vibra/plot_spectra.h: figures of response and shock spectra (built on
+ * vibra/plot/plot_spectra.h: figures of response and shock spectra (built on
  * vibra/plot.h; present only when vibra is built with PLplot, VIBRA_HAVE_PLOT).
  *
  * vb_plot_rspec_figure: PSA (m/s²) against period (s), one line per damping
@@ -23,6 +23,7 @@
 #include "vibra/plot/plot.h"
 #include "vibra/spectra/rspec.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -46,4 +47,5 @@ int vb_plot_tripartite_figure(const vb_tripartite *t, vb_figure **fig, vb_error 
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,5 +1,5 @@
 /*
- * vibra/report.h: a self-contained HTML report of an analysis.
+ * vibra/report/report.h: a self-contained HTML report of an analysis.
  *
  * A vb_report is a document built section by section: vb_report_section
  * opens a numbered section (listed in the contents at the top), and the
@@ -28,9 +28,10 @@
 
 #include "vibra/base/error.h"
 #include "vibra/modal/modal.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 #include "vibra/plot/plot.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -82,4 +83,5 @@ int vb_report_modes(vb_report *rep, const vb_model *model, const vb_modes *modes
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

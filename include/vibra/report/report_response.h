@@ -1,5 +1,5 @@
 /*
- * vibra/report_response.h: the report's frequency-response and time-response
+ * vibra/report/report_response.h: the report's frequency-response and time-response
  * sections (needs PLplot, like vibra/report.h).
  *
  * vb_report_frf adds "Frequency response": the receptance at the DOF where
@@ -21,9 +21,10 @@
 
 #include "vibra/base/error.h"
 #include "vibra/model/load.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 #include "vibra/report/report.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -37,4 +38,5 @@ int vb_report_response(vb_report *rep, const vb_model *model, const vb_system *s
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

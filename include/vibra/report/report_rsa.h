@@ -1,5 +1,5 @@
 /*
- * vibra/report_rsa.h: the report's response-spectrum section (needs PLplot,
+ * vibra/report/report_rsa.h: the report's response-spectrum section (needs PLplot,
  * like vibra/report.h).
  *
  * vb_report_rsa runs vb_rsa_solve (vibra/rsa.h) on the model under the design
@@ -20,10 +20,11 @@
 
 #include "vibra/base/error.h"
 #include "vibra/modal/modal.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 #include "vibra/report/report.h"
 #include "vibra/spectra/rsa.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -35,4 +36,5 @@ int vb_report_rsa(vb_report *rep, const vb_model *model, const vb_system *sys,
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,5 +1,5 @@
 /*
- * vibra/frf.h: frequency response functions of an assembled system.
+ * vibra/response/frf.h: frequency response functions of an assembled system.
  *
  * The dynamic stiffness Z(ω) = K(1 + iη) + iωC − ω²M (η: the model's
  * hysteretic loss factor) gives the receptance H = cᵀ Z⁻¹ b between an input
@@ -45,8 +45,9 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -107,8 +108,14 @@ void vb_frf_free(vb_frf *frf);
 
 /* "receptance", "mobility", ... as accepted by --quantity. */
 const char *vb_frf_quantity_name(vb_frf_quantity q);
+/* The quantity named s (as vb_frf_quantity_name gives it); VB_EINVAL otherwise. */
+int vb_frf_quantity_parse(const char *s, vb_frf_quantity *q, vb_error *err);
+/* "direct", "modal" as accepted by --method; parse gives VB_EINVAL otherwise. */
+const char *vb_frf_method_name(vb_frf_method m);
+int vb_frf_method_parse(const char *s, vb_frf_method *m, vb_error *err);
 
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,5 +1,5 @@
 /*
- * vibra/sdof.h: every textbook quantity of a single-degree-of-freedom oscillator.
+ * vibra/response/sdof.h: every textbook quantity of a single-degree-of-freedom oscillator.
  *
  * m x'' + c x' + k x = F(t). vb_sdof_solve takes m, k and either c or ζ, and
  * optionally initial conditions (x0, v0) and a harmonic force F0 sin(Ωt) at
@@ -52,6 +52,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -140,4 +141,5 @@ const char *vb_damping_class_name(vb_damping_class c);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

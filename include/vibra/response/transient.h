@@ -1,5 +1,5 @@
 /*
- * vibra/transient.h: time response of an assembled system to loads.
+ * vibra/response/transient.h: time response of an assembled system to loads.
  *
  * M x'' + C x' + K x = f(t) over the retained DOFs, f from a vb_loads (forces
  * through Tᵀ, ground acceleration as −M r a_g, so with ground motion x is the
@@ -54,8 +54,9 @@
 
 #include "vibra/base/error.h"
 #include "vibra/model/load.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -103,12 +104,8 @@ int vb_transient_solve(const vb_system *sys, const vb_loads *loads, const vb_tra
 const char *vb_transient_method_name(vb_transient_method m);
 int vb_transient_method_from_name(const char *name);
 
-/* e^A of the n×n column-major A into E (Higham's Padé 13 with scaling and
- * squaring, N. J. Higham, SIAM J. Matrix Anal. Appl. 26(4), 2005). Validated
- * against rotations and nilpotent matrices (tests/test_transient.c). */
-int vb_expm(size_t n, const double *A, double *E, vb_error *err);
-
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

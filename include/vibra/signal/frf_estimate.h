@@ -1,5 +1,5 @@
 /*
- * vibra/frf_estimate.h: frequency response functions estimated from measured
+ * vibra/signal/frf_estimate.h: frequency response functions estimated from measured
  * excitation and response records (impact hammer or shaker): H1, H2 and the
  * ordinary coherence, Welch-averaged.
  *
@@ -19,6 +19,7 @@
 #include "vibra/base/error.h"
 #include "vibra/signal/spectrum.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -53,4 +54,5 @@ void vb_frf_estimate_free(vb_frf_estimate *f);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,5 +1,5 @@
 /*
- * vibra/signal.h: a sampled, uniformly spaced, possibly multi-channel record.
+ * vibra/signal/signal.h: a sampled, uniformly spaced, possibly multi-channel record.
  *
  * A vb_signal holds n_channels channels of n_samples samples each, as doubles
  * in physical units (after any calibration), sampled at fs_hz. Samples are
@@ -18,6 +18,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -59,4 +60,5 @@ int vb_signal_check(const vb_signal *sig, vb_error *err);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

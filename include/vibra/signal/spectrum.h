@@ -1,6 +1,7 @@
 /*
- * vibra/spectrum.h: windows, averaged spectra (Welch), spectrograms, peaks and
- * frequency-domain integration of one channel.
+ * vibra/signal/spectrum.h: averaged spectra (Welch), spectrograms, peaks and
+ * frequency-domain integration of one channel; the windows are
+ * vibra/signal/window.h.
  *
  * Scaling, stated once for every result (x in unit U, fs in Hz, N = nfft,
  * w the window, S1 = sum w, S2 = sum w^2, X_k the unnormalised DFT of the
@@ -28,41 +29,12 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
+#include "vibra/signal/window.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* ---- windows ---------------------------------------------------------- */
-
-typedef enum vb_window_kind {
-    VB_WINDOW_RECT,
-    VB_WINDOW_HANN,
-    VB_WINDOW_HAMMING,
-    VB_WINDOW_FLATTOP,
-    VB_WINDOW_BLACKMAN_HARRIS,
-    VB_WINDOW_KAISER
-} vb_window_kind;
-
-typedef struct vb_window {
-    vb_window_kind kind;
-    double beta; /* Kaiser shape parameter, >= 0 (8.6 ~ Blackman-Harris-like) */
-} vb_window;
-
-/* Parse "rect", "hann", "hamming", "flattop", "blackman-harris" or "kaiser:B"
- * (B finite, 0 <= B <= 50). VB_EINVAL naming the text otherwise. */
-int vb_window_parse(const char *text, vb_window *w, vb_error *err);
-/* Name as vb_window_parse accepts it ("kaiser:8.6"), into buf of size n. */
-const char *vb_window_name(const vb_window *w, char *buf, size_t n);
-/* Periodic (DFT-even) window of length n >= 1 into out: the symmetric window
- * of length n + 1 without its last point, as scipy.signal.get_window and
- * analysers use. Coefficients: Hann 0.5 - 0.5 cos; Hamming 0.54 - 0.46 cos;
- * flat-top a = 0.21557895, 0.41663158, 0.277263158, 0.083578947, 0.006947368
- * (scipy.signal.windows.flattop, D'Antona & Ferrero 2006); Blackman-Harris
- * 4-term 0.35875, 0.48829, 0.14128, 0.01168 (Harris 1978, -92 dB); Kaiser
- * I0(B sqrt(1 - (2i/n - 1)^2)) / I0(B).
- * Validated: coherent gain and ENBW against closed forms (tests/test_spectrum.c). */
-void vb_window_fill(const vb_window *w, size_t n, double *out);
 
 /* ---- averaged spectra ------------------------------------------------- */
 
@@ -84,9 +56,32 @@ typedef struct vb_spectrum_opts {
 
 vb_spectrum_opts vb_spectrum_opts_default(void);
 
+/* What a scaling is, stated once for every writer and label (the formulas
+ * above): one entry per vb_scaling. */
+typedef struct vb_scaling_info {
+    vb_scaling scaling;
+    const char *name;   /* "peak", "rms", "psd", "asd" */
+    int density;        /* 1: per Hz, ENBW corrected (PSD, ASD); 0: an amplitude,
+                           coherent-gain corrected (peak, RMS) */
+    int root;           /* 1: square root of power (amplitudes, ASD); 0: power (PSD) */
+    int peak;           /* 1: a sine's amplitude (sqrt 2 times the RMS on interior bins) */
+    int unit_power;     /* power of the signal unit in the values: 2 for the PSD, else 1 */
+    const char *column; /* CSV column, %s = the unit token of power unit_power:
+                           "amplitude_peak_%s", "psd_%s_per_hz" */
+    const char *axis;   /* axis label, %s = the unit: "amplitude, peak (%s)" */
+    const char *words;  /* one line for output headers */
+} vb_scaling_info;
+
+/* The entry of s, NULL if s is not a vb_scaling. */
+const vb_scaling_info *vb_scaling_describe(vb_scaling s);
+
 /* Scaling names and the words for output: "peak", "rms", "psd", "asd". */
 const char *vb_scaling_name(vb_scaling s);
 const char *vb_average_name(vb_average a);
+/* The scaling or averaging named s (as the _name functions give them);
+ * VB_EINVAL naming the choices otherwise. */
+int vb_scaling_parse(const char *s, vb_scaling *scaling, vb_error *err);
+int vb_average_parse(const char *s, vb_average *average, vb_error *err);
 
 typedef struct vb_spectrum {
     size_t n_bins;   /* nfft / 2 + 1 */
@@ -176,4 +171,5 @@ void vb_spectrogram_free(vb_spectrogram *s);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,5 +1,5 @@
 /*
- * vibra/gm.h: ground-motion intensity measures of an acceleration record.
+ * vibra/spectra/gm.h: ground-motion intensity measures of an acceleration record.
  *
  * For n samples of ground acceleration a (m/s²) at step dt:
  *   PGA   max |a| (the record as given, uncorrected)
@@ -41,6 +41,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -86,4 +87,5 @@ int vb_gm_integrate(size_t n, double dt_s, const double *accel_m_s2, int baselin
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

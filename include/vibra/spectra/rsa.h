@@ -1,5 +1,5 @@
 /*
- * vibra/rsa.h: modal response-spectrum analysis (RSA) of a lumped model.
+ * vibra/spectra/rsa.h: modal response-spectrum analysis (RSA) of a lumped model.
  *
  * Given the modes of an assembled model and a pseudo-acceleration spectrum
  * PSA(T) for ground motion along every translational DOF, each mode j
@@ -33,8 +33,9 @@
 
 #include "vibra/base/error.h"
 #include "vibra/modal/modal.h"
-#include "vibra/model/model.h"
+#include "vibra/model/system.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -110,4 +111,5 @@ int vb_rsa_combine_parse(const char *s, vb_rsa_combine *rule, vb_error *err);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

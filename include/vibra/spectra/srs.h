@@ -1,5 +1,5 @@
 /*
- * vibra/srs.h: shock response spectra (SRS) of a base-acceleration pulse.
+ * vibra/spectra/srs.h: shock response spectra (SRS) of a base-acceleration pulse.
  *
  * For each natural frequency fn, a single-degree-of-freedom oscillator with
  * damping ratio ζ (ζ = 1/(2Q)) is driven by the base acceleration x(t) by the
@@ -33,6 +33,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -95,4 +96,5 @@ int vb_srs_quantity_parse(const char *s, vb_srs_quantity *q, vb_error *err);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

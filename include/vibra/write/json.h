@@ -1,5 +1,5 @@
 /*
- * vibra/json.h: a small streaming JSON writer for result output.
+ * vibra/write/json.h: a small streaming JSON writer for result output.
  *
  * Numbers are written with 17 significant digits (%.17g), so every double
  * round-trips; non-finite numbers are written as null, never as NaN. Keys and
@@ -11,6 +11,7 @@
 
 #include <stdio.h>
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -40,4 +41,5 @@ void vb_json_finish(vb_json *j);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,5 +1,5 @@
 /*
- * vibra/outfile.h: output files that appear whole or not at all.
+ * vibra/write/outfile.h: output files that appear whole or not at all.
  *
  * vb_outfile_open creates a temporary file beside path; everything is written
  * there, and vb_outfile_commit flushes, closes and renames it over path. On
@@ -15,6 +15,7 @@
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -34,4 +35,5 @@ void vb_outfile_abort(vb_outfile *o);
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

@@ -1,17 +1,18 @@
 /*
- * vibra/damping.h: damping identified from measurements: logarithmic
+ * vibra/signal/damping_id.h: damping identified from measurements: logarithmic
  * decrement of a free decay, half-power bandwidth of a resonance, and a
  * least-squares fit of one exponentially decaying sinusoid.
  *
  * Results are plain structs with no owned memory.
  */
-#ifndef VIBRA_DAMPING_H
-#define VIBRA_DAMPING_H
+#ifndef VIBRA_DAMPING_ID_H
+#define VIBRA_DAMPING_ID_H
 
 #include <stddef.h>
 
 #include "vibra/base/error.h"
 
+#pragma GCC visibility push(default)
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -76,4 +77,5 @@ int vb_damping_fit(size_t n, const double *x, double fs_hz, vb_decay_fit *out, v
 #ifdef __cplusplus
 }
 #endif
+#pragma GCC visibility pop
 #endif

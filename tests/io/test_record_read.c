@@ -1,5 +1,5 @@
 /*
- * test_record.c: the record readers on every supported file of
+ * test_record_read.c: the record readers on every supported file of
  * ../shared/refdata (counts, steps and peaks from each folder's SOURCES.md)
  * and on malformed inputs (clear errors with the line).
  */
@@ -8,7 +8,7 @@
 
 #include "check.h"
 #include "refdata.h"
-#include "vibra/io/record.h"
+#include "vibra/io/record_read.h"
 
 typedef struct ref_rec {
     const char *rel;
