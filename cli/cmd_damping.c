@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "signal_cli.h"
 #include "vibra/signal/damping.h"
+#include "vibra/io/freq_table.h"
 #include "vibra/write/signal_write.h"
 #include "vibra/base/alloc.h"
 
@@ -29,61 +30,21 @@ static const cli_option options[] = {
     {"format", CLI_CHOICE, &opt.format, NULL, "table|json", "output format (default table)"},
 };
 
-/* FRF CSV (first column freq_hz): magnitude from a *_mag column, or |re, im|. */
-static int frf_magnitude(const vb_signal *sig, double **mag)
-{
-    size_t cm = sig->n_channels, cre = cm, cim = cm;
-    for (size_t c = 1; c < sig->n_channels; c++) {
-        const char *n = sig->names[c];
-        size_t len = strlen(n);
-        if (len >= 4 && strcmp(n + len - 4, "_mag") == 0 && cm == sig->n_channels) cm = c;
-        if (len >= 3 && strcmp(n + len - 3, "_re") == 0) cre = c;
-        if (len >= 3 && strcmp(n + len - 3, "_im") == 0) cim = c;
-    }
-    if (cm == sig->n_channels && (cre == cm || cim == cm)) cm = 1;
-    *mag = vb_malloc(sig->n_samples * sizeof **mag);
-    if (!*mag) return cli_fail(1, "damping: out of memory");
-    for (size_t i = 0; i < sig->n_samples; i++)
-        (*mag)[i] = cm < sig->n_channels
-                        ? fabs(vb_signal_channel(sig, cm)[i])
-                        : hypot(vb_signal_channel(sig, cre)[i], vb_signal_channel(sig, cim)[i]);
-    return 0;
-}
-
+/* Half-power on a frequency table (vibra frf, frf-estimate, spectrum): the
+ * magnitude column as vb_freq_table_read picks it (|H|, never re). */
 static int halfpower_frf(const char *path, vb_halfpower *hp, double lo, double hi)
 {
-    vb_signal_read_opts o;
-    int s = cli_signal_read_opts("damping", &o);
-    if (s) return s;
-    o.fs_hz = 1; /* rows are frequencies, not samples */
-    o.channel = NULL;
     vb_error err;
     vb_error_clear(&err);
-    vb_signal *sig = NULL;
-    if (vb_signal_read(path, &o, &sig, &err)) return cli_report(&err);
-    double *mag = NULL;
-    if (sig->n_channels < 2)
-        s = cli_fail(2, "damping: '%s': an FRF file needs freq_hz and a magnitude", path);
-    if (!s) s = frf_magnitude(sig, &mag);
-    if (!s && vb_damping_halfpower(sig->n_samples, sig->data, mag, lo, hi, hp, &err)) {
-        vb_error_locate(&err, path, 0, 0, NULL);
+    vb_freq_table t;
+    if (vb_freq_table_read(path, cli_sig.channel, &t, &err)) return cli_report(&err);
+    int s = 0;
+    if (vb_damping_halfpower(t.n, t.freq_hz, t.magnitude, lo, hi, hp, &err)) {
+        vb_error_locate(&err, path, 0, 0, t.source);
         s = cli_report(&err);
     }
-    free(mag);
-    vb_signal_free(sig);
+    vb_freq_table_free(&t);
     return s;
-}
-
-static int is_frf_file(const char *path)
-{
-    vb_signal_read_opts o = vb_signal_read_opts_default();
-    o.fs_hz = 1;
-    vb_signal_reader *r = NULL;
-    if (vb_signal_reader_open(path, &o, &r, NULL)) return 0;
-    const char *n = vb_signal_reader_name(r, 0);
-    int yes = strcmp(n, "freq_hz") == 0 || strcmp(n, "freq") == 0 || strcmp(n, "f_hz") == 0;
-    vb_signal_reader_close(r);
-    return yes;
 }
 
 /* Half-power on sqrt(PSD) of a response to broadband excitation. */
@@ -112,7 +73,7 @@ static int run_method(const char *path, vb_logdec *ld, vb_halfpower *hp, vb_deca
 {
     double lo = 0, hi = 0;
     if (opt.band && cli_parse_band("damping", "band", opt.band, &lo, &hi)) return 2;
-    if (strcmp(opt.method, "halfpower") == 0 && is_frf_file(path)) {
+    if (strcmp(opt.method, "halfpower") == 0 && vb_freq_table_detect(path)) {
         *which = 1;
         return halfpower_frf(path, hp, lo, hi);
     }
@@ -177,8 +138,10 @@ const cli_command cmd_damping = {
              "[--format table|json]",
     .details = "logdec: successive positive peaks of a free decay, zeta from the least-squares\n"
                "slope of ln(peak) per cycle (and the n-cycle formula), with the spread of the\n"
-               "cycle-by-cycle decrements. halfpower: on an FRF CSV (first column freq_hz, as\n"
-               "`vibra frf-estimate` writes) or on sqrt(PSD) of a response to broadband input;\n"
+               "cycle-by-cycle decrements. halfpower: on a frequency table (first column\n"
+               "freq_hz: the CSV of vibra frf, frf-estimate or spectrum; the magnitude is |H|\n"
+               "from abs, *_mag or re/im, or the spectrum column, or --channel) or on\n"
+               "sqrt(PSD) of a response to broadband input;\n"
                "zeta from the half-power points, exact for a viscous SDOF receptance. fit:\n"
                "least-squares linear prediction of one damped sinusoid (Prony).",
     .options = options,

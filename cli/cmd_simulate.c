@@ -217,7 +217,8 @@ const cli_command cmd_simulate = {
              "[--format csv|json] [--spring-forces] [--reaction] [--write FILE] [--plot F] "
              "[--plot-data F.csv]",
     .details = "Displacement, velocity and acceleration of every DOF (CSV columns\n"
-               "t_s,<dof>_x,<dof>_v,<dof>_a), streamed as they are computed. exact: state-space\n"
+               "t_s,<dof>_disp_m,<dof>_vel_m_s,<dof>_acc_m_s2; _rad, _rad_s, _rad_s2 for\n"
+               "rotations), streamed as they are computed. exact: state-space\n"
                "exponential with first-order hold (exact for tabulated loads at their samples,\n"
                "and for harmonic and unbalance loads at any dt);\n"
                "newmark: beta/gamma settable; hht: alpha-damped; rk45: adaptive Dormand-Prince\n"

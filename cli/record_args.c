@@ -13,7 +13,7 @@ void cli_record_args_reset(cli_record_args *a)
 {
     a->units = NULL;
     a->dt_s = 0;
-    a->column = 1;
+    a->column = NULL;
 }
 
 int cli_load_record(const char *cmd, const char *path, const cli_record_args *a, vb_record *rec)
@@ -24,9 +24,17 @@ int cli_load_record(const char *cmd, const char *path, const cli_record_args *a,
     if (a->units && vb_units_parse(a->units, &o.units, &err)) return cli_report(&err);
     if (a->dt_s < 0) return cli_fail(2, "%s: --dt must be positive", cmd);
     o.dt_s = a->dt_s;
-    if (!(a->column >= 1) || a->column != floor(a->column) || a->column > 64)
-        return cli_fail(2, "%s: --column must be a whole number from 1 to 64", cmd);
-    o.column = (size_t)a->column;
+    if (a->column) {
+        char *end = NULL;
+        errno = 0;
+        unsigned long c = strtoul(a->column, &end, 10);
+        if (end == a->column || *end)
+            o.column_name = a->column;
+        else if (errno || c < 1 || c > 64 || a->column[0] == '-')
+            return cli_fail(2, "%s: --column must be a whole number from 1 to 64 or a name", cmd);
+        else
+            o.column = (size_t)c;
+    }
     if (vb_record_read(path, &o, rec, &err)) {
         if (err.status == VB_EINVAL && strstr(err.message, "units"))
             snprintf(err.message, sizeof err.message,

@@ -12,9 +12,9 @@
 #include "vibra/io/record.h"
 
 typedef struct cli_record_args {
-    const char *units; /* NULL: from the file */
-    double dt_s;       /* 0: from the file */
-    double column;     /* 1-based value column, default 1 */
+    const char *units;  /* NULL: from the file */
+    double dt_s;        /* 0: from the file */
+    const char *column; /* 1-based value column or its header name; NULL: 1 */
 } cli_record_args;
 
 #define CLI_RECORD_OPTIONS(a)                                                                      \
@@ -22,8 +22,9 @@ typedef struct cli_record_args {
      NULL,    "g|m/s2|gal", "units of the values in the file (default: as its header states)"},    \
         {"dt", CLI_DOUBLE, &(a).dt_s, "S", NULL, "time step of a one-column file, s"},             \
     {                                                                                              \
-        "column", CLI_DOUBLE, &(a).column, "N", NULL,                                              \
-            "value column after the time column of a text file (default 1)"                        \
+        "column", CLI_STRING, &(a).column, "N|NAME", NULL,                                         \
+            "value column after the time column of a text file, by number or header name "         \
+            "(default 1)"                                                                          \
     }
 
 void cli_record_args_reset(cli_record_args *a);

@@ -39,6 +39,12 @@ int cli_signal_read_opts(const char *cmd, vb_signal_read_opts *o)
     return 0;
 }
 
+/* An empty unit becomes the one the channel's name states, else m/s^2. */
+static void default_unit(char *unit, size_t n, const char *channel)
+{
+    if (!unit[0] && !vb_column_unit(channel, unit, n)) snprintf(unit, n, "m/s^2");
+}
+
 int cli_load_channel(const char *cmd, const char *path, vb_signal **out)
 {
     vb_signal_read_opts o;
@@ -48,14 +54,15 @@ int cli_load_channel(const char *cmd, const char *path, vb_signal **out)
     vb_error_clear(&err);
     vb_signal *all = NULL;
     if (vb_signal_read(path, &o, &all, &err)) return cli_report(&err);
-    if (!all->unit[0]) snprintf(all->unit, sizeof all->unit, "m/s^2");
     if (all->n_channels == 1) {
+        default_unit(all->unit, sizeof all->unit, all->names[0]);
         *out = all;
         return 0;
     }
     cli_warn("%s: '%s' has %zu channels; using '%s' (choose with --channel)", cmd, path,
              all->n_channels, all->names[0]);
     s = vb_signal_extract(all, 0, out, &err);
+    if (!s) default_unit((*out)->unit, sizeof(*out)->unit, all->names[0]);
     vb_signal_free(all);
     return s ? cli_report(&err) : 0;
 }
@@ -64,10 +71,15 @@ int cli_is_accel(const char *unit, double *to_si)
 {
     *to_si = 1.0;
     if (strcmp(unit, "m/s^2") == 0 || strcmp(unit, "m/s2") == 0) return 1;
-    if (strcmp(unit, "g") == 0) {
-        *to_si = G_STANDARD;
-        return 1;
-    }
+    static const struct {
+        const char *unit;
+        double to_si;
+    } other[] = {{"g", G_STANDARD}, {"gal", 0.01}, {"cm/s^2", 0.01}, {"mm/s^2", 0.001}};
+    for (size_t i = 0; i < sizeof other / sizeof other[0]; i++)
+        if (strcmp(unit, other[i].unit) == 0) {
+            *to_si = other[i].to_si;
+            return 1;
+        }
     return 0;
 }
 
@@ -179,8 +191,8 @@ int cli_stream_open(const char *cmd, const char *path, cli_stream *st)
         cli_warn("%s: '%s' has %zu channels; using '%s' (choose with --channel)", cmd, path, st->nc,
                  vb_signal_reader_name(st->r, 0));
     snprintf(st->channel, sizeof st->channel, "%s", vb_signal_reader_name(st->r, 0));
-    const char *u = vb_signal_reader_unit(st->r);
-    snprintf(st->unit, sizeof st->unit, "%s", u[0] ? u : "m/s^2");
+    snprintf(st->unit, sizeof st->unit, "%s", vb_signal_reader_unit(st->r));
+    default_unit(st->unit, sizeof st->unit, st->channel);
     st->fs_hz = vb_signal_reader_fs_hz(st->r);
     return 0;
 }

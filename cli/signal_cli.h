@@ -35,8 +35,8 @@ extern cli_signal_args cli_sig;
     {"calibration", CLI_DOUBLE, &cli_sig.calibration, "K", NULL,                               \
      "multiply samples by K to get physical units (default 1)"},                              \
     {"unit", CLI_STRING, &cli_sig.unit, "UNIT", NULL,                                          \
-     "physical unit after calibration: m/s^2, g, m/s, mm/s, m, Pa (default: the file's, "     \
-     "else m/s^2)"}
+     "physical unit after calibration: m/s^2, g, gal, m/s, mm/s, m, Pa (default: the "     \
+     "file's, or the column name's as in acc_g, vel_mm_s; else m/s^2)"}
 #define CLI_SIGNAL_OPTIONS                                                                     \
     CLI_SIGNAL_INPUT_OPTIONS,                                                                  \
     {"output", CLI_STRING, &cli_sig.output, "FILE", NULL,                                      \
@@ -53,11 +53,11 @@ int cli_signal_read_opts(const char *cmd, vb_signal_read_opts *o);
  * when the file has several and none is named). Returns 0 or an exit status. */
 int cli_load_channel(const char *cmd, const char *path, vb_signal **out);
 
-/* 1 if unit is an acceleration vibra knows (m/s^2 or g); *to_si is the factor
- * to m/s^2. */
+/* 1 if unit is an acceleration vibra knows (m/s^2, g, gal = cm/s^2, mm/s^2);
+ * *to_si is the factor to m/s^2. */
 int cli_is_accel(const char *unit, double *to_si);
 
-/* Convert an acceleration signal in g to m/s^2 in place (no-op otherwise). */
+/* Convert an acceleration signal in g, gal, ... to m/s^2 in place (no-op otherwise). */
 void cli_accel_to_si(vb_signal *sig);
 
 /* Parse a positive integer option text (NULL keeps *v). Returns 0 or 2 after printing. */

@@ -6,16 +6,19 @@
  * before the first row of numbers. It is searched for "dt = VALUE" (or
  * "dt: VALUE") and for units; the last header line is also split into column
  * names, and the name of the chosen column is searched for units first (so
- * "time,acc (g)" and "# Time (s), NS (cm/s), ..." work). A first row "NPTS DT"
+ * "time,acc (g)" and "# Time (s), NS (cm/s), ..." work); a name in vibra's
+ * style (t_s,acc_g) states them outright, and a column can be chosen by name. A first row "NPTS DT"
  * followed by one-column rows is the eqsig layout. Every data row must have
  * the same number of values.
  */
 #include <ctype.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "io/record_impl.h"
+#include "vibra/io/signal_io.h"
 
 typedef struct text_state {
     double dt_hint;       /* from "dt=" in the header, 0 if none */
@@ -70,21 +73,73 @@ static void header(text_state *st, const char *s, size_t n)
     st->names_n = n;
 }
 
-/* Units of the named column `col` (0-based, counting the time column). */
-static vb_accel_units column_units(const text_state *st, size_t col)
+/* Name of header column col (0-based, counting the time column) into buf,
+ * trimmed of blanks and quotes; 0 if the header has no such column. */
+static int column_name(const text_state *st, size_t col, char *buf, size_t n)
 {
     const char *s = st->names, *end = st->names + st->names_n;
-    for (size_t c = 0; s && s < end; c++) {
+    for (size_t c = 0; s && s <= end; c++) {
         const char *e = memchr(s, ',', (size_t)(end - s));
         if (!e) e = end;
-        if (c == col) return rec_units_hint(s, (size_t)(e - s), st->accel);
+        if (c == col) {
+            const char *a = s, *b = e;
+            while (a < b && (isspace((unsigned char)*a) || *a == '"'))
+                a++;
+            while (b > a && (isspace((unsigned char)b[-1]) || b[-1] == '"'))
+                b--;
+            snprintf(buf, n, "%.*s", (int)(b - a), a);
+            return 1;
+        }
+        if (e == end) break;
         s = e + 1;
     }
-    return VB_UNITS_AUTO;
+    return 0;
 }
 
-static int data_row(rec_lines *L, text_state *st, const char *s, size_t n, size_t col)
+static const struct {
+    const char *unit;
+    vb_accel_units units;
+} accel_units[] = {
+    {"m/s^2", VB_UNITS_M_S2}, {"g", VB_UNITS_G}, {"gal", VB_UNITS_GAL}, {"cm/s^2", VB_UNITS_GAL}};
+
+/* Units of column col: from its name in vibra's style (acc_g), else from the
+ * header text of its name; VB_EINVAL when the name states a unit that is no
+ * acceleration. */
+static int column_units(rec_lines *L, const text_state *st, size_t col, vb_accel_units *units)
 {
+    char name[128], unit[VB_SIGNAL_UNIT_MAX];
+    *units = VB_UNITS_AUTO;
+    if (!column_name(st, col, name, sizeof name)) return VB_OK;
+    if (!vb_column_unit(name, unit, sizeof unit)) {
+        *units = rec_units_hint(name, strlen(name), st->accel);
+        return VB_OK;
+    }
+    for (size_t i = 0; i < sizeof accel_units / sizeof accel_units[0]; i++)
+        if (strcmp(unit, accel_units[i].unit) == 0) {
+            *units = accel_units[i].units;
+            return VB_OK;
+        }
+    return rec_fail(L, st->first_line - 1, VB_EINVAL,
+                    "column '%s' holds %s, not an acceleration: choose an acceleration column "
+                    "(--column NAME, e.g. one ending in _m_s2 or _g)",
+                    name, unit);
+}
+
+/* The 1-based value column named name (time column not counted). */
+static int find_column(rec_lines *L, const text_state *st, const char *name, size_t *col)
+{
+    char buf[128];
+    for (size_t c = 1; column_name(st, c, buf, sizeof buf); c++)
+        if (strcmp(buf, name) == 0) {
+            *col = c;
+            return VB_OK;
+        }
+    return rec_fail(L, L->line, VB_EINVAL, "no column '%s' in the header row", name);
+}
+
+static int data_row(rec_lines *L, text_state *st, const char *s, size_t n, size_t *colp)
+{
+    size_t col = *colp;
     double v[64];
     size_t k = 0, bad = 0;
     if (rec_scan(s, n, v, 64, &k, &bad))
@@ -114,7 +169,8 @@ static int npts_dt_row(text_state *st, double *npts)
     return n0 >= 2 && n0 == floor(n0) && dt > 0 && (*npts = n0, 1);
 }
 
-static int read_rows(rec_lines *L, text_state *st, size_t col, int *eqsig, double *npts)
+static int read_rows(rec_lines *L, text_state *st, const vb_record_opts *o, size_t *col, int *eqsig,
+                     double *npts)
 {
     const char *s;
     size_t n;
@@ -123,6 +179,10 @@ static int read_rows(rec_lines *L, text_state *st, size_t col, int *eqsig, doubl
         if (is_comment(s, n) || (st->ncols == 0 && !rec_numeric(s, n))) {
             header(st, s, n);
             continue;
+        }
+        if (st->ncols == 0 && o->column_name) {
+            int r = find_column(L, st, o->column_name, col);
+            if (r) return r;
         }
         if (st->ncols == 2 && st->a.n == 1 && rec_numeric(s, n)) {
             double v[2];
@@ -168,7 +228,8 @@ int rec_read_text(rec_lines *L, const vb_record_opts *o, vb_record *rec)
     text_state st = {0};
     int eqsig = 0;
     double npts = 0;
-    int s = read_rows(L, &st, o->column, &eqsig, &npts);
+    size_t col = o->column;
+    int s = read_rows(L, &st, o, &col, &eqsig, &npts);
     if (!s && st.a.n < 2) s = rec_fail(L, L->line, VB_EPARSE, "fewer than 2 rows of numbers");
     if (!s && eqsig && (double)st.a.n != npts)
         s = rec_fail(L, L->line, VB_EPARSE, "truncated: NPTS %g in the header, %zu values", npts,
@@ -176,8 +237,9 @@ int rec_read_text(rec_lines *L, const vb_record_opts *o, vb_record *rec)
     double dt = 0;
     if (!s) s = time_step(L, &st, o, &dt);
     if (!s) {
-        rec->file_units = column_units(&st, st.ncols == 1 ? 0 : o->column);
-        if (rec->file_units == VB_UNITS_AUTO) {
+        if (o->units == VB_UNITS_AUTO)
+            s = column_units(L, &st, st.ncols == 1 ? 0 : col, &rec->file_units);
+        if (!s && rec->file_units == VB_UNITS_AUTO) {
             rec_lines H;
             rec_lines_init(&H, L->text, L->len, L->name, NULL);
             const char *h;

@@ -6,7 +6,9 @@
  * ahead (up to CSV_AHEAD): they fix the separator and the column count and,
  * with a time column, fs from the time span of those rows (so a time column
  * printed with few decimals still gives fs to ~1e-6). Every error names the file, the line and the
- * column at fault.
+ * column at fault. A table whose first column (after a time column) is a
+ * frequency (freq_hz: vibra frf, spectrum, frf-estimate) is refused: its
+ * rows are not samples.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <ctype.h>
@@ -17,6 +19,7 @@
 #include <string.h>
 
 #include "io/signal_impl.h"
+#include "vibra/io/freq_table.h"
 #include "base/util_impl.h"
 #include "vibra/base/alloc.h"
 
@@ -148,6 +151,11 @@ static int take_header(vb_signal_reader *r, size_t n, vb_error *err)
     struct csv_state *c = r->csv;
     c->ncols = n;
     c->time_col = n > 1 && is_time_name(c->fields[0]);
+    const char *first = c->fields[c->time_col];
+    if (vb_freq_column_name(first))
+        return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, first,
+                                   "a frequency table (rows are frequencies), not a time signal; "
+                                   "vibra damping --method halfpower reads it");
     int s = vb_signal_reader_alloc_names(r, n - (size_t)c->time_col, err);
     for (size_t j = (size_t)c->time_col; !s && j < n; j++) {
         free(r->names[j - (size_t)c->time_col]);
@@ -202,7 +210,8 @@ static int csv_open(vb_signal_reader *r, const char *path, const vb_signal_read_
                     vb_error *err)
 {
     (void)o;
-    if (!(r->csv = vb_calloc(1, sizeof *r->csv))) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (!(r->csv = vb_calloc(1, sizeof *r->csv)))
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
     if (!(r->csv->f = fopen(path, "r")))
         return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open: %s", strerror(errno));
     int s = read_head(r, err);

@@ -128,15 +128,30 @@ static int check_opts(const char *path, const vb_signal_read_opts *o, vb_error *
     return VB_OK;
 }
 
+/* The unit the delivered channels' names state (vb_column_unit): the chosen
+ * one's, or the one every channel states; "" when they state none or differ. */
+static void unit_from_names(vb_signal_reader *r)
+{
+    size_t first = r->has_sel ? r->sel : 0, last = r->has_sel ? r->sel + 1 : r->n_channels;
+    char u[VB_SIGNAL_UNIT_MAX], v[VB_SIGNAL_UNIT_MAX];
+    if (first >= last || !vb_column_unit(r->names[first], u, sizeof u)) return;
+    for (size_t c = first + 1; c < last; c++)
+        if (!vb_column_unit(r->names[c], v, sizeof v) || strcmp(u, v) != 0) return;
+    memcpy(r->unit, u, sizeof u);
+}
+
 static int finish_open(vb_signal_reader *r, const vb_signal_read_opts *o, vb_error *err)
 {
     if (o->fs_hz > 0) r->fs_hz = o->fs_hz;
-    if (o->unit) snprintf(r->unit, sizeof r->unit, "%s", o->unit);
     if (r->fs_hz <= 0)
         return vb_signal_fail_line(err, VB_EINVAL, r->path, 0, NULL,
                                    "the file gives no sample rate: give one (--fs)");
-    if (o->channel && !r->be->selects_channel) return select_channel(r, o->channel, err);
-    return VB_OK;
+    int s = o->channel && !r->be->selects_channel ? select_channel(r, o->channel, err) : VB_OK;
+    if (o->unit)
+        snprintf(r->unit, sizeof r->unit, "%s", o->unit);
+    else if (!r->unit[0])
+        unit_from_names(r);
+    return s;
 }
 
 int vb_signal_reader_open(const char *path, const vb_signal_read_opts *opts, vb_signal_reader **out,

@@ -44,20 +44,26 @@ static void csv_header(vb_history_writer *w)
     const vb_model *m = w->model;
     fprintf(w->out, "# simulate, method %s, dt_s %.17g%s\n", w->opts.method ? w->opts.method : "",
             w->opts.dt_s, w->opts.relative ? ", motion relative to the ground" : "");
-    fprintf(w->out, "# x in m (rad), v in m/s (rad/s), a in m/s^2 (rad/s^2), forces in N (N*m)\n");
+    fprintf(w->out, "# SI units, named in each column (rotations in rad, torques in N*m)\n");
     fprintf(w->out, "t_s");
     for (size_t d = 0; d < m->n_dofs; d++) {
         const char *nm = m->dofs[d].name;
-        fprintf(w->out, ",%s_x,%s_v,%s_a", nm, nm, nm);
+        if (m->dofs[d].kind == VB_DOF_ROTATION)
+            fprintf(w->out, ",%s_disp_rad,%s_vel_rad_s,%s_acc_rad_s2", nm, nm, nm);
+        else
+            fprintf(w->out, ",%s_disp_m,%s_vel_m_s,%s_acc_m_s2", nm, nm, nm);
     }
     size_t count = 0;
     for (size_t e = 0; w->opts.spring_forces && e < m->n_elements; e++) {
-        if (m->elements[e].kind != VB_ELEMENT_SPRING) continue;
+        const vb_element *el = &m->elements[e];
+        if (el->kind != VB_ELEMENT_SPRING) continue;
         char name[160];
         spring_name(m, e, ++count, name, sizeof name);
-        fprintf(w->out, ",%s_force", name);
+        long d = el->a == VB_GROUND ? el->b : el->a;
+        int torque = d != VB_GROUND && m->dofs[d].kind == VB_DOF_ROTATION;
+        fprintf(w->out, ",%s_force_%s", name, torque ? "n_m" : "n");
     }
-    if (w->opts.reaction) fprintf(w->out, ",ground_reaction");
+    if (w->opts.reaction) fprintf(w->out, ",ground_reaction_n");
     fputc('\n', w->out);
 }
 

@@ -28,7 +28,7 @@ for m in analytic exact rk45; do
   case_begin "simulate $m: x(1) = 0.01 sin 2"
   run simulate "$WORK/free.yaml" --duration 1 --dt 0.01 --method $m
   expect_status 0
-  expect_stdout_has '^t_s,x_x,x_v,x_a'
+  expect_stdout_has '^t_s,x_disp_m,x_vel_m_s,x_acc_m_s2'
   expect_last_x 0.0090929742682568 1e-10
 done
 

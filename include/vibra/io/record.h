@@ -29,11 +29,14 @@
  *         their acceleration files label the columns "cm/s", which is read
  *         as cm/s² when the header says the series is an acceleration.
  *
- * Units come from the header text ("UNITS OF G", "(g)", "m/s^2", "m/s/s",
- * "cm/s^2", "gal", ...) unless opts.units overrides them; a file that states
- * none and no override is an error. Errors name the file and the line:
- * VB_EIO (cannot read), VB_EPARSE (bad number, truncated data, missing
- * NPTS/DT), VB_EINVAL (units unknown, bad dt).
+ * Units come from the name of the chosen column in vibra's style (acc_g,
+ * acc_m_s2, acc_cm_s2, acc_gal: vb_column_unit), else from the header text
+ * ("UNITS OF G", "(g)", "m/s^2", "m/s/s", "cm/s^2", "gal", ...), unless
+ * opts.units overrides them; a file that states none and no override is an
+ * error, and so is a column whose name states a unit that is not an
+ * acceleration (x_disp_m, x_vel_m_s: VB_EINVAL naming the column). Errors name the file and the
+ * line: VB_EIO (cannot read), VB_EPARSE (bad number, truncated data, missing NPTS/DT), VB_EINVAL
+ * (units unknown, bad dt).
  *
  * The caller owns the vb_record and frees it with vb_record_free.
  * Validated (tests/test_record.c) on every record in ../shared/refdata of a
@@ -74,6 +77,8 @@ typedef struct vb_record_opts {
     vb_accel_units units;    /* default VB_UNITS_AUTO; otherwise overrides the file */
     double dt_s;             /* time step for one-column text without one; 0 = none */
     size_t column;           /* text: 1-based value column after the time; default 1 */
+    const char *column_name; /* text: the value column by its header name; NULL = by
+                                number; default NULL */
 } vb_record_opts;
 
 vb_record_opts vb_record_opts_default(void);

@@ -7,7 +7,10 @@
  *          lines starting with '#' are comments. An optional header row names
  *          the columns; a first column named t, time or time_s (any case, any
  *          "[unit]" suffix) is the time column and gives fs (seconds). Without a
- *          time column, opts.fs_hz is required. Errors name the line.
+ *          time column, opts.fs_hz is required. Errors name the line. The
+ *          unit is opts.unit, else the one the chosen column's name states
+ *          (vb_column_unit: acc_g, vel_mm_s, ...), else, when every channel
+ *          is read, the one all their names state; else none ("").
  *   "sndfile" WAV/FLAC/AIFF/... via libsndfile (.wav .flac .aif .aiff .au .w64
  *          .rf64 .caf .ogg): samples as libsndfile normalises them (full scale
  *          = 1 for integer PCM), times opts.calibration. fs from the file.
@@ -79,6 +82,17 @@ void vb_signal_reader_close(vb_signal_reader *r);
  * quarter of a sample of the uniform grid. */
 int vb_signal_read(const char *path, const vb_signal_read_opts *opts, vb_signal **out,
                    vb_error *err);
+
+/* The unit a column name states in vibra's style: its last '_'-separated
+ * parts spell a unit, as in acc_m_s2 (m/s^2), acc_cm_s2 (cm/s^2), acc_gal
+ * (gal), acc_g (g), vel_m_s (m/s), vel_mm_s (mm/s), vel_in_s (in/s), disp_m
+ * (m), disp_mm, disp_um, p_pa (Pa), f_n (N), t_n_m (N*m), th_rad (rad),
+ * w_rad_s (rad/s), a_rad_s2 (rad/s^2); case-insensitive, and something must
+ * come before the '_'. Writes the unit as vibra spells it into unit[0..n) and
+ * returns 1; returns 0 (unit "") when the name states none. The CSV reader
+ * takes a channel's unit from its name this way; vibra's writers name their
+ * columns so. */
+int vb_column_unit(const char *name, char *unit, size_t n);
 
 #ifdef __cplusplus
 }

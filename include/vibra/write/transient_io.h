@@ -3,9 +3,13 @@
  *
  * A vb_history_writer is a vb_transient_sink: each sample is expanded from the
  * retained DOFs to every model DOF (x_full = T x) and written at once, so no
- * history is held. CSV: comment lines with the method and units, then the
- * header t_s,<dof>_x,<dof>_v,<dof>_a (every model DOF), optional spring forces
- * <spring>_force and ground_reaction, 17 significant digits.
+ * history is held. CSV: comment lines with the method, then the header
+ * t_s,<dof>_disp_m,<dof>_vel_m_s,<dof>_acc_m_s2 for every model DOF
+ * (<dof>_disp_rad,<dof>_vel_rad_s,<dof>_acc_rad_s2 for a rotation), optional
+ * spring forces <spring>_force_n (_force_n_m for a torsional spring) and
+ * ground_reaction_n, 17 significant digits. Every column names its unit the
+ * way the readers take it (vb_column_unit), so `vibra spectrum`, `levels` and
+ * `rspec --column <dof>_acc_m_s2` read the file without --unit / --units.
  * JSON: {"method", "dt_s", "relative_to_ground", "dofs": [...],
  * "samples": [{"t_s", "x": [...], "v": [...], "a": [...], ["spring_force": [...],]
  * ["ground_reaction": r]}]}.
