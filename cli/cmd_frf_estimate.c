@@ -10,12 +10,16 @@
 #include "vibra/write/signal_write.h"
 
 static struct {
-    const char *estimator, *window, *nfft, *format;
+    const char *estimator, *window, *nfft, *format, *in_channel, *out_channel;
     double overlap;
 } opt;
 
 static const cli_option options[] = {
     CLI_SIGNAL_OPTIONS,
+    {"input-channel", CLI_STRING, &opt.in_channel, "C", NULL,
+     "channel of INPUT (default: --channel)"},
+    {"output-channel", CLI_STRING, &opt.out_channel, "C", NULL,
+     "channel of OUTPUT (default: --channel)"},
     {"estimator", CLI_CHOICE, &opt.estimator, NULL, "h1|h2",
      "H1 = Gxy/Gxx (noise on the output) or H2 = Gyy/Gyx (noise on the input); default h1"},
     {"window", CLI_STRING, &opt.window, "W", NULL, "hann (default), rect (impacts), flattop, ..."},
@@ -66,7 +70,10 @@ static int run(int argc, char **argv)
     if (npos != 2)
         return cli_fail(2, "frf-estimate: give INPUT and OUTPUT signal files (see --help)");
     vb_signal *x = NULL, *y = NULL;
+    const char *both = cli_sig.channel;
+    cli_sig.channel = opt.in_channel ? opt.in_channel : both;
     if ((s = cli_load_channel("frf-estimate", pos[0], &x))) return s;
+    cli_sig.channel = opt.out_channel ? opt.out_channel : both;
     if (!(s = cli_load_channel("frf-estimate", pos[1], &y))) s = estimate(x, y);
     vb_signal_free(x);
     vb_signal_free(y);
@@ -77,7 +84,8 @@ const cli_command cmd_frf_estimate = {
     .name = "frf-estimate",
     .run = run,
     .summary = "H1/H2 frequency response and coherence from excitation and response records",
-    .usage = "INPUT OUTPUT [--estimator h1|h2] [--window W] [--nfft N] [--format csv|json]",
+    .usage = "INPUT OUTPUT [--channel C | --input-channel C --output-channel C] "
+             "[--estimator h1|h2] [--window W] [--nfft N] [--format csv|json]",
     .details = "Welch-averaged auto and cross spectra of the two records (same length and fs).\n"
                "CSV columns freq_hz,h1_re,h1_im,h1_mag,h1_phase_deg,coherence, ready for\n"
                "`vibra damping --method halfpower`.",

@@ -13,6 +13,8 @@
 #include "vibra/signal/levels.h"
 #include "vibra/write/signal_write.h"
 
+#define LEVELS_NFFT 8192 /* PSD segment for the velocity: df = fs/8192 */
+
 static struct {
     const char *group, *foundation, *band, *octave, *format, *nfft;
     double db_ref;
@@ -32,21 +34,24 @@ static const cli_option options[] = {
     {"db-ref", CLI_DOUBLE, &opt.db_ref, "REF", NULL,
      "dB reference in the signal unit (default 1e-6 m/s^2, ISO 1683; 2e-5 for Pa)"},
     {"nfft", CLI_STRING, &opt.nfft, "N", NULL,
-     "PSD segment length for the velocity (default 8192)"},
+     "PSD segment length for the velocity (default 8192, or the largest power of two the "
+     "record holds when it is shorter)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "table|json", "output format (default table)"},
 };
 
 /* The sinks for a stream: stats always, a PSD plan for acceleration, a bank
  * for --octave. */
-static int make_sinks(const cli_stream *st, cli_sinks *k, vb_octave_opts *oo, int accel)
+static int make_sinks(const cli_stream *st, cli_sinks *k, vb_spectrum_opts *so, vb_octave_opts *oo,
+                      int accel)
 {
     vb_error err;
     vb_error_clear(&err);
     if (accel) {
-        vb_spectrum_opts so = vb_spectrum_opts_default();
-        so.nfft = 8192;
-        if (cli_parse_size("levels", "nfft", opt.nfft, &so.nfft)) return 2;
-        if (vb_spectrum_plan_create(&so, st->fs_hz, &k->plan, &err)) return cli_report(&err);
+        *so = vb_spectrum_opts_default();
+        so->nfft = LEVELS_NFFT;
+        if (cli_parse_size("levels", "nfft", opt.nfft, &so->nfft)) return 2;
+        k->plan_opts = so;
+        k->fit_nfft = !opt.nfft;
     }
     if (!opt.octave) return 0;
     *oo = vb_octave_opts_default();
@@ -62,13 +67,35 @@ static int make_sinks(const cli_stream *st, cli_sinks *k, vb_octave_opts *oo, in
     return 0;
 }
 
+/* The default band (ISO 10816-3: 10-1000 Hz), its top cut to the Nyquist
+ * frequency of a slower record (with a note); 0 when nothing is left. */
+static int default_band(const vb_levels_report *r, double *lo, double *hi)
+{
+    *lo = 10;
+    *hi = 1000;
+    double nyq = r->fs_hz / 2;
+    if (nyq >= *hi) return 1;
+    if (nyq <= *lo) {
+        cli_warn("levels: fs %g Hz: the velocity band 10-1000 Hz lies above the Nyquist "
+                 "frequency %g Hz; no velocity RMS (choose a band with --band)",
+                 r->fs_hz, nyq);
+        return 0;
+    }
+    *hi = nyq;
+    cli_warn("levels: fs %g Hz: velocity band 10-%g Hz (the Nyquist frequency), not "
+             "10-1000 Hz",
+             r->fs_hz, nyq);
+    return 1;
+}
+
 /* Velocity RMS in the band from the acceleration PSD (m/s^2), and the zone. */
 static int velocity(const cli_sinks *k, vb_levels_report *r)
 {
-    r->band_lo_hz = 10;
-    r->band_hi_hz = 1000;
-    if (opt.band && cli_parse_band("levels", "band", opt.band, &r->band_lo_hz, &r->band_hi_hz))
-        return 2;
+    if (opt.band) {
+        if (cli_parse_band("levels", "band", opt.band, &r->band_lo_hz, &r->band_hi_hz)) return 2;
+    } else if (!default_band(r, &r->band_lo_hz, &r->band_hi_hz)) {
+        return opt.group ? cli_fail(2, "levels: --group needs the velocity: give --band") : 0;
+    }
     vb_error err;
     vb_error_clear(&err);
     vb_spectrum psd;
@@ -131,7 +158,8 @@ static int levels(const char *path)
     }
     vb_stats stats;
     vb_stats_init(&stats);
-    cli_sinks k = {NULL, to_si, &stats, NULL};
+    cli_sinks k = {NULL, to_si, &stats, NULL, NULL, 0};
+    vb_spectrum_opts so;
     vb_octave_opts oo;
     vb_octave oct = {0};
     vb_levels_report r;
@@ -140,7 +168,7 @@ static int levels(const char *path)
     r.channel = st.channel;
     r.unit = st.unit;
     r.fs_hz = st.fs_hz;
-    if (!(s = make_sinks(&st, &k, &oo, accel)) && !(s = cli_stream_pump(&st, &k)))
+    if (!(s = make_sinks(&st, &k, &so, &oo, accel)) && !(s = cli_stream_pump(&st, &k)))
         s = finish(&k, &stats, &r, &oct);
     vb_octave_free(&oct);
     vb_octave_bank_free(k.bank);

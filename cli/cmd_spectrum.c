@@ -28,7 +28,8 @@ static const cli_option options[] = {
     CLI_SIGNAL_OPTIONS,
     {"window", CLI_STRING, &opt.window, "W", NULL,
      "hann (default), hamming, flattop, blackman-harris, kaiser:B, rect (periodic forms)"},
-    {"nfft", CLI_STRING, &opt.nfft, "N", NULL, "segment length (default 4096)"},
+    {"nfft", CLI_STRING, &opt.nfft, "N", NULL,
+     "segment length (default 4096, or the largest power of two a shorter record holds)"},
     {"overlap", CLI_DOUBLE, &opt.overlap, "F", NULL,
      "segment overlap fraction 0..0.95 (default 0.5)"},
     {"average", CLI_CHOICE, &opt.average, NULL, "linear|peak-hold|exponential",
@@ -132,7 +133,7 @@ static int averaged(const char *path, const vb_spectrum_opts *so)
     cli_stream st;
     int s = cli_stream_open("spectrum", path, &st);
     if (s) return s;
-    cli_sinks k = {NULL, 1.0, NULL, NULL};
+    cli_sinks k = {NULL, 1.0, NULL, NULL, so, !opt.nfft};
     if (opt.integrate && cli_is_accel(st.unit, &k.plan_scale))
         snprintf(st.unit, sizeof st.unit, "m/s^2");
     else if (opt.integrate)
@@ -140,8 +141,7 @@ static int averaged(const char *path, const vb_spectrum_opts *so)
     vb_error err;
     vb_error_clear(&err);
     vb_spectrum sp = {0};
-    if (vb_spectrum_plan_create(so, st.fs_hz, &k.plan, &err)) s = cli_report(&err);
-    if (!s) s = cli_stream_pump(&st, &k);
+    s = cli_stream_pump(&st, &k);
     if (!s && vb_spectrum_plan_result(k.plan, &sp, &err)) {
         vb_error_locate(&err, path, 0, 0, "nfft");
         s = cli_report(&err);

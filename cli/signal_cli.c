@@ -180,6 +180,7 @@ int cli_output_close(vb_outfile *o, int status)
 int cli_stream_open(const char *cmd, const char *path, cli_stream *st)
 {
     memset(st, 0, sizeof *st);
+    st->cmd = cmd;
     vb_signal_read_opts ro;
     int s = cli_signal_read_opts(cmd, &ro);
     if (s) return s;
@@ -211,7 +212,27 @@ static void feed(const cli_sinks *k, size_t n, const double *x, double *scaled)
     vb_spectrum_plan_push(k->plan, n, scaled);
 }
 
-int cli_stream_pump(cli_stream *st, const cli_sinks *sinks)
+/* The plan of sinks->plan_opts for a stream whose first block holds got
+ * frames (the whole record when got < BLOCK_FRAMES). */
+static int make_plan(const char *cmd, cli_stream *st, cli_sinks *k, size_t got)
+{
+    vb_spectrum_opts so = *k->plan_opts;
+    if (k->fit_nfft && got < BLOCK_FRAMES && got < so.nfft && got >= 16) {
+        size_t n = 16;
+        while (2 * n <= got)
+            n *= 2;
+        cli_warn("%s: the record has %zu samples, fewer than the default segment %zu: "
+                 "nfft %zu (set it with --nfft)",
+                 cmd, got, so.nfft, n);
+        so.nfft = n;
+    }
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_spectrum_plan_create(&so, st->fs_hz, &k->plan, &err)) return cli_report(&err);
+    return 0;
+}
+
+int cli_stream_pump(cli_stream *st, cli_sinks *sinks)
 {
     double *frames = vb_malloc(BLOCK_FRAMES * st->nc * sizeof *frames),
            *x = vb_malloc(2 * BLOCK_FRAMES * sizeof *x);
@@ -224,6 +245,9 @@ int cli_stream_pump(cli_stream *st, const cli_sinks *sinks)
             s = cli_report(&err);
             break;
         }
+        if (st->n_read == 0 && sinks->plan_opts && !sinks->plan &&
+            (s = make_plan(st->cmd, st, sinks, got)))
+            break;
         if (got == 0) break;
         for (size_t i = 0; i < got; i++)
             x[i] = frames[i * st->nc + st->sel];

@@ -71,6 +71,7 @@ int cli_parse_kv(const char *cmd, const char *opt, const char *text, const char 
 
 /* One channel of a file read block by block (bounded memory). */
 typedef struct cli_stream {
+    const char *cmd; /* for messages */
     vb_signal_reader *r;
     size_t nc, sel; /* channels per frame, the one used */
     double fs_hz;
@@ -81,19 +82,24 @@ typedef struct cli_stream {
 
 /* Where pumped blocks go (NULL members are skipped). plan receives the
  * samples times plan_scale (g -> m/s^2 for velocity); stats and bank the
- * samples as read. */
+ * samples as read. With plan_opts set (and plan NULL), the pump makes the
+ * plan from them at the first block; with fit_nfft too, a record that ends
+ * within that block and is shorter than plan_opts->nfft gets the largest
+ * power of two it holds as nfft instead (a note says so). */
 typedef struct cli_sinks {
     vb_spectrum_plan *plan;
     double plan_scale;
     vb_stats *stats;
     vb_octave_bank *bank;
+    const vb_spectrum_opts *plan_opts;
+    int fit_nfft;
 } cli_sinks;
 
 /* Open path (the --channel one; the first, with a warning, when the file has
  * several and none is named). Returns 0 or an exit status after printing. */
 int cli_stream_open(const char *cmd, const char *path, cli_stream *st);
 /* Read every block into the sinks. Returns 0 or an exit status after printing. */
-int cli_stream_pump(cli_stream *st, const cli_sinks *sinks);
+int cli_stream_pump(cli_stream *st, cli_sinks *sinks);
 void cli_stream_close(cli_stream *st);
 
 /* Open --output (or stdout). Returns 0 or 3 after printing. */
