@@ -10,6 +10,8 @@ PKGS = build-essential cmake pkg-config liblapacke-dev libopenblas-dev libfftw3-
 BENCH_PKGS = python3-scipy python3-numpy octave octave-signal
 JOBS ?= 2
 PREFIX ?= /usr/local
+# Sub-makes (cmake's) would print "Entering directory" lines between the results.
+MAKEFLAGS += --no-print-directory
 
 .PHONY: all demo test build build-asan deps bench-deps bench install format clean
 
@@ -39,16 +41,24 @@ build-asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DVIBRA_SANITIZE=ON -DVIBRA_BENCH=OFF >/dev/null
 	@cmake --build build-asan -j$(JOBS)
 
-demo: build
-	./build/vibra modes examples/three-storey.yaml --plot build/modes.svg
-	./build/vibra report examples/three-storey.yaml --spectrum examples/design-spectrum.csv \
+# The demo prints results only: the build goes to build/build.log (its tail is
+# shown if it fails), then each step says what it shows.
+demo: deps
+	@cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@echo "vibra: building (log: build/build.log)"
+	@cmake --build build -j$(JOBS) >build/build.log 2>&1 || \
+	  { tail -n 30 build/build.log; echo "vibra: the build failed; full log: build/build.log"; exit 1; }
+	@echo; echo "== natural frequencies and mode shapes: examples/three-storey.yaml =="
+	@./build/vibra modes examples/three-storey.yaml --plot build/modes.svg
+	@./build/vibra report examples/three-storey.yaml --spectrum examples/design-spectrum.csv \
 	  -o build/report.html
-	@echo "mode shapes: $(CURDIR)/build/modes.svg"
+	@echo; echo "mode shapes: $(CURDIR)/build/modes.svg"
 	@echo "report:      $(CURDIR)/build/report.html"
-	sh examples/make-signal.sh build/example-signal.csv
-	./build/vibra analyze build/example-signal.csv --rpm 1480 \
+	@sh examples/make-signal.sh build/example-signal.csv
+	@echo; echo "== diagnosis of a synthetic machine signal (1480 rpm, outer-race defect) =="
+	@./build/vibra analyze build/example-signal.csv --rpm 1480 \
 	  --bearing-geometry n=9,d=0.3126,D=1.537,angle=0 --plot build/analyze.svg
-	@echo "diagnosis:   $(CURDIR)/build/analyze.svg"
+	@echo; echo "diagnosis:   $(CURDIR)/build/analyze.svg"
 
 test: build build-asan
 	cd build && ctest --output-on-failure -j$(JOBS)

@@ -91,6 +91,18 @@ static int resolve(const char *path, const vb_model *model, vb_frf_quantity q, l
     return -1;
 }
 
+/* Why f has no peaks (NULL when it has some). */
+static const char *peaks_note(const vb_system *sys, const vb_frf *f, const vb_frf_opts *fo)
+{
+    if (f->n_peaks) return NULL;
+    if (!fo->refine) return "--no-refine skips the resonance search";
+    if (!sys->has_damping && sys->loss_factor == 0)
+        return "the model is undamped, so every resonance is infinite and has no peak value, Q "
+               "or zeta; add dampers or a damping model (damping: modal, rayleigh or "
+               "loss_factor)";
+    return "no resonance lies in the frequency range";
+}
+
 static int write(const vb_frf *f, const vb_frf_labels *l)
 {
     vb_outfile o;
@@ -167,7 +179,9 @@ static int run(int argc, char **argv)
         vb_frf_labels l = {in >= 0 ? model->dofs[in].name : NULL,
                            fo.quantity == VB_FRF_FORCE_TRANSMISSIBILITY ? NULL
                                                                         : model->dofs[out].name,
-                           fo.method == VB_FRF_MODAL ? "modal" : "direct"};
+                           fo.method == VB_FRF_MODAL ? "modal" : "direct", NULL};
+        l.peaks_note = peaks_note(&sys, &f, &fo);
+        if (l.peaks_note && opt.peaks) cli_warn("frf: no peaks: %s", l.peaks_note);
         s = write(&f, &l);
         if (s == 0 && cli_plot_wanted(&opt.plot)) s = plot(&f, &l);
         vb_frf_free(&f);

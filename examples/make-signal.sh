@@ -3,7 +3,8 @@
 # reference data needed), for the examples and `make demo`.
 #
 # usage: sh examples/make-signal.sh [OUT.csv] [SECONDS] [FS_HZ]
-# Columns: time_s, acc (m/s^2). Content: a shaft at 1480 rpm (24.667 Hz) with
+# Columns: time_s, acc_m_s2 (the unit in the name, as vibra writes it).
+# Content: a shaft at 1480 rpm (24.667 Hz) with
 # unbalance (1x velocity 4 mm/s rms, 2x 0.6 mm/s), outer-race impacts of a
 # bearing with BPFO = 3.5848 x shaft (88.42 Hz) ringing at 3.2 kHz, and
 # uniform noise (seeded, so the file is the same every time).
@@ -14,7 +15,7 @@ awk -v secs="$secs" -v fs="$fs" 'BEGIN {
   srand(1); pi = 3.14159265358979; fr = 1480 / 60; w = 2 * pi * fr;
   v1 = 4e-3 * sqrt(2); v2 = 0.6e-3 * sqrt(2); bpfo = 3.5848 * fr;
   n = int(secs * fs); t0 = 0.002;
-  print "time_s,acc";
+  print "time_s,acc_m_s2";
   for (i = 0; i < n; i++) {
     t = i / fs;
     while (t - t0 >= 1 / bpfo) t0 += 1 / bpfo;

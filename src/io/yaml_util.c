@@ -4,15 +4,20 @@
  * libfyaml prints diagnostics to stderr unless told otherwise; the library
  * must never print, so the parser gets a diagnostic object that collects
  * errors, and the first one becomes the vb_error.
+ *
+ * An unknown key is reported with the allowed key it most likely stands for
+ * (a table of synonyms, then the nearest by Damerau-Levenshtein distance).
  */
 #include "io/yaml_impl.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "base/util_impl.h"
 #include "vibra/base/alloc.h"
@@ -168,6 +173,97 @@ static int allowed_key(const char *k, size_t len, const char *const *allowed)
     return 0;
 }
 
+/* Words newcomers write for a key, and the key they mean; a pair applies
+ * where its key is allowed, so "mass" is "m" in a mass and "masses" at the
+ * top, and "zeta" under damping is "modal" (under rayleigh it is itself). */
+static const struct {
+    const char *word, *key;
+} synonyms[] = {
+    {"zeta", "modal"},
+    {"damping_ratio", "modal"},
+    {"ratios", "modal"},
+    {"xi", "modal"},
+    {"eta", "loss_factor"},
+    {"loss", "loss_factor"},
+    {"mass", "m"},
+    {"mass", "masses"},
+    {"inertia", "J"},
+    {"stiffness", "k"},
+    {"damping", "c"},
+    {"viscous", "c"},
+    {"spring", "springs"},
+    {"damper", "dampers"},
+    {"load", "loads"},
+    {"force", "loads"},
+    {"initial_conditions", "initial"},
+    {"frequency", "freq_hz"},
+    {"freq", "freq_hz"},
+    {"f", "freq_hz"},
+    {"phase", "phase_deg"},
+    {"x0", "x"},
+    {"v0", "v"},
+    {"displacement", "x"},
+    {"velocity", "v"},
+    {"node", "dof"},
+    {"nodes", "between"},
+    {"dofs", "between"},
+    {"ends", "between"},
+    {"rpm", "speed_rpm"},
+    {"speed", "speed_rpm"},
+    {"label", "name"},
+    {"length", "L"},
+    {"diameter", "d"},
+    {"shear_modulus", "G"},
+};
+
+#define KEY_MAX 32
+
+/* Optimal-string-alignment (restricted Damerau-Levenshtein) distance of a and
+ * b, case-insensitive: insertions, deletions, substitutions and swaps of two
+ * neighbours cost 1. Both shorter than KEY_MAX. */
+static size_t osa_distance(const char *a, size_t la, const char *b, size_t lb)
+{
+    size_t d[KEY_MAX + 1][KEY_MAX + 1];
+    for (size_t i = 0; i <= la; i++)
+        d[i][0] = i;
+    for (size_t j = 0; j <= lb; j++)
+        d[0][j] = j;
+    for (size_t i = 1; i <= la; i++)
+        for (size_t j = 1; j <= lb; j++) {
+            int ca = tolower((unsigned char)a[i - 1]), cb = tolower((unsigned char)b[j - 1]);
+            size_t best = d[i - 1][j - 1] + (ca != cb);
+            if (d[i - 1][j] + 1 < best) best = d[i - 1][j] + 1;
+            if (d[i][j - 1] + 1 < best) best = d[i][j - 1] + 1;
+            if (i > 1 && j > 1 && ca == tolower((unsigned char)b[j - 2]) &&
+                cb == tolower((unsigned char)a[i - 2]) && d[i - 2][j - 2] + 1 < best)
+                best = d[i - 2][j - 2] + 1;
+            d[i][j] = best;
+        }
+    return d[la][lb];
+}
+
+/* The allowed key k[0..len) most likely stands for, or NULL: a synonym, else
+ * the nearest key within 1 edit (keys up to 3 characters) or 2 (longer), or
+ * one that k begins (mass -> masses). */
+static const char *nearest_key(const char *k, size_t len, const char *const *allowed)
+{
+    for (size_t i = 0; i < sizeof synonyms / sizeof synonyms[0]; i++)
+        if (strlen(synonyms[i].word) == len && strncasecmp(synonyms[i].word, k, len) == 0 &&
+            allowed_key(synonyms[i].key, strlen(synonyms[i].key), allowed))
+            return synonyms[i].key;
+    if (len >= KEY_MAX) return NULL;
+    const char *best = NULL;
+    size_t best_d = (len <= 3 ? 1 : 2) + 1;
+    for (const char *const *a = allowed; *a; a++) {
+        size_t la = strlen(*a);
+        size_t d = la < KEY_MAX ? osa_distance(k, len, *a, la) : best_d;
+        if (d < best_d) best = *a, best_d = d;
+    }
+    for (const char *const *a = allowed; !best && len >= 3 && *a; a++)
+        if (strlen(*a) > len && strncasecmp(*a, k, len) == 0) best = *a;
+    return best;
+}
+
 int vb_yaml_check_keys(const vb_yaml *y, struct fy_node *map, const char *const *allowed,
                        const char *path)
 {
@@ -181,6 +277,10 @@ int vb_yaml_check_keys(const vb_yaml *y, struct fy_node *map, const char *const 
         if (!allowed_key(s, len, allowed)) {
             char key[VB_ERROR_KEY_MAX];
             snprintf(key, sizeof key, "%s%s%.*s", path, path[0] ? "." : "", (int)len, s);
+            const char *near = nearest_key(s, len, allowed);
+            if (near)
+                return vb_yaml_fail(y, k, key, VB_EMODEL, "unknown key '%.*s' (did you mean '%s'?)",
+                                    (int)len, s, near);
             return vb_yaml_fail(y, k, key, VB_EMODEL, "unknown key '%.*s'", (int)len, s);
         }
     }

@@ -33,6 +33,7 @@ int vb_frf_write_csv(FILE *out, const vb_frf *f, const vb_frf_labels *l)
 int vb_frf_write_peaks_csv(FILE *out, const vb_frf *f, const vb_frf_labels *l)
 {
     comment(out, f, l);
+    if (l->peaks_note) fprintf(out, "# no peaks: %s\n", l->peaks_note);
     fprintf(out, "peak,freq_hz,amplitude,phase_deg,f1_hz,f2_hz,q,zeta\n");
     for (size_t k = 0; k < f->n_peaks; k++) {
         const vb_frf_peak *p = &f->peaks[k];
@@ -105,6 +106,7 @@ int vb_frf_write_json(FILE *out, const vb_frf *f, const vb_frf_labels *l)
         vb_json_array_end(&j);
     }
     peaks_json(&j, f);
+    if (l->peaks_note) vb_json_string(&j, "peaks_note", l->peaks_note);
     vb_json_object_end(&j);
     vb_json_finish(&j);
     return ferror(out) ? VB_EIO : VB_OK;

@@ -1,5 +1,10 @@
 /*
  * modal_write.c: modal results as an aligned table, CSV and JSON.
+ *
+ * Natural frequencies are also given in rpm (60 per Hz), the unit running
+ * speeds are read in: the table's rpm column, the CSV's last column
+ * freq_rpm (last, so every earlier column keeps its place) and the JSON
+ * field freq_rpm.
  */
 #include <math.h>
 #include <string.h>
@@ -7,6 +12,8 @@
 #include "base/util_impl.h"
 #include "vibra/write/json.h"
 #include "vibra/write/modal_io.h"
+
+#define RPM_PER_HZ 60.0
 
 static const char *dof_kind_name(vb_dof_kind k)
 {
@@ -23,15 +30,16 @@ static double cumulative_pct(const vb_modes *m, size_t upto)
 
 static void table_header(FILE *out, const vb_modes *m)
 {
-    fprintf(out, "%4s  %-9s %12s %12s %11s", "mode", "kind", "freq_hz", "omega_rad_s", "period_s");
+    fprintf(out, "%4s  %-9s %12s %10s %12s %11s", "mode", "kind", "freq_hz", "rpm", "omega_rad_s",
+            "period_s");
     if (m->damped) fprintf(out, " %9s %12s", "zeta", "damped_hz");
     fprintf(out, " %12s %14s %7s\n", "particip.", "eff_mass_kg", "cum_%");
 }
 
 static void table_row(FILE *out, const vb_modes *m, size_t j)
 {
-    fprintf(out, "%4zu  %-9s %12.6g %12.6g ", j + 1, vb_mode_kind_name(m->kind[j]), m->freq_hz[j],
-            m->omega_rad_s[j]);
+    fprintf(out, "%4zu  %-9s %12.6g %10.6g %12.6g ", j + 1, vb_mode_kind_name(m->kind[j]),
+            m->freq_hz[j], RPM_PER_HZ * m->freq_hz[j], m->omega_rad_s[j]);
     if (m->kind[j] == VB_MODE_ELASTIC)
         fprintf(out, "%11.5g", m->period_s[j]);
     else
@@ -92,7 +100,7 @@ int vb_modes_write_csv(FILE *out, const vb_model *model, const vb_modes *m)
     fprintf(out, ",participation,effective_mass_kg,effective_mass_cumulative_pct");
     for (size_t d = 0; d < model->n_dofs; d++)
         fprintf(out, ",shape_%s", model->dofs[d].name);
-    fputc('\n', out);
+    fprintf(out, ",freq_rpm\n"); /* last, so the columns before keep their places */
     for (size_t j = 0; j < m->n; j++) {
         fprintf(out, "%zu,%s,%.17g,%.17g,", j + 1, vb_mode_kind_name(m->kind[j]), m->omega_rad_s[j],
                 m->freq_hz[j]);
@@ -102,7 +110,7 @@ int vb_modes_write_csv(FILE *out, const vb_model *model, const vb_modes *m)
                 cumulative_pct(m, j));
         for (size_t d = 0; d < model->n_dofs; d++)
             fprintf(out, ",%.17g", VB_AT(m->shape_full, m->n_full, d, j));
-        fputc('\n', out);
+        fprintf(out, ",%.17g\n", RPM_PER_HZ * m->freq_hz[j]);
     }
     return ferror(out) ? VB_EIO : VB_OK;
 }
@@ -114,6 +122,7 @@ static void json_mode(vb_json *js, const vb_model *model, const vb_modes *m, siz
     vb_json_string(js, "kind", vb_mode_kind_name(m->kind[j]));
     vb_json_number(js, "omega_rad_s", m->omega_rad_s[j]);
     vb_json_number(js, "freq_hz", m->freq_hz[j]);
+    vb_json_number(js, "freq_rpm", RPM_PER_HZ * m->freq_hz[j]);
     if (m->kind[j] == VB_MODE_ELASTIC)
         vb_json_number(js, "period_s", m->period_s[j]);
     else

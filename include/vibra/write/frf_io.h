@@ -20,9 +20,12 @@
 extern "C" {
 #endif
 
-/* What the writers name in their headers; input is NULL for base excitation. */
+/* What the writers name in their headers; input is NULL for base excitation.
+ * peaks_note (NULL: none) says why there are no peaks: a '#' line of the
+ * peaks CSV and the JSON field "peaks_note". */
 typedef struct vb_frf_labels {
     const char *input, *output, *method;
+    const char *peaks_note;
 } vb_frf_labels;
 
 int vb_frf_write_csv(FILE *out, const vb_frf *frf, const vb_frf_labels *labels);
