@@ -9,6 +9,7 @@
 #include "io/record_impl.h"
 #include "vibra/write/spectra_io.h"
 #include "vibra/base/alloc.h"
+#include "vibra/io/record.h"
 
 /* Index of column `name` in the comma-separated header, -1 if absent. */
 static long column_of(const char *s, size_t n, const char *name)
@@ -62,6 +63,22 @@ static int cmp_pair(const void *x, const void *y)
     return (a[0] > b[0]) - (a[0] < b[0]);
 }
 
+/* The distinct dampings of the rows, "0.02, 0.05", into buf. */
+static void dampings(const sp_rows *r, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    for (size_t i = 0; i < r->z.n; i++) {
+        if (r->z.v[i] < 0) continue; /* no damping column */
+        int seen = 0;
+        for (size_t j = 0; j < i && !seen; j++)
+            seen = fabs(r->z.v[j] - r->z.v[i]) <= 1e-9;
+        size_t len = strlen(buf);
+        if (!seen && len + 32 < n)
+            snprintf(buf + len, n - len, "%s%g", len ? ", " : "damping ", r->z.v[i]);
+    }
+    if (!buf[0]) snprintf(buf, n, "%zu rows", r->t.n);
+}
+
 /* Keep the rows of damping zeta, sorted by period. */
 static int select_rows(rec_lines *L, sp_rows *r, double zeta, double **t, double **a, size_t *n)
 {
@@ -81,7 +98,10 @@ static int select_rows(rec_lines *L, sp_rows *r, double zeta, double **t, double
     }
     if (m < 2) {
         free(pairs);
-        return rec_fail(L, 0, VB_EINVAL, "fewer than 2 spectrum rows for damping %g", zeta);
+        char have[256];
+        dampings(r, have, sizeof have);
+        return rec_fail(L, 0, VB_EINVAL,
+                        "fewer than 2 spectrum rows for damping %g (the file has %s)", zeta, have);
     }
     qsort(pairs, m, 2 * sizeof *pairs, cmp_pair);
     *t = vb_malloc(m * sizeof **t);
@@ -97,18 +117,28 @@ static int select_rows(rec_lines *L, sp_rows *r, double zeta, double **t, double
     return VB_OK;
 }
 
-static int header_row(rec_lines *L, long *ct, long *ca, long *cz)
+/* PSA column names in vibra's style and their factor to m/s^2. */
+static const struct {
+    const char *name;
+    double to_m_s2;
+} psa_columns[] = {
+    {"psa_m_s2", 1.0}, {"psa_g", VB_G_STANDARD}, {"psa_cm_s2", 0.01}, {"psa_gal", 0.01}};
+
+static int header_row(rec_lines *L, long *ct, long *ca, long *cz, double *scale)
 {
     const char *s;
     size_t n;
     while (rec_next_line(L, &s, &n)) {
         if (rec_blank(s, n) || s[0] == '#') continue;
         *ct = column_of(s, n, "period_s");
-        *ca = column_of(s, n, "psa_m_s2");
+        *ca = -1;
+        for (size_t i = 0; *ca < 0 && i < sizeof psa_columns / sizeof psa_columns[0]; i++)
+            if ((*ca = column_of(s, n, psa_columns[i].name)) >= 0) *scale = psa_columns[i].to_m_s2;
         *cz = column_of(s, n, "damping");
         if (*ct < 0 || *ca < 0)
             return rec_fail(L, L->line, VB_EPARSE,
-                            "header row must name the columns period_s and psa_m_s2");
+                            "header row must name the columns period_s and psa_m_s2 (or psa_g, "
+                            "psa_cm_s2)");
         return VB_OK;
     }
     return rec_fail(L, L->line, VB_EPARSE, "no header row");
@@ -125,8 +155,11 @@ int vb_design_spectrum_read(const char *path, double zeta, double **t, double **
     if (s) return s;
     sp_rows r = {{0}, {0}, {0}};
     long ct = -1, ca = -1, cz = -1;
-    s = header_row(&L, &ct, &ca, &cz);
+    double scale = 1.0;
+    s = header_row(&L, &ct, &ca, &cz, &scale);
     if (!s) s = read_rows(&L, &r, ct, ca, cz);
+    for (size_t i = 0; !s && i < r.a.n; i++)
+        r.a.v[i] *= scale;
     if (!s) s = select_rows(&L, &r, zeta, t, a, n);
     if (s) {
         free(*t);

@@ -189,3 +189,22 @@ expect_number sd_m "$(awk -v a="$psa" 'BEGIN { printf "%.17g", a / 4 }')" 1e-12
 run rsa "$WORK/sdof.yaml" --spectrum "$WORK/rs.csv" --damping 0.03
 expect_status 2
 expect_stderr_has 'damping 0.03'
+expect_stderr_has 'the file has damping 0.02, 0.05'
+
+case_begin "design spectrum in g (psa_g) -> rsa: the same base shear as in m/s2"
+run rsa "$SRC/examples/three-storey.yaml" --spectrum "$SRC/examples/design-spectrum.csv" --format json
+expect_status 0
+want=$(json_value base_shear_n)
+grep -v '^#' "$SRC/examples/design-spectrum.csv" |
+  awk -F, 'NR == 1 { print "period_s,psa_g"; next } { printf "%s,%.17g\n", $1, $2 / 9.80665 }' \
+  >"$WORK/psa_g.csv"
+run rsa "$SRC/examples/three-storey.yaml" --spectrum "$WORK/psa_g.csv" --format json
+expect_status 0
+expect_number base_shear_n "$want" 1e-12
+
+case_begin "spectrum --spectrogram output is refused as a time signal"
+run spectrum "$WORK/forced.csv" --channel x_acc_m_s2 --spectrogram --nfft 256 --output "$WORK/sg.csv"
+expect_status 0
+run levels "$WORK/sg.csv"
+expect_status 2
+expect_stderr_has "sg.csv' line [0-9]*: freq_hz: a frequency table"

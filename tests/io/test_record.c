@@ -233,3 +233,36 @@ Test(record, esm_layout)
     cr_assert_eq(parse(cut, NULL, &r, &err), VB_EPARSE);
     cr_assert_eq(err.line, 6);
 }
+
+/* Issue 9: a column in vibra's style (t_s,x_acc_g) states its units; a column
+ * can be chosen by name; a non-acceleration column is refused. */
+Test(record, column_names_state_units)
+{
+    const char *text = "# x in m, a in m/s^2\nt_s,x_disp_m,x_acc_g,y_acc_cm_s2\n0,1,0.5,10\n"
+                       "0.01,2,0.25,20\n0.02,3,0.125,30\n";
+    vb_record r;
+    vb_error err;
+    vb_record_opts o = vb_record_opts_default();
+    o.column_name = "x_acc_g";
+    cr_assert_eq(parse(text, &o, &r, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(r.file_units, VB_UNITS_G);
+    check_close(r.accel_m_s2[0], 0.5 * VB_G_STANDARD, 1e-15, 0);
+    vb_record_free(&r);
+    o.column_name = NULL;
+    o.column = 3;
+    cr_assert_eq(parse(text, &o, &r, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(r.file_units, VB_UNITS_GAL);
+    check_close(r.accel_m_s2[2], 0.3, 1e-15, 0);
+    vb_record_free(&r);
+    o.column = 1; /* x_disp_m: the header's "m/s^2" must not make it an acceleration */
+    cr_assert_eq(parse(text, &o, &r, &err), VB_EINVAL);
+    cr_assert(strstr(err.message, "'x_disp_m' holds m, not an acceleration"), "%s", err.message);
+    cr_assert_eq(err.line, 2);
+    o.units = VB_UNITS_M_S2; /* unless the caller says so */
+    cr_assert_eq(parse(text, &o, &r, &err), VB_OK, "%s", err.message);
+    vb_record_free(&r);
+    o = vb_record_opts_default();
+    o.column_name = "z_acc_g";
+    cr_assert_eq(parse(text, &o, &r, &err), VB_EINVAL);
+    cr_assert(strstr(err.message, "no column 'z_acc_g'"), "%s", err.message);
+}

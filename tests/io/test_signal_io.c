@@ -292,3 +292,72 @@ Test(signal_uff, binary_8_byte_sine)
         check_close(sig->data[i], sin(2 * 3.14159265358979323846 * 5 * (double)i / 100), 0, 1e-5);
     vb_signal_free(sig);
 }
+
+/* Issue 9: column names in vibra's style state units. */
+Test(signal_csv, column_names_state_units)
+{
+    static const struct {
+        const char *name, *unit;
+    } cases[] = {
+        {"acc_m_s2", "m/s^2"},  {"acc_g", "g"},         {"acc_gal", "gal"},
+        {"acc_cm_s2", "cm/s^2"}, {"vel_mm_s", "mm/s"},   {"x_vel_m_s", "m/s"},
+        {"disp_m", "m"},        {"disp_um", "um"},      {"spring1_force_n", "N"},
+        {"k_force_n_m", "N*m"}, {"th_acc_rad_s2", "rad/s^2"}, {"p_Pa", "Pa"},
+        {"ACC_G", "g"},         {"amplitude_peak_m_s2", "m/s^2"},
+    };
+    char u[VB_SIGNAL_UNIT_MAX];
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        cr_assert_eq(vb_column_unit(cases[i].name, u, sizeof u), 1, "%s", cases[i].name);
+        cr_assert_str_eq(u, cases[i].unit, "%s", cases[i].name);
+    }
+    static const char *const none[] = {"acc", "x_x", "g", "_g", "t_s", "freq_hz", "h1_mag",
+                                       "acc_gx", "psd_m2_s4_per_hz", ""};
+    for (size_t i = 0; i < sizeof none / sizeof none[0]; i++) {
+        cr_assert_eq(vb_column_unit(none[i], u, sizeof u), 0, "%s", none[i]);
+        cr_assert_str_eq(u, "");
+    }
+}
+
+Test(signal_csv, unit_from_the_chosen_column)
+{
+    const char *text = "t_s,x_disp_m,x_acc_g\n0,1,2\n0.01,3,4\n0.02,5,6\n";
+    char *path = write_temp(text, ".csv");
+    vb_signal_read_opts o = vb_signal_read_opts_default();
+    vb_signal_reader *r;
+    o.channel = "x_acc_g";
+    cr_assert_eq(vb_signal_reader_open(path, &o, &r, NULL), VB_OK);
+    cr_assert_str_eq(vb_signal_reader_unit(r), "g");
+    vb_signal_reader_close(r);
+    o.channel = "1";
+    cr_assert_eq(vb_signal_reader_open(path, &o, &r, NULL), VB_OK);
+    cr_assert_str_eq(vb_signal_reader_unit(r), "m");
+    vb_signal_reader_close(r);
+    o.channel = NULL; /* two channels with different units: none for the whole */
+    cr_assert_eq(vb_signal_reader_open(path, &o, &r, NULL), VB_OK);
+    cr_assert_str_eq(vb_signal_reader_unit(r), "");
+    vb_signal_reader_close(r);
+    o.channel = "x_acc_g";
+    o.unit = "m/s^2"; /* the caller's unit wins */
+    cr_assert_eq(vb_signal_reader_open(path, &o, &r, NULL), VB_OK);
+    cr_assert_str_eq(vb_signal_reader_unit(r), "m/s^2");
+    vb_signal_reader_close(r);
+    remove(path);
+    free(path);
+}
+
+Test(signal_csv, frequency_tables_are_not_signals)
+{
+    vb_error err;
+    int s;
+    vb_signal *sig = read_signal_text("# vibra frf\nfreq_hz,re,im,abs,phase_deg\n0,1,0,1,0\n"
+                                      "1,2,0,2,0\n",
+                                      ".csv", 1, &err, &s);
+    cr_assert_null(sig);
+    cr_assert_eq(s, VB_EPARSE);
+    cr_assert_eq(err.line, 2);
+    cr_assert_str_eq(err.key, "freq_hz");
+    sig = read_signal_text("time_s,freq_hz,psd\n0,1,2\n0,2,3\n", ".csv", 1, &err, &s);
+    cr_assert_null(sig);
+    cr_assert_eq(s, VB_EPARSE);
+    cr_assert(strstr(err.message, "frequency table"), "%s", err.message);
+}
