@@ -18,17 +18,7 @@ dampers:
   - {between: [ground, x], c: 2.0}
 EOF2
 # The same SDOF released with v0 = 0.2 m/s: an impulse of m v0 = 1 N s at t = 0.
-write_file free.yaml <<'EOF2'
-name: free decay, zeta 0.1
-masses:
-  - {dof: x, m: 5.0}
-springs:
-  - {between: [ground, x], k: 20.0}
-dampers:
-  - {between: [ground, x], c: 2.0}
-initial:
-  - {dof: x, x: 0.0, v: 0.2}
-EOF2
+{ cat "$WORK/sdof.yaml"; printf 'initial:\n  - {dof: x, x: 0.0, v: 0.2}\n'; } >"$WORK/free.yaml"
 
 case_begin "frf -> damping: |H| from abs, not re (zeta 0.1, fn 1/pi Hz)"
 run frf "$WORK/sdof.yaml" --input x --output x --write "$WORK/frf.csv"
@@ -120,17 +110,9 @@ expect_number zeta 0.1 1e-6
 
 # Forced response at 0.25 Hz (fs 16 Hz, nfft 4096: the line falls on bin 64):
 # X = (F/k) / sqrt((1 - r^2)^2 + (2 zeta r)^2), r = 0.25 pi; A = X (pi/2)^2, V = X pi/2.
-write_file forced.yaml <<'EOF2'
-name: forced sdof
-masses:
-  - {dof: x, m: 5.0}
-springs:
-  - {between: [ground, x], k: 20.0}
-dampers:
-  - {between: [ground, x], c: 2.0}
-loads:
-  - {dof: x, harmonic: {amplitude: 1.0, freq_hz: 0.25, phase_deg: 0}}
-EOF2
+{ cat "$WORK/sdof.yaml"
+  printf 'loads:\n  - {dof: x, harmonic: {amplitude: 1.0, freq_hz: 0.25, phase_deg: 0}}\n'; } \
+  >"$WORK/forced.yaml"
 X=$(awk 'BEGIN { r = atan2(0, -1) / 4; print 0.05 / sqrt((1 - r * r) ^ 2 + (0.2 * r) ^ 2) }')
 A=$(awk -v x="$X" 'BEGIN { w = atan2(0, -1) / 2; print x * w * w }')
 V=$(awk -v x="$X" 'BEGIN { print x * atan2(0, -1) / 2 }')
