@@ -26,6 +26,7 @@ typedef struct text_state {
     int accel;            /* the header mentions an acceleration */
     const char *names;    /* last header line (column names) */
     size_t names_n;
+    long names_line; /* its line number */
     size_t ncols;    /* values per data row, 0 before the first */
     long first_line; /* line of the first data row */
     rec_buf t, a;    /* time column (if any) and the chosen column */
@@ -65,8 +66,9 @@ static void dt_hint(const char *s, size_t n, double *dt)
     }
 }
 
-static void header(text_state *st, const char *s, size_t n)
+static void header(text_state *st, const char *s, size_t n, long line)
 {
+    st->names_line = line;
     if (st->dt_hint == 0) dt_hint(s, n, &st->dt_hint);
     if (rec_find(s, n, "accel")) st->accel = 1;
     st->names = s;
@@ -119,7 +121,7 @@ static int column_units(rec_lines *L, const text_state *st, size_t col, vb_accel
             *units = accel_units[i].units;
             return VB_OK;
         }
-    return rec_fail(L, st->first_line - 1, VB_EINVAL,
+    return rec_fail(L, st->names_line, VB_EINVAL,
                     "column '%s' holds %s, not an acceleration: choose an acceleration column "
                     "(--column NAME, e.g. one ending in _m_s2 or _g)",
                     name, unit);
@@ -177,7 +179,7 @@ static int read_rows(rec_lines *L, text_state *st, const vb_record_opts *o, size
     while (rec_next_line(L, &s, &n)) {
         if (rec_blank(s, n)) continue;
         if (is_comment(s, n) || (st->ncols == 0 && !rec_numeric(s, n))) {
-            header(st, s, n);
+            header(st, s, n, L->line);
             continue;
         }
         if (st->ncols == 0 && o->column_name) {

@@ -74,8 +74,7 @@ Test(freq_table, spectrum_columns)
     check_close(t.magnitude[1], 5, 0, 0);
     cr_assert_str_eq(t.source, "sqrt(psd_m2_s4_per_hz)");
     vb_freq_table_free(&t);
-    cr_assert_eq(read_table("freq_hz,amplitude_peak_m_s2\n1,4\n2,5\n3,9\n", NULL, &t, &err),
-                 VB_OK);
+    cr_assert_eq(read_table("freq_hz,amplitude_peak_m_s2\n1,4\n2,5\n3,9\n", NULL, &t, &err), VB_OK);
     check_close(t.magnitude[1], 5, 0, 0);
     vb_freq_table_free(&t);
 }

@@ -299,19 +299,28 @@ Test(signal_csv, column_names_state_units)
     static const struct {
         const char *name, *unit;
     } cases[] = {
-        {"acc_m_s2", "m/s^2"},  {"acc_g", "g"},         {"acc_gal", "gal"},
-        {"acc_cm_s2", "cm/s^2"}, {"vel_mm_s", "mm/s"},   {"x_vel_m_s", "m/s"},
-        {"disp_m", "m"},        {"disp_um", "um"},      {"spring1_force_n", "N"},
-        {"k_force_n_m", "N*m"}, {"th_acc_rad_s2", "rad/s^2"}, {"p_Pa", "Pa"},
-        {"ACC_G", "g"},         {"amplitude_peak_m_s2", "m/s^2"},
+        {"acc_m_s2", "m/s^2"},
+        {"acc_g", "g"},
+        {"acc_gal", "gal"},
+        {"acc_cm_s2", "cm/s^2"},
+        {"vel_mm_s", "mm/s"},
+        {"x_vel_m_s", "m/s"},
+        {"disp_m", "m"},
+        {"disp_um", "um"},
+        {"spring1_force_n", "N"},
+        {"k_force_n_m", "N*m"},
+        {"th_acc_rad_s2", "rad/s^2"},
+        {"p_Pa", "Pa"},
+        {"ACC_G", "g"},
+        {"amplitude_peak_m_s2", "m/s^2"},
     };
     char u[VB_SIGNAL_UNIT_MAX];
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         cr_assert_eq(vb_column_unit(cases[i].name, u, sizeof u), 1, "%s", cases[i].name);
         cr_assert_str_eq(u, cases[i].unit, "%s", cases[i].name);
     }
-    static const char *const none[] = {"acc", "x_x", "g", "_g", "t_s", "freq_hz", "h1_mag",
-                                       "acc_gx", "psd_m2_s4_per_hz", ""};
+    static const char *const none[] = {
+        "acc", "x_x", "g", "_g", "t_s", "freq_hz", "h1_mag", "acc_gx", "psd_m2_s4_per_hz", ""};
     for (size_t i = 0; i < sizeof none / sizeof none[0]; i++) {
         cr_assert_eq(vb_column_unit(none[i], u, sizeof u), 0, "%s", none[i]);
         cr_assert_str_eq(u, "");
