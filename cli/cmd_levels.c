@@ -32,21 +32,22 @@ static const cli_option options[] = {
     {"octave", CLI_CHOICE, &opt.octave, NULL, "1|3", "add 1/1- or 1/3-octave band levels"},
     {"a-weight", CLI_FLAG, &opt.a_weight, NULL, NULL, "A-weight the band levels (IEC 61672-1)"},
     {"db-ref", CLI_DOUBLE, &opt.db_ref, "REF", NULL,
-     "dB reference in the signal unit (default 1e-6 m/s^2, ISO 1683; 2e-5 for Pa)"},
+     "dB reference in the signal unit (default 1e-6 m/s^2, ISO 1683; 1e-9 m/s for a velocity; "
+     "2e-5 for Pa)"},
     {"nfft", CLI_STRING, &opt.nfft, "N", NULL,
      "PSD segment length for the velocity (default 8192, or the largest power of two the "
      "record holds when it is shorter)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "table|json", "output format (default table)"},
 };
 
-/* The sinks for a stream: stats always, a PSD plan for acceleration, a bank
+/* The sinks for a stream: stats always, a PSD plan for acceleration or velocity, a bank
  * for --octave. */
 static int make_sinks(const cli_stream *st, cli_sinks *k, vb_spectrum_opts *so, vb_octave_opts *oo,
-                      int accel)
+                      int psd)
 {
     vb_error err;
     vb_error_clear(&err);
-    if (accel) {
+    if (psd) {
         *so = vb_spectrum_opts_default();
         so->nfft = LEVELS_NFFT;
         if (cli_parse_size("levels", "nfft", opt.nfft, &so->nfft)) return 2;
@@ -54,6 +55,7 @@ static int make_sinks(const cli_stream *st, cli_sinks *k, vb_spectrum_opts *so, 
         k->fit_nfft = !opt.nfft;
     }
     if (!opt.octave) return 0;
+    double to_unit = 1;
     *oo = vb_octave_opts_default();
     oo->fraction = opt.octave[0] - '0';
     oo->a_weight = opt.a_weight;
@@ -63,6 +65,8 @@ static int make_sinks(const cli_stream *st, cli_sinks *k, vb_spectrum_opts *so, 
         oo->ref = 2e-5;
     else if (strcmp(st->unit, "g") == 0)
         oo->ref = 1e-6 / 9.80665;
+    else if (cli_is_velocity(st->unit, &to_unit))
+        oo->ref = 1e-9 / to_unit; /* ISO 1683: 1 nm/s */
     if (vb_octave_bank_create(oo, st->fs_hz, 0, &k->bank, &err)) return cli_report(&err);
     return 0;
 }
@@ -88,7 +92,8 @@ static int default_band(const vb_levels_report *r, double *lo, double *hi)
     return 1;
 }
 
-/* Velocity RMS in the band from the acceleration PSD (m/s^2), and the zone. */
+/* Velocity RMS in the band from the PSD of the acceleration (m/s^2, integrated
+ * once) or of the velocity (m/s, as it is), and the zone. */
 static int velocity(const cli_sinks *k, vb_levels_report *r)
 {
     if (opt.band) {
@@ -103,7 +108,8 @@ static int velocity(const cli_sinks *k, vb_levels_report *r)
         vb_error_locate(&err, r->file, 0, 0, "nfft");
         return cli_report(&err);
     }
-    int s = vb_levels_band_rms(&psd, r->band_lo_hz, r->band_hi_hz, 1, &r->velocity_rms_mm_s, &err);
+    int s = vb_levels_band_rms(&psd, r->band_lo_hz, r->band_hi_hz, r->velocity_measured ? 0 : 1,
+                               &r->velocity_rms_mm_s, &err);
     vb_spectrum_free(&psd);
     if (s) return cli_fail(2, "levels: --band: %s", err.message);
     r->velocity_rms_mm_s *= 1000;
@@ -148,11 +154,12 @@ static int levels(const char *path)
     int s = cli_stream_open("levels", path, &st);
     if (s) return s;
     double to_si = 1;
-    int accel = cli_is_accel(st.unit, &to_si);
-    if (opt.group && !accel) {
+    int accel = cli_is_accel(st.unit, &to_si), vel = !accel && cli_is_velocity(st.unit, &to_si);
+    if (opt.group && !accel && !vel) {
         cli_stream_close(&st);
         return cli_fail(2,
-                        "levels: the ISO zone needs an acceleration (--unit m/s^2 or g), not "
+                        "levels: the ISO zone needs an acceleration (m/s^2, g) or a velocity "
+                        "(m/s, mm/s), set with --unit, not "
                         "'%s'",
                         st.unit);
     }
@@ -168,7 +175,8 @@ static int levels(const char *path)
     r.channel = st.channel;
     r.unit = st.unit;
     r.fs_hz = st.fs_hz;
-    if (!(s = make_sinks(&st, &k, &so, &oo, accel)) && !(s = cli_stream_pump(&st, &k)))
+    r.velocity_measured = vel;
+    if (!(s = make_sinks(&st, &k, &so, &oo, accel || vel)) && !(s = cli_stream_pump(&st, &k)))
         s = finish(&k, &stats, &r, &oct);
     vb_octave_free(&oct);
     vb_octave_bank_free(k.bank);
@@ -198,7 +206,8 @@ const cli_command cmd_levels = {
     .summary = "overall levels: rms, peak, crest, kurtosis, ISO velocity zone, octave bands",
     .usage = "SIGNAL [--fs F] [--channel C] [--group 1|2 --foundation rigid|flexible] "
              "[--octave 1|3 [--a-weight]] [--format table|json]",
-    .details = "Velocity RMS (mm/s) is integrated from the acceleration PSD over the band\n"
+    .details = "Velocity RMS (mm/s) is integrated from the acceleration PSD over the band (or\n"
+               "taken from the PSD of a velocity input: m/s, mm/s, as in a vel_m_s column)\n"
                "(ISO 10816-3: 10-1000 Hz; 2-1000 Hz for 120-600 rpm) and rated A/B/C/D with the\n"
                "ISO 10816-3:2009 / 20816-3:2022 boundaries for the group and foundation.\n"
                "Octave bands: IEC 61260-1 base-10 edges, 3rd-order Butterworth band-pass filters\n"

@@ -83,6 +83,21 @@ int cli_is_accel(const char *unit, double *to_si)
     return 0;
 }
 
+int cli_is_velocity(const char *unit, double *to_si)
+{
+    static const struct {
+        const char *unit;
+        double to_si;
+    } known[] = {{"m/s", 1.0}, {"mm/s", 1e-3}, {"cm/s", 1e-2}, {"in/s", 0.0254}};
+    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
+        if (strcmp(unit, known[i].unit) == 0) {
+            *to_si = known[i].to_si;
+            return 1;
+        }
+    *to_si = 1.0;
+    return 0;
+}
+
 void cli_accel_to_si(vb_signal *sig)
 {
     double k;

@@ -57,6 +57,10 @@ int cli_load_channel(const char *cmd, const char *path, vb_signal **out);
  * *to_si is the factor to m/s^2. */
 int cli_is_accel(const char *unit, double *to_si);
 
+/* 1 if unit is a velocity vibra knows (m/s, mm/s, cm/s, in/s); *to_si is the
+ * factor to m/s. */
+int cli_is_velocity(const char *unit, double *to_si);
+
 /* Convert an acceleration signal in g, gal, ... to m/s^2 in place (no-op otherwise). */
 void cli_accel_to_si(vb_signal *sig);
 

@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "io/record_impl.h"
+#include "vibra/io/freq_table.h"
 #include "vibra/io/signal_io.h"
 
 typedef struct text_state {
@@ -236,6 +237,12 @@ int rec_read_text(rec_lines *L, const vb_record_opts *o, vb_record *rec)
     if (!s && eqsig && (double)st.a.n != npts)
         s = rec_fail(L, L->line, VB_EPARSE, "truncated: NPTS %g in the header, %zu values", npts,
                      st.a.n);
+    char first[128];
+    if (!s && st.ncols > 1 && column_name(&st, 0, first, sizeof first) &&
+        vb_freq_column_name(first))
+        s = rec_fail(L, st.names_line, VB_EPARSE,
+                     "column 1 is '%s': a frequency table (rows are frequencies), not a record",
+                     first);
     double dt = 0;
     if (!s) s = time_step(L, &st, o, &dt);
     if (!s) {

@@ -30,8 +30,9 @@ int vb_levels_write_table(FILE *out, const vb_levels_report *r)
 {
     stats_table(out, r);
     if (r->has_velocity)
-        fprintf(out, "  velocity rms  %12.4g mm/s  (%g-%g Hz, from the acceleration PSD)\n",
-                r->velocity_rms_mm_s, r->band_lo_hz, r->band_hi_hz);
+        fprintf(out, "  velocity rms  %12.4g mm/s  (%g-%g Hz, from the %s PSD)\n",
+                r->velocity_rms_mm_s, r->band_lo_hz, r->band_hi_hz,
+                r->velocity_measured ? "velocity" : "acceleration");
     if (r->has_zone)
         fprintf(out,
                 "  ISO 10816-3 zone %c (group %d, %s foundation; A/B %.3g, B/C %.3g, C/D "
@@ -98,6 +99,7 @@ int vb_levels_write_json(FILE *out, const vb_levels_report *r)
         vb_json_number(&j, "velocity_rms_mm_s", r->velocity_rms_mm_s);
         vb_json_number(&j, "velocity_band_lo_hz", r->band_lo_hz);
         vb_json_number(&j, "velocity_band_hi_hz", r->band_hi_hz);
+        vb_json_string(&j, "velocity_from", r->velocity_measured ? "velocity" : "acceleration");
     }
     if (r->has_zone) {
         vb_json_object_begin(&j, "iso10816_3");

@@ -130,7 +130,7 @@ expect_status 0
 expect_stdout_has '^freq_hz,amplitude_peak_m_s$'
 expect_near "$(csv_field 65 2)" "$V" 0.01 "velocity amplitude at 0.25 Hz"
 
-case_begin "simulate -> levels: rms in the column's unit; velocity column is not an acceleration"
+case_begin "simulate -> levels: rms in the unit of the column name"
 run levels "$WORK/forced.csv" --channel x_vel_m_s --format json
 expect_status 0
 expect_stdout_has '"unit": "m/s"'
@@ -190,3 +190,28 @@ expect_status 0
 run levels "$WORK/sg.csv"
 expect_status 2
 expect_stderr_has "sg.csv' line [0-9]*: freq_hz: a frequency table"
+
+case_begin "spectrum -> rspec / gm is refused: a frequency table is not a record"
+run spectrum "$WORK/forced.csv" --channel x_acc_m_s2 --nfft 4096 --output "$WORK/spa.csv"
+expect_status 0
+run rspec "$WORK/spa.csv"
+expect_status 2
+expect_stderr_has "spa.csv' line [0-9]*: column 1 is 'freq_hz': a frequency table"
+run gm "$WORK/spa.csv" --units m/s2
+expect_status 2
+expect_stderr_has "a frequency table"
+
+case_begin "simulate -> levels: the velocity column gives the overall velocity directly"
+vrms=$(awk -v v="$V" 'BEGIN { printf "%.17g", 1000 * v / sqrt(2) }')
+run levels "$WORK/forced.csv" --channel x_vel_m_s --nfft 4096 --band 0.1-7.9 --group 2 --format json
+expect_status 0
+expect_stdout_has '"velocity_from": "velocity"'
+expect_number velocity_rms_mm_s "$vrms" 0.002
+expect_stdout_has '"zone": "D"'
+run levels "$WORK/forced.csv" --channel x_acc_m_s2 --nfft 4096 --band 0.1-7.9 --format json
+expect_status 0
+expect_stdout_has '"velocity_from": "acceleration"'
+expect_number velocity_rms_mm_s "$vrms" 0.002
+run levels "$WORK/forced.csv" --channel x_disp_m --group 2
+expect_status 2
+expect_stderr_has "needs an acceleration (m/s^2, g) or a velocity"

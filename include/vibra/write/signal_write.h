@@ -51,7 +51,8 @@ typedef struct vb_levels_report {
     const char *file, *channel, *unit;
     double fs_hz;
     vb_stats_result stats;
-    int has_velocity; /* acceleration input: band velocity computed */
+    int has_velocity;      /* acceleration or velocity input: band velocity computed */
+    int velocity_measured; /* 1: from the PSD of a velocity input, 0: of an acceleration */
     double velocity_rms_mm_s, band_lo_hz, band_hi_hz;
     int has_zone;
     vb_iso_zone zone;
