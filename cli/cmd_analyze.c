@@ -72,7 +72,10 @@ static int run(int argc, char **argv)
     if ((s = cli_load_channel("analyze", pos[0], &sig))) return s;
     double k;
     if (!cli_is_accel(sig->unit, &k))
-        s = cli_fail(2, "analyze: needs an acceleration (--unit m/s^2 or g), not '%s'", sig->unit);
+        s = cli_fail(2,
+                     "analyze: '%s' channel '%s' is in %s: the diagnosis needs an acceleration "
+                     "(m/s^2, g; set with --unit)",
+                     pos[0], sig->names[0], sig->unit);
     cli_accel_to_si(sig);
     if (!s) s = analyze(pos[0], sig, &o);
     vb_signal_free(sig);

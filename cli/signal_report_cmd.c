@@ -65,8 +65,12 @@ int cli_report_signal(const char *path, const char *output, const char *title, c
     if (s || (s = cli_load_channel("report", path, &sig))) return s;
     double k;
     if (!cli_is_accel(sig->unit, &k)) {
+        s = cli_fail(2,
+                     "report: '%s' channel '%s' is in %s: a signal report needs an acceleration "
+                     "(m/s^2, g; set with --unit)",
+                     path, sig->names[0], sig->unit);
         vb_signal_free(sig);
-        return cli_fail(2, "report: a signal report needs an acceleration (--unit m/s^2 or g)");
+        return s;
     }
     cli_accel_to_si(sig);
     vb_diagnosis d;

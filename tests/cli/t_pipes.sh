@@ -215,3 +215,11 @@ expect_number velocity_rms_mm_s "$vrms" 0.002
 run levels "$WORK/forced.csv" --channel x_disp_m --group 2
 expect_status 2
 expect_stderr_has "needs an acceleration (m/s^2, g) or a velocity"
+
+case_begin "simulate -> analyze: a velocity column is refused, naming file, channel and unit"
+run analyze "$WORK/forced.csv" --channel x_vel_m_s --rpm 15
+expect_status 2
+expect_stderr_has "forced.csv' channel 'x_vel_m_s' is in m/s: the diagnosis needs an acceleration"
+run analyze "$WORK/forced.csv" --channel x_acc_m_s2 --rpm 15 --format json
+expect_status 0
+expect_stdout_has '"channel": "x_acc_m_s2"'
