@@ -38,12 +38,11 @@ char *vb_unit_token(const char *unit, int power, char *buf, size_t n)
 {
     buf[0] = '\0';
     if (!unit || !*unit) unit = "u";
-    const char *slash = strchr(unit, '/');
-    size_t num = slash ? (size_t)(slash - unit) : strlen(unit);
-    factor(buf, n, unit, num, 1, power);
-    for (const char *p = slash; p; p = strchr(p + 1, '/')) {
-        const char *q = strchr(p + 1, '/');
-        factor(buf, n, p + 1, q ? (size_t)(q - p - 1) : strlen(p + 1), 1, power);
+    for (const char *p = unit;;) { /* factors between '*' and '/': N*m -> N, m */
+        size_t len = strcspn(p, "*/");
+        factor(buf, n, p, len, 1, power);
+        if (!p[len]) break;
+        p += len + 1;
     }
     return buf;
 }

@@ -122,3 +122,9 @@ expect_stdout_has '^mode,kind,omega_rad_s,freq_hz,period_s,.*,shape_x2,freq_rpm$
 expect_near "$(csv_field 1 11)" 95.492965855137 1e-12 "freq_rpm of mode 1 (60 x 10/(2 pi))"
 run modes "$SRC/examples/two-dof.yaml"
 expect_stdout_has 'freq_hz        rpm'
+
+case_begin "spectrum columns square every factor of a product unit (t_n_m: N*m)"
+awk 'BEGIN { print "t_s,t_n_m"; for (i = 0; i < 512; i++) printf "%g,%g\n", i / 100, sin(i) }' >"$WORK/torque.csv"
+run spectrum "$WORK/torque.csv" --nfft 256 --scaling psd
+expect_status 0
+expect_stdout_has '^freq_hz,psd_N2_m2_per_hz$'

@@ -24,7 +24,8 @@
 extern "C" {
 #endif
 
-/* "m/s^2" with power 1 -> "m_s2", power 2 -> "m2_s4"; "" -> "u" (no unit). */
+/* "m/s^2" with power 1 -> "m_s2", power 2 -> "m2_s4"; "N*m", 2 -> "N2_m2";
+ * "" -> "u" (no unit). */
 char *vb_unit_token(const char *unit, int power, char *buf, size_t n);
 /* Unit after integrating `times` times in time: "m/s^2" -> "m/s" -> "m";
  * "mm/s" -> "mm"; otherwise unit + "*s" or "*s^2". */
