@@ -67,35 +67,39 @@ int cli_load_channel(const char *cmd, const char *path, vb_signal **out)
     return s ? cli_report(&err) : 0;
 }
 
-int cli_is_accel(const char *unit, double *to_si)
+enum { ACCELERATION, VELOCITY };
+
+/* Units the signal commands convert, with their factor to m/s^2 or m/s. */
+static const struct {
+    const char *unit;
+    int kind;
+    double to_si;
+} known_units[] = {
+    {"m/s^2", ACCELERATION, 1.0}, {"m/s2", ACCELERATION, 1.0},    {"g", ACCELERATION, G_STANDARD},
+    {"gal", ACCELERATION, 0.01},  {"cm/s^2", ACCELERATION, 0.01}, {"mm/s^2", ACCELERATION, 0.001},
+    {"m/s", VELOCITY, 1.0},       {"mm/s", VELOCITY, 1e-3},       {"cm/s", VELOCITY, 1e-2},
+    {"in/s", VELOCITY, 0.0254},
+};
+
+static int unit_of_kind(const char *unit, int kind, double *to_si)
 {
     *to_si = 1.0;
-    if (strcmp(unit, "m/s^2") == 0 || strcmp(unit, "m/s2") == 0) return 1;
-    static const struct {
-        const char *unit;
-        double to_si;
-    } other[] = {{"g", G_STANDARD}, {"gal", 0.01}, {"cm/s^2", 0.01}, {"mm/s^2", 0.001}};
-    for (size_t i = 0; i < sizeof other / sizeof other[0]; i++)
-        if (strcmp(unit, other[i].unit) == 0) {
-            *to_si = other[i].to_si;
+    for (size_t i = 0; i < sizeof known_units / sizeof known_units[0]; i++)
+        if (known_units[i].kind == kind && strcmp(unit, known_units[i].unit) == 0) {
+            *to_si = known_units[i].to_si;
             return 1;
         }
     return 0;
 }
 
+int cli_is_accel(const char *unit, double *to_si)
+{
+    return unit_of_kind(unit, ACCELERATION, to_si);
+}
+
 int cli_is_velocity(const char *unit, double *to_si)
 {
-    static const struct {
-        const char *unit;
-        double to_si;
-    } known[] = {{"m/s", 1.0}, {"mm/s", 1e-3}, {"cm/s", 1e-2}, {"in/s", 0.0254}};
-    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
-        if (strcmp(unit, known[i].unit) == 0) {
-            *to_si = known[i].to_si;
-            return 1;
-        }
-    *to_si = 1.0;
-    return 0;
+    return unit_of_kind(unit, VELOCITY, to_si);
 }
 
 void cli_accel_to_si(vb_signal *sig)
