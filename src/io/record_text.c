@@ -99,12 +99,6 @@ static int column_name(const text_state *st, size_t col, char *buf, size_t n)
     return 0;
 }
 
-static const struct {
-    const char *unit;
-    vb_accel_units units;
-} accel_units[] = {
-    {"m/s^2", VB_UNITS_M_S2}, {"g", VB_UNITS_G}, {"gal", VB_UNITS_GAL}, {"cm/s^2", VB_UNITS_GAL}};
-
 /* Units of column col: from its name in vibra's style (acc_g), else from the
  * header text of its name; VB_EINVAL when the name states a unit that is no
  * acceleration. */
@@ -117,11 +111,8 @@ static int column_units(rec_lines *L, const text_state *st, size_t col, vb_accel
         *units = rec_units_hint(name, strlen(name), st->accel);
         return VB_OK;
     }
-    for (size_t i = 0; i < sizeof accel_units / sizeof accel_units[0]; i++)
-        if (strcmp(unit, accel_units[i].unit) == 0) {
-            *units = accel_units[i].units;
-            return VB_OK;
-        }
+    if (vb_units_parse(unit, units, NULL) == VB_OK) return VB_OK;
+    *units = VB_UNITS_AUTO;
     return rec_fail(L, st->names_line, VB_EINVAL,
                     "column '%s' holds %s, not an acceleration: choose an acceleration column "
                     "(--column NAME, e.g. one ending in _m_s2 or _g)",
