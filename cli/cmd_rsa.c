@@ -18,7 +18,7 @@ static struct {
 
 static const cli_option options[] = {
     {"spectrum", CLI_STRING, &opt.spectrum, "FILE", NULL,
-     "CSV with columns period_s and psa_m_s2 (vibra rspec output works)"},
+     "CSV with columns period_s and psa_m_s2 (or psa_g, psa_cm_s2; vibra rspec output works)"},
     {"damping", CLI_DOUBLE, &opt.damping, "Z", NULL,
      "damping ratio: picks the spectrum's rows and sets CQC (default 0.05)"},
     {"combine", CLI_CHOICE, &opt.combine, NULL, "srss|cqc|abs", "modal combination (default cqc)"},
