@@ -39,6 +39,12 @@ int cli_signal_read_opts(const char *cmd, vb_signal_read_opts *o)
     return 0;
 }
 
+/* An empty unit becomes the one the channel's name states, else m/s^2. */
+static void default_unit(char *unit, size_t n, const char *channel)
+{
+    if (!unit[0] && !vb_column_unit(channel, unit, n)) snprintf(unit, n, "m/s^2");
+}
+
 int cli_load_channel(const char *cmd, const char *path, vb_signal **out)
 {
     vb_signal_read_opts o;
@@ -48,27 +54,52 @@ int cli_load_channel(const char *cmd, const char *path, vb_signal **out)
     vb_error_clear(&err);
     vb_signal *all = NULL;
     if (vb_signal_read(path, &o, &all, &err)) return cli_report(&err);
-    if (!all->unit[0]) snprintf(all->unit, sizeof all->unit, "m/s^2");
     if (all->n_channels == 1) {
+        default_unit(all->unit, sizeof all->unit, all->names[0]);
         *out = all;
         return 0;
     }
     cli_warn("%s: '%s' has %zu channels; using '%s' (choose with --channel)", cmd, path,
              all->n_channels, all->names[0]);
     s = vb_signal_extract(all, 0, out, &err);
+    if (!s) default_unit((*out)->unit, sizeof(*out)->unit, all->names[0]);
     vb_signal_free(all);
     return s ? cli_report(&err) : 0;
 }
 
-int cli_is_accel(const char *unit, double *to_si)
+enum { ACCELERATION, VELOCITY };
+
+/* Units the signal commands convert, with their factor to m/s^2 or m/s. */
+static const struct {
+    const char *unit;
+    int kind;
+    double to_si;
+} known_units[] = {
+    {"m/s^2", ACCELERATION, 1.0}, {"m/s2", ACCELERATION, 1.0},    {"g", ACCELERATION, G_STANDARD},
+    {"gal", ACCELERATION, 0.01},  {"cm/s^2", ACCELERATION, 0.01}, {"mm/s^2", ACCELERATION, 0.001},
+    {"m/s", VELOCITY, 1.0},       {"mm/s", VELOCITY, 1e-3},       {"cm/s", VELOCITY, 1e-2},
+    {"in/s", VELOCITY, 0.0254},
+};
+
+static int unit_of_kind(const char *unit, int kind, double *to_si)
 {
     *to_si = 1.0;
-    if (strcmp(unit, "m/s^2") == 0 || strcmp(unit, "m/s2") == 0) return 1;
-    if (strcmp(unit, "g") == 0) {
-        *to_si = G_STANDARD;
-        return 1;
-    }
+    for (size_t i = 0; i < sizeof known_units / sizeof known_units[0]; i++)
+        if (known_units[i].kind == kind && strcmp(unit, known_units[i].unit) == 0) {
+            *to_si = known_units[i].to_si;
+            return 1;
+        }
     return 0;
+}
+
+int cli_is_accel(const char *unit, double *to_si)
+{
+    return unit_of_kind(unit, ACCELERATION, to_si);
+}
+
+int cli_is_velocity(const char *unit, double *to_si)
+{
+    return unit_of_kind(unit, VELOCITY, to_si);
 }
 
 void cli_accel_to_si(vb_signal *sig)
@@ -168,6 +199,7 @@ int cli_output_close(vb_outfile *o, int status)
 int cli_stream_open(const char *cmd, const char *path, cli_stream *st)
 {
     memset(st, 0, sizeof *st);
+    st->cmd = cmd;
     vb_signal_read_opts ro;
     int s = cli_signal_read_opts(cmd, &ro);
     if (s) return s;
@@ -179,8 +211,8 @@ int cli_stream_open(const char *cmd, const char *path, cli_stream *st)
         cli_warn("%s: '%s' has %zu channels; using '%s' (choose with --channel)", cmd, path, st->nc,
                  vb_signal_reader_name(st->r, 0));
     snprintf(st->channel, sizeof st->channel, "%s", vb_signal_reader_name(st->r, 0));
-    const char *u = vb_signal_reader_unit(st->r);
-    snprintf(st->unit, sizeof st->unit, "%s", u[0] ? u : "m/s^2");
+    snprintf(st->unit, sizeof st->unit, "%s", vb_signal_reader_unit(st->r));
+    default_unit(st->unit, sizeof st->unit, st->channel);
     st->fs_hz = vb_signal_reader_fs_hz(st->r);
     return 0;
 }
@@ -199,7 +231,27 @@ static void feed(const cli_sinks *k, size_t n, const double *x, double *scaled)
     vb_spectrum_plan_push(k->plan, n, scaled);
 }
 
-int cli_stream_pump(cli_stream *st, const cli_sinks *sinks)
+/* The plan of sinks->plan_opts for a stream whose first block holds got
+ * frames (the whole record when got < BLOCK_FRAMES). */
+static int make_plan(const char *cmd, cli_stream *st, cli_sinks *k, size_t got)
+{
+    vb_spectrum_opts so = *k->plan_opts;
+    if (k->fit_nfft && got < BLOCK_FRAMES && got < so.nfft && got >= 16) {
+        size_t n = 16;
+        while (2 * n <= got)
+            n *= 2;
+        cli_warn("%s: the record has %zu samples, fewer than the default segment %zu: "
+                 "nfft %zu (set it with --nfft)",
+                 cmd, got, so.nfft, n);
+        so.nfft = n;
+    }
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_spectrum_plan_create(&so, st->fs_hz, &k->plan, &err)) return cli_report(&err);
+    return 0;
+}
+
+int cli_stream_pump(cli_stream *st, cli_sinks *sinks)
 {
     double *frames = vb_malloc(BLOCK_FRAMES * st->nc * sizeof *frames),
            *x = vb_malloc(2 * BLOCK_FRAMES * sizeof *x);
@@ -212,6 +264,9 @@ int cli_stream_pump(cli_stream *st, const cli_sinks *sinks)
             s = cli_report(&err);
             break;
         }
+        if (st->n_read == 0 && sinks->plan_opts && !sinks->plan &&
+            (s = make_plan(st->cmd, st, sinks, got)))
+            break;
         if (got == 0) break;
         for (size_t i = 0; i < got; i++)
             x[i] = frames[i * st->nc + st->sel];

@@ -36,8 +36,8 @@ extern cli_signal_args cli_sig;
     {"calibration", CLI_DOUBLE, &cli_sig.calibration, "K", NULL,                               \
      "multiply samples by K to get physical units (default 1)"},                              \
     {"unit", CLI_STRING, &cli_sig.unit, "UNIT", NULL,                                          \
-     "physical unit after calibration: m/s^2, g, m/s, mm/s, m, Pa (default: the file's, "     \
-     "else m/s^2)"}
+     "physical unit after calibration: m/s^2, g, gal, m/s, mm/s, m, Pa (default: the "     \
+     "file's, or the column name's as in acc_g, vel_mm_s; else m/s^2)"}
 #define CLI_SIGNAL_OPTIONS                                                                     \
     CLI_SIGNAL_INPUT_OPTIONS,                                                                  \
     {"output", CLI_STRING, &cli_sig.output, "FILE", NULL,                                      \
@@ -54,11 +54,15 @@ int cli_signal_read_opts(const char *cmd, vb_signal_read_opts *o);
  * when the file has several and none is named). Returns 0 or an exit status. */
 int cli_load_channel(const char *cmd, const char *path, vb_signal **out);
 
-/* 1 if unit is an acceleration vibra knows (m/s^2 or g); *to_si is the factor
- * to m/s^2. */
+/* 1 if unit is an acceleration vibra knows (m/s^2, g, gal = cm/s^2, mm/s^2);
+ * *to_si is the factor to m/s^2. */
 int cli_is_accel(const char *unit, double *to_si);
 
-/* Convert an acceleration signal in g to m/s^2 in place (no-op otherwise). */
+/* 1 if unit is a velocity vibra knows (m/s, mm/s, cm/s, in/s); *to_si is the
+ * factor to m/s. */
+int cli_is_velocity(const char *unit, double *to_si);
+
+/* Convert an acceleration signal in g, gal, ... to m/s^2 in place (no-op otherwise). */
 void cli_accel_to_si(vb_signal *sig);
 
 /* Parse a positive integer option text (NULL keeps *v). Returns 0 or 2 after printing. */
@@ -72,6 +76,7 @@ int cli_parse_kv(const char *cmd, const char *opt, const char *text, const char 
 
 /* One channel of a file read block by block (bounded memory). */
 typedef struct cli_stream {
+    const char *cmd; /* for messages */
     vb_signal_reader *r;
     size_t nc, sel; /* channels per frame, the one used */
     double fs_hz;
@@ -82,19 +87,24 @@ typedef struct cli_stream {
 
 /* Where pumped blocks go (NULL members are skipped). plan receives the
  * samples times plan_scale (g -> m/s^2 for velocity); stats and bank the
- * samples as read. */
+ * samples as read. With plan_opts set (and plan NULL), the pump makes the
+ * plan from them at the first block; with fit_nfft too, a record that ends
+ * within that block and is shorter than plan_opts->nfft gets the largest
+ * power of two it holds as nfft instead (a note says so). */
 typedef struct cli_sinks {
     vb_spectrum_plan *plan;
     double plan_scale;
     vb_stats *stats;
     vb_octave_bank *bank;
+    const vb_spectrum_opts *plan_opts;
+    int fit_nfft;
 } cli_sinks;
 
 /* Open path (the --channel one; the first, with a warning, when the file has
  * several and none is named). Returns 0 or an exit status after printing. */
 int cli_stream_open(const char *cmd, const char *path, cli_stream *st);
 /* Read every block into the sinks. Returns 0 or an exit status after printing. */
-int cli_stream_pump(cli_stream *st, const cli_sinks *sinks);
+int cli_stream_pump(cli_stream *st, cli_sinks *sinks);
 void cli_stream_close(cli_stream *st);
 
 /* Open --output (or stdout). Returns 0 or 3 after printing. */

@@ -21,6 +21,7 @@
 #include "vibra/response/transient.h"
 #include "vibra/signal/signal.h"
 #include "vibra/io/signal_io.h"
+#include "vibra/io/freq_table.h"
 #include "vibra/io/spectrum_read.h"
 #include "vibra/signal/spectrum.h"
 #include "vibra/signal/window.h"
