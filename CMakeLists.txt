@@ -20,6 +20,7 @@ option(VIBRA_WITH_PLOT "Build the PLplot plotting layer" ON)
 option(VIBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VIBRA_TESTS "Build the Criterion test suite" ON)
 option(VIBRA_BENCH "Build the benchmarks" ON)
+option(VIBRA_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
@@ -44,6 +45,17 @@ set(VIBRA_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conv
 if(VIBRA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VIBRA_FUZZ)
+  # Everything instrumented for coverage and checked by ASan and UBSan; clang
+  # warns differently from gcc, so its warnings do not stop the fuzz build.
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VIBRA_FUZZ needs clang (CC=clang-14)")
+  endif()
+  list(REMOVE_ITEM VIBRA_WARNINGS -Werror)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -159,6 +171,38 @@ if(VIBRA_TESTS)
                          ENVIRONMENT
       "OPENBLAS_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
   endif()
+endif()
+
+# Fuzz harnesses, one per reader family (tests/fuzz/, docs/fuzzing.md). Each is
+# built twice: replay_<target> (the harness and tests/fuzz/replay.c) is a ctest
+# test over the target's corpus and regression inputs in every build, and with
+# VIBRA_FUZZ fuzz_<target> is the libFuzzer binary that `make fuzz` runs.
+set(VIBRA_FUZZ_TARGETS model_yaml record_at2 record_esm record_smc record_text signal_csv
+    signal_uff signal_mat signal_wav design_spectrum load_table)
+function(vibra_fuzz_harness exe target)
+  add_executable(${exe} tests/fuzz/fuzz_${target}.c tests/fuzz/fuzz_common.c ${ARGN})
+  target_include_directories(${exe} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests/fuzz)
+  target_compile_options(${exe} PRIVATE ${VIBRA_WARNINGS})
+  target_compile_definitions(${exe} PRIVATE VIBRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(${exe} PRIVATE vibra_static)
+endfunction()
+if(VIBRA_TESTS)
+  foreach(t ${VIBRA_FUZZ_TARGETS})
+    vibra_fuzz_harness(replay_${t} ${t} tests/fuzz/replay.c)
+    set(inputs ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/${t})
+    if(EXISTS ${CMAKE_SOURCE_DIR}/tests/fuzz/regress/${t})
+      list(APPEND inputs ${CMAKE_SOURCE_DIR}/tests/fuzz/regress/${t})
+    endif()
+    add_test(NAME fuzz_replay_${t} COMMAND replay_${t} ${inputs})
+    set_tests_properties(fuzz_replay_${t} PROPERTIES TIMEOUT 120 ENVIRONMENT
+      "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
+  endforeach()
+endif()
+if(VIBRA_FUZZ)
+  foreach(t ${VIBRA_FUZZ_TARGETS})
+    vibra_fuzz_harness(fuzz_${t} ${t})
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 if(VIBRA_BENCH)
