@@ -14,6 +14,7 @@
 #include "base/util_impl.h"
 #include "vibra/io/load_io.h"
 #include "vibra/base/alloc.h"
+#include "io/file_impl.h"
 #include "io/yaml_impl.h"
 
 static const char *const entry_keys[] = {"dof",   "harmonic",  "step",
@@ -308,7 +309,7 @@ int vb_loads_read_yaml(const char *path, const vb_model *model, vb_loads *loads,
     vb_loads_init(loads);
     char *text = NULL;
     size_t len = 0;
-    int s = vb_yaml_slurp(path, &text, &len, err);
+    int s = vb_file_read(path, &text, &len, err);
     if (s) return s;
     s = vb_loads_parse_yaml(text, len, path, model, loads, err);
     free(text);

@@ -14,6 +14,7 @@
 #include "base/util_impl.h"
 #include "vibra/io/model_io.h"
 #include "vibra/base/alloc.h"
+#include "io/file_impl.h"
 #include "io/yaml_impl.h"
 
 /* loads and initial belong to the same file but are read by vb_loads_read_yaml
@@ -337,7 +338,7 @@ int vb_model_read_yaml(const char *path, vb_model **model, vb_error *err)
     *model = NULL;
     char *text = NULL;
     size_t len = 0;
-    int s = vb_yaml_slurp(path, &text, &len, err);
+    int s = vb_file_read(path, &text, &len, err);
     if (s) return s;
     s = vb_model_parse_yaml(text, len, path, model, err);
     free(text);

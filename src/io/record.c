@@ -12,7 +12,7 @@
 #include <string.h>
 
 #include "io/record_impl.h"
-#include "io/yaml_impl.h"
+#include "io/file_impl.h"
 #include "vibra/base/alloc.h"
 
 vb_record_opts vb_record_opts_default(void)
@@ -35,7 +35,7 @@ void rec_lines_init(rec_lines *L, const char *text, size_t len, const char *name
 int rec_lines_open(rec_lines *L, const char *path, char **text, vb_error *err)
 {
     size_t len = 0;
-    int s = vb_yaml_slurp(path, text, &len, err);
+    int s = vb_file_read(path, text, &len, err);
     if (!s) rec_lines_init(L, *text, len, path, err);
     return s;
 }
@@ -314,7 +314,7 @@ int vb_record_read(const char *path, const vb_record_opts *opts, vb_record *rec,
     char *text = NULL;
     size_t len = 0;
     memset(rec, 0, sizeof *rec);
-    int s = vb_yaml_slurp(path, &text, &len, err);
+    int s = vb_file_read(path, &text, &len, err);
     if (s) return s;
     s = vb_record_parse(text, len, path, opts, rec, err);
     free(text);

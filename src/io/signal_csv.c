@@ -1,9 +1,9 @@
 /*
  * signal_csv.c: the text/CSV signal backend (format rules in vibra/signal_io.h).
  *
- * The file is streamed line by line (getline), so its length is not bounded
- * by memory. At open it reads the header (if any) and the first data rows
- * ahead (up to CSV_AHEAD): they fix the separator and the column count and,
+ * The file is streamed line by line (vb_file_getline: lines up to 1 MiB), so
+ * its length is not bounded by memory; "-" is standard input. At open it reads the header (if any)
+ * and the first data rows ahead (up to CSV_AHEAD): they fix the separator and the column count and,
  * with a time column, fs from the time span of those rows (so a time column
  * printed with few decimals still gives fs to ~1e-6). Every error names the file, the line and the
  * column at fault.
@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/file_impl.h"
 #include "io/signal_impl.h"
 #include "base/util_impl.h"
 #include "vibra/base/alloc.h"
@@ -51,12 +52,13 @@ static char *trim(char *s)
     return s;
 }
 
-/* Next non-blank, non-comment line into c->text; 0 at end of file. */
-static int next_line(struct csv_state *c)
+/* Next non-blank, non-comment line into c->text; 0 at end of file, < 0 (a
+ * status, err set) for a read error or an overlong line. */
+static int next_line(struct csv_state *c, const char *path, vb_error *err)
 {
     for (;;) {
-        errno = 0;
-        if (getline(&c->text, &c->text_cap, c->f) < 0) return 0;
+        long k = vb_file_getline(c->f, &c->text, &c->text_cap, path, c->line + 1, err);
+        if (k <= 0) return (int)k;
         c->line++;
         char *p = c->text;
         while (isspace((unsigned char)*p))
@@ -161,7 +163,9 @@ static int take_header(vb_signal_reader *r, size_t n, vb_error *err)
 static int read_head(vb_signal_reader *r, vb_error *err)
 {
     struct csv_state *c = r->csv;
-    if (!next_line(c))
+    int k = next_line(c, r->path, err);
+    if (k < 0) return k;
+    if (k == 0)
         return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, NULL,
                                    "the file holds no samples");
     c->sep = guess_sep(c->text);
@@ -188,10 +192,11 @@ static int read_head(vb_signal_reader *r, vb_error *err)
     }
     if (!c->pend && !(c->pend = vb_malloc(CSV_AHEAD * c->ncols * sizeof(double))))
         return vb_error_set(err, VB_ENOMEM, "out of memory");
-    while (c->n_pend < CSV_AHEAD && next_line(c)) {
+    while (c->n_pend < CSV_AHEAD && (k = next_line(c, r->path, err)) > 0) {
         if ((s = parse_row(r, c->pend + c->n_pend * c->ncols, err))) return s;
         c->pend_line[c->n_pend++] = c->line;
     }
+    if (k < 0) return k;
     if (c->n_pend == 0)
         return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, NULL,
                                    "the file holds a header but no samples");
@@ -202,10 +207,10 @@ static int csv_open(vb_signal_reader *r, const char *path, const vb_signal_read_
                     vb_error *err)
 {
     (void)o;
-    if (!(r->csv = vb_calloc(1, sizeof *r->csv))) return vb_error_set(err, VB_ENOMEM, "out of memory");
-    if (!(r->csv->f = fopen(path, "r")))
-        return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open: %s", strerror(errno));
-    int s = read_head(r, err);
+    if (!(r->csv = vb_calloc(1, sizeof *r->csv)))
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    int s = vb_file_open(path, &r->csv->f, err);
+    if (!s) s = read_head(r, err);
     if (s) return s;
     struct csv_state *c = r->csv;
     if (c->time_col && c->n_pend >= 2) {
@@ -238,14 +243,13 @@ static int csv_read(vb_signal_reader *r, size_t max_frames, double *frames, size
     struct csv_state *c = r->csv;
     size_t n = 0, nc = r->n_channels;
     double row[CSV_MAX_COLS];
-    int s = VB_OK;
+    int s = VB_OK, k = 1;
     while (!s && n < max_frames && c->pend_pos < c->n_pend)
         s = emit(r, c->pend + c->ncols * c->pend_pos++, frames + nc * n++, err);
-    while (!s && n < max_frames && next_line(c)) {
+    while (!s && n < max_frames && (k = next_line(c, r->path, err)) > 0) {
         if (!(s = parse_row(r, row, err))) s = emit(r, row, frames + nc * n++, err);
     }
-    if (!s && ferror(c->f))
-        s = vb_signal_fail_line(err, VB_EIO, r->path, c->line, NULL, "read failed");
+    if (!s && k < 0) s = k;
     *n_read = s ? 0 : n;
     return s;
 }
@@ -253,7 +257,7 @@ static int csv_read(vb_signal_reader *r, size_t max_frames, double *frames, size
 static void csv_close(vb_signal_reader *r)
 {
     if (!r->csv) return;
-    if (r->csv->f) fclose(r->csv->f);
+    vb_file_close(r->csv->f);
     free(r->csv->text);
     free(r->csv->pend);
     free(r->csv);

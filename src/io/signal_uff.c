@@ -23,6 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/file_impl.h"
 #include "io/signal_impl.h"
 #include "base/util_impl.h"
 #include "vibra/base/alloc.h"
@@ -291,35 +292,13 @@ static int parse(cursor *c, vb_signal **out)
     return st;
 }
 
-static int slurp(const char *path, char **buf, size_t *len, vb_error *err)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open: %s", strerror(errno));
-    size_t cap = 0;
-    *buf = NULL;
-    *len = 0;
-    for (;;) {
-        if (vb_util_grow((void **)buf, &cap, *len + 65536, 1)) {
-            fclose(f);
-            return vb_error_set(err, VB_ENOMEM, "out of memory");
-        }
-        size_t got = fread(*buf + *len, 1, 65536, f);
-        *len += got;
-        if (got < 65536) break;
-    }
-    int bad = ferror(f);
-    fclose(f);
-    return bad ? vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "read failed") : VB_OK;
-}
-
 static int uff_open(vb_signal_reader *r, const char *path, const vb_signal_read_opts *o,
                     vb_error *err)
 {
     (void)o;
     char *buf = NULL;
     size_t len = 0;
-    int s = slurp(path, &buf, &len, err);
+    int s = vb_file_read(path, &buf, &len, err);
     cursor c = {buf, len, 0, 0, path, err};
     vb_signal *sig = NULL;
     if (!s) s = parse(&c, &sig);

@@ -13,7 +13,7 @@
 
 #include "base/util_impl.h"
 #include "vibra/io/load_io.h"
-#include "io/yaml_impl.h"
+#include "io/file_impl.h"
 
 /* Parse one cell [s, e) as a finite number. Returns 1 on success. */
 static int cell_number(const char *s, const char *e, double *out)
@@ -92,7 +92,7 @@ int vb_table_read_csv(const char *path, double **t, double **v, size_t *n, vb_er
     *n = 0;
     char *text = NULL;
     size_t len = 0;
-    int s = vb_yaml_slurp(path, &text, &len, err);
+    int s = vb_file_read(path, &text, &len, err);
     if (s) return s;
     table tb = {0};
     long line = 1;

@@ -23,45 +23,6 @@ static void quiet_output(struct fy_diag *diag, void *user, const char *buf, size
     (void)diag, (void)user, (void)buf, (void)len;
 }
 
-int vb_yaml_slurp(const char *path, char **text, size_t *len, vb_error *err)
-{
-    *text = NULL;
-    *len = 0;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        vb_error_set(err, VB_EIO, "cannot open: %s", strerror(errno));
-        vb_error_locate(err, path, 0, 0, NULL);
-        return VB_EIO;
-    }
-    size_t cap = 0, n = 0;
-    char *buf = NULL;
-    int status = VB_OK;
-    for (;;) {
-        void *p = buf;
-        if (vb_util_grow(&p, &cap, n + 65537, 1)) {
-            status = vb_error_set(err, VB_ENOMEM, "out of memory reading the file");
-            break;
-        }
-        buf = p;
-        size_t got = fread(buf + n, 1, 65536, f);
-        n += got;
-        if (got < 65536) {
-            if (ferror(f)) status = vb_error_set(err, VB_EIO, "read failed: %s", strerror(errno));
-            break;
-        }
-    }
-    fclose(f);
-    if (status) {
-        free(buf);
-        vb_error_locate(err, path, 0, 0, NULL);
-        return status;
-    }
-    buf[n] = '\0';
-    *text = buf;
-    *len = n;
-    return VB_OK;
-}
-
 static struct fy_diag *quiet_diag(void)
 {
     struct fy_diag_cfg dcfg;
