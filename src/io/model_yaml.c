@@ -297,9 +297,15 @@ static int read_document(reader *r)
     struct fy_node *root = vb_yaml_root(&r->y);
     int s;
     if (!root) {
-        vb_error_set(r->y.err, VB_EMODEL, "the model is empty");
-        vb_error_locate(r->y.err, r->y.source, 1, 0, NULL);
-        return VB_EMODEL;
+        long line = vb_yaml_content_line(&r->y);
+        s = line ? VB_EPARSE : VB_EMODEL;
+        if (line)
+            vb_error_set(r->y.err, s, "the YAML parser found no document, yet line %ld holds text",
+                         line);
+        else
+            vb_error_set(r->y.err, s, "no model: the file is empty or holds only comments");
+        vb_error_locate(r->y.err, r->y.source, line ? line : 1, 0, NULL);
+        return s;
     }
     if ((s = vb_yaml_expect_map(&r->y, root, "model"))) return s;
     if ((s = vb_yaml_check_keys(&r->y, root, top_keys, ""))) return s;

@@ -15,6 +15,7 @@
 #include "vibra/base/error.h"
 
 typedef struct vb_yaml {
+    struct fy_parser *parser; /* the document is the parser's */
     struct fy_document *doc;
     struct fy_diag *diag;
     const char *source; /* file name for messages */
@@ -23,12 +24,15 @@ typedef struct vb_yaml {
 } vb_yaml;
 
 /* Parse len bytes of text (copied). VB_EPARSE with line and column on a syntax
- * error. An empty document gives a NULL root, not an error. */
+ * error, on a byte that is not UTF-8, a NUL byte, a bare CR line end, a
+ * directive other than %YAML, an anchor or alias, nesting deeper than 32, or
+ * a second document.
+ * An empty document gives a NULL root, not an error. */
 int vb_yaml_parse(vb_yaml *y, const char *text, size_t len, const char *source, vb_error *err);
 
-/* Read the whole file at path into a malloc'ed NUL-terminated buffer. VB_EIO
- * naming the file and the system's reason when it cannot be read. */
-int vb_yaml_slurp(const char *path, char **text, size_t *len, vb_error *err);
+/* 1-based line of the first line of y's text that is not blank, a comment or
+ * a document marker (--- or ...); 0 if there is none. */
+long vb_yaml_content_line(const vb_yaml *y);
 
 void vb_yaml_free(vb_yaml *y);
 struct fy_node *vb_yaml_root(const vb_yaml *y);

@@ -3,7 +3,8 @@
  *
  * libfyaml prints diagnostics to stderr unless told otherwise; the library
  * must never print, so the parser gets a diagnostic object that collects
- * errors, and the first one becomes the vb_error.
+ * errors, and the first one becomes the vb_error. The text is checked
+ * before libfyaml sees it (check_text) and the tree after (check_node).
  */
 #include "io/yaml_impl.h"
 
@@ -48,6 +49,125 @@ static int syntax_error(vb_yaml *y)
     return VB_EPARSE;
 }
 
+/* Fail at line, column (1-based) of the text with a message. */
+static int text_fail(vb_yaml *y, long line, long col, const char *msg)
+{
+    vb_error_set(y->err, VB_EPARSE, "column %ld: %s", col, msg);
+    vb_error_locate(y->err, y->source, line, col, NULL);
+    return VB_EPARSE;
+}
+
+/* Length of the UTF-8 sequence at s[0..n) (RFC 3629: no overlong forms, no
+ * surrogates, nothing above U+10FFFF), 0 if it is not valid. */
+static size_t utf8_len(const unsigned char *s, size_t n)
+{
+    if (s[0] < 0x80) return 1;
+    size_t k = s[0] >= 0xC2 && s[0] <= 0xDF   ? 2
+               : s[0] >= 0xE0 && s[0] <= 0xEF ? 3
+               : s[0] >= 0xF0 && s[0] <= 0xF4 ? 4
+                                              : 0;
+    if (k == 0 || k > n) return 0;
+    for (size_t i = 1; i < k; i++)
+        if ((s[i] & 0xC0) != 0x80) return 0;
+    if (s[0] == 0xE0 && s[1] < 0xA0) return 0; /* overlong */
+    if (s[0] == 0xED && s[1] > 0x9F) return 0; /* surrogate */
+    if (s[0] == 0xF0 && s[1] < 0x90) return 0; /* overlong */
+    if (s[0] == 0xF4 && s[1] > 0x8F) return 0; /* above U+10FFFF */
+    return k;
+}
+
+/* A line that starts with '%' is a directive: only %YAML 1.1 / 1.2 is allowed. */
+static int allowed_directive(const char *s, size_t n)
+{
+    while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r'))
+        n--;
+    return (n == 9 && (memcmp(s, "%YAML 1.1", 9) == 0 || memcmp(s, "%YAML 1.2", 9) == 0));
+}
+
+/* The text must be UTF-8 without NUL bytes or bare carriage returns, and use
+ * no directive but %YAML: libfyaml ends a document silently at a byte that is
+ * not UTF-8 (so the model after a Latin-1 comment was lost) and its directive
+ * scanner looped forever on "%\xa0" and "a: 1\r%\xc0". A UTF-8 BOM is fine. */
+static int check_text(vb_yaml *y, const char *text, size_t len)
+{
+    const unsigned char *s = (const unsigned char *)text;
+    size_t i = len >= 3 && memcmp(s, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0, line_start = 0;
+    long line = 1, col = 1;
+    while (i < len) {
+        const char *nl = i == line_start && s[i] == '%' ? memchr(text + i, '\n', len - i) : NULL;
+        if (i == line_start && s[i] == '%' &&
+            !allowed_directive(text + i, nl ? (size_t)(nl - text) - i : len - i))
+            return text_fail(y, line, col,
+                             "YAML directives other than '%YAML 1.1' and '%YAML 1.2' are not "
+                             "supported");
+        if (s[i] == 0) return text_fail(y, line, col, "a NUL byte: this is not a text file");
+        if (s[i] == '\r' && (i + 1 == len || s[i + 1] != '\n'))
+            return text_fail(y, line, col,
+                             "a carriage return without a line feed: save the file with LF "
+                             "or CR LF line endings");
+        size_t k = utf8_len(s + i, len - i);
+        if (k == 0)
+            return text_fail(y, line, col,
+                             "a byte that is not UTF-8 (a Latin-1 character such as é, ° or "
+                             "µ?): save the file as UTF-8");
+        i += k;
+        col++;
+        if (s[i - 1] == '\n') {
+            line++;
+            col = 1;
+            line_start = i;
+        }
+    }
+    return VB_OK;
+}
+
+/* Depth of nesting a model needs (root, section, entry, key, list, shaft
+ * segment, ...), with room to spare. */
+#define MAX_DEPTH 32
+
+/* Anchors and aliases are refused (vibra does not resolve them: an alias was
+ * read as its own name, "*k" as the text "k"); nesting deeper than MAX_DEPTH
+ * is refused so that nothing recurses without bound. */
+static int check_node(vb_yaml *y, struct fy_node *node, int depth)
+{
+    if (!node) return VB_OK;
+    if (fy_node_is_alias(node) || fy_node_get_anchor(node))
+        return vb_yaml_fail(y, node, NULL, VB_EPARSE,
+                            "YAML anchors (&name) and aliases (*name) are not supported: "
+                            "write the value out");
+    if (depth > MAX_DEPTH)
+        return vb_yaml_fail(y, node, NULL, VB_EPARSE, "nested deeper than %d levels", MAX_DEPTH);
+    void *it = NULL;
+    int s = VB_OK;
+    if (fy_node_is_sequence(node)) {
+        struct fy_node *item;
+        while (!s && (item = fy_node_sequence_iterate(node, &it)))
+            s = check_node(y, item, depth + 1);
+    } else if (fy_node_is_mapping(node)) {
+        struct fy_node_pair *p;
+        while (!s && (p = fy_node_mapping_iterate(node, &it))) {
+            s = check_node(y, fy_node_pair_key(p), depth + 1);
+            if (!s) s = check_node(y, fy_node_pair_value(p), depth + 1);
+        }
+    }
+    return s;
+}
+
+long vb_yaml_content_line(const vb_yaml *y)
+{
+    long line = 1;
+    for (const char *p = y->text; p && *p; line++) {
+        const char *q = p;
+        while (*q == ' ' || *q == '\t' || *q == '\r')
+            q++;
+        if (*q && *q != '\n' && *q != '#' && strncmp(q, "---", 3) != 0 && strncmp(q, "...", 3) != 0)
+            return line;
+        const char *nl = strchr(p, '\n');
+        p = nl ? nl + 1 : NULL;
+    }
+    return 0;
+}
+
 int vb_yaml_parse(vb_yaml *y, const char *text, size_t len, const char *source, vb_error *err)
 {
     memset(y, 0, sizeof *y);
@@ -58,15 +178,30 @@ int vb_yaml_parse(vb_yaml *y, const char *text, size_t len, const char *source, 
     if (!y->text || !y->diag) return vb_error_set(err, VB_ENOMEM, "out of memory");
     memcpy(y->text, text, len);
     y->text[len] = '\0';
+    int s = check_text(y, text, len);
+    if (s) return s;
     struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET | FYPCF_COLLECT_DIAG, .diag = y->diag};
-    y->doc = fy_document_build_from_string(&cfg, y->text, len);
+    if (!(y->parser = fy_parser_create(&cfg)) || fy_parser_set_string(y->parser, y->text, len))
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
+    y->doc = fy_parse_load_document(y->parser);
     if (!y->doc) return syntax_error(y);
-    return VB_OK;
+    /* the whole text is one document: a second one (after ---) would be ignored */
+    struct fy_document *more = fy_parse_load_document(y->parser);
+    if (more) {
+        long line = vb_yaml_line(fy_document_root(more));
+        fy_parse_document_destroy(y->parser, more);
+        vb_error_set(err, VB_EPARSE, "a second YAML document (after '---'): a file holds one");
+        vb_error_locate(err, y->source, line, 0, NULL);
+        return VB_EPARSE;
+    }
+    if ((s = syntax_error(y))) return s;
+    return check_node(y, fy_document_root(y->doc), 0);
 }
 
 void vb_yaml_free(vb_yaml *y)
 {
-    if (y->doc) fy_document_destroy(y->doc);
+    if (y->doc) fy_parse_document_destroy(y->parser, y->doc);
+    if (y->parser) fy_parser_destroy(y->parser);
     if (y->diag) fy_diag_destroy(y->diag);
     free(y->text);
     memset(y, 0, sizeof *y);
