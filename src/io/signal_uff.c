@@ -17,6 +17,7 @@
  */
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -106,6 +107,13 @@ static void field(const char *s, size_t n, size_t from, size_t w, char *out, siz
     memmove(out, p, strlen(p) + 1);
 }
 
+/* v as an int when it is a whole number an int holds, else def (a header
+ * field of 1e300 must not be cast: that is undefined behaviour). */
+static int whole(double v, int def)
+{
+    return v == floor(v) && v >= INT_MIN && v <= INT_MAX ? (int)v : def;
+}
+
 /* The 11 header lines after the dataset line (ID 1-5, records 6-11). */
 static int read_header(cursor *c, record *r)
 {
@@ -117,15 +125,16 @@ static int read_header(cursor *c, record *r)
         if (i == 1) field(s, n, 0, 80, r->name, sizeof r->name);
         if (i == 6) {
             if (numbers(s, n, v, 1) < 1) return fail(c, "%s", "record 6: no function type");
-            r->func_type = (int)v[0];
+            r->func_type = whole(v[0], -1);
         }
         if (i == 7) {
             if (numbers(s, n, v, 5) < 5)
                 return fail(c, "%s", "record 7: needs data type, points, spacing, x min, dx");
-            r->ord_type = (int)v[0];
-            r->even = (int)v[2] == 1;
+            r->ord_type = whole(v[0], -1);
+            r->even = whole(v[2], 0) == 1;
             r->dx = v[4];
-            if (!(v[1] >= 1) || v[1] > 1e12) return fail(c, "%s", "record 7: bad number of points");
+            if (!(v[1] >= 1) || v[1] > 1e12 || v[1] != floor(v[1]))
+                return fail(c, "%s", "record 7: bad number of points");
             r->n = (size_t)v[1];
         }
         if (i == 9) field(s, n, 47, 20, r->unit, sizeof r->unit);
@@ -215,27 +224,63 @@ static void skip_dataset(cursor *c)
         if (is_delim(s, n)) return;
 }
 
+/* The binary block of nbytes (a 58b header field) after the header: it
+ * must be a whole number of bytes that the file holds, so the read
+ * position only moves forward (2^64 - 2048 once wrapped it backwards). */
+static int binary_size(cursor *c, double nbytes, size_t *out)
+{
+    if (!(nbytes >= 0) || nbytes != floor(nbytes) || nbytes > (double)(c->len - c->pos)) {
+        if (c->err) c->err->offset_bytes = (long long)c->pos;
+        vb_signal_fail_line(c->err, VB_EPARSE, c->path, c->line, NULL,
+                            "58b header: byte count %g is not a whole number of the %zu bytes "
+                            "left in the file",
+                            nbytes, c->len - c->pos);
+        return VB_EPARSE;
+    }
+    *out = (size_t)nbytes;
+    return VB_OK;
+}
+
+/* Points declared in record 7 against the bytes left: an ASCII value takes
+ * at least 1 byte, a binary one 4 or 8, so a 1 KB file declaring 1e11
+ * points is refused before anything is allocated. */
+static int check_points(cursor *c, const record *r, int binary, size_t nbytes)
+{
+    size_t size = r->ord_type == 2 ? 4 : 8, room = binary ? nbytes / size : c->len - c->pos;
+    if (r->n <= room) return VB_OK;
+    if (c->err) c->err->offset_bytes = (long long)c->pos;
+    vb_signal_fail_line(c->err, VB_EPARSE, c->path, c->line, NULL,
+                        "record 7 states %zu points, the %zu bytes of data left hold at most %zu",
+                        r->n, binary ? nbytes : c->len - c->pos, room);
+    return VB_EPARSE;
+}
+
 /* One dataset 58/58b starting after its "58" line s[0..n). kept: 1 if r holds data. */
 static int read_58(cursor *c, const char *s, size_t n, record *r, int *kept)
 {
     *kept = 0;
     int binary = n > 6 && s[6] == 'b';
     double h[4] = {0};
+    size_t nbytes = 0;
     if (binary && numbers(s + 7, n - 7, h, 4) < 4)
         return fail(c, "%s", "58b header needs byte order, format, lines and bytes");
     int s_ = read_header(c, r);
     if (s_) return s_;
+    if (binary && (s_ = binary_size(c, h[3], &nbytes))) return s_;
+    if (binary && h[0] != 1 && h[0] != 2)
+        return fail(c, "%s", "58b header: byte order must be 1 (little endian) or 2 (big endian)");
     if (r->func_type != 1 || !is_real(r) || !r->even) {
-        if (binary) c->pos += (size_t)h[3];
+        c->pos += nbytes;
         skip_dataset(c);
         return VB_OK;
     }
     if (!(r->dx > 0)) return fail(c, "%s", "record 7: abscissa increment must be > 0");
+    if ((s_ = check_points(c, r, binary, nbytes))) return s_;
     if (!(r->y = vb_malloc(r->n * sizeof(double))))
         return vb_error_set(c->err, VB_ENOMEM, "out of memory");
-    s_ = binary ? read_binary(c, r, (int)h[0], (size_t)h[3]) : read_ascii(c, r);
+    s_ = binary ? read_binary(c, r, whole(h[0], 0), nbytes) : read_ascii(c, r);
     if (s_) return s_;
-    if (binary) c->pos += (size_t)h[3];
+    c->pos += nbytes;
     skip_dataset(c);
     *kept = 1;
     return VB_OK;
