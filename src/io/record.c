@@ -70,6 +70,14 @@ static int is_sep(char c)
     return c == ' ' || c == '\t' || c == ',' || c == ';';
 }
 
+int rec_token_len(const char *s, size_t n)
+{
+    size_t k = 0;
+    while (k < n && k < 20 && !is_sep(s[k]))
+        k++;
+    return (int)k;
+}
+
 int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, size_t *bad)
 {
     size_t i = 0, k = 0;
@@ -198,8 +206,8 @@ static int read_values(rec_lines *L, size_t count, rec_buf *b)
         if (skip_line(s, n)) continue;
         size_t k = 0, bad = 0;
         if (rec_scan(s, n, vals, 64, &k, &bad))
-            return rec_fail(L, L->line, VB_EPARSE, "character %zu: not a number: '%.20s'", bad + 1,
-                            s + bad);
+            return rec_fail(L, L->line, VB_EPARSE, "character %zu: not a number: '%.*s'", bad + 1,
+                            rec_token_len(s + bad, n - bad), s + bad);
         if (k > 64) return rec_fail(L, L->line, VB_EPARSE, "more than 64 values on a line");
         if (b->n + k > count)
             return rec_fail(L, L->line, VB_EPARSE, "more values than the %zu the header states",
@@ -265,6 +273,9 @@ static vb_record_format detect(const char *text, size_t len)
     return VB_RECORD_TEXT;
 }
 
+/* Units, count and time step checked; values converted to m/s², each
+ * checked again after the conversion (1.9e307 g is finite, 1.9e307 · 9.81
+ * is not). */
 static int finish(rec_lines *L, const vb_record_opts *o, vb_record *rec)
 {
     if (o->units != VB_UNITS_AUTO) rec->file_units = o->units;
@@ -272,11 +283,18 @@ static int finish(rec_lines *L, const vb_record_opts *o, vb_record *rec)
         return rec_fail(L, 0, VB_EINVAL,
                         "the file does not state its units: give them (g, m/s2 or gal)");
     if (rec->n < 2) return rec_fail(L, 0, VB_EPARSE, "fewer than 2 samples");
-    if (!(rec->dt_s > 0) || !isfinite(rec->dt_s))
-        return rec_fail(L, 0, VB_EPARSE, "time step must be positive, not %g", rec->dt_s);
+    if (!(rec->dt_s >= VB_RECORD_DT_MIN_S && rec->dt_s <= VB_RECORD_DT_MAX_S))
+        return rec_fail(L, 0, VB_EPARSE, "time step %g s is outside %g .. %g s", rec->dt_s,
+                        VB_RECORD_DT_MIN_S, VB_RECORD_DT_MAX_S);
     double f = vb_units_to_m_s2(rec->file_units);
-    for (size_t i = 0; i < rec->n; i++)
-        rec->accel_m_s2[i] *= f;
+    for (size_t i = 0; i < rec->n; i++) {
+        double a = rec->accel_m_s2[i] * f;
+        if (!isfinite(a))
+            return rec_fail(L, 0, VB_ERANGE,
+                            "sample %zu (%g %s) is out of range after conversion to m/s2", i + 1,
+                            rec->accel_m_s2[i], vb_units_name(rec->file_units));
+        rec->accel_m_s2[i] = a;
+    }
     return VB_OK;
 }
 

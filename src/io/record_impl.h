@@ -48,6 +48,9 @@ int rec_fail(const rec_lines *L, long line, int status, const char *fmt, ...)
  * *count but not stored). Returns 0, or 1 if a token is not a finite number
  * (then *bad is its 0-based column). */
 int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, size_t *bad);
+/* Length of the token at s (at most 20 bytes and n), for messages that quote
+ * it from a line that is not NUL-terminated. */
+int rec_token_len(const char *s, size_t n);
 /* 1 if the line is empty or blanks only. */
 int rec_blank(const char *s, size_t n);
 /* 1 if the line holds at least one number and nothing else. */

@@ -73,6 +73,7 @@ static void header(text_state *st, const char *s, size_t n)
 /* Units of the named column `col` (0-based, counting the time column). */
 static vb_accel_units column_units(const text_state *st, size_t col)
 {
+    if (!st->names) return VB_UNITS_AUTO; /* no header line */
     const char *s = st->names, *end = st->names + st->names_n;
     for (size_t c = 0; s && s < end; c++) {
         const char *e = memchr(s, ',', (size_t)(end - s));
@@ -88,8 +89,8 @@ static int data_row(rec_lines *L, text_state *st, const char *s, size_t n, size_
     double v[64];
     size_t k = 0, bad = 0;
     if (rec_scan(s, n, v, 64, &k, &bad))
-        return rec_fail(L, L->line, VB_EPARSE, "character %zu: not a number: '%.20s'", bad + 1,
-                        s + bad);
+        return rec_fail(L, L->line, VB_EPARSE, "character %zu: not a number: '%.*s'", bad + 1,
+                        rec_token_len(s + bad, n - bad), s + bad);
     if (k > 64) return rec_fail(L, L->line, VB_EPARSE, "more than 64 columns");
     if (st->ncols == 0) {
         st->ncols = k;

@@ -29,6 +29,11 @@
  *         their acceleration files label the columns "cm/s", which is read
  *         as cm/s² when the header says the series is an acceleration.
  *
+ * The time step must lie in [VB_RECORD_DT_MIN_S, VB_RECORD_DT_MAX_S]; a value
+ * that overflows when converted to m/s² is VB_ERANGE naming the sample. The
+ * file is read as src/io/file_impl.h says ("-" is standard input; devices
+ * are refused; at most 1 GiB).
+ *
  * Units come from the header text ("UNITS OF G", "(g)", "m/s^2", "m/s/s",
  * "cm/s^2", "gal", ...) unless opts.units overrides them; a file that states
  * none and no override is an error. Errors name the file and the line:
@@ -50,6 +55,10 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* The time steps a record may have, s. */
+#define VB_RECORD_DT_MIN_S 1e-6
+#define VB_RECORD_DT_MAX_S 1.0
 
 /* Standard gravity, m/s², used for records in g. */
 #define VB_G_STANDARD 9.80665
