@@ -128,6 +128,18 @@ static int check_opts(const char *path, const vb_signal_read_opts *o, vb_error *
     return VB_OK;
 }
 
+/* A sample rate from the file or the caller must be a normal number in
+ * [VB_SIGNAL_FS_MIN_HZ, VB_SIGNAL_FS_MAX_HZ]: a subnormal or absurd rate (a UFF
+ * dx of 1e300, a MAT fs of 1.3e-321) would give non-finite frequencies. */
+static int check_fs(const char *path, double fs, int given, vb_error *err)
+{
+    if (fs >= VB_SIGNAL_FS_MIN_HZ && fs <= VB_SIGNAL_FS_MAX_HZ) return VB_OK;
+    return vb_signal_fail_line(err, given ? VB_EINVAL : VB_EPARSE, path, 0, given ? "fs" : NULL,
+                               "%s sample rate %g Hz is outside %g .. %g Hz",
+                               given ? "the" : "the file's", fs, VB_SIGNAL_FS_MIN_HZ,
+                               VB_SIGNAL_FS_MAX_HZ);
+}
+
 static int finish_open(vb_signal_reader *r, const vb_signal_read_opts *o, vb_error *err)
 {
     if (o->fs_hz > 0) r->fs_hz = o->fs_hz;
@@ -135,6 +147,8 @@ static int finish_open(vb_signal_reader *r, const vb_signal_read_opts *o, vb_err
     if (r->fs_hz <= 0)
         return vb_signal_fail_line(err, VB_EINVAL, r->path, 0, NULL,
                                    "the file gives no sample rate: give one (--fs)");
+    int s = check_fs(r->path, r->fs_hz, o->fs_hz > 0, err);
+    if (s) return s;
     if (o->channel && !r->be->selects_channel) return select_channel(r, o->channel, err);
     return VB_OK;
 }
@@ -247,13 +261,17 @@ static int refine_fs(vb_signal_reader *r, vb_signal *sig, vb_error *err)
                                        "(dt %g s): resample first",
                                        i + 1, r->times[i], dt);
     sig->fs_hz = 1.0 / dt;
-    return VB_OK;
+    return check_fs(r->path, sig->fs_hz, 0, err);
 }
 
-/* Read every frame of r into a new signal. */
+/* Read every frame of r into a new signal, in blocks of about 512 KiB of
+ * frames as the backend delivers them (a file declaring 1024 channels must
+ * not cost 65536 frames of 1024 channels before a byte of it is read). */
 static int read_all(vb_signal_reader *r, vb_signal **out, vb_error *err)
 {
-    size_t nc = vb_signal_reader_n_channels(r), n = 0, cap = 0, got = 0, block = 65536;
+    size_t nc = vb_signal_reader_n_channels(r), n = 0, cap = 0, got = 0;
+    size_t block = 65536 / (r->n_channels ? r->n_channels : 1);
+    if (block < 16) block = 16;
     double *all = NULL;
     int s = VB_OK;
     do {

@@ -4,9 +4,11 @@
  * The variable is read whole at open (matio reads a variable at a time):
  * "name" at top level or "struct.field" one level down. The sample rate is
  * taken from a scalar sibling (sr, fs, Fs, sample_rate) when the caller gives
- * none. Built only when libmatio is found.
+ * none. The header is checked before libmatio opens the file (check_header).
+ * Built only when libmatio is found.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +17,8 @@
 
 #ifdef VIBRA_HAVE_MATIO
 #include <matio.h>
+
+#include "io/file_impl.h"
 
 static const char *const fs_names[] = {"sr", "fs", "Fs", "sample_rate", "fs_hz", NULL};
 
@@ -180,12 +184,92 @@ static int load_var(vb_signal_reader *r, mat_t *mat, const char *name, vb_error 
     return s;
 }
 
+/* The MAT-file checks made before libmatio sees the file, so that a header
+ * cannot make it allocate more than the file holds (a 37-byte "v4" file
+ * with a 1.2e9-byte name length made Mat_Open allocate and zero 1.2 GB).
+ * v5 and v7.3 (MATLAB "MAT-File Format", 2019): a 128-byte header whose
+ * last 4 bytes are the version (0x0100, or 0x0200 for v7.3, which is HDF5
+ * with its signature at byte 512) and the endian indicator "IM" or "MI".
+ * v4: no file header; each matrix is a 20-byte header (type MOPT, mrows,
+ * ncols, imagf, namlen as int32 in the file's byte order), the name, then
+ * mrows·ncols elements (twice with imagf), which must fit in the file. */
+static unsigned long long get_u32(const unsigned char *p, int big)
+{
+    return big ? (unsigned long long)p[0] << 24 | (unsigned)p[1] << 16 | (unsigned)p[2] << 8 | p[3]
+               : (unsigned long long)p[3] << 24 | (unsigned)p[2] << 16 | (unsigned)p[1] << 8 | p[0];
+}
+
+static int is_v5_header(const unsigned char *h, long long size)
+{
+    if (size < 128 || !((h[126] == 'I' && h[127] == 'M') || (h[126] == 'M' && h[127] == 'I')))
+        return 0;
+    int big = h[126] == 'M';
+    unsigned long long version =
+        big ? (unsigned)h[124] << 8 | h[125] : (unsigned)h[125] << 8 | h[124];
+    if (version == 0x0100) return 1;
+    return version == 0x0200 && size >= 520 && memcmp(h + 512, "\x89HDF\r\n\x1a\n", 8) == 0;
+}
+
+/* Bytes of the v4 matrix whose header is h (0 for a bad header), or -1. */
+static long long v4_matrix_bytes(const unsigned char *h, int big, long long left)
+{
+    unsigned long long type = get_u32(h, big), rows = get_u32(h + 4, big),
+                       cols = get_u32(h + 8, big), imagf = get_u32(h + 12, big),
+                       namlen = get_u32(h + 16, big);
+    static const unsigned elem[] = {8, 4, 4, 2, 2, 1};
+    unsigned long long m = type / 1000, o = type / 100 % 10, p = type / 10 % 10, t = type % 10;
+    if (type >= 5000 || m != (unsigned)big || o != 0 || p > 5 || t > 2 || imagf > 1 ||
+        rows > INT32_MAX || cols > INT32_MAX || namlen < 1 || namlen > 4096)
+        return -1;
+    unsigned long long need = 20 + namlen;
+    if ((long long)need > left) return -1;
+    unsigned long long per = elem[p] * (imagf + 1), space = (unsigned long long)left - need;
+    if (rows && cols && (rows * cols > space / per)) return -1;
+    return (long long)(need + rows * cols * per);
+}
+
+static int is_v4_file(FILE *f, long long size)
+{
+    unsigned char h[20];
+    int big = -1;
+    long long at = 0;
+    while (size - at >= 20) {
+        if (fseek(f, (long)at, SEEK_SET) || fread(h, 1, 20, f) != 20) return 0;
+        if (big < 0) big = v4_matrix_bytes(h, 0, size) > 0 ? 0 : 1;
+        long long n = v4_matrix_bytes(h, big, size - at);
+        if (n <= 0) return 0;
+        at += n;
+    }
+    return at > 0;
+}
+
+static int check_header(const char *path, vb_error *err)
+{
+    long long size = 0;
+    if (!vb_file_is_regular(path, &size))
+        return vb_signal_fail_line(err, VB_EIO, path, 0, NULL,
+                                   "cannot open as a .mat file: it must be a regular file "
+                                   "(libmatio seeks in it), not standard input, a pipe or a "
+                                   "device");
+    FILE *f = fopen(path, "rb");
+    if (!f) return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open the file");
+    unsigned char h[520] = {0};
+    size_t got = fread(h, 1, sizeof h, f);
+    int ok = is_v5_header(h, (long long)got < size ? (long long)got : size) || is_v4_file(f, size);
+    fclose(f);
+    if (!ok)
+        return vb_signal_fail_line(err, VB_EPARSE, path, 0, NULL,
+                                   "not a MATLAB .mat file: no v5/v7.3 header, and not v4 "
+                                   "matrices that fit in its %lld bytes",
+                                   size);
+    return VB_OK;
+}
+
 static int mat_open(vb_signal_reader *r, const char *path, const vb_signal_read_opts *o,
                     vb_error *err)
 {
-    FILE *probe = fopen(path, "rb");
-    if (!probe) return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open the file");
-    fclose(probe);
+    int s0 = check_header(path, err);
+    if (s0) return s0;
     mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
     if (!mat) return vb_signal_fail_line(err, VB_EPARSE, path, 0, NULL, "not a MATLAB .mat file");
     char name[256];

@@ -23,6 +23,11 @@
  *          spacing becomes a channel named after its ID line; errors give the
  *          line (ASCII) or the byte offset (binary).
  *
+ * Every format reads "-" as standard input (MAT files excepted: libmatio
+ * seeks), pipes and FIFOs up to 1 GiB, and refuses folders and devices such
+ * as /dev/zero (src/io/file_impl.h). A sample rate, from the file or the
+ * caller, must lie in [VB_SIGNAL_FS_MIN_HZ, VB_SIGNAL_FS_MAX_HZ].
+ *
  * Two ways in: vb_signal_read loads a whole record into a vb_signal; the
  * streaming reader (open -> info -> read frames -> close, as libsndfile) hands
  * out blocks of frames, so a CSV or sound file of any length is processed in
@@ -40,6 +45,10 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* The sample rates a reader accepts, Hz. */
+#define VB_SIGNAL_FS_MIN_HZ 1e-6
+#define VB_SIGNAL_FS_MAX_HZ 1e9
 
 typedef struct vb_signal_read_opts {
     const char *format;  /* "csv", "sndfile", "mat", "uff" or NULL (by extension); NULL */
