@@ -94,7 +94,7 @@ int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, s
         char *end = NULL;
         errno = 0;
         double v = strtod(tok, &end);
-        if (end == tok || !isfinite(v) || errno == ERANGE) {
+        if (end == tok || !isfinite(v)) { /* a subnormal (ERANGE) is a number */
             *bad = i;
             *count = k;
             return 1;

@@ -5,9 +5,10 @@
  * so every message can name the file and line. rec_scan splits a line into
  * numbers with strtod (blanks, tabs, commas and semicolons separate them; a
  * sign may also start a new number directly, as in Fortran E-format fields
- * that run together, "1.2E-06-5.9E-06"). rec_buf is a growable array of
- * doubles. Each format's reader fills a vb_record with the values as they are
- * in the file; record.c converts units afterwards.
+ * that run together, "1.2E-06-5.9E-06"; a subnormal is a number). rec_buf
+ * is a growable array of doubles. Each format's reader fills a vb_record
+ * with the values as they are in the file; record.c converts units
+ * afterwards.
  */
 #ifndef VIBRA_RECORD_IMPL_H
 #define VIBRA_RECORD_IMPL_H

@@ -103,7 +103,7 @@ static int parse_number(const char *field, double *v)
     char *end = NULL;
     errno = 0;
     *v = strtod(field, &end);
-    return end != field && *end == '\0' && errno != ERANGE;
+    return end != field && *end == '\0' && (errno != ERANGE || isfinite(*v)); /* subnormal ok */
 }
 
 static const char *col_name(const vb_signal_reader *r, size_t j)

@@ -85,7 +85,7 @@ static size_t numbers(const char *s, size_t n, double *v, size_t max)
     while (cnt < max) {
         errno = 0;
         double x = strtod(p, &end);
-        if (end == p || errno == ERANGE || !isfinite(x)) break;
+        if (end == p || !isfinite(x)) break; /* a subnormal (ERANGE) is a number */
         v[cnt++] = x;
         p = end;
     }

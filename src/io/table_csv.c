@@ -31,7 +31,7 @@ static int cell_number(const char *s, const char *e, double *out)
     char *end = NULL;
     errno = 0;
     double v = strtod(buf, &end);
-    if (end != buf + n || !isfinite(v) || errno == ERANGE) return 0;
+    if (end != buf + n || !isfinite(v)) return 0; /* ERANGE on underflow: still a number */
     *out = v;
     return 1;
 }

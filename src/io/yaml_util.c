@@ -303,8 +303,12 @@ int vb_yaml_number(const vb_yaml *y, struct fy_node *node, const char *key, doub
     char *end = NULL;
     errno = 0;
     double v = strtod(s, &end);
-    int bad = end == s || *end != '\0' || !isfinite(v) || errno == ERANGE;
-    if (bad) status = vb_yaml_fail(y, node, key, VB_EMODEL, "'%s' is not a finite number", s);
+    int bad = end == s || *end != '\0' || !isfinite(v); /* subnormal (ERANGE): a number */
+    int overflow = bad && errno == ERANGE;
+    if (bad)
+        status = vb_yaml_fail(
+            y, node, key, VB_EMODEL,
+            overflow ? "'%s' is out of range (|x| > 1.8e308)" : "'%s' is not a finite number", s);
     free(s);
     if (!bad) *out = v;
     return status;

@@ -1,0 +1,5 @@
+masses:
+  - {dof: a, m: 1.0}
+  - {dof: b, m: 2.0}
+springs:
+  - {between: [ground, a], k: 1e-310}
