@@ -43,6 +43,7 @@ typedef struct record {
     size_t n;
     double dx;
     double *y;
+    long line7; /* line of record 7 (points and spacing) */
 } record;
 
 /* Next line [*s, *s + *n) without its line end; 0 at end of buffer. */
@@ -130,6 +131,7 @@ static int read_header(cursor *c, record *r)
         if (i == 7) {
             if (numbers(s, n, v, 5) < 5)
                 return fail(c, "%s", "record 7: needs data type, points, spacing, x min, dx");
+            r->line7 = c->line;
             r->ord_type = whole(v[0], -1);
             r->even = whole(v[2], 0) == 1;
             r->dx = v[4];
@@ -249,7 +251,7 @@ static int check_points(cursor *c, const record *r, int binary, size_t nbytes)
     size_t size = r->ord_type == 2 ? 4 : 8, room = binary ? nbytes / size : c->len - c->pos;
     if (r->n <= room) return VB_OK;
     if (c->err) c->err->offset_bytes = (long long)c->pos;
-    vb_signal_fail_line(c->err, VB_EPARSE, c->path, c->line, NULL,
+    vb_signal_fail_line(c->err, VB_EPARSE, c->path, r->line7, NULL,
                         "record 7 states %zu points, the %zu bytes of data left hold at most %zu",
                         r->n, binary ? nbytes : c->len - c->pos, room);
     return VB_EPARSE;
