@@ -53,7 +53,7 @@ if(VIBRA_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "VIBRA_FUZZ needs clang (CC=clang-14)")
   endif()
-  list(REMOVE_ITEM VIBRA_WARNINGS -Werror)
+  list(REMOVE_ITEM VIBRA_WARNINGS -Werror -Wno-format-truncation)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined -g)
   add_link_options(-fsanitize=address,undefined)

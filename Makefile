@@ -1,17 +1,25 @@
 # The two commands a newcomer types after cloning:
 #   make demo   install what is missing, build, run the main job on a bundled example
 #   make test   install what is missing, build, run every test (normal and ASan+UBSan builds)
-# Other targets: make build, make bench, make install PREFIX=/usr/local, make format, make clean.
+# Other targets: make build, make bench, make fuzz [FUZZ_TIME=60], make install PREFIX=/usr/local,
+# make format, make clean.
 
 # Debian packages the build, tests and benchmarks need.
 PKGS = build-essential cmake pkg-config liblapacke-dev libopenblas-dev libfftw3-dev \
        libgsl-dev libfyaml-dev libsndfile1-dev libmatio-dev libplplot-dev \
        plplot-driver-cairo libcriterion-dev libxml2-utils chromium
 BENCH_PKGS = python3-scipy python3-numpy octave octave-signal
+# libFuzzer comes with clang's runtime libraries.
+FUZZ_PKGS = clang-14 libclang-rt-14-dev
+FUZZ_CC ?= clang-14
+# Seconds of fuzzing per target for `make fuzz` (docs/fuzzing.md).
+FUZZ_TIME ?= 60
+FUZZ_TARGETS = model_yaml record_at2 record_esm record_smc record_text signal_csv signal_uff \
+               signal_mat signal_wav design_spectrum load_table
 JOBS ?= 2
 PREFIX ?= /usr/local
 
-.PHONY: all demo test build build-asan deps bench-deps bench install format clean
+.PHONY: all demo test build build-asan build-fuzz fuzz deps bench-deps bench install format clean
 
 all: build
 
@@ -55,6 +63,29 @@ test: build build-asan
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j$(JOBS)
 
+# libFuzzer binaries (clang, ASan + UBSan) in build-fuzz/; the tracked corpus is
+# read, new inputs go to build-fuzz/corpus/<target>, findings to build-fuzz/findings/.
+build-fuzz: deps
+	@$(MAKE) --no-print-directory deps EXTRA_PKGS="$(FUZZ_PKGS)"
+	@CC=$(FUZZ_CC) cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIBRA_FUZZ=ON \
+	  -DVIBRA_TESTS=OFF -DVIBRA_BENCH=OFF -DVIBRA_WITH_PLOT=OFF >/dev/null
+	@cmake --build build-fuzz -j$(JOBS)
+
+fuzz: build-fuzz
+	@mkdir -p build-fuzz/findings; status=0; \
+	for t in $(FUZZ_TARGETS); do \
+	  mkdir -p build-fuzz/corpus/$$t; \
+	  dict=; [ -f tests/fuzz/$$t.dict ] && dict=-dict=tests/fuzz/$$t.dict; \
+	  echo "fuzz: $$t for $(FUZZ_TIME) s"; \
+	  OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ./build-fuzz/fuzz_$$t -max_total_time=$(FUZZ_TIME) \
+	    -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 $$dict \
+	    -artifact_prefix=build-fuzz/findings/$$t- build-fuzz/corpus/$$t tests/fuzz/corpus/$$t \
+	    $$( [ -d tests/fuzz/regress/$$t ] && echo tests/fuzz/regress/$$t ) \
+	    2>build-fuzz/fuzz-$$t.log || { status=1; echo "fuzz: $$t found something:"; \
+	    grep -E 'ERROR|runtime error|fuzz: ' build-fuzz/fuzz-$$t.log | head -5; }; \
+	done; \
+	ls build-fuzz/findings; exit $$status
+
 bench: build bench-deps
 	sh bench/run.sh build
 
@@ -66,4 +97,4 @@ format:
 	  tests/*.c tests/*.h tests/*/*.c bench/*.c 2>/dev/null || true
 
 clean:
-	rm -rf build build-asan
+	rm -rf build build-asan build-fuzz
