@@ -118,7 +118,7 @@ springs:
   - {between: [a, a], k: 10}
 EOF2
 
-bad_case "empty model file" 2 "the model is empty" </dev/null
+bad_case "empty model file" 2 "no model: the file is empty or holds only comments" </dev/null
 
 bad_case "model with no DOFs" 2 "the model is empty" <<'EOF2'
 name: nothing here
