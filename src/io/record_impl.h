@@ -19,7 +19,7 @@
 #include "vibra/io/record.h"
 
 typedef struct rec_lines {
-    const char *text; /* whole buffer, NUL-terminated */
+    const char *text; /* whole buffer of len bytes, not necessarily NUL-terminated */
     size_t len;
     size_t pos;       /* start of the next line */
     long line;        /* 1-based number of the line last returned, 0 before the first */

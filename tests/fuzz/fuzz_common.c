@@ -33,8 +33,9 @@ static const char *temp_path(const char *suffix)
         if (strcmp(temps[i].suffix, suffix) == 0) return temps[i].path;
     if (n_temps == MAX_SUFFIXES) abort();
     const char *dir = getenv("TMPDIR");
-    snprintf(temps[n_temps].path, sizeof temps[n_temps].path, "%s/vibra-fuzz-XXXXXX%s",
-             dir && *dir ? dir : "/tmp", suffix);
+    if (!dir || !*dir) dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp"; /* in memory */
+    snprintf(temps[n_temps].path, sizeof temps[n_temps].path, "%s/vibra-fuzz-XXXXXX%s", dir,
+             suffix);
     int fd = mkstemps(temps[n_temps].path, (int)strlen(suffix));
     if (fd < 0) {
         perror("fuzz: mkstemps");
@@ -55,6 +56,14 @@ const char *fuzz_temp_file(const uint8_t *data, size_t size, const char *suffix)
         abort();
     }
     return path;
+}
+
+double fuzz_max_abs(const double *x, size_t n)
+{
+    double m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (fabs(x[i]) > m) m = fabs(x[i]);
+    return m;
 }
 
 void fuzz_check_finite(const char *what, const double *x, size_t n)

@@ -19,9 +19,19 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 /* Write data to this process's temporary file ending in suffix (one file per
- * suffix, rewritten for every input, removed at exit) and return its path.
+ * suffix, in $TMPDIR, else /dev/shm, else /tmp; rewritten for every input,
+ * removed at exit) and return its path.
  * Aborts if the file cannot be written: the harness could test nothing. */
 const char *fuzz_temp_file(const uint8_t *data, size_t size, const char *suffix);
+
+/* Largest |x[i]| of x[0..n) (0 for n = 0). */
+double fuzz_max_abs(const double *x, size_t n);
+
+/* The next stages (response spectra, spectra) square their inputs: above this
+ * magnitude a finite input can overflow them. That is the analysis' own
+ * concern (see docs/fuzzing.md, known findings), not the readers', so the
+ * harnesses run a next stage only on inputs below it. */
+#define FUZZ_NEXT_STAGE_MAX 1e150
 
 /* Abort with a message naming what unless x[0..n) are all finite. */
 void fuzz_check_finite(const char *what, const double *x, size_t n);

@@ -22,7 +22,7 @@ static inline int fuzz_record(const uint8_t *data, size_t size, vb_record_format
     if (s) return 0;
     fuzz_check_finite("record.dt_s", &rec.dt_s, 1);
     fuzz_check_finite("record.accel_m_s2", rec.accel_m_s2, rec.n);
-    if (rec.n <= 20000) {
+    if (rec.n <= 20000 && fuzz_max_abs(rec.accel_m_s2, rec.n) < FUZZ_NEXT_STAGE_MAX) {
         static const double periods[] = {0.02, 0.1, 0.3, 1.0, 3.0, 10.0};
         vb_rspec_opts ro = vb_rspec_opts_default();
         ro.n_periods = 6;

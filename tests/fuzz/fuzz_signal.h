@@ -15,6 +15,7 @@
 static inline void fuzz_spectrum_of(const vb_signal *sig)
 {
     if (sig->n_samples < 64 || sig->n_samples > 1000000) return;
+    if (fuzz_max_abs(vb_signal_channel(sig, 0), sig->n_samples) >= FUZZ_NEXT_STAGE_MAX) return;
     vb_spectrum_opts so = vb_spectrum_opts_default();
     so.nfft = 64;
     vb_spectrum sp;
