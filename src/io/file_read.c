@@ -88,6 +88,10 @@ static int read_fd(int fd, const char *path, char **text, size_t *len, vb_error 
         if (got == 0) break;
         n += (size_t)got;
     }
+    if (n > VB_FILE_MAX_BYTES) {
+        free(buf);
+        return io_fail(err, VB_ERANGE, path, "%s", "holds more than the input limit of 1 GiB");
+    }
     buf[n] = '\0';
     *text = buf;
     *len = n;
@@ -156,7 +160,7 @@ long vb_file_getline(FILE *f, char **buf, size_t *cap, const char *path, long li
 {
     size_t n = 0;
     int c;
-    while ((c = getc(f)) != EOF) {
+    while ((c = getc_unlocked(f)) != EOF) { /* one reader per stream */
         if (n + 2 > *cap) {
             size_t grow = *cap ? 2 * *cap : 256;
             char *p = vb_realloc(*buf, grow);
