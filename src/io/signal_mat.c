@@ -78,11 +78,49 @@ static double elem(const matvar_t *v, size_t i)
     }
 }
 
+/* Bytes the variable whose info is v will take once read: its elements, and
+ * the fields of a struct or the cells of a cell array as far as the info
+ * lists them (to depth 8). libmatio allocates this before reading the data:
+ * a 1 KB v5 file declaring 100000 x 100000 doubles asked for 80 GB. */
+static double var_bytes(const matvar_t *v, int depth)
+{
+    if (!v || depth > 8) return 0;
+    double n = 1;
+    for (int i = 0; i < v->rank; i++)
+        n *= (double)v->dims[i];
+    if (v->class_type != MAT_C_STRUCT && v->class_type != MAT_C_CELL)
+        return n * (double)Mat_SizeOfClass(v->class_type) * (v->isComplex ? 2 : 1);
+    double sum = n * (double)sizeof(void *), k = n;
+    if (v->class_type == MAT_C_STRUCT) k *= Mat_VarGetNumberOfFields((matvar_t *)v);
+    matvar_t *const *f = v->data;
+    for (size_t i = 0; f && k <= 1e6 && i < (size_t)k; i++)
+        sum += var_bytes(f[i], depth + 1);
+    return k > 1e6 ? sum + k * 8 : sum;
+}
+
+/* Mat_VarRead of name once its declared size is possible: the file's size
+ * for an uncompressed variable; for a compressed one (or any in v7.3,
+ * HDF5) zlib's largest ratio, 1032:1, of it, and never more than the input
+ * limit (1 GiB). NULL (with *too_big set) otherwise, or if there is none. */
+static matvar_t *read_checked(mat_t *mat, const char *name, long long size, int *too_big)
+{
+    matvar_t *info = Mat_VarReadInfo(mat, name);
+    if (!info) return NULL;
+    int packed = info->compression != MAT_COMPRESSION_NONE || Mat_GetVersion(mat) == MAT_FT_MAT73;
+    double limit = packed ? 1032.0 * (double)size + 4096 : (double)size;
+    if (limit > (double)VB_FILE_MAX_BYTES) limit = (double)VB_FILE_MAX_BYTES;
+    int ok = var_bytes(info, 0) <= limit;
+    Mat_VarFree(info);
+    if (!ok && too_big) *too_big = 1;
+    return ok ? Mat_VarRead(mat, name) : NULL;
+}
+
 /* A scalar sample rate among the fields of st (or top-level variables of mat). */
-static double find_fs(mat_t *mat, matvar_t *st)
+static double find_fs(mat_t *mat, matvar_t *st, long long size)
 {
     for (const char *const *n = fs_names; *n; n++) {
-        matvar_t *v = st ? Mat_VarGetStructFieldByName(st, *n, 0) : Mat_VarRead(mat, *n);
+        matvar_t *v =
+            st ? Mat_VarGetStructFieldByName(st, *n, 0) : read_checked(mat, *n, size, NULL);
         double fs = 0;
         if (v && is_numeric(v) && numel(v) == 1 && v->data) fs = elem(v, 0);
         if (!st && v) Mat_VarFree(v);
@@ -107,7 +145,7 @@ static matvar_t *first_vector_field(matvar_t *st, const char **field)
 }
 
 /* Name of the first variable holding a numeric vector (or a struct with one). */
-static int default_name(mat_t *mat, char *buf, size_t n)
+static int default_name(mat_t *mat, char *buf, size_t n, long long size)
 {
     Mat_Rewind(mat);
     matvar_t *info;
@@ -117,7 +155,7 @@ static int default_name(mat_t *mat, char *buf, size_t n)
             snprintf(buf, n, "%s", info->name);
             found = 1;
         } else if (info->class_type == MAT_C_STRUCT) {
-            matvar_t *full = Mat_VarRead(mat, info->name);
+            matvar_t *full = read_checked(mat, info->name, size, NULL);
             const char *field = NULL;
             if (full && first_vector_field(full, &field)) {
                 snprintf(buf, n, "%s.%s", info->name, field);
@@ -155,13 +193,20 @@ static int to_signal(const matvar_t *v, const char *name, double fs, vb_signal *
     return s;
 }
 
-static int load_var(vb_signal_reader *r, mat_t *mat, const char *name, vb_error *err)
+static int load_var(vb_signal_reader *r, mat_t *mat, const char *name, long long size,
+                    vb_error *err)
 {
     char top[256];
     snprintf(top, sizeof top, "%s", name);
     char *dot = strchr(top, '.');
     if (dot) *dot = '\0';
-    matvar_t *var = Mat_VarRead(mat, top);
+    int too_big = 0;
+    matvar_t *var = read_checked(mat, top, size, &too_big);
+    if (!var && too_big)
+        return vb_signal_fail_line(err, VB_EPARSE, r->path, 0, name,
+                                   "the variable declares more data than the file's %lld bytes "
+                                   "can hold",
+                                   size);
     if (!var)
         return vb_signal_fail_line(err, VB_EINVAL, r->path, 0, name,
                                    "no such variable in the file");
@@ -175,7 +220,7 @@ static int load_var(vb_signal_reader *r, mat_t *mat, const char *name, vb_error 
         s = vb_signal_fail_line(err, VB_EPARSE, r->path, 0, name,
                                 "not a real numeric vector or matrix");
     vb_signal *sig = NULL;
-    if (!s) s = to_signal(v, name, find_fs(mat, dot ? var : NULL), &sig, err);
+    if (!s) s = to_signal(v, name, find_fs(mat, dot ? var : NULL, size), &sig, err);
     if (!s)
         s = vb_signal_reader_adopt(r, sig, err);
     else
@@ -243,7 +288,7 @@ static int is_v4_file(FILE *f, long long size)
     return at > 0;
 }
 
-static int check_header(const char *path, vb_error *err)
+static int check_header(const char *path, long long *size_out, vb_error *err)
 {
     long long size = 0;
     if (!vb_file_is_regular(path, &size))
@@ -262,13 +307,15 @@ static int check_header(const char *path, vb_error *err)
                                    "not a MATLAB .mat file: no v5/v7.3 header, and not v4 "
                                    "matrices that fit in its %lld bytes",
                                    size);
+    *size_out = size;
     return VB_OK;
 }
 
 static int mat_open(vb_signal_reader *r, const char *path, const vb_signal_read_opts *o,
                     vb_error *err)
 {
-    int s0 = check_header(path, err);
+    long long size = 0;
+    int s0 = check_header(path, &size, err);
     if (s0) return s0;
     mat_t *mat = Mat_Open(path, MAT_ACC_RDONLY);
     if (!mat) return vb_signal_fail_line(err, VB_EPARSE, path, 0, NULL, "not a MATLAB .mat file");
@@ -276,9 +323,9 @@ static int mat_open(vb_signal_reader *r, const char *path, const vb_signal_read_
     int s = VB_OK;
     if (o->channel)
         snprintf(name, sizeof name, "%s", o->channel);
-    else if (!default_name(mat, name, sizeof name))
+    else if (!default_name(mat, name, sizeof name, size))
         s = vb_signal_fail_line(err, VB_EPARSE, path, 0, NULL, "no numeric vector in the file");
-    if (!s) s = load_var(r, mat, name, err);
+    if (!s) s = load_var(r, mat, name, size, err);
     Mat_Close(mat);
     return s;
 }

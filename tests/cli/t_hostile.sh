@@ -161,6 +161,13 @@ run_t spectrum "$REG/signal_mat/v4-namlen-1.2G.mat"
 expect_status 2
 expect_stderr_has "not a MATLAB .mat file"
 
+case_begin "MAT v5 variable of 100000 x 100000 in 256 bytes: refused before libmatio allocates"
+run_t spectrum "$REG/signal_mat/v5-dims-huge.mat" --fs 1000
+expect_status 2
+expect_stderr_has "declares more data than the file's 256 bytes can hold"
+run_t spectrum "$REG/signal_mat/v5z-dims-huge.mat" --fs 1000
+expect_status 2
+
 case_begin "MAT fs 1.3e-321: refused"
 run_t spectrum "$REG/signal_mat/v5-fs-subnormal.mat" --nfft 16
 expect_status 2

@@ -120,6 +120,13 @@ hdr = hdr + b" " * (116 - len(hdr)) + b"\0" * 8 + struct.pack("<H", 0x0100) + b"
 put("signal_mat", "v5-fs-subnormal.mat", hdr + v5_matrix("x", [float(i % 5) for i in range(64)], 64, 1)
     + v5_matrix("fs", [1.3e-321], 1, 1))
 
+# v5 variables declaring 100000 x 100000 doubles in 256 bytes (and zlib-compressed):
+# libmatio allocated 80 GB before reading the data
+put("signal_mat", "v5-dims-huge.mat", hdr + v5_matrix("x", [float(i) for i in range(8)], 100000, 100000))
+import zlib
+z = zlib.compress(v5_matrix("x", [float(i) for i in range(8)], 100000, 100000))
+put("signal_mat", "v5z-dims-huge.mat", hdr + struct.pack("<II", 15, len(z)) + z)
+
 # a WAV header declaring 1024 channels: 530 MB for 4 KB
 def wav(channels, data_bytes, rate=8000):
     fmt = struct.pack("<HHIIHH", 1, channels, rate, rate * channels * 2, channels * 2, 16)
