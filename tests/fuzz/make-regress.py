@@ -5,7 +5,10 @@ Each file is one finding of the fuzzing campaign of issue 9 (item 3), built
 from its description; its name says what it broke. Run from anywhere; the
 files are committed, so this is only needed to regenerate them.
 """
-import os, struct
+import os, struct, sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fuzzfiles import MAT5_HEADER, v5_matrix
 
 D = os.path.join(os.path.dirname(os.path.abspath(__file__)), "regress")
 
@@ -104,18 +107,7 @@ put("signal_mat", "v4-namlen-1.2G.mat", struct.pack("<5i", 0, 1, 1, 0, 120000000
 put("signal_mat", "v4-dims-huge.mat", struct.pack("<5i", 0, 100000, 100000, 0, 2) + b"x\0" + b"\0" * 15)
 
 
-def v5_matrix(name, vals, rows_, cols):
-    nm = name.encode()
-    nm_p = nm + b"\0" * ((8 - len(nm) % 8) % 8)
-    body = struct.pack("<II", 6, 8) + struct.pack("<II", 6, 0)
-    body += struct.pack("<II", 5, 8) + struct.pack("<ii", rows_, cols)
-    body += struct.pack("<II", 1, len(nm)) + nm_p
-    body += struct.pack("<II", 9, 8 * len(vals)) + struct.pack("<%dd" % len(vals), *vals)
-    return struct.pack("<II", 14, len(body)) + body
-
-
-hdr = b"MATLAB 5.0 MAT-file, Platform: GLNXA64, Created on: Thu Dec 17 05:00:00 2026"
-hdr = hdr + b" " * (116 - len(hdr)) + b"\0" * 8 + struct.pack("<H", 0x0100) + b"IM"
+hdr = MAT5_HEADER
 # a subnormal sample rate next to the data
 put("signal_mat", "v5-fs-subnormal.mat", hdr + v5_matrix("x", [float(i % 5) for i in range(64)], 64, 1)
     + v5_matrix("fs", [1.3e-321], 1, 1))

@@ -8,7 +8,10 @@ dozen samples); the binary seeds (UFF 58b, MAT v4/v5, WAV) are built here
 with the standard library only. examples/*.yaml and examples/*.csv are
 copied as they are.
 """
-import math, os, shutil, struct, wave
+import math, os, shutil, struct, sys, wave
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fuzzfiles import MAT5_HEADER, v5_matrix
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 C = os.path.join(ROOT, "tests", "fuzz", "corpus")
@@ -130,18 +133,7 @@ put("signal_uff", "binary-single.uff",
     ("    -1\n  1858\n" + "           0           0           1           0           0           0\n" + "    -1\n").encode())
 
 
-def v5_matrix(name, vals, rows_, cols):
-    nm = name.encode()
-    nm_p = nm + b"\0" * ((8 - len(nm) % 8) % 8)
-    body = struct.pack("<II", 6, 8) + struct.pack("<II", 6, 0)
-    body += struct.pack("<II", 5, 8) + struct.pack("<ii", rows_, cols)
-    body += struct.pack("<II", 1, len(nm)) + nm_p
-    body += struct.pack("<II", 9, 8 * len(vals)) + struct.pack("<%dd" % len(vals), *vals)
-    return struct.pack("<II", 14, len(body)) + body
-
-
-hdr = b"MATLAB 5.0 MAT-file, Platform: GLNXA64, Created on: Thu Dec 17 05:00:00 2026"
-hdr = hdr + b" " * (116 - len(hdr)) + b"\0" * 8 + struct.pack("<H", 0x0100) + b"IM"
+hdr = MAT5_HEADER
 m = wave_values(64, 1.0)
 put("signal_mat", "v5.mat", hdr + v5_matrix("X097_DE_time", m, 64, 1) + v5_matrix("fs", [12000.0], 1, 1))
 put("signal_mat", "v5-matrix.mat", hdr + v5_matrix("acc", m, 32, 2) + v5_matrix("sr", [48000.0], 1, 1))
