@@ -255,6 +255,53 @@ static int is_v5_header(const unsigned char *h, long long size)
     return version == 0x0200 && size >= 520 && memcmp(h + 512, "\x89HDF\r\n\x1a\n", 8) == 0;
 }
 
+/* A v5 miMATRIX element of n bytes at offset at: its array flags,
+ * dimensions and name sub-elements fit in it, and a cell or struct array
+ * declares no more elements than it has room for (8 bytes each at least):
+ * libmatio allocates names and element tables from these fields while it
+ * reads the variable's info (a name length of 1.4e9 in a 564-byte element
+ * made it allocate 1.4 GB). */
+static int v5_matrix_fits(FILE *f, long long at, unsigned long long n, int big)
+{
+    unsigned char b[72];
+    size_t got = fseek(f, (long)at, SEEK_SET) ? 0 : fread(b, 1, n < sizeof b ? n : sizeof b, f);
+    unsigned long long p = 0, klass = 0;
+    double numel = 1;
+    for (int k = 0; k < 3 && p + 8 <= got; k++) {
+        unsigned long long type = get_u32(b + p, big), len = get_u32(b + p + 4, big);
+        if (type >> 16) { /* small element: length in the upper half, data in 4 bytes */
+            if ((type >> 16) > 4) return 0;
+            p += 8;
+            continue;
+        }
+        if (len > n - p - 8) return 0;
+        if (k == 0 && len >= 4 && p + 12 <= got) klass = get_u32(b + p + 8, big) & 0xFF;
+        for (unsigned long long d = 0; k == 1 && d + 4 <= len && p + 12 + d <= got; d += 4)
+            numel *= (double)get_u32(b + p + 8 + d, big);
+        p += 8 + ((len + 7) & ~7ull);
+    }
+    int table = klass == 1 || klass == 2 || klass == 3; /* cell, struct, object */
+    return !table || numel <= (double)(n / 8);
+}
+
+/* v5: every top-level data element fits in the file, and so do the header
+ * parts of the uncompressed matrices (a compressed one is checked by
+ * read_checked once libmatio has inflated its info). */
+static int v5_elements_fit(FILE *f, long long size, int big)
+{
+    unsigned char t[8];
+    long long at = 128;
+    while (size - at >= 8) {
+        if (fseek(f, (long)at, SEEK_SET) || fread(t, 1, 8, f) != 8) return 0;
+        unsigned long long type = get_u32(t, big), n = get_u32(t + 4, big);
+        if (type >> 16) return 1; /* a small element at top level: let libmatio judge */
+        if (n > (unsigned long long)(size - at - 8)) return 0;
+        if (type == 14 && !v5_matrix_fits(f, at + 8, n, big)) return 0;
+        at += 8 + (long long)(type == 15 ? n : (n + 7) & ~7ull);
+    }
+    return 1;
+}
+
 /* Bytes of the v4 matrix whose header is h (0 for a bad header), or -1. */
 static long long v4_matrix_bytes(const unsigned char *h, int big, long long left)
 {
@@ -300,12 +347,14 @@ static int check_header(const char *path, long long *size_out, vb_error *err)
     if (!f) return vb_signal_fail_line(err, VB_EIO, path, 0, NULL, "cannot open the file");
     unsigned char h[520] = {0};
     size_t got = fread(h, 1, sizeof h, f);
-    int ok = is_v5_header(h, (long long)got < size ? (long long)got : size) || is_v4_file(f, size);
+    int v5 = is_v5_header(h, (long long)got < size ? (long long)got : size), big = h[126] == 'M';
+    int v73 = v5 && (big ? h[124] : h[125]) == 0x02; /* HDF5 after the header */
+    int ok = v5 ? v73 || v5_elements_fit(f, size, big) : is_v4_file(f, size);
     fclose(f);
     if (!ok)
         return vb_signal_fail_line(err, VB_EPARSE, path, 0, NULL,
-                                   "not a MATLAB .mat file: no v5/v7.3 header, and not v4 "
-                                   "matrices that fit in its %lld bytes",
+                                   "not a MATLAB .mat file (v4, v5 or v7.3), or its headers "
+                                   "declare more than its %lld bytes hold",
                                    size);
     *size_out = size;
     return VB_OK;
