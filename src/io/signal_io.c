@@ -216,10 +216,17 @@ static int deliver(vb_signal_reader *r, const double *buf, size_t n, double *fra
     return VB_OK;
 }
 
+/* Values one read asks of a backend, at most (8 MB): a header declaring
+ * 1024 channels must not make a request for 65536 frames cost 512 MB
+ * (libsndfile fills the whole request). */
+#define READ_VALUES_MAX ((size_t)1 << 20)
+
 int vb_signal_reader_read(vb_signal_reader *r, size_t max_frames, double *frames, size_t *n_read,
                           vb_error *err)
 {
     *n_read = 0;
+    size_t per_call = READ_VALUES_MAX / (r->n_channels ? r->n_channels : 1);
+    if (max_frames > per_call) max_frames = per_call ? per_call : 1;
     if (!r->has_sel) {
         int s = r->be->read(r, max_frames, frames, n_read, err);
         return s ? s : deliver(r, frames, *n_read, frames, err);

@@ -76,9 +76,10 @@ size_t vb_signal_reader_n_channels(const vb_signal_reader *r);
 double vb_signal_reader_fs_hz(const vb_signal_reader *r);
 const char *vb_signal_reader_name(const vb_signal_reader *r, size_t c);
 const char *vb_signal_reader_unit(const vb_signal_reader *r);
-/* Read up to max_frames frames, interleaved (frame after frame, n_channels
- * values each, calibrated) into frames; *n_read = 0 at the end. Non-finite
- * samples are an error (VB_EPARSE with line or offset). */
+/* Read up to max_frames frames (fewer when a frame is wide: at most 2^20
+ * values of the file per call; keep calling until *n_read = 0), interleaved (frame after frame,
+ * n_channels values each, calibrated) into frames; *n_read = 0 at the end. Non-finite samples are
+ * an error (VB_EPARSE with line or offset). */
 int vb_signal_reader_read(vb_signal_reader *r, size_t max_frames, double *frames, size_t *n_read,
                           vb_error *err);
 void vb_signal_reader_close(vb_signal_reader *r);
