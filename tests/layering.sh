@@ -12,7 +12,7 @@
 #  2. a *_impl.h is included only from its own folder (src/AREA/);
 #  3. no cycle between files in the include graph;
 #  4. every file name (with its extension) is unique in src/, include/, cli/,
-#     tests/, bench/ and examples/; every public header include/vibra/AREA/*.h
+#     tests/ (but test data: tests/data, fuzz corpora and regression inputs), bench/ and examples/; every public header include/vibra/AREA/*.h
 #     wraps its declarations in #pragma GCC visibility push(default) / pop and
 #     is included by the umbrella header include/vibra/vibra.h.
 # From the build (when BUILD_DIR holds one):
@@ -134,7 +134,7 @@ else
 fi
 
 # --- 4: unique file names ---------------------------------------------------
-find src include cli tests bench examples -type f 2>/dev/null | grep -v '/data/' |
+find src include cli tests bench examples -type f 2>/dev/null | grep -v -e '/data/' -e '^tests/fuzz/corpus/' -e '^tests/fuzz/regress/' |
   awk -F/ '{ n = $NF; c[n]++; p[n] = p[n] " " $0 } END { for (n in c) if (c[n] > 1) print "  " n ":" p[n] }' |
   sort >"$tmp/out3"
 if [ -s "$tmp/out3" ]; then

@@ -14,7 +14,7 @@
 #include "base/util_internal.h"
 #include "vibra/io/model_io.h"
 #include "vibra/base/alloc.h"
-#include "io/text_lines_impl.h"
+#include "io/file_impl.h"
 #include "io/yaml_impl.h"
 
 /* loads and initial belong to the same file but are read by vb_loads_read_yaml
@@ -297,9 +297,15 @@ static int read_document(reader *r)
     struct fy_node *root = vb_yaml_root(&r->y);
     int s;
     if (!root) {
-        vb_error_set(r->y.err, VB_EMODEL, "the model is empty");
-        vb_error_locate(r->y.err, r->y.source, 1, 0, NULL);
-        return VB_EMODEL;
+        long line = vb_yaml_content_line(&r->y);
+        s = line ? VB_EPARSE : VB_EMODEL;
+        if (line)
+            vb_error_set(r->y.err, s, "the YAML parser found no document, yet line %ld holds text",
+                         line);
+        else
+            vb_error_set(r->y.err, s, "no model: the file is empty or holds only comments");
+        vb_error_locate(r->y.err, r->y.source, line ? line : 1, 0, NULL);
+        return s;
     }
     if ((s = vb_yaml_expect_map(&r->y, root, "model"))) return s;
     if ((s = vb_yaml_check_keys(&r->y, root, top_keys, ""))) return s;
@@ -338,7 +344,7 @@ int vb_model_read_yaml(const char *path, vb_model **model, vb_error *err)
     *model = NULL;
     char *text = NULL;
     size_t len = 0;
-    int s = vb_text_slurp(path, &text, &len, err);
+    int s = vb_file_read(path, &text, &len, err);
     if (s) return s;
     s = vb_model_parse_yaml(text, len, path, model, err);
     free(text);

@@ -1,6 +1,6 @@
 /*
  * record_impl.h: what the record readers share (not installed). Lines and
- * numbers come from text_lines_impl.h. Each format's reader fills a vb_record
+ * numbers come from text_lines_impl.h (length-bounded; a subnormal is a number). Each format's reader fills a vb_record
  * with the values as they are in the file; record_read.c converts units
  * afterwards.
  */

@@ -13,6 +13,7 @@
 
 #include "base/util_internal.h"
 #include "vibra/io/load_io.h"
+#include "io/file_impl.h"
 #include "io/text_lines_impl.h"
 #include "io/yaml_impl.h"
 
@@ -32,7 +33,7 @@ static int cell_number(const char *s, const char *e, double *out)
     char *end = NULL;
     errno = 0;
     double v = strtod(buf, &end);
-    if (end != buf + n || !isfinite(v) || errno == ERANGE) return 0;
+    if (end != buf + n || !isfinite(v)) return 0; /* ERANGE on underflow: still a number */
     *out = v;
     return 1;
 }
@@ -93,7 +94,7 @@ int vb_table_read_csv(const char *path, double **t, double **v, size_t *n, vb_er
     *n = 0;
     char *text = NULL;
     size_t len = 0;
-    int s = vb_text_slurp(path, &text, &len, err);
+    int s = vb_file_read(path, &text, &len, err);
     if (s) return s;
     table tb = {0};
     long line = 1;

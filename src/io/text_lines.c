@@ -1,6 +1,6 @@
 /*
  * text_lines.c: what every text reader of the io area shares
- * (text_lines_impl.h): a whole file read into memory, lines walked with
+ * (text_lines_impl.h): lines of a file read by vb_file_read walked with
  * their numbers for messages, numbers scanned from a line with strtod and an
  * end check, growable arrays of doubles.
  */
@@ -13,47 +13,9 @@
 #include <string.h>
 
 #include "base/util_internal.h"
+#include "io/file_impl.h"
 #include "io/text_lines_impl.h"
 #include "vibra/base/alloc.h"
-
-int vb_text_slurp(const char *path, char **text, size_t *len, vb_error *err)
-{
-    *text = NULL;
-    *len = 0;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        vb_error_set(err, VB_EIO, "cannot open: %s", strerror(errno));
-        vb_error_locate(err, path, 0, 0, NULL);
-        return VB_EIO;
-    }
-    size_t cap = 0, n = 0;
-    char *buf = NULL;
-    int status = VB_OK;
-    for (;;) {
-        void *p = buf;
-        if (vb_util_grow(&p, &cap, n + 65537, 1)) {
-            status = vb_error_set(err, VB_ENOMEM, "out of memory reading the file");
-            break;
-        }
-        buf = p;
-        size_t got = fread(buf + n, 1, 65536, f);
-        n += got;
-        if (got < 65536) {
-            if (ferror(f)) status = vb_error_set(err, VB_EIO, "read failed: %s", strerror(errno));
-            break;
-        }
-    }
-    fclose(f);
-    if (status) {
-        free(buf);
-        vb_error_locate(err, path, 0, 0, NULL);
-        return status;
-    }
-    buf[n] = '\0';
-    *text = buf;
-    *len = n;
-    return VB_OK;
-}
 
 void rec_lines_init(rec_lines *L, const char *text, size_t len, const char *name, vb_error *err)
 {
@@ -69,7 +31,7 @@ void rec_lines_init(rec_lines *L, const char *text, size_t len, const char *name
 int rec_lines_open(rec_lines *L, const char *path, char **text, vb_error *err)
 {
     size_t len = 0;
-    int s = vb_text_slurp(path, text, &len, err);
+    int s = vb_file_read(path, text, &len, err);
     if (!s) rec_lines_init(L, *text, len, path, err);
     return s;
 }
@@ -104,6 +66,14 @@ static int is_sep(char c)
     return c == ' ' || c == '\t' || c == ',' || c == ';';
 }
 
+int rec_token_len(const char *s, size_t n)
+{
+    size_t k = 0;
+    while (k < n && k < 20 && !is_sep(s[k]))
+        k++;
+    return (int)k;
+}
+
 int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, size_t *bad)
 {
     size_t i = 0, k = 0;
@@ -120,7 +90,7 @@ int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, s
         char *end = NULL;
         errno = 0;
         double v = strtod(tok, &end);
-        if (end == tok || !isfinite(v) || errno == ERANGE) {
+        if (end == tok || !isfinite(v)) { /* a subnormal (ERANGE) is a number */
             *bad = i;
             *count = k;
             return 1;
@@ -171,3 +141,4 @@ const char *rec_find(const char *s, size_t n, const char *needle)
     }
     return NULL;
 }
+

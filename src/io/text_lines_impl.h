@@ -2,12 +2,12 @@
  * text_lines_impl.h: what the text readers of the io area share (not
  * installed): records, design spectra, tables.
  *
- * vb_text_slurp reads a whole file into a NUL-terminated buffer. A rec_lines
- * walks such a buffer line by line, counting lines so every message can name
+ * Files are read with vb_file_read (io/file_impl.h). A rec_lines walks a text
+ * buffer of known length (not necessarily NUL-terminated) line by line, counting lines so every message can name
  * the file and line. rec_scan splits a line into numbers with strtod (blanks,
  * tabs, commas and semicolons separate them; a sign may also start a new
  * number directly, as in Fortran E-format fields that run together,
- * "1.2E-06-5.9E-06"). rec_buf is a growable array of doubles.
+ * "1.2E-06-5.9E-06"; a subnormal is a number). rec_buf is a growable array of doubles.
  */
 #ifndef VIBRA_TEXT_LINES_IMPL_H
 #define VIBRA_TEXT_LINES_IMPL_H
@@ -16,13 +16,8 @@
 
 #include "vibra/base/error.h"
 
-/* Read the whole file at path into *text (NUL-terminated, *len bytes before
- * the NUL; the caller frees it). VB_EIO naming the file and the system's
- * reason when it cannot be read, VB_ENOMEM. */
-int vb_text_slurp(const char *path, char **text, size_t *len, vb_error *err);
-
 typedef struct rec_lines {
-    const char *text; /* whole buffer, NUL-terminated */
+    const char *text; /* whole buffer of len bytes, not necessarily NUL-terminated */
     size_t len;
     size_t pos;       /* start of the next line */
     long line;        /* 1-based number of the line last returned, 0 before the first */
@@ -52,6 +47,9 @@ int rec_fail(const rec_lines *L, long line, int status, const char *fmt, ...)
  * *count but not stored). Returns 0, or 1 if a token is not a finite number
  * (then *bad is its 0-based column). */
 int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, size_t *bad);
+/* Length of the token at s (at most 20 bytes and n), for messages that quote
+ * it from a line that is not NUL-terminated. */
+int rec_token_len(const char *s, size_t n);
 /* 1 if the line is empty or blanks only. */
 int rec_blank(const char *s, size_t n);
 /* 1 if the line holds at least one number and nothing else. */

@@ -39,6 +39,11 @@
  * line: VB_EIO (cannot read), VB_EPARSE (bad number, truncated data, missing NPTS/DT), VB_EINVAL
  * (units unknown, bad dt).
  *
+ * The time step must lie in [VB_RECORD_DT_MIN_S, VB_RECORD_DT_MAX_S]; a value
+ * that overflows when converted to m/s² is VB_ERANGE naming the sample. The
+ * file is read as src/io/file_impl.h says ("-" is standard input; devices
+ * are refused; at most 1 GiB).
+ *
  * The caller owns the vb_record and frees it with vb_record_free
  * (vibra/spectra/record.h).
  * Validated (tests/io/test_record_read.c) on every record in ../shared/refdata of a
@@ -57,6 +62,10 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* The time steps a record may have, s. */
+#define VB_RECORD_DT_MIN_S 1e-6
+#define VB_RECORD_DT_MAX_S 1.0
 
 typedef struct vb_record_opts {
     vb_record_format format; /* default VB_RECORD_AUTO */

@@ -26,6 +26,11 @@
  *          spacing becomes a channel named after its ID line; errors give the
  *          line (ASCII) or the byte offset (binary).
  *
+ * Every format reads "-" as standard input (MAT files excepted: libmatio
+ * seeks), pipes and FIFOs up to 1 GiB, and refuses folders and devices such
+ * as /dev/zero (src/io/file_impl.h). A sample rate, from the file or the
+ * caller, must lie in [VB_SIGNAL_FS_MIN_HZ, VB_SIGNAL_FS_MAX_HZ].
+ *
  * Two ways in: vb_signal_read loads a whole record into a vb_signal; the
  * streaming reader (open -> info -> read frames -> close, as libsndfile) hands
  * out blocks of frames, so a CSV or sound file of any length is processed in
@@ -44,6 +49,10 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* The sample rates a reader accepts, Hz. */
+#define VB_SIGNAL_FS_MIN_HZ 1e-6
+#define VB_SIGNAL_FS_MAX_HZ 1e9
 
 typedef struct vb_signal_read_opts {
     const char *format;  /* "csv", "sndfile", "mat", "uff" or NULL (by extension); NULL */
@@ -71,9 +80,10 @@ size_t vb_signal_reader_n_channels(const vb_signal_reader *r);
 double vb_signal_reader_fs_hz(const vb_signal_reader *r);
 const char *vb_signal_reader_name(const vb_signal_reader *r, size_t c);
 const char *vb_signal_reader_unit(const vb_signal_reader *r);
-/* Read up to max_frames frames, interleaved (frame after frame, n_channels
- * values each, calibrated) into frames; *n_read = 0 at the end. Non-finite
- * samples are an error (VB_EPARSE with line or offset). */
+/* Read up to max_frames frames (fewer when a frame is wide: at most 2^20
+ * values of the file per call; keep calling until *n_read = 0), interleaved (frame after frame,
+ * n_channels values each, calibrated) into frames; *n_read = 0 at the end. Non-finite samples are
+ * an error (VB_EPARSE with line or offset). */
 int vb_signal_reader_read(vb_signal_reader *r, size_t max_frames, double *frames, size_t *n_read,
                           vb_error *err);
 void vb_signal_reader_close(vb_signal_reader *r);
