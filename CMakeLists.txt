@@ -52,6 +52,11 @@ set(VIBRA_AREAS base model modal response spectra signal io write)
 if(VIBRA_WITH_PLOT)
   list(APPEND VIBRA_AREAS plot report)
 endif()
+# No fused multiply-adds unless the source writes fma(): results must not depend on
+# the compiler (Clang contracts a*b+c by default, GCC does not in ISO C mode) or on
+# the instruction set a kernel copy was built for (the response-spectrum copies are
+# bit-identical by construction, tests/spectra/test_rspec.c).
+add_compile_options(-ffp-contract=off)
 # The response-spectrum kernel's running maxima vectorise only when comparisons
 # may be if-converted (no FP exceptions are relied on anywhere in vibra).
 set_source_files_properties(src/spectra/rspec.c PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -11,7 +11,18 @@
  *   vibra-2t     as vibra, two threads
  *   c-loop       a plain scalar C loop of the same recurrence, one
  *                oscillator at a time, same three peaks and times
- * Each figure is the best of a few runs (the machine is shared).
+ * and for every kernel copy the CPU runs (generic, baseline, avx2, avx512):
+ *   vibra-ISA       vb_rspec_solve forced to that copy, one thread, all
+ *                   quantities (SD, SV, SA, PSV, PSA and the three times)
+ *   vibra-ISA-psa   the same, quantities = VB_RSPEC_PSA only
+ *   limit-ISA       the SD-only limit: a plain vector loop of the same
+ *                   recurrence for the same instruction set and width that
+ *                   keeps only max |u| (rspec_limit_impl.h), best over 1 to
+ *                   4 vectors stepped together ("nc" says which won)
+ * It also checks that every copy gives the same bits as the default one
+ * (SD, SV, SA, PSA and the times) and that the limit's SD equals vibra's.
+ * Each figure is the best of a few runs (the machine is shared); the first
+ * line names the CPU (bench_cpu.h).
  * Usage: bench_rspec [OUTDIR]; with OUTDIR it writes record.txt (the record,
  * m/s²) and sd.txt (vibra's SD, m, damping-major) for bench/rspec.py.
  */
@@ -19,8 +30,10 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
+#include "bench_cpu.h"
 #include "response/sdof_step_impl.h"
 #include "vibra/spectra/rspec.h"
 
@@ -77,10 +90,97 @@ static double c_loop(const double *a, const double *T, const double *z, double *
     return now() - t0;
 }
 
-static double run(const double *a, const double *T, const double *z, double ratio, int threads,
-                  int reps, double *steps, vb_rspec *keep)
+/* SD-only limit: coefficients of all ND·NP oscillators, damping-major,
+ * zero-padded to whole chunks. */
+#define LIM_N 1600
+typedef struct lim_coef {
+    _Alignas(64) double a11[LIM_N];
+    double a12[LIM_N], a21[LIM_N], a22[LIM_N], b11[LIM_N], b12[LIM_N], b21[LIM_N], b22[LIM_N];
+    double sd[LIM_N];
+} lim_coef;
+
+typedef double lim_v2 __attribute__((vector_size(16), may_alias));
+typedef long long lim_i2 __attribute__((vector_size(16)));
+#define LIM_SUFFIX    generic
+#define LIM_ATTR
+#define LIM_VEC       lim_v2
+#define LIM_IVEC      lim_i2
+#define LIM_MAX(x, m) ((lim_v2)(((lim_i2)((x) > (m)) & (lim_i2)(x)) | (~(lim_i2)((x) > (m)) & (lim_i2)(m))))
+#include "rspec_limit_impl.h"
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+typedef double lim_v4 __attribute__((vector_size(32), may_alias));
+typedef long long lim_i4 __attribute__((vector_size(32)));
+typedef double lim_v8 __attribute__((vector_size(64), may_alias));
+typedef long long lim_i8 __attribute__((vector_size(64)));
+#define LIM_SUFFIX    baseline
+#define LIM_ATTR
+#define LIM_VEC       lim_v2
+#define LIM_IVEC      lim_i2
+#define LIM_MAX(x, m) ((lim_v2)_mm_max_pd((__m128d)(x), (__m128d)(m)))
+#include "rspec_limit_impl.h"
+#define LIM_SUFFIX    avx2
+#define LIM_ATTR      __attribute__((target("avx2")))
+#define LIM_VEC       lim_v4
+#define LIM_IVEC      lim_i4
+#define LIM_MAX(x, m) ((lim_v4)_mm256_max_pd((__m256d)(x), (__m256d)(m)))
+#include "rspec_limit_impl.h"
+#define LIM_SUFFIX    avx512
+#define LIM_ATTR      __attribute__((target("avx512f")))
+#define LIM_VEC       lim_v8
+#define LIM_IVEC      lim_i8
+#define LIM_MAX(x, m) ((lim_v8)_mm512_max_pd((__m512d)(x), (__m512d)(m)))
+#include "rspec_limit_impl.h"
+#endif
+
+typedef void lim_fn(size_t n, const double *ag, lim_coef *c, size_t m, int nc);
+static lim_fn *const limits[] = {
+    [VB_RSPEC_ISA_GENERIC] = limit_generic,
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    [VB_RSPEC_ISA_BASELINE] = limit_baseline,
+    [VB_RSPEC_ISA_AVX2] = limit_avx2,
+    [VB_RSPEC_ISA_AVX512] = limit_avx512,
+#endif
+};
+
+/* Best time of the SD-only limit for isa over 1..4 vectors per chunk; *nc_best
+ * the winner. Checks its SD against vibra's (same bits). */
+static double limit_time(vb_rspec_isa isa, const double *a, const double *T, const double *z,
+                         const double *sd_ref, int *nc_best)
+{
+    static lim_coef c;
+    memset(&c, 0, sizeof c);
+    for (int d = 0; d < ND; d++)
+        for (int p = 0; p < NP; p++) {
+            vb_pl_coeffs k;
+            vb_sdof_pl_coeffs(2 * 3.14159265358979323846 / T[p], z[d], 0.005, &k);
+            int j = d * NP + p;
+            c.a11[j] = k.a11, c.a12[j] = k.a12, c.a21[j] = k.a21, c.a22[j] = k.a22;
+            c.b11[j] = k.b11, c.b12[j] = k.b12, c.b21[j] = k.b21, c.b22[j] = k.b22;
+        }
+    double best = 1e30;
+    for (int nc = 1; nc <= 4; nc++)
+        for (int r = 0; r < 3; r++) {
+            double t0 = now();
+            limits[isa](NS, a, &c, (ND * NP + 31) / 32 * 32, nc);
+            double t = now() - t0;
+            if (t < best) best = t, *nc_best = nc;
+        }
+    for (int j = 0; j < ND * NP; j++)
+        if (c.sd[j] != sd_ref[j]) {
+            printf("limit-%s: SD differs from vibra's at %d: %.17g vs %.17g\n",
+                   vb_rspec_isa_name(isa), j, c.sd[j], sd_ref[j]);
+            break;
+        }
+    return best;
+}
+
+static double run_q(const double *a, const double *T, const double *z, double ratio, int threads,
+                    unsigned q, vb_rspec_isa isa, int reps, double *steps, vb_rspec *keep)
 {
     vb_rspec_opts o = vb_rspec_opts_default();
+    o.quantities = q;
+    o.isa = isa;
     o.period_s = T;
     o.n_periods = NP;
     o.damping = z;
@@ -105,11 +205,63 @@ static double run(const double *a, const double *T, const double *z, double rati
     return best;
 }
 
+static double run(const double *a, const double *T, const double *z, double ratio, int threads,
+                  int reps, double *steps, vb_rspec *keep)
+{
+    return run_q(a, T, z, ratio, threads, VB_RSPEC_ALL, VB_RSPEC_ISA_AUTO, reps, steps, keep);
+}
+
+static int same(const double *x, const double *y, size_t m)
+{
+    return (!x && !y) || (x && y && memcmp(x, y, m * sizeof *x) == 0);
+}
+
+/* Every copy against the default run: the same bits in every array. */
+static int identical(const vb_rspec *r, const vb_rspec *ref)
+{
+    size_t m = ND * NP;
+    return same(r->sd_m, ref->sd_m, m) && same(r->sv_m_s, ref->sv_m_s, m) &&
+           same(r->sa_m_s2, ref->sa_m_s2, m) && same(r->psa_m_s2, ref->psa_m_s2, m) &&
+           same(r->t_sd_s, ref->t_sd_s, m) && same(r->t_sv_s, ref->t_sv_s, m) &&
+           same(r->t_sa_s, ref->t_sa_s, m);
+}
+
+static void paths(const double *a, const double *T, const double *z, const vb_rspec *ref)
+{
+    double plain = (double)NP * ND * (NS - 1), steps;
+    for (int i = VB_RSPEC_ISA_GENERIC; i <= VB_RSPEC_ISA_AVX512; i++) {
+        vb_rspec_isa isa = (vb_rspec_isa)i;
+        const char *name = vb_rspec_isa_name(isa);
+        if (!vb_rspec_isa_supported(isa)) {
+            printf("vibra-%s not run (this CPU cannot)\n", name);
+            continue;
+        }
+        vb_rspec r;
+        double ta = run_q(a, T, z, 1e9, 1, VB_RSPEC_ALL, isa, 5, &steps, &r);
+        int ok = identical(&r, ref);
+        vb_rspec_free(&r);
+        double tp = run_q(a, T, z, 1e9, 1, VB_RSPEC_PSA, isa, 5, &steps, &r);
+        ok = ok && same(r.psa_m_s2, ref->psa_m_s2, ND * NP);
+        vb_rspec_free(&r);
+        int nc = 0;
+        double tl = limit_time(isa, a, T, z, ref->sd_m, &nc);
+        printf("vibra-%s %.4f ns/osc-step (all quantities; %s the default copy's bits)\n", name,
+               1e9 * ta / plain, ok ? "same as" : "DIFFERENT FROM");
+        printf("vibra-%s-psa %.4f ns/osc-step (PSA only)\n", name, 1e9 * tp / plain);
+        printf("limit-%s %.4f ns/osc-step (SD-only vector loop, nc %d)\n", name, 1e9 * tl / plain,
+               nc);
+    }
+}
+
 int main(int argc, char **argv)
 {
     static double a[NS];
     double T[NP], z[ND] = {0.005, 0.02, 0.05, 0.10, 0.20}, steps, sink;
     make_record(a);
+    bench_cpu_print(stdout);
+    vb_rspec_isa isa;
+    vb_rspec_isa_auto(&isa, NULL);
+    printf("default kernel copy: %s\n", vb_rspec_isa_name(isa));
     vb_rspec_periods_log(0.01, 10, NP, T, NULL);
     double plain = (double)NP * ND * (NS - 1);
     vb_rspec keep;
@@ -124,6 +276,7 @@ int main(int argc, char **argv)
         tc = fmin(tc, c_loop(a, T, z, &sink));
     printf("c-loop %.4f ns/osc-step (%.4f s, %.3g steps; checksum %.6g)\n", 1e9 * tc / plain, tc,
            plain, sink);
+    paths(a, T, z, &keep);
     if (argc > 1) {
         char path[4096];
         snprintf(path, sizeof path, "%s/record.txt", argv[1]);

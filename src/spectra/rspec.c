@@ -28,7 +28,9 @@
 #include "response/sdof_step_impl.h"
 #include "base/util_impl.h"
 
-#define RS_BLOCK       16 /* oscillators per task: two 8-wide vectors */
+#define RS_BLOCK       32 /* oscillators per task */
+#define RS_LANES       64 /* lanes of the task arrays: RS_BLOCK and one chunk more */
+#define RS_NC_MAX      4  /* at most this many vectors per chunk */
 #define RS_SEG         64 /* steps per segment of the peak-time search */
 #define RS_MAX_FACTORS 24
 #define RS_MAX_FACTOR  256 /* largest interpolation factor accepted */
@@ -42,7 +44,9 @@ vb_rspec_opts vb_rspec_opts_default(void)
                        .n_periods = 0,
                        .period_s = NULL,
                        .max_dt_ratio = 0.1,
-                       .threads = 0};
+                       .threads = 0,
+                       .quantities = VB_RSPEC_ALL,
+                       .isa = VB_RSPEC_ISA_AUTO};
     return o;
 }
 
@@ -64,8 +68,8 @@ typedef struct rs_task {
 } rs_task;
 
 typedef struct rs_peaks {
-    double sd[RS_BLOCK], sv[RS_BLOCK], sa[RS_BLOCK];
-    double isd[RS_BLOCK], isv[RS_BLOCK], isa[RS_BLOCK];
+    double sd[RS_LANES], sv[RS_LANES], sa[RS_LANES];
+    double isd[RS_LANES], isv[RS_LANES], isa[RS_LANES];
 } rs_peaks;
 
 /* Where the running maximum of one response quantity last rose: the first
@@ -73,81 +77,171 @@ typedef struct rs_peaks {
  * the segment, per lane. Replaying the segment from there gives the step of
  * the peak exactly, as the recurrence is deterministic. */
 typedef struct rs_mark {
-    double s[RS_BLOCK], u[RS_BLOCK], v[RS_BLOCK], m[RS_BLOCK];
+    double s[RS_LANES], u[RS_LANES], v[RS_LANES], m[RS_LANES];
 } rs_mark;
 
-/* Pass 1 steps all RS_BLOCK lanes (unused lanes have zero coefficients and
- * stay at rest) and keeps only the running maxima of |u|, |v| and |a| (no
- * peak-time bookkeeping per step); every RS_SEG steps it notes, per lane and
- * quantity, whether the maximum rose in the segment (rs_mark). On x86-64
- * with GCC there are AVX-512, AVX2 and baseline copies, picked at run time
- * (rspec.c is built with -fno-trapping-math so that the compiler may
- * if-convert mark_rise). The arithmetic (order of operations; no contraction,
- * as -std=c11 implies) is that of replay. Measured by bench/bench_rspec on
- * the shared build machine (AMD EPYC, Zen 5, AVX-512), one thread: 0.53 ns per
- * oscillator-step with per-step peak times in local arrays, 0.34 ns now. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && __GNUC__ >= 12 &&           \
-    defined(__linux__)
-#define RS_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#define RS_X86_AVX512
-#include <immintrin.h>
-#else
-#define RS_CLONES
-#endif
+/* A task's coefficients, structure of arrays; lanes past the task's
+ * oscillators are zero (they stay at rest). Aligned for whole-register loads. */
 typedef struct rs_soa {
-    double a11[RS_BLOCK], a12[RS_BLOCK], a21[RS_BLOCK], a22[RS_BLOCK];
-    double b11[RS_BLOCK], b12[RS_BLOCK], b21[RS_BLOCK], b22[RS_BLOCK];
-    double w2[RS_BLOCK], c2[RS_BLOCK];
+    _Alignas(64) double a11[RS_LANES];
+    double a12[RS_LANES], a21[RS_LANES], a22[RS_LANES];
+    double b11[RS_LANES], b12[RS_LANES], b21[RS_LANES], b22[RS_LANES];
+    double w2[RS_LANES], c2[RS_LANES];
 } rs_soa;
 
-static inline void mark_rise(rs_mark *mk, const double *now, const double *before, double s,
-                             const double *u0, const double *v0)
+/* The maxima pass 1 keeps (a bit per quantity: |u|, |v|, |a|). */
+#define RS_TRACK_U   1u
+#define RS_TRACK_V   2u
+#define RS_TRACK_A   4u
+#define RS_TRACK_ALL 7u
+
+static inline void mark_rise(rs_mark *mk, size_t off, size_t w, const double *now,
+                             const double *before, size_t s, const double *u0, const double *v0)
 {
-    VB_OMP("omp simd")
-    for (size_t k = 0; k < RS_BLOCK; k++) {
-        int up = now[k] > before[k];
-        mk->s[k] = up ? s : mk->s[k];
-        mk->u[k] = up ? u0[k] : mk->u[k];
-        mk->v[k] = up ? v0[k] : mk->v[k];
-        mk->m[k] = up ? before[k] : mk->m[k];
+    for (size_t k = 0; k < w; k++)
+        if (now[k] > before[k]) {
+            mk->s[off + k] = (double)s;
+            mk->u[off + k] = u0[k];
+            mk->v[off + k] = v0[k];
+            mk->m[off + k] = before[k];
+        }
+}
+
+typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, unsigned track,
+                       unsigned marks, rs_peaks *pk, rs_mark mk[3]);
+
+#if defined(__GNUC__) && !defined(__clang__)
+#define RS_UNROLL _Pragma("GCC unroll 8")
+#else
+#define RS_UNROLL
+#endif
+
+/* Pass 1 steps the lanes of a task in chunks of whole vectors and keeps
+ * only the running maxima asked for (no peak-time bookkeeping per step);
+ * every RS_SEG steps it notes, per lane and quantity whose time is wanted,
+ * whether the maximum rose in the segment (rs_mark). One copy per
+ * instruction set, each with vectors of its own register width:
+ *   generic   GCC/Clang vector extensions, 2 doubles (NEON on aarch64;
+ *             SSE2 on x86-64), maxima by compare and blend; every target
+ *   baseline  x86-64 SSE2, 2 doubles, maxpd
+ *   avx2      x86-64 AVX2, 4 doubles, vmaxpd
+ *   avx512    x86-64 AVX-512F, 8 doubles, vmaxpd
+ * picked at run time (vb_rspec_opts.isa, VIBRA_ISA, the CPU). The chunk
+ * sizes (RS_NC_*) were tuned with bench/bench_rspec on AMD EPYC (Zen 5):
+ * enough independent vectors to hide the 4-deep dependency chain of a
+ * step, few enough that states and maxima stay in registers. */
+typedef double rs_v2 __attribute__((vector_size(16), may_alias));
+typedef long long rs_i2 __attribute__((vector_size(16)));
+
+#define RS_SUFFIX   generic
+#define RS_ATTR
+#define RS_VEC      rs_v2
+#define RS_IVEC     rs_i2
+#define RS_NC_SD    4
+#define RS_NC_ALL   2
+#define V_MAX(x, m) ((rs_v2)(((rs_i2)((x) > (m)) & (rs_i2)(x)) | (~(rs_i2)((x) > (m)) & (rs_i2)(m))))
+#include "spectra/rspec_kernel_impl.h"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define RS_X86 1
+#include <immintrin.h>
+typedef double rs_v4 __attribute__((vector_size(32), may_alias));
+typedef long long rs_i4 __attribute__((vector_size(32)));
+typedef double rs_v8 __attribute__((vector_size(64), may_alias));
+typedef long long rs_i8 __attribute__((vector_size(64)));
+
+#define RS_SUFFIX   baseline
+#define RS_ATTR
+#define RS_VEC      rs_v2
+#define RS_IVEC     rs_i2
+#define RS_NC_SD    4
+#define RS_NC_ALL   2
+#define V_MAX(x, m) ((rs_v2)_mm_max_pd((__m128d)(x), (__m128d)(m)))
+#include "spectra/rspec_kernel_impl.h"
+
+#define RS_SUFFIX   avx2
+#define RS_ATTR     __attribute__((target("avx2")))
+#define RS_VEC      rs_v4
+#define RS_IVEC     rs_i4
+#define RS_NC_SD    4
+#define RS_NC_ALL   2
+#define V_MAX(x, m) ((rs_v4)_mm256_max_pd((__m256d)(x), (__m256d)(m)))
+#include "spectra/rspec_kernel_impl.h"
+
+#define RS_SUFFIX   avx512
+#define RS_ATTR     __attribute__((target("avx512f")))
+#define RS_VEC      rs_v8
+#define RS_IVEC     rs_i8
+#define RS_NC_SD    4
+#define RS_NC_ALL   2
+#define V_MAX(x, m) ((rs_v8)_mm512_max_pd((__m512d)(x), (__m512d)(m)))
+#include "spectra/rspec_kernel_impl.h"
+#endif
+
+static rs_kernel *const kernels[] = {
+    [VB_RSPEC_ISA_GENERIC] = kernel_generic,
+#ifdef RS_X86
+    [VB_RSPEC_ISA_BASELINE] = kernel_baseline,
+    [VB_RSPEC_ISA_AVX2] = kernel_avx2,
+    [VB_RSPEC_ISA_AVX512] = kernel_avx512,
+#endif
+};
+
+static const char *const isa_names[] = {[VB_RSPEC_ISA_AUTO] = "auto",
+                                        [VB_RSPEC_ISA_GENERIC] = "generic",
+                                        [VB_RSPEC_ISA_BASELINE] = "baseline",
+                                        [VB_RSPEC_ISA_AVX2] = "avx2",
+                                        [VB_RSPEC_ISA_AVX512] = "avx512"};
+#define RS_N_ISA (sizeof isa_names / sizeof isa_names[0])
+
+const char *vb_rspec_isa_name(vb_rspec_isa isa)
+{
+    return (unsigned)isa < RS_N_ISA ? isa_names[isa] : "?";
+}
+
+int vb_rspec_isa_supported(vb_rspec_isa isa)
+{
+    switch (isa) {
+    case VB_RSPEC_ISA_GENERIC:
+        return 1;
+#ifdef RS_X86
+    case VB_RSPEC_ISA_BASELINE:
+        return 1;
+    case VB_RSPEC_ISA_AVX2:
+        return __builtin_cpu_supports("avx2") != 0;
+    case VB_RSPEC_ISA_AVX512:
+        return __builtin_cpu_supports("avx512f") != 0;
+#endif
+    default:
+        return 0;
     }
 }
 
-/* GCC/Clang vector extensions: eight doubles, split by the compiler into
- * whatever the clone's registers hold. V_MAX (defined below per copy) is
- * x > m ? x : m per lane, the rule of the scalar replay (a NaN never becomes
- * the maximum); vmaxpd(x, m) is exactly that. */
-typedef double rs_v __attribute__((vector_size(64)));
-typedef long long rs_i __attribute__((vector_size(64)));
-#define RS_VL    (64 / sizeof(double))
-#define RS_NV    (RS_BLOCK / RS_VL)
-#define V_ABS(x) ((rs_v)((rs_i)(x)&0x7fffffffffffffffLL))
-
-/* Portable copy (on x86-64 with GCC: AVX2 and baseline clones picked at
- * load time) and, where GCC can target it, an AVX-512 copy whose maxima are
- * single max instructions (the portable compare-and-blend is 0.37 ns per
- * oscillator-step against 0.32 with vmaxpd, same bench); kernel() picks. */
-#define RS_KERNEL_NAME kernel_vec
-#define RS_KERNEL_ATTR RS_CLONES
-#define V_MAX(x, m)    ((rs_v)(((rs_i)((x) > (m)) & (rs_i)(x)) | (~(rs_i)((x) > (m)) & (rs_i)(m))))
-#include "spectra/rspec_kernel_impl.h"
-
-#ifdef RS_X86_AVX512
-#define RS_KERNEL_NAME kernel_avx512
-#define RS_KERNEL_ATTR __attribute__((target("avx512f")))
-#define V_MAX(x, m)    ((rs_v)_mm512_max_pd((__m512d)(x), (__m512d)(m)))
-#include "spectra/rspec_kernel_impl.h"
-#endif
-
-static void kernel(size_t n, const double *ag, const rs_soa *cf, rs_peaks *pk, rs_mark mk[3])
+vb_rspec_isa vb_rspec_isa_best(void)
 {
-#ifdef RS_X86_AVX512
-    if (__builtin_cpu_supports("avx512f")) {
-        kernel_avx512(n, ag, cf, pk, mk);
-        return;
-    }
-#endif
-    kernel_vec(n, ag, cf, pk, mk);
+    vb_rspec_isa best = VB_RSPEC_ISA_GENERIC;
+    for (unsigned i = VB_RSPEC_ISA_BASELINE; i < RS_N_ISA; i++)
+        if (vb_rspec_isa_supported((vb_rspec_isa)i)) best = (vb_rspec_isa)i;
+    return best;
+}
+
+int vb_rspec_isa_auto(vb_rspec_isa *isa, vb_error *err)
+{
+    const char *e = getenv("VIBRA_ISA");
+    *isa = vb_rspec_isa_best();
+    if (!e || !*e || strcmp(e, "auto") == 0) return VB_OK;
+    for (unsigned i = VB_RSPEC_ISA_GENERIC; i < RS_N_ISA; i++)
+        if (strcmp(e, isa_names[i]) == 0) {
+            if (!vb_rspec_isa_supported((vb_rspec_isa)i))
+                return vb_error_set(err, VB_EINVAL,
+                                    "VIBRA_ISA=%s: this CPU or build cannot run it; using %s", e,
+                                    isa_names[*isa]);
+            *isa = (vb_rspec_isa)i;
+            return VB_OK;
+        }
+    return vb_error_set(err, VB_EINVAL,
+                        "VIBRA_ISA=%s: not one of auto, generic, baseline, avx2, avx512; using %s",
+                        e, isa_names[*isa]);
 }
 
 /* Pass 2 for lane k: re-run the segment marked for quantity q (0 |u|, 1 |v|,
@@ -173,19 +267,41 @@ static void replay(size_t n, const double *ag, const rs_soa *cf, size_t k, int q
     }
 }
 
-static void peak_times(size_t n, const double *ag, const rs_soa *cf, size_t nb, const rs_mark mk[3],
-                       rs_peaks *pk)
+static void peak_times(size_t n, const double *ag, const rs_soa *cf, size_t nb, unsigned marks,
+                       const rs_mark mk[3], rs_peaks *pk)
 {
     for (size_t k = 0; k < nb; k++) {
         double t[3] = {0, 0, 0};
-        int done[3] = {!(pk->sd[k] > 0), !(pk->sv[k] > 0), !(pk->sa[k] > 0)};
+        int done[3] = {!(marks & RS_TRACK_U) || !(pk->sd[k] > 0),
+                       !(marks & RS_TRACK_V) || !(pk->sv[k] > 0),
+                       !(marks & RS_TRACK_A) || !(pk->sa[k] > 0)};
         for (int q = 0; q < 3; q++)
             if (!done[q]) replay(n, ag, cf, k, q, mk, done, t);
         pk->isd[k] = t[0], pk->isv[k] = t[1], pk->isa[k] = t[2];
     }
 }
 
-static void run_task(const rs_task *t, size_t n, const double *ag, double dt, vb_rspec *rs)
+/* The maxima pass 1 must keep, and those whose peak times are wanted. */
+static unsigned track_of(unsigned q)
+{
+    return ((q & (VB_RSPEC_SD | VB_RSPEC_PSV | VB_RSPEC_PSA | VB_RSPEC_T_SD)) ? RS_TRACK_U : 0) |
+           ((q & (VB_RSPEC_SV | VB_RSPEC_T_SV)) ? RS_TRACK_V : 0) |
+           ((q & (VB_RSPEC_SA | VB_RSPEC_T_SA)) ? RS_TRACK_A : 0);
+}
+
+static unsigned marks_of(unsigned q)
+{
+    return ((q & VB_RSPEC_T_SD) ? RS_TRACK_U : 0) | ((q & VB_RSPEC_T_SV) ? RS_TRACK_V : 0) |
+           ((q & VB_RSPEC_T_SA) ? RS_TRACK_A : 0);
+}
+
+static void put(double *out, size_t j, double x)
+{
+    if (out) out[j] = x;
+}
+
+static void run_task(const rs_task *t, size_t n, const double *ag, double dt, rs_kernel *kernel,
+                     vb_rspec *rs)
 {
     rs_soa cf;
     memset(&cf, 0, sizeof cf);
@@ -201,19 +317,20 @@ static void run_task(const rs_task *t, size_t n, const double *ag, double dt, vb
     }
     rs_peaks pk;
     rs_mark mk[3];
-    kernel(n, ag, &cf, &pk, mk);
-    peak_times(n, ag, &cf, t->nb, mk, &pk);
+    unsigned track = track_of(rs->quantities), marks = marks_of(rs->quantities);
+    memset(mk, 0, sizeof mk);
+    kernel(n, ag, &cf, t->nb, track, marks, &pk, mk);
+    if (marks) peak_times(n, ag, &cf, t->nb, marks, mk, &pk);
     for (size_t k = 0; k < t->nb; k++) {
         size_t j = t->d * rs->n_periods + t->idx[k];
-        double w = sqrt(cf.w2[k]);
-        rs->sd_m[j] = pk.sd[k];
-        rs->sv_m_s[j] = pk.sv[k];
-        rs->sa_m_s2[j] = pk.sa[k];
-        rs->psv_m_s[j] = w * pk.sd[k];
-        rs->psa_m_s2[j] = cf.w2[k] * pk.sd[k];
-        rs->t_sd_s[j] = pk.isd[k] * dt;
-        rs->t_sv_s[j] = pk.isv[k] * dt;
-        rs->t_sa_s[j] = pk.isa[k] * dt;
+        put(rs->sd_m, j, pk.sd[k]);
+        put(rs->sv_m_s, j, pk.sv[k]);
+        put(rs->sa_m_s2, j, pk.sa[k]);
+        put(rs->psv_m_s, j, sqrt(cf.w2[k]) * pk.sd[k]);
+        put(rs->psa_m_s2, j, cf.w2[k] * pk.sd[k]);
+        put(rs->t_sd_s, j, pk.isd[k] * dt);
+        put(rs->t_sv_s, j, pk.isv[k] * dt);
+        put(rs->t_sa_s, j, pk.isa[k] * dt);
     }
 }
 
@@ -233,6 +350,13 @@ static int check_opts(const vb_rspec_opts *o, size_t n, double dt, vb_error *err
                                 o->period_s[i]);
     if (!(o->max_dt_ratio > 0))
         return vb_error_set(err, VB_EINVAL, "max_dt_ratio must be positive");
+    if (!o->quantities || (o->quantities & ~(unsigned)VB_RSPEC_ALL))
+        return vb_error_set(err, VB_EINVAL, "quantities: give a non-empty set of VB_RSPEC_* bits");
+    if ((unsigned)o->isa >= RS_N_ISA)
+        return vb_error_set(err, VB_EINVAL, "isa: %d is not a vb_rspec_isa", (int)o->isa);
+    if (o->isa != VB_RSPEC_ISA_AUTO && !vb_rspec_isa_supported(o->isa))
+        return vb_error_set(err, VB_EINVAL, "isa: this CPU or build cannot run the %s path",
+                            vb_rspec_isa_name(o->isa));
     return VB_OK;
 }
 
@@ -244,11 +368,13 @@ static int alloc(vb_rspec *rs, const vb_rspec_opts *o, vb_error *err)
     rs->n_periods = np;
     rs->damping = vb_util_zeros(nd);
     rs->period_s = vb_util_zeros(np);
+    rs->quantities = o->quantities;
+    /* in the order of the VB_RSPEC_* bits */
     double **arrays[] = {&rs->sd_m,     &rs->sv_m_s, &rs->sa_m_s2, &rs->psv_m_s,
                          &rs->psa_m_s2, &rs->t_sd_s, &rs->t_sv_s,  &rs->t_sa_s};
     int bad = !rs->damping || !rs->period_s;
     for (size_t i = 0; i < sizeof arrays / sizeof arrays[0]; i++)
-        bad |= !(*arrays[i] = vb_util_zeros(m));
+        if (o->quantities & (1u << i)) bad |= !(*arrays[i] = vb_util_zeros(m));
     rs->resample = vb_calloc(np, sizeof *rs->resample);
     if (bad || !rs->resample) {
         vb_rspec_free(rs);
@@ -335,6 +461,9 @@ int vb_rspec_solve(size_t n, double dt, const double *ag, const vb_rspec_opts *o
     memset(rs, 0, sizeof *rs);
     int s = check_opts(&o, n, dt, err);
     if (s || (s = alloc(rs, &o, err))) return s;
+    rs->isa = o.isa;
+    if (rs->isa == VB_RSPEC_ISA_AUTO) vb_rspec_isa_auto(&rs->isa, NULL); /* falls back */
+    rs_kernel *kernel = kernels[rs->isa];
     for (size_t p = 0; p < rs->n_periods; p++) {
         rs->resample[p] = factor_for(dt, rs->period_s[p], o.max_dt_ratio);
         if (rs->resample[p] > RS_MAX_FACTOR) {
@@ -362,7 +491,7 @@ int vb_rspec_solve(size_t n, double dt, const double *ag, const vb_rspec_opts *o
         for (size_t i = 0; i < ntasks; i++) {
             size_t slot = tasks[i].factor_slot, f = (size_t)1 << slot;
             const double *x = slot ? rec[slot] : ag;
-            run_task(&tasks[i], f * (n - 1) + 1, x, dt / (double)f, rs);
+            run_task(&tasks[i], f * (n - 1) + 1, x, dt / (double)f, kernel, rs);
         }
     }
     for (unsigned k = 1; k < RS_MAX_FACTORS; k++)

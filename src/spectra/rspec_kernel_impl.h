@@ -1,56 +1,123 @@
 /*
- * rspec_kernel_impl.h: pass 1 of the response-spectrum kernel (src/rspec.c),
+ * rspec_kernel_impl.h: pass 1 of the response-spectrum kernel (src/spectra/rspec.c),
  * included there once per instruction set (not installed, not a header to
  * include anywhere else).
  *
- * The includer defines RS_KERNEL_NAME (the function's name), RS_KERNEL_ATTR
- * (its target attributes) and V_MAX(x, m) (x > m ? x : m per lane, on rs_v),
- * and has defined rs_v, rs_soa, rs_peaks, rs_mark, V_ABS, RS_NV, RS_BLOCK,
- * RS_SEG and mark_rise. The three macros are undefined at the end. Only V_MAX
- * differs between the copies: a compare and a blend in portable vector code,
- * one max instruction with AVX-512 intrinsics; both give identical results.
+ * The includer defines
+ *   RS_SUFFIX      the suffix of the two functions' names (kernel_<suffix>)
+ *   RS_ATTR        their target attribute (empty for the generic copy)
+ *   RS_VEC         a vector type of RS_VL doubles, exactly one register of the
+ *                  instruction set (may_alias), and RS_IVEC its integer twin
+ *   RS_NC_SD       vectors stepped together when only |u| is tracked
+ *   RS_NC_ALL      vectors stepped together otherwise
+ *   V_MAX(x, m)    x > m ? x : m per lane (maxpd on x86; a compare and a
+ *                  blend in the generic copy: the same result, NaN included)
+ * and has defined rs_soa, rs_peaks, rs_mark, mark_rise, RS_SEG, RS_TRACK_*.
+ * Those macros are undefined at the end.
+ *
+ * A chunk of RS_NC vectors (RS_NC · RS_VL oscillators) is stepped over the
+ * whole record with its states and maxima in registers, coefficients read
+ * from the task's aligned arrays (memory operands). The width of a vector is
+ * that of the instruction set's registers, so nothing is split or spilled
+ * (2 doubles SSE2 and generic, 4 AVX2, 8 AVX-512). Each lane performs the
+ * operations of replay() in rspec.c in the same order, never fused (the
+ * file is built with -ffp-contract=off), so every copy gives the same bits.
  */
-RS_KERNEL_ATTR static void RS_KERNEL_NAME(size_t n, const double *ag, const rs_soa *cf,
-                                          rs_peaks *pk, rs_mark mk[3])
+#define RS_CAT_(a, b) a##b
+#define RS_CAT(a, b)  RS_CAT_(a, b)
+#define RS_FN(x)      RS_CAT(x, RS_SUFFIX)
+#define RS_VL         (sizeof(RS_VEC) / sizeof(double))
+#define RS_CF(name)   (*(const RS_VEC *)&cf->name[off + j * RS_VL])
+#define V_ABS(x)      ((RS_VEC)((RS_IVEC)(x) & 0x7fffffffffffffffLL))
+
+RS_ATTR static inline __attribute__((always_inline)) void
+RS_FN(chunk_)(size_t n, const double *ag, const rs_soa *cf, size_t off, const unsigned track,
+              const size_t nc, unsigned marks, rs_peaks *pk, rs_mark mk[3])
 {
-    rs_v a11[RS_NV], a12[RS_NV], a21[RS_NV], a22[RS_NV];
-    rs_v b11[RS_NV], b12[RS_NV], b21[RS_NV], b22[RS_NV], w2[RS_NV], c2[RS_NV];
-    rs_v u[RS_NV], v[RS_NV], sd[RS_NV], sv[RS_NV], sa[RS_NV];
-    double u0[RS_BLOCK], v0[RS_BLOCK], sd0[RS_BLOCK], sv0[RS_BLOCK], sa0[RS_BLOCK];
-    double sdn[RS_BLOCK], svn[RS_BLOCK], san[RS_BLOCK];
-    memcpy(a11, cf->a11, sizeof a11), memcpy(a12, cf->a12, sizeof a12);
-    memcpy(a21, cf->a21, sizeof a21), memcpy(a22, cf->a22, sizeof a22);
-    memcpy(b11, cf->b11, sizeof b11), memcpy(b12, cf->b12, sizeof b12);
-    memcpy(b21, cf->b21, sizeof b21), memcpy(b22, cf->b22, sizeof b22);
-    memcpy(w2, cf->w2, sizeof w2), memcpy(c2, cf->c2, sizeof c2);
-    memset(u, 0, sizeof u), memset(v, 0, sizeof v);
-    memset(sd, 0, sizeof sd), memset(sv, 0, sizeof sv), memset(sa, 0, sizeof sa);
-    memset(mk, 0, 3 * sizeof *mk);
+    RS_VEC u[RS_NC_MAX], v[RS_NC_MAX], sd[RS_NC_MAX], sv[RS_NC_MAX], sa[RS_NC_MAX];
+    double u0[RS_LANES], v0[RS_LANES], before[3][RS_LANES], now[3][RS_LANES];
+    const size_t w = nc * RS_VL;
+    for (size_t j = 0; j < nc; j++) {
+        RS_VEC zero = {0};
+        u[j] = v[j] = sd[j] = sv[j] = sa[j] = zero;
+    }
     for (size_t s = 0; s + 1 < n; s += RS_SEG) {
         size_t e = s + RS_SEG < n - 1 ? s + RS_SEG : n - 1;
-        memcpy(u0, u, sizeof u0), memcpy(v0, v, sizeof v0);
-        memcpy(sd0, sd, sizeof sd0), memcpy(sv0, sv, sizeof sv0), memcpy(sa0, sa, sizeof sa0);
+        if (marks) {
+            memcpy(u0, u, w * sizeof(double)), memcpy(v0, v, w * sizeof(double));
+            memcpy(before[0], sd, w * sizeof(double)), memcpy(before[1], sv, w * sizeof(double));
+            memcpy(before[2], sa, w * sizeof(double));
+        }
         for (size_t i = s; i < e; i++) {
             const double f0 = -ag[i], f1 = -ag[i + 1];
-            for (size_t j = 0; j < RS_NV; j++) {
-                rs_v un = a11[j] * u[j] + a12[j] * v[j] + b11[j] * f0 + b12[j] * f1;
-                rs_v vn = a21[j] * u[j] + a22[j] * v[j] + b21[j] * f0 + b22[j] * f1;
+            RS_UNROLL
+            for (size_t j = 0; j < nc; j++) {
+                RS_VEC un = RS_CF(a11) * u[j] + RS_CF(a12) * v[j] + RS_CF(b11) * f0 +
+                            RS_CF(b12) * f1;
+                RS_VEC vn = RS_CF(a21) * u[j] + RS_CF(a22) * v[j] + RS_CF(b21) * f0 +
+                            RS_CF(b22) * f1;
                 u[j] = un;
                 v[j] = vn;
-                rs_v au = V_ABS(un), av = V_ABS(vn), aa = V_ABS(w2[j] * un + c2[j] * vn);
-                sd[j] = V_MAX(au, sd[j]);
-                sv[j] = V_MAX(av, sv[j]);
-                sa[j] = V_MAX(aa, sa[j]);
+                if (track & RS_TRACK_U) sd[j] = V_MAX(V_ABS(un), sd[j]);
+                if (track & RS_TRACK_V) sv[j] = V_MAX(V_ABS(vn), sv[j]);
+                if (track & RS_TRACK_A)
+                    sa[j] = V_MAX(V_ABS(RS_CF(w2) * un + RS_CF(c2) * vn), sa[j]);
             }
         }
-        memcpy(sdn, sd, sizeof sdn), memcpy(svn, sv, sizeof svn), memcpy(san, sa, sizeof san);
-        mark_rise(&mk[0], sdn, sd0, (double)s, u0, v0);
-        mark_rise(&mk[1], svn, sv0, (double)s, u0, v0);
-        mark_rise(&mk[2], san, sa0, (double)s, u0, v0);
+        if (marks) {
+            memcpy(now[0], sd, w * sizeof(double)), memcpy(now[1], sv, w * sizeof(double));
+            memcpy(now[2], sa, w * sizeof(double));
+            for (int q = 0; q < 3; q++)
+                if (marks & (1u << q)) mark_rise(&mk[q], off, w, now[q], before[q], s, u0, v0);
+        }
     }
-    memcpy(pk->sd, sd, sizeof sd), memcpy(pk->sv, sv, sizeof sv), memcpy(pk->sa, sa, sizeof sa);
+    memcpy(pk->sd + off, sd, w * sizeof(double)), memcpy(pk->sv + off, sv, w * sizeof(double));
+    memcpy(pk->sa + off, sa, w * sizeof(double));
 }
 
-#undef RS_KERNEL_NAME
-#undef RS_KERNEL_ATTR
+/* Pass 1 on lanes [0, nb) of a task: track is the set of maxima kept
+ * (RS_TRACK_U | RS_TRACK_V | RS_TRACK_A, not empty), marks the subset whose
+ * peak times are wanted. One specialised loop per set. */
+RS_ATTR static void RS_FN(kernel_)(size_t n, const double *ag, const rs_soa *cf, size_t nb,
+                                   unsigned track, unsigned marks, rs_peaks *pk, rs_mark mk[3])
+{
+    const size_t nc = track == RS_TRACK_U ? RS_NC_SD : RS_NC_ALL;
+    for (size_t off = 0; off < nb; off += nc * RS_VL)
+        switch (track) {
+        case RS_TRACK_U:
+            RS_FN(chunk_)(n, ag, cf, off, RS_TRACK_U, RS_NC_SD, marks, pk, mk);
+            break;
+        case RS_TRACK_V:
+            RS_FN(chunk_)(n, ag, cf, off, RS_TRACK_V, RS_NC_ALL, marks, pk, mk);
+            break;
+        case RS_TRACK_A:
+            RS_FN(chunk_)(n, ag, cf, off, RS_TRACK_A, RS_NC_ALL, marks, pk, mk);
+            break;
+        case RS_TRACK_U | RS_TRACK_V:
+            RS_FN(chunk_)(n, ag, cf, off, RS_TRACK_U | RS_TRACK_V, RS_NC_ALL, marks, pk, mk);
+            break;
+        case RS_TRACK_U | RS_TRACK_A:
+            RS_FN(chunk_)(n, ag, cf, off, RS_TRACK_U | RS_TRACK_A, RS_NC_ALL, marks, pk, mk);
+            break;
+        case RS_TRACK_V | RS_TRACK_A:
+            RS_FN(chunk_)(n, ag, cf, off, RS_TRACK_V | RS_TRACK_A, RS_NC_ALL, marks, pk, mk);
+            break;
+        default:
+            RS_FN(chunk_)(n, ag, cf, off, RS_TRACK_ALL, RS_NC_ALL, marks, pk, mk);
+            break;
+        }
+}
+
+#undef RS_CAT_
+#undef RS_CAT
+#undef RS_FN
+#undef RS_VL
+#undef RS_CF
+#undef V_ABS
+#undef RS_SUFFIX
+#undef RS_ATTR
+#undef RS_VEC
+#undef RS_IVEC
+#undef RS_NC_SD
+#undef RS_NC_ALL
 #undef V_MAX
