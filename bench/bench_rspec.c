@@ -18,10 +18,11 @@
  *   limit-ISA       the SD-only limit: a plain vector loop of the same
  *                   recurrence for the same instruction set and width that
  *                   keeps only max |u| (rspec_limit_impl.h), best over 1 to
- *                   4 vectors stepped together ("nc" says which won)
+ *                   6 or 8 vectors stepped together ("nc" says which won)
  * It also checks that every copy gives the same bits as the default one
  * (SD, SV, SA, PSA and the times) and that the limit's SD equals vibra's.
- * Each figure is the best of a few runs (the machine is shared); the first
+ * Each figure is the best of a few runs (the machine is shared), one-thread
+ * figures in process CPU time, the two-thread one in wall time; the first
  * line names the CPU (bench_cpu.h).
  * Usage: bench_rspec [OUTDIR]; with OUTDIR it writes record.txt (the record,
  * m/s²) and sd.txt (vibra's SD, m, damping-major) for bench/rspec.py.
@@ -41,11 +42,19 @@
 #define NP 300
 #define ND 5
 
-static double now(void)
+/* One-thread figures are CPU time of the process (the machine is shared:
+ * wall time counts the other jobs' slices too); the two-thread figure is
+ * wall time. */
+static double clock_s(clockid_t id)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(id, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double now(void)
+{
+    return clock_s(CLOCK_PROCESS_CPUTIME_ID);
 }
 
 static void make_record(double *a)
@@ -92,7 +101,7 @@ static double c_loop(const double *a, const double *T, const double *z, double *
 
 /* SD-only limit: coefficients of all ND·NP oscillators, damping-major,
  * zero-padded to whole chunks. */
-#define LIM_N 1600
+#define LIM_N 1600 /* ND·NP = 1500 and a chunk of 8 vectors of 8 more */
 typedef struct lim_coef {
     _Alignas(64) double a11[LIM_N];
     double a12[LIM_N], a21[LIM_N], a22[LIM_N], b11[LIM_N], b12[LIM_N], b21[LIM_N], b22[LIM_N];
@@ -159,7 +168,7 @@ static double limit_time(vb_rspec_isa isa, const double *a, const double *T, con
             c.b11[j] = k.b11, c.b12[j] = k.b12, c.b21[j] = k.b21, c.b22[j] = k.b22;
         }
     double best = 1e30;
-    for (int nc = 1; nc <= 4; nc++)
+    for (int nc = 1; nc <= 8; nc += nc < 6 ? 1 : 2)
         for (int r = 0; r < 3; r++) {
             double t0 = now();
             limits[isa](NS, a, &c, (ND * NP + 31) / 32 * 32, nc);
@@ -190,9 +199,10 @@ static double run_q(const double *a, const double *T, const double *z, double ra
     double best = 1e30;
     for (int r = 0; r < reps; r++) {
         vb_rspec rs;
-        double t0 = now();
+        clockid_t id = threads == 1 ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_MONOTONIC;
+        double t0 = clock_s(id);
         if (vb_rspec_solve(NS, 0.005, a, &o, &rs, NULL)) exit(1);
-        double t = now() - t0;
+        double t = clock_s(id) - t0;
         if (t < best) best = t;
         *steps = 0;
         for (int p = 0; p < NP; p++)

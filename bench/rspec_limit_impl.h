@@ -16,7 +16,7 @@
 LIM_ATTR static inline __attribute__((always_inline)) void
 LIM_FN(lim_chunk_)(size_t n, const double *ag, const lim_coef *c, size_t k0, const size_t nc)
 {
-    LIM_VEC u[4], v[4], sd[4];
+    LIM_VEC u[8], v[8], sd[8];
     for (size_t j = 0; j < nc; j++) {
         LIM_VEC zero = {0};
         u[j] = v[j] = sd[j] = zero;
@@ -36,7 +36,8 @@ LIM_FN(lim_chunk_)(size_t n, const double *ag, const lim_coef *c, size_t k0, con
     memcpy((double *)c->sd + k0, sd, nc * sizeof(LIM_VEC));
 }
 
-/* max |u| of oscillators [0, m) (m a multiple of 4 vectors) into c->sd. */
+/* max |u| of oscillators [0, m) into c->sd (nc 1 to 6 or 8; the arrays are
+ * zero-padded past m to a whole chunk). */
 LIM_ATTR static void LIM_FN(limit_)(size_t n, const double *ag, lim_coef *c, size_t m, int nc)
 {
     for (size_t k = 0; k < m; k += (size_t)nc * LIM_VL)
@@ -44,7 +45,10 @@ LIM_ATTR static void LIM_FN(limit_)(size_t n, const double *ag, lim_coef *c, siz
         case 1: LIM_FN(lim_chunk_)(n, ag, c, k, 1); break;
         case 2: LIM_FN(lim_chunk_)(n, ag, c, k, 2); break;
         case 3: LIM_FN(lim_chunk_)(n, ag, c, k, 3); break;
-        default: LIM_FN(lim_chunk_)(n, ag, c, k, 4); break;
+        case 4: LIM_FN(lim_chunk_)(n, ag, c, k, 4); break;
+        case 5: LIM_FN(lim_chunk_)(n, ag, c, k, 5); break;
+        case 6: LIM_FN(lim_chunk_)(n, ag, c, k, 6); break;
+        default: LIM_FN(lim_chunk_)(n, ag, c, k, 8); break;
         }
 }
 

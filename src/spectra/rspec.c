@@ -61,10 +61,11 @@ int vb_rspec_periods_log(double t0, double t1, size_t n, double *out, vb_error *
     return VB_OK;
 }
 
-/* One task: oscillators idx[0..nb) of damping d, run on record ag (n samples, step dt). */
+/* One task: oscillators j[0..nb) (entries d·n_periods + p of the result, any
+ * damping) that share the interpolation factor 2^factor_slot. */
 typedef struct rs_task {
-    size_t d, nb, factor_slot;
-    size_t idx[RS_BLOCK];
+    size_t nb, factor_slot;
+    size_t j[RS_BLOCK];
 } rs_task;
 
 typedef struct rs_peaks {
@@ -98,13 +99,14 @@ typedef struct rs_soa {
 static inline void mark_rise(rs_mark *mk, size_t off, size_t w, const double *now,
                              const double *before, size_t s, const double *u0, const double *v0)
 {
-    for (size_t k = 0; k < w; k++)
-        if (now[k] > before[k]) {
-            mk->s[off + k] = (double)s;
-            mk->u[off + k] = u0[k];
-            mk->v[off + k] = v0[k];
-            mk->m[off + k] = before[k];
-        }
+    double *ms = mk->s + off, *mu = mk->u + off, *mv = mk->v + off, *mm = mk->m + off;
+    for (size_t k = 0; k < w; k++) { /* branch-free: rises are unpredictable */
+        int up = now[k] > before[k];
+        ms[k] = up ? (double)s : ms[k];
+        mu[k] = up ? u0[k] : mu[k];
+        mv[k] = up ? v0[k] : mv[k];
+        mm[k] = up ? before[k] : mm[k];
+    }
 }
 
 typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, unsigned track,
@@ -155,7 +157,7 @@ typedef long long rs_i8 __attribute__((vector_size(64)));
 #define RS_VEC      rs_v2
 #define RS_IVEC     rs_i2
 #define RS_NC_SD    4
-#define RS_NC_ALL   2
+#define RS_NC_ALL   4
 #define V_MAX(x, m) ((rs_v2)_mm_max_pd((__m128d)(x), (__m128d)(m)))
 #include "spectra/rspec_kernel_impl.h"
 
@@ -164,7 +166,7 @@ typedef long long rs_i8 __attribute__((vector_size(64)));
 #define RS_VEC      rs_v4
 #define RS_IVEC     rs_i4
 #define RS_NC_SD    4
-#define RS_NC_ALL   2
+#define RS_NC_ALL   4
 #define V_MAX(x, m) ((rs_v4)_mm256_max_pd((__m256d)(x), (__m256d)(m)))
 #include "spectra/rspec_kernel_impl.h"
 
@@ -173,7 +175,7 @@ typedef long long rs_i8 __attribute__((vector_size(64)));
 #define RS_VEC      rs_v8
 #define RS_IVEC     rs_i8
 #define RS_NC_SD    4
-#define RS_NC_ALL   2
+#define RS_NC_ALL   4
 #define V_MAX(x, m) ((rs_v8)_mm512_max_pd((__m512d)(x), (__m512d)(m)))
 #include "spectra/rspec_kernel_impl.h"
 #endif
@@ -305,9 +307,9 @@ static void run_task(const rs_task *t, size_t n, const double *ag, double dt, rs
 {
     rs_soa cf;
     memset(&cf, 0, sizeof cf);
-    double z = rs->damping[t->d];
     for (size_t k = 0; k < t->nb; k++) {
-        double w = VB_TWO_PI / rs->period_s[t->idx[k]];
+        double z = rs->damping[t->j[k] / rs->n_periods];
+        double w = VB_TWO_PI / rs->period_s[t->j[k] % rs->n_periods];
         vb_pl_coeffs c;
         vb_sdof_pl_coeffs(w, z, dt, &c);
         cf.a11[k] = c.a11, cf.a12[k] = c.a12, cf.a21[k] = c.a21, cf.a22[k] = c.a22;
@@ -322,7 +324,7 @@ static void run_task(const rs_task *t, size_t n, const double *ag, double dt, rs
     kernel(n, ag, &cf, t->nb, track, marks, &pk, mk);
     if (marks) peak_times(n, ag, &cf, t->nb, marks, mk, &pk);
     for (size_t k = 0; k < t->nb; k++) {
-        size_t j = t->d * rs->n_periods + t->idx[k];
+        size_t j = t->j[k];
         put(rs->sd_m, j, pk.sd[k]);
         put(rs->sv_m_s, j, pk.sv[k]);
         put(rs->sa_m_s2, j, pk.sa[k]);
@@ -430,26 +432,25 @@ static int make_records(size_t n, const double *ag, const vb_rspec *rs, double *
     return VB_OK;
 }
 
-/* Group the periods by factor into tasks of at most RS_BLOCK, for each damping. */
+/* Group the oscillators (all dampings) by factor into tasks of at most
+ * RS_BLOCK, so that only the last task of each factor has idle lanes. */
 static rs_task *make_tasks(const vb_rspec *rs, size_t *ntasks)
 {
-    size_t np = rs->n_periods, cap = rs->n_damping * (np + RS_MAX_FACTORS), nt = 0;
+    size_t np = rs->n_periods, m = rs->n_damping * np, cap = m / RS_BLOCK + RS_MAX_FACTORS, nt = 0;
     rs_task *t = vb_malloc(cap * sizeof *t);
     if (!t) return NULL;
-    for (size_t d = 0; d < rs->n_damping; d++)
-        for (unsigned s = 0; s < RS_MAX_FACTORS; s++) {
-            rs_task *cur = NULL;
-            for (size_t p = 0; p < np; p++) {
-                if (slot_of(rs->resample[p]) != s) continue;
-                if (!cur || cur->nb == RS_BLOCK) {
-                    cur = &t[nt++];
-                    cur->d = d;
-                    cur->nb = 0;
-                    cur->factor_slot = s;
-                }
-                cur->idx[cur->nb++] = p;
+    for (unsigned s = 0; s < RS_MAX_FACTORS; s++) {
+        rs_task *cur = NULL;
+        for (size_t j = 0; j < m; j++) {
+            if (slot_of(rs->resample[j % np]) != s) continue;
+            if (!cur || cur->nb == RS_BLOCK) {
+                cur = &t[nt++];
+                cur->nb = 0;
+                cur->factor_slot = s;
             }
+            cur->j[cur->nb++] = j;
         }
+    }
     *ntasks = nt;
     return t;
 }

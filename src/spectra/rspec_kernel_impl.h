@@ -48,8 +48,10 @@ RS_FN(chunk_)(size_t n, const double *ag, const rs_soa *cf, size_t off, const un
             memcpy(before[0], sd, w * sizeof(double)), memcpy(before[1], sv, w * sizeof(double));
             memcpy(before[2], sa, w * sizeof(double));
         }
+        double f1 = -ag[s];
         for (size_t i = s; i < e; i++) {
-            const double f0 = -ag[i], f1 = -ag[i + 1];
+            const double f0 = f1;
+            f1 = -ag[i + 1];
             RS_UNROLL
             for (size_t j = 0; j < nc; j++) {
                 RS_VEC un = RS_CF(a11) * u[j] + RS_CF(a12) * v[j] + RS_CF(b11) * f0 +
