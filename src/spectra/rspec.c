@@ -140,7 +140,7 @@ typedef long long rs_i2 __attribute__((vector_size(16)));
 #define RS_VEC      rs_v2
 #define RS_IVEC     rs_i2
 #define RS_NC_SD    4
-#define RS_NC_ALL   2
+#define RS_NC_ALL   4
 #define V_MAX(x, m) ((rs_v2)(((rs_i2)((x) > (m)) & (rs_i2)(x)) | (~(rs_i2)((x) > (m)) & (rs_i2)(m))))
 #include "spectra/rspec_kernel_impl.h"
 

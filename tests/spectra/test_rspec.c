@@ -1,8 +1,11 @@
 /*
  * test_rspec.c: response spectra against Chopra's published El Centro
  * values, the SDOF steady state, a finely stepped Newmark integration, the
- * closed-form ramp response and band-limited resampling.
+ * closed-form ramp response and band-limited resampling; every kernel copy
+ * (instruction set) against the scalar recurrence and each other, bit for
+ * bit; quantities asked for alone.
  */
+#define _POSIX_C_SOURCE 200809L /* setenv */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -396,4 +399,228 @@ Test(rspec, kernel_matches_scalar_recurrence_interpolated)
     cr_assert(rs.resample[0] > 4, "want a real interpolation, got factor %u", rs.resample[0]);
     vb_rspec_free(&rs);
     free(a);
+}
+
+/* A random record of n samples and 37 periods (more than one task of
+ * oscillators) for the copy-by-copy tests. */
+static double *random_case(unsigned long long *seed, size_t n, double *dt, double T[37],
+                           double z[3])
+{
+    double *a = malloc(n * sizeof *a);
+    *dt = 0.001 + 0.02 * test_rand(seed);
+    for (size_t i = 0; i < n; i++)
+        a[i] = (test_rand(seed) - 0.5) * (1 + 3 * test_rand(seed));
+    for (size_t p = 0; p < 37; p++)
+        T[p] = *dt * (0.5 + 400 * test_rand(seed));
+    for (size_t d = 0; d < 3; d++)
+        z[d] = d == 0 ? 0.0 : 0.4 * test_rand(seed);
+    return a;
+}
+
+static vb_rspec_opts case_opts(const double *T, const double *z, vb_rspec_isa isa, unsigned q)
+{
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.period_s = T;
+    o.n_periods = 37;
+    o.damping = z;
+    o.n_damping = 3;
+    o.max_dt_ratio = 1e9;
+    o.isa = isa;
+    o.quantities = q;
+    return o;
+}
+
+static void assert_same(const double *x, const double *y, size_t m, const char *what,
+                        const char *isa)
+{
+    cr_assert((x == NULL) == (y == NULL), "%s: %s present in one run only", isa, what);
+    for (size_t j = 0; x && j < m; j++)
+        cr_assert(memcmp(&x[j], &y[j], sizeof *x) == 0, "%s: %s[%zu] = %.17g, want %.17g", isa,
+                  what, j, x[j], y[j]);
+}
+
+static void assert_same_spectra(const vb_rspec *r, const vb_rspec *ref, const char *isa)
+{
+    size_t m = ref->n_damping * ref->n_periods;
+    assert_same(r->sd_m, ref->sd_m, m, "sd_m", isa);
+    assert_same(r->sv_m_s, ref->sv_m_s, m, "sv_m_s", isa);
+    assert_same(r->sa_m_s2, ref->sa_m_s2, m, "sa_m_s2", isa);
+    assert_same(r->psv_m_s, ref->psv_m_s, m, "psv_m_s", isa);
+    assert_same(r->psa_m_s2, ref->psa_m_s2, m, "psa_m_s2", isa);
+    assert_same(r->t_sd_s, ref->t_sd_s, m, "t_sd_s", isa);
+    assert_same(r->t_sv_s, ref->t_sv_s, m, "t_sv_s", isa);
+    assert_same(r->t_sa_s, ref->t_sa_s, m, "t_sa_s", isa);
+}
+
+/* Issue 9: every kernel copy this CPU runs (generic, baseline SSE2, AVX2,
+ * AVX-512) gives SD, SV, SA, PSA and the peak times of the scalar
+ * recurrence exactly (==, not a tolerance: same operations, same order,
+ * none fused) and so the same bits as each other; lengths around the
+ * segment of 64 steps. */
+Test(rspec, issue9_every_isa_copy_bit_identical)
+{
+    unsigned long long seed = 9001;
+    size_t lens[] = {2, 65, 130, 2385};
+    for (size_t r = 0; r < 4; r++) {
+        double dt, T[37], z[3], *a = random_case(&seed, lens[r], &dt, T, z);
+        vb_rspec ref;
+        vb_rspec_opts o = case_opts(T, z, VB_RSPEC_ISA_GENERIC, VB_RSPEC_ALL);
+        cr_assert_eq(vb_rspec_solve(lens[r], dt, a, &o, &ref, NULL), VB_OK);
+        cr_assert_eq(ref.isa, VB_RSPEC_ISA_GENERIC);
+        for (size_t d = 0; d < 3; d++)
+            for (size_t p = 0; p < 37; p++) {
+                double pk[6];
+                size_t j = d * 37 + p;
+                scalar_peaks(lens[r], dt, a, T[p], z[d], pk);
+                cr_assert(ref.sd_m[j] == pk[0] && ref.sv_m_s[j] == pk[1] &&
+                              ref.sa_m_s2[j] == pk[2],
+                          "n %zu T %g z %g: maxima differ from the scalar recurrence", lens[r],
+                          T[p], z[d]);
+                cr_assert(ref.t_sd_s[j] == pk[3] && ref.t_sv_s[j] == pk[4] &&
+                              ref.t_sa_s[j] == pk[5],
+                          "n %zu T %g z %g: peak times differ", lens[r], T[p], z[d]);
+                double w = 2 * PI / T[p];
+                cr_assert_eq(ref.psa_m_s2[j], w * w * pk[0]);
+            }
+        int ran = 0;
+        for (int i = VB_RSPEC_ISA_GENERIC; i <= VB_RSPEC_ISA_AVX512; i++) {
+            vb_rspec_isa isa = (vb_rspec_isa)i;
+            if (!vb_rspec_isa_supported(isa)) continue;
+            vb_rspec rs;
+            o = case_opts(T, z, isa, VB_RSPEC_ALL);
+            cr_assert_eq(vb_rspec_solve(lens[r], dt, a, &o, &rs, NULL), VB_OK);
+            cr_assert_eq(rs.isa, isa);
+            assert_same_spectra(&rs, &ref, vb_rspec_isa_name(isa));
+            vb_rspec_free(&rs);
+            ran++;
+        }
+        cr_assert(ran >= 1);
+        vb_rspec_free(&ref);
+        free(a);
+    }
+}
+
+/* Quantities asked for alone or in part: the arrays asked for are there,
+ * with the bits of the full run, the others are NULL; on every copy. */
+Test(rspec, issue9_quantities_only_what_is_asked)
+{
+    unsigned long long seed = 2385;
+    size_t n = 777;
+    double dt, T[37], z[3], *a = random_case(&seed, n, &dt, T, z);
+    vb_rspec full;
+    vb_rspec_opts o = case_opts(T, z, VB_RSPEC_ISA_AUTO, VB_RSPEC_ALL);
+    cr_assert_eq(vb_rspec_solve(n, dt, a, &o, &full, NULL), VB_OK);
+    const unsigned qs[] = {VB_RSPEC_PSA,
+                           VB_RSPEC_SD,
+                           VB_RSPEC_SV | VB_RSPEC_T_SV,
+                           VB_RSPEC_SA,
+                           VB_RSPEC_T_SA,
+                           VB_RSPEC_SD | VB_RSPEC_SA | VB_RSPEC_T_SD,
+                           VB_RSPEC_PSV | VB_RSPEC_SV,
+                           VB_RSPEC_SD | VB_RSPEC_SV | VB_RSPEC_SA};
+    double **fa[] = {&full.sd_m,     &full.sv_m_s, &full.sa_m_s2, &full.psv_m_s,
+                     &full.psa_m_s2, &full.t_sd_s, &full.t_sv_s,  &full.t_sa_s};
+    for (int i = VB_RSPEC_ISA_GENERIC; i <= VB_RSPEC_ISA_AVX512; i++) {
+        vb_rspec_isa isa = (vb_rspec_isa)i;
+        if (!vb_rspec_isa_supported(isa)) continue;
+        for (size_t k = 0; k < sizeof qs / sizeof qs[0]; k++) {
+            vb_rspec rs, want = full;
+            o = case_opts(T, z, isa, qs[k]);
+            cr_assert_eq(vb_rspec_solve(n, dt, a, &o, &rs, NULL), VB_OK);
+            cr_assert_eq(rs.quantities, qs[k]);
+            double **wa[] = {&want.sd_m,     &want.sv_m_s, &want.sa_m_s2, &want.psv_m_s,
+                             &want.psa_m_s2, &want.t_sd_s, &want.t_sv_s,  &want.t_sa_s};
+            for (size_t b = 0; b < 8; b++)
+                *wa[b] = (qs[k] & (1u << b)) ? *fa[b] : NULL;
+            assert_same_spectra(&rs, &want, vb_rspec_isa_name(isa));
+            vb_rspec_free(&rs);
+        }
+    }
+    vb_rspec r;
+    o.quantities = 0;
+    cr_assert_eq(vb_rspec_solve(n, dt, a, &o, &r, NULL), VB_EINVAL);
+    o.quantities = VB_RSPEC_ALL + 1;
+    cr_assert_eq(vb_rspec_solve(n, dt, a, &o, &r, NULL), VB_EINVAL);
+    vb_rspec_free(&full);
+    free(a);
+}
+
+/* A copy the CPU (or the build: non-x86 has only the generic one) cannot
+ * run is refused with VB_EINVAL naming it, never run; a value outside the
+ * enum likewise. The generic copy runs everywhere; the fastest is runnable. */
+Test(rspec, issue9_isa_refused_when_not_runnable)
+{
+    double a[5] = {0, 1, -2, 1, 0}, T = 0.3;
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.period_s = &T;
+    o.n_periods = 1;
+    cr_assert(vb_rspec_isa_supported(VB_RSPEC_ISA_GENERIC));
+    cr_assert(vb_rspec_isa_supported(vb_rspec_isa_best()));
+    cr_assert(!vb_rspec_isa_supported(VB_RSPEC_ISA_AUTO));
+    for (int i = VB_RSPEC_ISA_GENERIC; i <= VB_RSPEC_ISA_AVX512; i++) {
+        vb_rspec rs;
+        vb_error err;
+        o.isa = (vb_rspec_isa)i;
+        int s = vb_rspec_solve(5, 0.01, a, &o, &rs, &err);
+        if (vb_rspec_isa_supported(o.isa)) {
+            cr_assert_eq(s, VB_OK);
+            vb_rspec_free(&rs);
+        } else {
+            cr_assert_eq(s, VB_EINVAL);
+            cr_assert(strstr(err.message, vb_rspec_isa_name(o.isa)), "%s", err.message);
+        }
+    }
+    vb_rspec rs;
+    o.isa = (vb_rspec_isa)77;
+    cr_assert_eq(vb_rspec_solve(5, 0.01, a, &o, &rs, NULL), VB_EINVAL);
+    cr_assert_str_eq(vb_rspec_isa_name((vb_rspec_isa)77), "?");
+}
+
+/* VIBRA_ISA picks the copy AUTO runs; a name that is no copy, or one the
+ * CPU cannot run, falls back to the fastest with VB_EINVAL from
+ * vb_rspec_isa_auto (and vb_rspec_solve still succeeds on that copy). */
+Test(rspec, issue9_vibra_isa_environment)
+{
+    double a[5] = {0, 1, -2, 1, 0}, T = 0.3;
+    vb_rspec_opts o = vb_rspec_opts_default();
+    o.period_s = &T;
+    o.n_periods = 1;
+    vb_rspec_isa isa;
+    vb_error err;
+    vb_rspec rs;
+    unsetenv("VIBRA_ISA");
+    cr_assert_eq(vb_rspec_isa_auto(&isa, &err), VB_OK);
+    cr_assert_eq(isa, vb_rspec_isa_best());
+    setenv("VIBRA_ISA", "generic", 1);
+    cr_assert_eq(vb_rspec_isa_auto(&isa, &err), VB_OK);
+    cr_assert_eq(isa, VB_RSPEC_ISA_GENERIC);
+    cr_assert_eq(vb_rspec_solve(5, 0.01, a, &o, &rs, NULL), VB_OK);
+    cr_assert_eq(rs.isa, VB_RSPEC_ISA_GENERIC);
+    vb_rspec_free(&rs);
+    o.isa = vb_rspec_isa_best(); /* an explicit choice wins over the environment */
+    cr_assert_eq(vb_rspec_solve(5, 0.01, a, &o, &rs, NULL), VB_OK);
+    cr_assert_eq(rs.isa, vb_rspec_isa_best());
+    vb_rspec_free(&rs);
+    o.isa = VB_RSPEC_ISA_AUTO;
+    const char *bad[] = {"sse9", "AVX2 ", "baseline,avx2", "avx512", "avx2", "baseline"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        setenv("VIBRA_ISA", bad[i], 1);
+        int s = vb_rspec_isa_auto(&isa, &err);
+        int runnable = 0;
+        for (int k = VB_RSPEC_ISA_GENERIC; k <= VB_RSPEC_ISA_AVX512; k++)
+            runnable |= strcmp(bad[i], vb_rspec_isa_name((vb_rspec_isa)k)) == 0 &&
+                        vb_rspec_isa_supported((vb_rspec_isa)k);
+        if (runnable) {
+            cr_assert_eq(s, VB_OK);
+            cr_assert_str_eq(vb_rspec_isa_name(isa), bad[i]);
+        } else {
+            cr_assert_eq(s, VB_EINVAL, "VIBRA_ISA=%s", bad[i]);
+            cr_assert(strstr(err.message, "VIBRA_ISA"), "%s", err.message);
+            cr_assert_eq(isa, vb_rspec_isa_best());
+        }
+        cr_assert_eq(vb_rspec_solve(5, 0.01, a, &o, &rs, NULL), VB_OK);
+        cr_assert_eq(rs.isa, isa);
+        vb_rspec_free(&rs);
+    }
+    unsetenv("VIBRA_ISA");
 }
