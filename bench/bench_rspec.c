@@ -110,11 +110,12 @@ typedef struct lim_coef {
 
 typedef double lim_v2 __attribute__((vector_size(16), may_alias));
 typedef long long lim_i2 __attribute__((vector_size(16)));
-#define LIM_SUFFIX    generic
+#define LIM_SUFFIX generic
 #define LIM_ATTR
-#define LIM_VEC       lim_v2
-#define LIM_IVEC      lim_i2
-#define LIM_MAX(x, m) ((lim_v2)(((lim_i2)((x) > (m)) & (lim_i2)(x)) | (~(lim_i2)((x) > (m)) & (lim_i2)(m))))
+#define LIM_VEC  lim_v2
+#define LIM_IVEC lim_i2
+#define LIM_MAX(x, m)                                                                              \
+    ((lim_v2)(((lim_i2)((x) > (m)) & (lim_i2)(x)) | (~(lim_i2)((x) > (m)) & (lim_i2)(m))))
 #include "rspec_limit_impl.h"
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
@@ -122,7 +123,7 @@ typedef double lim_v4 __attribute__((vector_size(32), may_alias));
 typedef long long lim_i4 __attribute__((vector_size(32)));
 typedef double lim_v8 __attribute__((vector_size(64), may_alias));
 typedef long long lim_i8 __attribute__((vector_size(64)));
-#define LIM_SUFFIX    baseline
+#define LIM_SUFFIX baseline
 #define LIM_ATTR
 #define LIM_VEC       lim_v2
 #define LIM_IVEC      lim_i2

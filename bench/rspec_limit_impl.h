@@ -42,13 +42,27 @@ LIM_ATTR static void LIM_FN(limit_)(size_t n, const double *ag, lim_coef *c, siz
 {
     for (size_t k = 0; k < m; k += (size_t)nc * LIM_VL)
         switch (nc) {
-        case 1: LIM_FN(lim_chunk_)(n, ag, c, k, 1); break;
-        case 2: LIM_FN(lim_chunk_)(n, ag, c, k, 2); break;
-        case 3: LIM_FN(lim_chunk_)(n, ag, c, k, 3); break;
-        case 4: LIM_FN(lim_chunk_)(n, ag, c, k, 4); break;
-        case 5: LIM_FN(lim_chunk_)(n, ag, c, k, 5); break;
-        case 6: LIM_FN(lim_chunk_)(n, ag, c, k, 6); break;
-        default: LIM_FN(lim_chunk_)(n, ag, c, k, 8); break;
+        case 1:
+            LIM_FN(lim_chunk_)(n, ag, c, k, 1);
+            break;
+        case 2:
+            LIM_FN(lim_chunk_)(n, ag, c, k, 2);
+            break;
+        case 3:
+            LIM_FN(lim_chunk_)(n, ag, c, k, 3);
+            break;
+        case 4:
+            LIM_FN(lim_chunk_)(n, ag, c, k, 4);
+            break;
+        case 5:
+            LIM_FN(lim_chunk_)(n, ag, c, k, 5);
+            break;
+        case 6:
+            LIM_FN(lim_chunk_)(n, ag, c, k, 6);
+            break;
+        default:
+            LIM_FN(lim_chunk_)(n, ag, c, k, 8);
+            break;
         }
 }
 

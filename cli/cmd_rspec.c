@@ -17,7 +17,7 @@
 
 static struct {
     cli_record_args rec;
-    const char *damping, *periods, *periods_file, *format, *plot_axes;
+    const char *damping, *periods, *periods_file, *format, *plot_axes, *quantities;
     cli_plot_opts plot, tripartite; /* tripartite uses only .plot (the file) */
     double max_dt_ratio;
 } opt;
@@ -31,6 +31,8 @@ static const cli_option options[] = {
      "periods (s) from a file, one a line"},
     {"max-dt-ratio", CLI_DOUBLE, &opt.max_dt_ratio, "R", NULL,
      "interpolate the record when dt > R*T (default 0.1)"},
+    {"quantities", CLI_STRING, &opt.quantities, "Q1,Q2,...", NULL,
+     "compute only these: sd,sv,sa,psv,psa,t_sd,t_sv,t_sa or all (default all)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|json", "output format (default csv)"},
     CLI_PLOT_OPTIONS(opt.plot),
     {"plot-axes", CLI_CHOICE, &opt.plot_axes, NULL, "log|linear", "axes of --plot (default log)"},
@@ -77,6 +79,36 @@ static int plots(const char *path, const vb_rspec *rs)
 }
 #endif
 
+/* --quantities: a comma-separated list of output column names without their
+ * unit suffix (the VB_RSPEC_* bits in order), or "all". */
+static int quantities(unsigned *q)
+{
+    static const char *const names[] = {"sd", "sv", "sa", "psv", "psa", "t_sd", "t_sv", "t_sa"};
+    *q = 0;
+    for (const char *p = opt.quantities; p && *p;) {
+        size_t len = strcspn(p, ","), i = 0;
+        if (len == 3 && strncmp(p, "all", 3) == 0)
+            *q |= VB_RSPEC_ALL;
+        else {
+            while (i < 8 && !(strlen(names[i]) == len && strncmp(p, names[i], len) == 0))
+                i++;
+            if (i == 8)
+                return cli_fail(2,
+                                "rspec: --quantities: '%.*s' is not one of "
+                                "sd,sv,sa,psv,psa,t_sd,t_sv,t_sa,all",
+                                (int)len, p);
+            *q |= 1u << i;
+        }
+        p += len + (p[len] == ',');
+    }
+    if (!*q) return cli_fail(2, "rspec: --quantities: give at least one quantity");
+    if (cli_plot_wanted(&opt.plot) && !(*q & VB_RSPEC_PSA))
+        return cli_fail(2, "rspec: --plot draws PSA: add psa to --quantities");
+    if (opt.tripartite.plot && !(*q & VB_RSPEC_PSV))
+        return cli_fail(2, "rspec: --tripartite draws PSV: add psv to --quantities");
+    return 0;
+}
+
 static int periods(double **t, size_t *n)
 {
     if (opt.periods && opt.periods_file)
@@ -103,9 +135,10 @@ static int periods(double **t, size_t *n)
 }
 
 static int spectrum(const char *path, const vb_record *r, const double *t, size_t nt,
-                    const double *z, size_t nz)
+                    const double *z, size_t nz, unsigned q)
 {
     vb_rspec_opts o = vb_rspec_opts_default();
+    o.quantities = q;
     o.period_s = t;
     o.n_periods = nt;
     o.damping = z;
@@ -143,6 +176,12 @@ static int run(int argc, char **argv)
     if (npos != 1) return cli_fail(2, "rspec: give one RECORD file (see 'vibra rspec --help')");
     double *t = NULL, *z = NULL, z_default = 0.05;
     size_t nt = 0, nz = 1;
+    unsigned q = VB_RSPEC_ALL;
+    if (opt.quantities && (s = quantities(&q))) return s;
+    vb_rspec_isa isa;
+    vb_error isa_err;
+    vb_error_clear(&isa_err);
+    if (vb_rspec_isa_auto(&isa, &isa_err)) cli_warn("%s", isa_err.message);
     if ((s = periods(&t, &nt))) return s;
     if (opt.damping && (s = cli_parse_list("rspec", "damping", opt.damping, &z, &nz))) {
         free(t);
@@ -150,7 +189,7 @@ static int run(int argc, char **argv)
     }
     vb_record r;
     if (!(s = cli_load_record("rspec", pos[0], &opt.rec, &r))) {
-        s = spectrum(pos[0], &r, t, nt, z ? z : &z_default, nz);
+        s = spectrum(pos[0], &r, t, nt, z ? z : &z_default, nz, q);
         vb_record_free(&r);
     }
     free(t);
@@ -162,8 +201,9 @@ const cli_command cmd_rspec = {
     .name = "rspec",
     .run = run,
     .summary = "elastic response spectra (SD, SV, SA, PSV, PSA) of a ground-motion record",
-    .usage = "RECORD [--units g|m/s2|gal] [--damping 0.02,0.05] [--periods 0.01:10:200 | "
-             "--periods-file F] [--format csv|json] [--plot F] [--tripartite F]",
+    .usage =
+        "RECORD [--units g|m/s2|gal] [--damping 0.02,0.05] [--periods 0.01:10:200 | "
+        "--periods-file F] [--quantities psa,...] [--format csv|json] [--plot F] [--tripartite F]",
     .details =
         "Records: PEER AT2 (both header layouts), ESM/ITACA ASCII, USGS SMC, SCEC BBP,\n"
         "and one- or multi-column text or CSV (time first). Values are converted to\n"
@@ -171,7 +211,10 @@ const cli_command cmd_rspec = {
         "(Nigam-Jennings); the record is interpolated band-limitedly where dt > T/10.\n"
         "SA is the absolute acceleration; PSV = w SD, PSA = w^2 SD. CSV columns:\n"
         "damping,period_s,freq_hz,sd_m,sv_m_s,sa_m_s2,psv_m_s,psa_m_s2,t_sd_s,t_sv_s,t_sa_s\n"
-        "after one '#' line naming the record and its units.",
+        "after one '#' line naming the record and its units; --quantities keeps only\n"
+        "the columns asked for (and computes only those: psa alone is the fastest).\n"
+        "VIBRA_ISA=generic|baseline|avx2|avx512 forces a copy of the kernel (same\n"
+        "results); one this CPU cannot run is ignored with a warning.",
     .options = options,
     .n_options = sizeof options / sizeof options[0],
 };

@@ -40,6 +40,7 @@ int vb_plot_rspec_figure(const vb_rspec *rs, const char *title, int log_axes, vb
     *fig = NULL;
     if (!rs || rs->n_periods < 2 || rs->n_damping < 1)
         return vb_error_set(err, VB_EINVAL, "spectrum plot: need at least 2 periods");
+    if (!rs->psa_m_s2) return vb_error_set(err, VB_EINVAL, "spectrum plot: PSA was not computed");
     vb_plot_owned *o = new_owned(err);
     if (!o) return VB_ENOMEM;
     vb_series *s = vb_plot_owned_alloc(o, rs->n_damping, sizeof *s);

@@ -133,6 +133,7 @@ static int predominant_period(size_t n, double dt, const double *a, const vb_gm_
     ro.damping = &o->tp_zeta;
     ro.period_s = periods;
     ro.n_periods = 200;
+    ro.quantities = VB_RSPEC_PSA;
     vb_rspec rs;
     if ((s = vb_rspec_solve(n, dt, a, &ro, &rs, err))) return s;
     size_t best = 0;

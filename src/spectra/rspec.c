@@ -135,13 +135,14 @@ typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, 
 typedef double rs_v2 __attribute__((vector_size(16), may_alias));
 typedef long long rs_i2 __attribute__((vector_size(16)));
 
-#define RS_SUFFIX   generic
+#define RS_SUFFIX generic
 #define RS_ATTR
-#define RS_VEC      rs_v2
-#define RS_IVEC     rs_i2
-#define RS_NC_SD    4
-#define RS_NC_ALL   4
-#define V_MAX(x, m) ((rs_v2)(((rs_i2)((x) > (m)) & (rs_i2)(x)) | (~(rs_i2)((x) > (m)) & (rs_i2)(m))))
+#define RS_VEC    rs_v2
+#define RS_IVEC   rs_i2
+#define RS_NC_SD  4
+#define RS_NC_ALL 4
+#define V_MAX(x, m)                                                                                \
+    ((rs_v2)(((rs_i2)((x) > (m)) & (rs_i2)(x)) | (~(rs_i2)((x) > (m)) & (rs_i2)(m))))
 #include "spectra/rspec_kernel_impl.h"
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -152,7 +153,7 @@ typedef long long rs_i4 __attribute__((vector_size(32)));
 typedef double rs_v8 __attribute__((vector_size(64), may_alias));
 typedef long long rs_i8 __attribute__((vector_size(64)));
 
-#define RS_SUFFIX   baseline
+#define RS_SUFFIX baseline
 #define RS_ATTR
 #define RS_VEC      rs_v2
 #define RS_IVEC     rs_i2

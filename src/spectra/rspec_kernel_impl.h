@@ -28,7 +28,7 @@
 #define RS_FN(x)      RS_CAT(x, RS_SUFFIX)
 #define RS_VL         (sizeof(RS_VEC) / sizeof(double))
 #define RS_CF(name)   (*(const RS_VEC *)&cf->name[off + j * RS_VL])
-#define V_ABS(x)      ((RS_VEC)((RS_IVEC)(x) & 0x7fffffffffffffffLL))
+#define V_ABS(x)      ((RS_VEC)((RS_IVEC)(x)&0x7fffffffffffffffLL))
 
 RS_ATTR static inline __attribute__((always_inline)) void
 RS_FN(chunk_)(size_t n, const double *ag, const rs_soa *cf, size_t off, const unsigned track,
@@ -54,10 +54,10 @@ RS_FN(chunk_)(size_t n, const double *ag, const rs_soa *cf, size_t off, const un
             f1 = -ag[i + 1];
             RS_UNROLL
             for (size_t j = 0; j < nc; j++) {
-                RS_VEC un = RS_CF(a11) * u[j] + RS_CF(a12) * v[j] + RS_CF(b11) * f0 +
-                            RS_CF(b12) * f1;
-                RS_VEC vn = RS_CF(a21) * u[j] + RS_CF(a22) * v[j] + RS_CF(b21) * f0 +
-                            RS_CF(b22) * f1;
+                RS_VEC un =
+                    RS_CF(a11) * u[j] + RS_CF(a12) * v[j] + RS_CF(b11) * f0 + RS_CF(b12) * f1;
+                RS_VEC vn =
+                    RS_CF(a21) * u[j] + RS_CF(a22) * v[j] + RS_CF(b21) * f0 + RS_CF(b22) * f1;
                 u[j] = un;
                 v[j] = vn;
                 if (track & RS_TRACK_U) sd[j] = V_MAX(V_ABS(un), sd[j]);

@@ -45,20 +45,37 @@ static void json_record(vb_json *js, const vb_record_info *in)
     vb_json_number(js, "dt_s", in->record->dt_s);
 }
 
+/* The result's quantity columns in output order; absent (NULL) ones are skipped. */
+static size_t rspec_columns(const vb_rspec *rs, const char **name, const double **col)
+{
+    const char *names[] = {"sd_m",     "sv_m_s", "sa_m_s2", "psv_m_s",
+                           "psa_m_s2", "t_sd_s", "t_sv_s",  "t_sa_s"};
+    const double *cols[] = {rs->sd_m,     rs->sv_m_s, rs->sa_m_s2, rs->psv_m_s,
+                            rs->psa_m_s2, rs->t_sd_s, rs->t_sv_s,  rs->t_sa_s};
+    size_t k = 0;
+    for (size_t c = 0; c < 8; c++)
+        if (cols[c]) name[k] = names[c], col[k++] = cols[c];
+    return k;
+}
+
 int vb_rspec_write_csv(FILE *out, const vb_record_info *in, const vb_rspec *rs)
 {
+    const char *name[8];
+    const double *col[8];
+    size_t nc = rspec_columns(rs, name, col);
     csv_comment(out, in);
-    fprintf(out, "damping,period_s,freq_hz,sd_m,sv_m_s,sa_m_s2,psv_m_s,psa_m_s2,t_sd_s,t_sv_s,"
-                 "t_sa_s\n");
+    fprintf(out, "damping,period_s,freq_hz");
+    for (size_t c = 0; c < nc; c++)
+        fprintf(out, ",%s", name[c]);
+    fprintf(out, "\n");
     for (size_t d = 0; d < rs->n_damping; d++)
         for (size_t p = 0; p < rs->n_periods; p++) {
             size_t j = d * rs->n_periods + p;
-            const double row[] = {rs->damping[d], rs->period_s[p], 1 / rs->period_s[p],
-                                  rs->sd_m[j],    rs->sv_m_s[j],   rs->sa_m_s2[j],
-                                  rs->psv_m_s[j], rs->psa_m_s2[j], rs->t_sd_s[j],
-                                  rs->t_sv_s[j],  rs->t_sa_s[j]};
-            for (size_t c = 0; c < 11; c++)
-                num(out, row[c], c + 1 < 11 ? ',' : '\n');
+            num(out, rs->damping[d], ',');
+            num(out, rs->period_s[p], ',');
+            num(out, 1 / rs->period_s[p], nc ? ',' : '\n');
+            for (size_t c = 0; c < nc; c++)
+                num(out, col[c][j], c + 1 < nc ? ',' : '\n');
         }
     return done(out);
 }
@@ -85,18 +102,15 @@ int vb_rspec_write_json(FILE *out, const vb_record_info *in, const vb_rspec *rs)
     vb_json_array_end(&js);
     vb_json_array_begin(&js, "spectra");
     size_t np = rs->n_periods;
+    const char *name[8];
+    const double *col[8];
+    size_t nc = rspec_columns(rs, name, col);
     for (size_t d = 0; d < rs->n_damping; d++) {
         size_t o = d * np;
         vb_json_object_begin(&js, NULL);
         vb_json_number(&js, "damping", rs->damping[d]);
-        json_array(&js, "sd_m", np, rs->sd_m + o);
-        json_array(&js, "sv_m_s", np, rs->sv_m_s + o);
-        json_array(&js, "sa_m_s2", np, rs->sa_m_s2 + o);
-        json_array(&js, "psv_m_s", np, rs->psv_m_s + o);
-        json_array(&js, "psa_m_s2", np, rs->psa_m_s2 + o);
-        json_array(&js, "t_sd_s", np, rs->t_sd_s + o);
-        json_array(&js, "t_sv_s", np, rs->t_sv_s + o);
-        json_array(&js, "t_sa_s", np, rs->t_sa_s + o);
+        for (size_t c = 0; c < nc; c++)
+            json_array(&js, name[c], np, col[c] + o);
         vb_json_object_end(&js);
     }
     vb_json_array_end(&js);

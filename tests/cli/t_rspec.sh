@@ -52,6 +52,40 @@ run rspec "$WORK/sine.csv" --damping 1.5
 expect_status 2
 expect_stdout_empty
 
+case_begin "rspec: --quantities psa computes and prints PSA only (issue 9)"
+run rspec "$WORK/sine.csv" --periods 1:2:2 --damping 0.05
+cp "$WORK/stdout" "$WORK/all.csv"
+run rspec "$WORK/sine.csv" --periods 1:2:2 --damping 0.05 --quantities psa
+expect_status 0
+expect_stdout_has '^damping,period_s,freq_hz,psa_m_s2$'
+expect_near "$(csv_field 1 4)" "$(grep -v '^#' "$WORK/all.csv" | sed -n 2p | cut -d, -f8)" 0 psa_m_s2
+run rspec "$WORK/sine.csv" --periods 1:2:2 --quantities sd,t_sd --format json
+expect_status 0
+expect_stdout_has '"t_sd_s"'
+grep -q '"sv_m_s"' "$WORK/stdout" && fail "json has sv_m_s, not asked for"
+
+case_begin "rspec: bad --quantities, and --plot without psa, are usage errors"
+run rspec "$WORK/sine.csv" --quantities psa,pga
+expect_status 2
+expect_stdout_empty
+expect_stderr_has "'pga' is not one of"
+run rspec "$WORK/sine.csv" --quantities sd --plot "$WORK/q.svg"
+expect_status 2
+expect_stdout_empty
+
+case_begin "rspec: VIBRA_ISA forces a kernel copy with the same output; a bad one warns and falls back"
+run rspec "$WORK/sine.csv" --periods 0.1:3:40 --damping 0.02,0.05
+cp "$WORK/stdout" "$WORK/auto.csv"
+for isa in generic baseline avx2 avx512 sse9; do
+  export VIBRA_ISA=$isa
+  run rspec "$WORK/sine.csv" --periods 0.1:3:40 --damping 0.02,0.05
+  unset VIBRA_ISA
+  expect_status 0
+  cmp -s "$WORK/stdout" "$WORK/auto.csv" || fail "VIBRA_ISA=$isa changed the output"
+  if [ -s "$WORK/stderr" ]; then expect_stderr_has "warning: VIBRA_ISA=$isa"; fi
+done
+expect_stderr_has "warning: VIBRA_ISA=sse9: not one of"
+
 case_begin "gm: sine PGA and json"
 run gm "$WORK/sine.csv" --format json
 expect_status 0

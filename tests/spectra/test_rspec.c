@@ -472,8 +472,7 @@ Test(rspec, issue9_every_isa_copy_bit_identical)
                 double pk[6];
                 size_t j = d * 37 + p;
                 scalar_peaks(lens[r], dt, a, T[p], z[d], pk);
-                cr_assert(ref.sd_m[j] == pk[0] && ref.sv_m_s[j] == pk[1] &&
-                              ref.sa_m_s2[j] == pk[2],
+                cr_assert(ref.sd_m[j] == pk[0] && ref.sv_m_s[j] == pk[1] && ref.sa_m_s2[j] == pk[2],
                           "n %zu T %g z %g: maxima differ from the scalar recurrence", lens[r],
                           T[p], z[d]);
                 cr_assert(ref.t_sd_s[j] == pk[3] && ref.t_sv_s[j] == pk[4] &&

@@ -8,7 +8,8 @@
  * against period or frequency on log-log axes, with the diagonals of constant
  * displacement (SD = PSV/ω, m) and constant pseudo-acceleration
  * (PSA = ω·PSV, m/s²) at every decade that crosses the plot, drawn dashed
- * (displacement grey, acceleration sky blue). PSV must be > 0.
+ * (displacement grey, acceleration sky blue). PSV must be > 0. The spectrum
+ * figure needs PSA (VB_EINVAL when the spectrum was computed without it).
  *
  * The figure and every array it points to are owned by the caller: free with
  * vb_figure_free. Errors: VB_EINVAL (no data, a non-positive value on a log

@@ -9,7 +9,9 @@
  * line, which vb_design_spectrum_read skips.
  *
  * rspec CSV: "damping,period_s,freq_hz,sd_m,sv_m_s,sa_m_s2,psv_m_s,psa_m_s2,
- *   t_sd_s,t_sv_s,t_sa_s", one row per damping and period.
+ *   t_sd_s,t_sv_s,t_sa_s", one row per damping and period; a quantity the
+ *   spectrum was not asked for (NULL array, vb_rspec_opts.quantities) has no
+ *   column, in CSV and JSON alike.
  * rspec JSON: {"record", "units_in_file", "n_samples", "dt_s", "spectra":
  *   [{"damping", "period_s": [...], "sd_m": [...], ...}]}.
  * RSA JSON: combined peaks at the top level ("base_shear_n",
