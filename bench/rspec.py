@@ -13,8 +13,13 @@ log-spaced) x 5 dampings; then times on the same record and oscillators
       4x zero padding), vectorised over periods, SD only;
   (c) Octave's filter() with the same coefficients (bench/rspec_octave.m),
       when octave is installed (BENCH_PKGS lists it; it is large).
-Prints ns per oscillator-step, the ratios, and the peers' largest SD
-difference from vibra (a check that all compute the same thing).
+Prints the CPU (bench_rspec's "cpu:" line), ns per oscillator-step, the
+ratios, and the peers' largest SD difference from vibra (a check that all
+compute the same thing); then, for every kernel copy the CPU runs (generic,
+baseline SSE2, AVX2, AVX-512), the time with all quantities and with PSA
+only against the SD-only vector loop of the same instruction set (the
+limit; aims: all <= 2x, PSA only <= 1.2x) and against lfilter. One-thread
+figures are process CPU time on both sides (the machine is shared).
 """
 import os
 import re
@@ -60,11 +65,11 @@ def sd_lfilter(ag, periods, reps=3):
     for d in range(ND):
         best = 1e30
         for _ in range(reps):
-            t0 = time.perf_counter()
+            t0 = time.process_time()
             for p in range(NP):
                 b, a = coef[d][p]
                 out[d, p] = np.max(np.abs(lfilter(b, a, ag)))
-            best = min(best, time.perf_counter() - t0)
+            best = min(best, time.process_time() - t0)
         total += best
     return total, out
 
@@ -98,9 +103,9 @@ def octave_run(octave, ag, tmp):
 def best_of(f, reps):
     best = 1e30
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         r = f()
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, time.process_time() - t0)
     return best, r
 
 
@@ -131,6 +136,11 @@ def main():
     # agree only where the oscillator is well resolved (T >= 10 dt).
     ok = periods >= 10 * DT
     err_ff = np.max(np.abs(sd_ff[:, ok] / sd_vibra[:, ok] - 1))
+    for line in txt.splitlines():
+        if line.startswith("cpu:") or line.startswith("default kernel copy:"):
+            print(line)
+        if "DIFFERENT" in line or line.startswith("limit-") and "differs" in line:
+            print("WARNING: " + line)
     print("response spectra: 40000 samples, dt 0.005 s, 300 periods 0.01-10 s, 5 dampings")
     print("%-14s %12s  %s" % ("method", "ns/osc-step", "note"))
     notes = {"vibra": "1 thread, no interpolation (same work as the peers), SD+SV+SA+times",
@@ -154,6 +164,20 @@ def main():
           % (best_py / ns["vibra"]))
     print("ratio vibra (1 thread) / plain C loop: %.2f (below 1: faster than the scalar limit)"
           % (ns["vibra"] / ns["c-loop"]))
+    lf = ns["scipy-lfilter"]
+    print()
+    print("kernel copies, 1 thread, ns/osc-step; limit = SD-only vector loop, same ISA and width")
+    print("%-9s %8s %8s %8s  %9s %9s  %11s %11s" % ("copy", "all", "psa", "limit", "all/limit",
+                                                   "psa/limit", "lfilter/all", "lfilter/psa"))
+    for isa in ["generic", "baseline", "avx2", "avx512"]:
+        if "vibra-" + isa not in ns:
+            print("%-9s not run (this CPU cannot)" % isa)
+            continue
+        a, p, l = ns["vibra-" + isa], ns["vibra-%s-psa" % isa], ns["limit-" + isa]
+        print("%-9s %8.4f %8.4f %8.4f  %9.2f %9.2f  %11.1f %11.1f" % (isa, a, p, l, a / l, p / l,
+                                                                       lf / a, lf / p))
+    print("aims: all/limit <= 2, psa/limit <= 1.2; identical bits across copies: %s"
+          % ("no (see WARNING)" if "DIFFERENT" in txt else "yes"))
 
 
 if __name__ == "__main__":
