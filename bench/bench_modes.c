@@ -18,6 +18,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_cpu.h"
 #include "vibra/vibra.h"
 
 static double now_s(void)
@@ -136,6 +137,7 @@ int main(int argc, char **argv)
         return 2;
     }
     size_t n = (size_t)strtoul(argv[1], NULL, 10);
+    bench_cpu_print(stdout);
     double *m = malloc(n * sizeof *m), *k = malloc(n * sizeof *k);
     vb_model *model = make_chain(n, m, k);
     for (int i = 2; i + 1 < argc; i += 2) {

@@ -13,6 +13,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_cpu.h"
 #include "vibra/vibra.h"
 
 #ifdef VIBRA_HAVE_PLOT
@@ -52,6 +53,7 @@ int main(int argc, char **argv)
     }
     size_t n = strtoul(argv[1], NULL, 10);
     const char *ext = argv[2];
+    bench_cpu_print(stdout);
     double *x = malloc(n * sizeof *x), *lx = malloc(n * sizeof *lx), *y[3], *ly[3];
     for (int k = 0; k < 3; k++) {
         y[k] = malloc(n * sizeof *y[k]);

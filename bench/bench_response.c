@@ -19,6 +19,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_cpu.h"
 #include "base/util_impl.h"
 #include "vibra/response/frf.h"
 #include "vibra/response/transient.h"
@@ -148,6 +149,7 @@ static void bench_frf(void)
 int main(int argc, char **argv)
 {
     int all = argc < 2;
+    bench_cpu_print(stdout);
     if (all || strcmp(argv[1], "sdof") == 0) bench_sdof();
     if (all || strcmp(argv[1], "frf") == 0) bench_frf();
     return 0;

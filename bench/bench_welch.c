@@ -13,6 +13,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_cpu.h"
 #include "vibra/signal/spectrum.h"
 
 #define N_SAMPLES 10000000
@@ -74,6 +75,7 @@ static double run_fftw(const double *x, double *check)
 int main(int argc, char **argv)
 {
     int repeat = argc > 2 && strcmp(argv[1], "--repeat") == 0 ? atoi(argv[2]) : 3;
+    bench_cpu_print(stdout);
     double *x = malloc(N_SAMPLES * sizeof *x);
     unsigned long long s = 88172645463325252ULL;
     for (size_t i = 0; i < N_SAMPLES; i++) {

@@ -18,6 +18,7 @@ best_cli() { # best wall time of vibra modes over 3 runs
   done
   echo "$best"
 }
+"$B/bench_modes" 2 | grep '^cpu:' # the machine (bench/bench_cpu.h)
 printf '%6s %10s %10s %10s %10s %10s | %9s %9s %9s %9s\n' n lib_s cli_s dsygvd_s dstevd_s scipy_s \
   lib/dsygvd lib/dstevd lib/scipy cli/scipy
 for n in 500 2000; do

@@ -6,6 +6,7 @@
 set -eu
 B=${1:-build}
 [ -x "$B/bench_plot" ] || { echo "bench_plot not built"; exit 0; }
+"$B/bench_plot" 10 svg | grep '^cpu:' # the machine (bench/bench_cpu.h)
 printf '%8s %4s %10s %10s %8s\n' n ext vibra_s raw_s ratio
 for n in 1000 100000; do
   for ext in svg png pdf; do

@@ -45,7 +45,10 @@ def run_vibra(build, case):
                          capture_output=True, text=True).stdout
     res = {}
     for line in out.split("\n"):
-        if line.strip():
+        if line.startswith("cpu:"):
+            if case == "sdof":
+                print(line)
+        elif line.strip():
             name, sec, val = line.split()
             res[name] = (float(sec), float(val))
     return res
