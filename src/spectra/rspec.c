@@ -2,17 +2,27 @@
  * rspec.c: elastic response spectra by the exact piecewise-linear recurrence
  * (vibra/rspec.h).
  *
- * Work is cut into tasks of up to RS_BLOCK oscillators that share a damping
- * ratio and an interpolation factor. A task keeps its oscillators' states,
- * coefficients and running maxima in vector registers (structure of arrays)
- * and steps them together, so the work per step runs across oscillators
- * without dependencies; tasks run on OpenMP threads. Per step only the maxima
- * are updated; the step of each peak is found afterwards by replaying, for
+ * Work is cut into tasks of up to RS_BLOCK oscillators (any damping) that
+ * share an interpolation factor. A task steps its oscillators together in
+ * chunks of whole vector registers (structure of arrays: states and running
+ * maxima in registers, coefficients as memory operands), so the work per step
+ * runs across oscillators without dependencies; tasks run on OpenMP threads.
+ * Per step only the maxima asked for (vb_rspec_opts.quantities) are updated;
+ * the step of each peak, when wanted, is found afterwards by replaying, for
  * that one oscillator, the RS_SEG-step segment in which the maximum last rose
  * (pass 2), with the same arithmetic, so the results are those of the plain
- * one-oscillator loop bit for bit (tests/test_rspec.c checks this).
- * Interpolated copies of the record are made once per factor before the
- * parallel loop.
+ * one-oscillator loop bit for bit (tests/spectra/test_rspec.c checks this for
+ * every kernel copy). Interpolated copies of the record are made once per
+ * factor before the parallel loop.
+ *
+ * Kernel copies: one per instruction set, each with vectors exactly as wide as
+ * its registers (a wider vector type is split by the compiler into register
+ * pairs and, with 16 registers, spilled to the stack: the x86-64-v3 clone of
+ * 64-byte vectors ran at 8.7 ns per oscillator-step on Zen 3, slower than a
+ * scalar loop). They are chosen per call (opts.isa, else VIBRA_ISA, else the
+ * fastest the CPU runs, by __builtin_cpu_supports); x86 code and target
+ * attributes are only compiled on x86-64. The whole build uses
+ * -ffp-contract=off, so no copy fuses a multiply and an add.
  */
 #include "vibra/spectra/rspec.h"
 #include "vibra/base/alloc.h"
@@ -100,6 +110,7 @@ static inline void mark_rise(rs_mark *mk, size_t off, size_t w, const double *no
                              const double *before, size_t s, const double *u0, const double *v0)
 {
     double *ms = mk->s + off, *mu = mk->u + off, *mv = mk->v + off, *mm = mk->m + off;
+    VB_OMP("omp simd")
     for (size_t k = 0; k < w; k++) { /* branch-free: rises are unpredictable */
         int up = now[k] > before[k];
         ms[k] = up ? (double)s : ms[k];
@@ -128,10 +139,16 @@ typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, 
  *   baseline  x86-64 SSE2, 2 doubles, maxpd
  *   avx2      x86-64 AVX2, 4 doubles, vmaxpd
  *   avx512    x86-64 AVX-512F, 8 doubles, vmaxpd
- * picked at run time (vb_rspec_opts.isa, VIBRA_ISA, the CPU). The chunk
- * sizes (RS_NC_*) were tuned with bench/bench_rspec on AMD EPYC (Zen 5):
- * enough independent vectors to hide the 4-deep dependency chain of a
- * step, few enough that states and maxima stay in registers. */
+ * picked at run time (vb_rspec_opts.isa, VIBRA_ISA, the CPU). Chunks are
+ * RS_NC_* vectors: enough independent ones to hide the dependency chain of
+ * a step (a multiply and three adds, ~9-12 cycles, against ~5 cycles of
+ * issue per vector), measured with bench/bench_rspec on AMD EPYC (Zen 5).
+ * Four vectors keep u and v in registers on every copy; with 16 registers
+ * (SSE2, AVX2) the compiler keeps the running maxima of some vectors in L1
+ * (a load, max and store per step, off the u/v dependency chain), which
+ * measured no slower than two vectors held wholly in registers on Zen 5 and
+ * leaves more independent work for cores with 3-cycle adds (Zen 3). A chunk
+ * width divides RS_BLOCK, so only a task's idle lanes are wasted. */
 typedef double rs_v2 __attribute__((vector_size(16), may_alias));
 typedef long long rs_i2 __attribute__((vector_size(16)));
 

@@ -30,6 +30,10 @@
 #define RS_CF(name)   (*(const RS_VEC *)&cf->name[off + j * RS_VL])
 #define V_ABS(x)      ((RS_VEC)((RS_IVEC)(x)&0x7fffffffffffffffLL))
 
+_Static_assert(RS_NC_SD <= RS_NC_MAX && RS_NC_ALL <= RS_NC_MAX, "chunk of more than RS_NC_MAX");
+_Static_assert(RS_BLOCK % (RS_NC_SD * RS_VL) == 0 && RS_BLOCK % (RS_NC_ALL * RS_VL) == 0,
+               "a chunk must divide the task (RS_BLOCK)");
+
 RS_ATTR static inline __attribute__((always_inline)) void
 RS_FN(chunk_)(size_t n, const double *ag, const rs_soa *cf, size_t off, const unsigned track,
               const size_t nc, unsigned marks, rs_peaks *pk, rs_mark mk[3])

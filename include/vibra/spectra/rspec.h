@@ -17,8 +17,10 @@
  * brings the step under the limit, so that the peak of a short-period
  * oscillator is not missed between samples (at most 256: a shorter period is
  * VB_EINVAL). Oscillators are run in blocks
- * (the inner loop runs across oscillators and vectorises); blocks and
- * dampings are spread over OpenMP threads.
+ * (the inner loop runs across oscillators in vector registers: 2 doubles
+ * SSE2 and generic, 4 AVX2, 8 AVX-512, the copy chosen at run time, see
+ * vb_rspec_isa); blocks are spread over OpenMP threads. Only the quantities
+ * asked for are computed (vb_rspec_opts.quantities).
  *
  * The caller owns the vb_rspec and frees it with vb_rspec_free. When
  * interpolation is needed the call plans FFTW transforms, which is not
@@ -29,7 +31,9 @@
  * the transient has decayed against the SDOF steady-state amplitude; a
  * finely stepped Newmark average-acceleration integration; the recurrence
  * against the closed-form ramp response; resampled against unresampled
- * spectra on a finely sampled record.
+ * spectra on a finely sampled record; every kernel copy against the
+ * straightforward scalar recurrence and each other, bit for bit, for all
+ * quantities and peak times.
  */
 #ifndef VIBRA_RSPEC_H
 #define VIBRA_RSPEC_H
