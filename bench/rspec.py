@@ -145,8 +145,8 @@ def main():
     print("%-14s %12s  %s" % ("method", "ns/osc-step", "note"))
     notes = {"vibra": "1 thread, no interpolation (same work as the peers), SD+SV+SA+times",
              "vibra-interp": "1 thread, band-limited interpolation where dt > T/10",
-             "vibra-2t": "2 threads, no interpolation",
-             "c-loop": "plain scalar C loop, one oscillator at a time (the limit)",
+             "vibra-2t": "2 threads, no interpolation (wall time: on a shared machine, noisy)",
+             "c-loop": "plain scalar C loop, one oscillator at a time, same peaks and times",
              "scipy-lfilter": "SD only; max |SD/vibra - 1| = %.2e" % err_lf,
              "numpy-fft": "SD only, 4x zero padding; max |SD/vibra - 1| (T >= 10 dt) = %.2e" % err_ff}
     for k in ["vibra", "vibra-interp", "vibra-2t", "c-loop", "scipy-lfilter", "numpy-fft"]:

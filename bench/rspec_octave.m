@@ -7,7 +7,7 @@ ag = load(args{1});
 dt = 0.005; np = 300; zetas = [0.005 0.02 0.05 0.10 0.20];
 T = exp(linspace(log(0.01), log(10), np)); T(end) = 10;
 sd = zeros(numel(zetas), np);
-tic;
+t0 = cputime; % CPU time, as bench_rspec and rspec.py (the machine is shared)
 for d = 1:numel(zetas)
   z = zetas(d);
   for p = 1:np
@@ -23,7 +23,7 @@ for d = 1:numel(zetas)
     sd(d, p) = max(abs(filter(b, a, ag)));
   end
 end
-t = toc;
+t = cputime - t0;
 f = fopen(args{2}, 'w');
 fprintf(f, '%.17g\n', t);
 fprintf(f, '%.17g\n', reshape(sd', [], 1));
