@@ -36,6 +36,7 @@
 
 #include "bench_cpu.h"
 #include "response/sdof_step_impl.h"
+#include "spectra/rspec_simd_impl.h"
 #include "vibra/spectra/rspec.h"
 
 #define NS 40000
@@ -108,45 +109,37 @@ typedef struct lim_coef {
     double sd[LIM_N];
 } lim_coef;
 
-typedef double lim_v2 __attribute__((vector_size(16), may_alias));
-typedef long long lim_i2 __attribute__((vector_size(16)));
 #define LIM_SUFFIX generic
 #define LIM_ATTR
-#define LIM_VEC  lim_v2
-#define LIM_IVEC lim_i2
-#define LIM_MAX(x, m)                                                                              \
-    ((lim_v2)(((lim_i2)((x) > (m)) & (lim_i2)(x)) | (~(lim_i2)((x) > (m)) & (lim_i2)(m))))
+#define LIM_VEC       rs_v2
+#define LIM_IVEC      rs_i2
+#define LIM_MAX(x, m) RS_MAX2_BLEND(x, m)
 #include "rspec_limit_impl.h"
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-typedef double lim_v4 __attribute__((vector_size(32), may_alias));
-typedef long long lim_i4 __attribute__((vector_size(32)));
-typedef double lim_v8 __attribute__((vector_size(64), may_alias));
-typedef long long lim_i8 __attribute__((vector_size(64)));
+#ifdef RS_X86
 #define LIM_SUFFIX baseline
 #define LIM_ATTR
-#define LIM_VEC       lim_v2
-#define LIM_IVEC      lim_i2
-#define LIM_MAX(x, m) ((lim_v2)_mm_max_pd((__m128d)(x), (__m128d)(m)))
+#define LIM_VEC       rs_v2
+#define LIM_IVEC      rs_i2
+#define LIM_MAX(x, m) RS_MAX2(x, m)
 #include "rspec_limit_impl.h"
 #define LIM_SUFFIX    avx2
 #define LIM_ATTR      __attribute__((target("avx2")))
-#define LIM_VEC       lim_v4
-#define LIM_IVEC      lim_i4
-#define LIM_MAX(x, m) ((lim_v4)_mm256_max_pd((__m256d)(x), (__m256d)(m)))
+#define LIM_VEC       rs_v4
+#define LIM_IVEC      rs_i4
+#define LIM_MAX(x, m) RS_MAX4(x, m)
 #include "rspec_limit_impl.h"
 #define LIM_SUFFIX    avx512
 #define LIM_ATTR      __attribute__((target("avx512f")))
-#define LIM_VEC       lim_v8
-#define LIM_IVEC      lim_i8
-#define LIM_MAX(x, m) ((lim_v8)_mm512_max_pd((__m512d)(x), (__m512d)(m)))
+#define LIM_VEC       rs_v8
+#define LIM_IVEC      rs_i8
+#define LIM_MAX(x, m) RS_MAX8(x, m)
 #include "rspec_limit_impl.h"
 #endif
 
 typedef void lim_fn(size_t n, const double *ag, lim_coef *c, size_t m, int nc);
 static lim_fn *const limits[] = {
     [VB_RSPEC_ISA_GENERIC] = limit_generic,
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#ifdef RS_X86
     [VB_RSPEC_ISA_BASELINE] = limit_baseline,
     [VB_RSPEC_ISA_AVX2] = limit_avx2,
     [VB_RSPEC_ISA_AVX512] = limit_avx512,

@@ -5,7 +5,8 @@
  * oscillators stepped together over the whole record, coefficients from
  * aligned arrays, same operation order as the library. The includer defines
  * LIM_SUFFIX, LIM_ATTR, LIM_VEC (a may_alias vector of doubles, one
- * register wide), LIM_IVEC and LIM_MAX(x, m); they are undefined at the end.
+ * register wide), LIM_IVEC and LIM_MAX(x, m) (from src/spectra/rspec_simd_impl.h);
+ * they are undefined at the end.
  */
 #define LIM_CAT_(a, b) a##b
 #define LIM_CAT(a, b)  LIM_CAT_(a, b)
@@ -30,7 +31,7 @@ LIM_FN(lim_chunk_)(size_t n, const double *ag, const lim_coef *c, size_t k0, con
             LIM_VEC vn = LIM_C(a21, k) * u[j] + LIM_C(a22, k) * v[j] + LIM_C(b21, k) * f0 +
                          LIM_C(b22, k) * f1;
             u[j] = un, v[j] = vn;
-            sd[j] = LIM_MAX((LIM_VEC)((LIM_IVEC)un & 0x7fffffffffffffffLL), sd[j]);
+            sd[j] = LIM_MAX(RS_ABS(LIM_VEC, LIM_IVEC, un), sd[j]);
         }
     }
     memcpy((double *)c->sd + k0, sd, nc * sizeof(LIM_VEC));

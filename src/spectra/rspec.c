@@ -37,6 +37,7 @@
 
 #include "response/sdof_step_impl.h"
 #include "base/util_impl.h"
+#include "spectra/rspec_simd_impl.h"
 
 #define RS_BLOCK       32 /* oscillators per task */
 #define RS_LANES       64 /* lanes of the task arrays: RS_BLOCK and one chunk more */
@@ -149,34 +150,23 @@ typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, 
  * measured no slower than two vectors held wholly in registers on Zen 5 and
  * leaves more independent work for cores with 3-cycle adds (Zen 3). A chunk
  * width divides RS_BLOCK, so only a task's idle lanes are wasted. */
-typedef double rs_v2 __attribute__((vector_size(16), may_alias));
-typedef long long rs_i2 __attribute__((vector_size(16)));
-
 #define RS_SUFFIX generic
 #define RS_ATTR
-#define RS_VEC    rs_v2
-#define RS_IVEC   rs_i2
-#define RS_NC_SD  4
-#define RS_NC_ALL 4
-#define V_MAX(x, m)                                                                                \
-    ((rs_v2)(((rs_i2)((x) > (m)) & (rs_i2)(x)) | (~(rs_i2)((x) > (m)) & (rs_i2)(m))))
+#define RS_VEC      rs_v2
+#define RS_IVEC     rs_i2
+#define RS_NC_SD    4
+#define RS_NC_ALL   4
+#define V_MAX(x, m) RS_MAX2_BLEND(x, m)
 #include "spectra/rspec_kernel_impl.h"
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define RS_X86 1
-#include <immintrin.h>
-typedef double rs_v4 __attribute__((vector_size(32), may_alias));
-typedef long long rs_i4 __attribute__((vector_size(32)));
-typedef double rs_v8 __attribute__((vector_size(64), may_alias));
-typedef long long rs_i8 __attribute__((vector_size(64)));
-
+#ifdef RS_X86
 #define RS_SUFFIX baseline
 #define RS_ATTR
 #define RS_VEC      rs_v2
 #define RS_IVEC     rs_i2
 #define RS_NC_SD    4
 #define RS_NC_ALL   4
-#define V_MAX(x, m) ((rs_v2)_mm_max_pd((__m128d)(x), (__m128d)(m)))
+#define V_MAX(x, m) RS_MAX2(x, m)
 #include "spectra/rspec_kernel_impl.h"
 
 #define RS_SUFFIX   avx2
@@ -185,7 +175,7 @@ typedef long long rs_i8 __attribute__((vector_size(64)));
 #define RS_IVEC     rs_i4
 #define RS_NC_SD    4
 #define RS_NC_ALL   4
-#define V_MAX(x, m) ((rs_v4)_mm256_max_pd((__m256d)(x), (__m256d)(m)))
+#define V_MAX(x, m) RS_MAX4(x, m)
 #include "spectra/rspec_kernel_impl.h"
 
 #define RS_SUFFIX   avx512
@@ -194,7 +184,7 @@ typedef long long rs_i8 __attribute__((vector_size(64)));
 #define RS_IVEC     rs_i8
 #define RS_NC_SD    4
 #define RS_NC_ALL   4
-#define V_MAX(x, m) ((rs_v8)_mm512_max_pd((__m512d)(x), (__m512d)(m)))
+#define V_MAX(x, m) RS_MAX8(x, m)
 #include "spectra/rspec_kernel_impl.h"
 #endif
 

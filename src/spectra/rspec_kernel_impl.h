@@ -12,7 +12,8 @@
  *   RS_NC_ALL      vectors stepped together otherwise
  *   V_MAX(x, m)    x > m ? x : m per lane (maxpd on x86; a compare and a
  *                  blend in the generic copy: the same result, NaN included)
- * and has defined rs_soa, rs_peaks, rs_mark, mark_rise, RS_SEG, RS_TRACK_*.
+ * and has defined rs_soa, rs_peaks, rs_mark, mark_rise, RS_SEG, RS_TRACK_*
+ * and included rspec_simd_impl.h.
  * Those macros are undefined at the end.
  *
  * A chunk of RS_NC vectors (RS_NC · RS_VL oscillators) is stepped over the
@@ -28,7 +29,7 @@
 #define RS_FN(x)      RS_CAT(x, RS_SUFFIX)
 #define RS_VL         (sizeof(RS_VEC) / sizeof(double))
 #define RS_CF(name)   (*(const RS_VEC *)&cf->name[off + j * RS_VL])
-#define V_ABS(x)      ((RS_VEC)((RS_IVEC)(x)&0x7fffffffffffffffLL))
+#define V_ABS(x)      RS_ABS(RS_VEC, RS_IVEC, x)
 
 _Static_assert(RS_NC_SD <= RS_NC_MAX && RS_NC_ALL <= RS_NC_MAX, "chunk of more than RS_NC_MAX");
 _Static_assert(RS_BLOCK % (RS_NC_SD * RS_VL) == 0 && RS_BLOCK % (RS_NC_ALL * RS_VL) == 0,
