@@ -39,8 +39,7 @@
 #include "base/util_impl.h"
 #include "spectra/rspec_simd_impl.h"
 
-#define RS_BLOCK       32 /* oscillators per task */
-#define RS_LANES       64 /* lanes of the task arrays: RS_BLOCK and one chunk more */
+#define RS_BLOCK       32 /* oscillators per task; every chunk width divides it */
 #define RS_NC_MAX      4  /* at most this many vectors per chunk */
 #define RS_SEG         64 /* steps per segment of the peak-time search */
 #define RS_MAX_FACTORS 24
@@ -80,8 +79,8 @@ typedef struct rs_task {
 } rs_task;
 
 typedef struct rs_peaks {
-    double sd[RS_LANES], sv[RS_LANES], sa[RS_LANES];
-    double isd[RS_LANES], isv[RS_LANES], isa[RS_LANES];
+    double sd[RS_BLOCK], sv[RS_BLOCK], sa[RS_BLOCK];
+    double isd[RS_BLOCK], isv[RS_BLOCK], isa[RS_BLOCK];
 } rs_peaks;
 
 /* Where the running maximum of one response quantity last rose: the first
@@ -89,16 +88,16 @@ typedef struct rs_peaks {
  * the segment, per lane. Replaying the segment from there gives the step of
  * the peak exactly, as the recurrence is deterministic. */
 typedef struct rs_mark {
-    double s[RS_LANES], u[RS_LANES], v[RS_LANES], m[RS_LANES];
+    double s[RS_BLOCK], u[RS_BLOCK], v[RS_BLOCK], m[RS_BLOCK];
 } rs_mark;
 
 /* A task's coefficients, structure of arrays; lanes past the task's
  * oscillators are zero (they stay at rest). Aligned for whole-register loads. */
 typedef struct rs_soa {
-    _Alignas(64) double a11[RS_LANES];
-    double a12[RS_LANES], a21[RS_LANES], a22[RS_LANES];
-    double b11[RS_LANES], b12[RS_LANES], b21[RS_LANES], b22[RS_LANES];
-    double w2[RS_LANES], c2[RS_LANES];
+    _Alignas(64) double a11[RS_BLOCK];
+    double a12[RS_BLOCK], a21[RS_BLOCK], a22[RS_BLOCK];
+    double b11[RS_BLOCK], b12[RS_BLOCK], b21[RS_BLOCK], b22[RS_BLOCK];
+    double w2[RS_BLOCK], c2[RS_BLOCK];
 } rs_soa;
 
 /* The maxima pass 1 keeps (a bit per quantity: |u|, |v|, |a|). */

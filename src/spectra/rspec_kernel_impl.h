@@ -40,7 +40,7 @@ RS_FN(chunk_)(size_t n, const double *ag, const rs_soa *cf, size_t off, const un
               const size_t nc, unsigned marks, rs_peaks *pk, rs_mark mk[3])
 {
     RS_VEC u[RS_NC_MAX], v[RS_NC_MAX], sd[RS_NC_MAX], sv[RS_NC_MAX], sa[RS_NC_MAX];
-    double u0[RS_LANES], v0[RS_LANES], before[3][RS_LANES], now[3][RS_LANES];
+    double u0[RS_BLOCK], v0[RS_BLOCK], before[3][RS_BLOCK], now[3][RS_BLOCK];
     const size_t w = nc * RS_VL;
     for (size_t j = 0; j < nc; j++) {
         RS_VEC zero = {0};
