@@ -142,19 +142,21 @@ typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, 
  * picked at run time (vb_rspec_opts.isa, VIBRA_ISA, the CPU). Chunks are
  * RS_NC_* vectors: enough independent ones to hide the dependency chain of
  * a step (a multiply and three adds, ~9-12 cycles, against ~5 cycles of
- * issue per vector), measured with bench/bench_rspec on AMD EPYC (Zen 5).
- * Four vectors keep u and v in registers on every copy; with 16 registers
- * (SSE2, AVX2) the compiler keeps the running maxima of some vectors in L1
- * (a load, max and store per step, off the u/v dependency chain), which
- * measured no slower than two vectors held wholly in registers on Zen 5 and
- * leaves more independent work for cores with 3-cycle adds (Zen 3). A chunk
- * width divides RS_BLOCK, so only a task's idle lanes are wasted. */
+ * issue per vector), few enough that nothing of the state spills. With all
+ * quantities a vector holds five values (u, v and three maxima): two vectors
+ * in the 16 registers of SSE2 and AVX2, four in the 32 of AVX-512, and the
+ * inner loops then store nothing to the stack (checked in the object code;
+ * four vectors on 16 registers keep some maxima in L1 and measured the same
+ * on Zen 5). With |u| alone (three values) four vectors everywhere, as the
+ * SD-only limit of bench/bench_rspec measures best. A chunk width divides
+ * RS_BLOCK, so only a task's idle lanes are wasted. Measured with
+ * bench/bench_rspec on AMD EPYC (Zen 5); docs/rspec.md has the figures. */
 #define RS_SUFFIX generic
 #define RS_ATTR
 #define RS_VEC      rs_v2
 #define RS_IVEC     rs_i2
 #define RS_NC_SD    4
-#define RS_NC_ALL   4
+#define RS_NC_ALL   2
 #define V_MAX(x, m) RS_MAX2_BLEND(x, m)
 #include "spectra/rspec_kernel_impl.h"
 
@@ -164,7 +166,7 @@ typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, 
 #define RS_VEC      rs_v2
 #define RS_IVEC     rs_i2
 #define RS_NC_SD    4
-#define RS_NC_ALL   4
+#define RS_NC_ALL   2
 #define V_MAX(x, m) RS_MAX2(x, m)
 #include "spectra/rspec_kernel_impl.h"
 
@@ -173,7 +175,7 @@ typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, 
 #define RS_VEC      rs_v4
 #define RS_IVEC     rs_i4
 #define RS_NC_SD    4
-#define RS_NC_ALL   4
+#define RS_NC_ALL   2
 #define V_MAX(x, m) RS_MAX4(x, m)
 #include "spectra/rspec_kernel_impl.h"
 
