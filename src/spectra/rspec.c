@@ -147,9 +147,10 @@ typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, 
  * in the 16 registers of SSE2 and AVX2, four in the 32 of AVX-512, and the
  * inner loops of the baseline, AVX2 and AVX-512 copies then store nothing
  * to the stack (checked in the object code; four vectors on 16 registers keep
- * some maxima in L1 and measured the same on Zen 5; the generic copy's blends
- * need temporaries and keep a few in L1 on x86-64, where it only runs when
- * forced). With |u| alone (three values) four vectors everywhere, as the
+ * some maxima in L1 and measured the same on Zen 5). The generic copy has
+ * four, for the 32 registers of aarch64; its blends need temporaries and keep
+ * a few in L1 on x86-64 with two or four (four measured a little faster),
+ * where it only runs when forced. With |u| alone (three values) four vectors everywhere, as the
  * SD-only limit of bench/bench_rspec measures best. A chunk width divides
  * RS_BLOCK, so only a task's idle lanes are wasted. Measured with
  * bench/bench_rspec on AMD EPYC (Zen 5); docs/rspec.md has the figures. */
