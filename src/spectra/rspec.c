@@ -159,7 +159,7 @@ typedef void rs_kernel(size_t n, const double *ag, const rs_soa *cf, size_t nb, 
 #define RS_VEC      rs_v2
 #define RS_IVEC     rs_i2
 #define RS_NC_SD    4
-#define RS_NC_ALL   2
+#define RS_NC_ALL   4
 #define V_MAX(x, m) RS_MAX2_BLEND(x, m)
 #include "spectra/rspec_kernel_impl.h"
 
