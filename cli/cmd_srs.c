@@ -90,8 +90,10 @@ static int frequencies(double fs, double **f, size_t *n)
     vb_error err;
     vb_error_clear(&err);
     if (vb_srs_freqs_octave(v[0], v[1], opt.per_octave, f, n, &err))
-        return cli_fail(2, "srs: %s%s", err.message,
-                        opt.freqs ? "" : " (the signal's fs/10 is below 10 Hz: give --freqs)");
+        return cli_fail(vb_status_exit_code(err.status), "srs: %s%s", err.message,
+                        opt.freqs || err.status == VB_ENOMEM
+                            ? ""
+                            : " (the signal's fs/10 is below 10 Hz: give --freqs)");
     return 0;
 }
 

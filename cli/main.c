@@ -4,12 +4,21 @@
  * `vibra <command> [args]` runs cli_commands[i].run with argv starting at the
  * command name. Adding a command: write cli/cmd_<name>.c, declare its
  * cli_command in commands.h, add one line to the table below.
+ *
+ * VIBRA_FAIL_ALLOC is a testing aid (fail_alloc.c): it makes allocations
+ * fail one at a time. Standard output is flushed and closed before exit and a failure there
+ * (a full disk, a closed descriptor) is reported as an I/O failure (exit 3).
  */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "commands.h"
+#include "fail_alloc.h"
 #include "vibra/version.h"
 
 const cli_command *const cli_commands[] = {
@@ -50,12 +59,39 @@ static int help_command(int argc, char **argv)
     return 0;
 }
 
-int main(int argc, char **argv)
+/* A closed descriptor 0, 1 or 2 would be reused by the next file opened, and
+ * results or messages would land in it: hold each with /dev/null, stdout
+ * read-only so that writing to it fails as it would on the closed one. */
+static void hold_std_fds(void)
 {
-    /* Results can be tens of megabytes (mode shapes of large models): a large
-     * stdout buffer saves most of the per-call cost of stdio. */
-    static char out_buffer[1 << 20];
-    setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
+    static const int modes[3] = {O_RDONLY, O_RDONLY, O_WRONLY};
+    for (int fd = 0; fd < 3; fd++) {
+        if (fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+        int h = open("/dev/null", modes[fd]);
+        if (h >= 0 && h != fd) {
+            dup2(h, fd);
+            close(h);
+        }
+    }
+}
+
+/* Flush and close stdout; exit status 3 with a message when that fails and
+ * nothing was reported before. */
+static int close_stdout(int status)
+{
+    errno = 0;
+    int bad = fflush(stdout) != 0 || ferror(stdout);
+    int e = errno;
+    if (fclose(stdout) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
+    if (!bad || status) return status;
+    return cli_fail(3, "writing to standard output failed: %s", e ? strerror(e) : "write error");
+}
+
+static int dispatch(int argc, char **argv)
+{
     if (argc < 2) {
         print_main_help(stderr);
         return 2;
@@ -73,4 +109,14 @@ int main(int argc, char **argv)
     const cli_command *c = cli_find_command(name);
     if (!c) return cli_fail(2, "unknown command '%s' (see 'vibra --help')", name);
     return c->run(argc - 1, argv + 1);
+}
+
+int main(int argc, char **argv)
+{
+    hold_std_fds();
+    /* Results can be tens of megabytes (mode shapes of large models): a large
+     * stdout buffer saves most of the per-call cost of stdio. */
+    static char out_buffer[1 << 20];
+    setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
+    return close_stdout(cli_fail_alloc_run(dispatch, argc, argv));
 }

@@ -145,7 +145,7 @@ int vb_plot_frf_figure(const vb_frf *frf, const char *title, int nyq, vb_figure 
     vb_plot_owned *o = vb_calloc(1, sizeof *o);
     if (!o) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
     o->fig.title = owned_text(o, title);
-    int st = nyq ? nyquist(o, frf) : bode(o, frf);
+    int st = title && !o->fig.title ? VB_ENOMEM : nyq ? nyquist(o, frf) : bode(o, frf);
     return finish(o, st, fig, err);
 }
 
@@ -191,7 +191,8 @@ int vb_plot_history_figure(const vb_model *model, size_t ns, const double *t_s, 
     if (!o) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
     o->fig.title = owned_text(o, title);
     const double *data[3] = {x, v, a};
-    return finish(o, history(o, model, ns, t_s, data), fig, err);
+    int st = title && !o->fig.title ? VB_ENOMEM : history(o, model, ns, t_s, data);
+    return finish(o, st, fig, err);
 }
 
 /* Draw an owned figure into path and free it. */

@@ -53,7 +53,7 @@ static int spectrum_panel(vb_plot_owned *o, vb_panel *p, const vb_spectrum *s, c
     *ser = (vb_series){.n = m, .x = x, .y = y, .color = -1};
     memset(p, 0, sizeof *p);
     p->x.label = "frequency (Hz)";
-    p->y.label = owned_text(o, ylabel);
+    if (!(p->y.label = owned_text(o, ylabel))) return VB_ENOMEM;
     p->y.scale = VB_AXIS_LOG;
     p->n_series = 1;
     p->series = ser;
@@ -90,6 +90,7 @@ int vb_plot_spectrum_figure(const vb_spectrum *s, const char *title, const char 
         p->n_markers = nm;
         p->markers = mk;
         o->fig = (vb_figure){.title = owned_text(o, title), .n_panels = 1, .panels = p};
+        if (!o->fig.title) st = VB_ENOMEM;
     }
     return finish(o, st, fig, err);
 }
@@ -118,7 +119,7 @@ int vb_plot_spectrogram_figure(const vb_spectrogram *g, const char *title, const
     p->y.label = "frequency (Hz)";
     p->map = map;
     o->fig = (vb_figure){.title = owned_text(o, title), .n_panels = 1, .panels = p};
-    return finish(o, VB_OK, fig, err);
+    return finish(o, map->label && o->fig.title ? VB_OK : VB_ENOMEM, fig, err);
 }
 
 static double max_expected(const vb_line *l, size_t n)
@@ -135,7 +136,8 @@ static vb_marker *line_marks(vb_plot_owned *o, const vb_line *l, size_t n, size_
     vb_marker *mk = vb_plot_owned_alloc(o, MAX_MARKS, sizeof *mk);
     char *text = vb_plot_owned_alloc(o, MAX_MARKS, VB_LABEL_MAX);
     *nm = 0;
-    for (size_t i = 0; mk && text && i < n && *nm < MAX_MARKS; i++)
+    if (!mk || !text) return NULL;
+    for (size_t i = 0; i < n && *nm < MAX_MARKS; i++)
         if (l[i].snr >= 4 || strcmp(l[i].label, "1x") == 0) {
             char *t = text + VB_LABEL_MAX * *nm;
             snprintf(t, VB_LABEL_MAX, "%s", l[i].label);
@@ -158,6 +160,7 @@ int vb_plot_diagnosis_figure(const vb_diagnosis *d, const char *title, vb_figure
     if (!st) {
         p[0].title = "spectrum";
         p[0].markers = line_marks(o, d->lines, d->n_lines, &p[0].n_markers);
+        if (!p[0].markers) st = VB_ENOMEM;
     }
     if (!st && two) {
         st = spectrum_panel(o, &p[1], &d->envelope.spectrum, "envelope (m/s^2 rms)",
@@ -165,6 +168,7 @@ int vb_plot_diagnosis_figure(const vb_diagnosis *d, const char *title, vb_figure
         if (!st) {
             p[1].title = "envelope spectrum";
             p[1].markers = line_marks(o, d->env_lines, d->n_env_lines, &p[1].n_markers);
+            if (!p[1].markers) st = VB_ENOMEM;
         }
     }
     if (!st)
@@ -173,5 +177,6 @@ int vb_plot_diagnosis_figure(const vb_diagnosis *d, const char *title, vb_figure
                              .panels = p,
                              .width_px = 900,
                              .height_px = two ? 800 : 500};
+    if (!st && !o->fig.title) st = VB_ENOMEM;
     return finish(o, st, fig, err);
 }

@@ -8,6 +8,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "base/fftw_lock_impl.h"
 #include "vibra/base/error.h"
 
 void vb_sdof_pl_coeffs(double w, double z, double dt, vb_pl_coeffs *c)
@@ -41,8 +42,8 @@ int vb_resample_up(size_t n, const double *x, size_t factor, double *out)
         fftw_free(spec);
         return VB_ENOMEM;
     }
-    fftw_plan fwd = fftw_plan_dft_r2c_1d((int)nfft, buf, spec, FFTW_ESTIMATE);
-    fftw_plan inv = fftw_plan_dft_c2r_1d((int)nup, spec, buf, FFTW_ESTIMATE);
+    fftw_plan fwd = vb_fftw_plan_r2c_1d((int)nfft, buf, spec, FFTW_ESTIMATE);
+    fftw_plan inv = vb_fftw_plan_c2r_1d((int)nup, spec, buf, FFTW_ESTIMATE);
     memset(buf, 0, sizeof(double) * nup);
     memcpy(buf, x, sizeof(double) * n);
     fftw_execute(fwd);
@@ -54,8 +55,8 @@ int vb_resample_up(size_t n, const double *x, size_t factor, double *out)
     double scale = 1.0 / (double)nfft;
     for (size_t i = 0; i < nout; i++)
         out[i] = buf[i] * scale;
-    fftw_destroy_plan(fwd);
-    fftw_destroy_plan(inv);
+    vb_fftw_destroy_plan(fwd);
+    vb_fftw_destroy_plan(inv);
     fftw_free(buf);
     fftw_free(spec);
     return VB_OK;

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/fftw_lock_impl.h"
 #include "base/util_impl.h"
 #include "vibra/signal/diagnose.h"
 #include "vibra/base/alloc.h"
@@ -38,7 +39,7 @@ static int stft_kurtosis(size_t n, const double *x, size_t nw, double *sk)
     fftw_complex *out = fftw_alloc_complex(nb);
     double *m2 = vb_calloc(nb, sizeof *m2), *m4 = vb_calloc(nb, sizeof *m4);
     int ok = in && w && out && m2 && m4;
-    fftw_plan p = ok ? fftw_plan_dft_r2c_1d((int)nw, in, out, FFTW_ESTIMATE) : NULL;
+    fftw_plan p = ok ? vb_fftw_plan_r2c_1d((int)nw, in, out, FFTW_ESTIMATE) : NULL;
     if (p) {
         vb_window hann = {VB_WINDOW_HANN, 0};
         vb_window_fill(&hann, nw, w);
@@ -54,7 +55,7 @@ static int stft_kurtosis(size_t n, const double *x, size_t nw, double *sk)
         }
         for (size_t k = 0; k < nb; k++)
             sk[k] = m2[k] > 0 ? (double)frames * m4[k] / (m2[k] * m2[k]) - 2.0 : 0.0;
-        fftw_destroy_plan(p);
+        vb_fftw_destroy_plan(p);
     }
     fftw_free(in);
     fftw_free(out);
@@ -98,8 +99,8 @@ static int hilbert_envelope(size_t n, const double *x, double fs, double lo, dou
     fftw_complex *X = fftw_alloc_complex(nb), *z = fftw_alloc_complex(N);
     fftw_plan pf = NULL, pb = NULL;
     if (in && X && z) {
-        pf = fftw_plan_dft_r2c_1d((int)N, in, X, FFTW_ESTIMATE);
-        pb = fftw_plan_dft_1d((int)N, z, z, FFTW_BACKWARD, FFTW_ESTIMATE);
+        pf = vb_fftw_plan_r2c_1d((int)N, in, X, FFTW_ESTIMATE);
+        pb = vb_fftw_plan_dft_1d((int)N, z, z, FFTW_BACKWARD, FFTW_ESTIMATE);
     }
     int ok = pf && pb;
     if (ok) {
@@ -117,8 +118,8 @@ static int hilbert_envelope(size_t n, const double *x, double fs, double lo, dou
         for (size_t i = 0; i < n; i++)
             env[i] = hypot(z[i][0], z[i][1]);
     }
-    if (pf) fftw_destroy_plan(pf);
-    if (pb) fftw_destroy_plan(pb);
+    if (pf) vb_fftw_destroy_plan(pf);
+    if (pb) vb_fftw_destroy_plan(pb);
     fftw_free(in);
     fftw_free(X);
     fftw_free(z);

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/fftw_lock_impl.h"
 #include "vibra/signal/frf_estimate.h"
 #include "vibra/base/alloc.h"
 
@@ -98,7 +99,8 @@ int vb_frf_estimate_compute(size_t n, const double *x, const double *y, double f
     int s = check(n, x, y, fs_hz, &o, err);
     if (s) return s;
     size_t N = o.nfft, nb = N / 2 + 1;
-    double *w = vb_malloc(N * sizeof *w), *in = fftw_alloc_real(N), *buf = vb_calloc(4 * nb, sizeof *buf);
+    double *w = vb_malloc(N * sizeof *w), *in = fftw_alloc_real(N),
+           *buf = vb_calloc(4 * nb, sizeof *buf);
     fftw_complex *X = fftw_alloc_complex(nb), *Y = fftw_alloc_complex(nb);
     out->freq_hz = vb_malloc(nb * sizeof(double));
     out->re = vb_malloc(nb * sizeof(double));
@@ -106,8 +108,8 @@ int vb_frf_estimate_compute(size_t n, const double *x, const double *y, double f
     out->coherence = vb_malloc(nb * sizeof(double));
     fftw_plan px = NULL, py = NULL;
     if (w && in && buf && X && Y && out->freq_hz && out->re && out->im && out->coherence) {
-        px = fftw_plan_dft_r2c_1d((int)N, in, X, FFTW_ESTIMATE);
-        py = fftw_plan_dft_r2c_1d((int)N, in, Y, FFTW_ESTIMATE);
+        px = vb_fftw_plan_r2c_1d((int)N, in, X, FFTW_ESTIMATE);
+        py = vb_fftw_plan_r2c_1d((int)N, in, Y, FFTW_ESTIMATE);
     }
     if (px && py) {
         vb_window_fill(&o.window, N, w);
@@ -123,8 +125,8 @@ int vb_frf_estimate_compute(size_t n, const double *x, const double *y, double f
         vb_frf_estimate_free(out);
         s = vb_error_set(err, VB_ENOMEM, "out of memory");
     }
-    if (px) fftw_destroy_plan(px);
-    if (py) fftw_destroy_plan(py);
+    if (px) vb_fftw_destroy_plan(px);
+    if (py) vb_fftw_destroy_plan(py);
     free(w);
     free(buf);
     fftw_free(in);

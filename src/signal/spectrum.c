@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/fftw_lock_impl.h"
 #include "base/util_impl.h"
 #include "vibra/signal/spectrum.h"
 #include "vibra/base/alloc.h"
@@ -69,7 +70,7 @@ static int check_opts(const vb_spectrum_opts *o, double fs_hz, vb_error *err)
 void vb_spectrum_plan_free(vb_spectrum_plan *p)
 {
     if (!p) return;
-    if (p->plan) fftw_destroy_plan(p->plan);
+    if (p->plan) vb_fftw_destroy_plan(p->plan);
     fftw_free(p->in);
     fftw_free(p->out);
     free(p->win);
@@ -100,7 +101,7 @@ int vb_spectrum_plan_create(const vb_spectrum_opts *opts, double fs_hz, vb_spect
     p->out = fftw_alloc_complex(p->n_bins);
     if (!p->win || !p->seg || !p->acc || !p->in || !p->out) goto nomem;
     p->plan =
-        fftw_plan_dft_r2c_1d((int)p->nfft, p->in, p->out, o.measure ? FFTW_MEASURE : FFTW_ESTIMATE);
+        vb_fftw_plan_r2c_1d((int)p->nfft, p->in, p->out, o.measure ? FFTW_MEASURE : FFTW_ESTIMATE);
     if (!p->plan) goto nomem;
     vb_window_fill(&o.window, p->nfft, p->win);
     for (size_t i = 0; i < p->nfft; i++) {
