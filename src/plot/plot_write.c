@@ -4,8 +4,9 @@
  *
  * The format comes from the extension and picks a cairo device (svgcairo,
  * pngcairo, pdfcairo). PLplot writes to a FILE* and closes it when the stream
- * ends, so vb_plot_write hands it a duplicate of the vb_outfile's descriptor
- * and commits (renames) afterwards; vb_plot_svg hands it an open_memstream.
+ * ends, keeping any write error to itself, so it always draws into an
+ * open_memstream: vb_plot_svg returns that buffer, vb_plot_write writes it
+ * through a vb_outfile, which checks the write and renames into place.
  * Layout: panels in a grid of equal cells below the title; each cell's
  * margins (in character heights) make room for tick labels, axis labels,
  * panel title and colour bar, taken as the maximum along its row or column
@@ -18,8 +19,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "plot/plot_impl.h"
 #include "vibra/write/outfile.h"
@@ -255,6 +254,24 @@ static int render(const vb_figure *fig, const char *dev, FILE *out, vb_error *er
     return VB_OK;
 }
 
+/* Render the checked fig on device dev into a malloc'ed buffer (*buf, *n). */
+static int render_to_memory(const vb_figure *fig, const char *dev, char **buf, size_t *n,
+                            vb_error *err)
+{
+    *buf = NULL;
+    *n = 0;
+    FILE *mf = open_memstream(buf, n);
+    if (!mf) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    int s = render(fig, dev, mf, err);
+    if (!s && (!*buf || *n == 0)) s = vb_error_set(err, VB_EIO, "the plot driver wrote nothing");
+    if (s) {
+        free(*buf);
+        *buf = NULL;
+        *n = 0;
+    }
+    return s;
+}
+
 int vb_plot_write(const vb_figure *fig, const char *path, vb_error *err)
 {
     const char *dev = device_for(path);
@@ -265,27 +282,18 @@ int vb_plot_write(const vb_figure *fig, const char *path, vb_error *err)
     }
     int s = vb_plot_check(fig, err);
     if (s) return s;
+    /* PLplot closes the FILE it was given and keeps write errors to itself: it
+     * draws into memory, and the bytes go out through vb_outfile, which checks. */
+    char *buf = NULL;
+    size_t n = 0;
     vb_outfile o;
-    if ((s = vb_outfile_open(&o, path, err))) return s;
-    int fd = dup(fileno(o.f));
-    FILE *pf = fd >= 0 ? fdopen(fd, "wb") : NULL;
-    if (!pf) {
-        if (fd >= 0) close(fd);
-        vb_outfile_abort(&o);
-        vb_error_set(err, VB_EIO, "cannot open the plot file");
-        vb_error_locate(err, path, 0, 0, NULL);
-        return VB_EIO;
+    if (!(s = render_to_memory(fig, dev, &buf, &n, err)) && !(s = vb_outfile_open(&o, path, err))) {
+        fwrite(buf, 1, n, o.f);
+        s = vb_outfile_commit(&o, err);
     }
-    s = render(fig, dev, pf, err);
-    struct stat st;
-    if (!s && (fstat(fileno(o.f), &st) != 0 || st.st_size == 0))
-        s = vb_error_set(err, VB_EIO, "the plot driver wrote nothing");
-    if (s) {
-        vb_error_locate(err, path, 0, 0, NULL);
-        vb_outfile_abort(&o);
-        return s;
-    }
-    return vb_outfile_commit(&o, err);
+    free(buf);
+    if (s && err && !err->file[0]) vb_error_locate(err, path, 0, 0, NULL);
+    return s;
 }
 
 int vb_plot_svg(const vb_figure *fig, char **svg, size_t *len, vb_error *err)
@@ -294,16 +302,5 @@ int vb_plot_svg(const vb_figure *fig, char **svg, size_t *len, vb_error *err)
     *len = 0;
     int s = vb_plot_check(fig, err);
     if (s) return s;
-    char *buf = NULL;
-    size_t n = 0;
-    FILE *mf = open_memstream(&buf, &n);
-    if (!mf) return vb_error_set(err, VB_ENOMEM, "out of memory");
-    s = render(fig, "svgcairo", mf, err);
-    if (s || !buf || n == 0) {
-        free(buf);
-        return s ? s : vb_error_set(err, VB_EIO, "the plot driver wrote nothing");
-    }
-    *svg = buf;
-    *len = n;
-    return VB_OK;
+    return render_to_memory(fig, "svgcairo", svg, len, err);
 }

@@ -35,7 +35,12 @@ int vb_outfile_open(vb_outfile *o, const char *path, vb_error *err)
     struct stat st;
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
         /* a device or FIFO (/dev/null, /dev/stdout): write to it, never rename over it */
-        if (!(o->f = fopen(path, "w"))) return io_error(err, path, "cannot open the output");
+        if (!(o->path = vb_util_strdup(path))) return vb_error_set(err, VB_ENOMEM, "out of memory");
+        if (!(o->f = fopen(path, "w"))) {
+            int s = io_error(err, path, "cannot open the output");
+            vb_outfile_abort(o);
+            return s;
+        }
         return VB_OK;
     }
     size_t n = strlen(path);
@@ -66,14 +71,25 @@ int vb_outfile_open(vb_outfile *o, const char *path, vb_error *err)
 
 int vb_outfile_commit(vb_outfile *o, vb_error *err)
 {
-    if (!o->tmp_path) {
+    if (!o->tmp_path) { /* stdout or a device: written directly */
+        errno = 0;
         int bad = o->f && (fflush(o->f) != 0 || ferror(o->f));
         if (o->f && o->f != stdout && fclose(o->f) != 0) bad = 1;
         o->f = NULL;
-        return bad ? io_error(err, "-", "write to standard output failed") : VB_OK;
+        int s = VB_OK;
+        if (bad && o->path)
+            s = io_error(err, o->path, "write failed");
+        else if (bad)
+            s = vb_error_set(err, VB_EIO, "write to standard output failed: %s",
+                             strerror(errno ? errno : EIO));
+        free(o->path);
+        o->path = NULL;
+        return s;
     }
-    int bad = ferror(o->f) != 0;
+    errno = 0;
+    int bad = fflush(o->f) != 0 || ferror(o->f) != 0;
     if (fclose(o->f) != 0) bad = 1;
+    if (bad && !errno) errno = EIO;
     o->f = NULL;
     if (bad || rename(o->tmp_path, o->path) != 0) {
         int s = io_error(err, o->path, bad ? "write failed" : "cannot rename into place");
