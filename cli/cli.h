@@ -69,6 +69,10 @@ int cli_fail(int status, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+/* After a writer failed with status (VB_ERANGE: a non-finite value it refused
+ * to print; else an I/O failure): the message, "cmd: " first when cmd is not
+ * NULL, and the exit status, 2 or 3. */
+int cli_write_failed(const char *cmd, int status);
 /* "vibra: warning: ..." on stderr. */
 void cli_warn(const char *fmt, ...)
 #if defined(__GNUC__)

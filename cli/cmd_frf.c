@@ -102,8 +102,8 @@ static int write(const vb_frf *f, const vb_frf_labels *l)
         s = vb_frf_write_peaks_csv(o.f, f, l);
     else
         s = vb_frf_write_csv(o.f, f, l);
-    if (s) cli_fail(3, "frf: writing the output failed");
-    return cli_file_close(&o, s ? 3 : 0);
+    if (s) s = cli_write_failed("frf", s);
+    return cli_file_close(&o, s);
 }
 
 /* The --plot figure (Bode, or Nyquist), titled "quantity, input -> output". */

@@ -48,7 +48,7 @@ static int run(int argc, char **argv)
         vb_record_info in = {pos[0], &r};
         int w = strcmp(opt.format, "json") == 0 ? vb_gm_write_json(stdout, &in, &g)
                                                 : vb_gm_write_table(stdout, &in, &g);
-        if (w) s = cli_fail(3, "gm: writing the output failed");
+        if (w) s = cli_write_failed("gm", w);
     }
     vb_record_free(&r);
     return s;

@@ -73,7 +73,7 @@ static int velocity(const cli_sinks *k, vb_levels_report *r)
     vb_error_clear(&err);
     vb_spectrum psd;
     if (vb_spectrum_plan_result(k->plan, &psd, &err)) {
-        vb_error_locate(&err, r->file, 0, 0, "nfft");
+        vb_error_locate(&err, r->file, 0, 0, err.status == VB_EINVAL ? "nfft" : NULL);
         return cli_report(&err);
     }
     int s = vb_levels_band_rms(&psd, r->band_lo_hz, r->band_hi_hz, 1, &r->velocity_rms_mm_s, &err);

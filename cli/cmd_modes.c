@@ -68,8 +68,8 @@ static int run(int argc, char **argv)
     if ((s = cli_load_modes(pos[0], &model, &sys, &modes))) return s;
     if (opt.damped && !modes.damped)
         cli_warn("modes: '%s' has no damping; damped modes equal the undamped ones", pos[0]);
-    if (!(s = plot_modes(model, &modes)) && write_modes(model, &modes))
-        s = cli_fail(3, "modes: writing the output failed");
+    if (!(s = plot_modes(model, &modes)) && (s = write_modes(model, &modes)))
+        s = cli_write_failed("modes", s);
     vb_modes_free(&modes);
     vb_system_free(&sys);
     vb_model_free(model);

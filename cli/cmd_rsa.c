@@ -50,7 +50,7 @@ static int analyse(const char *path, const vb_model *model, const vb_system *sys
                      r.mass_pct_included);
         int w = strcmp(opt.format, "json") == 0 ? vb_rsa_write_json(stdout, model, &r)
                                                 : vb_rsa_write_table(stdout, model, &r);
-        if (w) s = cli_fail(3, "rsa: writing the output failed");
+        if (w) s = cli_write_failed("rsa", w);
         vb_rsa_free(&r);
     }
     vb_modes_free(&modes);

@@ -121,7 +121,7 @@ static int spectrum(const char *path, const vb_record *r, const double *t, size_
         vb_record_info in = {path, r};
         int w = strcmp(opt.format, "json") == 0 ? vb_rspec_write_json(stdout, &in, &rs)
                                                 : vb_rspec_write_csv(stdout, &in, &rs);
-        if (w) s = cli_fail(3, "rspec: writing the output failed");
+        if (w) s = cli_write_failed("rspec", w);
     }
     vb_rspec_free(&rs);
     return s;

@@ -83,7 +83,7 @@ static int run(int argc, char **argv)
     }
     s = strcmp(opt.format, "json") == 0 ? vb_sdof_write_json(stdout, &r)
                                         : vb_sdof_write_table(stdout, &r);
-    return s ? cli_fail(3, "sdof: writing the output failed") : 0;
+    return s ? cli_write_failed("sdof", s) : 0;
 }
 
 const cli_command cmd_sdof = {

@@ -143,7 +143,7 @@ static int averaged(const char *path, const vb_spectrum_opts *so)
     if (vb_spectrum_plan_create(so, st.fs_hz, &k.plan, &err)) s = cli_report(&err);
     if (!s) s = cli_stream_pump(&st, &k);
     if (!s && vb_spectrum_plan_result(k.plan, &sp, &err)) {
-        vb_error_locate(&err, path, 0, 0, "nfft");
+        vb_error_locate(&err, path, 0, 0, err.status == VB_EINVAL ? "nfft" : NULL);
         s = cli_report(&err);
     }
     if (!s && integrate_times() &&

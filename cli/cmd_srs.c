@@ -129,7 +129,7 @@ static int solve(const char *path, const vb_record *r)
                                             : vb_srs_write_csv(stdout, &in, &srs, peak);
     vb_srs_free(&srs);
     free(f);
-    return w ? cli_fail(3, "srs: writing the output failed") : 0;
+    return w ? cli_write_failed("srs", w) : 0;
 }
 
 static int run(int argc, char **argv)

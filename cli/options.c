@@ -30,6 +30,17 @@ int cli_fail(int status, const char *fmt, ...)
     return status;
 }
 
+int cli_write_failed(const char *cmd, int status)
+{
+    const char *sep = cmd ? ": " : "";
+    if (status == VB_ERANGE)
+        return cli_fail(2,
+                        "%s%sthe result has a value that is not finite (an overflow); nothing "
+                        "written",
+                        cmd ? cmd : "", sep);
+    return cli_fail(3, "%s%swriting the output failed", cmd ? cmd : "", sep);
+}
+
 void cli_warn(const char *fmt, ...)
 {
     va_list ap;

@@ -157,7 +157,7 @@ int cli_output_close(vb_outfile *o, int status)
     vb_error_clear(&err);
     if (status) {
         vb_outfile_abort(o);
-        return cli_fail(3, "writing the output failed");
+        return cli_write_failed(NULL, status);
     }
     if (vb_outfile_commit(o, &err)) return cli_report(&err);
     return 0;

@@ -259,13 +259,34 @@ static size_t root_candidates(const vb_modes *m, const double *V, size_t k, int 
     return count;
 }
 
+/* How well dgeev resolves a root: its backward error makes each root uncertain
+ * by about tol = 2 n eps |A|_1. A damping matrix many orders of magnitude above
+ * the stiffness (a 1e20 N s/m damper beside 1e5 N/m) leaves the slow roots
+ * below that: zero, or of the wrong sign, and ζ would be noise. */
+typedef struct root_tol {
+    double tol;
+    int damping_dominates; /* |C̃|_1 > max λ: the noise in Re s comes from the damping */
+} root_tol;
+
+/* 1 when an elastic mode's root (re; a complex pair when pair) is resolved:
+ * a real root clearly negative; a pair not growing beyond the noise, and
+ * with Re s in the noise only when the noise is not the damping's. */
+static int root_resolved(double re, int pair, const root_tol *t)
+{
+    if (!pair) return re < -t->tol;
+    if (fabs(re) <= t->tol) return !t->damping_dominates;
+    return re < 0;
+}
+
 /* Assign state-space roots (wr, wi; vectors V) to undamped elastic modes:
- * greedily, strongest share first, a complex pair filling a mode, two real
- * roots filling an overdamped one. Modes of heavily non-proportional systems
- * can share their dominant component; the greedy matching still gives each
- * root a distinct mode. Roots of rigid and unstable modes stay unassigned. */
+ * greedily, complex pairs before real roots and strongest share first, a
+ * complex pair filling a mode, two real roots filling an overdamped one.
+ * Modes of heavily non-proportional systems can share their dominant
+ * component; the greedy matching still gives each root a distinct mode.
+ * Roots of rigid and unstable modes stay unassigned. A root of an elastic
+ * mode that is not resolved (root_resolved) is VB_ERANGE. */
 static int assign_roots(vb_modes *m, const double *wr, const double *wi, const double *V,
-                        vb_error *err)
+                        const root_tol *rt, vb_error *err)
 {
     size_t n = m->n, n2 = 2 * n, nc = 0;
     root_match *cand = vb_malloc(n2 * VB_MATCHES_PER_ROOT * sizeof *cand);
@@ -284,11 +305,21 @@ static int assign_roots(vb_modes *m, const double *wr, const double *wi, const d
     qsort(cand, nc, sizeof *cand, by_weight_desc);
     for (size_t j = 0; j < n; j++)
         slots[j] = 2;
-    for (size_t c = 0; c < nc; c++) {
-        size_t k = cand[c].root, j = cand[c].mode;
+    /* Pairs first: a real root taking half of a mode first would leave that
+     * mode's complex pair, and so its oscillation, unassigned. */
+    for (size_t c = 0; c < 2 * nc; c++) {
+        size_t k = cand[c % nc].root, j = cand[c % nc].mode;
         int pair = wi[k] != 0;
-        if (taken[k] || slots[j] < (pair ? 2 : 1)) continue;
+        if (pair != (c < nc) || taken[k] || slots[j] < (pair ? 2 : 1)) continue;
         taken[k] = 1;
+        if (!root_resolved(wr[k], pair, rt)) {
+            status = vb_error_set(err, VB_ERANGE,
+                                  "damped mode %zu is not resolved in double precision (root "
+                                  "%g%+gi, uncertainty %g): the damping is too large beside the "
+                                  "stiffness",
+                                  j + 1, wr[k], pair ? wi[k] : 0.0, rt->tol);
+            goto done;
+        }
         if (pair) {
             slots[j] = 0;
             set_damped(m, j, wr[k], wi[k]);
@@ -322,6 +353,15 @@ static int damped_state_space(vb_modes *m, const double *Ct, vb_error *err)
         for (size_t j = 0; j < n; j++)
             VB_AT(A, n2, n + i, n + j) = -VB_AT(Ct, n, i, j);
     }
+    root_tol rt = {2.0 * (double)n2 * DBL_EPSILON *
+                       LAPACKE_dlange(LAPACK_COL_MAJOR, '1', (lapack_int)n2, (lapack_int)n2, A,
+                                      (lapack_int)n2),
+                   0};
+    double lmax = 0, cnorm = LAPACKE_dlange(LAPACK_COL_MAJOR, '1', (lapack_int)n, (lapack_int)n, Ct,
+                                            (lapack_int)n);
+    for (size_t i = 0; i < n; i++)
+        lmax = fmax(lmax, fabs(m->lambda[i]));
+    rt.damping_dominates = cnorm > lmax;
     lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', (lapack_int)n2, A, (lapack_int)n2,
                                     wr, wi, NULL, 1, V, (lapack_int)n2);
     if (info) {
@@ -329,7 +369,21 @@ static int damped_state_space(vb_modes *m, const double *Ct, vb_error *err)
             vb_error_set(err, VB_ELAPACK, "dgeev failed for the damped modes (info %d)", (int)info);
         goto done;
     }
-    status = assign_roots(m, wr, wi, V, err);
+    for (size_t k = 0; k < n2; k++)
+        if (!isfinite(wr[k]) || !isfinite(wi[k])) {
+            status = vb_error_set(err, VB_ELAPACK,
+                                  "dgeev returned a non-finite root (%zu of %zu) for the damped "
+                                  "modes",
+                                  k + 1, n2);
+            goto done;
+        }
+    for (size_t k = 0; k < n2 * n2; k++)
+        if (!isfinite(V[k])) {
+            status = vb_error_set(err, VB_ELAPACK,
+                                  "dgeev returned a non-finite eigenvector for the damped modes");
+            goto done;
+        }
+    status = assign_roots(m, wr, wi, V, &rt, err);
 done:
     free(A);
     free(V);

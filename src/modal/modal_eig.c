@@ -48,6 +48,31 @@ static int lapack_failure(vb_error *err, const char *routine, lapack_int info)
     return vb_error_set(err, VB_ELAPACK, "%s failed to converge (info %d)", routine, (int)info);
 }
 
+/* A tiny mass beside a stiff spring (1e-306 kg on 1e5 N/m) makes S K S, the
+ * squared frequencies, overflow: VB_ERANGE naming the DOF (1-based). */
+static int scaled_overflow(vb_error *err, size_t i, double m, double k)
+{
+    return vb_error_set(err, VB_ERANGE,
+                        "the mass-scaled stiffness overflows at DOF %zu: mass %g kg beside "
+                        "stiffness %g N/m gives omega^2 beyond the double range",
+                        i + 1, m, k);
+}
+
+/* Every eigenvalue and vector LAPACK returned is finite, else VB_ELAPACK. */
+static int check_result(size_t n, const double *lambda, const double *phi, const char *routine,
+                        vb_error *err)
+{
+    for (size_t k = 0; k < n; k++)
+        if (!isfinite(lambda[k]))
+            return vb_error_set(err, VB_ELAPACK, "%s returned a non-finite eigenvalue (%zu)",
+                                routine, k + 1);
+    for (size_t k = 0; k < n * n; k++)
+        if (!isfinite(phi[k]))
+            return vb_error_set(err, VB_ELAPACK, "%s returned a non-finite mode shape (mode %zu)",
+                                routine, k / n + 1);
+    return VB_OK;
+}
+
 /* Tridiagonal A = S K S: dstevd on its diagonal and off-diagonal. */
 static int eig_tridiagonal(size_t n, const double *K, const double *s, double *lambda, double *Y,
                            vb_error *err)
@@ -58,10 +83,15 @@ static int eig_tridiagonal(size_t n, const double *K, const double *s, double *l
         lambda[i] = s[i] * VB_AT(K, n, i, i) * s[i];
     for (size_t i = 0; i + 1 < n; i++)
         e[i] = s[i + 1] * VB_AT(K, n, i + 1, i) * s[i];
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(lambda[i]) || (i + 1 < n && !isfinite(e[i]))) {
+            free(e);
+            return scaled_overflow(err, i, 1 / (s[i] * s[i]), VB_AT(K, n, i, i));
+        }
     lapack_int info =
         LAPACKE_dstevd(LAPACK_COL_MAJOR, 'V', (lapack_int)n, lambda, e, Y, (lapack_int)n);
     free(e);
-    return info ? lapack_failure(err, "dstevd", info) : VB_OK;
+    return info ? lapack_failure(err, "dstevd", info) : check_result(n, lambda, Y, "dstevd", err);
 }
 
 /* Diagonal M: scale to a standard problem, solve, scale the vectors back. */
@@ -78,15 +108,19 @@ static int eig_diagonal_mass(size_t n, const double *M, const double *K, double 
     } else {
         for (size_t j = 0; j < n; j++)
             for (size_t i = 0; i < n; i++)
-                VB_AT(phi, n, i, j) = s[i] * VB_AT(K, n, i, j) * s[j];
-        lapack_int info =
-            LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)n, phi, (lapack_int)n, lambda);
+                if (!isfinite(VB_AT(phi, n, i, j) = s[i] * VB_AT(K, n, i, j) * s[j]) && !status)
+                    status = scaled_overflow(err, i, VB_AT(M, n, i, i), VB_AT(K, n, i, j));
+        lapack_int info = status ? 0
+                                 : LAPACKE_dsyevd(LAPACK_COL_MAJOR, 'V', 'L', (lapack_int)n, phi,
+                                                  (lapack_int)n, lambda);
         if (info) status = lapack_failure(err, "dsyevd", info);
+        if (!status) status = check_result(n, lambda, phi, "dsyevd", err);
     }
     if (status == VB_OK)
         for (size_t j = 0; j < n; j++)
             for (size_t i = 0; i < n; i++)
                 VB_AT(phi, n, i, j) *= s[i];
+    if (status == VB_OK) status = check_result(n, lambda, phi, "the mass scaling", err);
     free(s);
     return status;
 }
@@ -107,7 +141,7 @@ static int eig_general(size_t n, const double *M, const double *K, double *lambd
                             "mass matrix is not positive definite: LAPACK dpotrf (in dsygvd) "
                             "found the leading minor of order %d not positive",
                             (int)(info - (lapack_int)n));
-    return info ? lapack_failure(err, "dsygvd", info) : VB_OK;
+    return info ? lapack_failure(err, "dsygvd", info) : check_result(n, lambda, phi, "dsygvd", err);
 }
 
 int vb_modal_eig(size_t n, const double *M, const double *K, double *lambda, double *phi,

@@ -276,9 +276,9 @@ int vb_plot_write(const vb_figure *fig, const char *path, vb_error *err)
 {
     const char *dev = device_for(path);
     if (!dev) {
-        vb_error_set(err, VB_EINVAL, "plot file must end in .svg, .png or .pdf");
+        vb_error_set(err, VB_EUNSUPPORTED, "plot file must end in .svg, .png or .pdf");
         vb_error_locate(err, path, 0, 0, NULL);
-        return VB_EINVAL;
+        return VB_EUNSUPPORTED;
     }
     int s = vb_plot_check(fig, err);
     if (s) return s;

@@ -229,6 +229,16 @@ static void describe(const vb_spectrum_plan *p, vb_spectrum *s)
         s->freq_hz[k] = (double)k * s->df_hz;
 }
 
+/* Samples of about 1e154 and above square to more than DBL_MAX in the FFT
+ * magnitudes: VB_ERANGE naming the first bin that overflowed. */
+static int overflow(vb_error *err, size_t k, double df_hz)
+{
+    return vb_error_set(err, VB_ERANGE,
+                        "the spectrum overflows at %.6g Hz (bin %zu): the squared FFT magnitudes "
+                        "exceed the double range; scale the samples down (--calibration)",
+                        (double)k * df_hz, k);
+}
+
 int vb_spectrum_plan_result(const vb_spectrum_plan *p, vb_spectrum *out, vb_error *err)
 {
     memset(out, 0, sizeof *out);
@@ -241,6 +251,11 @@ int vb_spectrum_plan_result(const vb_spectrum_plan *p, vb_spectrum *out, vb_erro
     double norm = p->o.average == VB_AVG_LINEAR ? 1.0 / (double)p->count : 1.0;
     for (size_t k = 0; k < p->n_bins; k++)
         out->value[k] = scale_bin(p, p->acc[k] * norm, k);
+    for (size_t k = 0; k < p->n_bins; k++)
+        if (!isfinite(out->value[k])) {
+            vb_spectrum_free(out);
+            return overflow(err, k, p->fs_hz / (double)p->nfft);
+        }
     return VB_OK;
 }
 
@@ -329,7 +344,12 @@ int vb_spectrogram_compute(size_t n, const double *x, double fs_hz, const vb_spe
         transform(p, x + j * p->hop);
         out->time_s[j] = ((double)(j * p->hop) + 0.5 * (double)p->nfft) / fs_hz;
         for (size_t k = 0; k < nb; k++)
-            out->value[j * nb + k] = scale_bin(p, power(p->out, k), k);
+            if (!isfinite(out->value[j * nb + k] = scale_bin(p, power(p->out, k), k))) {
+                double df = out->df_hz;
+                vb_spectrum_plan_free(p);
+                vb_spectrogram_free(out);
+                return overflow(err, k, df);
+            }
     }
     vb_spectrum_plan_free(p);
     return VB_OK;

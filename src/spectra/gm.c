@@ -143,6 +143,29 @@ static int predominant_period(size_t n, double dt, const double *a, const vb_gm_
     return VB_OK;
 }
 
+/* VB_ERANGE naming the first measure that overflowed (accelerations near the
+ * double range square to Inf in the Arias and Husid integrals). */
+static int check_finite(const vb_gm *g, vb_error *err)
+{
+    const struct {
+        const char *name;
+        double v;
+    } m[] = {{"PGA", g->pga_m_s2},
+             {"PGV", g->pgv_m_s},
+             {"PGD", g->pgd_m},
+             {"Arias intensity", g->arias_m_s},
+             {"cumulative absolute velocity", g->cav_m_s},
+             {"significant duration", g->d5_95_s},
+             {"predominant period", g->predominant_period_s}};
+    for (size_t i = 0; i < sizeof m / sizeof m[0]; i++)
+        if (!isfinite(m[i].v))
+            return vb_error_set(err, VB_ERANGE,
+                                "%s is not finite: the accelerations are too large for the "
+                                "double range (overflow)",
+                                m[i].name);
+    return VB_OK;
+}
+
 int vb_gm_solve(size_t n, double dt, const double *a, const vb_gm_opts *opts, vb_gm *g,
                 vb_error *err)
 {
@@ -159,6 +182,7 @@ int vb_gm_solve(size_t n, double dt, const double *a, const vb_gm_opts *opts, vb
         energy_measures(n, dt, a, h, g);
         s = predominant_period(n, dt, a, &o, g, err);
     }
+    if (!s) s = check_finite(g, err);
     free(v);
     free(d);
     free(h);

@@ -181,6 +181,35 @@ static void combine(const vb_modes *m, const vb_rsa_opts *o, vb_rsa *r)
     r->base_shear_n = vb_rsa_combine_values(o->combine, nm, r->modal_base_shear_n, 1, w, o->zeta);
 }
 
+/* VB_ERANGE naming the first result that overflowed: a PSA near the double
+ * range gives Inf displacements (sd = PSA/ω² times Γ φ) and Inf·0 = NaN in
+ * the combinations. */
+static int check_finite(const vb_model *model, const vb_rsa *r, vb_error *err)
+{
+    const struct {
+        const char *name;
+        size_t n;
+        const double *v;
+    } m[] = {{"spectral displacement", r->n_modes, r->sd_m},
+             {"modal base shear", r->n_modes, r->modal_base_shear_n},
+             {"modal displacement", r->n_dofs * r->n_modes, r->modal_disp_m},
+             {"modal storey shear", r->n_springs * r->n_modes, r->modal_force_n},
+             {"floor displacement", r->n_dofs, r->floor_displacement_m},
+             {"inter-storey drift", r->n_springs, r->drift_m},
+             {"storey shear", r->n_springs, r->storey_shear_n},
+             {"base shear", 1, &r->base_shear_n}};
+    for (size_t i = 0; i < sizeof m / sizeof m[0]; i++)
+        for (size_t k = 0; k < m[i].n; k++) {
+            if (isfinite(m[i].v[k])) continue;
+            const char *dof = m[i].v == r->floor_displacement_m ? model->dofs[k].name : NULL;
+            return vb_error_set(err, VB_ERANGE,
+                                "%s%s%s is not finite: the spectrum's PSA values are too large "
+                                "for the double range (overflow)",
+                                m[i].name, dof ? " at " : "", dof ? dof : "");
+        }
+    return VB_OK;
+}
+
 int vb_rsa_solve(const vb_model *model, const vb_system *sys, const vb_modes *modes,
                  const vb_design_spectrum *sp, const vb_rsa_opts *opts, vb_rsa *r, vb_error *err)
 {
@@ -205,7 +234,8 @@ int vb_rsa_solve(const vb_model *model, const vb_system *sys, const vb_modes *mo
     spring_peaks(model, r);
     combine(modes, &o, r);
     r->mass_warning = r->mass_pct_included < o.mass_target_pct;
-    return VB_OK;
+    if ((s = check_finite(model, r, err))) vb_rsa_free(r);
+    return s;
 }
 
 void vb_rsa_free(vb_rsa *r)

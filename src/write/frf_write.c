@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "base/util_impl.h"
+#include "write/finite_impl.h"
 #include "vibra/write/frf_io.h"
 #include "vibra/write/json.h"
 
@@ -20,8 +21,15 @@ static void comment(FILE *out, const vb_frf *f, const vb_frf_labels *l)
     fprintf(out, "# abs in %s, phase_deg in degrees\n", f->unit);
 }
 
+static int frf_finite(const vb_frf *f)
+{
+    return vb_write_finite(f->n, f->freq_hz) && vb_write_finite(f->n, f->re) &&
+           vb_write_finite(f->n, f->im);
+}
+
 int vb_frf_write_csv(FILE *out, const vb_frf *f, const vb_frf_labels *l)
 {
+    if (!frf_finite(f)) return VB_ERANGE;
     comment(out, f, l);
     fprintf(out, "freq_hz,re,im,abs,phase_deg\n");
     for (size_t k = 0; k < f->n; k++)
@@ -32,6 +40,7 @@ int vb_frf_write_csv(FILE *out, const vb_frf *f, const vb_frf_labels *l)
 
 int vb_frf_write_peaks_csv(FILE *out, const vb_frf *f, const vb_frf_labels *l)
 {
+    if (!frf_finite(f)) return VB_ERANGE;
     comment(out, f, l);
     fprintf(out, "peak,freq_hz,amplitude,phase_deg,f1_hz,f2_hz,q,zeta\n");
     for (size_t k = 0; k < f->n_peaks; k++) {
@@ -76,10 +85,10 @@ static void peaks_json(vb_json *j, const vb_frf *f)
         vb_json_number(j, "freq_hz", p->freq_hz);
         vb_json_number(j, "amplitude", p->amplitude);
         vb_json_number(j, "phase_deg", p->phase_deg);
-        vb_json_number(j, "f1_hz", p->f1_hz); /* NaN (no bandwidth) is written as null */
-        vb_json_number(j, "f2_hz", p->f2_hz);
-        vb_json_number(j, "q", p->q);
-        vb_json_number(j, "zeta", p->zeta);
+        vb_json_optional(j, "f1_hz", p->f1_hz); /* NaN (no bandwidth) is written as null */
+        vb_json_optional(j, "f2_hz", p->f2_hz);
+        vb_json_optional(j, "q", p->q);
+        vb_json_optional(j, "zeta", p->zeta);
         vb_json_object_end(j);
     }
     vb_json_array_end(j);
@@ -87,6 +96,7 @@ static void peaks_json(vb_json *j, const vb_frf *f)
 
 int vb_frf_write_json(FILE *out, const vb_frf *f, const vb_frf_labels *l)
 {
+    if (!frf_finite(f)) return VB_ERANGE;
     static const char *const names[] = {"freq_hz", "re", "im", "abs", "phase_deg"};
     static const column_fn cols[] = {col_f, col_re, col_im, col_abs, col_phase};
     vb_json j;
@@ -107,5 +117,5 @@ int vb_frf_write_json(FILE *out, const vb_frf *f, const vb_frf_labels *l)
     peaks_json(&j, f);
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }

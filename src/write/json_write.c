@@ -5,8 +5,10 @@
  * of results stay readable.
  */
 #include "vibra/write/json.h"
+#include "vibra/base/error.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 void vb_json_init(vb_json *j, FILE *out)
@@ -14,6 +16,7 @@ void vb_json_init(vb_json *j, FILE *out)
     j->out = out;
     j->depth = 0;
     j->count[0] = 0;
+    j->nonfinite = 0;
 }
 
 /* Quoted, escaped s. Plain strings (the usual case) go out in one fwrite. */
@@ -105,10 +108,21 @@ void vb_json_array_end(vb_json *j)
 void vb_json_number(vb_json *j, const char *key, double value)
 {
     item_start(j, key);
-    if (isfinite(value))
+    if (isfinite(value)) {
         fprintf(j->out, "%.17g", value);
-    else
+    } else {
         fputs("null", j->out);
+        j->nonfinite++;
+    }
+}
+
+void vb_json_optional(vb_json *j, const char *key, double value)
+{
+    if (isnan(value)) {
+        vb_json_null(j, key);
+        return;
+    }
+    vb_json_number(j, key, value);
 }
 
 void vb_json_integer(vb_json *j, const char *key, long long value)
@@ -141,4 +155,10 @@ void vb_json_null(vb_json *j, const char *key)
 void vb_json_finish(vb_json *j)
 {
     fputc('\n', j->out);
+}
+
+int vb_json_status(const vb_json *j)
+{
+    if (ferror(j->out)) return VB_EIO;
+    return j->nonfinite ? VB_ERANGE : VB_OK;
 }

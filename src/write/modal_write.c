@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "base/util_impl.h"
+#include "write/finite_impl.h"
 #include "vibra/write/json.h"
 #include "vibra/write/modal_io.h"
 
@@ -70,8 +71,24 @@ static void table_shapes(FILE *out, const vb_model *model, const vb_modes *m)
     }
 }
 
+/* The numbers every modal writer prints; period_s only for elastic modes. */
+static int modes_finite(const vb_modes *m)
+{
+    size_t n = m->n;
+    if (!isfinite(m->total_mass) || !vb_write_finite(n, m->omega_rad_s) ||
+        !vb_write_finite(n, m->freq_hz) || !vb_write_finite(n, m->participation) ||
+        !vb_write_finite(n, m->effective_mass) || !vb_write_finite(m->n_full * n, m->shape_full))
+        return 0;
+    if (m->damped && (!vb_write_finite(n, m->zeta) || !vb_write_finite(n, m->damped_freq_hz)))
+        return 0;
+    for (size_t j = 0; j < n; j++)
+        if (m->kind[j] == VB_MODE_ELASTIC && !isfinite(m->period_s[j])) return 0;
+    return 1;
+}
+
 int vb_modes_write_table(FILE *out, const vb_model *model, const vb_modes *m)
 {
+    if (!modes_finite(m)) return VB_ERANGE;
     fprintf(out, "model: %s\n", model->name ? model->name : "(unnamed)");
     fprintf(out, "dofs: %zu (%zu with mass), total translational mass %.6g kg\n\n", model->n_dofs,
             m->n, m->total_mass);
@@ -87,6 +104,7 @@ int vb_modes_write_table(FILE *out, const vb_model *model, const vb_modes *m)
 
 int vb_modes_write_csv(FILE *out, const vb_model *model, const vb_modes *m)
 {
+    if (!modes_finite(m)) return VB_ERANGE;
     fprintf(out, "mode,kind,omega_rad_s,freq_hz,period_s");
     if (m->damped) fprintf(out, ",zeta,damped_freq_hz");
     fprintf(out, ",participation,effective_mass_kg,effective_mass_cumulative_pct");
@@ -135,6 +153,7 @@ static void json_mode(vb_json *js, const vb_model *model, const vb_modes *m, siz
 
 int vb_modes_write_json(FILE *out, const vb_model *model, const vb_modes *m)
 {
+    if (!modes_finite(m)) return VB_ERANGE;
     vb_json js;
     vb_json_init(&js, out);
     vb_json_object_begin(&js, NULL);
@@ -157,5 +176,5 @@ int vb_modes_write_json(FILE *out, const vb_model *model, const vb_modes *m)
     vb_json_array_end(&js);
     vb_json_object_end(&js);
     vb_json_finish(&js);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&js);
 }

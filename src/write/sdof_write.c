@@ -96,8 +96,15 @@ int vb_sdof_write_json(FILE *out, const vb_sdof_result *r)
     vb_json_object_begin(&j, NULL);
     vb_json_string(&j, "damping_class", vb_damping_class_name(r->damping_class));
     for (size_t i = 0; i < N_ROWS; i++)
-        if (shown(r, &rows[i])) vb_json_number(&j, rows[i].key, value(r, &rows[i]));
+        if (shown(r, &rows[i])) {
+            /* closed forms: NaN is "none", ±Inf "infinite" (the table says which) */
+            double v = value(r, &rows[i]);
+            if (isfinite(v))
+                vb_json_number(&j, rows[i].key, v);
+            else
+                vb_json_null(&j, rows[i].key);
+        }
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "base/util_impl.h"
+#include "write/finite_impl.h"
 #include "vibra/write/json.h"
 #include "vibra/write/signal_write.h"
 
@@ -114,7 +115,7 @@ int vb_levels_write_json(FILE *out, const vb_levels_report *r)
     if (r->octave) octave_json(&j, r);
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }
 
 /* ---- diagnosis ------------------------------------------------------------ */
@@ -215,7 +216,7 @@ int vb_diagnosis_write_json(FILE *out, const vb_diagnosis *d, const vb_diagnosis
     findings_json(&j, d);
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }
 
 /* ---- damping and FRF ------------------------------------------------------- */
@@ -252,7 +253,7 @@ static int damping_json(FILE *out, const char *file, const vb_logdec *ld, const 
     }
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }
 
 int vb_damping_write(FILE *out, int json, const char *file, const vb_logdec *ld,
@@ -280,6 +281,12 @@ int vb_damping_write(FILE *out, int json, const char *file, const vb_logdec *ld,
     return ferror(out) ? VB_EIO : VB_OK;
 }
 
+static int frf_estimate_finite(const vb_frf_estimate *f)
+{
+    return vb_write_finite(f->n_bins, f->re) && vb_write_finite(f->n_bins, f->im) &&
+           vb_write_finite(f->n_bins, f->coherence);
+}
+
 static const char *est_name(const vb_frf_estimate *f)
 {
     return f->estimator == VB_FRF_H1 ? "h1" : "h2";
@@ -287,6 +294,7 @@ static const char *est_name(const vb_frf_estimate *f)
 
 int vb_frf_estimate_write_csv(FILE *out, const vb_frf_estimate *f, const char *unit_ratio)
 {
+    if (!frf_estimate_finite(f)) return VB_ERANGE;
     const char *e = est_name(f);
     fprintf(out, "# vibra frf-estimate: %s in %s, %zu averages, df %.6g Hz; coherence in [0, 1]\n",
             f->estimator == VB_FRF_H1 ? "H1 = Gxy/Gxx" : "H2 = Gyy/Gyx", unit_ratio, f->n_averages,
@@ -301,6 +309,7 @@ int vb_frf_estimate_write_csv(FILE *out, const vb_frf_estimate *f, const char *u
 
 int vb_frf_estimate_write_json(FILE *out, const vb_frf_estimate *f, const char *unit_ratio)
 {
+    if (!frf_estimate_finite(f)) return VB_ERANGE;
     vb_json j;
     vb_json_init(&j, out);
     vb_json_object_begin(&j, NULL);
@@ -318,5 +327,5 @@ int vb_frf_estimate_write_json(FILE *out, const vb_frf_estimate *f, const char *
     }
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "write/finite_impl.h"
 #include "vibra/write/json.h"
 #include "vibra/write/signal_write.h"
 
@@ -121,11 +122,12 @@ static void statement(FILE *out, const vb_spectrum *s, const vb_spectrum_context
 
 int vb_spectrum_write_csv(FILE *out, const vb_spectrum *s, const vb_spectrum_context *c)
 {
+    if (!vb_write_finite(s->n_bins, s->value)) return VB_ERANGE;
     char col[96];
     statement(out, s, c);
     fprintf(out, "freq_hz,%s\n", vb_spectrum_column(s, c->unit, col, sizeof col));
     for (size_t k = 0; k < s->n_bins; k++)
-        fprintf(out, "%.17g,%.17g\n", s->freq_hz[k], isfinite(s->value[k]) ? s->value[k] : 0.0);
+        fprintf(out, "%.17g,%.17g\n", s->freq_hz[k], s->value[k]);
     return ferror(out) ? VB_EIO : VB_OK;
 }
 
@@ -149,6 +151,7 @@ static void scaling_json(vb_json *j, const vb_spectrum *s, const vb_spectrum_con
 
 int vb_spectrum_write_json(FILE *out, const vb_spectrum *s, const vb_spectrum_context *c)
 {
+    if (!vb_write_finite(s->n_bins, s->value)) return VB_ERANGE;
     vb_json j;
     vb_json_init(&j, out);
     vb_json_object_begin(&j, NULL);
@@ -182,11 +185,12 @@ int vb_spectrum_write_json(FILE *out, const vb_spectrum *s, const vb_spectrum_co
     vb_json_array_end(&j);
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }
 
 int vb_spectrogram_write_csv(FILE *out, const vb_spectrogram *g, const vb_spectrum_context *c)
 {
+    if (!vb_write_finite(g->n_frames * g->n_bins, g->value)) return VB_ERANGE;
     vb_spectrum one = {0};
     one.scaling = g->scaling;
     char col[96];

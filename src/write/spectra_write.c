@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "base/util_impl.h"
+#include "write/finite_impl.h"
 #include "vibra/write/json.h"
 #include "vibra/write/spectra_io.h"
 
@@ -24,6 +25,45 @@ static void num(FILE *out, double v, char sep)
         if (strtod(buf, NULL) == v) break;
     }
     fprintf(out, "%s%c", buf, sep);
+}
+
+/* The numbers each writer prints, all finite (finite_impl.h). */
+static int rspec_finite(const vb_rspec *rs)
+{
+    size_t n = rs->n_damping * rs->n_periods;
+    const double *v[] = {rs->sd_m,     rs->sv_m_s, rs->sa_m_s2, rs->psv_m_s,
+                         rs->psa_m_s2, rs->t_sd_s, rs->t_sv_s,  rs->t_sa_s};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!vb_write_finite(n, v[i])) return 0;
+    return vb_write_finite(rs->n_periods, rs->period_s);
+}
+
+static int gm_finite(const vb_gm *g)
+{
+    const double v[] = {g->pga_m_s2, g->t_pga_s, g->pgv_m_s,   g->t_pgv_s,
+                        g->pgd_m,    g->t_pgd_s, g->arias_m_s, g->cav_m_s,
+                        g->d5_95_s,  g->t5_s,    g->t95_s,     g->predominant_period_s};
+    return vb_write_finite(sizeof v / sizeof v[0], v);
+}
+
+static int srs_finite(const vb_srs *s)
+{
+    return vb_write_finite(s->n, s->primary_pos) && vb_write_finite(s->n, s->primary_neg) &&
+           vb_write_finite(s->n, s->residual_pos) && vb_write_finite(s->n, s->residual_neg);
+}
+
+static int rsa_finite(const vb_rsa *r)
+{
+    size_t m = r->n_modes, ns = r->n_springs;
+    const double *per_mode[] = {
+        r->period_s, r->participation, r->effective_mass_kg, r->cumulative_mass_pct,
+        r->psa_m_s2, r->sd_m,          r->modal_base_shear_n};
+    for (size_t i = 0; i < sizeof per_mode / sizeof per_mode[0]; i++)
+        if (!vb_write_finite(m, per_mode[i])) return 0;
+    return vb_write_finite(r->n_dofs * m, r->modal_disp_m) &&
+           vb_write_finite(ns * m, r->modal_force_n) &&
+           vb_write_finite(r->n_dofs, r->floor_displacement_m) && vb_write_finite(ns, r->drift_m) &&
+           vb_write_finite(ns, r->storey_shear_n) && isfinite(r->base_shear_n);
 }
 
 static void csv_comment(FILE *out, const vb_record_info *in)
@@ -47,6 +87,7 @@ static void json_record(vb_json *js, const vb_record_info *in)
 
 int vb_rspec_write_csv(FILE *out, const vb_record_info *in, const vb_rspec *rs)
 {
+    if (!rspec_finite(rs)) return VB_ERANGE;
     csv_comment(out, in);
     fprintf(out, "damping,period_s,freq_hz,sd_m,sv_m_s,sa_m_s2,psv_m_s,psa_m_s2,t_sd_s,t_sv_s,"
                  "t_sa_s\n");
@@ -73,6 +114,7 @@ static void json_array(vb_json *js, const char *key, size_t n, const double *v)
 
 int vb_rspec_write_json(FILE *out, const vb_record_info *in, const vb_rspec *rs)
 {
+    if (!rspec_finite(rs)) return VB_ERANGE;
     vb_json js;
     vb_json_init(&js, out);
     vb_json_object_begin(&js, NULL);
@@ -102,7 +144,7 @@ int vb_rspec_write_json(FILE *out, const vb_record_info *in, const vb_rspec *rs)
     vb_json_array_end(&js);
     vb_json_object_end(&js);
     vb_json_finish(&js);
-    return done(out);
+    return vb_json_status(&js);
 }
 
 static const char *baseline_text(int p)
@@ -115,6 +157,7 @@ static const char *baseline_text(int p)
 
 int vb_gm_write_table(FILE *out, const vb_record_info *in, const vb_gm *g)
 {
+    if (!gm_finite(g)) return VB_ERANGE;
     fprintf(out, "record: %s (%s, %zu samples, dt %.6g s, units in file %s)\n", in->source,
             vb_record_format_name(in->record->format), in->record->n, in->record->dt_s,
             vb_units_name(in->record->file_units));
@@ -134,6 +177,7 @@ int vb_gm_write_table(FILE *out, const vb_record_info *in, const vb_gm *g)
 
 int vb_gm_write_json(FILE *out, const vb_record_info *in, const vb_gm *g)
 {
+    if (!gm_finite(g)) return VB_ERANGE;
     vb_json js;
     vb_json_init(&js, out);
     vb_json_object_begin(&js, NULL);
@@ -155,7 +199,7 @@ int vb_gm_write_json(FILE *out, const vb_record_info *in, const vb_gm *g)
     vb_json_number(&js, "predominant_period_s", g->predominant_period_s);
     vb_json_object_end(&js);
     vb_json_finish(&js);
-    return done(out);
+    return vb_json_status(&js);
 }
 
 static const char *srs_unit(vb_srs_quantity q)
@@ -167,6 +211,7 @@ static const char *srs_unit(vb_srs_quantity q)
 
 int vb_srs_write_csv(FILE *out, const vb_record_info *in, const vb_srs *s, vb_srs_peak peak)
 {
+    if (!srs_finite(s)) return VB_ERANGE;
     csv_comment(out, in);
     fprintf(out, "freq_hz,%s_%s\n", vb_srs_peak_name(peak), srs_unit(s->quantity));
     for (size_t i = 0; i < s->n; i++)
@@ -176,6 +221,7 @@ int vb_srs_write_csv(FILE *out, const vb_record_info *in, const vb_srs *s, vb_sr
 
 int vb_srs_write_json(FILE *out, const vb_record_info *in, const vb_srs *s, vb_srs_peak peak)
 {
+    if (!srs_finite(s)) return VB_ERANGE;
     vb_json js;
     vb_json_init(&js, out);
     vb_json_object_begin(&js, NULL);
@@ -199,7 +245,7 @@ int vb_srs_write_json(FILE *out, const vb_record_info *in, const vb_srs *s, vb_s
     json_array(&js, "residual_negative", s->n, s->residual_neg);
     vb_json_object_end(&js);
     vb_json_finish(&js);
-    return done(out);
+    return vb_json_status(&js);
 }
 
 const char *vb_rsa_spring_name(const vb_model *m, size_t e, char *buf, size_t n)
@@ -219,6 +265,7 @@ const char *vb_rsa_spring_name(const vb_model *m, size_t e, char *buf, size_t n)
 
 int vb_rsa_write_table(FILE *out, const vb_model *model, const vb_rsa *r)
 {
+    if (!rsa_finite(r)) return VB_ERANGE;
     fprintf(out, "model: %s\nmodal combination: %s, %zu modes, %.2f %% of the mass %.6g kg\n\n",
             model->name ? model->name : "(unnamed)", vb_rsa_combine_name(r->combine), r->n_modes,
             r->mass_pct_included, r->total_mass_kg);
@@ -277,6 +324,7 @@ static void json_springs(vb_json *js, const vb_model *model, const vb_rsa *r, co
 
 int vb_rsa_write_json(FILE *out, const vb_model *model, const vb_rsa *r)
 {
+    if (!rsa_finite(r)) return VB_ERANGE;
     vb_json js;
     vb_json_init(&js, out);
     vb_json_object_begin(&js, NULL);
@@ -299,5 +347,5 @@ int vb_rsa_write_json(FILE *out, const vb_model *model, const vb_rsa *r)
     vb_json_array_end(&js);
     vb_json_object_end(&js);
     vb_json_finish(&js);
-    return done(out);
+    return vb_json_status(&js);
 }

@@ -299,7 +299,7 @@ Test(plot, unknown_extension_is_einval)
     vb_series s = {.n = 2, .y = y, .color = -1};
     vb_figure fig = one_series(&p, &s);
     vb_error err;
-    cr_assert_eq(vb_plot_write(&fig, in_dir("fig.jpg"), &err), VB_EINVAL);
+    cr_assert_eq(vb_plot_write(&fig, in_dir("fig.jpg"), &err), VB_EUNSUPPORTED);
     cr_assert_eq(vb_status_exit_code(err.status), 2);
     cr_assert_eq(vb_plot_write(&fig, in_dir("noext"), NULL), VB_EINVAL);
     cr_assert_eq(files_in_dir(), 0);

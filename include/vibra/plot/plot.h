@@ -138,8 +138,9 @@ typedef struct vb_figure {
 } vb_figure;
 
 /* Draw fig into path; the format comes from the extension (.svg .png .pdf).
- * Errors: VB_EINVAL (extension, data or layout, naming what is wrong; nothing
- * written), VB_EIO (the file; nothing left behind), VB_ENOMEM. */
+ * Errors: VB_EUNSUPPORTED (an extension other than those), VB_EINVAL (data or
+ * layout, naming what is wrong; nothing written), VB_EIO (the file; nothing
+ * left behind), VB_ENOMEM. */
 int vb_plot_write(const vb_figure *fig, const char *path, vb_error *err);
 
 /* The figure as an SVG document in a malloc'ed NUL-terminated string the
