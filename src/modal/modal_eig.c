@@ -58,14 +58,21 @@ static int scaled_overflow(vb_error *err, size_t i, double m, double k)
                         i + 1, m, k);
 }
 
-/* Every eigenvalue and vector LAPACK returned is finite, else VB_ELAPACK. */
+/* Every eigenvalue and vector LAPACK returned is finite: an infinite eigenvalue
+ * (finite K and M whose ω² overflows) is VB_ERANGE, NaN output VB_ELAPACK. */
 static int check_result(size_t n, const double *lambda, const double *phi, const char *routine,
                         vb_error *err)
 {
-    for (size_t k = 0; k < n; k++)
-        if (!isfinite(lambda[k]))
+    for (size_t k = 0; k < n; k++) {
+        if (isinf(lambda[k]))
+            return vb_error_set(err, VB_ERANGE,
+                                "eigenvalue %zu overflows: omega^2 is beyond the double range "
+                                "(stiffness too large beside the mass)",
+                                k + 1);
+        if (isnan(lambda[k]))
             return vb_error_set(err, VB_ELAPACK, "%s returned a non-finite eigenvalue (%zu)",
                                 routine, k + 1);
+    }
     for (size_t k = 0; k < n * n; k++)
         if (!isfinite(phi[k]))
             return vb_error_set(err, VB_ELAPACK, "%s returned a non-finite mode shape (mode %zu)",
