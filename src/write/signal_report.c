@@ -13,6 +13,19 @@
 
 /* ---- levels --------------------------------------------------------------- */
 
+/* The numbers the levels writers print, all finite (finite_impl.h). */
+static int levels_finite(const vb_levels_report *r)
+{
+    const vb_stats_result *s = &r->stats;
+    const double v[] = {
+        s->rms,   s->peak,     s->peak_to_peak, s->mean,
+        s->crest, s->kurtosis, s->skewness,     r->has_velocity ? r->velocity_rms_mm_s : 0};
+    const vb_octave *o = r->octave;
+    return vb_write_finite(sizeof v / sizeof v[0], v) &&
+           (!o || (vb_write_finite(o->n_bands, o->rms) &&
+                   vb_write_finite(o->n_bands, o->level_db) && isfinite(o->total_db)));
+}
+
 static void stats_table(FILE *out, const vb_levels_report *r)
 {
     const vb_stats_result *s = &r->stats;
@@ -29,6 +42,7 @@ static void stats_table(FILE *out, const vb_levels_report *r)
 
 int vb_levels_write_table(FILE *out, const vb_levels_report *r)
 {
+    if (!levels_finite(r)) return VB_ERANGE;
     stats_table(out, r);
     if (r->has_velocity)
         fprintf(out, "  velocity rms  %12.4g mm/s  (%g-%g Hz, from the acceleration PSD)\n",
@@ -79,6 +93,7 @@ static void octave_json(vb_json *j, const vb_levels_report *r)
 
 int vb_levels_write_json(FILE *out, const vb_levels_report *r)
 {
+    if (!levels_finite(r)) return VB_ERANGE;
     vb_json j;
     const vb_stats_result *s = &r->stats;
     vb_json_init(&j, out);
@@ -120,6 +135,21 @@ int vb_levels_write_json(FILE *out, const vb_levels_report *r)
 
 /* ---- diagnosis ------------------------------------------------------------ */
 
+static int lines_finite(const vb_line *l, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(l[i].expected_hz) || !isfinite(l[i].freq_hz) || !isfinite(l[i].amplitude) ||
+            !isfinite(l[i].snr))
+            return 0;
+    return 1;
+}
+
+static int diagnosis_finite(const vb_diagnosis *d)
+{
+    return isfinite(d->shaft_hz) && isfinite(d->velocity_rms_mm_s) && isfinite(d->accel_rms) &&
+           lines_finite(d->lines, d->n_lines) && lines_finite(d->env_lines, d->n_env_lines);
+}
+
 static void lines_table(FILE *out, const char *title, const vb_line *l, size_t n, const char *unit)
 {
     if (n == 0) return;
@@ -132,6 +162,7 @@ static void lines_table(FILE *out, const char *title, const vb_line *l, size_t n
 
 int vb_diagnosis_write_table(FILE *out, const vb_diagnosis *d, const vb_diagnosis_context *c)
 {
+    if (!diagnosis_finite(d)) return VB_ERANGE;
     fprintf(out, "signal '%s' channel '%s'\n", c->file, c->channel);
     fprintf(out, "running speed %.5g Hz (%.5g rpm)%s\n", d->shaft_hz, 60 * d->shaft_hz,
             d->shaft_estimated ? ", ESTIMATED from the largest 5-120 Hz velocity line" : "");
@@ -185,6 +216,7 @@ static void findings_json(vb_json *j, const vb_diagnosis *d)
 
 int vb_diagnosis_write_json(FILE *out, const vb_diagnosis *d, const vb_diagnosis_context *c)
 {
+    if (!diagnosis_finite(d)) return VB_ERANGE;
     vb_json j;
     vb_json_init(&j, out);
     vb_json_object_begin(&j, NULL);
@@ -256,9 +288,28 @@ static int damping_json(FILE *out, const char *file, const vb_logdec *ld, const 
     return vb_json_status(&j);
 }
 
+/* The numbers the damping writers print, all finite (finite_impl.h). */
+static int damping_finite(const vb_logdec *ld, const vb_halfpower *hp, const vb_decay_fit *fit)
+{
+    if (ld) {
+        const double v[] = {ld->zeta,  ld->freq_hz,      ld->damped_freq_hz,
+                            ld->delta, ld->delta_spread, ld->zeta_n_cycle};
+        return vb_write_finite(sizeof v / sizeof v[0], v);
+    }
+    if (hp) {
+        const double v[] = {hp->zeta,         hp->freq_hz, hp->zeta_simple,
+                            hp->peak_freq_hz, hp->f1_hz,   hp->f2_hz};
+        return vb_write_finite(sizeof v / sizeof v[0], v);
+    }
+    const double v[] = {fit->zeta, fit->freq_hz, fit->damped_freq_hz, fit->sigma_1_s,
+                        fit->rms_residual};
+    return vb_write_finite(sizeof v / sizeof v[0], v);
+}
+
 int vb_damping_write(FILE *out, int json, const char *file, const vb_logdec *ld,
                      const vb_halfpower *hp, const vb_decay_fit *fit)
 {
+    if (!damping_finite(ld, hp, fit)) return VB_ERANGE;
     if (json) return damping_json(out, file, ld, hp, fit);
     if (ld)
         fprintf(out,

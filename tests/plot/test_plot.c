@@ -292,7 +292,7 @@ Test(plot, nan_inf_and_nonpositive_log_data_are_rejected)
     expect_rejected(&fig, "empty.svg", "no data");
 }
 
-Test(plot, unknown_extension_is_einval)
+Test(plot, unknown_extension_is_eunsupported)
 {
     double y[2] = {1, 2};
     vb_panel p;
@@ -301,7 +301,7 @@ Test(plot, unknown_extension_is_einval)
     vb_error err;
     cr_assert_eq(vb_plot_write(&fig, in_dir("fig.jpg"), &err), VB_EUNSUPPORTED);
     cr_assert_eq(vb_status_exit_code(err.status), 2);
-    cr_assert_eq(vb_plot_write(&fig, in_dir("noext"), NULL), VB_EINVAL);
+    cr_assert_eq(vb_plot_write(&fig, in_dir("noext"), NULL), VB_EUNSUPPORTED);
     cr_assert_eq(files_in_dir(), 0);
     cr_assert(!vb_plot_format_ok("a.svg.txt") && vb_plot_format_ok("dir.x/a.Svg"));
 }
