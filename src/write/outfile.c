@@ -75,13 +75,13 @@ int vb_outfile_commit(vb_outfile *o, vb_error *err)
         errno = 0;
         int bad = o->f && (fflush(o->f) != 0 || ferror(o->f));
         if (o->f && o->f != stdout && fclose(o->f) != 0) bad = 1;
+        if (bad && !errno) errno = EIO;
         o->f = NULL;
         int s = VB_OK;
         if (bad && o->path)
             s = io_error(err, o->path, "write failed");
         else if (bad)
-            s = vb_error_set(err, VB_EIO, "write to standard output failed: %s",
-                             strerror(errno ? errno : EIO));
+            s = vb_error_set(err, VB_EIO, "write to standard output failed: %s", strerror(errno));
         free(o->path);
         o->path = NULL;
         return s;

@@ -7,7 +7,8 @@
  * (the last four empty when a half-power point lies outside the range).
  * JSON: {"quantity", "input", "output", "unit", "method", "freq_hz": [...],
  * "re": [...], "im": [...], "abs": [...], "phase_deg": [...], "peaks": [{...}]}.
- * Writers return VB_EIO if the stream reports an error.
+ * Writers return VB_EIO if the stream reports an error, and VB_ERANGE, having
+ * written nothing, when a value to print is not finite.
  */
 #ifndef VIBRA_FRF_IO_H
 #define VIBRA_FRF_IO_H

@@ -4,7 +4,8 @@
  * Tables are for people (rounded, aligned); CSV and JSON carry 17 significant
  * digits so every double round-trips. Shapes are the mass-normalised modes at
  * every model DOF, massless ones included. Writers write to a stream the
- * caller owns and return VB_EIO if the stream reports an error.
+ * caller owns and return VB_EIO if the stream reports an error, and
+ * VB_ERANGE, having written nothing, when a value to print is not finite.
  *
  * JSON layout: {"model", "total_mass_kg", "n_dofs", "dofs": [{"name","kind"}],
  * "modes": [{"mode", "kind", "omega_rad_s", "freq_hz", "period_s",

@@ -6,8 +6,9 @@
  * CSV reader and pandas' comment='#' skip them), then a header row whose
  * column names carry the quantity and unit: freq_hz, amplitude_peak_m_s2,
  * amplitude_rms_mm_s, psd_m2_s4_per_hz, asd_m_s2_per_sqrt_hz. JSON numbers
- * have 17 significant digits and non-finite values become null. Writers
- * write to a stream the caller owns and return VB_EIO on a stream error.
+ * have 17 significant digits. Writers write to a stream the caller owns and
+ * return VB_EIO on a stream error, and VB_ERANGE, having written nothing,
+ * when a value to print is not finite.
  */
 #ifndef VIBRA_SIGNAL_WRITE_H
 #define VIBRA_SIGNAL_WRITE_H

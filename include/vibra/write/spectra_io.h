@@ -3,7 +3,8 @@
  * ground-motion measures, shock spectra and RSA results.
  *
  * Writers write to a stream the caller owns (17 significant digits in CSV
- * and JSON) and return VB_EIO if the stream reports an error. Every output
+ * and JSON) and return VB_EIO if the stream reports an error (VB_ERANGE,
+ * having written nothing, when a value to print is not finite). Every output
  * names the record's file, its units in the file and states that values are
  * in SI units (accelerations m/s²); CSV carries that as one leading '#'
  * line, which vb_design_spectrum_read skips.
