@@ -10,7 +10,10 @@
  *                          allocation 1, 2, ... until a run has no injected
  *                          failure (one process, so the loop stays fast under
  *                          AddressSanitizer, whose leak report at exit covers
- *                          every run).
+ *                          every run);
+ *   VIBRA_FAIL_ALLOC=each-sticky  the same, but every allocation after the
+ *                          N-th fails too (vb_alloc_fail_at(N, 1)), so that
+ *                          cleanup and error paths that allocate are tried.
  *
  * After each run one line goes to stderr: "vibra: alloc: run N: A
  * allocations, F failed, exit S". `each` runs in an empty working directory
@@ -48,9 +51,9 @@ static int set_aside(long run)
     return count;
 }
 
-static int run_once(int (*dispatch)(int, char **), int argc, char **argv, long n)
+static int run_once(int (*dispatch)(int, char **), int argc, char **argv, long n, int sticky)
 {
-    vb_alloc_fail_at(n, 0);
+    vb_alloc_fail_at(n, sticky);
     int s = dispatch(argc, argv);
     fflush(stdout);
     fprintf(stderr, "vibra: alloc: run %ld: %ld allocations, %ld failed, exit %d\n", n,
@@ -62,22 +65,24 @@ int cli_fail_alloc_run(int (*dispatch)(int, char **), int argc, char **argv)
 {
     const char *v = getenv("VIBRA_FAIL_ALLOC");
     if (!v || !*v) return dispatch(argc, argv);
-    if (strcmp(v, "each") != 0) {
+    int sticky = strcmp(v, "each-sticky") == 0;
+    if (strcmp(v, "each") != 0 && !sticky) {
         char *end = NULL;
         errno = 0;
         long n = strtol(v, &end, 10);
         if (end == v || *end || errno || n < 0) {
-            fprintf(stderr, "vibra: error: VIBRA_FAIL_ALLOC must be a count >= 0 or 'each'\n");
+            fprintf(stderr, "vibra: error: VIBRA_FAIL_ALLOC must be a count >= 0, 'each' or "
+                            "'each-sticky'\n");
             return 2;
         }
-        return run_once(dispatch, argc, argv, n);
+        return run_once(dispatch, argc, argv, n, 0);
     }
     if (set_aside(0) != 0) {
         fprintf(stderr, "vibra: error: VIBRA_FAIL_ALLOC=each needs an empty working directory\n");
         return 2;
     }
     for (long n = 1;; n++) {
-        int s = run_once(dispatch, argc, argv, n);
+        int s = run_once(dispatch, argc, argv, n, sticky);
         if (vb_alloc_failed() == 0) return s;
         set_aside(n);
     }

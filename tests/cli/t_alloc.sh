@@ -7,11 +7,12 @@
 # NAME.run-N) must equal the NAME of the final, complete run. Smallest inputs,
 # so the whole file takes seconds under ASan.
 
-# alloc_each ARGS...: the loop over `vibra ARGS`, run in an empty directory.
+# alloc_each ARGS...: the loop over `vibra ARGS`, run in an empty directory;
+# ALLOC_MODE=each-sticky makes every allocation after the failing one fail too.
 alloc_each() {
   d="$WORK/alloc-dir"
   rm -rf "$d"; mkdir "$d"
-  (cd "$d" && VIBRA_FAIL_ALLOC=each "$VIBRA" "$@") >/dev/null 2>"$WORK/stderr"
+  (cd "$d" && VIBRA_FAIL_ALLOC=${ALLOC_MODE:-each} "$VIBRA" "$@") >/dev/null 2>"$WORK/stderr"
   STATUS=$?
   [ "$STATUS" -eq 0 ] || fail "exit status $STATUS, want 0"
   if grep -q 'Sanitizer\|runtime error' "$WORK/stderr"; then
@@ -98,3 +99,20 @@ alloc_each report "$E/sdof.yaml" --spectrum "$E/design-spectrum.csv" -o r.html
 
 case_begin "alloc: report of a signal"
 alloc_each report "$WORK/machine.csv" -o r.html
+
+# Sticky: every allocation from the failing one on fails, so the error and
+# cleanup paths themselves run short of memory.
+case_begin "alloc sticky: modes"
+ALLOC_MODE=each-sticky alloc_each modes "$E/three-storey.yaml" --format json
+
+case_begin "alloc sticky: spectrum --output and --plot"
+ALLOC_MODE=each-sticky alloc_each spectrum "$S" --nfft 256 --peaks 2 --output s.csv --plot s.svg
+
+case_begin "alloc sticky: report of a model with a design spectrum"
+ALLOC_MODE=each-sticky alloc_each report "$E/sdof.yaml" --spectrum "$E/design-spectrum.csv" -o r.html
+
+case_begin "VIBRA_FAIL_ALLOC=each refuses a working directory that is not empty"
+(cd "$WORK" && VIBRA_FAIL_ALLOC=each "$VIBRA" modes "$E/sdof.yaml") >/dev/null 2>"$WORK/stderr"
+STATUS=$?
+expect_status 2
+expect_stderr_has 'empty working directory'
