@@ -25,6 +25,7 @@ option(VIBRA_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OF
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 find_package(OpenMP COMPONENTS C)
+find_package(Threads REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(BLAS REQUIRED IMPORTED_TARGET openblas)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
@@ -75,7 +76,7 @@ add_compile_options(-ffp-contract=off)
 set_source_files_properties(src/spectra/rspec.c PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 set(VIBRA_PUBLIC_DEPS PkgConfig::LAPACKE PkgConfig::BLAS PkgConfig::FYAML PkgConfig::GSL
-    PkgConfig::FFTW m)
+    PkgConfig::FFTW Threads::Threads m)
 set(VIBRA_PC_REQUIRES "lapacke openblas libfyaml gsl fftw3")
 set(VIBRA_DEFS "")
 if(SNDFILE_FOUND)

@@ -129,7 +129,7 @@ static int averaged(const char *path, const vb_spectrum_opts *so)
     vb_spectrum sp = {0};
     s = cli_stream_pump(&st, &k);
     if (!s && vb_spectrum_plan_result(k.plan, &sp, &err)) {
-        vb_error_locate(&err, path, 0, 0, "nfft");
+        vb_error_locate(&err, path, 0, 0, err.status == VB_EINVAL ? "nfft" : NULL);
         s = cli_report(&err);
     }
     if (!s && integrate_times() &&

@@ -7,10 +7,25 @@
 #include <string.h>
 
 #include "base/util_internal.h"
+#include "write/finite_impl.h"
 #include "vibra/write/json.h"
 #include "vibra/write/signal_write.h"
 
 /* ---- levels --------------------------------------------------------------- */
+
+/* The numbers the levels writers print, all finite (finite_impl.h). */
+static int levels_finite(const vb_levels_report *r)
+{
+    const vb_stats_result *s = &r->stats;
+    const double v[] = {
+        s->rms,   s->peak,     s->peak_to_peak, s->mean,
+        s->crest, s->kurtosis, s->skewness,     r->has_velocity ? r->velocity_rms_mm_s : 0};
+    const vb_octave *o = r->octave;
+    return vb_write_finite(sizeof v / sizeof v[0], v) &&
+           (!o || (vb_write_finite(o->n_bands, o->rms) &&
+                   vb_write_finite(o->n_bands, o->level_db) && isfinite(o->band_sum_db) &&
+                   isfinite(o->overall_rms) && (o->a_weight || isfinite(o->overall_db))));
+}
 
 static void stats_table(FILE *out, const vb_levels_report *r)
 {
@@ -28,6 +43,7 @@ static void stats_table(FILE *out, const vb_levels_report *r)
 
 int vb_levels_write_table(FILE *out, const vb_levels_report *r)
 {
+    if (!levels_finite(r)) return VB_ERANGE;
     stats_table(out, r);
     if (r->has_velocity)
         fprintf(out, "  velocity rms  %12.4g mm/s  (%g-%g Hz, from the %s PSD)\n",
@@ -69,7 +85,7 @@ static void octave_json(vb_json *j, const vb_levels_report *r)
     vb_json_number(j, "db_ref", o->ref);
     vb_json_string(j, "db_ref_unit", r->level_unit);
     vb_json_number(j, "overall_rms", o->overall_rms);
-    vb_json_number(j, "overall_db", o->overall_db); /* null when A-weighted */
+    vb_json_optional(j, "overall_db", o->overall_db); /* null when A-weighted */
     vb_json_number(j, "band_sum_db", o->band_sum_db);
     vb_json_array_begin(j, "bands");
     for (size_t b = 0; b < o->n_bands; b++) {
@@ -88,6 +104,7 @@ static void octave_json(vb_json *j, const vb_levels_report *r)
 
 int vb_levels_write_json(FILE *out, const vb_levels_report *r)
 {
+    if (!levels_finite(r)) return VB_ERANGE;
     vb_json j;
     const vb_stats_result *s = &r->stats;
     vb_json_init(&j, out);
@@ -125,10 +142,25 @@ int vb_levels_write_json(FILE *out, const vb_levels_report *r)
     if (r->octave) octave_json(&j, r);
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }
 
 /* ---- diagnosis ------------------------------------------------------------ */
+
+static int lines_finite(const vb_line *l, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(l[i].expected_hz) || (l[i].found && !isfinite(l[i].freq_hz)) ||
+            !isfinite(l[i].amplitude) || !isfinite(l[i].snr)) /* freq_hz NAN: not found */
+            return 0;
+    return 1;
+}
+
+static int diagnosis_finite(const vb_diagnosis *d)
+{
+    return isfinite(d->shaft_hz) && isfinite(d->velocity_rms_mm_s) && isfinite(d->accel_rms) &&
+           lines_finite(d->lines, d->n_lines) && lines_finite(d->env_lines, d->n_env_lines);
+}
 
 static void lines_table(FILE *out, const char *title, const vb_line *l, size_t n, const char *unit)
 {
@@ -149,6 +181,7 @@ static void lines_table(FILE *out, const char *title, const vb_line *l, size_t n
 
 int vb_diagnosis_write_table(FILE *out, const vb_diagnosis *d, const vb_diagnosis_context *c)
 {
+    if (!diagnosis_finite(d)) return VB_ERANGE;
     fprintf(out, "signal '%s' channel '%s'\n", c->file, c->channel);
     fprintf(out, "running speed %.5g Hz (%.5g rpm)%s\n", d->shaft_hz, 60 * d->shaft_hz,
             d->shaft_estimated ? ", ESTIMATED from the largest 5-120 Hz velocity line" : "");
@@ -177,7 +210,7 @@ static void lines_json(vb_json *j, const char *key, const vb_line *l, size_t n)
         vb_json_number(j, "expected_hz", l[i].expected_hz);
         vb_json_bool(j, "found", l[i].found);
         vb_json_string(j, "claimed_by", l[i].claimed_by[0] ? l[i].claimed_by : NULL);
-        vb_json_number(j, "freq_hz", l[i].freq_hz); /* null when not found */
+        vb_json_optional(j, "freq_hz", l[i].freq_hz); /* null when not found */
         vb_json_number(j, "amplitude", l[i].amplitude);
         vb_json_number(j, "snr", l[i].snr);
         vb_json_object_end(j);
@@ -204,6 +237,7 @@ static void findings_json(vb_json *j, const vb_diagnosis *d)
 
 int vb_diagnosis_write_json(FILE *out, const vb_diagnosis *d, const vb_diagnosis_context *c)
 {
+    if (!diagnosis_finite(d)) return VB_ERANGE;
     vb_json j;
     vb_json_init(&j, out);
     vb_json_object_begin(&j, NULL);
@@ -235,7 +269,7 @@ int vb_diagnosis_write_json(FILE *out, const vb_diagnosis *d, const vb_diagnosis
     findings_json(&j, d);
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }
 
 /* ---- damping and FRF ------------------------------------------------------- */
@@ -272,12 +306,31 @@ static int damping_json(FILE *out, const char *file, const vb_logdec *ld, const 
     }
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
+}
+
+/* The numbers the damping writers print, all finite (finite_impl.h). */
+static int damping_finite(const vb_logdec *ld, const vb_halfpower *hp, const vb_decay_fit *fit)
+{
+    if (ld) {
+        const double v[] = {ld->zeta,  ld->freq_hz,      ld->damped_freq_hz,
+                            ld->delta, ld->delta_spread, ld->zeta_n_cycle};
+        return vb_write_finite(sizeof v / sizeof v[0], v);
+    }
+    if (hp) {
+        const double v[] = {hp->zeta,         hp->freq_hz, hp->zeta_simple,
+                            hp->peak_freq_hz, hp->f1_hz,   hp->f2_hz};
+        return vb_write_finite(sizeof v / sizeof v[0], v);
+    }
+    const double v[] = {fit->zeta, fit->freq_hz, fit->damped_freq_hz, fit->sigma_1_s,
+                        fit->rms_residual};
+    return vb_write_finite(sizeof v / sizeof v[0], v);
 }
 
 int vb_damping_write(FILE *out, int json, const char *file, const vb_logdec *ld,
                      const vb_halfpower *hp, const vb_decay_fit *fit)
 {
+    if (!damping_finite(ld, hp, fit)) return VB_ERANGE;
     if (json) return damping_json(out, file, ld, hp, fit);
     if (ld)
         fprintf(out,
@@ -300,6 +353,12 @@ int vb_damping_write(FILE *out, int json, const char *file, const vb_logdec *ld,
     return ferror(out) ? VB_EIO : VB_OK;
 }
 
+static int frf_estimate_finite(const vb_frf_estimate *f)
+{
+    return vb_write_finite(f->n_bins, f->re) && vb_write_finite(f->n_bins, f->im) &&
+           vb_write_finite(f->n_bins, f->coherence);
+}
+
 static const char *est_name(const vb_frf_estimate *f)
 {
     return f->estimator == VB_FRF_H1 ? "h1" : "h2";
@@ -307,6 +366,7 @@ static const char *est_name(const vb_frf_estimate *f)
 
 int vb_frf_estimate_write_csv(FILE *out, const vb_frf_estimate *f, const char *unit_ratio)
 {
+    if (!frf_estimate_finite(f)) return VB_ERANGE;
     const char *e = est_name(f);
     fprintf(out, "# vibra frf-estimate: %s in %s, %zu averages, df %.6g Hz; coherence in [0, 1]\n",
             f->estimator == VB_FRF_H1 ? "H1 = Gxy/Gxx" : "H2 = Gyy/Gyx", unit_ratio, f->n_averages,
@@ -321,6 +381,7 @@ int vb_frf_estimate_write_csv(FILE *out, const vb_frf_estimate *f, const char *u
 
 int vb_frf_estimate_write_json(FILE *out, const vb_frf_estimate *f, const char *unit_ratio)
 {
+    if (!frf_estimate_finite(f)) return VB_ERANGE;
     vb_json j;
     vb_json_init(&j, out);
     vb_json_object_begin(&j, NULL);
@@ -338,5 +399,5 @@ int vb_frf_estimate_write_json(FILE *out, const vb_frf_estimate *f, const char *
     }
     vb_json_object_end(&j);
     vb_json_finish(&j);
-    return ferror(out) ? VB_EIO : VB_OK;
+    return vb_json_status(&j);
 }

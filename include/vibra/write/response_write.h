@@ -1,7 +1,8 @@
 /*
  * vibra/write/response_write.h: the response area's results written out.
  * Writers write to a stream the caller owns and return VB_EIO if the stream
- * reports an error.
+ * reports an error, and VB_ERANGE, having written nothing, when a value to
+ * print is not finite.
  *
  * FRFs as CSV or JSON.
  * CSV: comment lines (quantity, DOFs, the unit of abs), then the header row
