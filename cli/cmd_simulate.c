@@ -124,7 +124,9 @@ static int build_opts(vb_transient_opts *o)
 {
     *o = vb_transient_opts_default();
     if (isnan(opt.duration)) return cli_fail(2, "simulate: give --duration T (s)");
-    o->method = (vb_transient_method)vb_transient_method_from_name(opt.method);
+    vb_error err;
+    vb_error_clear(&err);
+    if (vb_transient_method_parse(opt.method, &o->method, &err)) return cli_report(&err);
     o->duration_s = opt.duration;
     o->dt_s = isnan(opt.dt) ? opt.duration / 1000 : opt.dt;
     o->beta = opt.beta, o->gamma = opt.gamma, o->alpha = opt.alpha;

@@ -16,13 +16,24 @@
 
 #include "vibra/model/system.h"
 #include "response/transient_impl.h"
+#include "base/enum_internal.h"
 #include "base/util_internal.h"
 #include "vibra/base/alloc.h"
 
-static const vb_integrator *const integrators[] = {&vb_integrator_exact, &vb_integrator_newmark,
-                                                   &vb_integrator_hht, &vb_integrator_rk45,
-                                                   &vb_integrator_analytic};
+static const vb_integrator *const integrators[] = {[VB_TRANSIENT_EXACT] = &vb_integrator_exact,
+                                                   [VB_TRANSIENT_NEWMARK] = &vb_integrator_newmark,
+                                                   [VB_TRANSIENT_HHT] = &vb_integrator_hht,
+                                                   [VB_TRANSIENT_RK45] = &vb_integrator_rk45,
+                                                   [VB_TRANSIENT_ANALYTIC] =
+                                                       &vb_integrator_analytic};
 #define N_INTEGRATORS (sizeof integrators / sizeof integrators[0])
+
+/* The names users type; each is its integrator's name (checked in test_transient.c). */
+static const vb_enum_entry method_names[] = {{"exact", VB_TRANSIENT_EXACT},
+                                             {"newmark", VB_TRANSIENT_NEWMARK},
+                                             {"hht", VB_TRANSIENT_HHT},
+                                             {"rk45", VB_TRANSIENT_RK45},
+                                             {"analytic", VB_TRANSIENT_ANALYTIC}};
 
 vb_transient_opts vb_transient_opts_default(void)
 {
@@ -42,14 +53,15 @@ vb_transient_opts vb_transient_opts_default(void)
 
 const char *vb_transient_method_name(vb_transient_method m)
 {
-    return (unsigned)m < N_INTEGRATORS ? integrators[m]->name : "unknown";
+    return vb_enum_name(method_names, VB_ENUM_COUNT(method_names), (int)m, "unknown");
 }
 
-int vb_transient_method_from_name(const char *name)
+int vb_transient_method_parse(const char *s, vb_transient_method *m, vb_error *err)
 {
-    for (size_t i = 0; i < N_INTEGRATORS; i++)
-        if (strcmp(integrators[i]->name, name) == 0) return (int)i;
-    return -1;
+    int v;
+    int st = vb_enum_parse(method_names, VB_ENUM_COUNT(method_names), s, "method", &v, err);
+    if (st == VB_OK) *m = (vb_transient_method)v;
+    return st;
 }
 
 int vb_tr_same_h(const vb_tr_problem *pb, double h1, double h2)

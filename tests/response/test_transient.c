@@ -19,6 +19,7 @@
 
 #include "check.h"
 #include "response/sdof_step_internal.h"
+#include "response/transient_impl.h"
 #include "base/util_internal.h"
 #include "vibra/response/sdof.h"
 #include "vibra/base/alloc.h"
@@ -864,4 +865,28 @@ Test(transient, issue9_every_allocation_fails_cleanly)
     vb_loads_free(&l);
     vb_system_free(&s);
     vb_model_free(md);
+}
+
+/* Method names: each parses back to its method and is its integrator's own
+ * name; anything else is VB_EINVAL naming the choices (issue 9: one enum
+ * table instead of a hand-written lookup returning -1). */
+Test(transient, issue9_method_names_round_trip)
+{
+    const vb_integrator *integ[] = {&vb_integrator_exact, &vb_integrator_newmark,
+                                    &vb_integrator_hht, &vb_integrator_rk45,
+                                    &vb_integrator_analytic};
+    const vb_transient_method ms[] = {VB_TRANSIENT_EXACT, VB_TRANSIENT_NEWMARK, VB_TRANSIENT_HHT,
+                                      VB_TRANSIENT_RK45, VB_TRANSIENT_ANALYTIC};
+    for (int i = 0; i < 5; i++) {
+        vb_transient_method m = (vb_transient_method)-1;
+        cr_assert_eq(vb_transient_method_parse(vb_transient_method_name(ms[i]), &m, NULL), VB_OK);
+        cr_assert_eq(m, ms[i]);
+        cr_assert_str_eq(vb_transient_method_name(ms[i]), integ[i]->name);
+    }
+    vb_error e;
+    vb_transient_method m = VB_TRANSIENT_RK45;
+    cr_assert_eq(vb_transient_method_parse("newmark-beta", &m, &e), VB_EINVAL);
+    cr_assert_eq(m, VB_TRANSIENT_RK45, "unchanged on error");
+    cr_assert(strstr(e.message, "exact") && strstr(e.message, "analytic"), "%s", e.message);
+    cr_assert_str_eq(vb_transient_method_name((vb_transient_method)99), "unknown");
 }

@@ -100,9 +100,10 @@ typedef int (*vb_transient_sink)(void *user, double t_s, size_t n, const double 
 int vb_transient_solve(const vb_system *sys, const vb_loads *loads, const vb_transient_opts *opts,
                        vb_transient_sink sink, void *user, vb_error *err);
 
-/* "exact", "newmark", "hht", "rk45", "analytic"; lookup returns -1 if unknown. */
+/* "exact", "newmark", "hht", "rk45", "analytic" ("unknown" for another value);
+ * parse gives VB_EINVAL naming the choices for any other text. */
 const char *vb_transient_method_name(vb_transient_method m);
-int vb_transient_method_from_name(const char *name);
+int vb_transient_method_parse(const char *s, vb_transient_method *m, vb_error *err);
 
 #ifdef __cplusplus
 }
