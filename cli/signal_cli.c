@@ -195,6 +195,7 @@ int cli_output_close(vb_outfile *o, int status)
 }
 
 #define BLOCK_FRAMES 65536
+#define BLOCK_VALUES ((size_t)1 << 20)
 
 int cli_stream_open(const char *cmd, const char *path, cli_stream *st)
 {
@@ -231,12 +232,12 @@ static void feed(const cli_sinks *k, size_t n, const double *x, double *scaled)
     vb_spectrum_plan_push(k->plan, n, scaled);
 }
 
-/* The plan of sinks->plan_opts for a stream whose first block holds got
- * frames (the whole record when got < BLOCK_FRAMES). */
-static int make_plan(const char *cmd, cli_stream *st, cli_sinks *k, size_t got)
+/* The plan of sinks->plan_opts for a stream whose first block holds got of
+ * block frames (the whole record when got < block, see read_block). */
+static int make_plan(const char *cmd, cli_stream *st, cli_sinks *k, size_t got, size_t block)
 {
     vb_spectrum_opts so = *k->plan_opts;
-    if (k->fit_nfft && got < BLOCK_FRAMES && got < so.nfft && got >= 16) {
+    if (k->fit_nfft && got < block && got < so.nfft && got >= 16) {
         size_t n = 16;
         while (2 * n <= got)
             n *= 2;
@@ -251,27 +252,47 @@ static int make_plan(const char *cmd, cli_stream *st, cli_sinks *k, size_t got)
     return 0;
 }
 
+/* Read up to max frames into frames, calling the reader until the block is
+ * full or the record ends (a reader may deliver fewer frames per call than
+ * asked when frames are wide), so *got < max means the end of the record. */
+static int read_block(cli_stream *st, size_t max, double *frames, size_t *got, vb_error *err)
+{
+    size_t n = 0;
+    *got = 0;
+    do {
+        int s = vb_signal_reader_read(st->r, max - *got, frames + *got * st->nc, &n, err);
+        if (s) return s;
+        *got += n;
+    } while (n > 0 && *got < max);
+    return 0;
+}
+
 int cli_stream_pump(cli_stream *st, cli_sinks *sinks)
 {
-    double *frames = vb_malloc(BLOCK_FRAMES * st->nc * sizeof *frames),
-           *x = vb_malloc(2 * BLOCK_FRAMES * sizeof *x);
+    /* Blocks of at most BLOCK_VALUES values, so memory is bounded by bytes
+     * whatever the channel count a file declares. */
+    size_t nc = st->nc ? st->nc : 1, block = BLOCK_VALUES / nc;
+    if (block > BLOCK_FRAMES) block = BLOCK_FRAMES;
+    if (block == 0) block = 1;
+    double *frames = vb_malloc(block * nc * sizeof *frames), *x = vb_malloc(2 * block * sizeof *x);
     vb_error err;
     vb_error_clear(&err);
     size_t got = 0;
     int s = frames && x ? 0 : cli_fail(1, "out of memory");
     while (!s) {
-        if (vb_signal_reader_read(st->r, BLOCK_FRAMES, frames, &got, &err)) {
+        if (read_block(st, block, frames, &got, &err)) {
             s = cli_report(&err);
             break;
         }
         if (st->n_read == 0 && sinks->plan_opts && !sinks->plan &&
-            (s = make_plan(st->cmd, st, sinks, got)))
+            (s = make_plan(st->cmd, st, sinks, got, block)))
             break;
         if (got == 0) break;
         for (size_t i = 0; i < got; i++)
-            x[i] = frames[i * st->nc + st->sel];
-        feed(sinks, got, x, x + BLOCK_FRAMES);
+            x[i] = frames[i * nc + st->sel];
+        feed(sinks, got, x, x + block);
         st->n_read += got;
+        if (got < block) break; /* the end of the record */
     }
     free(frames);
     free(x);

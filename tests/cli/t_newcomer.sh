@@ -112,6 +112,18 @@ run levels "$WORK/short.csv" --nfft 4096
 expect_status 2
 expect_stderr_has "nfft 4096 is larger than the record"
 
+case_begin "spectrum of a wide file: a long record is not taken for a short one"
+# 300 channels: the reader hands over at most 2^20 values a call (3495 frames),
+# fewer than the default segment; the record holds 4500 frames, so nfft stays 4096.
+awk 'BEGIN { printf "t_s"; for (c = 1; c <= 300; c++) printf ",ch%d_m_s2", c; print ""; for (i = 0; i < 4500; i++) { printf "%g", i / 1000; for (c = 1; c <= 300; c++) printf ",%.2f", sin(0.3 * i + c); print "" } }' >"$WORK/wide.csv"
+run spectrum "$WORK/wide.csv" --channel ch7_m_s2 --format json
+expect_status 0
+expect_number nfft 4096 0
+if grep -q "default segment" "$WORK/stderr"; then fail "a 4500-sample record taken as short: $(cat "$WORK/stderr")"; fi
+run spectrum "$WORK/wide.csv" --format json
+expect_status 0
+expect_number nfft 4096 0
+
 case_begin "modes: natural frequencies also in rpm"
 run modes "$SRC/examples/sdof.yaml" --format json
 expect_status 0
