@@ -256,30 +256,37 @@ static int is_v5_header(const unsigned char *h, long long size)
 }
 
 /* A v5 miMATRIX element of n bytes at offset at: its array flags,
- * dimensions and name sub-elements fit in it, and a cell or struct array
- * declares no more elements than it has room for (8 bytes each at least):
- * libmatio allocates names and element tables from these fields while it
- * reads the variable's info (a name length of 1.4e9 in a 564-byte element
- * made it allocate 1.4 GB). */
+ * dimensions and name sub-elements are there, of the types and sizes the
+ * format fixes (flags: miUINT32, 8 bytes; dimensions: miINT32, at least two;
+ * name: miINT8), fit in it, and a cell or struct array declares no more
+ * elements than it has room for (8 bytes each at least). libmatio allocates
+ * names and element tables from these fields while it reads the variable's
+ * info, and it takes the flags as 8 bytes whatever their tag says (a name
+ * length of 1.4e9 in a 564-byte element made it allocate 1.4 GB; flags
+ * tagged 520 bytes long hid a 2^31-byte name behind them). */
 static int v5_matrix_fits(FILE *f, long long at, unsigned long long n, int big)
 {
-    unsigned char b[72];
+    static const unsigned long long want_type[3] = {6, 5, 1}; /* miUINT32, miINT32, miINT8 */
+    unsigned char b[512];
     size_t got = fseek(f, (long)at, SEEK_SET) ? 0 : fread(b, 1, n < sizeof b ? n : sizeof b, f);
     unsigned long long p = 0, klass = 0;
     double numel = 1;
-    for (int k = 0; k < 3 && p + 8 <= got; k++) {
+    int k = 0;
+    for (; k < 3 && p + 8 <= got; k++) {
         unsigned long long type = get_u32(b + p, big), len = get_u32(b + p + 4, big);
         if (type >> 16) { /* small element: length in the upper half, data in 4 bytes */
-            if ((type >> 16) > 4) return 0;
+            if ((type >> 16) > 4 || (type & 0xFFFF) != want_type[k] || k == 0) return 0;
             p += 8;
             continue;
         }
-        if (len > n - p - 8) return 0;
-        if (k == 0 && len >= 4 && p + 12 <= got) klass = get_u32(b + p + 8, big) & 0xFF;
+        if (type != want_type[k] || len > n - p - 8) return 0;
+        if ((k == 0 && len != 8) || (k == 1 && (len < 8 || len % 4))) return 0;
+        if (k == 0 && p + 12 <= got) klass = get_u32(b + p + 8, big) & 0xFF;
         for (unsigned long long d = 0; k == 1 && d + 4 <= len && p + 12 + d <= got; d += 4)
             numel *= (double)get_u32(b + p + 8 + d, big);
         p += 8 + ((len + 7) & ~7ull);
     }
+    if (k < 3) return 0; /* the three sub-elements are not all there (or not read) */
     int table = klass == 1 || klass == 2 || klass == 3; /* cell, struct, object */
     return !table || numel <= (double)(n / 8);
 }
