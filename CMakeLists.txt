@@ -31,6 +31,16 @@ pkg_check_modules(BLAS REQUIRED IMPORTED_TARGET openblas)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
+# Large sparse models: CHOLMOD and UMFPACK (SuiteSparse, no pkg-config files in
+# Debian 12) and ARPACK; SQLite for batch results and the measurement store.
+find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+# MPI is optional: without it `vibra batch` runs on one machine only.
+find_package(MPI COMPONENTS C)
 pkg_check_modules(SNDFILE IMPORTED_TARGET sndfile)
 pkg_check_modules(MATIO IMPORTED_TARGET matio)
 if(VIBRA_WITH_PLOT)
@@ -77,8 +87,9 @@ add_compile_options(-ffp-contract=off)
 set_source_files_properties(src/spectra/rspec.c PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 set(VIBRA_PUBLIC_DEPS PkgConfig::LAPACKE PkgConfig::BLAS PkgConfig::FYAML PkgConfig::GSL
-    PkgConfig::FFTW Threads::Threads m)
-set(VIBRA_PC_REQUIRES "lapacke openblas libfyaml gsl fftw3")
+    PkgConfig::FFTW PkgConfig::ARPACK PkgConfig::SQLITE3 ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY}
+    ${SUITESPARSECONFIG_LIBRARY} Threads::Threads m)
+set(VIBRA_PC_REQUIRES "lapacke openblas libfyaml gsl fftw3 arpack sqlite3")
 set(VIBRA_DEFS "")
 if(SNDFILE_FOUND)
   list(APPEND VIBRA_PUBLIC_DEPS PkgConfig::SNDFILE)
@@ -108,7 +119,7 @@ foreach(area ${VIBRA_AREAS})
   target_include_directories(vibra_${area}
     PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
            $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
-    PRIVATE ${CMAKE_SOURCE_DIR}/src)
+    PRIVATE ${CMAKE_SOURCE_DIR}/src ${SUITESPARSE_INCLUDE_DIR})
   target_compile_options(vibra_${area} PRIVATE ${VIBRA_WARNINGS})
   # Only what the public headers declare is exported: each header in include/vibra/
   # wraps its declarations in #pragma GCC visibility push(default) / pop.
@@ -138,6 +149,10 @@ add_executable(vibra ${VIBRA_CLI_SOURCES})
 target_include_directories(vibra PRIVATE ${CMAKE_SOURCE_DIR}/cli ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(vibra PRIVATE ${VIBRA_WARNINGS})
 target_link_libraries(vibra PRIVATE vibra_static)
+if(MPI_C_FOUND)
+  target_link_libraries(vibra PRIVATE MPI::MPI_C)
+  target_compile_definitions(vibra PRIVATE VIBRA_HAVE_MPI=1)
+endif()
 
 install(TARGETS vibra vibra_static vibra_shared
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -19,6 +19,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "fail_alloc.h"
+#include "progress_line.h"
 #include "vibra/version.h"
 
 const cli_command *const cli_commands[] = {
@@ -122,6 +123,8 @@ static int dispatch(int argc, char **argv)
     if (strcmp(name, "help") == 0) return help_command(argc, argv);
     const cli_command *c = cli_find_command(name);
     if (!c) return cli_fail(2, "unknown command '%s' (see 'vibra --help')", name);
+    /* --quiet and --progress are every command's (cli/progress_line.h). */
+    argc = cli_progress_take_options(argc, argv);
     return c->run(argc - 1, argv + 1);
 }
 

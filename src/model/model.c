@@ -45,6 +45,12 @@ void vb_model_free(vb_model *model)
         free(model->nonlinear[i].coeffs);
     }
     free(model->nonlinear);
+    if (model->matrices) {
+        vb_csc_free(model->matrices->K);
+        vb_csc_free(model->matrices->M);
+        vb_csc_free(model->matrices->C);
+        free(model->matrices);
+    }
     free(model->blocks);
     free(model->gears);
     free(model->dofs);

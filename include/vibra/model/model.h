@@ -16,6 +16,7 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
+#include "vibra/base/sparse.h"
 #include "vibra/model/nl_element.h"
 
 #pragma GCC visibility push(default)
@@ -106,6 +107,18 @@ typedef struct vb_damping {
     long line;          /* line of the damping entry, 0 if none */
 } vb_damping;
 
+/* Matrices given whole (a finite-element model exported from elsewhere, read
+ * from Matrix Market files by the `matrices:` entry of a model file): K, M and
+ * optionally C over all of the model's DOFs in DOF order, each symmetric CSC
+ * (vibra/base/sparse.h, upper triangle stored). They add to the model's
+ * elements, if it also has any; each DOF's `mass` is then the diagonal of M
+ * (0 where M has no diagonal entry). Owned by the model. */
+typedef struct vb_model_matrices {
+    vb_csc *K, *M; /* n_dofs × n_dofs each */
+    vb_csc *C;     /* may be NULL */
+    long line;     /* line of the `matrices:` entry, 0 if none */
+} vb_model_matrices;
+
 typedef struct vb_model {
     char *name;   /* model name, may be NULL */
     char *source; /* file it was read from, NULL if built in code */
@@ -120,6 +133,7 @@ typedef struct vb_model {
     vb_stiffness_block *blocks;
     size_t n_nonlinear;        /* nonlinear elements (vibra/model/nl_element.h) */
     vb_nl_element *nonlinear;  /* left out of vb_model_assemble's M, C, K */
+    vb_model_matrices *matrices; /* whole matrices (large models), NULL if none */
     size_t cap_dofs, cap_elements, cap_gears, cap_blocks, cap_nonlinear; /* bookkeeping */
 } vb_model;
 

@@ -86,6 +86,36 @@ double vb_system_influence(const vb_system *sys, long d);
  * (sys->n entries, ascending; 0 for rigid and unstable modes). */
 int vb_system_natural_omega(const vb_system *sys, double *omega, vb_error *err);
 
+/* A model assembled in sparse form, for models too large for dense storage.
+ * Unlike vb_system nothing is condensed: every DOF but those removed by rigid
+ * gear meshes is kept (massless DOFs included, where M has an empty row and
+ * column), so the sparsity survives; solvers handle a singular M exactly
+ * (shift-invert eigensolvers never invert M; direct FRF solves keep the
+ * massless equations as constraints). M, K (and C when the model has damping)
+ * are symmetric CSC with the upper triangle stored. Modal damping ratios
+ * cannot be a sparse C: they stay in zeta_modal for the modal solvers. */
+typedef struct vb_sparse_system {
+    size_t n;               /* DOFs kept */
+    size_t n_full;          /* all DOFs of the model */
+    size_t *dof;            /* dof[i]: model DOF index of kept DOF i */
+    vb_dof_kind *kind;      /* kind of kept DOF i */
+    vb_csc *M, *K;          /* n×n symmetric */
+    vb_csc *C;              /* n×n symmetric (element dampers + Rayleigh + matrices' C); NULL if none */
+    double *r;              /* n: ground-motion influence vector, 1 on translational DOFs */
+    size_t n_massless;      /* kept DOFs with no mass (empty row of M) */
+    int has_damping;        /* 1 if C is not NULL */
+    size_t n_zeta_modal;    /* modal damping ratios of the model (0 if none) */
+    const double *zeta_modal; /* points into the model's damping.zeta (not owned) */
+    double loss_factor;     /* hysteretic loss factor (frequency domain) */
+} vb_sparse_system;
+
+/* Validate and assemble model into sys in sparse form (see vb_sparse_system):
+ * memory O(nnz). Elements, stiffness blocks, flexible gear meshes and the
+ * model's whole matrices are stamped as triplets; rigid gear meshes are
+ * VB_EUNSUPPORTED in sparse form for now. */
+int vb_model_assemble_sparse(vb_model *model, vb_sparse_system *sys, vb_error *err);
+void vb_sparse_system_free(vb_sparse_system *sys);
+
 #ifdef __cplusplus
 }
 #endif
