@@ -39,5 +39,6 @@ extern const cli_command cmd_shoot;
 extern const cli_command cmd_rotor_cantilever; /* a `rotor` analysis (cmd_rotor.c) */
 extern const cli_command cmd_equilibria;
 extern const cli_command cmd_duffing;
+extern const cli_command cmd_batch;
 
 #endif

@@ -40,6 +40,7 @@ const cli_command *const cli_commands[] = {
     &cmd_equilibria, &cmd_duffing,
     &cmd_sweep,
     &cmd_hbm,
+    &cmd_batch,
 };
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
 

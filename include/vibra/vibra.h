@@ -112,6 +112,7 @@
 #include "vibra/write/nl_simulate_write.h"
 #include "vibra/nonlinear/sweep.h"
 #include "vibra/write/sweep_write.h"
+#include "vibra/io/batch_manifest.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot.h"
 #include "vibra/plot/plot_response.h"
