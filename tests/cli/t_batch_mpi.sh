@@ -1,0 +1,91 @@
+# vibra batch under mpirun: -n 2 and -n 3 --oversubscribe give the rows of the single-machine
+# run; a worker rank killed mid-batch, then --resume, gives every id exactly once.
+# Skipped (with a line saying so) when mpirun is absent or vibra was built without MPI.
+
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_MCA_btl=self,vader OMPI_MCA_mpi_warn_on_fork=0 OMPI_MCA_rmaps_base_oversubscribe=1
+
+B=$WORK/mpi
+mkdir -p "$B"
+cp "$SRC/examples/two-dof.yaml" "$SRC/examples/sdof-forced.yaml" "$B/"
+awk 'BEGIN { print "time,acc (m/s^2)"; pi = 3.14159265358979; dt = 0.005;
+  for (i = 0; i < 4000; i++) { t = i * dt; printf "%.10g,%.10g\n", t, 2.385 * sin(2 * pi * 1.7 * t) * exp(-0.1 * t) } }' >"$B/rec.csv"
+{
+  echo "id,command,input,options"
+  for i in 1 2 3 4 5 6 7 8; do
+    echo "rs$i,rspec,rec.csv,--periods 0.1:$i:10 --damping 0.05"
+    echo "md$i,modes,two-dof.yaml,--format json"
+  done
+  echo "sl1,simulate,sdof-forced.yaml,--duration 60 --dt 0.001 --write /dev/null"
+  echo "bad,nosuch,rec.csv,"
+} >"$B/m.csv"
+
+rows() {
+  python3 - "$1" <<'EOF'
+import csv, json, sys
+for r in sorted(csv.DictReader(open(sys.argv[1], newline="")), key=lambda r: r["id"]):
+    r.pop("seconds")
+    print(json.dumps(r, sort_keys=True))
+EOF
+}
+
+skip=""
+command -v mpirun >/dev/null 2>&1 || skip="mpirun is not installed"
+if [ -z "$skip" ]; then
+  timeout 120 mpirun -n 2 "$VIBRA" batch "$B/m.csv" --out "$B/probe.csv" --jobs 1 >"$WORK/stdout" 2>"$WORK/stderr"
+  grep -q "built without MPI" "$WORK/stderr" && skip="vibra was built without MPI"
+fi
+
+if [ -n "$skip" ]; then
+  echo "skip t_batch_mpi.sh: $skip"
+else
+  case_begin "batch mpi: the single-machine rows"
+  run batch "$B/m.csv" --out "$B/one.csv" --jobs 2
+  expect_status 0
+  expect_stderr_has "18 of 18 tasks run.*17 ok, 1 bad_input"
+
+  case_begin "batch mpi: mpirun -n 2 gives the same rows"
+  [ -s "$B/probe.csv" ] || fail "no output: $(head -c 300 "$WORK/stderr")"
+  [ "$(rows "$B/probe.csv")" = "$(rows "$B/one.csv")" ] || fail "rows differ from the single-machine run"
+
+  case_begin "batch mpi: mpirun -n 3 --oversubscribe, 2 threads a rank, gives the same rows"
+  timeout 120 mpirun -n 3 --oversubscribe "$VIBRA" batch "$B/m.csv" --out "$B/three.csv" --jobs 2 \
+    >"$WORK/stdout" 2>"$WORK/stderr"
+  STATUS=$?
+  expect_status 0
+  expect_stderr_has "18 of 18 tasks run"
+  [ "$(rows "$B/three.csv")" = "$(rows "$B/one.csv")" ] || fail "rows differ from the single-machine run"
+
+  case_begin "batch mpi: a rank killed mid-batch, then --resume: every id exactly once"
+  VIBRA_BATCH_TEST_DIE_AFTER=2 timeout 120 mpirun -n 3 --oversubscribe "$VIBRA" batch "$B/m.csv" \
+    --out "$B/killed.csv" --jobs 1 >"$WORK/stdout" 2>"$WORK/stderr"
+  STATUS=$?
+  [ "$STATUS" -ne 0 ] || fail "mpirun should report the killed rank"
+  n=$(python3 -c 'import csv,sys; print(len(list(csv.DictReader(open(sys.argv[1], newline="")))))' "$B/killed.csv")
+  [ "$n" -lt 18 ] || fail "every task finished although a rank was killed ($n rows)"
+  run batch "$B/m.csv" --out "$B/killed.csv" --resume --jobs 2
+  expect_status 0
+  expect_stderr_has "already in the results, skipped"
+  python3 - "$B/killed.csv" <<'EOF' || fail "ids not exactly once"
+import csv, sys, collections
+c = collections.Counter(r["id"] for r in csv.DictReader(open(sys.argv[1], newline="")))
+assert len(c) == 18 and all(v == 1 for v in c.values()), c
+EOF
+  [ "$(rows "$B/killed.csv")" = "$(rows "$B/one.csv")" ] || fail "rows differ from the single-machine run"
+
+  case_begin "batch mpi: --resume under mpirun completes a partial output"
+  head -5 "$B/one.csv" >"$B/part.csv"
+  timeout 120 mpirun -n 2 "$VIBRA" batch "$B/m.csv" --out "$B/part.csv" --resume --jobs 1 \
+    >"$WORK/stdout" 2>"$WORK/stderr"
+  STATUS=$?
+  expect_status 0
+  [ "$(rows "$B/part.csv")" = "$(rows "$B/one.csv")" ] || fail "rows differ"
+
+  case_begin "batch mpi: a bad manifest stops every rank with exit 2"
+  printf 'id,command,input,options\na,gm,rec.csv,\na,gm,rec.csv,\n' >"$B/dup.csv"
+  timeout 120 mpirun -n 2 "$VIBRA" batch "$B/dup.csv" --out "$B/dup.out.csv" >"$WORK/stdout" 2>"$WORK/stderr"
+  STATUS=$?
+  [ "$STATUS" -ne 0 ] || fail "want a failure"
+  expect_stderr_has "duplicate task id 'a'"
+  [ "$(grep -c "duplicate task id" "$WORK/stderr")" -eq 1 ] || fail "only rank 0 should report"
+fi
