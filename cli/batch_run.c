@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "progress_line.h"
 #include "vibra/base/alloc.h"
 
 extern char **environ;
@@ -99,6 +100,19 @@ static void last_error(const char *err, char *message, size_t size)
     message[n] = '\0';
 }
 
+/* The exit code of a wait status (128 + N for signal N), message for a signal. */
+static int wait_status(int ws, int *code, char *message, size_t size)
+{
+    if (WIFSIGNALED(ws)) {
+        *code = 128 + WTERMSIG(ws);
+        const char *ab = sigabbrev_np(WTERMSIG(ws));
+        if (ab) snprintf(message, size, "killed by signal SIG%s", ab);
+        else snprintf(message, size, "killed by signal %d", WTERMSIG(ws));
+    } else
+        *code = WEXITSTATUS(ws);
+    return 0;
+}
+
 static int spawn_wait(const char *exe, char *const argv[], int fd_out, int fd_err, int *code,
                       char *message, size_t size)
 {
@@ -123,14 +137,48 @@ static int spawn_wait(const char *exe, char *const argv[], int fd_out, int fd_er
             snprintf(message, size, "waiting for a task failed: %s", strerror(errno));
             return -1;
         }
-    if (WIFSIGNALED(ws)) {
-        *code = 128 + WTERMSIG(ws);
-        const char *ab = sigabbrev_np(WTERMSIG(ws));
-        if (ab) snprintf(message, size, "killed by signal SIG%s", ab);
-        else snprintf(message, size, "killed by signal %d", WTERMSIG(ws));
-    } else
-        *code = WEXITSTATUS(ws);
-    return 0;
+    return wait_status(ws, code, message, size);
+}
+
+/* The command argv[0] in this (forked) process, as main.c's dispatch runs it. */
+static int run_in_child(int argc, char **argv)
+{
+    const cli_command *c = cli_find_command(argv[0]);
+    argc = cli_progress_take_options(argc, argv);
+    int st = c->run(argc, argv);
+    if (fflush(stdout) != 0 && st == 0) st = 3;
+    return st;
+}
+
+/* Fork mode: the child is a copy of this process with every library already
+ * loaded and relocated, so it runs the command's function at once instead of
+ * paying a new program's start (~80 ms of CPU for vibra's ~75 shared
+ * libraries, against a few ms of work for a typical record). It only writes
+ * to its own descriptors and leaves with _exit, so no handler of the parent
+ * (MPI, atexit) runs twice. */
+static int fork_wait(char *const argv[], int fd_out, int fd_err, int *code, char *message,
+                     size_t size)
+{
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0) {
+        snprintf(message, size, "cannot start a task: %s", strerror(errno));
+        return -1;
+    }
+    if (pid == 0) {
+        int dn = open("/dev/null", O_RDONLY);
+        if (dn < 0 || dup2(dn, 0) < 0 || dup2(fd_out, 1) < 0 || dup2(fd_err, 2) < 0) _exit(3);
+        int argc = 0;
+        while (argv[argc + 1]) argc++;
+        _exit(run_in_child(argc, (char **)argv + 1));
+    }
+    int ws = 0;
+    while (waitpid(pid, &ws, 0) < 0)
+        if (errno != EINTR) {
+            snprintf(message, size, "waiting for a task failed: %s", strerror(errno));
+            return -1;
+        }
+    return wait_status(ws, code, message, size);
 }
 
 int batch_spawn(const char *exe, char *const argv[], char **out, size_t *out_len, char *message,
@@ -141,7 +189,8 @@ int batch_spawn(const char *exe, char *const argv[], char **out, size_t *out_len
     message[0] = '\0';
     int fo = temp_fd(), fe = fo >= 0 ? temp_fd() : -1, code = -1;
     if (fo < 0 || fe < 0) snprintf(message, size, "cannot make a temporary file: %s", strerror(errno));
-    else if (spawn_wait(exe, argv, fo, fe, &code, message, size) == 0) {
+    else if ((exe ? spawn_wait(exe, argv, fo, fe, &code, message, size)
+                  : fork_wait(argv, fo, fe, &code, message, size)) == 0) {
         *out = slurp(fo, out_len);
         size_t elen = 0;
         char *e = slurp(fe, &elen);

@@ -1,8 +1,9 @@
 /*
  * batch_run.h: one task of `vibra batch` run as a child process, and its row.
  *
- * A task runs as `VIBRA command input options... --quiet` (posix_spawn of
- * the vibra executable itself), stdin /dev/null, stdout and stderr into
+ * A task runs as `command input options... --quiet` in a child process: by
+ * default a fork of this process that calls the command's function (no
+ * program start-up), with --exec a new vibra process (posix_spawn), stdin /dev/null, stdout and stderr into
  * unlinked temporary files read back when the child ends. A study task first
  * writes its model from the template (batch_study.c) and adds
  * `--format json`, then picks its quantities out of the JSON output.
@@ -34,12 +35,13 @@ typedef struct batch_row {
 
 void batch_row_free(batch_row *r);
 
-/* Run task i of m with the executable exe; fills r (never fails: a failure
+/* Run task i of m with the executable exe (NULL: in a fork of this process); fills r (never fails: a failure
  * becomes the row's status and message). Returns 0, or VB_ENOMEM when even the
  * row could not be made. */
 int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_row *r);
 
-/* Spawn exe with argv (NULL-terminated), wait, capture. *out (malloc'ed,
+/* Spawn exe with argv (NULL-terminated; exe NULL: fork and run argv[1]'s
+ * command in the child), wait, capture. *out (malloc'ed,
  * NUL-terminated) is stdout; message gets the last "vibra: error:" line of
  * stderr, else its last line. Returns the exit code (128+N for signal N) or
  * -1 when the child could not be started (message says why). */

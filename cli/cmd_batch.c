@@ -30,7 +30,7 @@ static struct {
     double jobs;
     const char *out;
     const char *format;
-    int resume, force;
+    int resume, force, exec;
     const char *exe;
 } opt;
 
@@ -43,7 +43,9 @@ static const cli_option options[] = {
     {"resume", CLI_FLAG, &opt.resume, NULL, NULL,
      "go on with an existing RESULTS: skip the tasks it holds, cut an incomplete last row"},
     {"force", CLI_FLAG, &opt.force, NULL, NULL, "replace an existing RESULTS (without it, one is refused)"},
-    {"vibra", CLI_STRING, &opt.exe, "PATH", NULL, "testing: the vibra executable that runs the tasks (default this one)"},
+    {"exec", CLI_FLAG, &opt.exec, NULL, NULL,
+     "run each task as a new vibra process (default: a fork of this one, without the start-up cost)"},
+    {"vibra", CLI_STRING, &opt.exe, "PATH", NULL, "testing: with --exec, the vibra executable that runs the tasks (default this one)"},
 };
 
 static double now_s(void)
@@ -131,7 +133,7 @@ static int run(int argc, char **argv)
 {
     memset(&opt, 0, sizeof opt);
     opt.jobs = NAN;
-    opt.exe = "/proc/self/exe";
+    opt.exe = NULL;
     const char *pos[1];
     size_t npos = 0;
     int s = cli_parse(&cmd_batch, argc, argv, pos, 1, &npos);
@@ -145,7 +147,7 @@ static int run(int argc, char **argv)
     memset(&c, 0, sizeof c);
     pthread_mutex_init(&c.lock, NULL);
     c.m = &m;
-    c.exe = opt.exe;
+    c.exe = opt.exec || opt.exe ? (opt.exe ? opt.exe : "/proc/self/exe") : NULL;
     c.exchange = batch_local_exchange;
     int mpi = batch_mpi_launched(), rank = 0, size = 1;
     char msg[512];

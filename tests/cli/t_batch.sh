@@ -74,6 +74,21 @@ run batch "$B/m.csv" --out "$B/r1b.csv" --jobs 1
 expect_status 0
 [ "$(rows "$B/r1.csv")" = "$(rows "$B/r1b.csv")" ] || fail "rows differ"
 
+case_begin "batch: --exec (a new vibra process a task) gives the rows of the default fork"
+run batch "$B/m.csv" --out "$B/r1e.csv" --exec --jobs 2
+expect_status 0
+[ "$(rows "$B/r1e.csv")" = "$(rows "$B/r1.csv")" ] || fail "rows differ"
+
+case_begin "batch: a task killed by a signal or failing is a failed row with the reason"
+printf '#!/bin/sh\ncase "$1" in gm) kill -9 $$ ;; *) echo "vibra: error: no convergence after 2385 iterations" >&2; exit 1 ;; esac\n' >"$B/fake.sh"
+chmod +x "$B/fake.sh"
+printf 'id,command,input,options\nk,gm,sine.csv,\nn,modes,two-dof.yaml,\n' >"$B/fake.csv"
+run batch "$B/fake.csv" --exec --vibra "$B/fake.sh"
+expect_status 0
+expect_stdout_has '^k,gm,.*,failed,137,killed by signal SIGKILL,'
+expect_stdout_has '^n,modes,.*,failed,1,no convergence after 2385 iterations,'
+expect_stderr_has "0 ok, 0 bad_input, 2 failed"
+
 case_begin "batch: bad rows are bad_input rows and the batch goes on"
 cat >"$B/bad.csv" <<'EOF'
 id,command,input,options
