@@ -13,7 +13,7 @@ and reused. SD = max |u|, PSA = w^2 SD. Periods are at least 10 dt, so vibra
 does not resample the record and the two compute the same numbers.
 
 usage: batch_rspec_scipy.py MANIFEST.csv PERIODS_FIRST PERIODS_LAST N [CHECK.json]
-Prints the time of the loop in seconds (one line "seconds S records R"); with
+Prints the time of the loop (one line "seconds S cpu C records R": wall and CPU); with
 CHECK.json writes {id: psa list} of the first 20 records for the comparison.
 """
 import csv
@@ -41,7 +41,7 @@ def main():
     records = [(t["id"], read_record(os.path.join(base, t["input"]))) for t in tasks]
     coeffs = {}
     out = {}
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for rid, (dt, acc) in records:
         key = round(dt, 12)
         if key not in coeffs:
@@ -55,8 +55,8 @@ def main():
         for i, (b, a, w2) in enumerate(coeffs[key]):
             psa[i] = w2 * np.max(np.abs(signal.lfilter(b, a, acc)))
         out[rid] = psa
-    seconds = time.perf_counter() - t0
-    print(f"seconds {seconds:.3f} records {len(records)}")
+    seconds, cpu = time.perf_counter() - t0, time.process_time() - c0
+    print(f"seconds {seconds:.3f} cpu {cpu:.3f} records {len(records)}")
     if check:
         ids = [t["id"] for t in tasks[:20]]
         json.dump({i: out[i].tolist() for i in ids}, open(check, "w"))

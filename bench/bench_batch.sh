@@ -45,12 +45,14 @@ with open(f"{w}/m.csv", "w") as m:
 EOF
 
 now() { date +%s.%N; }
-timed() { # timed LABEL CMD...: run, print the time, keep it in $T
+timed() { # timed LABEL CMD...: run; print wall and CPU (user + sys, children included); $T, $C
   label=$1; shift
-  t0=$(now); "$@" >/dev/null 2>"$W/err" || { echo "$label failed: $(tail -3 "$W/err")"; exit 1; }
-  T=$(echo "$(now) - $t0" | bc -l); printf '%-28s %8.2f s\n' "$label" "$T"
+  /usr/bin/time -f "%e %U %S" -o "$W/time" "$@" >/dev/null 2>"$W/err" ||
+    { echo "$label failed: $(tail -3 "$W/err")"; exit 1; }
+  T=$(awk '{print $1}' "$W/time"); C=$(awk '{print $2 + $3}' "$W/time")
+  printf '%-28s %8.2f s wall %8.2f s CPU\n' "$label" "$T" "$C"
 }
-timed "vibra batch --jobs 1" "$VIBRA" batch "$W/m.csv" --out "$W/j1.csv" --jobs 1 --quiet; t1=$T
+timed "vibra batch --jobs 1" "$VIBRA" batch "$W/m.csv" --out "$W/j1.csv" --jobs 1 --quiet; t1=$T; c1=$C
 timed "vibra batch --jobs 2" "$VIBRA" batch "$W/m.csv" --out "$W/j2.csv" --jobs 2 --quiet; t2=$T
 tm=""
 if command -v mpirun >/dev/null 2>&1; then
@@ -58,8 +60,8 @@ if command -v mpirun >/dev/null 2>&1; then
   tm=$T
 fi
 py=$($PY "$here/batch_rspec_scipy.py" "$W/m.csv" 0.2 10 100 "$W/check.json")
-tp=$(echo "$py" | awk '{print $2}')
-printf '%-28s %8.2f s\n' "python loop (scipy lfilter)" "$tp"
+tp=$(echo "$py" | awk '{print $2}'); cp=$(echo "$py" | awk '{print $4}')
+printf '%-28s %8.2f s wall %8.2f s CPU\n' "python loop (scipy lfilter)" "$tp" "$cp"
 
 $PY - "$W/j1.csv" "$W/check.json" <<'EOF'
 import csv, io, json, sys
@@ -73,7 +75,7 @@ for r in csv.DictReader(open(sys.argv[1], newline="")):
         worst = max(worst, abs(g - w) / abs(w))
 print(f"largest relative PSA difference vibra vs scipy (20 records x 100 periods): {worst:.2e}")
 EOF
-echo "ratio python / vibra --jobs 1:        $(echo "$tp / $t1" | bc -l | cut -c1-6)  (aim >= 20)"
+echo "ratio python / vibra --jobs 1:        $(echo "$tp / $t1" | bc -l | cut -c1-6) wall, $(echo "$cp / $c1" | bc -l | cut -c1-6) CPU  (aim >= 20)"
 echo "speed-up --jobs 1 -> --jobs 2:        $(echo "$t1 / $t2" | bc -l | cut -c1-6)  (aim >= 1.8)"
 [ -n "$tm" ] && echo "speed-up --jobs 1 -> mpirun -n 2:     $(echo "$t1 / $tm" | bc -l | cut -c1-6)  (aim >= 1.8)"
-echo "per record, vibra --jobs 1: $(echo "1000 * $t1 / $N" | bc -l | cut -c1-6) ms; python: $(echo "1000 * $tp / $N" | bc -l | cut -c1-6) ms"
+echo "per record, vibra --jobs 1: $(echo "1000 * $t1 / $N" | bc -l | cut -c1-6) ms wall, $(echo "1000 * $c1 / $N" | bc -l | cut -c1-6) ms CPU; python: $(echo "1000 * $tp / $N" | bc -l | cut -c1-6) ms wall, $(echo "1000 * $cp / $N" | bc -l | cut -c1-6) ms CPU"

@@ -50,12 +50,19 @@ int batch_mpi_init(int *rank, int *size, char *msg, size_t msg_size)
 {
     *rank = 0;
     *size = 1;
-    snprintf(msg, msg_size, "started by mpirun, but this vibra was built without MPI "
-                            "(install libopenmpi-dev and rebuild)");
+    snprintf(msg, msg_size,
+             "started by mpirun, but this vibra was built without MPI "
+             "(install libopenmpi-dev and rebuild)");
     return 2;
 }
-int batch_mpi_agree(int status) { return status; }
-int batch_mpi_run(batch_ctx *c, int jobs) { return batch_pool_run(c, jobs); }
+int batch_mpi_agree(int status)
+{
+    return status;
+}
+int batch_mpi_run(batch_ctx *c, int jobs)
+{
+    return batch_pool_run(c, jobs);
+}
 void batch_mpi_finalize(void) {}
 
 #else
@@ -77,7 +84,8 @@ int batch_mpi_init(int *rank, int *size, char *msg, size_t msg_size)
     MPI_Comm_size(MPI_COMM_WORLD, size);
     mpi_rank = *rank;
     if (provided < MPI_THREAD_SERIALIZED) {
-        snprintf(msg, msg_size, "this MPI does not allow calls from threads (MPI_THREAD_SERIALIZED)");
+        snprintf(msg, msg_size,
+                 "this MPI does not allow calls from threads (MPI_THREAD_SERIALIZED)");
         MPI_Finalize();
         return 1;
     }
@@ -90,7 +98,10 @@ int batch_mpi_agree(int status)
     return status;
 }
 
-void batch_mpi_finalize(void) { MPI_Finalize(); }
+void batch_mpi_finalize(void)
+{
+    MPI_Finalize();
+}
 
 /* ---- rows on the wire ---- */
 
@@ -235,7 +246,8 @@ static void answer(batch_ctx *c, MPI_Status *ps, long *stopped)
 {
     int n = 0;
     MPI_Get_count(ps, MPI_BYTE, &n);
-    wire w = {vb_malloc(n > 0 ? (size_t)n : 1), (size_t)(n > 0 ? n : 0), (size_t)(n > 0 ? n : 1), 0, 0};
+    wire w = {vb_malloc(n > 0 ? (size_t)n : 1), (size_t)(n > 0 ? n : 0), (size_t)(n > 0 ? n : 1), 0,
+              0};
     int32_t slot = 0, has = 0;
     int64_t next = -1;
     if (!w.b) {
@@ -248,16 +260,20 @@ static void answer(batch_ctx *c, MPI_Status *ps, long *stopped)
     wget(&w, &has, 4);
     if (has) {
         batch_row r;
-        if (unpack(&w, c->m->n_tasks, &r) == 0) batch_record(c, &r);
+        if (unpack(&w, c->m->n_tasks, &r) == 0)
+            batch_record(c, &r);
         else if (!c->write_status) {
             c->write_status = 1;
-            snprintf(c->write_msg, sizeof c->write_msg, "a damaged row came from rank %d", ps->MPI_SOURCE);
+            snprintf(c->write_msg, sizeof c->write_msg, "a damaged row came from rank %d",
+                     ps->MPI_SOURCE);
         }
         batch_row_free(&r);
     }
     size_t t;
-    if (batch_take(c, &t)) next = (int64_t)t;
-    else (*stopped)++;
+    if (batch_take(c, &t))
+        next = (int64_t)t;
+    else
+        (*stopped)++;
     MPI_Send(&next, 1, MPI_INT64_T, ps->MPI_SOURCE, TAG_TASK + slot, MPI_COMM_WORLD);
     free(w.b);
 }
@@ -280,8 +296,10 @@ static int run_root(batch_ctx *c, int jobs)
         int flag = 0;
         MPI_Status ps;
         MPI_Iprobe(MPI_ANY_SOURCE, TAG_REQUEST, MPI_COMM_WORLD, &flag, &ps);
-        if (flag) answer(c, &ps, &stopped);
-        else nanosleep(&nap, NULL);
+        if (flag)
+            answer(c, &ps, &stopped);
+        else
+            nanosleep(&nap, NULL);
     }
     if (local) pthread_join(th, NULL);
     return a.status;

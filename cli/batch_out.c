@@ -71,7 +71,10 @@ static void put(batch_out *o, const char *s, size_t n)
     memcpy(o->buf + o->len, s, n);
     o->len += n;
 }
-static void puts_(batch_out *o, const char *s) { put(o, s, strlen(s)); }
+static void puts_(batch_out *o, const char *s)
+{
+    put(o, s, strlen(s));
+}
 static void putf(batch_out *o, const char *fmt, ...)
 {
     char b[64];
@@ -86,7 +89,8 @@ static void csv_field(batch_out *o, const char *s, size_t n)
 {
     if (o->len && o->buf[o->len - 1] != '\n') put(o, ",", 1);
     int q = 0;
-    for (size_t i = 0; i < n && !q; i++) q = s[i] == ',' || s[i] == '"' || s[i] == '\n' || s[i] == '\r';
+    for (size_t i = 0; i < n && !q; i++)
+        q = s[i] == ',' || s[i] == '"' || s[i] == '\n' || s[i] == '\r';
     if (!q) {
         put(o, s, n);
         return;
@@ -109,12 +113,18 @@ static void json_string(batch_out *o, const char *s, size_t n)
         unsigned char c = (unsigned char)s[i];
         if (c >= 0x20 && c != '"' && c != '\\') continue;
         put(o, s + j, i - j);
-        if (c == '"') puts_(o, "\\\"");
-        else if (c == '\\') puts_(o, "\\\\");
-        else if (c == '\n') puts_(o, "\\n");
-        else if (c == '\t') puts_(o, "\\t");
-        else if (c == '\r') puts_(o, "\\r");
-        else putf(o, "\\u%04x", c);
+        if (c == '"')
+            puts_(o, "\\\"");
+        else if (c == '\\')
+            puts_(o, "\\\\");
+        else if (c == '\n')
+            puts_(o, "\\n");
+        else if (c == '\t')
+            puts_(o, "\\t");
+        else if (c == '\r')
+            puts_(o, "\\r");
+        else
+            putf(o, "\\u%04x", c);
         j = i + 1;
     }
     put(o, s + j, n - j);
@@ -141,7 +151,8 @@ static void format_row(batch_out *o, const batch_row *r)
     o->len = 0;
     o->oom = 0;
     if (o->fmt == BATCH_CSV) {
-        for (int i = 0; i < 4; i++) csv_field(o, texts[i], strlen(texts[i]));
+        for (int i = 0; i < 4; i++)
+            csv_field(o, texts[i], strlen(texts[i]));
         csv_field(o, num[0], strlen(num[0]));
         csv_field(o, r->message, strlen(r->message));
         csv_field(o, num[1], strlen(num[1]));
@@ -169,8 +180,10 @@ static void format_row(batch_out *o, const batch_row *r)
         const double *v = extra_value(o, r, k);
         puts_(o, ", ");
         json_string(o, o->extra[k], strlen(o->extra[k]));
-        if (v && isfinite(*v)) putf(o, ": %.17g", *v);
-        else puts_(o, ": null");
+        if (v && isfinite(*v))
+            putf(o, ": %.17g", *v);
+        else
+            puts_(o, ": null");
     }
     puts_(o, ", \"output\": ");
     json_string(o, r->output, r->output_len);
@@ -213,18 +226,22 @@ static int make_columns(batch_out *o, char *msg, size_t size)
 {
     const vb_batch_manifest *m = o->m;
     size_t total = 0;
-    for (size_t s = 0; s < m->n_studies; s++) total += m->studies[s].n_params + m->studies[s].n_collect;
+    for (size_t s = 0; s < m->n_studies; s++)
+        total += m->studies[s].n_params + m->studies[s].n_collect;
     o->extra = vb_calloc(total + 1, sizeof *o->extra);
     o->col = vb_calloc(m->n_studies + 1, sizeof *o->col);
     if (!o->extra || !o->col) return snprintf(msg, size, "out of memory"), 3;
     for (size_t s = 0; s < m->n_studies; s++) {
         const vb_batch_study *st = &m->studies[s];
         size_t n = st->n_params + st->n_collect;
-        if (!(o->col[s] = vb_calloc(n + 1, sizeof **o->col))) return snprintf(msg, size, "out of memory"), 3;
+        if (!(o->col[s] = vb_calloc(n + 1, sizeof **o->col)))
+            return snprintf(msg, size, "out of memory"), 3;
         for (size_t j = 0; j < n; j++) {
-            const char *name = j < st->n_params ? st->params[j].name : st->collect[j - st->n_params].name;
+            const char *name =
+                j < st->n_params ? st->params[j].name : st->collect[j - st->n_params].name;
             for (size_t i = 0; i < j; i++) {
-                const char *o2 = i < st->n_params ? st->params[i].name : st->collect[i - st->n_params].name;
+                const char *o2 =
+                    i < st->n_params ? st->params[i].name : st->collect[i - st->n_params].name;
                 if (strcmp(o2, name) == 0) {
                     snprintf(msg, size, "study '%s': '%s' names two columns", st->id, name);
                     return 2;
@@ -241,8 +258,10 @@ static int make_columns(batch_out *o, char *msg, size_t size)
 static void header_row(batch_out *o)
 {
     o->len = 0;
-    for (size_t b = 0; b < N_BASE; b++) csv_field(o, base_cols[b], strlen(base_cols[b]));
-    for (size_t k = 0; k < o->n_extra; k++) csv_field(o, o->extra[k], strlen(o->extra[k]));
+    for (size_t b = 0; b < N_BASE; b++)
+        csv_field(o, base_cols[b], strlen(base_cols[b]));
+    for (size_t k = 0; k < o->n_extra; k++)
+        csv_field(o, o->extra[k], strlen(o->extra[k]));
     csv_field(o, "output", 6);
     put(o, "\n", 1);
 }
@@ -271,8 +290,10 @@ static void mark_done(const id_index *x, const char *id, unsigned char *done, si
             done[x->ix[mid]] = 1;
             return;
         }
-        if (c < 0) lo = mid + 1;
-        else hi = mid;
+        if (c < 0)
+            lo = mid + 1;
+        else
+            hi = mid;
     }
 }
 
@@ -289,16 +310,21 @@ static int csv_record(const char *t, size_t len, size_t *pos, char *id, size_t i
             if (c == '"' && i + 1 < len && t[i + 1] == '"') {
                 if (*nf == 1 && k + 1 < idsize) id[k++] = '"';
                 i++;
-            } else if (c == '"') q = 0;
-            else if (*nf == 1 && k + 1 < idsize) id[k++] = c;
-        } else if (c == '"') q = 1;
-        else if (c == ',') (*nf)++;
+            } else if (c == '"')
+                q = 0;
+            else if (*nf == 1 && k + 1 < idsize)
+                id[k++] = c;
+        } else if (c == '"')
+            q = 1;
+        else if (c == ',')
+            (*nf)++;
         else if (c == '\n') {
             if (k && id[k - 1] == '\r') k--;
             id[k] = '\0';
             *pos = i + 1;
             return 1;
-        } else if (*nf == 1 && k + 1 < idsize) id[k++] = c;
+        } else if (*nf == 1 && k + 1 < idsize)
+            id[k++] = c;
     }
     return 0;
 }
@@ -312,10 +338,12 @@ static int jsonl_line(const char *l, size_t n, char *id, size_t idsize, char *ke
     if (n < 2 || l[0] != '{') return 0;
     i = 1;
     for (;;) {
-        while (i < n && l[i] == ' ') i++;
+        while (i < n && l[i] == ' ')
+            i++;
         if (i >= n || l[i] != '"') return 0;
         size_t ks = ++i;
-        while (i < n && l[i] != '"') i += l[i] == '\\' ? 2 : 1;
+        while (i < n && l[i] != '"')
+            i += l[i] == '\\' ? 2 : 1;
         if (i >= n) return 0;
         if (keys) {
             size_t w = i - ks;
@@ -329,7 +357,8 @@ static int jsonl_line(const char *l, size_t n, char *id, size_t idsize, char *ke
         if (nk == 0 && !is_id) return 0;
         nk++;
         i++;
-        while (i < n && (l[i] == ' ' || l[i] == ':')) i++;
+        while (i < n && (l[i] == ' ' || l[i] == ':'))
+            i++;
         if (i < n && l[i] == '"') { /* a string value */
             size_t k = 0;
             for (i++; i < n && l[i] != '"'; i++) {
@@ -339,8 +368,10 @@ static int jsonl_line(const char *l, size_t n, char *id, size_t idsize, char *ke
             if (is_id) id[k] = '\0';
             i++;
         } else
-            while (i < n && l[i] != ',' && l[i] != '}') i++;
-        while (i < n && l[i] == ' ') i++;
+            while (i < n && l[i] != ',' && l[i] != '}')
+                i++;
+        while (i < n && l[i] == ' ')
+            i++;
         if (i < n && l[i] == '}') return 1;
         if (i >= n || l[i] != ',') return 0;
         i++;
@@ -380,19 +411,23 @@ static int scan_text(batch_out *o, const char *path, const id_index *x, unsigned
     if (o->fmt == BATCH_CSV) {
         size_t hl = o->len, nf = 0, nh = N_BASE + o->n_extra + 1;
         if (len == 0) {
-            if (write_all(o->fd, o->buf, hl)) st = 3, snprintf(msg, size, "writing '%s' failed: %s", path, strerror(errno));
+            if (write_all(o->fd, o->buf, hl))
+                st = 3, snprintf(msg, size, "writing '%s' failed: %s", path, strerror(errno));
         } else if (len < hl || memcmp(t, o->buf, hl) != 0) {
             st = 2;
-            snprintf(msg, size, "'%s' line 1: its columns are not this manifest's (want %.*s)", path, (int)hl - 1, o->buf);
+            snprintf(msg, size, "'%s' line 1: its columns are not this manifest's (want %.*s)",
+                     path, (int)hl - 1, o->buf);
         } else {
             pos = good = hl;
             long line = 2;
             while (!st && pos < len && csv_record(t, len, &pos, id, sizeof id, &nf)) {
                 if (nf != nh) {
                     st = 2;
-                    snprintf(msg, size, "'%s' row at line %ld: %zu fields, want %zu", path, line, nf, nh);
+                    snprintf(msg, size, "'%s' row at line %ld: %zu fields, want %zu", path, line,
+                             nf, nh);
                 }
-                for (size_t i = good; i < pos; i++) line += t[i] == '\n';
+                for (size_t i = good; i < pos; i++)
+                    line += t[i] == '\n';
                 mark_done(x, id, done, n_done);
                 good = pos;
             }
@@ -414,10 +449,14 @@ static int scan_text(batch_out *o, const char *path, const id_index *x, unsigned
                 size_t w = 0;
                 for (size_t b = 0; b < N_BASE + o->n_extra + 1; b++)
                     w += (size_t)snprintf(want + w, sizeof want - w, "%s%s", b ? "," : "",
-                                          b < N_BASE ? base_cols[b] : b < N_BASE + o->n_extra ? o->extra[b - N_BASE] : "output");
+                                          b < N_BASE                ? base_cols[b]
+                                          : b < N_BASE + o->n_extra ? o->extra[b - N_BASE]
+                                                                    : "output");
                 if (strcmp(keys, want) != 0) {
                     st = 2;
-                    snprintf(msg, size, "'%s' line 1: its columns (%.200s) are not this manifest's (%.200s)", path, keys, want);
+                    snprintf(msg, size,
+                             "'%s' line 1: its columns (%.200s) are not this manifest's (%.200s)",
+                             path, keys, want);
                     break;
                 }
                 first = 0;
@@ -428,9 +467,11 @@ static int scan_text(batch_out *o, const char *path, const id_index *x, unsigned
         }
     }
     if (!st && len > 0 && good < len && good > 0 && ftruncate(o->fd, (off_t)good) != 0)
-        st = 3, snprintf(msg, size, "cannot cut the incomplete last row of '%s': %s", path, strerror(errno));
+        st = 3, snprintf(msg, size, "cannot cut the incomplete last row of '%s': %s", path,
+                         strerror(errno));
     if (!st && len > 0 && good == 0 && o->fmt == BATCH_JSONL && ftruncate(o->fd, 0) != 0)
-        st = 3, snprintf(msg, size, "cannot cut the incomplete row of '%s': %s", path, strerror(errno));
+        st = 3,
+        snprintf(msg, size, "cannot cut the incomplete row of '%s': %s", path, strerror(errno));
     free(t);
     return st;
 }
@@ -443,43 +484,56 @@ static int db_fail(batch_out *o, const char *path, char *msg, size_t size)
     return 3;
 }
 
-static int db_open(batch_out *o, const char *path, int resume, const id_index *x, unsigned char *done,
-                   size_t *n_done, char *msg, size_t size)
+static int db_open(batch_out *o, const char *path, int resume, const id_index *x,
+                   unsigned char *done, size_t *n_done, char *msg, size_t size)
 {
-    if (sqlite3_open_v2(path, &o->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, NULL) != SQLITE_OK)
+    if (sqlite3_open_v2(path, &o->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, NULL) !=
+        SQLITE_OK)
         return db_fail(o, path, msg, size);
     sqlite3_busy_timeout(o->db, 10000);
-    if (sqlite3_exec(o->db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;", NULL, NULL, NULL) != SQLITE_OK)
+    if (sqlite3_exec(o->db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;", NULL, NULL,
+                     NULL) != SQLITE_OK)
         return db_fail(o, path, msg, size);
     /* columns: the expected list, and the existing table's */
     header_row(o);
     o->buf[o->len - 1] = '\0';
     sqlite3_stmt *q = NULL;
-    if (sqlite3_prepare_v2(o->db, "SELECT name FROM pragma_table_info('results')", -1, &q, NULL) != SQLITE_OK)
+    if (sqlite3_prepare_v2(o->db, "SELECT name FROM pragma_table_info('results')", -1, &q, NULL) !=
+        SQLITE_OK)
         return db_fail(o, path, msg, size);
     char have[8192] = "";
     size_t hl = 0, nc = 0;
     while (sqlite3_step(q) == SQLITE_ROW) {
         const char *c = (const char *)sqlite3_column_text(q, 0);
-        hl += (size_t)snprintf(have + hl, sizeof have - hl < 2 ? 0 : sizeof have - hl, "%s%s", nc++ ? "," : "", c ? c : "");
+        hl += (size_t)snprintf(have + hl, sizeof have - hl < 2 ? 0 : sizeof have - hl, "%s%s",
+                               nc++ ? "," : "", c ? c : "");
         if (hl >= sizeof have) hl = sizeof have - 1;
     }
     sqlite3_finalize(q);
-    if (nc && !resume) return snprintf(msg, size, "'%s' already holds results (give --resume to go on, or --force)", path), 2;
+    if (nc && !resume)
+        return snprintf(msg, size,
+                        "'%s' already holds results (give --resume to go on, or --force)", path),
+               2;
     if (nc && strcmp(have, o->buf) != 0)
-        return snprintf(msg, size, "'%s': table results has columns (%.200s), not this manifest's (%.200s)", path, have, o->buf), 2;
+        return snprintf(msg, size,
+                        "'%s': table results has columns (%.200s), not this manifest's (%.200s)",
+                        path, have, o->buf),
+               2;
     if (!nc) {
         char sql[8192];
-        size_t w = (size_t)snprintf(sql, sizeof sql,
-                                    "CREATE TABLE results (id TEXT PRIMARY KEY, command TEXT, input TEXT, status TEXT, "
-                                    "exit_code INTEGER, message TEXT, seconds REAL");
+        size_t w = (size_t)snprintf(
+            sql, sizeof sql,
+            "CREATE TABLE results (id TEXT PRIMARY KEY, command TEXT, input TEXT, status TEXT, "
+            "exit_code INTEGER, message TEXT, seconds REAL");
         for (size_t k = 0; k < o->n_extra && w < sizeof sql; k++)
             w += (size_t)snprintf(sql + w, sizeof sql - w, ", \"%s\" REAL", o->extra[k]);
         if (w + 20 >= sizeof sql) return snprintf(msg, size, "too many study columns"), 2;
         snprintf(sql + w, sizeof sql - w, ", output TEXT)");
-        if (sqlite3_exec(o->db, sql, NULL, NULL, NULL) != SQLITE_OK) return db_fail(o, path, msg, size);
+        if (sqlite3_exec(o->db, sql, NULL, NULL, NULL) != SQLITE_OK)
+            return db_fail(o, path, msg, size);
     } else {
-        if (sqlite3_prepare_v2(o->db, "SELECT id FROM results", -1, &q, NULL) != SQLITE_OK) return db_fail(o, path, msg, size);
+        if (sqlite3_prepare_v2(o->db, "SELECT id FROM results", -1, &q, NULL) != SQLITE_OK)
+            return db_fail(o, path, msg, size);
         while (sqlite3_step(q) == SQLITE_ROW) {
             const char *id = (const char *)sqlite3_column_text(q, 0);
             if (id) mark_done(x, id, done, n_done);
@@ -488,10 +542,12 @@ static int db_open(batch_out *o, const char *path, int resume, const id_index *x
     }
     char ins[4096];
     size_t w = (size_t)snprintf(ins, sizeof ins, "INSERT INTO results VALUES (?");
-    for (size_t k = 1; k < N_BASE + o->n_extra + 1 && w < sizeof ins; k++) w += (size_t)snprintf(ins + w, sizeof ins - w, ",?");
+    for (size_t k = 1; k < N_BASE + o->n_extra + 1 && w < sizeof ins; k++)
+        w += (size_t)snprintf(ins + w, sizeof ins - w, ",?");
     if (w + 2 >= sizeof ins) return snprintf(msg, size, "too many study columns"), 2;
     snprintf(ins + w, sizeof ins - w, ")");
-    if (sqlite3_prepare_v2(o->db, ins, -1, &o->insert, NULL) != SQLITE_OK) return db_fail(o, path, msg, size);
+    if (sqlite3_prepare_v2(o->db, ins, -1, &o->insert, NULL) != SQLITE_OK)
+        return db_fail(o, path, msg, size);
     return 0;
 }
 
@@ -510,11 +566,15 @@ static int db_write(batch_out *o, const batch_row *r, char *msg, size_t size)
     sqlite3_bind_double(s, 7, r->seconds);
     for (size_t k = 0; k < o->n_extra; k++) {
         const double *v = extra_value(o, r, k);
-        if (v && isfinite(*v)) sqlite3_bind_double(s, (int)(N_BASE + 1 + k), *v);
-        else sqlite3_bind_null(s, (int)(N_BASE + 1 + k));
+        if (v && isfinite(*v))
+            sqlite3_bind_double(s, (int)(N_BASE + 1 + k), *v);
+        else
+            sqlite3_bind_null(s, (int)(N_BASE + 1 + k));
     }
-    sqlite3_bind_text(s, (int)(N_BASE + 1 + o->n_extra), r->output, (int)r->output_len, SQLITE_STATIC);
-    int ok = sqlite3_exec(o->db, "BEGIN IMMEDIATE", NULL, NULL, NULL) == SQLITE_OK && sqlite3_step(s) == SQLITE_DONE;
+    sqlite3_bind_text(s, (int)(N_BASE + 1 + o->n_extra), r->output, (int)r->output_len,
+                      SQLITE_STATIC);
+    int ok = sqlite3_exec(o->db, "BEGIN IMMEDIATE", NULL, NULL, NULL) == SQLITE_OK &&
+             sqlite3_step(s) == SQLITE_DONE;
     if (ok) ok = sqlite3_exec(o->db, "COMMIT", NULL, NULL, NULL) == SQLITE_OK;
     if (!ok) {
         snprintf(msg, size, "writing the row of '%s' failed: %s", t->id, sqlite3_errmsg(o->db));
@@ -541,7 +601,10 @@ int batch_out_open(batch_out **out, const char *path, batch_format fmt, const vb
     struct stat sb;
     int exists = strcmp(path, "-") != 0 && stat(path, &sb) == 0;
     if (exists && !resume && !force)
-        return snprintf(msg, size, "'%s' exists (give --resume to go on with it, or --force to replace it)", path), 2;
+        return snprintf(msg, size,
+                        "'%s' exists (give --resume to go on with it, or --force to replace it)",
+                        path),
+               2;
     if (exists && force && !resume && unlink(path) != 0)
         return snprintf(msg, size, "cannot replace '%s': %s", path, strerror(errno)), 3;
     if (exists && force && !resume && fmt == BATCH_SQLITE) {
@@ -553,16 +616,20 @@ int batch_out_open(batch_out **out, const char *path, batch_format fmt, const vb
     }
     id_index x = {vb_malloc((m->n_tasks + 1) * sizeof(size_t)), m};
     if (!x.ix) return snprintf(msg, size, "out of memory"), 3;
-    for (size_t i = 0; i < m->n_tasks; i++) x.ix[i] = i;
+    for (size_t i = 0; i < m->n_tasks; i++)
+        x.ix[i] = i;
     id_base = m->tasks; /* one thread opens the output */
     qsort(x.ix, m->n_tasks, sizeof *x.ix, cmp_ix);
     if (strcmp(path, "-") == 0) { /* standard output: a fresh table, no resume */
-        if ((o->fd = dup(STDOUT_FILENO)) < 0) st = 3, snprintf(msg, size, "standard output: %s", strerror(errno));
+        if ((o->fd = dup(STDOUT_FILENO)) < 0)
+            st = 3, snprintf(msg, size, "standard output: %s", strerror(errno));
         else if (fmt == BATCH_CSV) {
             header_row(o);
-            if (write_all(o->fd, o->buf, o->len)) st = 3, snprintf(msg, size, "writing standard output failed: %s", strerror(errno));
+            if (write_all(o->fd, o->buf, o->len))
+                st = 3, snprintf(msg, size, "writing standard output failed: %s", strerror(errno));
         }
-    } else if (fmt == BATCH_SQLITE) st = db_open(o, path, resume, &x, done, n_done, msg, size);
+    } else if (fmt == BATCH_SQLITE)
+        st = db_open(o, path, resume, &x, done, n_done, msg, size);
     else if ((o->fd = open(path, O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644)) < 0)
         st = 3, snprintf(msg, size, "cannot open '%s': %s", path, strerror(errno));
     else
@@ -588,7 +655,8 @@ void batch_out_close(batch_out *o)
     if (o->insert) sqlite3_finalize(o->insert);
     if (o->db) sqlite3_close(o->db);
     if (o->fd >= 0) close(o->fd);
-    for (size_t s = 0; o->col && s < o->m->n_studies; s++) free(o->col[s]);
+    for (size_t s = 0; o->col && s < o->m->n_studies; s++)
+        free(o->col[s]);
     free(o->col);
     free(o->extra);
     free(o->buf);

@@ -106,8 +106,10 @@ static int wait_status(int ws, int *code, char *message, size_t size)
     if (WIFSIGNALED(ws)) {
         *code = 128 + WTERMSIG(ws);
         const char *ab = sigabbrev_np(WTERMSIG(ws));
-        if (ab) snprintf(message, size, "killed by signal SIG%s", ab);
-        else snprintf(message, size, "killed by signal %d", WTERMSIG(ws));
+        if (ab)
+            snprintf(message, size, "killed by signal SIG%s", ab);
+        else
+            snprintf(message, size, "killed by signal %d", WTERMSIG(ws));
     } else
         *code = WEXITSTATUS(ws);
     return 0;
@@ -169,7 +171,8 @@ static int fork_wait(char *const argv[], int fd_out, int fd_err, int *code, char
         int dn = open("/dev/null", O_RDONLY);
         if (dn < 0 || dup2(dn, 0) < 0 || dup2(fd_out, 1) < 0 || dup2(fd_err, 2) < 0) _exit(3);
         int argc = 0;
-        while (argv[argc + 1]) argc++;
+        while (argv[argc + 1])
+            argc++;
         _exit(run_in_child(argc, (char **)argv + 1));
     }
     int ws = 0;
@@ -188,7 +191,8 @@ int batch_spawn(const char *exe, char *const argv[], char **out, size_t *out_len
     *out_len = 0;
     message[0] = '\0';
     int fo = temp_fd(), fe = fo >= 0 ? temp_fd() : -1, code = -1;
-    if (fo < 0 || fe < 0) snprintf(message, size, "cannot make a temporary file: %s", strerror(errno));
+    if (fo < 0 || fe < 0)
+        snprintf(message, size, "cannot make a temporary file: %s", strerror(errno));
     else if ((exe ? spawn_wait(exe, argv, fo, fe, &code, message, size)
                   : fork_wait(argv, fo, fe, &code, message, size)) == 0) {
         *out = slurp(fo, out_len);
@@ -267,7 +271,8 @@ int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_
     double t0 = now_s();
     char *model = NULL;
     precheck(t, msg, sizeof msg);
-    if (msg[0]) set_status(r, 2);
+    if (msg[0])
+        set_status(r, 2);
     else if (s && batch_study_write_model(m, t, &model, msg, sizeof msg) != 0)
         set_status(r, 2);
     else {

@@ -3,9 +3,9 @@
  *
  * A task runs as `command input options... --quiet` in a child process: by
  * default a fork of this process that calls the command's function (no
- * program start-up), with --exec a new vibra process (posix_spawn), stdin /dev/null, stdout and stderr into
- * unlinked temporary files read back when the child ends. A study task first
- * writes its model from the template (batch_study.c) and adds
+ * program start-up), with --exec a new vibra process (posix_spawn), stdin /dev/null, stdout and
+ * stderr into unlinked temporary files read back when the child ends. A study task first writes its
+ * model from the template (batch_study.c) and adds
  * `--format json`, then picks its quantities out of the JSON output.
  * Ownership: batch_task_run fills a row the caller frees with batch_row_free.
  */
@@ -21,12 +21,12 @@ typedef enum batch_status { BATCH_OK, BATCH_BAD_INPUT, BATCH_FAILED } batch_stat
 extern const char *const batch_status_names[3]; /* "ok", "bad_input", "failed" */
 
 typedef struct batch_row {
-    size_t task;        /* index into the manifest's tasks */
+    size_t task; /* index into the manifest's tasks */
     batch_status status;
-    int exit_code;      /* the child's exit status, 128 + N for signal N; 2 when not spawned */
-    double seconds;     /* wall time of the task */
-    char *message;      /* "" when ok */
-    char *output;       /* the command's stdout for plain tasks, "" for study tasks */
+    int exit_code;  /* the child's exit status, 128 + N for signal N; 2 when not spawned */
+    double seconds; /* wall time of the task */
+    char *message;  /* "" when ok */
+    char *output;   /* the command's stdout for plain tasks, "" for study tasks */
     size_t output_len;
     double *values;     /* study tasks: parameters then collected quantities */
     unsigned char *has; /* 1 where values[i] is set */
@@ -35,9 +35,9 @@ typedef struct batch_row {
 
 void batch_row_free(batch_row *r);
 
-/* Run task i of m with the executable exe (NULL: in a fork of this process); fills r (never fails: a failure
- * becomes the row's status and message). Returns 0, or VB_ENOMEM when even the
- * row could not be made. */
+/* Run task i of m with the executable exe (NULL: in a fork of this process); fills r (never fails:
+ * a failure becomes the row's status and message). Returns 0, or VB_ENOMEM when even the row could
+ * not be made. */
 int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_row *r);
 
 /* Spawn exe with argv (NULL-terminated; exe NULL: fork and run argv[1]'s

@@ -60,7 +60,8 @@ static int substitute(const char *text, const vb_batch_study *s, const double *x
         const char *e = strchr(d, '}');
         size_t n = e ? (size_t)(e - d - 2) : 0;
         size_t j = 0;
-        while (j < s->n_params && !(strlen(s->params[j].name) == n && strncmp(s->params[j].name, d + 2, n) == 0))
+        while (j < s->n_params &&
+               !(strlen(s->params[j].name) == n && strncmp(s->params[j].name, d + 2, n) == 0))
             j++;
         if (!e || j == s->n_params) {
             snprintf(message, size, "template '%s': '%.*s' names no parameter of study '%s'",
@@ -80,7 +81,8 @@ int batch_study_write_model(const vb_batch_manifest *m, const vb_batch_task *t, 
     size_t len = 0;
     char *text = read_all(s->template_path, &len);
     if (!text) {
-        snprintf(message, size, "template '%s': %s", s->template_path, strerror(errno ? errno : ENOMEM));
+        snprintf(message, size, "template '%s': %s", s->template_path,
+                 strerror(errno ? errno : ENOMEM));
         return -1;
     }
     const char *slash = strrchr(s->template_path, '/');
@@ -89,7 +91,8 @@ int batch_study_write_model(const vb_batch_manifest *m, const vb_batch_task *t, 
     char *p = vb_malloc(plen);
     int fd = -1;
     if (p) {
-        snprintf(p, plen, "%.*s.%s.%s.XXXXXX.yaml", dn, s->template_path, slash ? slash + 1 : s->template_path, t->id);
+        snprintf(p, plen, "%.*s.%s.%s.XXXXXX.yaml", dn, s->template_path,
+                 slash ? slash + 1 : s->template_path, t->id);
         fd = mkostemps(p, 5, O_CLOEXEC);
     }
     if (fd < 0) {

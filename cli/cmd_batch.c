@@ -35,17 +35,21 @@ static struct {
 } opt;
 
 static const cli_option options[] = {
-    {"jobs", CLI_DOUBLE, &opt.jobs, "N", NULL, "tasks run at once on this machine or rank (default: the number of cores)"},
+    {"jobs", CLI_DOUBLE, &opt.jobs, "N", NULL,
+     "tasks run at once on this machine or rank (default: the number of cores)"},
     {"out", CLI_STRING, &opt.out, "RESULTS", NULL,
      "results table (default: CSV on standard output, without --resume)"},
     {"format", CLI_CHOICE, &opt.format, NULL, "csv|jsonl|sqlite",
      "results format (default from the extension of --out: .csv, .jsonl, .db/.sqlite)"},
     {"resume", CLI_FLAG, &opt.resume, NULL, NULL,
      "go on with an existing RESULTS: skip the tasks it holds, cut an incomplete last row"},
-    {"force", CLI_FLAG, &opt.force, NULL, NULL, "replace an existing RESULTS (without it, one is refused)"},
+    {"force", CLI_FLAG, &opt.force, NULL, NULL,
+     "replace an existing RESULTS (without it, one is refused)"},
     {"exec", CLI_FLAG, &opt.exec, NULL, NULL,
-     "run each task as a new vibra process (default: a fork of this one, without the start-up cost)"},
-    {"vibra", CLI_STRING, &opt.exe, "PATH", NULL, "testing: with --exec, the vibra executable that runs the tasks (default this one)"},
+     "run each task as a new vibra process (default: a fork of this one, without the start-up "
+     "cost)"},
+    {"vibra", CLI_STRING, &opt.exe, "PATH", NULL,
+     "testing: with --exec, the vibra executable that runs the tasks (default this one)"},
 };
 
 static double now_s(void)
@@ -59,20 +63,25 @@ static double now_s(void)
 static int check_options(int *jobs, batch_format *fmt)
 {
     long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    if (isnan(opt.jobs)) *jobs = cores > 0 ? (int)cores : 1;
+    if (isnan(opt.jobs))
+        *jobs = cores > 0 ? (int)cores : 1;
     else if (opt.jobs < 1 || opt.jobs > 4096 || opt.jobs != floor(opt.jobs))
         return cli_fail(2, "batch: --jobs must be a whole number from 1 to 4096");
-    else *jobs = (int)opt.jobs;
+    else
+        *jobs = (int)opt.jobs;
     const char *names[] = {"csv", "jsonl", "sqlite"};
     int f = -1;
     for (int i = 0; opt.format && i < 3; i++)
         if (strcmp(opt.format, names[i]) == 0) f = i;
     if (f < 0 && opt.out && (f = batch_format_of(opt.out)) < 0)
-        return cli_fail(2, "batch: --out '%s': give the format with --format csv|jsonl|sqlite "
-                           "(or name the file .csv, .jsonl, .db)", opt.out);
+        return cli_fail(2,
+                        "batch: --out '%s': give the format with --format csv|jsonl|sqlite "
+                        "(or name the file .csv, .jsonl, .db)",
+                        opt.out);
     if (f < 0) f = BATCH_CSV;
     if (!opt.out && (opt.resume || f == BATCH_SQLITE))
-        return cli_fail(2, "batch: %s needs --out RESULTS", opt.resume ? "--resume" : "sqlite output");
+        return cli_fail(2, "batch: %s needs --out RESULTS",
+                        opt.resume ? "--resume" : "sqlite output");
     if (opt.resume && opt.force) return cli_fail(2, "batch: give --resume or --force, not both");
     *fmt = (batch_format)f;
     return -1;
@@ -110,7 +119,8 @@ static int setup(batch_ctx *c, batch_format fmt)
 static void summary(const batch_ctx *c, double seconds)
 {
     size_t skipped = c->n_total - c->n_todo;
-    fprintf(stderr, "vibra: batch: %zu of %zu tasks run in %.1f s: %zu ok, %zu bad_input, %zu failed",
+    fprintf(stderr,
+            "vibra: batch: %zu of %zu tasks run in %.1f s: %zu ok, %zu bad_input, %zu failed",
             c->n_done, c->n_todo, seconds, c->counts[BATCH_OK], c->counts[BATCH_BAD_INPUT],
             c->counts[BATCH_FAILED]);
     if (skipped) fprintf(stderr, " (%zu already in the results, skipped)", skipped);
@@ -172,15 +182,14 @@ const cli_command cmd_batch = {
     .run = run,
     .summary = "run many tasks (commands on inputs, parameter studies) into one results table",
     .usage = "MANIFEST [--jobs N] [--out RESULTS] [--format csv|jsonl|sqlite] [--resume | --force]",
-    .details =
-        "MANIFEST: CSV with the header id,command,input,options, or YAML with\n"
-        "tasks: [{id, command, input, options}] and/or study: {id, command, template,\n"
-        "parameters, sampling: grid|lhs|monte-carlo, samples, seed, collect}. Each task\n"
-        "runs as its own vibra process; its row (id, command, input, status ok |\n"
-        "bad_input | failed, exit_code, message, seconds, study columns, output) is\n"
-        "written atomically when it ends, so --resume after an interruption runs only\n"
-        "the tasks missing. Under mpirun the ranks share the tasks (rank 0 writes).\n"
-        "See docs/batch.md.",
+    .details = "MANIFEST: CSV with the header id,command,input,options, or YAML with\n"
+               "tasks: [{id, command, input, options}] and/or study: {id, command, template,\n"
+               "parameters, sampling: grid|lhs|monte-carlo, samples, seed, collect}. Each task\n"
+               "runs as its own vibra process; its row (id, command, input, status ok |\n"
+               "bad_input | failed, exit_code, message, seconds, study columns, output) is\n"
+               "written atomically when it ends, so --resume after an interruption runs only\n"
+               "the tasks missing. Under mpirun the ranks share the tasks (rank 0 writes).\n"
+               "See docs/batch.md.",
     .options = options,
     .n_options = sizeof options / sizeof options[0],
 };

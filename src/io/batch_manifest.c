@@ -33,11 +33,15 @@ static uint64_t splitmix64(uint64_t *x)
     return z ^ (z >> 31);
 }
 
-static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+static uint64_t rotl(uint64_t x, int k)
+{
+    return (x << k) | (x >> (64 - k));
+}
 
 void vb_batch_rng_init(vb_batch_rng *r, uint64_t seed)
 {
-    for (int i = 0; i < 4; i++) r->s[i] = splitmix64(&seed);
+    for (int i = 0; i < 4; i++)
+        r->s[i] = splitmix64(&seed);
 }
 
 uint64_t vb_batch_rng_next(vb_batch_rng *r)
@@ -64,7 +68,8 @@ static uint64_t rng_below(vb_batch_rng *r, uint64_t n)
 {
     uint64_t limit = UINT64_MAX - UINT64_MAX % n;
     uint64_t x;
-    do x = vb_batch_rng_next(r);
+    do
+        x = vb_batch_rng_next(r);
     while (x >= limit);
     return x % n;
 }
@@ -73,7 +78,8 @@ static uint64_t rng_below(vb_batch_rng *r, uint64_t n)
 
 void vb_batch_args_free(char **words, size_t n)
 {
-    for (size_t i = 0; words && i < n; i++) free(words[i]);
+    for (size_t i = 0; words && i < n; i++)
+        free(words[i]);
     free(words);
 }
 
@@ -97,10 +103,13 @@ static int split_word(const char *s, size_t *i, char *buf, size_t *len, vb_error
         char c = s[j++];
         if (c == '\\') {
             if (!s[j]) return vb_error_set(err, VB_EPARSE, "options end with a lone backslash");
-            if (s[j] == '\n') j++;
-            else buf[k++] = s[j++];
+            if (s[j] == '\n')
+                j++;
+            else
+                buf[k++] = s[j++];
         } else if (c == '\'') {
-            while (s[j] && s[j] != '\'') buf[k++] = s[j++];
+            while (s[j] && s[j] != '\'')
+                buf[k++] = s[j++];
             if (!s[j]) return vb_error_set(err, VB_EPARSE, "unterminated single quote in options");
             j++;
         } else if (c == '"') {
@@ -108,11 +117,13 @@ static int split_word(const char *s, size_t *i, char *buf, size_t *len, vb_error
                 if (s[j] == '\\' && s[j + 1] && strchr("\"\\$`\n", s[j + 1])) {
                     if (s[j + 1] != '\n') buf[k++] = s[j + 1];
                     j += 2;
-                } else buf[k++] = s[j++];
+                } else
+                    buf[k++] = s[j++];
             }
             if (!s[j]) return vb_error_set(err, VB_EPARSE, "unterminated double quote in options");
             j++;
-        } else buf[k++] = c;
+        } else
+            buf[k++] = c;
     }
     *i = j;
     *len = k;
@@ -128,7 +139,8 @@ int vb_batch_split_options(const char *s, char ***words, size_t *n, vb_error *er
     int st = VB_OK;
     size_t i = 0;
     for (;;) {
-        while (s[i] && isspace((unsigned char)s[i])) i++;
+        while (s[i] && isspace((unsigned char)s[i]))
+            i++;
         if (!s[i]) break;
         size_t len = 0;
         if ((st = split_word(s, &i, buf, &len, err)) || (st = push_word(words, n, buf, len, err)))
@@ -239,8 +251,8 @@ typedef struct csv_rec {
 } csv_rec;
 
 /* Parse one record at text[*pos]; fields point into buf (len+1 bytes, reused). */
-static int csv_next(const char *text, size_t len, size_t *pos, long *line, char *buf,
-                    csv_rec *r, const char *file, vb_error *err)
+static int csv_next(const char *text, size_t len, size_t *pos, long *line, char *buf, csv_rec *r,
+                    const char *file, vb_error *err)
 {
     size_t i = *pos, k = 0;
     r->n = 0;
@@ -255,20 +267,25 @@ static int csv_next(const char *text, size_t len, size_t *pos, long *line, char 
                     vb_error_locate(err, file, r->line, 0, NULL);
                     return VB_EPARSE;
                 }
-                if (text[i] == '"' && i + 1 < len && text[i + 1] == '"') buf[k++] = '"', i += 2;
-                else if (text[i] == '"') { i++; break; }
-                else {
+                if (text[i] == '"' && i + 1 < len && text[i + 1] == '"')
+                    buf[k++] = '"', i += 2;
+                else if (text[i] == '"') {
+                    i++;
+                    break;
+                } else {
                     if (text[i] == '\n') (*line)++;
                     buf[k++] = text[i++];
                 }
             }
         }
-        while (i < len && text[i] != ',' && text[i] != '\n' && text[i] != '\r') buf[k++] = text[i++];
+        while (i < len && text[i] != ',' && text[i] != '\n' && text[i] != '\r')
+            buf[k++] = text[i++];
         buf[k++] = '\0';
         if (i < len && text[i] == ',') {
             i++;
             if (r->n == 8) {
-                vb_error_set(err, VB_EPARSE, "more than 4 fields (quote an options string with commas)");
+                vb_error_set(err, VB_EPARSE,
+                             "more than 4 fields (quote an options string with commas)");
                 vb_error_locate(err, file, r->line, 0, NULL);
                 return VB_EPARSE;
             }
@@ -283,7 +300,10 @@ static int csv_next(const char *text, size_t len, size_t *pos, long *line, char 
     }
 }
 
-static int csv_blank(const csv_rec *r) { return r->n == 1 && r->f[0][0] == '\0'; }
+static int csv_blank(const csv_rec *r)
+{
+    return r->n == 1 && r->f[0][0] == '\0';
+}
 
 static int read_csv(const char *text, size_t len, const char *file, const char *dir,
                     vb_batch_manifest *m, vb_error *err)
@@ -299,7 +319,8 @@ static int read_csv(const char *text, size_t len, const char *file, const char *
     while (!st && !got && pos < len)
         if (!(st = csv_next(text, len, &pos, &line, buf, &r, file, err)) && !csv_blank(&r)) got = 1;
     int ok = got && r.n == 4;
-    for (size_t c = 0; ok && c < 4; c++) ok = strcmp(r.f[c], cols[c]) == 0;
+    for (size_t c = 0; ok && c < 4; c++)
+        ok = strcmp(r.f[c], cols[c]) == 0;
     if (!st && !ok) {
         st = vb_error_set(err, VB_EPARSE, "the header must be 'id,command,input,options'");
         vb_error_locate(err, file, got ? r.line : 1, 0, NULL);
@@ -330,8 +351,8 @@ static int read_csv(const char *text, size_t len, const char *file, const char *
 
 static const char *const top_keys[] = {"tasks", "study", NULL};
 static const char *const task_keys[] = {"id", "command", "input", "options", NULL};
-static const char *const study_keys[] = {"id",         "command",  "template", "options", "parameters",
-                                         "sampling",   "samples",  "seed",     "collect", NULL};
+static const char *const study_keys[] = {"id",       "command", "template", "options", "parameters",
+                                         "sampling", "samples", "seed",     "collect", NULL};
 static const char *const param_keys[] = {"min", "max", "n", "values", NULL};
 
 static int valid_name(const char *s)
@@ -394,11 +415,13 @@ static int ytask(const vb_yaml *y, struct fy_node *node, size_t index, const cha
     char path[64];
     snprintf(path, sizeof path, "tasks[%zu]", index);
     int st;
-    if ((st = vb_yaml_expect_map(y, node, path)) || (st = vb_yaml_check_keys(y, node, task_keys, path)))
+    if ((st = vb_yaml_expect_map(y, node, path)) ||
+        (st = vb_yaml_check_keys(y, node, task_keys, path)))
         return st;
     char *id = NULL, *cmd = NULL, *input = NULL;
     vb_batch_task *t = NULL;
-    if (!(st = ystr(y, node, "id", path, 1, &id)) && !(st = ystr(y, node, "command", path, 1, &cmd)) &&
+    if (!(st = ystr(y, node, "id", path, 1, &id)) &&
+        !(st = ystr(y, node, "command", path, 1, &cmd)) &&
         !(st = ystr(y, node, "input", path, 0, &input)) && !(st = add_task(m, cap, &t, y->err)) &&
         !(st = fill_task(t, dir, id, cmd, input ? input : "", vb_yaml_line(node), y->err)))
         st = yoptions(y, node, path, &t->args, &t->n_args);
@@ -415,41 +438,51 @@ static int yparam(const vb_yaml *y, struct fy_node *key, struct fy_node *val, vb
     const char *name = fy_node_get_scalar(key, &len);
     char k[VB_ERROR_KEY_MAX];
     snprintf(k, sizeof k, "study.parameters.%.*s", (int)len, name ? name : "");
-    if (!name || !(p->name = vb_malloc(len + 1))) return vb_error_set(y->err, VB_ENOMEM, "out of memory");
+    if (!name || !(p->name = vb_malloc(len + 1)))
+        return vb_error_set(y->err, VB_ENOMEM, "out of memory");
     memcpy(p->name, name, len);
     p->name[len] = '\0';
     if (!valid_name(p->name))
-        return vb_yaml_fail(y, key, k, VB_EMODEL, "a parameter name is a letter or '_' then letters, digits, '_'");
+        return vb_yaml_fail(y, key, k, VB_EMODEL,
+                            "a parameter name is a letter or '_' then letters, digits, '_'");
     int st;
-    if ((st = vb_yaml_expect_map(y, val, k)) || (st = vb_yaml_check_keys(y, val, param_keys, k))) return st;
+    if ((st = vb_yaml_expect_map(y, val, k)) || (st = vb_yaml_check_keys(y, val, param_keys, k)))
+        return st;
     struct fy_node *vals = vb_yaml_get(val, "values");
     if (vals) {
         if (sampling != VB_BATCH_GRID)
-            return vb_yaml_fail(y, vals, k, VB_EMODEL, "values: is for grid sampling; lhs and monte-carlo need min and max");
+            return vb_yaml_fail(
+                y, vals, k, VB_EMODEL,
+                "values: is for grid sampling; lhs and monte-carlo need min and max");
         if ((st = vb_yaml_expect_seq(y, vals, k))) return st;
         int nv = fy_node_sequence_item_count(vals);
         if (nv < 1) return vb_yaml_fail(y, vals, k, VB_EMODEL, "values: give at least one value");
         if (!(p->values = vb_calloc((size_t)nv, sizeof *p->values)))
             return vb_error_set(y->err, VB_ENOMEM, "out of memory");
         for (int i = 0; i < nv; i++)
-            if ((st = vb_yaml_number(y, fy_node_sequence_get_by_index(vals, i), k, &p->values[i]))) return st;
+            if ((st = vb_yaml_number(y, fy_node_sequence_get_by_index(vals, i), k, &p->values[i])))
+                return st;
         p->n_values = (size_t)nv;
         return VB_OK;
     }
     if ((st = vb_yaml_required_number(y, val, "min", k, &p->min)) ||
         (st = vb_yaml_required_number(y, val, "max", k, &p->max)))
         return st;
-    if (!(p->max > p->min)) return vb_yaml_fail(y, val, k, VB_EMODEL, "max must be greater than min");
+    if (!(p->max > p->min))
+        return vb_yaml_fail(y, val, k, VB_EMODEL, "max must be greater than min");
     struct fy_node *nn = vb_yaml_get(val, "n");
     if (sampling == VB_BATCH_GRID) {
         double n = 0;
-        if (!nn) return vb_yaml_fail(y, val, k, VB_EMODEL, "grid sampling needs n (points from min to max) or values");
+        if (!nn)
+            return vb_yaml_fail(y, val, k, VB_EMODEL,
+                                "grid sampling needs n (points from min to max) or values");
         if ((st = vb_yaml_number(y, nn, k, &n))) return st;
         if (n < 2 || n > 1e6 || n != floor(n))
             return vb_yaml_fail(y, nn, k, VB_EMODEL, "n must be a whole number from 2 to 1e6");
         p->n = (size_t)n;
     } else if (nn)
-        return vb_yaml_fail(y, nn, k, VB_EMODEL, "n is for grid sampling; lhs and monte-carlo take samples");
+        return vb_yaml_fail(y, nn, k, VB_EMODEL,
+                            "n is for grid sampling; lhs and monte-carlo take samples");
     return VB_OK;
 }
 
@@ -513,36 +546,46 @@ static int ystudy_fields(const vb_yaml *y, struct fy_node *node, const char *dir
 {
     int st;
     char *tmpl = NULL;
-    if ((st = vb_yaml_expect_map(y, node, "study")) || (st = vb_yaml_check_keys(y, node, study_keys, "study")) ||
-        (st = ystr(y, node, "id", "study", 1, &s->id)) || (st = ystr(y, node, "command", "study", 1, &s->command)) ||
+    if ((st = vb_yaml_expect_map(y, node, "study")) ||
+        (st = vb_yaml_check_keys(y, node, study_keys, "study")) ||
+        (st = ystr(y, node, "id", "study", 1, &s->id)) ||
+        (st = ystr(y, node, "command", "study", 1, &s->command)) ||
         (st = ystr(y, node, "template", "study", 1, &tmpl)))
         return st;
     s->template_path = resolve(dir, tmpl);
     free(tmpl);
     if (!s->template_path) return vb_error_set(y->err, VB_ENOMEM, "out of memory");
-    if ((st = yoptions(y, node, "study", &s->args, &s->n_args)) || (st = ysampling(y, node, s))) return st;
+    if ((st = yoptions(y, node, "study", &s->args, &s->n_args)) || (st = ysampling(y, node, s)))
+        return st;
     double samples = 0, seed = 0;
-    if ((st = ycount(y, node, "samples", 1e7, 0, &samples)) || (st = ycount(y, node, "seed", 9007199254740992.0, 1, &seed)))
+    if ((st = ycount(y, node, "samples", 1e7, 0, &samples)) ||
+        (st = ycount(y, node, "seed", 9007199254740992.0, 1, &seed)))
         return st;
     s->n_samples = (size_t)samples;
     s->seed = (uint64_t)seed;
     if (s->sampling != VB_BATCH_GRID && s->n_samples < 1)
-        return vb_yaml_fail(y, node, "study.samples", VB_EMODEL, "lhs and monte-carlo need samples (at least 1)");
+        return vb_yaml_fail(y, node, "study.samples", VB_EMODEL,
+                            "lhs and monte-carlo need samples (at least 1)");
     struct fy_node *ps = vb_yaml_get(node, "parameters");
-    if (!ps) return vb_yaml_fail(y, node, "study.parameters", VB_EMODEL, "missing key 'parameters'");
+    if (!ps)
+        return vb_yaml_fail(y, node, "study.parameters", VB_EMODEL, "missing key 'parameters'");
     if ((st = vb_yaml_expect_map(y, ps, "study.parameters"))) return st;
     int np = fy_node_mapping_item_count(ps);
-    if (np < 1) return vb_yaml_fail(y, ps, "study.parameters", VB_EMODEL, "give at least one parameter");
-    if (!(s->params = vb_calloc((size_t)np, sizeof *s->params))) return vb_error_set(y->err, VB_ENOMEM, "out of memory");
+    if (np < 1)
+        return vb_yaml_fail(y, ps, "study.parameters", VB_EMODEL, "give at least one parameter");
+    if (!(s->params = vb_calloc((size_t)np, sizeof *s->params)))
+        return vb_error_set(y->err, VB_ENOMEM, "out of memory");
     void *it = NULL;
     struct fy_node_pair *p;
     while ((p = fy_node_mapping_iterate(ps, &it)))
-        if ((st = yparam(y, fy_node_pair_key(p), fy_node_pair_value(p), &s->params[s->n_params++], s->sampling)))
+        if ((st = yparam(y, fy_node_pair_key(p), fy_node_pair_value(p), &s->params[s->n_params++],
+                         s->sampling)))
             return st;
     return ycollect(y, vb_yaml_get(node, "collect"), s);
 }
 
-static int ystudy(const vb_yaml *y, struct fy_node *node, const char *dir, vb_batch_manifest *m, size_t *cap)
+static int ystudy(const vb_yaml *y, struct fy_node *node, const char *dir, vb_batch_manifest *m,
+                  size_t *cap)
 {
     vb_batch_study *ns = vb_realloc(m->studies, (m->n_studies + 1) * sizeof *ns);
     if (!ns) return vb_error_set(y->err, VB_ENOMEM, "out of memory");
@@ -551,7 +594,8 @@ static int ystudy(const vb_yaml *y, struct fy_node *node, const char *dir, vb_ba
     memset(s, 0, sizeof *s);
     s->line = vb_yaml_line(node);
     int st = ystudy_fields(y, node, dir, s);
-    if (!st && (st = vb_batch_study_sample(s, y->err))) vb_error_locate(y->err, y->source, s->line, 0, "study");
+    if (!st && (st = vb_batch_study_sample(s, y->err)))
+        vb_error_locate(y->err, y->source, s->line, 0, "study");
     for (size_t i = 0; !st && i < s->n_samples; i++) {
         vb_batch_task *t = NULL;
         char id[VB_ERROR_KEY_MAX + 32];
@@ -588,7 +632,8 @@ static int read_yaml(const char *text, size_t len, const char *file, const char 
             if (fy_node_is_sequence(n)) {
                 void *it = NULL;
                 struct fy_node *t;
-                while (!st && (t = fy_node_sequence_iterate(n, &it))) st = ystudy(&y, t, dir, m, &cap);
+                while (!st && (t = fy_node_sequence_iterate(n, &it)))
+                    st = ystudy(&y, t, dir, m, &cap);
             } else
                 st = ystudy(&y, n, dir, m, &cap);
         }
@@ -615,7 +660,8 @@ static int check_ids(const vb_batch_manifest *m, const char *file, vb_error *err
         for (const char *c = id; *c; c++)
             if (*c == '\n' || *c == '\r' || *c == '/' || (unsigned char)*c < 0x20) bad = 1;
         if (bad) {
-            vb_error_set(err, VB_EMODEL, "task id '%s' is empty or holds '/' or a control character", id);
+            vb_error_set(err, VB_EMODEL,
+                         "task id '%s' is empty or holds '/' or a control character", id);
             vb_error_locate(err, file, m->tasks[i].line, 0, "id");
             return VB_EMODEL;
         }
@@ -623,14 +669,16 @@ static int check_ids(const vb_batch_manifest *m, const char *file, vb_error *err
     if (m->n_tasks < 2) return VB_OK;
     size_t *ix = vb_malloc(m->n_tasks * sizeof *ix);
     if (!ix) return vb_error_set(err, VB_ENOMEM, "out of memory");
-    for (size_t i = 0; i < m->n_tasks; i++) ix[i] = i;
+    for (size_t i = 0; i < m->n_tasks; i++)
+        ix[i] = i;
     sort_base = m->tasks; /* the manifest is read by one thread at a time */
     qsort(ix, m->n_tasks, sizeof *ix, by_id);
     int st = VB_OK;
     for (size_t i = 1; i < m->n_tasks && !st; i++) {
         const vb_batch_task *a = &m->tasks[ix[i - 1]], *b = &m->tasks[ix[i]];
         if (strcmp(a->id, b->id) == 0) {
-            st = vb_error_set(err, VB_EMODEL, "duplicate task id '%s' (first on line %ld)", b->id, a->line);
+            st = vb_error_set(err, VB_EMODEL, "duplicate task id '%s' (first on line %ld)", b->id,
+                              a->line);
             vb_error_locate(err, file, b->line, 0, "id");
         }
     }
@@ -651,9 +699,12 @@ int vb_batch_manifest_read(const char *path, vb_batch_manifest *m, vb_error *err
     size_t len = 0;
     int st = vb_file_read(path, &text, &len, err);
     if (st) return st;
-    if (!(dir = dir_of(path))) st = vb_error_set(err, VB_ENOMEM, "out of memory");
-    else if (has_suffix(path, ".yaml") || has_suffix(path, ".yml")) st = read_yaml(text, len, path, dir, m, err);
-    else st = read_csv(text, len, path, dir, m, err);
+    if (!(dir = dir_of(path)))
+        st = vb_error_set(err, VB_ENOMEM, "out of memory");
+    else if (has_suffix(path, ".yaml") || has_suffix(path, ".yml"))
+        st = read_yaml(text, len, path, dir, m, err);
+    else
+        st = read_csv(text, len, path, dir, m, err);
     if (!st && m->n_tasks == 0) {
         st = vb_error_set(err, VB_EMODEL, "the manifest lists no tasks");
         vb_error_locate(err, path, 1, 0, NULL);
@@ -672,7 +723,8 @@ static int sample_grid(vb_batch_study *s, vb_error *err)
     size_t total = 1;
     for (size_t j = 0; j < s->n_params; j++) {
         size_t n = s->params[j].values ? s->params[j].n_values : s->params[j].n;
-        if (n == 0 || total > 10000000 / n) return vb_error_set(err, VB_ERANGE, "the grid has more than 1e7 points");
+        if (n == 0 || total > 10000000 / n)
+            return vb_error_set(err, VB_ERANGE, "the grid has more than 1e7 points");
         total *= n;
     }
     if (!(s->samples = vb_malloc(total * s->n_params * sizeof *s->samples)))
@@ -685,7 +737,9 @@ static int sample_grid(vb_batch_study *s, vb_error *err)
             size_t n = p->values ? p->n_values : p->n, k = rest % n;
             rest /= n;
             s->samples[i * s->n_params + jj] =
-                p->values ? p->values[k] : (k + 1 == n ? p->max : p->min + (p->max - p->min) * (double)k / (double)(n - 1));
+                p->values ? p->values[k]
+                          : (k + 1 == n ? p->max
+                                        : p->min + (p->max - p->min) * (double)k / (double)(n - 1));
         }
     }
     return VB_OK;
@@ -698,7 +752,8 @@ int vb_batch_study_sample(vb_batch_study *s, vb_error *err)
     if (s->sampling == VB_BATCH_GRID) return sample_grid(s, err);
     size_t n = s->n_samples, np = s->n_params;
     if (n == 0) return vb_error_set(err, VB_EINVAL, "samples must be at least 1");
-    if (!(s->samples = vb_malloc(n * np * sizeof *s->samples))) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (!(s->samples = vb_malloc(n * np * sizeof *s->samples)))
+        return vb_error_set(err, VB_ENOMEM, "out of memory");
     vb_batch_rng r;
     vb_batch_rng_init(&r, s->seed);
     if (s->sampling == VB_BATCH_MONTE_CARLO) {
@@ -713,7 +768,8 @@ int vb_batch_study_sample(vb_batch_study *s, vb_error *err)
     if (!perm) return vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t j = 0; j < np; j++) {
         size_t *pj = perm + j * n;
-        for (size_t i = 0; i < n; i++) pj[i] = i;
+        for (size_t i = 0; i < n; i++)
+            pj[i] = i;
         for (size_t i = n; i > 1; i--) {
             size_t k = (size_t)rng_below(&r, i), t = pj[i - 1];
             pj[i - 1] = pj[k];
@@ -723,7 +779,9 @@ int vb_batch_study_sample(vb_batch_study *s, vb_error *err)
     for (size_t j = 0; j < np; j++) {
         const vb_batch_param *p = &s->params[j];
         for (size_t i = 0; i < n; i++) {
-            double x = p->min + (p->max - p->min) * ((double)perm[j * n + i] + vb_batch_rng_uniform(&r)) / (double)n;
+            double x = p->min + (p->max - p->min) *
+                                    ((double)perm[j * n + i] + vb_batch_rng_uniform(&r)) /
+                                    (double)n;
             s->samples[i * np + j] = x < p->max ? x : p->max;
         }
     }
@@ -745,7 +803,8 @@ int vb_batch_json_number(const char *json, size_t len, const char *path, double 
         if (*p == '[') {
             char *end = NULL;
             long k = strtol(p + 1, &end, 10);
-            if (end == p + 1 || *end != ']' || k < 0 || !fy_node_is_sequence(n)) n = NULL;
+            if (end == p + 1 || *end != ']' || k < 0 || !fy_node_is_sequence(n))
+                n = NULL;
             else {
                 n = fy_node_sequence_get_by_index(n, (int)k);
                 p = end + 1;
@@ -753,7 +812,8 @@ int vb_batch_json_number(const char *json, size_t len, const char *path, double 
         } else {
             if (*p == '.') p++;
             size_t k = strcspn(p, ".[");
-            if (k == 0 || k >= sizeof key || !fy_node_is_mapping(n)) n = NULL;
+            if (k == 0 || k >= sizeof key || !fy_node_is_mapping(n))
+                n = NULL;
             else {
                 memcpy(key, p, k);
                 key[k] = '\0';
@@ -762,11 +822,15 @@ int vb_batch_json_number(const char *json, size_t len, const char *path, double 
             }
         }
     }
-    if (!n) st = vb_error_set(err, VB_EINVAL, "collect: no value at '%s' in the command's JSON output", path);
+    if (!n)
+        st = vb_error_set(err, VB_EINVAL, "collect: no value at '%s' in the command's JSON output",
+                          path);
     else if (!fy_node_is_scalar(n))
-        st = vb_error_set(err, VB_EINVAL, "collect: '%s' is not a number in the command's JSON output", path);
+        st = vb_error_set(err, VB_EINVAL,
+                          "collect: '%s' is not a number in the command's JSON output", path);
     else if ((st = vb_yaml_number(&y, n, path, out)))
-        vb_error_set(err, st, "collect: '%s' is not a finite number in the command's JSON output", path);
+        vb_error_set(err, st, "collect: '%s' is not a finite number in the command's JSON output",
+                     path);
     vb_yaml_free(&y);
     return st;
 }

@@ -23,7 +23,8 @@ static void split_is(const char *s, size_t n, const char *const *want)
     vb_error err;
     cr_assert_eq(vb_batch_split_options(s, &w, &k, &err), VB_OK, "%s: %s", s, err.message);
     cr_assert_eq(k, n, "%s: %zu words, want %zu", s, k, n);
-    for (size_t i = 0; i < n; i++) cr_assert_str_eq(w[i], want[i], "%s: word %zu", s, i);
+    for (size_t i = 0; i < n; i++)
+        cr_assert_str_eq(w[i], want[i], "%s: word %zu", s, i);
     vb_batch_args_free(w, k);
 }
 
@@ -31,8 +32,8 @@ Test(batch_manifest, split_like_a_shell)
 {
     split_is("", 0, NULL);
     split_is("  \t ", 0, NULL);
-    split_is("--periods 0.1:2:3  --damping 0.02,0.05",
-             4, (const char *const[]){"--periods", "0.1:2:3", "--damping", "0.02,0.05"});
+    split_is("--periods 0.1:2:3  --damping 0.02,0.05", 4,
+             (const char *const[]){"--periods", "0.1:2:3", "--damping", "0.02,0.05"});
     split_is("--title 'two words' x", 3, (const char *const[]){"--title", "two words", "x"});
     split_is("\"a \\\"b\\\" \\\\ $c\"", 1, (const char *const[]){"a \"b\" \\ $c"});
     split_is("\"keep \\n\"", 1, (const char *const[]){"keep \\n"});
@@ -149,7 +150,8 @@ Test(batch_manifest, generator_published_outputs)
     cr_assert_eq(r.s[2], 0x06c45d188009454fULL);
     r.s[0] = 1, r.s[1] = 2, r.s[2] = 3, r.s[3] = 4;
     const uint64_t want[] = {11520ULL, 0ULL, 1509978240ULL, 1215971899390074240ULL};
-    for (int i = 0; i < 4; i++) cr_assert_eq(vb_batch_rng_next(&r), want[i], "output %d", i);
+    for (int i = 0; i < 4; i++)
+        cr_assert_eq(vb_batch_rng_next(&r), want[i], "output %d", i);
     vb_batch_rng_init(&r, 2385);
     double sum = 0;
     for (int i = 0; i < 100000; i++) {
@@ -165,7 +167,8 @@ static vb_batch_study study2(vb_batch_sampling s, size_t n, uint64_t seed)
     static vb_batch_param p[2];
     p[0] = (vb_batch_param){.name = "k", .min = 80, .max = 120.5};
     p[1] = (vb_batch_param){.name = "m", .min = -0.5, .max = 2.385};
-    return (vb_batch_study){.params = p, .n_params = 2, .sampling = s, .n_samples = n, .seed = seed};
+    return (vb_batch_study){
+        .params = p, .n_params = 2, .sampling = s, .n_samples = n, .seed = seed};
 }
 
 Test(batch_manifest, lhs_one_sample_per_stratum_and_seeded)
@@ -175,7 +178,8 @@ Test(batch_manifest, lhs_one_sample_per_stratum_and_seeded)
         vb_error err;
         cr_assert_eq(vb_batch_study_sample(&s, &err), VB_OK);
         cr_assert_eq(vb_batch_study_sample(&t, &err), VB_OK);
-        cr_assert_eq(memcmp(s.samples, t.samples, n * 2 * sizeof(double)), 0, "same seed, same samples");
+        cr_assert_eq(memcmp(s.samples, t.samples, n * 2 * sizeof(double)), 0,
+                     "same seed, same samples");
         for (size_t j = 0; j < 2; j++) {
             int *seen = calloc(n, sizeof *seen);
             for (size_t i = 0; i < n; i++) {
@@ -185,7 +189,8 @@ Test(batch_manifest, lhs_one_sample_per_stratum_and_seeded)
                 if (k == n) k = n - 1;
                 seen[k]++;
             }
-            for (size_t k = 0; k < n; k++) cr_assert_eq(seen[k], 1, "n %zu param %zu stratum %zu", n, j, k);
+            for (size_t k = 0; k < n; k++)
+                cr_assert_eq(seen[k], 1, "n %zu param %zu stratum %zu", n, j, k);
             free(seen);
         }
         free(s.samples);
@@ -195,7 +200,8 @@ Test(batch_manifest, lhs_one_sample_per_stratum_and_seeded)
 
 Test(batch_manifest, monte_carlo_in_range_and_seed_matters)
 {
-    vb_batch_study a = study2(VB_BATCH_MONTE_CARLO, 5000, 1), b = study2(VB_BATCH_MONTE_CARLO, 5000, 2);
+    vb_batch_study a = study2(VB_BATCH_MONTE_CARLO, 5000, 1),
+                   b = study2(VB_BATCH_MONTE_CARLO, 5000, 2);
     cr_assert_eq(vb_batch_study_sample(&a, NULL), VB_OK);
     cr_assert_eq(vb_batch_study_sample(&b, NULL), VB_OK);
     double mean = 0;
@@ -218,27 +224,30 @@ Test(batch_manifest, grid_product_last_fastest)
     vb_batch_study s = {.params = p, .n_params = 2, .sampling = VB_BATCH_GRID};
     cr_assert_eq(vb_batch_study_sample(&s, NULL), VB_OK);
     cr_assert_eq(s.n_samples, 6);
-    const double want[6][2] = {{50, 1}, {50, 2.385}, {100, 1}, {100, 2.385}, {150, 1}, {150, 2.385}};
+    const double want[6][2] = {{50, 1},      {50, 2.385}, {100, 1},
+                               {100, 2.385}, {150, 1},    {150, 2.385}};
     for (size_t i = 0; i < 6; i++)
-        for (size_t j = 0; j < 2; j++) cr_assert_eq(s.samples[2 * i + j], want[i][j], "%zu %zu", i, j);
+        for (size_t j = 0; j < 2; j++)
+            cr_assert_eq(s.samples[2 * i + j], want[i][j], "%zu %zu", i, j);
     free(s.samples);
 }
 
 Test(batch_manifest, yaml_study_expands_to_tasks)
 {
-    char *path = write_temp("tasks:\n"
-                            "  - {id: a, command: rspec, input: r.csv, options: [--periods, \"1:2:2\"]}\n"
-                            "study:\n"
-                            "  - id: s\n"
-                            "    command: modes\n"
-                            "    template: t.yaml\n"
-                            "    options: --damped\n"
-                            "    parameters: {k: {min: 1, max: 2}, m: {min: 3, max: 4}}\n"
-                            "    sampling: lhs\n"
-                            "    samples: 4\n"
-                            "    seed: 11\n"
-                            "    collect: {f1: \"modes[0].freq_hz\"}\n",
-                            ".yaml");
+    char *path =
+        write_temp("tasks:\n"
+                   "  - {id: a, command: rspec, input: r.csv, options: [--periods, \"1:2:2\"]}\n"
+                   "study:\n"
+                   "  - id: s\n"
+                   "    command: modes\n"
+                   "    template: t.yaml\n"
+                   "    options: --damped\n"
+                   "    parameters: {k: {min: 1, max: 2}, m: {min: 3, max: 4}}\n"
+                   "    sampling: lhs\n"
+                   "    samples: 4\n"
+                   "    seed: 11\n"
+                   "    collect: {f1: \"modes[0].freq_hz\"}\n",
+                   ".yaml");
     vb_batch_manifest m;
     vb_error err;
     cr_assert_eq(vb_batch_manifest_read(path, &m, &err), VB_OK, "%s", err.message);
@@ -252,7 +261,8 @@ Test(batch_manifest, yaml_study_expands_to_tasks)
     cr_assert_str_eq(m.studies[0].collect[0].path, "modes[0].freq_hz");
     cr_assert(strstr(m.studies[0].template_path, "/t.yaml"));
     vb_batch_study again = study2(VB_BATCH_LHS, 4, 11);
-    again.params[0].min = 1, again.params[0].max = 2, again.params[1].min = 3, again.params[1].max = 4;
+    again.params[0].min = 1, again.params[0].max = 2, again.params[1].min = 3,
+    again.params[1].max = 4;
     cr_assert_eq(vb_batch_study_sample(&again, NULL), VB_OK);
     cr_assert_eq(memcmp(again.samples, m.studies[0].samples, 8 * sizeof(double)), 0);
     free(again.samples);
@@ -274,7 +284,8 @@ Test(batch_manifest, json_paths)
     cr_assert_eq(v, 2.75);
     cr_assert_eq(vb_batch_json_number(j, n, "modes[1].shape.x1", &v, &err), VB_OK);
     cr_assert_eq(v, -0.5);
-    const char *bad[] = {"modes[2].freq_hz", "modes.freq_hz", "b", "s", "n", "modes", "a[0]", "modes[x]"};
+    const char *bad[] = {"modes[2].freq_hz", "modes.freq_hz", "b", "s", "n", "modes", "a[0]",
+                         "modes[x]"};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         vb_error_clear(&err);
         cr_assert_neq(vb_batch_json_number(j, n, bad[i], &v, &err), VB_OK, "%s", bad[i]);
@@ -284,11 +295,12 @@ Test(batch_manifest, json_paths)
 
 Test(batch_manifest, allocation_failures)
 {
-    char *path = write_temp("tasks:\n  - {id: a, command: gm, input: r.csv, options: \"--units g\"}\n"
-                            "study:\n  id: s\n  command: modes\n  template: t.yaml\n"
-                            "  parameters: {k: {min: 1, max: 2, n: 3}, m: {values: [1, 2]}}\n"
-                            "  collect: {f: \"modes[0].freq_hz\"}\n",
-                            ".yaml");
+    char *path =
+        write_temp("tasks:\n  - {id: a, command: gm, input: r.csv, options: \"--units g\"}\n"
+                   "study:\n  id: s\n  command: modes\n  template: t.yaml\n"
+                   "  parameters: {k: {min: 1, max: 2, n: 3}, m: {values: [1, 2]}}\n"
+                   "  collect: {f: \"modes[0].freq_hz\"}\n",
+                   ".yaml");
     int ok = 0;
     for (long n = 1; n < 400 && !ok; n++) {
         vb_alloc_fail_at(n, 0);

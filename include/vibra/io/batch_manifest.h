@@ -52,7 +52,7 @@ typedef enum vb_batch_sampling {
 } vb_batch_sampling;
 
 typedef struct vb_batch_param {
-    char *name;     /* [A-Za-z_][A-Za-z0-9_]*, the ${name} of the template */
+    char *name; /* [A-Za-z_][A-Za-z0-9_]*, the ${name} of the template */
     double min, max;
     size_t n;       /* grid points for {min, max, n}; 0 when values are given */
     double *values; /* {values: [...]} (grid only), NULL otherwise */
@@ -84,11 +84,11 @@ typedef struct vb_batch_study {
 typedef struct vb_batch_task {
     char *id;
     char *command;
-    char *input;  /* resolved path; "" when the row gave none */
-    char **args;  /* the command's options, split (plain tasks) */
+    char *input; /* resolved path; "" when the row gave none */
+    char **args; /* the command's options, split (plain tasks) */
     size_t n_args;
-    long line;    /* 1-based line of the task in the manifest */
-    int study;    /* index into studies, -1 for a plain task */
+    long line;     /* 1-based line of the task in the manifest */
+    int study;     /* index into studies, -1 for a plain task */
     size_t sample; /* row of the study's samples */
 } vb_batch_task;
 
