@@ -6,6 +6,7 @@
 #include "batch_pool.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -63,10 +64,21 @@ int batch_pool_run(batch_ctx *c, int threads)
     return st;
 }
 
+volatile sig_atomic_t batch_interrupted;
+
+/* A row of a task that died of the same signal that stops the batch is not
+ * the task's result: it is left out, so that --resume runs the task again. */
+static int killed_by_stop(const batch_row *row)
+{
+    int sig = row->exit_code - 128;
+    return batch_interrupted && row->status == BATCH_FAILED &&
+           (sig == SIGINT || sig == SIGTERM || sig == SIGHUP);
+}
+
 int batch_take(batch_ctx *c, size_t *task)
 {
     pthread_mutex_lock(&c->lock);
-    int more = !c->write_status && c->next < c->n_todo;
+    int more = !c->write_status && !batch_interrupted && c->next < c->n_todo;
     if (more) *task = c->todo[c->next++];
     pthread_mutex_unlock(&c->lock);
     return more;
@@ -75,7 +87,7 @@ int batch_take(batch_ctx *c, size_t *task)
 void batch_record(batch_ctx *c, const batch_row *row)
 {
     pthread_mutex_lock(&c->lock);
-    if (!c->write_status) {
+    if (!c->write_status && !killed_by_stop(row)) {
         c->write_status = batch_out_write(c->out, row, c->write_msg, sizeof c->write_msg);
         if (!c->write_status) {
             c->counts[row->status]++;

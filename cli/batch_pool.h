@@ -43,6 +43,11 @@ struct batch_ctx {
     long ran;
 };
 
+/* Set by SIGINT, SIGTERM or SIGHUP (cmd_batch.c): no more tasks are handed
+ * out, and rows of tasks killed by that signal are not written. */
+#include <signal.h>
+extern volatile sig_atomic_t batch_interrupted;
+
 /* Run threads threads (>= 1) until exchange ends each; 0, or VB_ENOMEM /
  * an errno when threads could not be made. */
 int batch_pool_run(batch_ctx *c, int threads);

@@ -168,6 +168,9 @@ static int fork_wait(char *const argv[], int fd_out, int fd_err, int *code, char
         return -1;
     }
     if (pid == 0) {
+        signal(SIGINT, SIG_DFL); /* the batch's handlers are not the task's */
+        signal(SIGTERM, SIG_DFL);
+        signal(SIGHUP, SIG_DFL);
         int dn = open("/dev/null", O_RDONLY);
         if (dn < 0 || dup2(dn, 0) < 0 || dup2(fd_out, 1) < 0 || dup2(fd_err, 2) < 0) _exit(3);
         int argc = 0;

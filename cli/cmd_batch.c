@@ -14,6 +14,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -127,14 +128,36 @@ static void summary(const batch_ctx *c, double seconds)
     fputc('\n', stderr);
 }
 
+static void on_signal(int sig)
+{
+    (void)sig;
+    batch_interrupted = 1;
+}
+
+/* SIGINT, SIGTERM, SIGHUP stop the batch cleanly (batch_pool.h). */
+static void catch_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+}
+
 static int run_all(batch_ctx *c, int jobs, int mpi)
 {
     double t0 = now_s();
+    catch_signals();
     cli_progress_begin(&c->progress, "batch", (double)c->n_todo, "tasks");
     int s = mpi ? batch_mpi_run(c, jobs) : batch_pool_run(c, jobs);
     cli_progress_end(&c->progress);
     if (c->write_status) return cli_fail(c->write_status, "batch: %s", c->write_msg);
     summary(c, now_s() - t0);
+    if (batch_interrupted)
+        return cli_fail(130, "batch: interrupted; %zu tasks not run ('--resume' runs them)",
+                        c->n_todo - c->n_done);
     if (s) return cli_fail(1, "batch: could not run every task (out of memory or threads)");
     return c->n_done == c->n_todo ? 0 : 1;
 }

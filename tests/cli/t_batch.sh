@@ -238,6 +238,23 @@ EOF
 run batch "$B/slow.csv" --out "$B/k_clean.csv" --jobs 2
 [ "$(rows "$B/k.csv")" = "$(rows "$B/k_clean.csv")" ] || fail "rows differ from a clean run"
 
+case_begin "batch: SIGTERM stops the batch cleanly (exit 130), --resume runs the rest"
+"$VIBRA" batch "$B/slow.csv" --out "$B/t.csv" --jobs 1 2>"$WORK/term_err" &
+bp=$!
+n=0
+while [ "$n" -lt 1 ] && kill -0 $bp 2>/dev/null; do
+  sleep 0.2
+  n=$(python3 -c 'import csv,sys; print(len(list(csv.DictReader(open(sys.argv[1], newline="")))))' "$B/t.csv" 2>/dev/null || echo 0)
+done
+kill -TERM $bp
+wait $bp
+STATUS=$?
+expect_status 130
+grep -q "interrupted; [0-9]* tasks not run ('--resume' runs them)" "$WORK/term_err" || fail "no interrupted message: $(cat "$WORK/term_err")"
+run batch "$B/slow.csv" --out "$B/t.csv" --resume --jobs 2
+expect_status 0
+[ "$(rows "$B/t.csv")" = "$(rows "$B/k_clean.csv")" ] || fail "rows differ from a clean run"
+
 # ---- studies ----
 cat >"$B/chain.tmpl.yaml" <<'EOF'
 # two-dof chain with a sampled first mass and first spring
