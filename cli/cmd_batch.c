@@ -192,8 +192,8 @@ static int run(int argc, char **argv)
     if (!s && rank == 0) s = setup(&c, fmt);
     if (mpi) s = batch_mpi_agree(s);
     if (!s) s = rank == 0 ? run_all(&c, jobs, mpi) : batch_mpi_run(&c, jobs);
+    batch_out_close(c.out); /* before the manifest it points into */
     if (have_m) vb_batch_manifest_free(&m);
-    batch_out_close(c.out);
     free(c.todo);
     pthread_mutex_destroy(&c.lock);
     if (mpi) batch_mpi_finalize();

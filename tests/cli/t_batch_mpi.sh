@@ -5,6 +5,12 @@
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_btl=self,vader OMPI_MCA_mpi_warn_on_fork=0 OMPI_MCA_rmaps_base_oversubscribe=1
 
+# mpi ARGS...: mpirun with a time limit. Leak detection is off for the ranks: OpenMPI's
+# components are dlopen'ed and closed again, so LeakSanitizer reports what they keep at
+# exit as "<unknown module>", which no suppression can name; the ASan build still checks
+# every memory access of the MPI path, and the single-machine runs here keep leak checks.
+mpi() { ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" timeout 120 mpirun "$@"; }
+
 B=$WORK/mpi
 mkdir -p "$B"
 cp "$SRC/examples/two-dof.yaml" "$SRC/examples/sdof-forced.yaml" "$B/"
@@ -32,7 +38,7 @@ EOF
 skip=""
 command -v mpirun >/dev/null 2>&1 || skip="mpirun is not installed"
 if [ -z "$skip" ]; then
-  timeout 120 mpirun -n 2 "$VIBRA" batch "$B/m.csv" --out "$B/probe.csv" --jobs 1 >"$WORK/stdout" 2>"$WORK/stderr"
+  mpi -n 2 "$VIBRA" batch "$B/m.csv" --out "$B/probe.csv" --jobs 1 >"$WORK/stdout" 2>"$WORK/stderr"
   grep -q "built without MPI" "$WORK/stderr" && skip="vibra was built without MPI"
 fi
 
@@ -49,7 +55,7 @@ else
   [ "$(rows "$B/probe.csv")" = "$(rows "$B/one.csv")" ] || fail "rows differ from the single-machine run"
 
   case_begin "batch mpi: mpirun -n 3 --oversubscribe, 2 threads a rank, gives the same rows"
-  timeout 120 mpirun -n 3 --oversubscribe "$VIBRA" batch "$B/m.csv" --out "$B/three.csv" --jobs 2 \
+  mpi -n 3 --oversubscribe "$VIBRA" batch "$B/m.csv" --out "$B/three.csv" --jobs 2 \
     >"$WORK/stdout" 2>"$WORK/stderr"
   STATUS=$?
   expect_status 0
@@ -57,7 +63,7 @@ else
   [ "$(rows "$B/three.csv")" = "$(rows "$B/one.csv")" ] || fail "rows differ from the single-machine run"
 
   case_begin "batch mpi: a rank killed mid-batch, then --resume: every id exactly once"
-  VIBRA_BATCH_TEST_DIE_AFTER=2 timeout 120 mpirun -n 3 --oversubscribe "$VIBRA" batch "$B/m.csv" \
+  VIBRA_BATCH_TEST_DIE_AFTER=2 mpi -n 3 --oversubscribe "$VIBRA" batch "$B/m.csv" \
     --out "$B/killed.csv" --jobs 1 >"$WORK/stdout" 2>"$WORK/stderr"
   STATUS=$?
   [ "$STATUS" -ne 0 ] || fail "mpirun should report the killed rank"
@@ -75,7 +81,7 @@ EOF
 
   case_begin "batch mpi: --resume under mpirun completes a partial output"
   head -5 "$B/one.csv" >"$B/part.csv"
-  timeout 120 mpirun -n 2 "$VIBRA" batch "$B/m.csv" --out "$B/part.csv" --resume --jobs 1 \
+  mpi -n 2 "$VIBRA" batch "$B/m.csv" --out "$B/part.csv" --resume --jobs 1 \
     >"$WORK/stdout" 2>"$WORK/stderr"
   STATUS=$?
   expect_status 0
@@ -83,7 +89,7 @@ EOF
 
   case_begin "batch mpi: a bad manifest stops every rank with exit 2"
   printf 'id,command,input,options\na,gm,rec.csv,\na,gm,rec.csv,\n' >"$B/dup.csv"
-  timeout 120 mpirun -n 2 "$VIBRA" batch "$B/dup.csv" --out "$B/dup.out.csv" >"$WORK/stdout" 2>"$WORK/stderr"
+  mpi -n 2 "$VIBRA" batch "$B/dup.csv" --out "$B/dup.out.csv" >"$WORK/stdout" 2>"$WORK/stderr"
   STATUS=$?
   [ "$STATUS" -ne 0 ] || fail "want a failure"
   expect_stderr_has "duplicate task id 'a'"
