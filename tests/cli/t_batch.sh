@@ -255,6 +255,16 @@ run batch "$B/slow.csv" --out "$B/t.csv" --resume --jobs 2
 expect_status 0
 [ "$(rows "$B/t.csv")" = "$(rows "$B/k_clean.csv")" ] || fail "rows differ from a clean run"
 
+case_begin "batch: --progress draws the tasks line on stderr only; --quiet and a pipe none"
+run batch "$B/slow.csv" --jobs 2 --progress
+expect_status 0
+grep -q 'batch: [0-9]*/12 tasks ([0-9]* %), .*/s, [0-9]*:[0-9][0-9] left' "$WORK/stderr" || fail "no progress line: $(head -c 300 "$WORK/stderr")"
+grep -q 'tasks (' "$WORK/stdout" && fail "progress on stdout"
+[ "$(python3 -c 'import csv,sys; print(len(list(csv.DictReader(open(sys.argv[1], newline="")))))' "$WORK/stdout")" = 12 ] || fail "want 12 rows on stdout"
+run batch "$B/m.csv" --quiet
+grep -q 'tasks (' "$WORK/stderr" && fail "progress with --quiet"
+:
+
 # ---- studies ----
 cat >"$B/chain.tmpl.yaml" <<'EOF'
 # two-dof chain with a sampled first mass and first spring
