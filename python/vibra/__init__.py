@@ -37,7 +37,8 @@ from ._lib import lib, libc
 from ._lib import path as library_path
 
 __all__ = ["VibraError", "Result", "Model", "Signal", "rspec", "srs", "srs_freqs_octave", "gm",
-           "spectrum", "levels", "analyze", "damping", "read_signal", "library_path"]
+           "spectrum", "levels", "analyze", "damping", "read_signal", "read_record",
+           "library_path"]
 
 _dp = T.c_double_p
 
@@ -460,18 +461,29 @@ class Model:
         finally:
             lib.vb_modes_free(C.byref(m))
 
-    def frf(self, freq_hz, excitation, response, quantity="receptance", method="direct"):
+    def frf(self, freq_hz, excitation=None, response=None, quantity="receptance",
+            method="direct"):
         """Frequency response H(f) at the given frequencies (vb_frf_eval).
 
-        ``excitation`` and ``response`` are DOF names (or indices); ``quantity``
-        is receptance (m/N), mobility, accelerance, transmissibility,
-        relative-transmissibility or force-transmissibility; ``method`` direct or
-        modal. Returns a complex128 array, one value per frequency (Hz, >= 0).
+        ``excitation`` and ``response`` are DOF names (or indices): the DOF where
+        the force acts (not needed for the base transmissibilities) and the DOF
+        whose response is measured (not needed for force-transmissibility);
+        ``quantity`` is receptance (m/N), mobility, accelerance,
+        transmissibility, relative-transmissibility or force-transmissibility;
+        ``method`` direct (complex solve per frequency) or modal. The dynamic
+        stiffness is K(1 + iη) + iωC − ω²M. Returns a complex128 array, one
+        value per frequency (Hz, >= 0).
         """
         f = _as_f64(freq_hz, "freq_hz")
         q = _parse(lib.vb_frf_quantity_parse, quantity, "quantity")
         meth = _parse(lib.vb_frf_method_parse, method, "method")
-        a, b = self.dof_index(excitation), self.dof_index(response)
+        base = quantity in ("transmissibility", "relative-transmissibility")
+        if excitation is None and not base:
+            raise ValueError("frf: give excitation (the DOF where the force acts)")
+        if response is None and quantity != "force-transmissibility":
+            raise ValueError("frf: give response (the DOF whose response is measured)")
+        a = -1 if excitation is None or base else self.dof_index(excitation)
+        b = -1 if response is None else self.dof_index(response)
         sys = self._system()
         opts = lib.vb_frf_opts_default()
         opts.quantity, opts.method = q, meth
@@ -641,6 +653,40 @@ def read_signal(path, channel=None, fs_hz=None, calibration=1.0, unit=None, form
         return Signal(data, names, s.fs_hz, s.unit.decode())
     finally:
         lib.vb_signal_free(ptr)
+
+
+def read_record(path, units=None, dt_s=None, column=None, format=None):
+    """Read a ground-motion record (vb_record_read): PEER AT2, ESM, USGS SMC, or
+    one- or multi-column text/CSV (time first).
+
+    ``units``: g, m/s2 or gal to override the file's header; ``dt_s``: the step of
+    a one-column file; ``column``: the value column after the time column, a
+    1-based number or a header name; ``format``: AT2, ESM, SMC or text (None:
+    detected). Returns a Result with ``accel_m_s2`` (converted to m/s²),
+    ``dt_s``, ``title``, ``format`` and ``file_units``.
+    """
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError("path: expected a file name, got %r" % (path,))
+    o = lib.vb_record_opts_default()
+    if units is not None:
+        o.units = _choice(units, T.ACCEL_UNITS, "units")
+    if format is not None:
+        o.format = _choice(format, T.RECORD_FORMATS, "format")
+    if dt_s is not None:
+        o.dt_s = _finite(dt_s, "dt_s")
+    if isinstance(column, str):
+        o.column_name = column.encode()
+    elif column is not None:
+        o.column = int(column)
+    r, err = T.vb_record(), _new_err()
+    s = lib.vb_record_read(os.fspath(path).encode(), C.byref(o), C.byref(r), C.byref(err))
+    try:
+        _check(s, err)
+        return Result(accel_m_s2=_copy(r.accel_m_s2, r.n), dt_s=r.dt_s, title=r.title.decode(),
+                      format={v: k for k, v in T.RECORD_FORMATS.items()}[r.format],
+                      file_units={v: k for k, v in T.ACCEL_UNITS.items()}[r.file_units])
+    finally:
+        lib.vb_record_free(C.byref(r))
 
 
 # ---- response spectra, shock spectra, ground-motion measures ---------------------

@@ -218,7 +218,7 @@ class vb_loads(_Struct):
 
 LOAD_KINDS = {"harmonic": 0, "step": 1, "ramp": 2, "impulse": 3, "pulse": 4, "table": 5,
               "unbalance": 6, "ground_acceleration": 7}
-PULSE_SHAPES = {"half_sine": 0, "rectangular": 1, "triangular": 2}
+PULSE_SHAPES = {"half-sine": 0, "rectangular": 1, "triangular": 2}
 
 
 # ---- include/vibra/response/transient.h ------------------------------------
@@ -298,6 +298,35 @@ class vb_srs(_Struct):
         ("residual_pos", c_double_p),
         ("residual_neg", c_double_p),
         ("n_undersampled", C.c_size_t),
+    ]
+
+
+# ---- include/vibra/spectra/record.h, include/vibra/io/record_read.h ------------
+VB_RECORD_TITLE_MAX = 256
+ACCEL_UNITS = {"auto": 0, "g": 1, "m/s2": 2, "gal": 3}
+RECORD_FORMATS = {"auto": 0, "AT2": 1, "ESM": 2, "SMC": 3, "text": 4}
+
+
+class vb_record(_Struct):
+    _cname_ = "vb_record"
+    _fields_ = [
+        ("n", C.c_size_t),
+        ("dt_s", C.c_double),
+        ("accel_m_s2", C.POINTER(C.c_double)),
+        ("file_units", c_enum),
+        ("format", c_enum),
+        ("title", C.c_char * VB_RECORD_TITLE_MAX),
+    ]
+
+
+class vb_record_opts(_Struct):
+    _cname_ = "vb_record_opts"
+    _fields_ = [
+        ("format", c_enum),
+        ("units", c_enum),
+        ("dt_s", C.c_double),
+        ("column", C.c_size_t),
+        ("column_name", C.c_char_p),
     ]
 
 
