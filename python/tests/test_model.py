@@ -121,7 +121,8 @@ def test_frf_quantities_and_modal_method():
     Hm = model.frf(f, "a", "c", method="modal")  # classical damping: modal superposition exact
     close(np.abs(Hm - H), np.zeros(f.size), atol=1e-10 * np.abs(H).max())
     A = model.frf(f, "a", "c", quantity="accelerance")
-    close(A, -(2 * np.pi * f) ** 2 * H, rtol=1e-12)
+    want = -(2 * np.pi * f) ** 2 * H
+    close(np.abs(A - want), np.zeros(f.size), atol=1e-13 * np.abs(want).max())
     T = model.frf(f, response="c", quantity="transmissibility")
     assert T.shape == f.shape and np.all(np.isfinite(T))
 

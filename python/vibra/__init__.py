@@ -27,6 +27,7 @@ system is built once under a lock.
 """
 import ctypes as C
 import math
+import numbers
 import os
 import threading
 
@@ -121,10 +122,9 @@ def _copy(ptr, n, dtype=np.float64):
 
 
 def _finite(value, name):
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise TypeError("%s: expected a number, got %r" % (name, value)) from None
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError("%s: expected a real number, got %r" % (name, value))
+    v = float(value)
     if not math.isfinite(v):
         raise ValueError("%s: must be finite, got %r" % (name, value))
     return v
@@ -941,14 +941,16 @@ def _line(ln):
 
 
 def analyze(acc_m_s2, fs_hz, rpm=None, shaft_hz=None, gear_teeth=None, bearing=None,
-            bearing_geometry=None, nfft=None, snr_min=None, min_order_mm_s=None):
+            bearing_geometry=None, env_band_hz=None, nfft=None, snr_min=None,
+            min_order_mm_s=None):
     """Machine diagnosis of an acceleration signal (vb_diagnose): the shaft orders,
     gear mesh and bearing-defect lines and the findings they support.
 
     ``rpm`` or ``shaft_hz``: running speed (None: estimated); ``gear_teeth``:
     (Z1, Z2); ``bearing``: defect orders {bpfo, bpfi, bsf, ftf}, or
     ``bearing_geometry``: {n_elements, element_diameter, pitch_diameter,
-    contact_angle_deg} (vb_bearing_orders_from_geometry).
+    contact_angle_deg} (vb_bearing_orders_from_geometry); ``env_band_hz``: the
+    envelope band-pass (lo, hi) in Hz (None: chosen by spectral kurtosis).
 
     Returns a Result with ``shaft_hz``, ``shaft_estimated``, ``velocity_rms_mm_s``,
     ``accel_rms_m_s2``, ``lines`` and ``env_lines`` (lists of dicts: label,
@@ -980,6 +982,10 @@ def analyze(acc_m_s2, fs_hz, rpm=None, shaft_hz=None, gear_teeth=None, bearing=N
         _check(lib.vb_bearing_orders_from_geometry(C.byref(g), C.byref(o.bearing), C.byref(err)),
                err)
         o.has_bearing = 1
+    if env_band_hz is not None:
+        lo, hi = env_band_hz
+        o.envelope.f_lo_hz, o.envelope.f_hi_hz = _finite(lo, "env_band_hz"), _finite(hi,
+                                                                                   "env_band_hz")
     if nfft is not None:
         o.nfft = int(nfft)
     if snr_min is not None:
