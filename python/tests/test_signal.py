@@ -102,13 +102,13 @@ def test_gm_matches_the_cli(record):
 
 def test_srs_matches_the_cli(record):
     path, a, dt = record
-    want = cli_json("srs", path, "--freqs", "1:10", "--per-octave", "6", "--peak", "maximax")
-    f = np.array(want["freq_hz"])
-    got = vibra.srs(a, 1 / dt, f, zeta=0.05)
-    key = [k for k in want if k not in ("freq_hz",) and isinstance(want[k], list)
-           and len(want[k]) == f.size][0]
-    close(got.maximax, want[key], rtol=1e-12)
-    close(vibra.srs_freqs_octave(1, 10, 6), f, rtol=1e-12)
+    f = vibra.srs_freqs_octave(1, 10, 6)
+    for peak in ("maximax", "residual", "negative"):
+        want = cli_json("srs", path, "--freqs", "1:10", "--per-octave", "6", "--peak", peak,
+                        "--damping", "0.031", "--quantity", "pseudo-velocity")
+        close(f, want["freq_hz"], rtol=1e-12)
+        got = vibra.srs(a, 1 / dt, f, zeta=0.031, quantity="pseudo-velocity")
+        close(got[peak], want["value"], rtol=1e-12)
 
 
 def test_spectrum_matches_scipy_welch(machine):
