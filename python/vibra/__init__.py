@@ -41,7 +41,6 @@ __all__ = ["VibraError", "Result", "Model", "Signal", "rspec", "srs", "srs_freqs
            "spectrum", "levels", "analyze", "damping", "read_signal", "read_record",
            "library_path"]
 
-_dp = T.c_double_p
 
 
 # ---- errors ------------------------------------------------------------------
@@ -92,9 +91,7 @@ def _check(status, err):
 
 
 def _new_err():
-    err = T.vb_error()
-    lib.vb_error_clear(C.byref(err))
-    return err
+    return T.vb_error()  # zero-filled by ctypes: the state vb_error_clear leaves
 
 
 # ---- arrays --------------------------------------------------------------------
@@ -111,14 +108,18 @@ def _as_f64(x, name, ndim=1, min_len=1):
 
 
 def _ptr(a):
-    return a.ctypes.data_as(_dp)
+    """The data address of a contiguous array, as the C functions take it (no copy)."""
+    return a.__array_interface__["data"][0]
 
 
-def _copy(ptr, n, dtype=np.float64):
-    """A new NumPy array holding n values at ptr (None for a NULL pointer)."""
-    if not ptr or n == 0:
-        return None if not ptr else np.empty(0, dtype)
-    return np.array(np.ctypeslib.as_array(ptr, shape=(n,)), dtype=dtype, copy=True)
+def _copy(addr, n, dtype=np.float64):
+    """A new NumPy array holding n values at address addr (None for NULL)."""
+    if not addr:
+        return None
+    if n == 0:
+        return np.empty(0, dtype)
+    ctype = C.c_uint if dtype == np.uint32 else C.c_double
+    return np.frombuffer((ctype * n).from_address(addr), dtype=dtype).copy()
 
 
 def _finite(value, name):
@@ -302,7 +303,7 @@ class Model:
                 raise MemoryError("damping.modal")
             C.memmove(buf, z.ctypes.data, z.size * 8)
             dmp.kind, dmp.n_zeta = T.VB_DAMPING_MODAL, z.size
-            dmp.zeta = C.cast(buf, _dp)
+            dmp.zeta = buf
         elif "rayleigh" in dd:
             r = dd["rayleigh"]
             if not isinstance(r, dict):
@@ -745,12 +746,12 @@ def rspec(acc_m_s2, dt_s, damping=None, periods_s=None, quantities=None, max_dt_
 
 def srs_freqs_octave(f0_hz, f1_hz, per_octave=6):
     """Frequencies f0·2^(k/per_octave) up to f1 (vb_srs_freqs_octave), as an array."""
-    p, n, err = _dp(), C.c_size_t(), _new_err()
+    p, n, err = C.c_void_p(), C.c_size_t(), _new_err()
     _check(lib.vb_srs_freqs_octave(_finite(f0_hz, "f0_hz"), _finite(f1_hz, "f1_hz"),
                                    _finite(per_octave, "per_octave"), C.byref(p), C.byref(n),
                                    C.byref(err)), err)
     try:
-        return _copy(p, n.value)
+        return _copy(p.value, n.value)
     finally:
         libc.free(p)
 

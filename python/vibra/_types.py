@@ -13,7 +13,10 @@ C enums are ``int`` (c_int) on every ABI vibra builds for.
 import ctypes as C
 
 c_enum = C.c_int
-c_double_p = C.POINTER(C.c_double)
+# double * as a bare address (an int, or None for NULL): a NumPy array passes its data
+# address without a ctypes object in between, and results are copied from the address
+# in one memmove (vibra/__init__.py, _copy). It is the fastest route ctypes offers.
+c_double_p = C.c_void_p
 
 
 class _Struct(C.Structure):
@@ -76,7 +79,7 @@ class vb_damping(_Struct):
         ("alpha", C.c_double),
         ("beta", C.c_double),
         ("n_zeta", C.c_size_t),
-        ("zeta", C.POINTER(C.c_double)),
+        ("zeta", c_double_p),
         ("loss_factor", C.c_double),
         ("line", C.c_long),
     ]
@@ -271,7 +274,7 @@ class vb_rspec(_Struct):
         ("damping", c_double_p),
         ("period_s", c_double_p),
     ] + [(q, c_double_p) for q in RSPEC_QUANTITIES] + [
-        ("resample", C.POINTER(C.c_uint)),
+        ("resample", C.c_void_p),  # unsigned *, an address as c_double_p
         ("quantities", C.c_uint),
         ("isa", c_enum),
     ]
@@ -312,7 +315,7 @@ class vb_record(_Struct):
     _fields_ = [
         ("n", C.c_size_t),
         ("dt_s", C.c_double),
-        ("accel_m_s2", C.POINTER(C.c_double)),
+        ("accel_m_s2", c_double_p),
         ("file_units", c_enum),
         ("format", c_enum),
         ("title", C.c_char * VB_RECORD_TITLE_MAX),
