@@ -231,3 +231,32 @@ def test_model_close_and_context():
         assert len(model.modes().freq_hz) == 3
     with pytest.raises(ValueError):
         model.modes()
+
+
+def test_ground_motion_from_the_file_and_from_arrays():
+    path = os.path.join(EXAMPLES, "sdof-ground.yaml")
+    model = vibra.Model.from_yaml(path)
+    r = model.simulate(2.0, dt_s=0.005)
+    want = cli_json("simulate", path, "--duration", "2", "--dt", "0.005")
+    assert want["relative_to_ground"]
+    close(r.x, [row["x"] for row in want["samples"]], rtol=1e-12, atol=1e-20)
+    table = np.loadtxt(os.path.join(EXAMPLES, "data", "ground-accel.csv"), delimiter=",",
+                       skiprows=2)
+    d = {"masses": [{"dof": "x", "m": 1000.0}],
+         "springs": [{"between": ["ground", "x"], "k": 3.95e5}],
+         "dampers": [{"between": ["ground", "x"], "c": 1.26e3}]}
+    r2 = vibra.Model.from_dict(d).simulate(
+        2.0, dt_s=0.005, loads=[{"kind": "ground_acceleration", "t_s": table[:, 0],
+                                 "value": 9.81 * table[:, 1]}])
+    close(r2.x, r.x, rtol=1e-12, atol=1e-20)
+
+
+def test_threads_give_the_serial_results():
+    import concurrent.futures
+    model = vibra.Model.from_dict(CHAIN)
+    f = np.linspace(0.1, 12.0, 400)
+    serial = [model.frf(f, "a", x) for x in ("a", "b", "c", "node")] * 4
+    with concurrent.futures.ThreadPoolExecutor(4) as ex:
+        par = list(ex.map(lambda x: model.frf(f, "a", x), ["a", "b", "c", "node"] * 4))
+    for s, p in zip(serial, par):
+        assert np.array_equal(s, p)
