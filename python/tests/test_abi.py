@@ -14,8 +14,9 @@ import pytest
 
 from conftest import ROOT
 
-from vibra import _types as T
-from vibra import _lib
+pytest.importorskip("numpy")  # the package needs it
+from vibra import _types as T  # noqa: E402
+from vibra import _lib  # noqa: E402
 
 
 def _c_field(name):

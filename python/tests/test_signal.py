@@ -103,11 +103,15 @@ def test_gm_matches_the_cli(record):
 def test_srs_matches_the_cli(record):
     path, a, dt = record
     f = vibra.srs_freqs_octave(1, 10, 6)
-    for peak in ("maximax", "residual", "negative"):
+    got = vibra.srs(a, 1 / dt, f, zeta=0.031, quantity="pseudo-velocity", pulse_end_s=4.5)
+    # With the primary interval ending near the envelope's peak both intervals matter:
+    # the maximax takes the primary peak at some frequencies, the residual at others.
+    assert np.any(got.primary > got.residual) and np.any(got.residual > got.primary)
+    for peak in ("maximax", "primary", "residual", "positive", "negative"):
         want = cli_json("srs", path, "--freqs", "1:10", "--per-octave", "6", "--peak", peak,
-                        "--damping", "0.031", "--quantity", "pseudo-velocity")
+                        "--damping", "0.031", "--quantity", "pseudo-velocity",
+                        "--pulse-end", "4.5")
         close(f, want["freq_hz"], rtol=1e-12)
-        got = vibra.srs(a, 1 / dt, f, zeta=0.031, quantity="pseudo-velocity")
         close(got[peak], want["value"], rtol=1e-12)
 
 
@@ -228,3 +232,26 @@ def test_float32_and_strided_inputs_are_converted(machine):
     close(a.value, b.value, rtol=0)
     c = vibra.levels(x.astype(np.float32), fs)
     close(c.rms, vibra.levels(x.astype(np.float32).astype(float), fs).rms, rtol=0)
+
+
+def test_analyze_bearing_envelope_matches_the_cli(tmp_path):
+    import subprocess
+    from conftest import ROOT
+    path = str(tmp_path / "machine.csv")
+    subprocess.run(["sh", ROOT + "/examples/make-signal.sh", path], check=True,
+                   capture_output=True)
+    geom = {"n_elements": 9, "element_diameter": 0.3126, "pitch_diameter": 1.537,
+            "contact_angle_deg": 0.0}
+    want = cli_json("analyze", path, "--rpm", "1480", "--bearing-geometry",
+                    "n=9,d=0.3126,D=1.537,angle=0")
+    sig = vibra.read_signal(path)
+    got = vibra.analyze(sig.x, sig.fs_hz, rpm=1480, bearing_geometry=geom)
+    assert [f["fault"] for f in got.findings] == [f["fault"] for f in want["findings"]]
+    assert got.findings[0]["fault"] == "outer race"  # the fault the example plants
+    for g, w in zip(got.findings, want["findings"]):
+        close(g["amplitude"], w["amplitude"], rtol=1e-12)
+        close(g["freq_hz"], w["freq_hz"], rtol=1e-12)
+        assert g["evidence"] == w["evidence"]
+    close(got.envelope.f_lo_hz, want["envelope"]["band_lo_hz"], rtol=1e-12)
+    for g, w in zip(got.env_lines, want["envelope"]["lines"]):
+        assert g["label"] == w["label"] and g["found"] == w["found"]
