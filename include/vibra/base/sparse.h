@@ -105,6 +105,13 @@ size_t vb_sparse_factor_n(const vb_sparse_factor *f);
 
 void vb_sparse_factor_free(vb_sparse_factor *f);
 
+/* Bytes of memory the machine has available now (/proc/meminfo MemAvailable,
+ * else sysconf(_SC_AVPHYS_PAGES) · page size), capped by the environment
+ * variable VIBRA_MEMORY_LIMIT_BYTES when it is set to a smaller number;
+ * SIZE_MAX if unknown. vb_sparse_factor_create refuses (VB_ENOMEM, with its
+ * estimate) a factor whose symbolic size estimate exceeds it. */
+size_t vb_memory_available_bytes(void);
+
 #ifdef __cplusplus
 }
 #endif
