@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "load_args.h"
+#include "modes_sparse_cli.h"
 #include "plotopt.h"
 #include "vibra/modal/modal.h"
 #include "vibra/write/modal_write.h"
@@ -14,6 +15,7 @@ static struct {
     const char *format;
     int damped;
     cli_plot_opts plot;
+    cli_modes_sparse_args large; /* --modes, --band, --sparse, --dense, --max-iter */
 } opt;
 
 static const cli_option options[] = {
@@ -23,6 +25,15 @@ static const cli_option options[] = {
      "add damped natural frequency and damping ratio per mode (automatic when the model "
      "has damping)"},
     CLI_PLOT_OPTIONS(opt.plot),
+    {"modes", CLI_STRING, &opt.large.modes, "N",
+     NULL, "only the lowest N modes (sparse path: shift-invert Lanczos; default 10 there)"},
+    {"band", CLI_STRING, &opt.large.band, "A:B", NULL,
+     "the modes with natural frequencies in [A, B] Hz (sparse path, complete by Sturm counts)"},
+    {"sparse", CLI_FLAG, &opt.large.sparse, NULL, NULL,
+     "use the sparse path (automatic above 2000 DOFs; see docs/modes.md)"},
+    {"dense", CLI_FLAG, &opt.large.dense, NULL, NULL, "use the dense path whatever the size"},
+    {"max-iter", CLI_STRING, &opt.large.max_iter, "N", NULL,
+     "sparse path: at most N Lanczos restarts (default 1000)"},
 };
 
 static int write_modes(const vb_model *model, const vb_modes *modes)
@@ -56,12 +67,18 @@ static int run(int argc, char **argv)
     opt.format = "table";
     opt.damped = 0;
     cli_plot_reset(&opt.plot);
+    memset(&opt.large, 0, sizeof opt.large);
     const char *pos[1];
     size_t npos = 0;
     int s = cli_parse(&cmd_modes, argc, argv, pos, 1, &npos);
     if (s >= 0) return s;
     if (npos != 1) return cli_fail(2, "modes: give one MODEL file (see 'vibra modes --help')");
     if ((s = cli_plot_check("modes", &opt.plot)) >= 0) return s;
+    int handled = 0;
+    opt.large.damped = opt.damped;
+    opt.large.plot = cli_plot_wanted(&opt.plot);
+    opt.large.format = opt.format;
+    if ((s = cli_modes_sparse_run(pos[0], &opt.large, &handled)) || handled) return s;
     vb_model *model = NULL;
     vb_system sys;
     vb_modes modes;
@@ -80,7 +97,8 @@ const cli_command cmd_modes = {
     .name = "modes",
     .run = run,
     .summary = "natural frequencies, mode shapes, damping and participation of a model",
-    .usage = "MODEL [--format table|csv|json] [--damped] [--plot FILE] [--plot-data FILE.csv]",
+    .usage = "MODEL [--format table|csv|json] [--damped] [--plot FILE] [--plot-data FILE.csv]\n"
+             "       [--modes N | --band A:B] [--sparse | --dense] [--max-iter N]",
     .details = "Undamped modes from K phi = w^2 M phi (LAPACK), ascending and mass-normalised;\n"
                "rigid-body and unstable (negative-stiffness) modes are labelled. With damping\n"
                "in the model, the damped natural frequency and damping ratio of each mode come\n"
@@ -88,7 +106,10 @@ const cli_command cmd_modes = {
                "Participation and effective mass are for ground motion along every\n"
                "translational DOF.\n"
                "--plot draws the mode shapes (each mode scaled to a largest amplitude of 1,\n"
-               "DOFs upward from the ground like floors); see docs/plots.md.",
+               "DOFs upward from the ground like floors); see docs/plots.md.\n"
+               "Large models (more than 2000 DOFs, or --sparse): the lowest N modes (--modes,\n"
+               "default 10) or those in a band (--band) by shift-invert Lanczos (ARPACK) on\n"
+               "sparse factors (CHOLMOD), each with its residual; see docs/modes.md.",
     .options = options,
     .n_options = sizeof options / sizeof options[0],
 };
