@@ -1,0 +1,40 @@
+"""SciPy peer for bench/modes_sparse.sh: the lowest 10 modes of the same
+P x Q lattice (masses m = 2 kg, springs k = 1e4 N/m, edges held to ground) by
+scipy.sparse.linalg.eigsh(K, 10, M, sigma, which='LM') in shift-invert mode.
+
+usage: /usr/bin/python3 modes_sparse_scipy.py P Q SIGMA RUNS
+prints "scipy_s <best>", "max_rel_err <vs closed form>", "maxrss_bytes <peak>".
+"""
+import resource
+import sys
+import time
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as sla
+
+p, q, sigma, runs = int(sys.argv[1]), int(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
+k, m = 1e4, 2.0
+
+
+def chain(n):
+    """k * tridiag(-1, 2, -1): a fixed-fixed chain of n DOFs."""
+    return k * sp.diags([-np.ones(n - 1), 2 * np.ones(n), -np.ones(n - 1)], [-1, 0, 1])
+
+
+# DOF (i, j) is i*q + j, as in bench_modes_sparse.c
+K = (sp.kron(chain(p), sp.identity(q)) + sp.kron(sp.identity(p), chain(q))).tocsc()
+M = (m * sp.identity(p * q)).tocsc()
+best = 1e300
+for _ in range(runs):
+    t0 = time.perf_counter()
+    w, v = sla.eigsh(K, 10, M, sigma=sigma, which="LM")
+    best = min(best, time.perf_counter() - t0)
+i = np.arange(1, p + 1)[:, None]
+j = np.arange(1, q + 1)[None, :]
+exact = np.sort((k / m * 4 * (np.sin(i * np.pi / (2 * (p + 1))) ** 2
+                              + np.sin(j * np.pi / (2 * (q + 1))) ** 2)).ravel())[:10]
+err = np.max(np.abs(np.sqrt(np.sort(w)) - np.sqrt(exact)) / np.sqrt(exact))
+print(f"scipy_s {best:.6f}")
+print(f"max_rel_err {err:.3g}")
+print(f"maxrss_bytes {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}")
