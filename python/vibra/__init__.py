@@ -26,6 +26,7 @@ shared between threads for reading (modes, frf, simulate), its assembled
 system is built once under a lock.
 """
 import ctypes as C
+import functools
 import math
 import numbers
 import os
@@ -146,6 +147,11 @@ def _parse(fn, text, name):
     v, err = C.c_int(), _new_err()
     _check(fn(text.encode(), C.byref(v), C.byref(err)), err)
     return v.value
+
+
+@functools.lru_cache(maxsize=None)
+def _mode_kind(k):
+    return lib.vb_mode_kind_name(k).decode()
 
 
 class Result(dict):
@@ -415,18 +421,109 @@ class Model:
             out[k] = _copy(getattr(s, k), n * n).reshape((n, n), order="F")
         return out
 
-    def modes(self, rigid_rtol=None, damped=True):
-        """Undamped (and damped) modes (vb_modal_solve).
+    SPARSE_THRESHOLD = 2000  # DOFs above which modes() takes the sparse path, as the CLI
+
+    def modes(self, n_modes=None, band_hz=None, sparse=None, max_iter=None, progress=None,
+              rigid_rtol=None, damped=True):
+        """Natural frequencies, mode shapes, damping and participation.
+
+        Dense path (vb_modal_solve, every mode; the lowest ``n_modes`` if given)
+        for models up to 2000 DOFs; sparse path (vb_modes_sparse_solve:
+        shift-invert Lanczos, ARPACK on CHOLMOD factors; undamped modes only)
+        above that, or when ``band_hz`` or ``max_iter`` is given, or with
+        ``sparse=True`` (``sparse=False`` forces the dense path), as ``vibra
+        modes`` decides. Sparse: the lowest ``n_modes`` (default 10), or every
+        mode with a natural frequency in ``band_hz`` = (lo, hi) Hz (complete by
+        Sturm counts); ``progress(done, total)`` is called as the Lanczos loop
+        runs (done = solves with the factor, total 0 = unknown).
 
         Returns a Result with, for m modes ascending: ``freq_hz``, ``omega_rad_s``,
         ``period_s``, ``lambda_rad2_s2`` (ω²), ``kind`` (elastic, rigid or
         unstable; an unstable mode has omega_rad_s = growth rate and freq_hz 0),
         ``shape`` (n_dofs × m, every model DOF in dof_names order, mass-normalised,
-        largest entry positive), ``shape_retained`` (the DOFs with mass),
-        ``participation``, ``effective_mass_kg``, ``total_mass_kg``, and, for a
+        largest entry positive), ``participation``, ``effective_mass_kg``,
+        ``total_mass_kg``, ``sparse`` (the path taken). Dense only:
+        ``shape_retained`` (the DOFs with mass, ``dof_names_retained``) and, for a
         damped model, ``zeta``, ``damped_freq_hz``, ``damped_omega_n_rad_s``,
-        ``damped_kind``, ``proportional``.
+        ``damped_kind``, ``proportional``. Sparse only: ``residual`` (scaled
+        residual per mode), ``sigma_rad2_s2`` (the shift), ``band_hz``,
+        ``sturm_count``, ``iterations``, ``op_applications``, ``factor_bytes``,
+        ``ncv``.
         """
+        if n_modes is not None and band_hz is not None:
+            raise ValueError("modes: give n_modes or band_hz, not both")
+        if n_modes is not None and (isinstance(n_modes, bool) or
+                                    not isinstance(n_modes, (int, np.integer)) or n_modes < 1):
+            raise ValueError("modes: n_modes must be a whole number >= 1, got %r" % (n_modes,))
+        mdl = self._model().contents
+        rigid_gears = any(not mdl.gears[i].mesh_stiffness > 0 for i in range(mdl.n_gears))
+        big = mdl.n_dofs > self.SPARSE_THRESHOLD and not rigid_gears
+        use_sparse = sparse is True or (sparse is None and (big or band_hz is not None or
+                                                            max_iter is not None))
+        if use_sparse:
+            return self._modes_sparse(n_modes, band_hz, max_iter, progress, rigid_rtol)
+        if band_hz is not None or max_iter is not None:
+            raise ValueError("modes: band_hz and max_iter belong to the sparse path")
+        out = self._modes_dense(rigid_rtol, damped)
+        if n_modes is not None and n_modes < len(out.freq_hz):
+            for k, v in list(out.items()):
+                if isinstance(v, np.ndarray) and k not in ("shape", "shape_retained"):
+                    out[k] = v[:n_modes]
+                elif isinstance(v, list) and k in ("kind", "damped_kind"):
+                    out[k] = v[:n_modes]
+            out["shape"] = out.shape[:, :n_modes]
+            out["shape_retained"] = out.shape_retained[:, :n_modes]
+        return out
+
+    def _modes_sparse(self, n_modes, band_hz, max_iter, progress, rigid_rtol):
+        o = lib.vb_modes_sparse_opts_default()
+        if n_modes is not None:
+            o.n_modes = int(n_modes)
+        if band_hz is not None:
+            lo, hi = band_hz
+            o.use_band = 1
+            o.band_hz[0], o.band_hz[1] = _finite(lo, "band_hz"), _finite(hi, "band_hz")
+        if max_iter is not None:
+            o.max_iter = int(max_iter)
+        if rigid_rtol is not None:
+            o.rigid_rtol = _finite(rigid_rtol, "rigid_rtol")
+        cb = None
+        if progress is not None:
+            if not callable(progress):
+                raise TypeError("progress: expected a callable(done, total)")
+            cb = T.vb_progress_fn(lambda user, done, total: progress(done, total))
+            o.progress.fn = cb
+        sys, err = T.vb_sparse_system(), _new_err()
+        s = lib.vb_model_assemble_sparse(self._model(), C.byref(sys), C.byref(err))
+        if s:
+            lib.vb_sparse_system_free(C.byref(sys))
+            _check(s, err)
+        m = T.vb_modes_sparse()
+        try:
+            _check(lib.vb_modes_sparse_solve(C.byref(sys), C.byref(o), C.byref(m), C.byref(err)),
+                   err)
+            k, n, nf = m.n_modes, m.n, sys.n_full
+            shape = np.zeros((nf, k))
+            shape[np.ctypeslib.as_array(sys.dof, shape=(n,)).astype(np.intp)] = \
+                _copy(m.shape, n * k).reshape((n, k), order="F")
+            out = Result(
+                dof_names=self.dof_names, sparse=True,
+                kind=[_mode_kind(m.kind[j]) for j in range(k)],
+                lambda_rad2_s2=_copy(m.lambda_, k), omega_rad_s=_copy(m.omega_rad_s, k),
+                freq_hz=_copy(m.freq_hz, k), period_s=_copy(m.period_s, k), shape=shape,
+                participation=_copy(m.participation, k),
+                effective_mass_kg=_copy(m.effective_mass, k), residual=_copy(m.residual, k),
+                total_mass_kg=m.total_mass, sigma_rad2_s2=m.sigma,
+                band_hz=(m.band_hz[0], m.band_hz[1]) if m.band else None,
+                sturm_count=m.sturm_count if m.band else None, iterations=m.iterations,
+                op_applications=m.op_applications, factor_bytes=m.factor_bytes, ncv=m.ncv,
+                damped=False)
+            return out
+        finally:
+            lib.vb_modes_sparse_free(C.byref(m))
+            lib.vb_sparse_system_free(C.byref(sys))
+
+    def _modes_dense(self, rigid_rtol, damped):
         sys = self._system()
         opts = lib.vb_modal_opts_default()
         if rigid_rtol is not None:
@@ -441,7 +538,7 @@ class Model:
             out = Result(
                 dof_names=names,
                 dof_names_retained=[names[sys.dof[i]] for i in range(sys.n)],
-                kind=[lib.vb_mode_kind_name(m.kind[j]).decode() for j in range(n)],
+                kind=[_mode_kind(m.kind[j]) for j in range(n)],
                 lambda_rad2_s2=_copy(m.lambda_, n),
                 omega_rad_s=_copy(m.omega_rad_s, n),
                 freq_hz=_copy(m.freq_hz, n),
@@ -451,7 +548,7 @@ class Model:
                 participation=_copy(m.participation, n),
                 effective_mass_kg=_copy(m.effective_mass, n),
                 total_mass_kg=m.total_mass,
-                damped=bool(m.damped))
+                damped=bool(m.damped), sparse=False)
             if m.damped:
                 out.update(zeta=_copy(m.zeta, n), damped_freq_hz=_copy(m.damped_freq_hz, n),
                            damped_omega_n_rad_s=_copy(m.damped_omega_n_rad_s, n),

@@ -80,6 +80,12 @@ _PROTOS = {
     "vb_modes_free": (None, [P(T.vb_modes)]),
     "vb_mode_kind_name": (_cp, [_i]),
     "vb_damped_kind_name": (_cp, [_i]),
+    "vb_model_assemble_sparse": (_i, [P(T.vb_model), P(T.vb_sparse_system), _err]),
+    "vb_sparse_system_free": (None, [P(T.vb_sparse_system)]),
+    "vb_modes_sparse_opts_default": (T.vb_modes_sparse_opts, []),
+    "vb_modes_sparse_solve": (_i, [P(T.vb_sparse_system), P(T.vb_modes_sparse_opts),
+                                   P(T.vb_modes_sparse), _err]),
+    "vb_modes_sparse_free": (None, [P(T.vb_modes_sparse)]),
     # response/frf.h
     "vb_frf_opts_default": (T.vb_frf_opts, []),
     "vb_frf_eval": (_i, [P(T.vb_system), _l, _l, P(T.vb_frf_opts), _sz, _dp, _dp, _dp, _err]),

@@ -85,6 +85,21 @@ class vb_damping(_Struct):
     ]
 
 
+class vb_gear(_Struct):
+    _cname_ = "vb_gear"
+    _fields_ = [
+        ("a", C.c_long),
+        ("b", C.c_long),
+        ("teeth_a", C.c_long),
+        ("teeth_b", C.c_long),
+        ("internal", C.c_int),
+        ("mesh_stiffness", C.c_double),
+        ("radius_a", C.c_double),
+        ("radius_b", C.c_double),
+        ("line", C.c_long),
+    ]
+
+
 class vb_model(_Struct):
     _cname_ = "vb_model"
     _prefix_ = True
@@ -97,7 +112,7 @@ class vb_model(_Struct):
         ("elements", C.POINTER(vb_element)),
         ("damping", vb_damping),
         ("n_gears", C.c_size_t),
-        ("gears", C.c_void_p),
+        ("gears", C.POINTER(vb_gear)),
         ("n_blocks", C.c_size_t),
         ("blocks", C.c_void_p),
         ("n_nonlinear", C.c_size_t),
@@ -137,6 +152,34 @@ class vb_system(_Struct):
     ]
 
 
+class vb_sparse_system(_Struct):
+    _cname_ = "vb_sparse_system"
+    _fields_ = [
+        ("n", C.c_size_t),
+        ("n_full", C.c_size_t),
+        ("dof", C.POINTER(C.c_size_t)),
+        ("kind", C.POINTER(c_enum)),
+        ("M", C.c_void_p),  # vb_csc *, never read from Python
+        ("K", C.c_void_p),
+        ("C", C.c_void_p),
+        ("r", c_double_p),
+        ("n_massless", C.c_size_t),
+        ("has_damping", C.c_int),
+        ("n_zeta_modal", C.c_size_t),
+        ("zeta_modal", c_double_p),
+        ("loss_factor", C.c_double),
+    ]
+
+
+# ---- include/vibra/base/progress.h -----------------------------------------
+vb_progress_fn = C.CFUNCTYPE(None, C.c_void_p, C.c_double, C.c_double)
+
+
+class vb_progress(_Struct):
+    _cname_ = "vb_progress"
+    _fields_ = [("fn", vb_progress_fn), ("user", C.c_void_p)]
+
+
 # ---- include/vibra/modal/modal.h -------------------------------------------
 class vb_modal_opts(_Struct):
     _cname_ = "vb_modal_opts"
@@ -164,6 +207,49 @@ class vb_modes(_Struct):
         ("damped_omega_n_rad_s", c_double_p),
         ("damped_freq_hz", c_double_p),
         ("proportional", C.c_int),
+    ]
+
+
+# ---- include/vibra/modal/modes_sparse.h ------------------------------------
+class vb_modes_sparse_opts(_Struct):
+    _cname_ = "vb_modes_sparse_opts"
+    _fields_ = [
+        ("n_modes", C.c_size_t),
+        ("use_band", C.c_int),
+        ("band_hz", C.c_double * 2),
+        ("ncv", C.c_size_t),
+        ("max_iter", C.c_size_t),
+        ("tol", C.c_double),
+        ("shift_rel", C.c_double),
+        ("residual_tol", C.c_double),
+        ("rigid_rtol", C.c_double),
+        ("progress", vb_progress),
+    ]
+
+
+class vb_modes_sparse(_Struct):
+    _cname_ = "vb_modes_sparse"
+    _fields_ = [
+        ("n_modes", C.c_size_t),
+        ("n", C.c_size_t),
+        ("kind", C.POINTER(c_enum)),
+        ("lambda_", c_double_p),
+        ("omega_rad_s", c_double_p),
+        ("freq_hz", c_double_p),
+        ("period_s", c_double_p),
+        ("shape", c_double_p),
+        ("participation", c_double_p),
+        ("effective_mass", c_double_p),
+        ("residual", c_double_p),
+        ("total_mass", C.c_double),
+        ("sigma", C.c_double),
+        ("band", C.c_int),
+        ("band_hz", C.c_double * 2),
+        ("sturm_count", C.c_size_t),
+        ("iterations", C.c_size_t),
+        ("op_applications", C.c_size_t),
+        ("factor_bytes", C.c_size_t),
+        ("ncv", C.c_size_t),
     ]
 
 

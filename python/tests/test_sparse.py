@@ -1,0 +1,100 @@
+"""The sparse path of Model.modes (shift-invert Lanczos on CHOLMOD factors)
+against the CLI (`vibra modes --sparse`), the closed form of a fixed-edge
+lattice, the dense solver, and Sturm counts."""
+import math
+
+import pytest
+
+from conftest import cli_json, close
+
+np = pytest.importorskip("numpy")
+import vibra  # noqa: E402
+
+NX, NY, M, K = 23, 17, 1.7, 2385.0  # 391 DOFs, distinct low eigenvalues
+
+
+def lattice():
+    """A rectangular lattice of masses joined by springs, edges to ground."""
+    name = lambda i, j: "m%d_%d" % (i, j)  # noqa: E731
+    d = {"name": "lattice", "masses": [], "springs": []}
+    for i in range(NX):
+        for j in range(NY):
+            d["masses"].append({"dof": name(i, j), "m": M})
+            for di, dj in ((1, 0), (0, 1)):
+                a, b = i + di, j + dj
+                other = name(a, b) if a < NX and b < NY else "ground"
+                d["springs"].append({"between": [name(i, j), other], "k": K})
+            if i == 0:
+                d["springs"].append({"between": ["ground", name(i, j)], "k": K})
+            if j == 0:
+                d["springs"].append({"between": ["ground", name(i, j)], "k": K})
+    return d
+
+
+def exact_lambda():
+    i, j = np.arange(1, NX + 1), np.arange(1, NY + 1)
+    s = lambda n, k: 4 * np.sin(k * math.pi / (2 * (n + 1))) ** 2  # noqa: E731
+    return np.sort((K / M) * (s(NX, i)[:, None] + s(NY, j)[None, :]).ravel())
+
+
+@pytest.fixture(scope="module")
+def model_file(tmp_path_factory):
+    d = lattice()
+    lines = ["name: lattice", "masses:"]
+    lines += ["  - {dof: %s, m: %r}" % (m["dof"], m["m"]) for m in d["masses"]]
+    lines += ["springs:"]
+    lines += ["  - {between: [%s, %s], k: %r}" % (s["between"][0], s["between"][1], s["k"])
+              for s in d["springs"]]
+    path = tmp_path_factory.mktemp("lat") / "lattice.yaml"
+    path.write_text("\n".join(lines) + "\n")
+    return str(path)
+
+
+def test_sparse_modes_match_the_cli_and_the_closed_form(model_file):
+    model = vibra.Model.from_yaml(model_file)
+    calls = []
+    m = model.modes(n_modes=6, sparse=True, progress=lambda done, total: calls.append(done))
+    assert m.sparse and calls and calls[-1] > 0
+    want = cli_json("modes", model_file, "--sparse", "--modes", "6")
+    close(m.freq_hz, [w["freq_hz"] for w in want["modes"]], rtol=1e-12)
+    close(m.residual, [w["residual"] for w in want["modes"]], rtol=1e-6, atol=1e-18)
+    shape = np.array([[w["shape"][d] for w in want["modes"]] for d in model.dof_names])
+    close(m.shape, shape, rtol=1e-9, atol=1e-12)
+    close(m.lambda_rad2_s2, exact_lambda()[:6], rtol=1e-10)
+    assert np.all(m.residual < 1e-8)
+
+
+def test_sparse_equals_dense_and_from_dict():
+    model = vibra.Model.from_dict(lattice())
+    s = model.modes(n_modes=8, sparse=True)
+    d = model.modes(n_modes=8)  # small model: the dense path, cut to 8 modes
+    assert not d.sparse and d.freq_hz.size == 8 and d.shape.shape == (NX * NY, 8)
+    close(s.freq_hz, d.freq_hz, rtol=1e-10)
+    close(s.effective_mass_kg, d.effective_mass_kg, rtol=1e-6, atol=1e-9 * d.total_mass_kg)
+    # shapes by M-orthogonality against the dense ones (|cos| = 1 mode by mode)
+    close(np.abs(np.sum(s.shape * d.shape, axis=0)) * M, np.ones(8), rtol=1e-8)
+
+
+def test_sparse_band_is_complete_by_sturm_counts():
+    model = vibra.Model.from_dict(lattice())
+    lam = exact_lambda()
+    lo, hi = math.sqrt(lam[10]) / (2 * math.pi) * 0.999, math.sqrt(lam[30]) / (2 * math.pi) * 1.001
+    m = model.modes(band_hz=(lo, hi))
+    inside = lam[(lam >= (2 * math.pi * lo) ** 2) & (lam <= (2 * math.pi * hi) ** 2)]
+    assert m.sturm_count == inside.size == m.freq_hz.size
+    close(m.lambda_rad2_s2, inside, rtol=1e-10)
+
+
+def test_sparse_errors():
+    model = vibra.Model.from_dict(lattice())
+    with pytest.raises(ValueError):
+        model.modes(n_modes=0)
+    with pytest.raises(ValueError):
+        model.modes(n_modes=3, band_hz=(1, 2))
+    with pytest.raises(ValueError):
+        model.modes(band_hz=(1, 2), sparse=False)
+    with pytest.raises(vibra.VibraError) as e:
+        model.modes(n_modes=NX * NY, sparse=True)
+    assert e.value.status == -1
+    with pytest.raises(TypeError):
+        model.modes(n_modes=3, sparse=True, progress=42)
