@@ -27,6 +27,8 @@
 #include "vibra/io/load_io.h"
 #include "vibra/response/frf.h"
 #include "vibra/response/transient.h"
+#include "vibra/response/frf_sparse.h"
+#include "vibra/response/transient_sparse.h"
 #include "vibra/signal/signal.h"
 #include "vibra/io/signal_io.h"
 #include "vibra/io/freq_table.h"

@@ -1,0 +1,320 @@
+/*
+ * frf_sparse.c: frequency response of a sparse system by complex sparse LU
+ * (see vibra/response/frf_sparse.h).
+ *
+ * Z(ω) = K(1 + iη) − ω²M + iωC is stored on the union pattern of K, M, C in
+ * full (both triangles) CSC with split real and imaginary values, as UMFPACK's
+ * umfpack_zl_* interface takes it: Re Z = K − ω²M, Im Z = ηK + ωC, filled by
+ * vb_csc_sum_values in O(nnz). One umfpack_zl_symbolic on the pattern serves
+ * every frequency; each frequency is one umfpack_zl_numeric and one
+ * umfpack_zl_solve per input (with UMFPACK's default iterative refinement).
+ * Z is complex symmetric, so H_oi = H_io (reciprocity) holds to the solver's
+ * accuracy. Threads take frequencies in a dynamic schedule, each with its own
+ * values, vectors and numeric object; the first failing frequency (lowest
+ * index) is the one reported. Reference: T. A. Davis, "Algorithm 832: UMFPACK
+ * V4.3, an unsymmetric-pattern multifrontal method", ACM TOMS 30, 2004.
+ */
+#include "vibra/response/frf_sparse.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <umfpack.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "base/util_internal.h"
+#include "response/csc_sum_impl.h"
+#include "vibra/base/alloc.h"
+
+vb_frf_sparse_opts vb_frf_sparse_opts_default(void)
+{
+    vb_frf_sparse_opts o = {.quantity = VB_FRF_RECEPTANCE, .threads = 0, .progress = {0}};
+    return o;
+}
+
+/* What every thread reads: the pattern, the symbolic analysis, u and w. */
+typedef struct fs_plan {
+    const vb_sparse_system *sys;
+    vb_frf_quantity q;
+    size_t n, n_in, n_out, n_freq;
+    vb_csc_sum sum;   /* full pattern of K, M, C (terms in that order) */
+    void *symbolic;   /* UMFPACK symbolic object */
+    double control[UMFPACK_CONTROL];
+    double *U;        /* n × n_in real right-hand sides */
+    double *W;        /* n × n_out real output weights */
+    double *a0;       /* n_out constant terms */
+} fs_plan;
+
+/* Per-thread workspace. */
+typedef struct fs_work {
+    double *ax, *az; /* values of Z */
+    double *xr, *xi, *bi;
+} fs_work;
+
+static void work_free(fs_work *w)
+{
+    free(w->ax), free(w->az), free(w->xr), free(w->xi), free(w->bi);
+}
+
+static int work_alloc(fs_work *w, size_t nnz, size_t n)
+{
+    w->ax = vb_malloc((nnz ? nnz : 1) * sizeof(double));
+    w->az = vb_malloc((nnz ? nnz : 1) * sizeof(double));
+    w->xr = vb_util_zeros(n), w->xi = vb_util_zeros(n), w->bi = vb_util_zeros(n);
+    return w->ax && w->az && w->xr && w->xi && w->bi ? VB_OK : VB_ENOMEM;
+}
+
+static void plan_free(fs_plan *p)
+{
+    if (p->symbolic) umfpack_zl_free_symbolic(&p->symbolic);
+    vb_csc_sum_free(&p->sum);
+    free(p->U), free(p->W), free(p->a0);
+}
+
+static int is_base(vb_frf_quantity q)
+{
+    return q == VB_FRF_TRANSMISSIBILITY || q == VB_FRF_RELATIVE_TRANSMISSIBILITY;
+}
+
+/* Kept index of model DOF d, or -1 (out of range, or not kept). */
+static long kept_index(const vb_sparse_system *sys, long d)
+{
+    if (d < 0 || (size_t)d >= sys->n_full) return -1;
+    if ((size_t)d < sys->n && sys->dof[d] == (size_t)d) return d; /* the usual identity map */
+    for (size_t i = 0; i < sys->n; i++)
+        if (sys->dof[i] == (size_t)d) return (long)i;
+    return -1;
+}
+
+static int check_args(const vb_sparse_system *sys, size_t n_in, size_t n_out,
+                      const vb_frf_sparse_opts *o, size_t n_freq, const double *freq_hz,
+                      vb_error *err)
+{
+    if ((unsigned)o->quantity > VB_FRF_FORCE_TRANSMISSIBILITY)
+        return vb_error_set(err, VB_EINVAL, "unknown FRF quantity");
+    if (n_in == 0 || n_out == 0)
+        return vb_error_set(err, VB_EINVAL, "give at least one input and one output DOF");
+    if (is_base(o->quantity) && n_in != 1)
+        return vb_error_set(err, VB_EINVAL, "base transmissibility has one input (the ground)");
+    if (o->quantity == VB_FRF_FORCE_TRANSMISSIBILITY && n_out != 1)
+        return vb_error_set(err, VB_EINVAL, "force transmissibility has one output (the ground)");
+    if (sys->n_zeta_modal > 0)
+        return vb_error_set(err, VB_EUNSUPPORTED,
+                            "modal damping ratios are not a sparse damping matrix: the sparse "
+                            "direct FRF needs element dampers, Rayleigh damping or a loss factor");
+    if (o->threads < 0) return vb_error_set(err, VB_EINVAL, "threads must be >= 0");
+    for (size_t k = 0; k < n_freq; k++)
+        if (!(isfinite(freq_hz[k]) && freq_hz[k] >= 0))
+            return vb_error_set(err, VB_EINVAL, "frequency %zu (%g Hz) must be finite and >= 0",
+                                k + 1, freq_hz[k]);
+    return VB_OK;
+}
+
+/* m = M r (n entries). */
+static void mass_r(const vb_sparse_system *sys, double *m)
+{
+    vb_csc_matvec(sys->M, sys->r, m);
+}
+
+/* U, W and a0 of the quantity (see the header's table). */
+static int set_vectors(fs_plan *p, const long *input, const long *output, vb_error *err)
+{
+    const vb_sparse_system *s = p->sys;
+    size_t n = p->n;
+    vb_frf_quantity q = p->q;
+    for (size_t i = 0; i < p->n_in; i++) {
+        double *u = p->U + i * n;
+        if (is_base(q)) {
+            mass_r(s, u);
+            continue;
+        }
+        long k = kept_index(s, input[i]);
+        if (k < 0) return vb_error_set(err, VB_EINVAL, "input DOF index %ld out of range", input[i]);
+        if (q == VB_FRF_FORCE_TRANSMISSIBILITY && s->r[k] == 0)
+            return vb_error_set(err, VB_EINVAL,
+                                "force transmissibility needs a translational input");
+        u[k] = 1.0;
+    }
+    for (size_t o = 0; o < p->n_out; o++) {
+        double *w = p->W + o * n;
+        if (q == VB_FRF_FORCE_TRANSMISSIBILITY) {
+            mass_r(s, w);
+            p->a0[o] = 1.0;
+            continue;
+        }
+        long k = kept_index(s, output[o]);
+        if (k < 0)
+            return vb_error_set(err, VB_EINVAL, "output DOF index %ld out of range", output[o]);
+        w[k] = 1.0;
+        p->a0[o] = q == VB_FRF_TRANSMISSIBILITY ? s->r[k] : 0.0;
+    }
+    return VB_OK;
+}
+
+static int plan_init(fs_plan *p, const vb_sparse_system *sys, const vb_frf_sparse_opts *o,
+                     size_t n_in, const long *input, size_t n_out, const long *output,
+                     vb_error *err)
+{
+    memset(p, 0, sizeof *p);
+    p->sys = sys, p->q = o->quantity, p->n = sys->n, p->n_in = n_in, p->n_out = n_out;
+    const vb_csc *terms[3] = {sys->K, sys->M, sys->C};
+    int st = vb_csc_sum_init(&p->sum, 3, terms, 1, err);
+    if (st) return st;
+    p->U = vb_util_zeros(p->n * n_in), p->W = vb_util_zeros(p->n * n_out);
+    p->a0 = vb_util_zeros(n_out);
+    if (!p->U || !p->W || !p->a0) return vb_error_set(err, VB_ENOMEM, "out of memory");
+    if ((st = set_vectors(p, input, output, err))) return st;
+    umfpack_zl_defaults(p->control);
+    double info[UMFPACK_INFO];
+    const vb_csc *z = p->sum.pat;
+    long us = umfpack_zl_symbolic((long)p->n, (long)p->n, z->colptr, z->rowind, NULL, NULL,
+                                  &p->symbolic, p->control, info);
+    if (us == UMFPACK_ERROR_out_of_memory)
+        return vb_error_set(err, VB_ENOMEM, "out of memory in the sparse LU analysis (%zu DOFs)",
+                            p->n);
+    if (us != UMFPACK_OK)
+        return vb_error_set(err, VB_ELAPACK, "UMFPACK symbolic analysis failed (status %ld)", us);
+    return VB_OK;
+}
+
+/* H for every pair at frequency f (Hz) into h_re/h_im[p] (pairs p = o + n_out i). */
+static int eval_one(const fs_plan *p, fs_work *w, double f, double *h_re, double *h_im)
+{
+    const vb_csc *z = p->sum.pat;
+    double om = VB_TWO_PI * f, eta = p->sys->loss_factor;
+    double c_re[3] = {1.0, -om * om, 0.0}, c_im[3] = {eta, 0.0, om};
+    vb_csc_sum_values(&p->sum, c_re, w->ax);
+    vb_csc_sum_values(&p->sum, c_im, w->az);
+    double info[UMFPACK_INFO];
+    void *num = NULL;
+    long us = umfpack_zl_numeric(z->colptr, z->rowind, w->ax, w->az, p->symbolic, &num,
+                                 p->control, info);
+    int st = us == UMFPACK_OK                      ? VB_OK
+             : us == UMFPACK_WARNING_singular_matrix ? VB_ESINGULAR
+             : us == UMFPACK_ERROR_out_of_memory     ? VB_ENOMEM
+                                                     : VB_ELAPACK;
+    /* g(ω): receptance 1, mobility iω, accelerance −ω², transmissibilities ω² */
+    double g_re = p->q == VB_FRF_RECEPTANCE ? 1 : p->q == VB_FRF_MOBILITY ? 0 : -om * om;
+    double g_im = p->q == VB_FRF_MOBILITY ? om : 0;
+    if (p->q >= VB_FRF_TRANSMISSIBILITY) g_re = om * om;
+    for (size_t i = 0; st == VB_OK && i < p->n_in; i++) {
+        us = umfpack_zl_solve(UMFPACK_A, z->colptr, z->rowind, w->ax, w->az, w->xr, w->xi,
+                              p->U + i * p->n, w->bi, num, p->control, info);
+        if (us != UMFPACK_OK) {
+            st = us == UMFPACK_WARNING_singular_matrix ? VB_ESINGULAR : VB_ELAPACK;
+            break;
+        }
+        for (size_t o = 0; o < p->n_out; o++) {
+            const double *wo = p->W + o * p->n;
+            double sr = 0, si = 0;
+            for (size_t k = 0; k < p->n; k++)
+                if (wo[k] != 0) sr += wo[k] * w->xr[k], si += wo[k] * w->xi[k];
+            size_t pr = o + p->n_out * i;
+            h_re[pr] = p->a0[o] + g_re * sr - g_im * si;
+            h_im[pr] = g_re * si + g_im * sr;
+            if (!isfinite(h_re[pr]) || !isfinite(h_im[pr])) st = VB_ESINGULAR;
+        }
+    }
+    if (num) umfpack_zl_free_numeric(&num);
+    return st;
+}
+
+static int frequency_error(int st, double f, vb_error *err)
+{
+    if (st == VB_ESINGULAR && f == 0)
+        return vb_error_set(err, st,
+                            "Z(0) is singular: the model has a rigid-body mode (or a part "
+                            "with no spring to the rest), so there is no static response; "
+                            "start the range above 0 Hz");
+    if (st == VB_ESINGULAR)
+        return vb_error_set(err, st, "Z(w) is singular at %.17g Hz (undamped resonance)", f);
+    if (st == VB_ENOMEM)
+        return vb_error_set(err, st, "out of memory in the sparse LU at %.17g Hz", f);
+    return vb_error_set(err, st, "UMFPACK failed at %.17g Hz", f);
+}
+
+static int thread_count(const vb_frf_sparse_opts *o, size_t n_freq)
+{
+    int nt = 1;
+#ifdef _OPENMP
+    nt = o->threads > 0 ? o->threads : omp_get_max_threads();
+#else
+    (void)o;
+#endif
+    if ((size_t)nt > n_freq) nt = n_freq > 0 ? (int)n_freq : 1;
+    return nt;
+}
+
+/* Every frequency, threaded; status[k] per frequency. hbuf: n_pairs per frequency. */
+static int run(const fs_plan *p, const vb_frf_sparse_opts *o, const double *freq_hz, double *re,
+               double *im, int *status)
+{
+    size_t nf = p->n_freq, np = p->n_in * p->n_out;
+    int nt = thread_count(o, nf), oom = 0;
+    double done = 0;
+    (void)nt;
+    VB_OMP("omp parallel num_threads(nt)")
+    {
+        fs_work w = {0};
+        double *hr = vb_malloc(np * sizeof(double)), *hi = vb_malloc(np * sizeof(double));
+        int ok = work_alloc(&w, p->sum.pat->nnz, p->n) == VB_OK && hr && hi;
+        if (!ok) {
+            VB_OMP("omp atomic write")
+            oom = 1;
+        }
+        VB_OMP("omp for schedule(dynamic)")
+        for (size_t k = 0; k < nf; k++) {
+            status[k] = ok ? eval_one(p, &w, freq_hz[k], hr, hi) : VB_ENOMEM;
+            for (size_t q = 0; status[k] == VB_OK && q < np; q++)
+                re[q * nf + k] = hr[q], im[q * nf + k] = hi[q];
+            double d;
+            VB_OMP("omp atomic capture")
+            d = ++done;
+            if (o->progress.fn) o->progress.fn(o->progress.user, d, (double)nf);
+        }
+        free(hr), free(hi);
+        work_free(&w);
+    }
+    return oom ? VB_ENOMEM : VB_OK;
+}
+
+int vb_frf_sparse_eval(const vb_sparse_system *sys, size_t n_in, const long *input, size_t n_out,
+                       const long *output, const vb_frf_sparse_opts *opts, size_t n_freq,
+                       const double *freq_hz, double *re, double *im, vb_error *err)
+{
+    vb_frf_sparse_opts o = opts ? *opts : vb_frf_sparse_opts_default();
+    int st = check_args(sys, n_in, n_out, &o, n_freq, freq_hz, err);
+    if (st) return st;
+    fs_plan p;
+    st = plan_init(&p, sys, &o, n_in, input, n_out, output, err);
+    p.n_freq = n_freq;
+    int *status = st ? NULL : vb_calloc(n_freq ? n_freq : 1, sizeof *status);
+    if (st == VB_OK && !status) st = vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (st == VB_OK && run(&p, &o, freq_hz, re, im, status))
+        st = vb_error_set(err, VB_ENOMEM, "out of memory for the sparse LU workspaces");
+    for (size_t k = 0; st == VB_OK && k < n_freq; k++)
+        if (status[k]) st = frequency_error(status[k], freq_hz[k], err);
+    free(status);
+    plan_free(&p);
+    return st;
+}
+
+void vb_frf_sparse_unit(const vb_sparse_system *sys, vb_frf_quantity q, long input, long output,
+                        char *unit, size_t size)
+{
+    if (q >= VB_FRF_TRANSMISSIBILITY) {
+        snprintf(unit, size, "1");
+        return;
+    }
+    long ki = kept_index(sys, input), ko = kept_index(sys, output);
+    /* a rotation unless it moves with a ground translation (as vb_frf's unit) */
+    int rot_out = ko < 0 || sys->r[ko] == 0, rot_in = ki < 0 || sys->r[ki] == 0;
+    const char *x = rot_out ? "rad" : "m", *f = rot_in ? "(N*m)" : "N";
+    const char *fmt = q == VB_FRF_RECEPTANCE ? "%s/%s"
+                      : q == VB_FRF_MOBILITY ? "(%s/s)/%s"
+                                             : "(%s/s^2)/%s";
+    snprintf(unit, size, fmt, x, f);
+}
