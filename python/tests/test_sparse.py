@@ -98,3 +98,36 @@ def test_sparse_errors():
     assert e.value.status == -1
     with pytest.raises(TypeError):
         model.modes(n_modes=3, sparse=True, progress=42)
+
+
+def test_sparse_frf_equals_the_dense_path():
+    d = lattice()
+    d["dampers"] = [{"between": ["m0_0", "m5_7"], "c": 3.7}]
+    d["damping"] = {"rayleigh": {"alpha": 0.03, "beta": 1.1e-4}}
+    model = vibra.Model.from_dict(d)
+    f = np.linspace(0.0, 12.0, 41)
+    calls = []
+    Hs = model.frf(f, "m3_4", "m11_9", sparse=True, threads=1,
+                   progress=lambda done, total: calls.append((done, total)))
+    Hd = model.frf(f, "m3_4", "m11_9")
+    close(np.abs(Hs - Hd), np.zeros(f.size), atol=1e-10 * np.abs(Hd).max())
+    assert calls and calls[-1][0] == calls[-1][1] == f.size
+    T = model.frf(f, response="m11_9", quantity="transmissibility", sparse=True)
+    Td = model.frf(f, response="m11_9", quantity="transmissibility")
+    close(np.abs(T - Td), np.zeros(f.size), atol=1e-10 * np.abs(Td).max())
+
+
+def test_sparse_frf_through_a_massless_node():
+    # Guyan condensation is exact for the receptance between DOFs with mass.
+    d = {"masses": [{"dof": "a", "m": 2.385}, {"dof": "c", "m": 0.913}],
+         "springs": [{"between": ["ground", "a"], "k": 1234.5},
+                     {"between": ["a", "node"], "k": 2345.6},
+                     {"between": ["node", "c"], "k": 543.21},
+                     {"between": ["node", "ground"], "k": 99.9}],
+         "dampers": [{"between": ["a", "c"], "c": 0.77}]}
+    model = vibra.Model.from_dict(d)
+    f = np.linspace(0.2, 9.0, 23)
+    Hs, Hd = model.frf(f, "a", "c", sparse=True), model.frf(f, "a", "c")
+    close(np.abs(Hs - Hd), np.zeros(f.size), atol=1e-11 * np.abs(Hd).max())
+    with pytest.raises(ValueError):
+        model.frf(f, "a", "c", sparse=True, method="modal")

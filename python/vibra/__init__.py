@@ -149,6 +149,16 @@ def _parse(fn, text, name):
     return v.value
 
 
+def _progress_cb(progress):
+    """A vb_progress_fn calling progress(done, total), or None; the caller keeps it alive
+    for the duration of the C call."""
+    if progress is None:
+        return None
+    if not callable(progress):
+        raise TypeError("progress: expected a callable(done, total)")
+    return T.vb_progress_fn(lambda user, done, total: progress(done, total))
+
+
 @functools.lru_cache(maxsize=None)
 def _mode_kind(k):
     return lib.vb_mode_kind_name(k).decode()
@@ -487,17 +497,10 @@ class Model:
             o.max_iter = int(max_iter)
         if rigid_rtol is not None:
             o.rigid_rtol = _finite(rigid_rtol, "rigid_rtol")
-        cb = None
-        if progress is not None:
-            if not callable(progress):
-                raise TypeError("progress: expected a callable(done, total)")
-            cb = T.vb_progress_fn(lambda user, done, total: progress(done, total))
+        cb = _progress_cb(progress)
+        if cb is not None:
             o.progress.fn = cb
-        sys, err = T.vb_sparse_system(), _new_err()
-        s = lib.vb_model_assemble_sparse(self._model(), C.byref(sys), C.byref(err))
-        if s:
-            lib.vb_sparse_system_free(C.byref(sys))
-            _check(s, err)
+        sys, err = self._sparse_system(), _new_err()
         m = T.vb_modes_sparse()
         try:
             _check(lib.vb_modes_sparse_solve(C.byref(sys), C.byref(o), C.byref(m), C.byref(err)),
@@ -560,7 +563,7 @@ class Model:
             lib.vb_modes_free(C.byref(m))
 
     def frf(self, freq_hz, excitation=None, response=None, quantity="receptance",
-            method="direct"):
+            method="direct", sparse=None, threads=0, progress=None):
         """Frequency response H(f) at the given frequencies (vb_frf_eval).
 
         ``excitation`` and ``response`` are DOF names (or indices): the DOF where
@@ -571,6 +574,12 @@ class Model:
         ``method`` direct (complex solve per frequency) or modal. The dynamic
         stiffness is K(1 + iη) + iωC − ω²M. Returns a complex128 array, one
         value per frequency (Hz, >= 0).
+
+        Large models (more than 2000 DOFs, or ``sparse=True``) take the sparse
+        direct path (vb_frf_sparse_eval: one UMFPACK complex LU per frequency,
+        ``threads`` OpenMP threads over the frequencies, 0 = the OpenMP default;
+        ``progress(done, total)`` counts frequencies); ``method`` must then be
+        direct, and modal damping ratios are not supported there.
         """
         f = _as_f64(freq_hz, "freq_hz")
         q = _parse(lib.vb_frf_quantity_parse, quantity, "quantity")
@@ -582,6 +591,11 @@ class Model:
             raise ValueError("frf: give response (the DOF whose response is measured)")
         a = -1 if excitation is None or base else self.dof_index(excitation)
         b = -1 if response is None else self.dof_index(response)
+        if sparse is True or (sparse is None and
+                              len(self.dof_names) > self.SPARSE_THRESHOLD):
+            if method != "direct":
+                raise ValueError("frf: the sparse path is direct only (method='direct')")
+            return self._frf_sparse(f, a, b, q, threads, progress)
         sys = self._system()
         opts = lib.vb_frf_opts_default()
         opts.quantity, opts.method = q, meth
@@ -589,6 +603,31 @@ class Model:
         _check(lib.vb_frf_eval(C.byref(sys), a, b, C.byref(opts), f.size, _ptr(f), _ptr(re),
                                _ptr(im), C.byref(err)), err)
         return re + 1j * im
+
+    def _sparse_system(self):
+        sys, err = T.vb_sparse_system(), _new_err()
+        s = lib.vb_model_assemble_sparse(self._model(), C.byref(sys), C.byref(err))
+        if s:
+            lib.vb_sparse_system_free(C.byref(sys))
+            _check(s, err)
+        return sys
+
+    def _frf_sparse(self, f, a, b, q, threads, progress):
+        o = lib.vb_frf_sparse_opts_default()
+        o.quantity, o.threads = q, int(threads)
+        cb = _progress_cb(progress)
+        if cb is not None:
+            o.progress.fn = cb
+        sys = self._sparse_system()
+        try:
+            re, im, err = np.empty(f.size), np.empty(f.size), _new_err()
+            ia, ib = C.c_long(a), C.c_long(b)
+            _check(lib.vb_frf_sparse_eval(C.byref(sys), 1, C.byref(ia), 1, C.byref(ib),
+                                          C.byref(o), f.size, _ptr(f), _ptr(re), _ptr(im),
+                                          C.byref(err)), err)
+            return re + 1j * im
+        finally:
+            lib.vb_sparse_system_free(C.byref(sys))
 
     def simulate(self, duration_s, dt_s=None, method="exact", loads=None, initial=None,
                  **options):

@@ -91,6 +91,9 @@ _PROTOS = {
     "vb_frf_eval": (_i, [P(T.vb_system), _l, _l, P(T.vb_frf_opts), _sz, _dp, _dp, _dp, _err]),
     "vb_frf_quantity_parse": (_i, [_cp, P(_i), _err]),
     "vb_frf_method_parse": (_i, [_cp, P(_i), _err]),
+    "vb_frf_sparse_opts_default": (T.vb_frf_sparse_opts, []),
+    "vb_frf_sparse_eval": (_i, [P(T.vb_sparse_system), _sz, P(_l), _sz, P(_l),
+                                P(T.vb_frf_sparse_opts), _sz, _dp, _dp, _dp, _err]),
     # model/load.h, io/load_io.h, response/transient.h
     "vb_loads_init": (None, [P(T.vb_loads)]),
     "vb_loads_free": (None, [P(T.vb_loads)]),

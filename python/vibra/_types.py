@@ -267,6 +267,12 @@ class vb_frf_opts(_Struct):
     ]
 
 
+# ---- include/vibra/response/frf_sparse.h -----------------------------------
+class vb_frf_sparse_opts(_Struct):
+    _cname_ = "vb_frf_sparse_opts"
+    _fields_ = [("quantity", c_enum), ("threads", C.c_int), ("progress", vb_progress)]
+
+
 # ---- include/vibra/model/load.h --------------------------------------------
 class vb_load(_Struct):
     _cname_ = "vb_load"
