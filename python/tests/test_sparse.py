@@ -131,3 +131,34 @@ def test_sparse_frf_through_a_massless_node():
     close(np.abs(Hs - Hd), np.zeros(f.size), atol=1e-11 * np.abs(Hd).max())
     with pytest.raises(ValueError):
         model.frf(f, "a", "c", sparse=True, method="modal")
+
+
+def test_sparse_newmark_and_hht_equal_the_dense_integrators(tmp_path):
+    import os
+    from conftest import EXAMPLES
+    src = os.path.join(EXAMPLES, "three-storey-loads.yaml")
+    with pytest.raises(ValueError):  # modal damping ratios: not on the sparse path
+        vibra.Model.from_yaml(src).simulate(0.1, dt_s=0.002, sparse=True)
+    text = open(src).read().replace("modal: 0.05", "rayleigh: {alpha: 0.21, beta: 0.0023}")
+    text = text.replace("file: data/", "file: %s/data/" % EXAMPLES)
+    assert "rayleigh" in text and EXAMPLES in text
+    path = tmp_path / "loads-rayleigh.yaml"
+    path.write_text(text)
+    model = vibra.Model.from_yaml(str(path))
+    for method in ("newmark", "hht"):
+        d = model.simulate(1.0, dt_s=0.002, method=method)
+        calls = []
+        s = model.simulate(1.0, dt_s=0.002, method=method, sparse=True,
+                           progress=lambda done, total: calls.append(done))
+        assert s.dof_names == d.dof_names and calls
+        close(s.t_s, d.t_s, rtol=1e-14, atol=1e-15)
+        for key in ("x", "v", "a"):
+            close(s[key], d[key], rtol=1e-9, atol=1e-10 * np.abs(d[key]).max())
+    one = model.simulate(1.0, dt_s=0.002, method="newmark", sparse=True, dofs=["floor3"])
+    assert one.dof_names == ["floor3"] and one.x.shape == (d.t_s.size, 1)
+    dn = model.simulate(1.0, dt_s=0.002, method="newmark")
+    close(one.x[:, 0], dn.x[:, 2], rtol=1e-9, atol=1e-10 * np.abs(dn.x[:, 2]).max())
+    with pytest.raises(vibra.VibraError):
+        model.simulate(1.0, dt_s=0.002, method="rk45", sparse=True)
+    with pytest.raises(TypeError):
+        model.simulate(1.0, dt_s=0.002, sparse=True, rtol=1e-6)

@@ -629,9 +629,9 @@ class Model:
         finally:
             lib.vb_sparse_system_free(C.byref(sys))
 
-    def simulate(self, duration_s, dt_s=None, method="exact", loads=None, initial=None,
-                 **options):
-        """Time response (vb_transient_solve) at every model DOF.
+    def simulate(self, duration_s, dt_s=None, method=None, loads=None, initial=None,
+                 sparse=None, dofs=None, progress=None, **options):
+        """Time response (vb_transient_solve; vb_transient_sparse_solve for large models).
 
         ``loads``: None takes the loads and initial conditions of the model file
         (vb_loads_read_yaml; a model from from_dict has none then); otherwise a
@@ -639,26 +639,45 @@ class Model:
         vb_loads_add: ``{"kind": "harmonic", "dof": "m1", "amplitude": 100.0,
         "freq_hz": 5.0, "phase_rad": 0.0}``, step/impulse (``t0_s``), ramp
         (``t0_s``, ``t1_s``, ``rate``), pulse (``t0_s``, ``duration_s``,
-        ``shape``: half_sine, rectangular, triangular), table (``t_s``,
+        ``shape``: half-sine, rectangular, triangular), table (``t_s``,
         ``value`` arrays), ground_acceleration (``t_s``, ``value`` in m/s²).
-        ``initial``: a list of ``{"dof", "x", "v"}``. ``method``: exact,
-        newmark, hht, rk45, analytic. ``dt_s`` defaults to duration_s/1000 (as
-        the CLI). Other options (beta, gamma, alpha, rtol, atol, adaptive,
-        max_steps, steps_per_period) are the fields of vb_transient_opts.
+        ``initial``: a list of ``{"dof", "x", "v"}``. ``dt_s`` defaults to
+        duration_s/1000 (as the CLI). ``dofs``: the DOFs to return (names or
+        indices; default every model DOF).
 
-        Returns a Result with ``t_s`` (n_t), ``x``, ``v``, ``a`` (n_t × n_dofs,
-        model DOF order; relative to the ground under ground acceleration) and
-        ``dof_names``.
+        Dense path (models up to 2000 DOFs): ``method`` exact (default), newmark,
+        hht, rk45 or analytic; other options (beta, gamma, alpha, rtol, atol,
+        adaptive, max_steps, steps_per_period) are the fields of
+        vb_transient_opts. Sparse path (above 2000 DOFs, or ``sparse=True``):
+        newmark (default) or hht on the sparse matrices, one factorisation per
+        step size; options beta, gamma, alpha, steps_per_period;
+        ``progress(done, total)`` counts steps.
+
+        Returns a Result with ``t_s`` (n_t), ``x``, ``v``, ``a`` (n_t × the DOFs
+        returned; relative to the ground under ground acceleration) and
+        ``dof_names`` (those DOFs).
         """
-        sys = self._system()
-        opts = lib.vb_transient_opts_default()
+        use_sparse = sparse is True or (sparse is None and
+                                        len(self.dof_names) > self.SPARSE_THRESHOLD)
+        cols = None if dofs is None else [self.dof_index(d) for d in dofs]
+        if use_sparse:
+            opts = lib.vb_transient_sparse_opts_default()
+            allowed = ("beta", "gamma", "alpha", "steps_per_period")
+            method = method or "newmark"
+        else:
+            opts = lib.vb_transient_opts_default()
+            allowed = ("beta", "gamma", "alpha", "rtol", "atol", "adaptive", "max_steps",
+                       "steps_per_period")
+            method = method or "exact"
+            if progress is not None:
+                raise ValueError("simulate: progress is reported on the sparse path only")
         opts.method = _parse(lib.vb_transient_method_parse, method, "method")
         opts.duration_s = _finite(duration_s, "duration_s")
         opts.dt_s = opts.duration_s / 1000 if dt_s is None else _finite(dt_s, "dt_s")
         for k, v in options.items():
-            if k not in dict(T.vb_transient_opts._fields_) or k in ("method", "duration_s",
-                                                                  "dt_s"):
-                raise TypeError("simulate: unknown option %r" % k)
+            if k not in allowed:
+                raise TypeError("simulate: unknown option %r (%s path: %s)"
+                                % (k, "sparse" if use_sparse else "dense", ", ".join(allowed)))
             setattr(opts, k, v if k in ("adaptive", "max_steps") else _finite(v, k))
         ld, err = T.vb_loads(), _new_err()
         lib.vb_loads_init(C.byref(ld))
@@ -669,9 +688,74 @@ class Model:
                                               C.byref(err)), err)
             else:
                 self._add_loads(ld, loads or [], initial or [], keep, err)
-            return self._integrate(sys, ld, opts, err)
+            if use_sparse:
+                return self._integrate_sparse(ld, opts, cols, progress, err)
+            out = self._integrate(self._system(), ld, opts, err)
+            if cols is not None:
+                for key in ("x", "v", "a"):
+                    out[key] = np.ascontiguousarray(out[key][:, cols])
+                out["dof_names"] = [self.dof_names[c] for c in cols]
+            return out
         finally:
             lib.vb_loads_free(C.byref(ld))
+
+    @staticmethod
+    def _history_sink(cap, n):
+        """A buffer of cap samples × n values and the sink that fills it."""
+        buf = {"t": np.empty(cap), "x": np.empty((cap, n)), "v": np.empty((cap, n)),
+               "a": np.empty((cap, n)), "k": 0}
+
+        def sink(user, t, nn, x, v, a):
+            k = buf["k"]
+            if k == buf["t"].size:  # adaptive rk45 may give more outputs: grow
+                for key in ("t", "x", "v", "a"):
+                    buf[key] = np.concatenate([buf[key], np.empty_like(buf[key])])
+            buf["t"][k] = t
+            for key, p in (("x", x), ("v", v), ("a", a)):
+                C.memmove(buf[key][k].ctypes.data, p, nn * 8)
+            buf["k"] = k + 1
+            return 0
+
+        return buf, T.vb_transient_sink(sink)
+
+    def _integrate(self, sys, ld, opts, err):
+        buf, cb = self._history_sink(int(math.ceil(opts.duration_s / opts.dt_s)) + 2, sys.n)
+        _check(lib.vb_transient_solve(C.byref(sys), C.byref(ld), C.byref(opts), cb, None,
+                                      C.byref(err)), err)
+        k, nf = buf["k"], sys.n_full
+        out = Result(t_s=buf["t"][:k].copy(), dof_names=self.dof_names)
+        for key in ("x", "v", "a"):
+            X = np.ascontiguousarray(buf[key][:k])  # k×n row-major = n×k column-major
+            Y = np.empty((k, nf))
+            lib.vb_system_expand(C.byref(sys), k, _ptr(X), _ptr(Y))
+            out[key] = Y
+        return out
+
+    def _integrate_sparse(self, ld, opts, cols, progress, err):
+        names = self.dof_names
+        if cols is None:  # every DOF, in model order
+            cols = list(range(len(names)))
+        idx = np.array(cols, dtype=np.int64 if C.sizeof(C.c_long) == 8 else np.int32)
+        opts.n_out, opts.out_dofs = idx.size, idx.ctypes.data_as(C.POINTER(C.c_long))
+        pcb = _progress_cb(progress)
+        if pcb is not None:
+            opts.progress.fn = pcb
+        sys = self._sparse_system()
+        try:
+            if sys.n_zeta_modal:  # the sparse integrators have no modal damping: refuse
+                raise ValueError("simulate: the sparse path does not support modal damping "
+                                 "ratios (damping: modal); use Rayleigh damping or sparse=False")
+            buf, cb = self._history_sink(int(math.ceil(opts.duration_s / opts.dt_s)) + 2,
+                                         idx.size)
+            _check(lib.vb_transient_sparse_solve(C.byref(sys), C.byref(ld), C.byref(opts), cb,
+                                                 None, C.byref(err)), err)
+        finally:
+            lib.vb_sparse_system_free(C.byref(sys))
+        k = buf["k"]
+        out = Result(t_s=buf["t"][:k].copy(), dof_names=[names[c] for c in cols])
+        for key in ("x", "v", "a"):
+            out[key] = buf[key][:k].copy()
+        return out
 
     def _add_loads(self, ld, loads, initial, keep, err):
         for i, d in enumerate(loads):

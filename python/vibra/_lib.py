@@ -104,6 +104,10 @@ _PROTOS = {
     "vb_transient_method_parse": (_i, [_cp, P(_i), _err]),
     "vb_transient_solve": (_i, [P(T.vb_system), P(T.vb_loads), P(T.vb_transient_opts),
                                 T.vb_transient_sink, C.c_void_p, _err]),
+    "vb_transient_sparse_opts_default": (T.vb_transient_sparse_opts, []),
+    "vb_transient_sparse_solve": (_i, [P(T.vb_sparse_system), P(T.vb_loads),
+                                       P(T.vb_transient_sparse_opts), T.vb_transient_sink,
+                                       C.c_void_p, _err]),
     # spectra/rspec.h, srs.h, gm.h
     "vb_rspec_opts_default": (T.vb_rspec_opts, []),
     "vb_rspec_solve": (_i, [_sz, _d, _dp, P(T.vb_rspec_opts), P(T.vb_rspec), _err]),

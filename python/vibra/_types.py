@@ -334,6 +334,22 @@ class vb_transient_opts(_Struct):
     ]
 
 
+class vb_transient_sparse_opts(_Struct):
+    _cname_ = "vb_transient_sparse_opts"  # include/vibra/response/transient_sparse.h
+    _fields_ = [
+        ("method", c_enum),
+        ("duration_s", C.c_double),
+        ("dt_s", C.c_double),
+        ("beta", C.c_double),
+        ("gamma", C.c_double),
+        ("alpha", C.c_double),
+        ("steps_per_period", C.c_double),
+        ("n_out", C.c_size_t),
+        ("out_dofs", C.POINTER(C.c_long)),
+        ("progress", vb_progress),
+    ]
+
+
 vb_transient_sink = C.CFUNCTYPE(C.c_int, C.c_void_p, C.c_double, C.c_size_t, c_double_p,
                                 c_double_p, c_double_p)
 
