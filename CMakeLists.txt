@@ -267,8 +267,10 @@ endif()
 # python3 searches under the prefix (lib/python3.X/dist-packages: /usr/local/lib/python3.11/
 # dist-packages for the default prefix), with _config.py recording the install-time
 # libdir so `import vibra` finds the installed libvibra.so. Its pytest suite is a ctest
-# test when a python3 with numpy and pytest is found (Debian's /usr/bin/python3 first);
-# not in the sanitizer build, whose libvibra.so needs libasan preloaded into python3.
+# test when a python3 with numpy and pytest is found (Debian's /usr/bin/python3 first).
+# In the sanitizer build python3 runs with libasan preloaded (the instrumented libvibra.so
+# needs it first in the process) and without LeakSanitizer (the interpreter's own
+# allocations at exit are not leaks of ours; the C tests check leaks).
 find_program(VIBRA_PYTHON3 NAMES python3 HINTS /usr/bin)
 set(VIBRA_PYTHON_DIR "" CACHE STRING "Python package folder, relative to the install prefix")
 if(VIBRA_PYTHON3 AND NOT VIBRA_PYTHON_DIR)
@@ -283,15 +285,24 @@ install(DIRECTORY python/vibra DESTINATION ${VIBRA_PYTHON_DIR}
         PATTERN "__pycache__" EXCLUDE PATTERN "_config.py" EXCLUDE)
 install(CODE "file(WRITE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${VIBRA_PYTHON_DIR}/vibra/_config.py\"
   \"# Written by make install: where the installed libvibra.so is.\\nLIBDIR = '\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}'\\n\")")
-if(VIBRA_TESTS AND VIBRA_PYTHON3 AND NOT VIBRA_SANITIZE)
+if(VIBRA_TESTS AND VIBRA_PYTHON3)
   execute_process(COMMAND ${VIBRA_PYTHON3} -c "import numpy, pytest"
                   RESULT_VARIABLE vibra_py_ok OUTPUT_QUIET ERROR_QUIET)
+  set(vibra_py_env "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;VIBRA_LIBRARY=$<TARGET_FILE:vibra_shared>;VIBRA_CLI=$<TARGET_FILE:vibra>;PYTHONDONTWRITEBYTECODE=1;OPENBLAS_NUM_THREADS=1")
+  if(VIBRA_SANITIZE)
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE vibra_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT EXISTS "${vibra_libasan}")
+      set(vibra_py_ok 1)
+    endif()
+    list(APPEND vibra_py_env "LD_PRELOAD=${vibra_libasan}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
   if(vibra_py_ok EQUAL 0)
     add_test(NAME python_pytest COMMAND ${VIBRA_PYTHON3} -m pytest -q -p no:cacheprovider
              ${CMAKE_SOURCE_DIR}/python/tests)
-    set_tests_properties(python_pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
-      "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;VIBRA_LIBRARY=$<TARGET_FILE:vibra_shared>;VIBRA_CLI=$<TARGET_FILE:vibra>;PYTHONDONTWRITEBYTECODE=1;OPENBLAS_NUM_THREADS=1")
+    set_tests_properties(python_pytest PROPERTIES TIMEOUT 600 ENVIRONMENT "${vibra_py_env}")
   else()
-    message(STATUS "vibra: ${VIBRA_PYTHON3} lacks numpy or pytest; the Python tests are not registered")
+    message(STATUS "vibra: ${VIBRA_PYTHON3} lacks numpy or pytest (or no libasan for the "
+                   "sanitizer build); the Python tests are not registered")
   endif()
 endif()
