@@ -383,9 +383,12 @@ class Model:
 
     @property
     def dof_names(self):
-        """Names of the model's DOFs in model order (massless ones included)."""
-        m = self._model().contents
-        return [m.dofs[i].name.decode() for i in range(m.n_dofs)]
+        """Names of the model's DOFs in model order (massless ones included); a new list
+        each time (the names are read once, the model does not change)."""
+        if getattr(self, "_names", None) is None:
+            m = self._model().contents
+            self._names = [m.dofs[i].name.decode() for i in range(m.n_dofs)]
+        return list(self._names)
 
     @property
     def dof_kinds(self):
@@ -592,7 +595,7 @@ class Model:
         a = -1 if excitation is None or base else self.dof_index(excitation)
         b = -1 if response is None else self.dof_index(response)
         if sparse is True or (sparse is None and
-                              len(self.dof_names) > self.SPARSE_THRESHOLD):
+                              self._model().contents.n_dofs > self.SPARSE_THRESHOLD):
             if method != "direct":
                 raise ValueError("frf: the sparse path is direct only (method='direct')")
             return self._frf_sparse(f, a, b, q, threads, progress)
@@ -658,7 +661,7 @@ class Model:
         ``dof_names`` (those DOFs).
         """
         use_sparse = sparse is True or (sparse is None and
-                                        len(self.dof_names) > self.SPARSE_THRESHOLD)
+                                        self._model().contents.n_dofs > self.SPARSE_THRESHOLD)
         cols = None if dofs is None else [self.dof_index(d) for d in dofs]
         if use_sparse:
             opts = lib.vb_transient_sparse_opts_default()
