@@ -12,10 +12,11 @@
  *   solve_s <best of RUNS: the 10 modes from the assembled matrices>
  *   factor_bytes <the factor of K − σM>
  *   max_rel_err <largest |f − f_exact| / f_exact over the 10>
+ *   rss_before_bytes <resident memory before the solves (model and matrices)>
  *   maxrss_bytes <peak resident memory of the process>
  * The raw loop is what vibra's path reduces to, written directly: one
  * cholmod_l_analyze + cholmod_l_factorize (supernodal LLᵀ) of K − σM, then
- * dsaupd/dseupd (mode 3, ncv 20, tol 0) with cholmod_l_solve2 and the CSC
+ * dsaupd/dseupd (mode 3, ncv 30 as vibra's default, tol 0) with cholmod_l_solve2 and the CSC
  * product by M; σ the same as vibra's.
  */
 #include <math.h>
@@ -32,7 +33,7 @@
 #include "vibra/vibra.h"
 
 #define NEV 10
-#define NCV 20
+#define NCV 30 /* vibra's default for 10 modes, max(3N, 20) */
 #define PI 3.14159265358979323846
 
 static double now_s(void)
@@ -40,6 +41,16 @@ static double now_s(void)
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Resident bytes now (/proc/self/statm), 0 if unknown. */
+static long rss_now(void)
+{
+    FILE *f = fopen("/proc/self/statm", "r");
+    long size = 0, res = 0;
+    if (f && fscanf(f, "%ld %ld", &size, &res) != 2) res = 0;
+    if (f) fclose(f);
+    return res * sysconf(_SC_PAGESIZE);
 }
 
 static vb_model *lattice(size_t p, size_t q, double k, double m)
@@ -114,6 +125,8 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
     cholmod_l_factorize(A, L, &c);
     if (c.status != CHOLMOD_OK) exit(2);
     *fbytes = 8 * (L->xsize + L->ssize);
+    double t_factor = now_s() - t0;
+    long ops = 0;
     a_int n = (a_int)sys->n, ido = 0, info = 0, iparam[11] = {0}, ipntr[14] = {0};
     a_int lworkl = NCV * (NCV + 8), select[NCV];
     double *resid = calloc((size_t)n, 8), *v = calloc((size_t)n * NCV, 8);
@@ -132,6 +145,7 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
             if (ido == -1) vb_csc_matvec(sys->M, x, tmp);
             B.x = ido == -1 ? tmp : workd + ipntr[2] - 1;
             cholmod_l_solve2(CHOLMOD_A, L, &B, NULL, &X, NULL, &Y, &E, &c);
+            ops++;
             memcpy(y, X->x, (size_t)n * 8);
         } else if (ido == 2) {
             vb_csc_matvec(sys->M, x, y);
@@ -144,6 +158,8 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
              iparam, ipntr, workd, workl, lworkl, &info);
     if (info != 0) exit(4);
     double t = now_s() - t0;
+    fprintf(stderr, "raw: factor %.3f s, %ld solves, %ld restarts, total %.3f s\n", t_factor,
+            ops, (long)iparam[2], t);
     cholmod_l_free_dense(&X, &c), cholmod_l_free_dense(&Y, &c), cholmod_l_free_dense(&E, &c);
     cholmod_l_free_factor(&L, &c), cholmod_l_free_sparse(&A, &c), cholmod_l_finish(&c);
     free(resid), free(v), free(workd), free(workl), free(z), free(tmp);
@@ -171,8 +187,8 @@ int main(int argc, char **argv)
     double t_asm = now_s() - t0;
     vb_modes_sparse_opts o = vb_modes_sparse_opts_default();
     o.n_modes = NEV;
-    o.ncv = NCV;
     double best = 1e300, lambda[NEV], sigma = 0;
+    long rss0 = rss_now(); /* model and matrices built: the solve's memory comes on top */
     size_t fbytes = 0;
     for (int r = 0; r < runs && !raw; r++) {
         vb_modes_sparse res;
@@ -182,6 +198,8 @@ int main(int argc, char **argv)
             return 1;
         }
         best = fmin(best, now_s() - t0);
+        fprintf(stderr, "vibra: %zu solves, %zu restarts, %.3f s\n", res.op_applications,
+                res.iterations, now_s() - t0);
         sigma = res.sigma;
         memcpy(lambda, res.lambda, sizeof lambda);
         fbytes = res.factor_bytes;
@@ -194,7 +212,7 @@ int main(int argc, char **argv)
     }
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
-    printf("n %zu\nnnz_K %zu\nsigma %.17g\n", sys.n, sys.K->nnz, sigma);
+    printf("n %zu\nnnz_K %zu\nsigma %.17g\nrss_before_bytes %ld\n", sys.n, sys.K->nnz, sigma, rss0);
     if (!raw) printf("assemble_s %.6f\n", t_asm);
     printf("solve_s %.6f\nfactor_bytes %zu\nmax_rel_err %.3g\nmaxrss_bytes %ld\n", best, fbytes,
            max_rel_err(p, q, k, m, lambda), ru.ru_maxrss * 1024L);

@@ -30,15 +30,18 @@ else
   echo "(python3-scipy missing: make bench-deps)" >&2
 fi
 echo "lattice $P x $Q: n = $(get "$T/vibra" n) DOFs, nnz(K upper) = $(get "$T/vibra" nnz_K), sigma = $sigma"
-printf '%-8s %10s %12s %14s %14s\n' method solve_s max_rel_err peak_rss_MB factor_MB
+printf '%-8s %10s %12s %14s %18s %12s\n' method solve_s max_rel_err peak_rss_MB solve_rss_MB factor_MB
 for m in vibra raw scipy; do
   awk -v m=$m -v t="$(get "$T/$m" solve_s)$(get "$T/$m" scipy_s)" -v e="$(get "$T/$m" max_rel_err)" \
-      -v r="$(get "$T/$m" maxrss_bytes)" -v f="$(get "$T/vibra" factor_bytes)" 'BEGIN {
-    printf "%-8s %10.4f %12s %14.1f %14.1f\n", m, t, e, r / 1e6, f / 1e6 }'
+      -v r="$(get "$T/$m" maxrss_bytes)" -v r0="$(get "$T/$m" rss_before_bytes)" \
+      -v f="$(get "$T/vibra" factor_bytes)" 'BEGIN {
+    printf "%-8s %10.4f %12s %14.1f %18.1f %12.1f\n", m, t, e, r / 1e6, (r - r0) / 1e6, f / 1e6 }'
 done
+echo "(solve_rss: peak resident memory minus that before the solves, i.e. with the model and matrices built)"
 awk -v v="$(get "$T/vibra" solve_s)" -v r="$(get "$T/raw" solve_s)" -v s="$(get "$T/scipy" scipy_s)" \
-    -v mv="$(get "$T/vibra" maxrss_bytes)" -v f="$(get "$T/vibra" factor_bytes)" \
+    -v mv="$(get "$T/vibra" maxrss_bytes)" -v m0="$(get "$T/vibra" rss_before_bytes)" \
+    -v f="$(get "$T/vibra" factor_bytes)" \
     -v a="$(get "$T/vibra" assemble_s)" 'BEGIN {
   printf "vibra assembly (vb_model_assemble_sparse): %.4f s (not in solve_s)\n", a
-  printf "scipy/vibra %.2f (aim >= 3)   vibra/raw %.3f (aim <= 1.2)   vibra peak/factor %.2f (aim <= 2)\n",
-    s / v, v / r, mv / f }'
+  printf "scipy/vibra %.2f (aim >= 3)   vibra/raw %.3f (aim <= 1.2)   vibra solve memory/factor %.2f (aim <= 2)\n",
+    s / v, v / r, (mv - m0) / f }'

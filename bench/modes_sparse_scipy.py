@@ -3,7 +3,8 @@ P x Q lattice (masses m = 2 kg, springs k = 1e4 N/m, edges held to ground) by
 scipy.sparse.linalg.eigsh(K, 10, M, sigma, which='LM') in shift-invert mode.
 
 usage: /usr/bin/python3 modes_sparse_scipy.py P Q SIGMA RUNS
-prints "scipy_s <best>", "max_rel_err <vs closed form>", "maxrss_bytes <peak>".
+prints "scipy_s <best>", "max_rel_err <vs closed form>", "rss_before_bytes <resident
+before eigsh>", "maxrss_bytes <peak>".
 """
 import resource
 import sys
@@ -25,6 +26,8 @@ def chain(n):
 # DOF (i, j) is i*q + j, as in bench_modes_sparse.c
 K = (sp.kron(chain(p), sp.identity(q)) + sp.kron(sp.identity(p), chain(q))).tocsc()
 M = (m * sp.identity(p * q)).tocsc()
+with open("/proc/self/statm") as f:
+    rss0 = int(f.read().split()[1]) * resource.getpagesize()
 best = 1e300
 for _ in range(runs):
     t0 = time.perf_counter()
@@ -37,4 +40,5 @@ exact = np.sort((k / m * 4 * (np.sin(i * np.pi / (2 * (p + 1))) ** 2
 err = np.max(np.abs(np.sqrt(np.sort(w)) - np.sqrt(exact)) / np.sqrt(exact))
 print(f"scipy_s {best:.6f}")
 print(f"max_rel_err {err:.3g}")
+print(f"rss_before_bytes {rss0}")
 print(f"maxrss_bytes {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}")

@@ -21,9 +21,13 @@
  * available memory (vb_memory_available_bytes) is refused with VB_ENOMEM and
  * the estimate, instead of swapping.
  * Each factor has its own cholmod_common, so factors may be used from
- * different threads. CHOLMOD never prints (print = 0, no error handler), and
- * its allocations go through vb_malloc / vb_calloc / vb_realloc (set once in
- * SuiteSparse_config; memory from them is released by free()).
+ * different threads. CHOLMOD never prints (print = 0, no error handler,
+ * SuiteSparse_config.printf_func NULL, set once). CHOLMOD's own allocations
+ * stay on the C library's malloc, not vb_malloc: routing them through
+ * vb_malloc made the fault-injection test find a crash inside CHOLMOD 3.0
+ * (cholmod_l_solve2 dereferences a workspace whose allocation failed), which
+ * a test cannot be allowed to provoke; our allocations still go through
+ * vb_malloc, and a factor too large for memory is refused by the estimate.
  * Validated in tests/base/test_sparse_factor.c against dense LAPACK solves
  * and the dense symmetric eigensolver (Sturm counts).
  */
@@ -51,16 +55,9 @@ struct vb_sparse_factor {
     size_t negative;
 };
 
-static pthread_once_t alloc_once = PTHREAD_ONCE_INIT;
+static pthread_once_t quiet_once = PTHREAD_ONCE_INIT;
 
-static void set_allocators(void)
-{
-    SuiteSparse_config.malloc_func = vb_malloc;
-    SuiteSparse_config.calloc_func = vb_calloc;
-    SuiteSparse_config.realloc_func = vb_realloc;
-    SuiteSparse_config.free_func = free;
-    SuiteSparse_config.printf_func = NULL;
-}
+static void set_quiet(void) { SuiteSparse_config.printf_func = NULL; }
 
 /* Bytes from /proc/meminfo's MemAvailable, 0 if unknown. */
 static size_t meminfo_available(void)
@@ -190,8 +187,11 @@ static double estimate_bytes(const vb_sparse_factor *f)
 
 static int numeric(vb_sparse_factor *f, cholmod_sparse *s, vb_error *err)
 {
-    if (!cholmod_l_factorize(s, f->L, &f->c) && f->c.status < CHOLMOD_OK)
+    int ok = cholmod_l_factorize(s, f->L, &f->c);
+    if (!ok || f->c.status < CHOLMOD_OK || f->L->xtype == CHOLMOD_PATTERN) {
+        if (f->c.status >= CHOLMOD_OK) f->c.status = CHOLMOD_OUT_OF_MEMORY;
         return cholmod_fail(&f->c, "factorisation", err);
+    }
     if (f->c.status == CHOLMOD_NOT_POSDEF || f->L->minor < f->n) {
         size_t col = f->L->minor + 1;
         if (f->kind == VB_SPARSE_FACTOR_CHOLESKY)
@@ -212,7 +212,7 @@ int vb_sparse_factor_create(const vb_csc *a, double beta, const vb_csc *b,
     *out = NULL;
     int st = check_input(a, beta, b, err);
     if (st) return st;
-    pthread_once(&alloc_once, set_allocators);
+    pthread_once(&quiet_once, set_quiet);
     vb_sparse_factor *f = vb_calloc(1, sizeof *f);
     if (!f) return vb_error_set(err, VB_ENOMEM, "sparse factor: out of memory");
     cholmod_l_start(&f->c);

@@ -162,14 +162,14 @@ static int factor_band(const vb_sparse_system *sys, const vb_modes_sparse_opts *
 /* ARPACK workspace for n, nev, ncv. */
 typedef struct lanczos {
     a_int n, nev, ncv, lworkl;
-    double *resid, *v, *workd, *workl, *d, *z, *tmp;
+    double *resid, *v, *workd, *workl, *d, *tmp; /* the Ritz vectors overwrite v */
     a_int *select;
 } lanczos;
 
 static void lanczos_free(lanczos *w)
 {
     free(w->resid), free(w->v), free(w->workd), free(w->workl);
-    free(w->d), free(w->z), free(w->tmp), free(w->select);
+    free(w->d), free(w->tmp), free(w->select);
 }
 
 static int lanczos_alloc(lanczos *w, size_t n, size_t nev, size_t ncv)
@@ -182,10 +182,9 @@ static int lanczos_alloc(lanczos *w, size_t n, size_t nev, size_t ncv)
     w->workd = vb_calloc(3 * n, sizeof(double));
     w->workl = vb_calloc((size_t)w->lworkl, sizeof(double));
     w->d = vb_calloc(nev, sizeof(double));
-    w->z = vb_calloc(n * nev, sizeof(double));
     w->tmp = vb_malloc(n * sizeof(double));
     w->select = vb_calloc(ncv, sizeof(a_int));
-    return w->resid && w->v && w->workd && w->workl && w->d && w->z && w->tmp && w->select
+    return w->resid && w->v && w->workd && w->workl && w->d && w->tmp && w->select
                ? VB_OK
                : VB_ENOMEM;
 }
@@ -214,7 +213,7 @@ static int arpack_status(a_int info, const a_int *iparam, size_t nev, vb_error *
                         (long)info);
 }
 
-/* The reverse-communication loop and the Ritz vectors into w->d, w->z. */
+/* The reverse-communication loop and the Ritz pairs into w->d and w->v. */
 static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *sys,
                        double sigma, const vb_modes_sparse_opts *o, vb_modes_sparse *m,
                        vb_error *err)
@@ -253,7 +252,8 @@ static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *
     m->op_applications = ops;
     if (info != 0) return arpack_status(info, iparam, (size_t)w->nev, err);
     a_int rinfo = 0;
-    dseupd_c(1, "A", w->select, w->d, w->z, w->n, sigma, "G", w->n, "LM", w->nev, o->tol,
+    /* Z = V is allowed (ARPACK dseupd: Z may be the first NEV columns of V) */
+    dseupd_c(1, "A", w->select, w->d, w->v, w->n, sigma, "G", w->n, "LM", w->nev, o->tol,
              w->resid, w->ncv, w->v, w->n, iparam, ipntr, w->workd, w->workl, w->lworkl, &rinfo);
     if (rinfo != 0)
         return vb_error_set(err, VB_ELAPACK, "sparse modes: ARPACK dseupd failed (info %ld)",
@@ -344,7 +344,7 @@ static int collect(const lanczos *w, const vb_sparse_system *sys, const vb_modes
             ord[j] = ord[j - 1], ord[j - 1] = t;
         }
     for (size_t j = 0; j < k; j++) {
-        memcpy(m->shape + j * n, w->z + ord[j] * n, n * sizeof(double));
+        memcpy(m->shape + j * n, w->v + ord[j] * n, n * sizeof(double));
         finish_mode(sys, o, sc, m, j, w->d[ord[j]], work);
     }
     free(ord), free(work);
@@ -398,10 +398,10 @@ static int choose_ncv(const vb_sparse_system *sys, const vb_modes_sparse_opts *o
                             "with mass; the sparse solver finds fewer than that (use the dense "
                             "path for all modes)",
                             nev, n_mass);
-    size_t c = o->ncv ? o->ncv : (2 * nev + 1 > 20 ? 2 * nev + 1 : 20);
+    size_t c = o->ncv ? o->ncv : (3 * nev > 20 ? 3 * nev : 20);
     if (c > n) c = n;
     if (c <= nev) c = nev + 1 <= n ? nev + 1 : n;
-    double need = 8.0 * (double)n * (double)(c + nev + 6);
+    double need = 8.0 * (double)n * (double)(c + nev + 8);
     double have = (double)vb_memory_available_bytes();
     if (need > have)
         return vb_error_set(err, VB_ENOMEM,

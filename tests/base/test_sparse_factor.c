@@ -225,7 +225,7 @@ Test(sparse_factor, memory_estimate_refused)
     vb_csc_free(M);
 }
 
-/* Every allocation (ours and CHOLMOD's) made to fail in turn: VB_ENOMEM, no leak. */
+/* Every allocation of ours made to fail in turn: VB_ENOMEM, no leak. */
 Test(sparse_factor, allocation_failures)
 {
     vb_csc *K, *M;

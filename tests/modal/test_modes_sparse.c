@@ -22,6 +22,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "vibra/base/alloc.h"
 #include "vibra/modal/modal.h"
 #include "vibra/modal/modes_sparse.h"
 #include "vibra/model/system.h"
@@ -307,6 +308,35 @@ Test(modes_sparse, no_convergence_and_bad_input)
     cr_assert_eq(vb_modes_sparse_solve(&sys, &o, &r, &err), VB_ENOMEM);
     cr_assert(strstr(err.message, "GB"), "%s", err.message);
     unsetenv("VIBRA_MEMORY_LIMIT_BYTES");
+    vb_sparse_system_free(&sys);
+    vb_model_free(model);
+}
+
+/* Every allocation of ours made to fail in turn: VB_ENOMEM, nothing leaked. */
+Test(modes_sparse, allocation_failures)
+{
+    vb_model *model = lattice(8, 7, 1.0e3, 1.0, 1, 0.3, 9);
+    vb_sparse_system sys;
+    assemble(model, &sys);
+    vb_modes_sparse_opts o = vb_modes_sparse_opts_default();
+    o.n_modes = 3;
+    vb_error err;
+    int done = 0;
+    for (long k = 1; k < 400 && !done; k++) {
+        vb_modes_sparse r;
+        vb_alloc_fail_at(k, 0);
+        int st = vb_modes_sparse_solve(&sys, &o, &r, &err);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        if (st == VB_OK) {
+            cr_assert_eq(r.n_modes, 3);
+            vb_modes_sparse_free(&r);
+            done = failed == 0;
+        } else {
+            cr_assert_eq(st, VB_ENOMEM, "allocation %ld: %d %s", k, st, err.message);
+        }
+    }
+    cr_assert(done);
     vb_sparse_system_free(&sys);
     vb_model_free(model);
 }

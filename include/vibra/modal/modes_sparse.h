@@ -56,7 +56,8 @@ typedef struct vb_modes_sparse_opts {
     /* Band [f_lo, f_hi] Hz, 0 <= f_lo < f_hi, used when use_band = 1. Default unset. */
     int use_band;
     double band_hz[2];
-    /* Lanczos vectors (ARPACK ncv); 0: max(2N + 1, 20), at most n. */
+    /* Lanczos vectors (ARPACK ncv); 0: max(3N, 20), at most n (3N restarts less
+     * than 2N + 1 and takes fewer solves in all; see docs/modes.md). */
     size_t ncv;
     /* ARPACK restarts (iparam[2]). Default 1000. */
     size_t max_iter;
