@@ -356,6 +356,20 @@ static int collect(const lanczos *w, const vb_sparse_system *sys, const vb_modes
     return VB_OK;
 }
 
+/* Every mode found lies in the band (to rounding): the Sturm count's modes
+ * are the ones nearest the centre, so anything else is a failure. */
+static int check_band(const vb_modes_sparse *m, const double lam[2], vb_error *err)
+{
+    double slack = 1e-9 * (lam[1] - lam[0]);
+    for (size_t j = 0; j < m->n_modes; j++)
+        if ((lam[0] > 0 && m->lambda[j] < lam[0] - slack) || m->lambda[j] > lam[1] + slack)
+            return vb_error_set(err, VB_ENOCONV,
+                                "sparse modes: mode %zu (%.6g rad^2/s^2) lies outside the band "
+                                "although the Sturm counts give %zu modes in it",
+                                j + 1, m->lambda[j], m->sturm_count);
+    return VB_OK;
+}
+
 static double total_mass(const vb_sparse_system *sys)
 {
     const vb_csc *M = sys->M;
@@ -451,7 +465,8 @@ int vb_modes_sparse_solve(const vb_sparse_system *sys, const vb_modes_sparse_opt
         goto done;
     }
     if ((st = lanczos_run(&w, f, sys, sigma, &o, m, err))) goto done;
-    st = collect(&w, sys, &o, &sc, m, err);
+    if ((st = collect(&w, sys, &o, &sc, m, err))) goto done;
+    if (o.use_band) st = check_band(m, lam, err);
 done:
     lanczos_free(&w);
     vb_sparse_factor_free(f);

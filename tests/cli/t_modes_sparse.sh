@@ -127,3 +127,28 @@ case_begin "rigid gear meshes on the sparse path: unsupported, exit 2"
 run modes "$SRC/examples/branched-marine-drive.yaml" --modes 2 --sparse
 expect_status 2
 expect_stderr_has 'rigid'
+
+case_begin "massless nodes on the sparse path equal the dense (condensed) modes"
+awk 'BEGIN { print "masses:"; for (i = 0; i < 40; i++) printf "  - {dof: x%d, m: %.3f}\n", i, 0.6 + 0.01 * i;
+  print "springs:"; print "  - {between: [ground, x0], k: 800}";
+  for (i = 1; i < 40; i++) { printf "  - {between: [x%d, h%d], k: %d}\n", i - 1, i, 900 + 7 * i;
+    printf "  - {between: [h%d, x%d], k: %d}\n", i, i, 1300 - 5 * i; printf "  - {between: [h%d, ground], k: 40}\n", i } }' >"$WORK/massless.yaml"
+run modes "$WORK/massless.yaml" --modes 5 --dense --format csv
+expect_status 0
+cp "$WORK/stdout" "$WORK/dense.csv"
+run modes "$WORK/massless.yaml" --modes 5 --sparse --format json
+expect_status 0
+expect_stdout_has '"massless": true'
+for r in 1 2 3 4 5; do
+  dense_f=$(grep -v '^#' "$WORK/dense.csv" | sed -n "$((r + 1))p" | cut -d, -f4)
+  expect_number freq_hz "$dense_f" 1e-10 "$r"
+done
+
+case_begin "--progress draws on stderr only; stdout stays the JSON"
+run modes "$WORK/grid.yaml" --modes 3 --progress --format json
+expect_status 0
+head -c 1 "$WORK/stdout" | grep -q '{' || fail "stdout does not start with the JSON"
+python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$WORK/stdout" 2>/dev/null || fail "stdout is not JSON"
+run modes "$WORK/grid.yaml" --modes 3 --quiet --format json
+expect_status 0
+[ -s "$WORK/stderr" ] && fail "--quiet: stderr not empty: $(head -c 200 "$WORK/stderr")"
