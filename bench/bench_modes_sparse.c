@@ -16,7 +16,7 @@
  *   maxrss_bytes <peak resident memory of the process>
  * The raw loop is what vibra's path reduces to, written directly: one
  * cholmod_l_analyze + cholmod_l_factorize (supernodal LLᵀ) of K − σM, then
- * dsaupd/dseupd (mode 3, ncv 30 as vibra's default, tol 0) with cholmod_l_solve2 and the CSC
+ * dsaupd/dseupd (mode 3, ncv 30 and tol 1e-12 as vibra's defaults) with cholmod_l_solve2 and the CSC
  * product by M; σ the same as vibra's.
  */
 #include <math.h>
@@ -35,6 +35,7 @@
 #define NEV 10
 #define NCV 30 /* vibra's default for 10 modes, max(3N, 20) */
 #define PI 3.14159265358979323846
+#define TOL 1e-12 /* vibra's default ARPACK tolerance */
 
 static double now_s(void)
 {
@@ -138,7 +139,7 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
     B.nrow = (size_t)n, B.ncol = 1, B.nzmax = (size_t)n, B.d = (size_t)n;
     B.xtype = CHOLMOD_REAL, B.dtype = CHOLMOD_DOUBLE;
     for (;;) {
-        dsaupd_c(&ido, "G", n, "LM", NEV, 0.0, resid, NCV, v, n, iparam, ipntr, workd, workl,
+        dsaupd_c(&ido, "G", n, "LM", NEV, TOL, resid, NCV, v, n, iparam, ipntr, workd, workl,
                  lworkl, &info);
         double *x = workd + ipntr[0] - 1, *y = workd + ipntr[1] - 1;
         if (ido == -1 || ido == 1) {
@@ -154,7 +155,7 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
         }
     }
     if (info != 0) exit(3);
-    dseupd_c(1, "A", select, lambda, z, n, sigma, "G", n, "LM", NEV, 0.0, resid, NCV, v, n,
+    dseupd_c(1, "A", select, lambda, z, n, sigma, "G", n, "LM", NEV, TOL, resid, NCV, v, n,
              iparam, ipntr, workd, workl, lworkl, &info);
     if (info != 0) exit(4);
     double t = now_s() - t0;

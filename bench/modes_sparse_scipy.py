@@ -1,6 +1,7 @@
 """SciPy peer for bench/modes_sparse.sh: the lowest 10 modes of the same
 P x Q lattice (masses m = 2 kg, springs k = 1e4 N/m, edges held to ground) by
-scipy.sparse.linalg.eigsh(K, 10, M, sigma, which='LM') in shift-invert mode.
+scipy.sparse.linalg.eigsh(K, 10, M, sigma, which='LM') in shift-invert mode,
+with vibra's ncv (30) and ARPACK tolerance (1e-12), so the three do the same work.
 
 usage: /usr/bin/python3 modes_sparse_scipy.py P Q SIGMA RUNS
 prints "scipy_s <best>", "max_rel_err <vs closed form>", "rss_before_bytes <resident
@@ -31,7 +32,7 @@ with open("/proc/self/statm") as f:
 best = 1e300
 for _ in range(runs):
     t0 = time.perf_counter()
-    w, v = sla.eigsh(K, 10, M, sigma=sigma, which="LM")
+    w, v = sla.eigsh(K, 10, M, sigma=sigma, which="LM", ncv=30, tol=1e-12)
     best = min(best, time.perf_counter() - t0)
 i = np.arange(1, p + 1)[:, None]
 j = np.arange(1, q + 1)[None, :]

@@ -32,7 +32,7 @@ vb_modes_sparse_opts vb_modes_sparse_opts_default(void)
     memset(&o, 0, sizeof o);
     o.n_modes = 10;
     o.max_iter = 1000;
-    o.tol = 0.0;
+    o.tol = 1e-12;
     o.shift_rel = 1e-6;
     o.residual_tol = 1e-8;
     o.rigid_rtol = 1e-9;

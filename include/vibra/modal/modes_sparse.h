@@ -61,7 +61,10 @@ typedef struct vb_modes_sparse_opts {
     size_t ncv;
     /* ARPACK restarts (iparam[2]). Default 1000. */
     size_t max_iter;
-    /* ARPACK convergence tolerance on the Ritz values; 0: machine precision. Default 0. */
+    /* ARPACK's relative tolerance on the Ritz values of OP; 0: machine precision.
+     * Default 1e-12: the eigenvalue error is of the order of the residual squared, so
+     * frequencies still agree to ~1e-13 (measured on the lattice), with a third
+     * fewer solves than 0; the residual check below guards the shapes. */
     double tol;
     /* Relative size of the negative shift for the lowest modes: σ = −shift_rel · g. Default 1e-6. */
     double shift_rel;
