@@ -34,6 +34,8 @@ static const cli_option options[] = {
     {"dense", CLI_FLAG, &opt.large.dense, NULL, NULL, "use the dense path whatever the size"},
     {"max-iter", CLI_STRING, &opt.large.max_iter, "N", NULL,
      "sparse path: at most N Lanczos restarts (default 1000)"},
+    {"ncv", CLI_STRING, &opt.large.ncv, "N", NULL,
+     "sparse path: N Lanczos vectors (default max(3 x modes, 20))"},
 };
 
 static int write_modes(const vb_model *model, const vb_modes *modes)
@@ -98,7 +100,7 @@ const cli_command cmd_modes = {
     .run = run,
     .summary = "natural frequencies, mode shapes, damping and participation of a model",
     .usage = "MODEL [--format table|csv|json] [--damped] [--plot FILE] [--plot-data FILE.csv]\n"
-             "       [--modes N | --band A:B] [--sparse | --dense] [--max-iter N]",
+             "       [--modes N | --band A:B] [--sparse | --dense] [--max-iter N] [--ncv N]",
     .details = "Undamped modes from K phi = w^2 M phi (LAPACK), ascending and mass-normalised;\n"
                "rigid-body and unstable (negative-stiffness) modes are labelled. With damping\n"
                "in the model, the damped natural frequency and damping ratio of each mode come\n"

@@ -1,6 +1,6 @@
 /*
  * modes_sparse_cli.c: `vibra modes MODEL --modes N | --band A:B [--sparse |
- * --dense] [--max-iter N]`: the lowest N modes, or those in a band, of a
+ * --dense] [--max-iter N] [--ncv N]`: the lowest N modes, or those in a band, of a
  * large model by shift-invert Lanczos on its sparse matrices
  * (vibra/modal/modes_sparse.h), or a subset of the dense modes with --dense.
  * Models above CLI_MODES_SPARSE_THRESHOLD DOFs take the sparse path by
@@ -42,6 +42,7 @@ static int sparse_opts(const cli_modes_sparse_args *a, vb_modes_sparse_opts *o)
     int s;
     if (a->modes && (s = parse_count("--modes", a->modes, &o->n_modes))) return s;
     if (a->max_iter && (s = parse_count("--max-iter", a->max_iter, &o->max_iter))) return s;
+    if (a->ncv && (s = parse_count("--ncv", a->ncv, &o->ncv))) return s;
     if (a->band) {
         double v[3];
         size_t n = 0;
@@ -104,8 +105,9 @@ static int run_sparse(const char *path, vb_model *model, const cli_modes_sparse_
 static int run_dense(const char *path, vb_model *model, const cli_modes_sparse_args *a,
                      const vb_modes_sparse_opts *o)
 {
-    if (o->use_band || a->max_iter)
-        return cli_fail(2, "modes: --band and --max-iter belong to the sparse path (drop --dense)");
+    if (o->use_band || a->max_iter || a->ncv)
+        return cli_fail(2, "modes: --band, --max-iter and --ncv belong to the sparse path (drop "
+                           "--dense)");
     if (a->plot) return cli_fail(2, "modes: --plot with --modes: give all modes (drop --modes)");
     vb_error err;
     vb_error_clear(&err);
@@ -145,7 +147,7 @@ int cli_modes_sparse_run(const char *path, const cli_modes_sparse_args *a, int *
     vb_error_clear(&err);
     vb_model *model = NULL;
     if (vb_model_read_yaml(path, &model, &err)) return cli_report(&err);
-    int asked = a->modes || a->band || a->max_iter || a->sparse || a->dense;
+    int asked = a->modes || a->band || a->max_iter || a->ncv || a->sparse || a->dense;
     int big = model->n_dofs > CLI_MODES_SPARSE_THRESHOLD && !has_rigid_gears(model);
     if (!asked && !big) {
         *handled = 0;
@@ -157,7 +159,7 @@ int cli_modes_sparse_run(const char *path, const cli_modes_sparse_args *a, int *
         return cli_fail(2, "'%s': the model has nonlinear elements; modes analyses linear models",
                         path);
     }
-    int sparse = a->sparse || (!a->dense && (big || a->band || a->max_iter ||
+    int sparse = a->sparse || (!a->dense && (big || a->band || a->max_iter || a->ncv ||
                                              model->n_dofs > CLI_MODES_SPARSE_THRESHOLD));
     s = sparse ? run_sparse(path, model, a, &o) : run_dense(path, model, a, &o);
     vb_model_free(model);

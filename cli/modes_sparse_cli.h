@@ -12,6 +12,7 @@ typedef struct cli_modes_sparse_args {
     const char *modes;    /* --modes N, NULL if not given */
     const char *band;     /* --band A:B (Hz), NULL if not given */
     const char *max_iter; /* --max-iter N, NULL if not given */
+    const char *ncv;      /* --ncv N (Lanczos vectors), NULL if not given */
     int sparse, dense;    /* --sparse / --dense */
     int damped;           /* --damped */
     int plot;             /* 1 if --plot or --plot-data was given */

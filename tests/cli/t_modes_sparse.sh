@@ -94,7 +94,7 @@ expect_stdout_has '"kind": "rigid"'
 expect_stdout_has '"period_s": null'
 
 case_begin "ARPACK stopped short: exit 1 with the number of converged modes"
-run modes "$WORK/grid.yaml" --modes 10 --max-iter 1
+run modes "$WORK/grid.yaml" --modes 10 --ncv 12 --max-iter 1
 expect_status 1
 expect_stdout_empty
 expect_stderr_has 'of 10 modes converged'
@@ -110,7 +110,7 @@ expect_stderr_has 'GB'
 case_begin "bad input: exit 2 with a message, nothing on stdout"
 for bad in "--modes 0" "--modes -3" "--modes 2.5" "--modes x" "--band 5:2" "--band 2" \
            "--band -1:3" "--modes 3 --band 1:2" "--sparse --dense" "--max-iter 0" \
-           "--dense --band 1:2"; do
+           "--dense --band 1:2" "--ncv 0" "--dense --ncv 30"; do
   # shellcheck disable=SC2086
   run modes "$WORK/small.yaml" $bad
   [ "$STATUS" -eq 2 ] || fail "'$bad': exit $STATUS, want 2"
