@@ -219,8 +219,13 @@ static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *
                        vb_error *err)
 {
     size_t n = (size_t)w->n;
-    for (size_t i = 0; i < n; i++)
-        w->resid[i] = 1.0 + 0.5 * sin(0.7 * (double)i + 0.3) + 0.25 * cos(1.9 * (double)i);
+    /* a fixed pseudo-random vector (xorshift64*, uniform in [-1, 1)): as ARPACK's
+     * own random start, it has weight on every eigenvector */
+    unsigned long long seed = 0x9e3779b97f4a7c15ull;
+    for (size_t i = 0; i < n; i++) {
+        seed ^= seed >> 12, seed ^= seed << 25, seed ^= seed >> 27;
+        w->resid[i] = (double)((seed * 2685821657736338717ull) >> 11) * 0x1.0p-52 - 1.0;
+    }
     /* start in the range of OP (purges the infinite eigenvectors of a singular M) */
     int st = apply_op(f, sys->M, w->tmp, w->resid, w->workd, err);
     if (st) return st;
