@@ -16,8 +16,8 @@
  *   maxrss_bytes <peak resident memory of the process>
  * The raw loop is what vibra's path reduces to, written directly: one
  * cholmod_l_analyze + cholmod_l_factorize (supernodal LLᵀ) of K − σM, then
- * dsaupd/dseupd (mode 3, ncv 30 and tol 1e-12 as vibra's defaults) with cholmod_l_solve2 and the CSC
- * product by M; σ the same as vibra's.
+ * dsaupd/dseupd (mode 3, ncv 30 and tol 1e-12 as vibra's defaults) with cholmod_l_solve2 and the
+ * CSC product by M; σ the same as vibra's.
  */
 #include <math.h>
 #include <stdio.h>
@@ -34,7 +34,7 @@
 
 #define NEV 10
 #define NCV 30 /* vibra's default for 10 modes, max(3N, 20) */
-#define PI 3.14159265358979323846
+#define PI  3.14159265358979323846
 #define TOL 1e-12 /* vibra's default ARPACK tolerance */
 
 static double now_s(void)
@@ -70,8 +70,10 @@ static vb_model *lattice(size_t p, size_t q, double k, double m)
             long u = j + 1 < q ? a + 1 : VB_GROUND;
             vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, r, k, 0, 0, NULL);
             vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, u, k, 0, 0, NULL);
-            if (i == 0) vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, VB_GROUND, k, 0, 0, NULL);
-            if (j == 0) vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, VB_GROUND, k, 0, 0, NULL);
+            if (i == 0)
+                vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, VB_GROUND, k, 0, 0, NULL);
+            if (j == 0)
+                vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, VB_GROUND, k, 0, 0, NULL);
         }
     return model;
 }
@@ -96,7 +98,8 @@ static double max_rel_err(size_t p, size_t q, double k, double m, const double *
     double s[NEV];
     memcpy(s, lambda, sizeof s);
     qsort(s, NEV, sizeof *s, cmp);
-    for (int j = 0; j < NEV; j++) e = fmax(e, fabs(sqrt(s[j]) - sqrt(l[j])) / sqrt(l[j]));
+    for (int j = 0; j < NEV; j++)
+        e = fmax(e, fabs(sqrt(s[j]) - sqrt(l[j])) / sqrt(l[j]));
     free(l);
     return e;
 }
@@ -155,12 +158,12 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
         }
     }
     if (info != 0) exit(3);
-    dseupd_c(1, "A", select, lambda, z, n, sigma, "G", n, "LM", NEV, TOL, resid, NCV, v, n,
-             iparam, ipntr, workd, workl, lworkl, &info);
+    dseupd_c(1, "A", select, lambda, z, n, sigma, "G", n, "LM", NEV, TOL, resid, NCV, v, n, iparam,
+             ipntr, workd, workl, lworkl, &info);
     if (info != 0) exit(4);
     double t = now_s() - t0;
-    fprintf(stderr, "raw: factor %.3f s, %ld solves, %ld restarts, total %.3f s\n", t_factor,
-            ops, (long)iparam[2], t);
+    fprintf(stderr, "raw: factor %.3f s, %ld solves, %ld restarts, total %.3f s\n", t_factor, ops,
+            (long)iparam[2], t);
     cholmod_l_free_dense(&X, &c), cholmod_l_free_dense(&Y, &c), cholmod_l_free_dense(&E, &c);
     cholmod_l_free_factor(&L, &c), cholmod_l_free_sparse(&A, &c), cholmod_l_finish(&c);
     free(resid), free(v), free(workd), free(workl), free(z), free(tmp);
@@ -209,7 +212,8 @@ int main(int argc, char **argv)
     if (raw) {
         /* vibra's shift: -shift_rel times the Gershgorin bound 8k/m of this lattice */
         sigma = -vb_modes_sparse_opts_default().shift_rel * 8.0 * k / m;
-        for (int r = 0; r < runs; r++) best = fmin(best, raw_modes(&sys, sigma, lambda, &fbytes));
+        for (int r = 0; r < runs; r++)
+            best = fmin(best, raw_modes(&sys, sigma, lambda, &fbytes));
     }
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);

@@ -57,7 +57,10 @@ struct vb_sparse_factor {
 
 static pthread_once_t quiet_once = PTHREAD_ONCE_INIT;
 
-static void set_quiet(void) { SuiteSparse_config.printf_func = NULL; }
+static void set_quiet(void)
+{
+    SuiteSparse_config.printf_func = NULL;
+}
 
 /* Bytes from /proc/meminfo's MemAvailable, 0 if unknown. */
 static size_t meminfo_available(void)
@@ -90,7 +93,8 @@ size_t vb_memory_available_bytes(void)
         char *end = NULL;
         errno = 0;
         unsigned long long v = strtoull(cap, &end, 10);
-        while (end && isspace((unsigned char)*end)) end++;
+        while (end && isspace((unsigned char)*end))
+            end++;
         if (errno == 0 && end && *end == '\0' && (bytes == 0 || v < bytes)) bytes = (size_t)v;
     }
     return bytes ? bytes : SIZE_MAX;
@@ -129,9 +133,8 @@ static int check_input(const vb_csc *a, double beta, const vb_csc *b, vb_error *
     if (!isfinite(beta)) return vb_error_set(err, VB_EINVAL, "sparse factor: beta not finite");
     if (b) {
         if (b->n_rows != a->n_rows || b->n_cols != a->n_cols)
-            return vb_error_set(err, VB_EINVAL,
-                                "sparse factor: B is %zu x %zu but A is %zu x %zu", b->n_rows,
-                                b->n_cols, a->n_rows, a->n_cols);
+            return vb_error_set(err, VB_EINVAL, "sparse factor: B is %zu x %zu but A is %zu x %zu",
+                                b->n_rows, b->n_cols, a->n_rows, a->n_cols);
         if (!b->symmetric)
             return vb_error_set(err, VB_EINVAL,
                                 "sparse factor: B is not stored as symmetric (upper triangle)");
@@ -150,8 +153,7 @@ static int cholmod_fail(const cholmod_common *c, const char *what, vb_error *err
 /* A + beta B as a CHOLMOD matrix: *sum is a view of A when B is NULL or beta
  * is 0, else *owned holds the sum (free with cholmod_l_free_sparse). */
 static int form_sum(vb_sparse_factor *f, const vb_csc *a, double beta, const vb_csc *b,
-                    cholmod_sparse *av, cholmod_sparse **sum, cholmod_sparse **owned,
-                    vb_error *err)
+                    cholmod_sparse *av, cholmod_sparse **sum, cholmod_sparse **owned, vb_error *err)
 {
     *av = view(a);
     *owned = NULL;
@@ -249,8 +251,8 @@ fail:
     return st;
 }
 
-int vb_sparse_factor_refactor(vb_sparse_factor *f, const vb_csc *a, double beta,
-                              const vb_csc *b, vb_error *err)
+int vb_sparse_factor_refactor(vb_sparse_factor *f, const vb_csc *a, double beta, const vb_csc *b,
+                              vb_error *err)
 {
     int st = check_input(a, beta, b, err);
     if (st) return st;
@@ -283,7 +285,10 @@ int vb_sparse_factor_solve(vb_sparse_factor *f, size_t nrhs, const double *rhs, 
     return VB_OK;
 }
 
-size_t vb_sparse_factor_negative_pivots(const vb_sparse_factor *f) { return f->negative; }
+size_t vb_sparse_factor_negative_pivots(const vb_sparse_factor *f)
+{
+    return f->negative;
+}
 
 size_t vb_sparse_factor_bytes(const vb_sparse_factor *f)
 {
@@ -302,7 +307,10 @@ size_t vb_sparse_factor_bytes(const vb_sparse_factor *f)
     return bytes;
 }
 
-size_t vb_sparse_factor_n(const vb_sparse_factor *f) { return f->n; }
+size_t vb_sparse_factor_n(const vb_sparse_factor *f)
+{
+    return f->n;
+}
 
 void vb_sparse_factor_free(vb_sparse_factor *f)
 {

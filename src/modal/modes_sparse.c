@@ -130,15 +130,16 @@ static int sturm(const vb_sparse_system *sys, vb_sparse_factor **f, double lam, 
         if (st != VB_ESINGULAR) return st;
         lam += dir * 1e-9 * fmax(fabs(lam), 1e-300);
     }
-    return vb_error_set(err, VB_ESINGULAR, "sparse modes: K - lambda M singular at the band edge "
-                                           "lambda = %.6g rad^2/s^2",
+    return vb_error_set(err, VB_ESINGULAR,
+                        "sparse modes: K - lambda M singular at the band edge "
+                        "lambda = %.6g rad^2/s^2",
                         lam);
 }
 
 /* Band: Sturm counts at both edges, then LDLᵀ at the centre. */
-static int factor_band(const vb_sparse_system *sys, const vb_modes_sparse_opts *o,
-                       const scales *sc, vb_sparse_factor **f, double *sigma, size_t *count,
-                       double lam[2], vb_error *err)
+static int factor_band(const vb_sparse_system *sys, const vb_modes_sparse_opts *o, const scales *sc,
+                       vb_sparse_factor **f, double *sigma, size_t *count, double lam[2],
+                       vb_error *err)
 {
     lam[0] = pow(TWO_PI * o->band_hz[0], 2);
     lam[1] = pow(TWO_PI * o->band_hz[1], 2);
@@ -184,14 +185,13 @@ static int lanczos_alloc(lanczos *w, size_t n, size_t nev, size_t ncv)
     w->d = vb_calloc(nev, sizeof(double));
     w->tmp = vb_malloc(n * sizeof(double));
     w->select = vb_calloc(ncv, sizeof(a_int));
-    return w->resid && w->v && w->workd && w->workl && w->d && w->tmp && w->select
-               ? VB_OK
-               : VB_ENOMEM;
+    return w->resid && w->v && w->workd && w->workl && w->d && w->tmp && w->select ? VB_OK
+                                                                                   : VB_ENOMEM;
 }
 
 /* y = OP x = (K − σM)⁻¹ M x. */
-static int apply_op(vb_sparse_factor *f, const vb_csc *M, double *tmp, const double *x,
-                    double *y, vb_error *err)
+static int apply_op(vb_sparse_factor *f, const vb_csc *M, double *tmp, const double *x, double *y,
+                    vb_error *err)
 {
     vb_csc_matvec(M, x, tmp);
     return vb_sparse_factor_solve(f, 1, tmp, y, err);
@@ -214,9 +214,8 @@ static int arpack_status(a_int info, const a_int *iparam, size_t nev, vb_error *
 }
 
 /* The reverse-communication loop and the Ritz pairs into w->d and w->v. */
-static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *sys,
-                       double sigma, const vb_modes_sparse_opts *o, vb_modes_sparse *m,
-                       vb_error *err)
+static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *sys, double sigma,
+                       const vb_modes_sparse_opts *o, vb_modes_sparse *m, vb_error *err)
 {
     size_t n = (size_t)w->n;
     /* a fixed pseudo-random vector (xorshift64*, uniform in [-1, 1)): as ARPACK's
@@ -236,8 +235,8 @@ static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *
     iparam[6] = 3;
     size_t ops = 1;
     for (;;) {
-        dsaupd_c(&ido, "G", w->n, "LM", w->nev, o->tol, w->resid, w->ncv, w->v, w->n, iparam,
-                 ipntr, w->workd, w->workl, w->lworkl, &info);
+        dsaupd_c(&ido, "G", w->n, "LM", w->nev, o->tol, w->resid, w->ncv, w->v, w->n, iparam, ipntr,
+                 w->workd, w->workl, w->lworkl, &info);
         double *x = w->workd + ipntr[0] - 1, *y = w->workd + ipntr[1] - 1;
         if (ido == -1) {
             st = apply_op(f, sys->M, w->tmp, x, y, err);
@@ -258,8 +257,8 @@ static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *
     if (info != 0) return arpack_status(info, iparam, (size_t)w->nev, err);
     a_int rinfo = 0;
     /* Z = V is allowed (ARPACK dseupd: Z may be the first NEV columns of V) */
-    dseupd_c(1, "A", w->select, w->d, w->v, w->n, sigma, "G", w->n, "LM", w->nev, o->tol,
-             w->resid, w->ncv, w->v, w->n, iparam, ipntr, w->workd, w->workl, w->lworkl, &rinfo);
+    dseupd_c(1, "A", w->select, w->d, w->v, w->n, sigma, "G", w->n, "LM", w->nev, o->tol, w->resid,
+             w->ncv, w->v, w->n, iparam, ipntr, w->workd, w->workl, w->lworkl, &rinfo);
     if (rinfo != 0)
         return vb_error_set(err, VB_ELAPACK, "sparse modes: ARPACK dseupd failed (info %ld)",
                             (long)rinfo);
@@ -294,7 +293,8 @@ static int alloc_result(vb_modes_sparse *m, size_t n, size_t k)
 static double dot(size_t n, const double *a, const double *b)
 {
     double s = 0;
-    for (size_t i = 0; i < n; i++) s += a[i] * b[i];
+    for (size_t i = 0; i < n; i++)
+        s += a[i] * b[i];
     return s;
 }
 
@@ -310,10 +310,12 @@ static void finish_mode(const vb_sparse_system *sys, const vb_modes_sparse_opts 
     for (size_t i = 0; i < n; i++)
         if (fabs(phi[i]) > big) big = fabs(phi[i]), at = i;
     double scale = (phi[at] < 0 ? -1.0 : 1.0) / (s > 0 ? s : 1.0);
-    for (size_t i = 0; i < n; i++) phi[i] *= scale, Mp[i] *= scale;
+    for (size_t i = 0; i < n; i++)
+        phi[i] *= scale, Mp[i] *= scale;
     vb_csc_matvec(sys->K, phi, Kp);
     double r2 = 0, p2 = dot(n, phi, phi);
-    for (size_t i = 0; i < n; i++) r2 += (Kp[i] - lam * Mp[i]) * (Kp[i] - lam * Mp[i]);
+    for (size_t i = 0; i < n; i++)
+        r2 += (Kp[i] - lam * Mp[i]) * (Kp[i] - lam * Mp[i]);
     m->residual[j] = sqrt(r2) / ((sc->k1 + fabs(lam) * sc->m1) * sqrt(p2));
     m->lambda[j] = lam;
     m->participation[j] = dot(n, Mp, sys->r);
@@ -342,7 +344,8 @@ static int collect(const lanczos *w, const vb_sparse_system *sys, const vb_modes
         free(ord), free(work);
         return vb_error_set(err, VB_ENOMEM, "sparse modes: out of memory");
     }
-    for (size_t j = 0; j < k; j++) ord[j] = j;
+    for (size_t j = 0; j < k; j++)
+        ord[j] = j;
     for (size_t i = 1; i < k; i++) /* insertion sort: k is small */
         for (size_t j = i; j > 0 && w->d[ord[j - 1]] > w->d[ord[j]]; j--) {
             size_t t = ord[j];
@@ -401,8 +404,9 @@ static int check_opts(const vb_sparse_system *sys, const vb_modes_sparse_opts *o
         return vb_error_set(err, VB_EINVAL, "sparse modes: the number of modes must be > 0");
     }
     if (!(o->shift_rel > 0) || !(o->residual_tol > 0) || !(o->tol >= 0) || o->max_iter == 0)
-        return vb_error_set(err, VB_EINVAL, "sparse modes: bad options (shift_rel, residual_tol "
-                                            "> 0, tol >= 0, max_iter >= 1)");
+        return vb_error_set(err, VB_EINVAL,
+                            "sparse modes: bad options (shift_rel, residual_tol "
+                            "> 0, tol >= 0, max_iter >= 1)");
     return VB_OK;
 }
 
@@ -439,7 +443,8 @@ int vb_modes_sparse_solve(const vb_sparse_system *sys, const vb_modes_sparse_opt
     int st = check_opts(sys, &o, err);
     if (st) return st;
     scales sc;
-    if (problem_scales(sys, &sc)) return vb_error_set(err, VB_ENOMEM, "sparse modes: out of memory");
+    if (problem_scales(sys, &sc))
+        return vb_error_set(err, VB_ENOMEM, "sparse modes: out of memory");
     vb_sparse_factor *f = NULL;
     double sigma = 0, lam[2] = {0, 0};
     size_t nev = o.n_modes, ncv = 0;

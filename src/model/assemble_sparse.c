@@ -34,7 +34,8 @@ static int trip_reserve(trip *t, size_t extra)
 {
     if (t->n + extra <= t->cap) return VB_OK;
     size_t cap = t->cap ? t->cap : 64;
-    while (cap < t->n + extra) cap *= 2;
+    while (cap < t->n + extra)
+        cap *= 2;
     int64_t *r = vb_realloc_array(t->r, cap, sizeof *r);
     if (!r) return VB_ENOMEM;
     t->r = r;
@@ -143,10 +144,9 @@ static int check_matrices(const vb_model *model, vb_error *err)
     for (int k = 0; k < 3; k++) {
         if (!m[k]) continue;
         if (m[k]->n_rows != model->n_dofs || m[k]->n_cols != model->n_dofs || !m[k]->symmetric) {
-            vb_error_set(err, VB_EMODEL,
-                         "matrix %s is %zu x %zu (%s) but the model has %zu DOFs", name[k],
-                         m[k]->n_rows, m[k]->n_cols, m[k]->symmetric ? "symmetric" : "general",
-                         model->n_dofs);
+            vb_error_set(err, VB_EMODEL, "matrix %s is %zu x %zu (%s) but the model has %zu DOFs",
+                         name[k], m[k]->n_rows, m[k]->n_cols,
+                         m[k]->symmetric ? "symmetric" : "general", model->n_dofs);
             vb_error_locate(err, model->source, mx->line, 0, "matrices");
             return VB_EMODEL;
         }
@@ -209,8 +209,10 @@ static int build(vb_model *model, vb_sparse_system *sys, trip *K, trip *C, trip 
     if (!st && dm->kind == VB_DAMPING_RAYLEIGH && (dm->alpha != 0.0 || dm->beta != 0.0)) {
         size_t nk = K->n;
         st = trip_reserve(C, M->n + nk);
-        for (size_t k = 0; !st && k < M->n; k++) put(C, (long)M->r[k], (long)M->c[k], dm->alpha * M->v[k]);
-        for (size_t k = 0; !st && k < nk; k++) put(C, (long)K->r[k], (long)K->c[k], dm->beta * K->v[k]);
+        for (size_t k = 0; !st && k < M->n; k++)
+            put(C, (long)M->r[k], (long)M->c[k], dm->alpha * M->v[k]);
+        for (size_t k = 0; !st && k < nk; k++)
+            put(C, (long)K->r[k], (long)K->c[k], dm->beta * K->v[k]);
         if (dm->alpha > 0 || dm->beta > 0) sys->has_damping = 1;
     }
     if (st) return vb_error_set(err, VB_ENOMEM, "out of memory assembling %zu DOFs", n);

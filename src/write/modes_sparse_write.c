@@ -15,7 +15,8 @@
 static double cumulative_pct(const vb_modes_sparse *m, size_t upto)
 {
     double s = 0;
-    for (size_t j = 0; j <= upto; j++) s += m->effective_mass[j];
+    for (size_t j = 0; j <= upto; j++)
+        s += m->effective_mass[j];
     return m->total_mass > 0 ? 100.0 * s / m->total_mass : 0.0;
 }
 
@@ -31,8 +32,9 @@ static int finite_all(const vb_modes_sparse *m)
 
 static void method_line(FILE *out, const vb_modes_sparse *m)
 {
-    fprintf(out, "method: shift-invert Lanczos (ARPACK) on a sparse factor (CHOLMOD), shift "
-                 "%.6g rad^2/s^2, %zu Lanczos vectors, %zu iterations\n",
+    fprintf(out,
+            "method: shift-invert Lanczos (ARPACK) on a sparse factor (CHOLMOD), shift "
+            "%.6g rad^2/s^2, %zu Lanczos vectors, %zu iterations\n",
             m->sigma, m->ncv, m->iterations);
     if (m->band)
         fprintf(out, "band %.6g to %.6g Hz: %zu modes by the Sturm counts, %zu found\n",
@@ -42,7 +44,8 @@ static void method_line(FILE *out, const vb_modes_sparse *m)
 static size_t count_massless(const vb_model *model)
 {
     size_t c = 0;
-    for (size_t d = 0; d < model->n_dofs; d++) c += !(model->dofs[d].mass > 0);
+    for (size_t d = 0; d < model->n_dofs; d++)
+        c += !(model->dofs[d].mass > 0);
     return c;
 }
 
@@ -55,11 +58,13 @@ static void table_shapes(FILE *out, const vb_model *model, const vb_modes_sparse
         size_t j1 = j0 + 8 < m->n_modes ? j0 + 8 : m->n_modes;
         fprintf(out, "\nmode shapes (mass-normalised, 1/sqrt(kg) or 1/sqrt(kg m^2)):\n%-*s",
                 (int)width, "dof");
-        for (size_t j = j0; j < j1; j++) fprintf(out, " %12s%zu", "mode ", j + 1);
+        for (size_t j = j0; j < j1; j++)
+            fprintf(out, " %12s%zu", "mode ", j + 1);
         fputc('\n', out);
         for (size_t d = 0; d < model->n_dofs; d++) {
             fprintf(out, "%-*s", (int)width, model->dofs[d].name);
-            for (size_t j = j0; j < j1; j++) fprintf(out, " %13.6g", m->shape[j * m->n + d]);
+            for (size_t j = j0; j < j1; j++)
+                fprintf(out, " %13.6g", m->shape[j * m->n + d]);
             fputc('\n', out);
         }
     }
@@ -100,7 +105,8 @@ int vb_modes_sparse_write_csv(FILE *out, const vb_model *model, const vb_modes_s
     if (!finite_all(m)) return VB_ERANGE;
     fprintf(out, "mode,kind,omega_rad_s,freq_hz,period_s,participation,effective_mass_kg,"
                  "effective_mass_cumulative_pct");
-    for (size_t d = 0; d < model->n_dofs; d++) fprintf(out, ",shape_%s", model->dofs[d].name);
+    for (size_t d = 0; d < model->n_dofs; d++)
+        fprintf(out, ",shape_%s", model->dofs[d].name);
     fprintf(out, ",freq_rpm,residual\n");
     for (size_t j = 0; j < m->n_modes; j++) {
         fprintf(out, "%zu,%s,%.17g,", j + 1, vb_mode_kind_name(m->kind[j]), m->omega_rad_s[j]);
@@ -109,7 +115,8 @@ int vb_modes_sparse_write_csv(FILE *out, const vb_model *model, const vb_modes_s
         if (m->kind[j] == VB_MODE_ELASTIC) fprintf(out, "%.17g", m->period_s[j]);
         fprintf(out, ",%.17g,%.17g,%.17g", m->participation[j], m->effective_mass[j],
                 cumulative_pct(m, j));
-        for (size_t d = 0; d < model->n_dofs; d++) fprintf(out, ",%.17g", m->shape[j * m->n + d]);
+        for (size_t d = 0; d < model->n_dofs; d++)
+            fprintf(out, ",%.17g", m->shape[j * m->n + d]);
         fputc(',', out);
         if (m->kind[j] != VB_MODE_UNSTABLE) fprintf(out, "%.17g", RPM_PER_HZ * m->freq_hz[j]);
         fprintf(out, ",%.17g\n", m->residual[j]);
@@ -190,7 +197,8 @@ int vb_modes_sparse_write_json(FILE *out, const vb_model *model, const vb_modes_
     vb_json_array_end(&js);
     json_method(&js, m);
     vb_json_array_begin(&js, "modes");
-    for (size_t j = 0; j < m->n_modes; j++) json_mode(&js, model, m, j);
+    for (size_t j = 0; j < m->n_modes; j++)
+        json_mode(&js, model, m, j);
     vb_json_array_end(&js);
     vb_json_object_end(&js);
     vb_json_finish(&js);

@@ -28,7 +28,8 @@ static void make_pair(unsigned long long seed, vb_csc **K, vb_csc **M)
     int64_t r[NT], c[NT], dr[N];
     double v[NT], dv[N], diag[N];
     unsigned long long s = seed;
-    for (size_t i = 0; i < N; i++) diag[i] = 0.3 + test_rand(&s);
+    for (size_t i = 0; i < N; i++)
+        diag[i] = 0.3 + test_rand(&s);
     size_t nt = 0;
     for (size_t k = 0; k < NT - N; k++) {
         size_t i = (size_t)(test_rand(&s) * N), j = (size_t)(test_rand(&s) * N);
@@ -37,10 +38,12 @@ static void make_pair(unsigned long long seed, vb_csc **K, vb_csc **M)
         r[nt] = (int64_t)i, c[nt] = (int64_t)j, v[nt++] = w;
         diag[i] += fabs(w), diag[j] += fabs(w);
     }
-    for (size_t i = 0; i < N; i++) r[nt] = c[nt] = (int64_t)i, v[nt++] = diag[i];
+    for (size_t i = 0; i < N; i++)
+        r[nt] = c[nt] = (int64_t)i, v[nt++] = diag[i];
     vb_error err;
     cr_assert_eq(vb_csc_from_triplets(N, N, 1, nt, r, c, v, K, &err), VB_OK, "%s", err.message);
-    for (size_t i = 0; i < N; i++) dr[i] = (int64_t)i, dv[i] = 0.5 + 1.7 * test_rand(&s);
+    for (size_t i = 0; i < N; i++)
+        dr[i] = (int64_t)i, dv[i] = 0.5 + 1.7 * test_rand(&s);
     cr_assert_eq(vb_csc_from_triplets(N, N, 1, N, dr, dr, dv, M, &err), VB_OK, "%s", err.message);
 }
 
@@ -49,17 +52,18 @@ static void dense_shifted(const vb_csc *K, const vb_csc *M, double beta, double 
     double D[N * N];
     vb_csc_to_dense(K, A);
     vb_csc_to_dense(M, D);
-    for (size_t i = 0; i < N * N; i++) A[i] += beta * D[i];
+    for (size_t i = 0; i < N * N; i++)
+        A[i] += beta * D[i];
 }
 
 static void rhs(size_t nrhs, double *b)
 {
-    for (size_t i = 0; i < N * nrhs; i++) b[i] = sin(0.7 * (double)i + 0.31) + 0.05 * (double)(i % 7);
+    for (size_t i = 0; i < N * nrhs; i++)
+        b[i] = sin(0.7 * (double)i + 0.31) + 0.05 * (double)(i % 7);
 }
 
 /* Sparse solve of (K + beta M) x = b against LAPACK (dposv or dsysv). */
-static void check_solve(vb_sparse_factor *f, const vb_csc *K, const vb_csc *M, double beta,
-                        int spd)
+static void check_solve(vb_sparse_factor *f, const vb_csc *K, const vb_csc *M, double beta, int spd)
 {
     enum { R = 3 };
     double A[N * N], b[N * R], x[N * R], ref[N * R];
@@ -73,11 +77,14 @@ static void check_solve(vb_sparse_factor *f, const vb_csc *K, const vb_csc *M, d
     vb_error err;
     cr_assert_eq(vb_sparse_factor_solve(f, R, b, x, &err), VB_OK, "%s", err.message);
     double scale = 0;
-    for (size_t i = 0; i < N * R; i++) scale = fmax(scale, fabs(ref[i]));
-    for (size_t i = 0; i < N * R; i++) check_close(x[i], ref[i], 0, 1e-11 * scale);
+    for (size_t i = 0; i < N * R; i++)
+        scale = fmax(scale, fabs(ref[i]));
+    for (size_t i = 0; i < N * R; i++)
+        check_close(x[i], ref[i], 0, 1e-11 * scale);
     /* in place (rhs and x the same array) */
     cr_assert_eq(vb_sparse_factor_solve(f, R, b, b, &err), VB_OK);
-    for (size_t i = 0; i < N * R; i++) check_close(b[i], x[i], 0, 0);
+    for (size_t i = 0; i < N * R; i++)
+        check_close(b[i], x[i], 0, 0);
 }
 
 static void dense_eigs(const vb_csc *K, const vb_csc *M, double *lambda)
@@ -92,7 +99,8 @@ static void dense_eigs(const vb_csc *K, const vb_csc *M, double *lambda)
 static size_t count_below(const double *lambda, double sigma)
 {
     size_t c = 0;
-    for (size_t i = 0; i < N; i++) c += lambda[i] < sigma;
+    for (size_t i = 0; i < N; i++)
+        c += lambda[i] < sigma;
     return c;
 }
 

@@ -45,17 +45,21 @@ static vb_model *lattice(size_t p, size_t q, double k, double m, int fixed, doub
             cr_assert_eq(vb_model_add_dof(model, name, VB_DOF_TRANSLATION, mi, 0, NULL, &err),
                          VB_OK, "%s", err.message);
         }
-#define ID(i, j) ((long)((i) * q + (j)))
+#define ID(i, j) ((long)((i)*q + (j)))
     for (size_t i = 0; i < p; i++)
         for (size_t j = 0; j < q; j++) {
             long a = ID(i, j);
             double k1 = k * (1.0 + spread * test_rand(&s)), k2 = k * (1.0 + spread * test_rand(&s));
             long right = i + 1 < p ? ID(i + 1, j) : (fixed ? VB_GROUND : -2);
             long up = j + 1 < q ? ID(i, j + 1) : (fixed ? VB_GROUND : -2);
-            if (right != -2) vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, right, k1, 0, 0, &err);
-            if (up != -2) vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, up, k2, 0, 0, &err);
-            if (fixed && i == 0) vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, VB_GROUND, k, 0, 0, &err);
-            if (fixed && j == 0) vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, VB_GROUND, k, 0, 0, &err);
+            if (right != -2)
+                vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, right, k1, 0, 0, &err);
+            if (up != -2)
+                vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, up, k2, 0, 0, &err);
+            if (fixed && i == 0)
+                vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, VB_GROUND, k, 0, 0, &err);
+            if (fixed && j == 0)
+                vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, a, VB_GROUND, k, 0, 0, &err);
         }
 #undef ID
     return model;
@@ -97,7 +101,8 @@ static void check_shapes(const vb_sparse_system *sys, const vb_modes_sparse *m, 
         vb_csc_matvec(sys->M, m->shape + j * n, Mp);
         for (size_t i = 0; i < m->n_modes; i++) {
             double s = 0;
-            for (size_t d = 0; d < n; d++) s += m->shape[i * n + d] * Mp[d];
+            for (size_t d = 0; d < n; d++)
+                s += m->shape[i * n + d] * Mp[d];
             cr_assert(fabs(s - (i == j ? 1.0 : 0.0)) < orth_tol, "phi%zu' M phi%zu = %g", i + 1,
                       j + 1, s);
         }
@@ -128,7 +133,8 @@ Test(modes_sparse, lattice_lowest_closed_form)
     cr_assert_gt(r.factor_bytes, sys.n * sizeof(double));
     check_close(r.total_mass, m * (double)(p * q), 1e-13, 0);
     double em = 0;
-    for (size_t j = 0; j < 12; j++) em += r.effective_mass[j];
+    for (size_t j = 0; j < 12; j++)
+        em += r.effective_mass[j];
     cr_assert(em < r.total_mass && em > 0.5 * r.total_mass, "effective mass %g", em);
     free(want);
     vb_modes_sparse_free(&r);
@@ -155,7 +161,8 @@ Test(modes_sparse, band_holds_closed_form_count)
     cr_assert_eq(vb_modes_sparse_solve(&sys, &o, &r, &err), VB_OK, "%s", err.message);
     cr_assert_eq(r.sturm_count, 25);
     cr_assert_eq(r.n_modes, 25);
-    for (size_t j = 0; j < 25; j++) check_close(r.lambda[j], want[20 + j], 1e-10, 0);
+    for (size_t j = 0; j < 25; j++)
+        check_close(r.lambda[j], want[20 + j], 1e-10, 0);
     check_shapes(&sys, &r, 1e-9);
     vb_modes_sparse_free(&r);
     /* a band with no mode: below the first */
@@ -192,7 +199,8 @@ static void against_dense(vb_model *model, size_t nm)
         check_close(r.lambda[j], dm.lambda[j], 1e-10, 0);
         vb_csc_matvec(sys.M, r.shape + j * n, Mp);
         double s = 0;
-        for (size_t d = 0; d < n; d++) s += Mp[d] * dm.shape_full[j * dm.n_full + d];
+        for (size_t d = 0; d < n; d++)
+            s += Mp[d] * dm.shape_full[j * dm.n_full + d];
         check_close(fabs(s), 1.0, 1e-8, 0);
         check_close(r.effective_mass[j], dm.effective_mass[j], 1e-7, 1e-9 * dm.total_mass);
     }
@@ -221,7 +229,9 @@ Test(modes_sparse, free_chain_rigid_mode)
     for (size_t i = 0; i < n; i++) {
         snprintf(name, sizeof name, "x%zu", i);
         vb_model_add_dof(model, name, VB_DOF_TRANSLATION, m, 0, NULL, &err);
-        if (i) vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, (long)i - 1, (long)i, k, 0, 0, &err);
+        if (i)
+            vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, (long)i - 1, (long)i, k, 0, 0,
+                                 &err);
     }
     vb_sparse_system sys;
     assemble(model, &sys);
@@ -259,9 +269,12 @@ Test(modes_sparse, massless_dofs_equal_dense_condensed)
         long node;
         snprintf(name, sizeof name, "h%zu", i);
         vb_model_add_dof(model, name, VB_DOF_UNSET, 0.0, 0, &node, &err);
-        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, (long)i, node, 900 + 300 * test_rand(&s), 0, 0, &err);
-        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, node, (long)i + 1, 700 + 500 * test_rand(&s), 0, 0, &err);
-        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, node, VB_GROUND, 50 * test_rand(&s), 0, 0, &err);
+        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, (long)i, node,
+                             900 + 300 * test_rand(&s), 0, 0, &err);
+        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, node, (long)i + 1,
+                             700 + 500 * test_rand(&s), 0, 0, &err);
+        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, node, VB_GROUND, 50 * test_rand(&s), 0,
+                             0, &err);
     }
     vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, 0, VB_GROUND, 400, 0, 0, &err);
     against_dense(model, 7);
@@ -273,9 +286,9 @@ Test(modes_sparse, negative_stiffness_unstable_mode)
     vb_model *model = lattice(9, 8, 1.0e3, 1.3, 1, 0.5, 0xbad);
     vb_error err;
     /* a strong negative spring to ground at the centre makes one mode unstable */
-    cr_assert_eq(vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, 40, VB_GROUND, -2.0e3, 0, 0,
-                                      &err),
-                 VB_OK);
+    cr_assert_eq(
+        vb_model_add_element(model, VB_ELEMENT_SPRING, NULL, 40, VB_GROUND, -2.0e3, 0, 0, &err),
+        VB_OK);
     against_dense(model, 4);
     vb_model_free(model);
 }

@@ -25,7 +25,8 @@ static void compare_matrix(const char *what, size_t n, const double *dense, cons
 {
     double *S = calloc(n * n, sizeof *S), scale = 0;
     if (s) vb_csc_to_dense(s, S);
-    for (size_t i = 0; i < n * n; i++) scale = fmax(scale, fabs(dense[i]));
+    for (size_t i = 0; i < n * n; i++)
+        scale = fmax(scale, fabs(dense[i]));
     for (size_t i = 0; i < n * n; i++)
         cr_assert(fabs(S[i] - dense[i]) <= 1e-14 * scale, "%s(%zu,%zu) = %.17g, dense %.17g", what,
                   i % n, i / n, S[i], dense[i]);
@@ -40,21 +41,25 @@ static void compare_condensed(const vb_sparse_system *sp, const vb_system *sys)
     double *X = malloc(nm * nr * sizeof *X), *Kc = malloc(nr * nr * sizeof *Kc);
     lapack_int *ipiv = malloc(nm * sizeof *ipiv);
     vb_csc_to_dense(sp->K, Kf);
-#define F(i, j) Kf[(j) * nf + (i)]
+#define F(i, j) Kf[(j)*nf + (i)]
     for (size_t j = 0; j < nm; j++)
-        for (size_t i = 0; i < nm; i++) Kmm[j * nm + i] = F(sys->massless[i], sys->massless[j]);
+        for (size_t i = 0; i < nm; i++)
+            Kmm[j * nm + i] = F(sys->massless[i], sys->massless[j]);
     for (size_t j = 0; j < nr; j++)
-        for (size_t i = 0; i < nm; i++) X[j * nm + i] = F(sys->massless[i], sys->dof[j]);
+        for (size_t i = 0; i < nm; i++)
+            X[j * nm + i] = F(sys->massless[i], sys->dof[j]);
     cr_assert_eq(LAPACKE_dgesv(LAPACK_COL_MAJOR, nm, nr, Kmm, nm, ipiv, X, nm), 0);
     for (size_t j = 0; j < nr; j++)
         for (size_t i = 0; i < nr; i++) {
             double v = F(sys->dof[i], sys->dof[j]);
-            for (size_t k = 0; k < nm; k++) v -= F(sys->dof[i], sys->massless[k]) * X[j * nm + k];
+            for (size_t k = 0; k < nm; k++)
+                v -= F(sys->dof[i], sys->massless[k]) * X[j * nm + k];
             Kc[j * nr + i] = v;
         }
 #undef F
     double scale = 0;
-    for (size_t i = 0; i < nr * nr; i++) scale = fmax(scale, fabs(sys->K[i]));
+    for (size_t i = 0; i < nr * nr; i++)
+        scale = fmax(scale, fabs(sys->K[i]));
     for (size_t i = 0; i < nr * nr; i++)
         cr_assert(fabs(Kc[i] - sys->K[i]) <= 1e-11 * scale, "condensed K(%zu,%zu) %.17g vs %.17g",
                   i % nr, i / nr, Kc[i], sys->K[i]);
@@ -85,13 +90,15 @@ static int compare_model(vb_model *model)
             compare_matrix("C", sp.n, sys.C, sp.C);
             cr_assert_eq(sp.has_damping, sys.has_damping);
         }
-        for (size_t i = 0; i < sp.n; i++) cr_assert_eq(sp.r[i], sys.r[i]);
+        for (size_t i = 0; i < sp.n; i++)
+            cr_assert_eq(sp.r[i], sys.r[i]);
     } else {
         compare_condensed(&sp, &sys);
         for (size_t i = 0; i < sys.n_massless; i++)
             cr_assert_eq(vb_csc_get(sp.M, sys.massless[i], sys.massless[i]), 0.0);
     }
-    cr_assert_eq(sp.n_zeta_modal, model->damping.kind == VB_DAMPING_MODAL ? model->damping.n_zeta : 0);
+    cr_assert_eq(sp.n_zeta_modal,
+                 model->damping.kind == VB_DAMPING_MODAL ? model->damping.n_zeta : 0);
     vb_sparse_system_free(&sp);
     vb_system_free(&sys);
     return 1;
@@ -107,22 +114,33 @@ static int compare_path(const char *path)
     return done;
 }
 
-static int compare_file(const char *rel) { return compare_path(src_path(rel)); }
+static int compare_file(const char *rel)
+{
+    return compare_path(src_path(rel));
+}
 
 Test(assemble_sparse, examples_equal_dense)
 {
     const char *files[] = {
-        "examples/three-storey.yaml",        "examples/two-dof.yaml",
-        "examples/sdof.yaml",                "examples/sdof-ground.yaml",
-        "examples/three-storey-loads.yaml",  "examples/torsional-three-rotor.yaml",
-        "examples/cantilever-masses.yaml",   "examples/pulley-shaft.yaml",
-        "examples/three-pulley-shaft.yaml",  "examples/absorber-floor.yaml",
-        "examples/tuning-fork.yaml",         "examples/branched-marine-drive.yaml",
-        "examples/engine-propeller.yaml",    "examples/sdof-forced.yaml",
+        "examples/three-storey.yaml",
+        "examples/two-dof.yaml",
+        "examples/sdof.yaml",
+        "examples/sdof-ground.yaml",
+        "examples/three-storey-loads.yaml",
+        "examples/torsional-three-rotor.yaml",
+        "examples/cantilever-masses.yaml",
+        "examples/pulley-shaft.yaml",
+        "examples/three-pulley-shaft.yaml",
+        "examples/absorber-floor.yaml",
+        "examples/tuning-fork.yaml",
+        "examples/branched-marine-drive.yaml",
+        "examples/engine-propeller.yaml",
+        "examples/sdof-forced.yaml",
         "tests/data/friswell-geared-motor.yaml",
     };
     int compared = 0;
-    for (size_t i = 0; i < sizeof files / sizeof *files; i++) compared += compare_file(files[i]);
+    for (size_t i = 0; i < sizeof files / sizeof *files; i++)
+        compared += compare_file(files[i]);
     cr_assert_geq(compared, 6, "only %d example models compared", compared);
 }
 
@@ -138,24 +156,27 @@ static int compare_text(const char *yaml)
 Test(assemble_sparse, rayleigh_flexible_mesh_and_massless)
 {
     /* Rayleigh damping, dampers between masses and to ground */
-    cr_assert(compare_text("masses:\n  - {dof: a, m: 2.385}\n  - {dof: b, m: 1.7}\n"
-                           "  - {dof: c, m: 0.93}\n"
-                           "springs:\n  - {between: [ground, a], k: 1.1e4}\n"
-                           "  - {between: [a, b], k: 7.3e3}\n  - {between: [b, c], k: 5.9e3}\n"
-                           "  - {between: [a, c], k: 2.2e3}\n"
-                           "dampers:\n  - {between: [a, b], c: 3.7}\n  - {between: [ground, c], c: 1.9}\n"
-                           "damping:\n  rayleigh: {alpha: 0.37, beta: 2.1e-4}\n"));
+    cr_assert(
+        compare_text("masses:\n  - {dof: a, m: 2.385}\n  - {dof: b, m: 1.7}\n"
+                     "  - {dof: c, m: 0.93}\n"
+                     "springs:\n  - {between: [ground, a], k: 1.1e4}\n"
+                     "  - {between: [a, b], k: 7.3e3}\n  - {between: [b, c], k: 5.9e3}\n"
+                     "  - {between: [a, c], k: 2.2e3}\n"
+                     "dampers:\n  - {between: [a, b], c: 3.7}\n  - {between: [ground, c], c: 1.9}\n"
+                     "damping:\n  rayleigh: {alpha: 0.37, beta: 2.1e-4}\n"));
     /* flexible gear mesh */
-    cr_assert(compare_text("masses:\n  - {dof: p, J: 0.013}\n  - {dof: g, J: 0.21}\n"
-                           "  - {dof: m, J: 0.05}\n"
-                           "springs:\n  - {between: [m, p], k: 4.4e3}\n  - {between: [g, ground], k: 9.1e3}\n"
-                           "gears:\n  - {between: [p, g], teeth: [20, 50], mesh_stiffness: 3.1e8,"
-                           " base_radii: [0.02, 0.05]}\n"));
+    cr_assert(compare_text(
+        "masses:\n  - {dof: p, J: 0.013}\n  - {dof: g, J: 0.21}\n"
+        "  - {dof: m, J: 0.05}\n"
+        "springs:\n  - {between: [m, p], k: 4.4e3}\n  - {between: [g, ground], k: 9.1e3}\n"
+        "gears:\n  - {between: [p, g], teeth: [20, 50], mesh_stiffness: 3.1e8,"
+        " base_radii: [0.02, 0.05]}\n"));
     /* massless nodes in series and a massless T junction */
-    cr_assert(compare_text("masses:\n  - {dof: a, m: 2.0}\n  - {dof: b, m: 3.1}\n"
-                           "springs:\n  - {between: [ground, n1], k: 1.3e4}\n"
-                           "  - {between: [n1, a], k: 2.6e4}\n  - {between: [a, n2], k: 8.0e3}\n"
-                           "  - {between: [n2, b], k: 5.5e3}\n  - {between: [n2, ground], k: 1.0e3}\n"));
+    cr_assert(
+        compare_text("masses:\n  - {dof: a, m: 2.0}\n  - {dof: b, m: 3.1}\n"
+                     "springs:\n  - {between: [ground, n1], k: 1.3e4}\n"
+                     "  - {between: [n1, a], k: 2.6e4}\n  - {between: [a, n2], k: 8.0e3}\n"
+                     "  - {between: [n2, b], k: 5.5e3}\n  - {between: [n2, ground], k: 1.0e3}\n"));
 }
 
 Test(assemble_sparse, rigid_gear_unsupported_and_whole_matrices)

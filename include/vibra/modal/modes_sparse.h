@@ -66,7 +66,8 @@ typedef struct vb_modes_sparse_opts {
      * frequencies still agree to ~1e-13 (measured on the lattice), with a third
      * fewer solves than 0; the residual check below guards the shapes. */
     double tol;
-    /* Relative size of the negative shift for the lowest modes: σ = −shift_rel · g. Default 1e-6. */
+    /* Relative size of the negative shift for the lowest modes: σ = −shift_rel · g. Default 1e-6.
+     */
     double shift_rel;
     /* Largest accepted scaled residual ρ (see above). Default 1e-8. */
     double residual_tol;
@@ -79,26 +80,26 @@ typedef struct vb_modes_sparse_opts {
 vb_modes_sparse_opts vb_modes_sparse_opts_default(void);
 
 typedef struct vb_modes_sparse {
-    size_t n_modes;        /* modes found (ascending λ) */
-    size_t n;              /* DOFs of the system (every model DOF kept) */
-    vb_mode_kind *kind;    /* n_modes */
-    double *lambda;        /* n_modes: ω², rad²/s² */
-    double *omega_rad_s;   /* sqrt(|λ|): 0 for rigid; growth rate for unstable */
-    double *freq_hz;       /* ω/2π; 0 for rigid and unstable */
-    double *period_s;      /* 1/f; 0 for rigid and unstable */
-    double *shape;         /* n×n_modes column-major, M-normalised, largest entry positive */
-    double *participation; /* n_modes: Γ_j */
-    double *effective_mass;/* n_modes: kg */
-    double *residual;      /* n_modes: scaled residual ρ_j */
-    double total_mass;     /* rᵀ M r, kg */
-    double sigma;          /* the shift used, rad²/s² */
-    int band;              /* 1 if the modes are those of a band */
-    double band_hz[2];     /* the band, when band = 1 */
-    size_t sturm_count;    /* band: eigenvalues in it by the Sturm counts */
-    size_t iterations;     /* ARPACK restarts */
-    size_t op_applications;/* solves with the factor */
-    size_t factor_bytes;   /* memory of the factor of K − σM */
-    size_t ncv;            /* Lanczos vectors used */
+    size_t n_modes;         /* modes found (ascending λ) */
+    size_t n;               /* DOFs of the system (every model DOF kept) */
+    vb_mode_kind *kind;     /* n_modes */
+    double *lambda;         /* n_modes: ω², rad²/s² */
+    double *omega_rad_s;    /* sqrt(|λ|): 0 for rigid; growth rate for unstable */
+    double *freq_hz;        /* ω/2π; 0 for rigid and unstable */
+    double *period_s;       /* 1/f; 0 for rigid and unstable */
+    double *shape;          /* n×n_modes column-major, M-normalised, largest entry positive */
+    double *participation;  /* n_modes: Γ_j */
+    double *effective_mass; /* n_modes: kg */
+    double *residual;       /* n_modes: scaled residual ρ_j */
+    double total_mass;      /* rᵀ M r, kg */
+    double sigma;           /* the shift used, rad²/s² */
+    int band;               /* 1 if the modes are those of a band */
+    double band_hz[2];      /* the band, when band = 1 */
+    size_t sturm_count;     /* band: eigenvalues in it by the Sturm counts */
+    size_t iterations;      /* ARPACK restarts */
+    size_t op_applications; /* solves with the factor */
+    size_t factor_bytes;    /* memory of the factor of K − σM */
+    size_t ncv;             /* Lanczos vectors used */
 } vb_modes_sparse;
 
 /* The modes asked for in opts (NULL: the lowest 10) of sys. Errors:
