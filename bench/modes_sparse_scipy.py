@@ -1,9 +1,11 @@
 """SciPy peer for bench/modes_sparse.sh: the lowest 10 modes of the same
 P x Q lattice (masses m = 2 kg, springs k = 1e4 N/m, edges held to ground) by
-scipy.sparse.linalg.eigsh(K, 10, M, sigma, which='LM') in shift-invert mode.
+scipy.sparse.linalg.eigsh(K, 10, M, sigma, which='LM') in shift-invert mode,
+with vibra's ncv (30) and ARPACK tolerance (1e-12), so the three do the same work.
 
 usage: /usr/bin/python3 modes_sparse_scipy.py P Q SIGMA RUNS
-prints "scipy_s <best>", "max_rel_err <vs closed form>", "maxrss_bytes <peak>".
+prints "scipy_s <best>", "max_rel_err <vs closed form>", "rss_before_bytes <resident
+before eigsh>", "maxrss_bytes <peak>".
 """
 import resource
 import sys
@@ -25,10 +27,12 @@ def chain(n):
 # DOF (i, j) is i*q + j, as in bench_modes_sparse.c
 K = (sp.kron(chain(p), sp.identity(q)) + sp.kron(sp.identity(p), chain(q))).tocsc()
 M = (m * sp.identity(p * q)).tocsc()
+with open("/proc/self/statm") as f:
+    rss0 = int(f.read().split()[1]) * resource.getpagesize()
 best = 1e300
 for _ in range(runs):
     t0 = time.perf_counter()
-    w, v = sla.eigsh(K, 10, M, sigma=sigma, which="LM")
+    w, v = sla.eigsh(K, 10, M, sigma=sigma, which="LM", ncv=30, tol=1e-12)
     best = min(best, time.perf_counter() - t0)
 i = np.arange(1, p + 1)[:, None]
 j = np.arange(1, q + 1)[None, :]
@@ -37,4 +41,5 @@ exact = np.sort((k / m * 4 * (np.sin(i * np.pi / (2 * (p + 1))) ** 2
 err = np.max(np.abs(np.sqrt(np.sort(w)) - np.sqrt(exact)) / np.sqrt(exact))
 print(f"scipy_s {best:.6f}")
 print(f"max_rel_err {err:.3g}")
+print(f"rss_before_bytes {rss0}")
 print(f"maxrss_bytes {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}")

@@ -21,9 +21,13 @@
  * available memory (vb_memory_available_bytes) is refused with VB_ENOMEM and
  * the estimate, instead of swapping.
  * Each factor has its own cholmod_common, so factors may be used from
- * different threads. CHOLMOD never prints (print = 0, no error handler), and
- * its allocations go through vb_malloc / vb_calloc / vb_realloc (set once in
- * SuiteSparse_config; memory from them is released by free()).
+ * different threads. CHOLMOD never prints (print = 0, no error handler,
+ * SuiteSparse_config.printf_func NULL, set once). CHOLMOD's own allocations
+ * stay on the C library's malloc, not vb_malloc: routing them through
+ * vb_malloc made the fault-injection test find a crash inside CHOLMOD 3.0
+ * (cholmod_l_solve2 dereferences a workspace whose allocation failed), which
+ * a test cannot be allowed to provoke; our allocations still go through
+ * vb_malloc, and a factor too large for memory is refused by the estimate.
  * Validated in tests/base/test_sparse_factor.c against dense LAPACK solves
  * and the dense symmetric eigensolver (Sturm counts).
  */
@@ -51,14 +55,10 @@ struct vb_sparse_factor {
     size_t negative;
 };
 
-static pthread_once_t alloc_once = PTHREAD_ONCE_INIT;
+static pthread_once_t quiet_once = PTHREAD_ONCE_INIT;
 
-static void set_allocators(void)
+static void set_quiet(void)
 {
-    SuiteSparse_config.malloc_func = vb_malloc;
-    SuiteSparse_config.calloc_func = vb_calloc;
-    SuiteSparse_config.realloc_func = vb_realloc;
-    SuiteSparse_config.free_func = free;
     SuiteSparse_config.printf_func = NULL;
 }
 
@@ -93,7 +93,8 @@ size_t vb_memory_available_bytes(void)
         char *end = NULL;
         errno = 0;
         unsigned long long v = strtoull(cap, &end, 10);
-        while (end && isspace((unsigned char)*end)) end++;
+        while (end && isspace((unsigned char)*end))
+            end++;
         if (errno == 0 && end && *end == '\0' && (bytes == 0 || v < bytes)) bytes = (size_t)v;
     }
     return bytes ? bytes : SIZE_MAX;
@@ -132,9 +133,8 @@ static int check_input(const vb_csc *a, double beta, const vb_csc *b, vb_error *
     if (!isfinite(beta)) return vb_error_set(err, VB_EINVAL, "sparse factor: beta not finite");
     if (b) {
         if (b->n_rows != a->n_rows || b->n_cols != a->n_cols)
-            return vb_error_set(err, VB_EINVAL,
-                                "sparse factor: B is %zu x %zu but A is %zu x %zu", b->n_rows,
-                                b->n_cols, a->n_rows, a->n_cols);
+            return vb_error_set(err, VB_EINVAL, "sparse factor: B is %zu x %zu but A is %zu x %zu",
+                                b->n_rows, b->n_cols, a->n_rows, a->n_cols);
         if (!b->symmetric)
             return vb_error_set(err, VB_EINVAL,
                                 "sparse factor: B is not stored as symmetric (upper triangle)");
@@ -153,8 +153,7 @@ static int cholmod_fail(const cholmod_common *c, const char *what, vb_error *err
 /* A + beta B as a CHOLMOD matrix: *sum is a view of A when B is NULL or beta
  * is 0, else *owned holds the sum (free with cholmod_l_free_sparse). */
 static int form_sum(vb_sparse_factor *f, const vb_csc *a, double beta, const vb_csc *b,
-                    cholmod_sparse *av, cholmod_sparse **sum, cholmod_sparse **owned,
-                    vb_error *err)
+                    cholmod_sparse *av, cholmod_sparse **sum, cholmod_sparse **owned, vb_error *err)
 {
     *av = view(a);
     *owned = NULL;
@@ -190,8 +189,11 @@ static double estimate_bytes(const vb_sparse_factor *f)
 
 static int numeric(vb_sparse_factor *f, cholmod_sparse *s, vb_error *err)
 {
-    if (!cholmod_l_factorize(s, f->L, &f->c) && f->c.status < CHOLMOD_OK)
+    int ok = cholmod_l_factorize(s, f->L, &f->c);
+    if (!ok || f->c.status < CHOLMOD_OK || f->L->xtype == CHOLMOD_PATTERN) {
+        if (f->c.status >= CHOLMOD_OK) f->c.status = CHOLMOD_OUT_OF_MEMORY;
         return cholmod_fail(&f->c, "factorisation", err);
+    }
     if (f->c.status == CHOLMOD_NOT_POSDEF || f->L->minor < f->n) {
         size_t col = f->L->minor + 1;
         if (f->kind == VB_SPARSE_FACTOR_CHOLESKY)
@@ -212,7 +214,7 @@ int vb_sparse_factor_create(const vb_csc *a, double beta, const vb_csc *b,
     *out = NULL;
     int st = check_input(a, beta, b, err);
     if (st) return st;
-    pthread_once(&alloc_once, set_allocators);
+    pthread_once(&quiet_once, set_quiet);
     vb_sparse_factor *f = vb_calloc(1, sizeof *f);
     if (!f) return vb_error_set(err, VB_ENOMEM, "sparse factor: out of memory");
     cholmod_l_start(&f->c);
@@ -249,8 +251,8 @@ fail:
     return st;
 }
 
-int vb_sparse_factor_refactor(vb_sparse_factor *f, const vb_csc *a, double beta,
-                              const vb_csc *b, vb_error *err)
+int vb_sparse_factor_refactor(vb_sparse_factor *f, const vb_csc *a, double beta, const vb_csc *b,
+                              vb_error *err)
 {
     int st = check_input(a, beta, b, err);
     if (st) return st;
@@ -283,7 +285,10 @@ int vb_sparse_factor_solve(vb_sparse_factor *f, size_t nrhs, const double *rhs, 
     return VB_OK;
 }
 
-size_t vb_sparse_factor_negative_pivots(const vb_sparse_factor *f) { return f->negative; }
+size_t vb_sparse_factor_negative_pivots(const vb_sparse_factor *f)
+{
+    return f->negative;
+}
 
 size_t vb_sparse_factor_bytes(const vb_sparse_factor *f)
 {
@@ -302,7 +307,10 @@ size_t vb_sparse_factor_bytes(const vb_sparse_factor *f)
     return bytes;
 }
 
-size_t vb_sparse_factor_n(const vb_sparse_factor *f) { return f->n; }
+size_t vb_sparse_factor_n(const vb_sparse_factor *f)
+{
+    return f->n;
+}
 
 void vb_sparse_factor_free(vb_sparse_factor *f)
 {

@@ -32,7 +32,7 @@ vb_modes_sparse_opts vb_modes_sparse_opts_default(void)
     memset(&o, 0, sizeof o);
     o.n_modes = 10;
     o.max_iter = 1000;
-    o.tol = 0.0;
+    o.tol = 1e-12;
     o.shift_rel = 1e-6;
     o.residual_tol = 1e-8;
     o.rigid_rtol = 1e-9;
@@ -130,15 +130,16 @@ static int sturm(const vb_sparse_system *sys, vb_sparse_factor **f, double lam, 
         if (st != VB_ESINGULAR) return st;
         lam += dir * 1e-9 * fmax(fabs(lam), 1e-300);
     }
-    return vb_error_set(err, VB_ESINGULAR, "sparse modes: K - lambda M singular at the band edge "
-                                           "lambda = %.6g rad^2/s^2",
+    return vb_error_set(err, VB_ESINGULAR,
+                        "sparse modes: K - lambda M singular at the band edge "
+                        "lambda = %.6g rad^2/s^2",
                         lam);
 }
 
 /* Band: Sturm counts at both edges, then LDLᵀ at the centre. */
-static int factor_band(const vb_sparse_system *sys, const vb_modes_sparse_opts *o,
-                       const scales *sc, vb_sparse_factor **f, double *sigma, size_t *count,
-                       double lam[2], vb_error *err)
+static int factor_band(const vb_sparse_system *sys, const vb_modes_sparse_opts *o, const scales *sc,
+                       vb_sparse_factor **f, double *sigma, size_t *count, double lam[2],
+                       vb_error *err)
 {
     lam[0] = pow(TWO_PI * o->band_hz[0], 2);
     lam[1] = pow(TWO_PI * o->band_hz[1], 2);
@@ -162,14 +163,14 @@ static int factor_band(const vb_sparse_system *sys, const vb_modes_sparse_opts *
 /* ARPACK workspace for n, nev, ncv. */
 typedef struct lanczos {
     a_int n, nev, ncv, lworkl;
-    double *resid, *v, *workd, *workl, *d, *z, *tmp;
+    double *resid, *v, *workd, *workl, *d, *tmp; /* the Ritz vectors overwrite v */
     a_int *select;
 } lanczos;
 
 static void lanczos_free(lanczos *w)
 {
     free(w->resid), free(w->v), free(w->workd), free(w->workl);
-    free(w->d), free(w->z), free(w->tmp), free(w->select);
+    free(w->d), free(w->tmp), free(w->select);
 }
 
 static int lanczos_alloc(lanczos *w, size_t n, size_t nev, size_t ncv)
@@ -182,17 +183,15 @@ static int lanczos_alloc(lanczos *w, size_t n, size_t nev, size_t ncv)
     w->workd = vb_calloc(3 * n, sizeof(double));
     w->workl = vb_calloc((size_t)w->lworkl, sizeof(double));
     w->d = vb_calloc(nev, sizeof(double));
-    w->z = vb_calloc(n * nev, sizeof(double));
     w->tmp = vb_malloc(n * sizeof(double));
     w->select = vb_calloc(ncv, sizeof(a_int));
-    return w->resid && w->v && w->workd && w->workl && w->d && w->z && w->tmp && w->select
-               ? VB_OK
-               : VB_ENOMEM;
+    return w->resid && w->v && w->workd && w->workl && w->d && w->tmp && w->select ? VB_OK
+                                                                                   : VB_ENOMEM;
 }
 
 /* y = OP x = (K − σM)⁻¹ M x. */
-static int apply_op(vb_sparse_factor *f, const vb_csc *M, double *tmp, const double *x,
-                    double *y, vb_error *err)
+static int apply_op(vb_sparse_factor *f, const vb_csc *M, double *tmp, const double *x, double *y,
+                    vb_error *err)
 {
     vb_csc_matvec(M, x, tmp);
     return vb_sparse_factor_solve(f, 1, tmp, y, err);
@@ -214,14 +213,18 @@ static int arpack_status(a_int info, const a_int *iparam, size_t nev, vb_error *
                         (long)info);
 }
 
-/* The reverse-communication loop and the Ritz vectors into w->d, w->z. */
-static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *sys,
-                       double sigma, const vb_modes_sparse_opts *o, vb_modes_sparse *m,
-                       vb_error *err)
+/* The reverse-communication loop and the Ritz pairs into w->d and w->v. */
+static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *sys, double sigma,
+                       const vb_modes_sparse_opts *o, vb_modes_sparse *m, vb_error *err)
 {
     size_t n = (size_t)w->n;
-    for (size_t i = 0; i < n; i++)
-        w->resid[i] = 1.0 + 0.5 * sin(0.7 * (double)i + 0.3) + 0.25 * cos(1.9 * (double)i);
+    /* a fixed pseudo-random vector (xorshift64*, uniform in [-1, 1)): as ARPACK's
+     * own random start, it has weight on every eigenvector */
+    unsigned long long seed = 0x9e3779b97f4a7c15ull;
+    for (size_t i = 0; i < n; i++) {
+        seed ^= seed >> 12, seed ^= seed << 25, seed ^= seed >> 27;
+        w->resid[i] = (double)((seed * 2685821657736338717ull) >> 11) * 0x1.0p-52 - 1.0;
+    }
     /* start in the range of OP (purges the infinite eigenvectors of a singular M) */
     int st = apply_op(f, sys->M, w->tmp, w->resid, w->workd, err);
     if (st) return st;
@@ -232,8 +235,8 @@ static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *
     iparam[6] = 3;
     size_t ops = 1;
     for (;;) {
-        dsaupd_c(&ido, "G", w->n, "LM", w->nev, o->tol, w->resid, w->ncv, w->v, w->n, iparam,
-                 ipntr, w->workd, w->workl, w->lworkl, &info);
+        dsaupd_c(&ido, "G", w->n, "LM", w->nev, o->tol, w->resid, w->ncv, w->v, w->n, iparam, ipntr,
+                 w->workd, w->workl, w->lworkl, &info);
         double *x = w->workd + ipntr[0] - 1, *y = w->workd + ipntr[1] - 1;
         if (ido == -1) {
             st = apply_op(f, sys->M, w->tmp, x, y, err);
@@ -253,8 +256,9 @@ static int lanczos_run(lanczos *w, vb_sparse_factor *f, const vb_sparse_system *
     m->op_applications = ops;
     if (info != 0) return arpack_status(info, iparam, (size_t)w->nev, err);
     a_int rinfo = 0;
-    dseupd_c(1, "A", w->select, w->d, w->z, w->n, sigma, "G", w->n, "LM", w->nev, o->tol,
-             w->resid, w->ncv, w->v, w->n, iparam, ipntr, w->workd, w->workl, w->lworkl, &rinfo);
+    /* Z = V is allowed (ARPACK dseupd: Z may be the first NEV columns of V) */
+    dseupd_c(1, "A", w->select, w->d, w->v, w->n, sigma, "G", w->n, "LM", w->nev, o->tol, w->resid,
+             w->ncv, w->v, w->n, iparam, ipntr, w->workd, w->workl, w->lworkl, &rinfo);
     if (rinfo != 0)
         return vb_error_set(err, VB_ELAPACK, "sparse modes: ARPACK dseupd failed (info %ld)",
                             (long)rinfo);
@@ -289,7 +293,8 @@ static int alloc_result(vb_modes_sparse *m, size_t n, size_t k)
 static double dot(size_t n, const double *a, const double *b)
 {
     double s = 0;
-    for (size_t i = 0; i < n; i++) s += a[i] * b[i];
+    for (size_t i = 0; i < n; i++)
+        s += a[i] * b[i];
     return s;
 }
 
@@ -305,10 +310,12 @@ static void finish_mode(const vb_sparse_system *sys, const vb_modes_sparse_opts 
     for (size_t i = 0; i < n; i++)
         if (fabs(phi[i]) > big) big = fabs(phi[i]), at = i;
     double scale = (phi[at] < 0 ? -1.0 : 1.0) / (s > 0 ? s : 1.0);
-    for (size_t i = 0; i < n; i++) phi[i] *= scale, Mp[i] *= scale;
+    for (size_t i = 0; i < n; i++)
+        phi[i] *= scale, Mp[i] *= scale;
     vb_csc_matvec(sys->K, phi, Kp);
     double r2 = 0, p2 = dot(n, phi, phi);
-    for (size_t i = 0; i < n; i++) r2 += (Kp[i] - lam * Mp[i]) * (Kp[i] - lam * Mp[i]);
+    for (size_t i = 0; i < n; i++)
+        r2 += (Kp[i] - lam * Mp[i]) * (Kp[i] - lam * Mp[i]);
     m->residual[j] = sqrt(r2) / ((sc->k1 + fabs(lam) * sc->m1) * sqrt(p2));
     m->lambda[j] = lam;
     m->participation[j] = dot(n, Mp, sys->r);
@@ -337,14 +344,15 @@ static int collect(const lanczos *w, const vb_sparse_system *sys, const vb_modes
         free(ord), free(work);
         return vb_error_set(err, VB_ENOMEM, "sparse modes: out of memory");
     }
-    for (size_t j = 0; j < k; j++) ord[j] = j;
+    for (size_t j = 0; j < k; j++)
+        ord[j] = j;
     for (size_t i = 1; i < k; i++) /* insertion sort: k is small */
         for (size_t j = i; j > 0 && w->d[ord[j - 1]] > w->d[ord[j]]; j--) {
             size_t t = ord[j];
             ord[j] = ord[j - 1], ord[j - 1] = t;
         }
     for (size_t j = 0; j < k; j++) {
-        memcpy(m->shape + j * n, w->z + ord[j] * n, n * sizeof(double));
+        memcpy(m->shape + j * n, w->v + ord[j] * n, n * sizeof(double));
         finish_mode(sys, o, sc, m, j, w->d[ord[j]], work);
     }
     free(ord), free(work);
@@ -353,6 +361,20 @@ static int collect(const lanczos *w, const vb_sparse_system *sys, const vb_modes
             return vb_error_set(err, VB_ENOCONV,
                                 "sparse modes: mode %zu has scaled residual %.3g, above %.3g",
                                 j + 1, m->residual[j], o->residual_tol);
+    return VB_OK;
+}
+
+/* Every mode found lies in the band (to rounding): the Sturm count's modes
+ * are the ones nearest the centre, so anything else is a failure. */
+static int check_band(const vb_modes_sparse *m, const double lam[2], vb_error *err)
+{
+    double slack = 1e-9 * (lam[1] - lam[0]);
+    for (size_t j = 0; j < m->n_modes; j++)
+        if ((lam[0] > 0 && m->lambda[j] < lam[0] - slack) || m->lambda[j] > lam[1] + slack)
+            return vb_error_set(err, VB_ENOCONV,
+                                "sparse modes: mode %zu (%.6g rad^2/s^2) lies outside the band "
+                                "although the Sturm counts give %zu modes in it",
+                                j + 1, m->lambda[j], m->sturm_count);
     return VB_OK;
 }
 
@@ -382,8 +404,9 @@ static int check_opts(const vb_sparse_system *sys, const vb_modes_sparse_opts *o
         return vb_error_set(err, VB_EINVAL, "sparse modes: the number of modes must be > 0");
     }
     if (!(o->shift_rel > 0) || !(o->residual_tol > 0) || !(o->tol >= 0) || o->max_iter == 0)
-        return vb_error_set(err, VB_EINVAL, "sparse modes: bad options (shift_rel, residual_tol "
-                                            "> 0, tol >= 0, max_iter >= 1)");
+        return vb_error_set(err, VB_EINVAL,
+                            "sparse modes: bad options (shift_rel, residual_tol "
+                            "> 0, tol >= 0, max_iter >= 1)");
     return VB_OK;
 }
 
@@ -398,10 +421,10 @@ static int choose_ncv(const vb_sparse_system *sys, const vb_modes_sparse_opts *o
                             "with mass; the sparse solver finds fewer than that (use the dense "
                             "path for all modes)",
                             nev, n_mass);
-    size_t c = o->ncv ? o->ncv : (2 * nev + 1 > 20 ? 2 * nev + 1 : 20);
+    size_t c = o->ncv ? o->ncv : (3 * nev > 20 ? 3 * nev : 20);
     if (c > n) c = n;
     if (c <= nev) c = nev + 1 <= n ? nev + 1 : n;
-    double need = 8.0 * (double)n * (double)(c + nev + 6);
+    double need = 8.0 * (double)n * (double)(c + nev + 8);
     double have = (double)vb_memory_available_bytes();
     if (need > have)
         return vb_error_set(err, VB_ENOMEM,
@@ -420,7 +443,8 @@ int vb_modes_sparse_solve(const vb_sparse_system *sys, const vb_modes_sparse_opt
     int st = check_opts(sys, &o, err);
     if (st) return st;
     scales sc;
-    if (problem_scales(sys, &sc)) return vb_error_set(err, VB_ENOMEM, "sparse modes: out of memory");
+    if (problem_scales(sys, &sc))
+        return vb_error_set(err, VB_ENOMEM, "sparse modes: out of memory");
     vb_sparse_factor *f = NULL;
     double sigma = 0, lam[2] = {0, 0};
     size_t nev = o.n_modes, ncv = 0;
@@ -451,7 +475,8 @@ int vb_modes_sparse_solve(const vb_sparse_system *sys, const vb_modes_sparse_opt
         goto done;
     }
     if ((st = lanczos_run(&w, f, sys, sigma, &o, m, err))) goto done;
-    st = collect(&w, sys, &o, &sc, m, err);
+    if ((st = collect(&w, sys, &o, &sc, m, err))) goto done;
+    if (o.use_band) st = check_band(m, lam, err);
 done:
     lanczos_free(&w);
     vb_sparse_factor_free(f);
