@@ -108,6 +108,7 @@
 #include "vibra/nonlinear/equilibria.h"
 #include "vibra/write/nonlinear_a_write.h"
 #include "vibra/nonlinear/nl_simulate.h"
+#include "vibra/io/matrix_market.h"
 #include "vibra/nonlinear/lyapunov.h"
 #include "vibra/write/nl_simulate_write.h"
 #include "vibra/nonlinear/sweep.h"

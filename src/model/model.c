@@ -9,11 +9,22 @@
 #include "vibra/base/alloc.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/util_internal.h"
 #include "model/gear_impl.h"
+#include "model/dof_hash_internal.h"
+
+/* DOF names by open addressing with linear probing: slot[h] holds a DOF
+ * index + 1 (0: empty); the table is a power of two at most half full, and
+ * doubles (rehashing every name) when a DOF would fill it past that. Lookups
+ * and inserts cost O(1) on average, so reading n DOFs is O(n), not O(n²). */
+struct vb_dof_hash {
+    size_t cap; /* power of two */
+    size_t *slot;
+};
 
 vb_model *vb_model_create(const char *name)
 {
@@ -45,6 +56,8 @@ void vb_model_free(vb_model *model)
         free(model->nonlinear[i].coeffs);
     }
     free(model->nonlinear);
+    if (model->dof_hash) free(model->dof_hash->slot);
+    free(model->dof_hash);
     if (model->matrices) {
         vb_csc_free(model->matrices->K);
         vb_csc_free(model->matrices->M);
@@ -61,11 +74,66 @@ void vb_model_free(vb_model *model)
     free(model);
 }
 
+/* FNV-1a, 64 bits. */
+static uint64_t name_hash(const char *s)
+{
+    uint64_t h = 1469598103934665603ULL;
+    for (; *s; s++)
+        h = (h ^ (unsigned char)*s) * 1099511628211ULL;
+    return h;
+}
+
+/* Slot of name in h: where it is, or the empty slot where it would go. *probes
+ * (may be NULL) gets the number of slots looked at. */
+static size_t hash_slot(const vb_model *model, const struct vb_dof_hash *h, const char *name,
+                        size_t *probes)
+{
+    size_t mask = h->cap - 1, k = (size_t)name_hash(name) & mask, n = 1;
+    while (h->slot[k] && strcmp(model->dofs[h->slot[k] - 1].name, name) != 0)
+        k = (k + 1) & mask, n++;
+    if (probes) *probes = n;
+    return k;
+}
+
+/* Room for need names (rehashing all when the table grows). VB_ENOMEM. */
+static int hash_reserve(vb_model *model, size_t need)
+{
+    struct vb_dof_hash *h = model->dof_hash;
+    if (h && 2 * need <= h->cap) return VB_OK;
+    size_t cap = 64;
+    while (cap < 2 * need)
+        cap *= 2;
+    size_t *slot = vb_calloc(cap, sizeof *slot);
+    if (!slot) return VB_ENOMEM;
+    if (!h && !(h = model->dof_hash = vb_calloc(1, sizeof *h))) {
+        free(slot);
+        return VB_ENOMEM;
+    }
+    free(h->slot);
+    h->slot = slot;
+    h->cap = cap;
+    for (size_t i = 0; i < model->n_dofs; i++)
+        slot[hash_slot(model, h, model->dofs[i].name, NULL)] = i + 1;
+    return VB_OK;
+}
+
 long vb_model_find_dof(const vb_model *model, const char *name)
 {
-    for (size_t i = 0; i < model->n_dofs; i++)
-        if (strcmp(model->dofs[i].name, name) == 0) return (long)i;
-    return -1;
+    const struct vb_dof_hash *h = model->dof_hash;
+    if (!h) { /* DOFs not added by vb_model_add_dof (none, or a hand-built model) */
+        for (size_t i = 0; i < model->n_dofs; i++)
+            if (strcmp(model->dofs[i].name, name) == 0) return (long)i;
+        return -1;
+    }
+    size_t k = hash_slot(model, h, name, NULL);
+    return h->slot[k] ? (long)h->slot[k] - 1 : -1;
+}
+
+size_t vb_model_dof_probes(const vb_model *model, const char *name)
+{
+    size_t probes = 0;
+    if (model->dof_hash) hash_slot(model, model->dof_hash, name, &probes);
+    return probes;
 }
 
 int vb_model_add_dof(vb_model *model, const char *name, vb_dof_kind kind, double mass, long line,
@@ -88,6 +156,8 @@ int vb_model_add_dof(vb_model *model, const char *name, vb_dof_kind kind, double
     if (vb_util_grow(&p, &model->cap_dofs, model->n_dofs + 1, sizeof *model->dofs))
         return vb_error_set(err, VB_ENOMEM, "out of memory adding DOF '%s'", name);
     model->dofs = p;
+    if (hash_reserve(model, model->n_dofs + 1))
+        return vb_error_set(err, VB_ENOMEM, "out of memory adding DOF '%s'", name);
     vb_dof *d = &model->dofs[model->n_dofs];
     if (!(d->name = vb_util_strdup(name))) return vb_error_set(err, VB_ENOMEM, "out of memory");
     d->kind = kind;
@@ -95,6 +165,8 @@ int vb_model_add_dof(vb_model *model, const char *name, vb_dof_kind kind, double
     d->line = line;
     if (index) *index = (long)model->n_dofs;
     model->n_dofs++;
+    struct vb_dof_hash *h = model->dof_hash;
+    h->slot[hash_slot(model, h, name, NULL)] = model->n_dofs;
     return VB_OK;
 }
 

@@ -135,6 +135,7 @@ typedef struct vb_model {
     vb_nl_element *nonlinear;  /* left out of vb_model_assemble's M, C, K */
     vb_model_matrices *matrices; /* whole matrices (large models), NULL if none */
     size_t cap_dofs, cap_elements, cap_gears, cap_blocks, cap_nonlinear; /* bookkeeping */
+    struct vb_dof_hash *dof_hash; /* private (model.c): DOF names hashed, for O(1) lookup */
 } vb_model;
 
 /* A new empty model named name (may be NULL). Returns NULL when out of memory. */
@@ -144,7 +145,8 @@ void vb_model_free(vb_model *model);
 /* "translation", "rotation" ("unset" for a massless DOF not yet inferred). */
 const char *vb_dof_kind_name(vb_dof_kind kind);
 
-/* Index of the DOF called name, or -1 if there is none. */
+/* Index of the DOF called name, or -1 if there is none. O(1) on average
+ * (a hash of the names kept by vb_model_add_dof). */
 long vb_model_find_dof(const vb_model *model, const char *name);
 
 /* Add a DOF. mass is in kg (translation) or kg·m² (rotation), finite and > 0,
