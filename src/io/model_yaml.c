@@ -16,13 +16,15 @@
 #include "vibra/base/alloc.h"
 #include "io/beam_yaml_impl.h"
 #include "io/file_impl.h"
+#include "io/matrices_yaml_impl.h"
 #include "io/nonlinear_yaml_impl.h"
 #include "io/yaml_impl.h"
 
 /* loads and initial belong to the same file but are read by vb_loads_read_yaml
  * (src/io/load_yaml.c), so vb_model stays a structural description. */
 static const char *const top_keys[] = {"name",    "masses", "springs", "dampers", "gears",
-                                       "damping", "loads",  "initial", "beam",  "nonlinear", NULL};
+                                       "damping", "loads",  "initial", "beam",  "nonlinear", "matrices",
+                                       NULL};
 static const char *const mass_keys[] = {"dof", "m", "J", NULL};
 static const char *const spring_keys[] = {"between", "k", "shaft", "name", NULL};
 static const char *const damper_keys[] = {"between", "c", "name", NULL};
@@ -78,7 +80,12 @@ static int resolve_dof(reader *r, struct fy_node *node, const char *key, long *i
     if (s) return s;
     if (strcmp(name, "ground") == 0) {
         *index = VB_GROUND;
-    } else if ((*index = vb_model_find_dof(r->model, name)) < 0) {
+    } else if ((*index = vb_model_find_dof(r->model, name)) < 0 && r->model->matrices) {
+        s = vb_yaml_fail(&r->y, node, key, VB_EMODEL,
+                         "DOF '%s' is not one of the matrices' DOFs (a model with matrices: "
+                         "has only those)",
+                         name);
+    } else if (*index < 0) {
         s = vb_model_add_dof(r->model, name, VB_DOF_UNSET, 0.0, 0, index, r->y.err);
         if (s == VB_OK && name[0] == '\0')
             s = vb_yaml_fail(&r->y, node, key, VB_EMODEL, "empty DOF name");
@@ -428,6 +435,8 @@ static int read_document(reader *r)
     if ((s = vb_yaml_expect_map(&r->y, root, "model"))) return s;
     if ((s = vb_yaml_check_keys(&r->y, root, top_keys, ""))) return s;
     if ((s = read_name(r, root))) return s;
+    /* whole K, M, C from Matrix Market files bring their DOFs (io/matrices_yaml.c) */
+    if ((s = vb_matrices_yaml_read(&r->y, root, r->model))) return s;
     /* a beam: model brings its own DOFs and stiffness block (io/beam_yaml.c) */
     if (vb_yaml_get(root, "beam") && (s = vb_beam_yaml_model(&r->y, root, r->model))) return s;
     if ((s = read_list(r, root, "masses", read_mass_item, 0))) return s;

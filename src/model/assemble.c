@@ -8,19 +8,29 @@
  * sum ratio² m); then
  * condense massless DOFs statically (Guyan) with T = [I; R], R = -K_mm^-1 K_mr;
  * then add the damping model (Rayleigh on the condensed M, K, or modal ratios
- * from the undamped modes). Reference: R. J. Guyan, "Reduction of stiffness
+ * from the undamped modes). A model's whole matrices (K, M, C read from
+ * Matrix Market files) are stamped with the elements, M as a full matrix.
+ * Before anything n×n is allocated the size is checked against
+ * VB_DENSE_MAX_DOFS and the memory available (the estimate goes into the
+ * message). Reference: R. J. Guyan, "Reduction of stiffness
  * and mass matrices", AIAA J. 3(2), 1965.
  */
 #include <cblas.h>
 #include <lapacke.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "base/util_internal.h"
 #include "model/damping_impl.h"
 #include "model/gear_impl.h"
 #include "vibra/model/system.h"
 #include "vibra/base/alloc.h"
+
+/* Largest model (DOFs) the dense path assembles: beyond it n×n storage and
+ * O(n³) dense solvers are the wrong tools, whatever the memory. */
+#define VB_DENSE_MAX_DOFS 20000
 
 /* Add element value v between full DOFs a and b (or ground) into matrix A (nf×nf). */
 static void stamp(double *A, size_t nf, long a, long b, double v)
@@ -151,6 +161,28 @@ static void stamp_block(double *K, size_t nf, const vb_stiffness_block *b)
             VB_AT(K, nf, b->dofs[i], b->dofs[j]) += VB_AT(b->K, b->n, i, j);
 }
 
+/* A += S for a symmetric CSC S (upper triangle stored) over the model's DOFs. */
+static void stamp_csc(double *A, size_t nf, const vb_csc *S)
+{
+    for (size_t j = 0; S && j < S->n_cols; j++)
+        for (int64_t k = S->colptr[j]; k < S->colptr[j + 1]; k++) {
+            size_t i = (size_t)S->rowind[k];
+            VB_AT(A, nf, i, j) += S->values[k];
+            if (i != j) VB_AT(A, nf, j, i) += S->values[k];
+        }
+}
+
+/* The model's whole K and C (vibra/model/model.h), if it has them. */
+static void stamp_matrices(const vb_model *model, double *Kf, double *Cf, int *has_damping)
+{
+    const vb_model_matrices *mx = model->matrices;
+    if (!mx) return;
+    stamp_csc(Kf, model->n_dofs, mx->K);
+    stamp_csc(Cf, model->n_dofs, mx->C);
+    for (size_t k = 0; mx->C && k < mx->C->nnz; k++)
+        if (mx->C->values[k] != 0) *has_damping = 1;
+}
+
 /* Stamp elements, flexible meshes and blocks into full K and C; sets
  * has_damping for any damper > 0. */
 static void stamp_elements(const vb_model *model, double *Kf, double *Cf, int *has_damping)
@@ -169,6 +201,67 @@ static void stamp_elements(const vb_model *model, double *Kf, double *Cf, int *h
         if (model->gears[i].mesh_stiffness > 0) stamp_mesh(Kf, nf, &model->gears[i]);
     for (size_t i = 0; i < model->n_blocks; i++)
         stamp_block(Kf, nf, &model->blocks[i]);
+    stamp_matrices(model, Kf, Cf, has_damping);
+}
+
+/* Bytes of memory the machine can give now: MemAvailable of /proc/meminfo
+ * (free memory plus the page cache it can drop), else the free physical pages;
+ * 0 if neither is known. */
+static double available_bytes(void)
+{
+    FILE *f = fopen("/proc/meminfo", "r");
+    char line[256];
+    double kb = -1;
+    while (f && kb < 0 && fgets(line, sizeof line, f))
+        if (strncmp(line, "MemAvailable:", 13) == 0) {
+            char *end = NULL;
+            double v = strtod(line + 13, &end);
+            if (end != line + 13 && v >= 0) kb = v;
+        }
+    if (f) fclose(f);
+    if (kb >= 0) return kb * 1024.0;
+    long pages = sysconf(_SC_AVPHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+    return pages > 0 && size > 0 ? (double)pages * (double)size : 0;
+}
+
+/* bytes as "240 GB" (powers of 1000, three significant digits). */
+static void format_bytes(double bytes, char *buf, size_t n)
+{
+    static const char *const unit[] = {"B", "kB", "MB", "GB", "TB", "PB"};
+    int u = 0;
+    while (bytes >= 1000 && u < 5)
+        bytes /= 1000, u++;
+    snprintf(buf, n, "%.3g %s", bytes, unit[u]);
+}
+
+/* The dense path holds n×n matrices: refuse a model above VB_DENSE_MAX_DOFS
+ * (VB_ERANGE) or one whose matrices exceed the memory available (VB_ENOMEM),
+ * with the estimate, before anything of that size is allocated. copies is
+ * the number of n×n arrays assembly holds at once. */
+static int check_dense_size(const vb_model *model, int copies, vb_error *err)
+{
+    double n = (double)model->n_dofs, need = copies * n * n * 8.0, have = available_bytes();
+    char b_need[32], b_have[32], why[256];
+    format_bytes(need, b_need, sizeof b_need);
+    format_bytes(have, b_have, sizeof b_have);
+    snprintf(why, sizeof why,
+             "the dense model needs %d × n² × 8 B = %s for n = %zu DOFs; the machine has %s "
+             "available",
+             copies, b_need, model->n_dofs, b_have);
+    int status = VB_OK;
+    if (model->n_dofs > VB_DENSE_MAX_DOFS)
+        status = vb_error_set(err, VB_ERANGE,
+                              "%s, and dense solvers take at most %d DOFs; use a command with a "
+                              "sparse path (docs/large-models.md): modes --modes N, frf, simulate",
+                              why, VB_DENSE_MAX_DOFS);
+    else if (have > 0 && need > have)
+        status = vb_error_set(err, VB_ENOMEM,
+                              "%s; use a command with a sparse path (docs/large-models.md): "
+                              "modes --modes N, frf, simulate",
+                              why);
+    if (status) vb_error_locate(err, model->source, model->matrices ? model->matrices->line : 0, 0,
+                                NULL);
+    return status;
 }
 
 static int alloc_system(vb_system *sys, size_t nf)
@@ -191,9 +284,11 @@ static int alloc_system(vb_system *sys, size_t nf)
 }
 
 /* Condensed K = Tᵀ K_f T and C = Tᵀ C_f T with T = [I; R] in model order, and
- * the diagonal M of the retained DOFs. */
+ * M = Tᵀ M_f T for a full M_f (whole matrices; its massless rows are empty,
+ * so this is M_f on the retained DOFs), else the diagonal M of the retained
+ * DOFs' masses. */
 static int condense(const double *mass, vb_system *sys, const double *Kf, const double *Cf,
-                    vb_error *err)
+                    const double *Mf, vb_error *err)
 {
     size_t nf = sys->n_full, nr = sys->n;
     double *T = vb_util_zeros(nf * nr), *work = vb_util_zeros(nf * nr);
@@ -210,8 +305,11 @@ static int condense(const double *mass, vb_system *sys, const double *Kf, const 
     congruence(Kf, T, nf, nr, work, sys->K);
     congruence(Cf, T, nf, nr, work, sys->C);
     memset(sys->M, 0, nr * nr * sizeof(double));
-    for (size_t i = 0; i < nr; i++)
-        VB_AT(sys->M, nr, i, i) = mass[sys->dof[i]];
+    if (Mf)
+        congruence(Mf, T, nf, nr, work, sys->M);
+    else
+        for (size_t i = 0; i < nr; i++)
+            VB_AT(sys->M, nr, i, i) = mass[sys->dof[i]];
     free(T);
     free(work);
     return VB_OK;
@@ -225,21 +323,25 @@ static int assemble_reduced(const vb_model *model, const vb_gear_map *map, const
     size_t nf = model->n_dofs;
     double *Kf = vb_util_zeros(nf * nf), *Cf = vb_util_zeros(nf * nf);
     double *work = map ? vb_util_zeros(nf * nf) : NULL;
+    double *Mf = model->matrices ? vb_util_zeros(nf * nf) : NULL;
     int status = VB_OK;
-    if (!Kf || !Cf || (map && !work)) {
+    if (!Kf || !Cf || (map && !work) || (model->matrices && !Mf)) {
         status = vb_error_set(err, VB_ENOMEM, "out of memory assembling %zu DOFs", nf);
         goto done;
     }
     stamp_elements(model, Kf, Cf, &sys->has_damping);
+    if (Mf) stamp_csc(Mf, nf, model->matrices->M);
     if (map) {
         fold_gears(map, Kf, work);
         fold_gears(map, Cf, work);
+        if (Mf) fold_gears(map, Mf, work);
     }
     if (sys->n_massless > 0 && (status = guyan_recovery(model, sys, Kf, err))) goto done;
-    status = condense(mass, sys, Kf, Cf, err);
+    status = condense(mass, sys, Kf, Cf, Mf, err);
 done:
     free(Kf);
     free(Cf);
+    free(Mf);
     free(work);
     return status;
 }
@@ -255,6 +357,15 @@ int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err)
     double *mass = NULL;
     if (model->n_gears && (status = vb_gear_map_build(model, &map, err))) return status;
     const vb_gear_map *gm = map.n_geared ? &map : NULL;
+    int reduced = gm != NULL;
+    for (size_t d = 0; d < nf && !reduced; d++)
+        reduced = !(model->dofs[d].mass > 0);
+    /* the system's M, C, K, plus K_f, C_f (and M_f, the gears' work) when reduced */
+    int copies = 3 + (reduced ? 2 + (gm != NULL) + (model->matrices != NULL) : 0);
+    if ((status = check_dense_size(model, copies, err))) {
+        vb_gear_map_free(&map);
+        return status;
+    }
     if (alloc_system(sys, nf) || !(mass = folded_masses(model, gm))) {
         status = vb_error_set(err, VB_ENOMEM, "out of memory assembling %zu DOFs", nf);
         goto done;
@@ -267,8 +378,11 @@ int vb_model_assemble(vb_model *model, vb_system *sys, vb_error *err)
     if (sys->n_massless == 0 && sys->n_geared == 0) {
         /* Nothing to condense: the retained order is the model order, stamp in place. */
         stamp_elements(model, sys->K, sys->C, &sys->has_damping);
-        for (size_t i = 0; i < nf; i++)
-            VB_AT(sys->M, nf, i, i) = model->dofs[i].mass;
+        if (model->matrices)
+            stamp_csc(sys->M, nf, model->matrices->M); /* the DOFs' masses are its diagonal */
+        else
+            for (size_t i = 0; i < nf; i++)
+                VB_AT(sys->M, nf, i, i) = model->dofs[i].mass;
     } else if ((status = assemble_reduced(model, gm, mass, sys, err))) {
         goto done;
     }

@@ -294,6 +294,33 @@ static void count_uses(const vb_model *model, size_t *count, long *first)
     for (size_t i = 0; i < model->n_blocks; i++)
         for (size_t j = 0; j < model->blocks[i].n; j++)
             count[model->blocks[i].dofs[j]] += 2;
+    /* whole matrices: a DOF with stiffness is defined by K, like a block's */
+    const vb_csc *K = model->matrices ? model->matrices->K : NULL;
+    for (size_t j = 0; K && j < K->n_cols; j++)
+        for (int64_t k = K->colptr[j]; k < K->colptr[j + 1]; k++)
+            if (K->values[k] != 0) count[j] += 2, count[K->rowind[k]] += 2;
+}
+
+/* Whole matrices span every DOF: square, symmetric, n_dofs rows each. */
+static int check_matrices(const vb_model *model, vb_error *err)
+{
+    const vb_model_matrices *mx = model->matrices;
+    if (!mx) return VB_OK;
+    const vb_csc *a[3] = {mx->K, mx->M, mx->C};
+    static const char *const name[3] = {"K", "M", "C"};
+    for (int i = 0; i < 3; i++) {
+        if (!a[i] && i == 2) continue;
+        if (!a[i] || !a[i]->symmetric || a[i]->n_rows != model->n_dofs ||
+            a[i]->n_cols != model->n_dofs) {
+            vb_error_set(err, VB_EMODEL,
+                         "the model's matrix %s must be symmetric and %zu x %zu (one row per "
+                         "DOF)",
+                         name[i], model->n_dofs, model->n_dofs);
+            vb_error_locate(err, model->source, mx->line, 0, "matrices");
+            return VB_EMODEL;
+        }
+    }
+    return VB_OK;
 }
 
 /* A massless DOF must join at least two elements; one alone is most likely a typo. */
@@ -370,8 +397,10 @@ int vb_model_validate(vb_model *model, vb_error *err)
                                  e->a == VB_GROUND ? "both ends are ground"
                                                    : "both ends are the same DOF");
     }
-    int status = vb_gear_check_kinds(model, err);
-    if (status || (status = infer_kinds(model, err))) return status;
+    int status = check_matrices(model, err);
+    if (status || (status = vb_gear_check_kinds(model, err)) ||
+        (status = infer_kinds(model, err)))
+        return status;
     if (model->n_gears) {
         vb_gear_map map;
         if ((status = vb_gear_map_build(model, &map, err))) return status;
