@@ -20,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "base/util_internal.h"
 #include "io/text_lines_impl.h"
@@ -59,6 +60,9 @@ static int file_of(const vb_yaml *y, struct fy_node *node, const char *name, cha
     if (!file[0]) s = vb_yaml_fail(y, v, key, VB_EMODEL, "empty file name");
     else if (!(*path = resolve(y->source, file)))
         s = vb_error_set(y->err, VB_ENOMEM, "out of memory");
+    else if (access(*path, F_OK) != 0) /* a wrong name in the model: bad input, not I/O */
+        s = vb_yaml_fail(y, v, key, VB_EMODEL, "'%s' does not exist (looked for '%s')", file,
+                         *path);
     free(file);
     return s;
 }
