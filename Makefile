@@ -17,7 +17,8 @@ FUZZ_CC ?= clang-14
 # Seconds of fuzzing per target for `make fuzz` (docs/fuzzing.md).
 FUZZ_TIME ?= 60
 FUZZ_TARGETS = model_yaml record_at2 record_esm record_smc record_text signal_csv signal_uff \
-               signal_mat signal_wav design_spectrum load_table machine_yaml design_table
+               signal_mat signal_wav design_spectrum load_table machine_yaml design_table \
+               matrix_market
 JOBS ?= 2
 PREFIX ?= /usr/local
 # Sub-makes (cmake's) would print "Entering directory" lines between the results.

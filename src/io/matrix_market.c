@@ -358,6 +358,26 @@ static int check_general(mm_reader *r)
     return s;
 }
 
+/* Duplicates summed beyond the range of a double are refused at the last
+ * line that names the entry. */
+static int check_sums(mm_reader *r, const vb_csc *a)
+{
+    for (size_t j = 0; j < a->n_cols; j++)
+        for (int64_t k = a->colptr[j]; k < a->colptr[j + 1]; k++) {
+            if (isfinite(a->values[k])) continue;
+            int64_t i = a->rowind[k];
+            long line = r->info.size_line;
+            for (size_t t = 0; t < r->nt; t++)
+                if ((r->row[t] == i && r->col[t] == (int64_t)j) ||
+                    (r->row[t] == (int64_t)j && r->col[t] == i))
+                    line = r->lines[t];
+            return fail(r, line, "value", VB_EPARSE,
+                        "the entries of (%lld, %zu) sum beyond the range of a double",
+                        (long long)i + 1, j + 1);
+        }
+    return VB_OK;
+}
+
 /* text is NUL-terminated at text[len]. */
 static int parse(const char *text, size_t len, const char *source, vb_csc **out, vb_mm_info *info,
                  vb_error *err)
@@ -370,6 +390,10 @@ static int parse(const char *text, size_t len, const char *source, vb_csc **out,
     if (s == VB_OK) {
         s = vb_csc_from_triplets(r.n, r.n, 1, r.nt, r.row, r.col, r.val, out, err);
         if (s) vb_error_locate(err, source, 0, 0, NULL);
+    }
+    if (s == VB_OK && (s = check_sums(&r, *out))) {
+        vb_csc_free(*out);
+        *out = NULL;
     }
     free(r.row);
     free(r.col);

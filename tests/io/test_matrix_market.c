@@ -225,6 +225,8 @@ static const bad_case bad[] = {
      VB_EMODEL, 4, "value", "not symmetric"},
     {"%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 1\n2 1 0.5\n", VB_EMODEL, 4,
      "value", "(2, 1) = 0.5"},
+    {"%%MatrixMarket matrix coordinate real symmetric\n2 2 3\n1 1 1e308\n2 2 1\n1 1 1e308\n",
+     VB_EPARSE, 5, "value", "sum beyond"},
     {"%%MatrixMarket matrix array real symmetric\n2 2\n1\n2\n3\n4\n", VB_EPARSE, 6, "value",
      "more values"},
     {"%%MatrixMarket matrix array real general\n2 2\n1 2\n3\n", VB_EPARSE, 2, "size",
