@@ -258,3 +258,88 @@ Test(matrix_market, missing_file)
     cr_assert_null(a);
     cr_assert(strstr(err.message, "K.mtx") || strstr(err.file, "K.mtx"), "%s", err.message);
 }
+
+/* Every allocation made to fail in turn: a clean VB_ENOMEM (or another error),
+ * never a crash or a leak (the sanitizer build checks the leaks). */
+Test(matrix_market, allocation_failures_fail_cleanly)
+{
+    const char *t = "%%MatrixMarket matrix coordinate real general\n3 3 7\n1 1 4.5\n2 1 -1.25\n"
+                    "1 2 -1.25\n2 2 3.75\n3 2 0.5\n2 3 0.5\n3 3 2.125\n";
+    int ok = 0;
+    for (long n = 1; n < 200 && !ok; n++) {
+        vb_alloc_fail_at(n, 0);
+        vb_csc *a = NULL;
+        vb_error err;
+        int s = vb_matrix_market_parse(t, strlen(t), "K.mtx", &a, NULL, &err);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        if (!failed) {
+            cr_assert_eq(s, VB_OK);
+            ok = 1;
+        } else {
+            cr_assert_eq(s, VB_ENOMEM, "allocation %ld: status %d (%s)", n, s, err.message);
+            cr_assert_null(a);
+        }
+        vb_csc_free(a);
+    }
+    cr_assert(ok, "never succeeded");
+}
+
+/* The same for a matrices: model read through the model reader. */
+Test(matrix_market, matrices_model_allocation_failures)
+{
+    const char *model = src_path("examples/matrices/model.yaml");
+    int ok = 0;
+    for (long n = 1; n < 5000 && !ok; n++) {
+        vb_alloc_fail_at(n, 0);
+        vb_model *m = NULL;
+        vb_error err;
+        int s = vb_model_read_yaml(model, &m, &err);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        if (!failed) {
+            cr_assert_eq(s, VB_OK, "%s", err.message);
+            cr_assert_eq(m->n_dofs, 6);
+            cr_assert(m->matrices && m->matrices->K && m->matrices->M && !m->matrices->C);
+            check_close(m->dofs[5].mass, 41.7, 0, 0);
+            cr_assert_str_eq(m->dofs[5].name, "tip");
+            ok = 1;
+        } else {
+            cr_assert_neq(s, VB_OK, "allocation %ld failed but the reader succeeded", n);
+            cr_assert_null(m);
+        }
+        vb_model_free(m);
+    }
+    cr_assert(ok, "never succeeded");
+}
+
+/* Dense assembly stamps the whole matrices and the model's own elements:
+ * K = K.mtx + 1.0e4 e_tip e_tipᵀ, M = M.mtx, exactly. */
+Test(matrix_market, dense_assembly_of_matrices_and_elements)
+{
+    char source[1024];
+    snprintf(source, sizeof source, "%s", src_path("examples/matrices/extra.yaml"));
+    const char *text = "matrices: {k: K.mtx, m: M.mtx, dofs: names.txt}\n"
+                       "springs: [{between: [tip, ground], k: 1.0e4}]\n";
+    vb_model *m = NULL;
+    vb_error err;
+    cr_assert_eq(vb_model_parse_yaml(text, strlen(text), source, &m, &err), 0, "%s", err.message);
+    vb_csc *K = NULL, *M = NULL;
+    cr_assert_eq(vb_matrix_market_read(src_path("examples/matrices/K.mtx"), &K, NULL, &err), 0);
+    cr_assert_eq(vb_matrix_market_read(src_path("examples/matrices/M.mtx"), &M, NULL, &err), 0);
+    double Kd[36], Md[36];
+    vb_csc_to_dense(K, Kd);
+    vb_csc_to_dense(M, Md);
+    Kd[5 * 6 + 5] += 1.0e4;
+    vb_system sys;
+    cr_assert_eq(vb_model_assemble(m, &sys, &err), 0, "%s", err.message);
+    cr_assert_eq(sys.n, 6);
+    for (size_t k = 0; k < 36; k++) {
+        check_close(sys.K[k], Kd[k], 0, 0);
+        check_close(sys.M[k], Md[k], 0, 0);
+    }
+    vb_system_free(&sys);
+    vb_csc_free(K);
+    vb_csc_free(M);
+    vb_model_free(m);
+}
