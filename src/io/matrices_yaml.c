@@ -57,7 +57,8 @@ static int file_of(const vb_yaml *y, struct fy_node *node, const char *name, cha
     snprintf(key, sizeof key, "matrices.%s", name);
     int s = vb_yaml_string(y, v, key, &file);
     if (s) return s;
-    if (!file[0]) s = vb_yaml_fail(y, v, key, VB_EMODEL, "empty file name");
+    if (!file[0])
+        s = vb_yaml_fail(y, v, key, VB_EMODEL, "empty file name");
     else if (!(*path = resolve(y->source, file)))
         s = vb_error_set(y->err, VB_ENOMEM, "out of memory");
     else if (access(*path, F_OK) != 0) /* a wrong name in the model: bad input, not I/O */
@@ -79,9 +80,9 @@ static int check_sizes(const vb_yaml *y, const mat_file *f)
 {
     for (int i = 1; i < 3; i++) {
         if (!f[i].a || f[i].a->n_rows == f[0].a->n_rows) continue;
-        vb_error_set(y->err, VB_EMODEL, "'%s' is %zu x %zu but the stiffness matrix '%s' is %zu x %zu",
-                     f[i].path, f[i].a->n_rows, f[i].a->n_rows, f[0].path, f[0].a->n_rows,
-                     f[0].a->n_rows);
+        vb_error_set(y->err, VB_EMODEL,
+                     "'%s' is %zu x %zu but the stiffness matrix '%s' is %zu x %zu", f[i].path,
+                     f[i].a->n_rows, f[i].a->n_rows, f[0].path, f[0].a->n_rows, f[0].a->n_rows);
         vb_error_locate(y->err, f[i].path, f[i].info.size_line, 0, "size");
         return VB_EMODEL;
     }
@@ -125,8 +126,8 @@ static int read_names(const vb_yaml *y, const char *path, const mat_file *K, vb_
         if (s) break;
         if (model->n_dofs == rows) {
             s = rec_fail(&L, L.line, VB_EMODEL,
-                         "more DOF names than the %zu rows of '%s' (size line %ld)", rows,
-                         K->path, K->info.size_line);
+                         "more DOF names than the %zu rows of '%s' (size line %ld)", rows, K->path,
+                         K->info.size_line);
             break;
         }
         char *name = vb_malloc((size_t)(q - p) + 1);
@@ -214,14 +215,17 @@ static int check_mass(const vb_yaml *y, struct fy_node *node, const mat_file *Mf
     for (size_t j = 0; j < n; j++)
         for (int64_t k = M->colptr[j]; k < M->colptr[j + 1]; k++) {
             size_t i = (size_t)M->rowind[k];
-            if (i == j) diag[j] = M->values[k];
-            else if (M->values[k] != 0) offdiag[i] = offdiag[j] = 1;
+            if (i == j)
+                diag[j] = M->values[k];
+            else if (M->values[k] != 0)
+                offdiag[i] = offdiag[j] = 1;
         }
     for (size_t j = 0; j < n && s == VB_OK; j++) {
         const char *name = model->dofs[j].name;
         if (diag[j] < 0)
-            s = mass_fail(y, node, Mf, "M(%zu,%zu) = %.17g < 0 (DOF '%s'): a mass is never negative",
-                          j + 1, j + 1, diag[j], name);
+            s = mass_fail(y, node, Mf,
+                          "M(%zu,%zu) = %.17g < 0 (DOF '%s'): a mass is never negative", j + 1,
+                          j + 1, diag[j], name);
         else if (diag[j] == 0 && offdiag[j])
             s = mass_fail(y, node, Mf,
                           "M(%zu,%zu) = 0 (DOF '%s') but its row has off-diagonal entries: M is "
@@ -245,7 +249,8 @@ static int check_mass(const vb_yaml *y, struct fy_node *node, const mat_file *Mf
         }
     if (s == VB_OK && nr <= VB_MATRICES_CHOLESKY_MAX) {
         long at = cholesky_rows(M, rows, nr, pos);
-        if (at < 0) s = vb_error_set(y->err, VB_ENOMEM, "out of memory");
+        if (at < 0)
+            s = vb_error_set(y->err, VB_ENOMEM, "out of memory");
         else if (at > 0)
             s = mass_fail(y, node, Mf,
                           "not positive definite on its rows with mass: the Cholesky "

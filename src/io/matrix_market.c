@@ -32,13 +32,13 @@ typedef struct mm_reader {
     const char *source;
     vb_error *err;
     vb_mm_info info;
-    size_t n;              /* rows = columns */
-    size_t nt, cap;        /* triplets read, allocated */
-    int64_t *row, *col;    /* 0-based */
+    size_t n;           /* rows = columns */
+    size_t nt, cap;     /* triplets read, allocated */
+    int64_t *row, *col; /* 0-based */
     double *val;
-    long *lines;           /* line of each triplet */
-    int side;              /* symmetric coordinate file: 0 unknown, 1 lower, 2 upper */
-    size_t ai, aj;         /* array file: position of the next value */
+    long *lines;   /* line of each triplet */
+    int side;      /* symmetric coordinate file: 0 unknown, 1 lower, 2 upper */
+    size_t ai, aj; /* array file: position of the next value */
 } mm_reader;
 
 static int fail(mm_reader *r, long line, const char *field, int status, const char *fmt, ...)
@@ -203,8 +203,7 @@ static int read_size(mm_reader *r)
         return fail(r, r->line, "size", VB_EPARSE, "%llu rows: expected 1 to %zu",
                     (unsigned long long)rows, VB_MM_MAX_DIM);
     r->n = (size_t)rows;
-    if (r->info.array)
-        nnz = r->info.symmetric ? rows * (rows + 1) / 2 : rows * rows;
+    if (r->info.array) nnz = r->info.symmetric ? rows * (rows + 1) / 2 : rows * rows;
     /* Every entry takes at least two bytes of text ("1\n"): a count beyond
      * that is refused before anything is allocated for it. */
     if (nnz > (uint64_t)(r->end - r->p) / 2 + 1)
@@ -271,8 +270,8 @@ static int read_coordinate_entry(mm_reader *r, const char *s, size_t n)
             return fail(r, r->line, "row", VB_EPARSE,
                         "entry (%llu, %llu) is in the %s triangle, earlier ones in the %s: a "
                         "symmetric file gives one triangle",
-                        (unsigned long long)i, (unsigned long long)j,
-                        side == 1 ? "lower" : "upper", side == 1 ? "upper" : "lower");
+                        (unsigned long long)i, (unsigned long long)j, side == 1 ? "lower" : "upper",
+                        side == 1 ? "upper" : "lower");
         r->side = side;
     }
     push(r, i - 1, j - 1, v);

@@ -259,8 +259,8 @@ static int check_dense_size(const vb_model *model, int copies, vb_error *err)
                               "%s; use a command with a sparse path (docs/large-models.md): "
                               "modes --modes N, frf, simulate",
                               why);
-    if (status) vb_error_locate(err, model->source, model->matrices ? model->matrices->line : 0, 0,
-                                NULL);
+    if (status)
+        vb_error_locate(err, model->source, model->matrices ? model->matrices->line : 0, 0, NULL);
     return status;
 }
 

@@ -398,8 +398,7 @@ int vb_model_validate(vb_model *model, vb_error *err)
                                                    : "both ends are the same DOF");
     }
     int status = check_matrices(model, err);
-    if (status || (status = vb_gear_check_kinds(model, err)) ||
-        (status = infer_kinds(model, err)))
+    if (status || (status = vb_gear_check_kinds(model, err)) || (status = infer_kinds(model, err)))
         return status;
     if (model->n_gears) {
         vb_gear_map map;

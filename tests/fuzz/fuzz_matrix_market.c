@@ -45,8 +45,10 @@ static void as_model(const uint8_t *data, size_t size, size_t n)
 {
     const char *kpath = fuzz_temp_file(data, size, "-K.mtx");
     char mtext[64 + 32 * 12];
-    int len = snprintf(mtext, sizeof mtext, "%%%%MatrixMarket matrix coordinate real symmetric\n"
-                                            "%zu %zu %zu\n", n, n, n);
+    int len = snprintf(mtext, sizeof mtext,
+                       "%%%%MatrixMarket matrix coordinate real symmetric\n"
+                       "%zu %zu %zu\n",
+                       n, n, n);
     for (size_t i = 0; i < n; i++)
         len += snprintf(mtext + len, sizeof mtext - (size_t)len, "%zu %zu 1.5\n", i + 1, i + 1);
     const char *mpath = fuzz_temp_file((const uint8_t *)mtext, (size_t)len, "-M.mtx");

@@ -49,10 +49,10 @@ extern "C" {
 
 /* What the file said, for callers that report against it. */
 typedef struct vb_mm_info {
-    long size_line;   /* 1-based line of the size line */
-    size_t entries;   /* entries in the file (the size line's count) */
-    int symmetric;    /* 1 if the banner says symmetric, 0 for general */
-    int array;        /* 1 for the array format, 0 for coordinate */
+    long size_line; /* 1-based line of the size line */
+    size_t entries; /* entries in the file (the size line's count) */
+    int symmetric;  /* 1 if the banner says symmetric, 0 for general */
+    int array;      /* 1 for the array format, 0 for coordinate */
 } vb_mm_info;
 
 /* Read the file at path ("-": standard input). info may be NULL. */
