@@ -8,9 +8,10 @@
  * rows (massless DOFs): a zero diagonal entry is allowed only on a row that is
  * zero throughout (for a positive semi-definite matrix m_ii = 0 forces the
  * row to zero), and on the non-empty rows M must be positive definite,
- * checked by a dense Cholesky factorisation (LAPACK dpotrf) when there are at
- * most VB_MATRICES_CHOLESKY_MAX such rows, else by the 2×2 principal minors
- * m_ij² <= m_ii m_jj (necessary, not sufficient).
+ * checked by the 2×2 principal minors m_ij² <= m_ii m_jj (a quick necessary
+ * test that names the entry) and then by a Cholesky factorisation of those
+ * rows: dense (LAPACK dpotrf) when there are at most VB_MATRICES_CHOLESKY_MAX
+ * of them, sparse (CHOLMOD, vibra/base/sparse.h) above.
  */
 #include "io/matrices_yaml_impl.h"
 
@@ -25,6 +26,7 @@
 #include "base/util_internal.h"
 #include "io/text_lines_impl.h"
 #include "vibra/base/alloc.h"
+#include "vibra/base/sparse.h"
 #include "vibra/io/matrix_market.h"
 
 static const char *const matrices_keys[] = {"k", "m", "c", "dofs", NULL};
@@ -198,6 +200,33 @@ static long cholesky_rows(const vb_csc *M, const size_t *rows, size_t nr, const 
     return info > 0 ? (long)info : 0;
 }
 
+/* Sparse Cholesky of M on its non-empty rows (pos[i] >= 0: position of row i
+ * among them): VB_OK, VB_ENOTPOSDEF (message in *err) or another failure. */
+static int sparse_cholesky_rows(const vb_csc *M, size_t nr, const long *pos, vb_error *err)
+{
+    int64_t *ti = vb_malloc((M->nnz ? M->nnz : 1) * sizeof *ti);
+    int64_t *tj = vb_malloc((M->nnz ? M->nnz : 1) * sizeof *tj);
+    double *tv = vb_malloc((M->nnz ? M->nnz : 1) * sizeof *tv);
+    size_t nt = 0;
+    int s = ti && tj && tv ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
+    for (size_t j = 0; s == VB_OK && j < M->n_cols; j++)
+        for (int64_t k = M->colptr[j]; k < M->colptr[j + 1]; k++) {
+            long r = pos[M->rowind[k]], c = pos[j];
+            if (r < 0 || c < 0) continue;
+            ti[nt] = r, tj[nt] = c, tv[nt++] = M->values[k];
+        }
+    vb_csc *A = NULL;
+    vb_sparse_factor *f = NULL;
+    if (s == VB_OK) s = vb_csc_from_triplets(nr, nr, 1, nt, ti, tj, tv, &A, err);
+    if (s == VB_OK) s = vb_sparse_factor_create(A, 0.0, NULL, VB_SPARSE_FACTOR_CHOLESKY, &f, err);
+    vb_sparse_factor_free(f);
+    vb_csc_free(A);
+    free(ti);
+    free(tj);
+    free(tv);
+    return s;
+}
+
 /* The checks of the file's head comment; sets each DOF's mass to M's diagonal. */
 static int check_mass(const vb_yaml *y, struct fy_node *node, const mat_file *Mf, vb_model *model)
 {
@@ -256,6 +285,16 @@ static int check_mass(const vb_yaml *y, struct fy_node *node, const mat_file *Mf
                           "not positive definite on its rows with mass: the Cholesky "
                           "factorisation fails at DOF '%s' (row %zu)",
                           model->dofs[rows[at - 1]].name, rows[at - 1] + 1);
+    }
+    if (s == VB_OK && nr > VB_MATRICES_CHOLESKY_MAX) {
+        vb_error ferr;
+        vb_error_clear(&ferr);
+        int fs = sparse_cholesky_rows(M, nr, pos, &ferr);
+        if (fs == VB_ENOTPOSDEF)
+            s = mass_fail(y, node, Mf, "not positive definite on its rows with mass (%s)",
+                          ferr.message);
+        else if (fs != VB_OK)
+            s = vb_error_set(y->err, fs, "mass matrix '%s': %s", Mf->path, ferr.message);
     }
     for (size_t j = 0; j < n && s == VB_OK; j++)
         model->dofs[j].mass = diag[j];

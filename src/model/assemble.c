@@ -204,26 +204,6 @@ static void stamp_elements(const vb_model *model, double *Kf, double *Cf, int *h
     stamp_matrices(model, Kf, Cf, has_damping);
 }
 
-/* Bytes of memory the machine can give now: MemAvailable of /proc/meminfo
- * (free memory plus the page cache it can drop), else the free physical pages;
- * 0 if neither is known. */
-static double available_bytes(void)
-{
-    FILE *f = fopen("/proc/meminfo", "r");
-    char line[256];
-    double kb = -1;
-    while (f && kb < 0 && fgets(line, sizeof line, f))
-        if (strncmp(line, "MemAvailable:", 13) == 0) {
-            char *end = NULL;
-            double v = strtod(line + 13, &end);
-            if (end != line + 13 && v >= 0) kb = v;
-        }
-    if (f) fclose(f);
-    if (kb >= 0) return kb * 1024.0;
-    long pages = sysconf(_SC_AVPHYS_PAGES), size = sysconf(_SC_PAGESIZE);
-    return pages > 0 && size > 0 ? (double)pages * (double)size : 0;
-}
-
 /* bytes as "240 GB" (powers of 1000, three significant digits). */
 static void format_bytes(double bytes, char *buf, size_t n)
 {
@@ -240,7 +220,7 @@ static void format_bytes(double bytes, char *buf, size_t n)
  * the number of n×n arrays assembly holds at once. */
 static int check_dense_size(const vb_model *model, int copies, vb_error *err)
 {
-    double n = (double)model->n_dofs, need = copies * n * n * 8.0, have = available_bytes();
+    double n = (double)model->n_dofs, need = copies * n * n * 8.0, have = (double)vb_memory_available_bytes();
     char b_need[32], b_have[32], why[256];
     format_bytes(need, b_need, sizeof b_need);
     format_bytes(have, b_have, sizeof b_have);

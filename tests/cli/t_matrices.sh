@@ -219,6 +219,16 @@ cat >"$WORK/K3i.mtx" <<'EOF2'
 EOF2
 bad_case "indefinite M (Cholesky; every 2x2 minor positive)" "matrices: {k: K3i.mtx, m: Mind3.mtx}" \
   "bad.yaml' line 1" "Cholesky factorisation fails at DOF 'dof3'"
+# Above the dense-check size (2000 rows with mass) the Cholesky test is CHOLMOD's:
+# tridiagonal M with 1 on the diagonal and 0.9 beside it passes every 2x2 minor
+# (0.81 < 1) but has eigenvalues 1 + 1.8 cos(k pi/(n+1)) < 0 for large k.
+awk 'BEGIN { n = 2500; print "%%MatrixMarket matrix coordinate real symmetric";
+  print n, n, 2 * n - 1; for (i = 1; i <= n; i++) { print i, i, 1; if (i > 1) print i, i - 1, 0.9 } }' \
+  >"$WORK/Mbig.mtx"
+awk 'BEGIN { n = 2500; print "%%MatrixMarket matrix coordinate real symmetric";
+  print n, n, n; for (i = 1; i <= n; i++) print i, i, 1e4 }' >"$WORK/Kbig.mtx"
+bad_case "indefinite M of 2500 rows (sparse Cholesky; every 2x2 minor positive)" \
+  "matrices: {k: Kbig.mtx, m: Mbig.mtx}" "bad.yaml' line 1" "not positive definite on its rows with mass"
 cat >"$WORK/Mzero.mtx" <<'EOF2'
 %%MatrixMarket matrix coordinate real symmetric
 2 2 0
