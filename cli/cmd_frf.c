@@ -10,6 +10,7 @@
 #include "vibra/response/frf.h"
 #include "vibra/write/response_write.h"
 #include "plotopt.h"
+#include "frf_sparse_cli.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot_response.h"
 #endif
@@ -18,6 +19,7 @@ static struct {
     const char *input, *output, *quantity, *method, *format, *write;
     double from_hz, to_hz, points;
     int log, peaks, no_refine, nyquist;
+    int sparse, dense; /* the large-model path (frf_sparse_cli.c) */
     cli_plot_opts plot;
 } opt;
 
@@ -46,7 +48,31 @@ static const cli_option options[] = {
     CLI_PLOT_OPTIONS(opt.plot),
     {"nyquist", CLI_FLAG, &opt.nyquist, NULL, NULL,
      "with --plot: the Nyquist plot instead of the Bode plot (magnitude over phase)"},
+    {"sparse", CLI_FLAG, &opt.sparse, NULL, NULL,
+     "sparse direct solves, for large models (automatic above 2000 DOFs; needs --to-hz; "
+     "no refinement or peaks; see docs/frf.md)"},
+    {"dense", CLI_FLAG, &opt.dense, NULL, NULL, "use the dense path whatever the size"},
 };
+
+/* The large-model path, when --sparse or the model's size asks for it. */
+static int sparse_hook(const char *path, int *handled)
+{
+    cli_frf_sparse_args a = {.sparse = opt.sparse,
+                             .dense = opt.dense,
+                             .input = opt.input,
+                             .output = opt.output,
+                             .quantity = opt.quantity,
+                             .method = opt.method,
+                             .format = opt.format,
+                             .write = opt.write,
+                             .from_hz = opt.from_hz,
+                             .to_hz = opt.to_hz,
+                             .points = opt.points,
+                             .log = opt.log,
+                             .peaks = opt.peaks,
+                             .plot = cli_plot_wanted(&opt.plot)};
+    return cli_frf_sparse_run(path, &a, handled);
+}
 
 static int build_opts(vb_frf_opts *o)
 {
@@ -158,6 +184,8 @@ static int run(int argc, char **argv)
     if (npos != 1) return cli_fail(2, "frf: give one MODEL file (see 'vibra frf --help')");
     vb_frf_opts fo;
     if ((s = build_opts(&fo)) >= 0 || (s = check_plot_option()) >= 0) return s;
+    int handled = 0;
+    if ((s = sparse_hook(pos[0], &handled)) || handled) return s;
     vb_model *model = NULL;
     vb_system sys;
     if ((s = cli_load_system(pos[0], &model, &sys))) return s;
@@ -193,7 +221,7 @@ const cli_command cmd_frf = {
     .summary = "frequency response: receptance, mobility, accelerance, transmissibility",
     .usage = "MODEL --input DOF --output DOF [--quantity Q] [--from-hz A --to-hz B --points N "
              "--log] [--method direct|modal] [--peaks] [--format csv|json] [--write FILE] "
-             "[--plot F [--nyquist]] [--plot-data F.csv]",
+             "[--plot F [--nyquist]] [--plot-data F.csv] [--sparse | --dense]",
     .details = "H(w) = output/input from the dynamic stiffness K(1 + i eta) + i w C - w^2 M\n"
                "(eta: damping.loss_factor). The grid is refined around every resonance so the\n"
                "tabulated peak is the true maximum; --peaks lists each with Q and zeta from\n"

@@ -29,6 +29,11 @@
 #include "response/csc_sum_impl.h"
 #include "vibra/base/alloc.h"
 
+/* Below this reciprocal condition estimate Z(0) counts as singular: a
+ * rigid-body mode leaves pivots of rounding size, about 1e-16 of the others,
+ * while the stiffness of a lumped model spans far fewer than 12 decades. */
+#define RIGID_RCOND 1e-12
+
 vb_frf_sparse_opts vb_frf_sparse_opts_default(void)
 {
     vb_frf_sparse_opts o = {.quantity = VB_FRF_RECEPTANCE, .threads = 0, .progress = {0}};
@@ -196,6 +201,9 @@ static int eval_one(const fs_plan *p, fs_work *w, double f, double *h_re, double
              : us == UMFPACK_WARNING_singular_matrix ? VB_ESINGULAR
              : us == UMFPACK_ERROR_out_of_memory     ? VB_ENOMEM
                                                      : VB_ELAPACK;
+    /* At 0 Hz a rigid-body mode makes Z = K(1 + iη) exactly singular, but rounding
+     * usually leaves a tiny pivot: UMFPACK's estimate min|u_ii|/max|u_ii| tells it. */
+    if (st == VB_OK && f == 0 && !(info[UMFPACK_RCOND] > RIGID_RCOND)) st = VB_ESINGULAR;
     /* g(ω): receptance 1, mobility iω, accelerance −ω², transmissibilities ω² */
     double g_re = p->q == VB_FRF_RECEPTANCE ? 1 : p->q == VB_FRF_MOBILITY ? 0 : -om * om;
     double g_im = p->q == VB_FRF_MOBILITY ? om : 0;

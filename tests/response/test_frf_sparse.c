@@ -322,6 +322,15 @@ Test(frf_sparse, errors)
     cr_assert_eq(vb_frf_sparse_eval(&s, 1, &in, 1, &out, NULL, 1, &f1, re, im, &e),
                  VB_EUNSUPPORTED);
     s.n_zeta_modal = 0;
+    sparse_free(&s);
+    vb_model *m; /* a free-free torsional model: rounding leaves Z(0) a tiny pivot */
+    vb_system d;
+    load_dense("examples/torsional-three-rotor.yaml", &m, &d);
+    sparse_of_dense(&d, &s);
+    cr_assert_eq(vb_frf_sparse_eval(&s, 1, &in, 1, &out, NULL, 1, &f0, re, im, &e), VB_ESINGULAR);
+    cr_assert(strstr(e.message, "rigid-body"), "%s", e.message);
+    vb_system_free(&d);
+    vb_model_free(m);
     vb_frf_sparse_opts o = vb_frf_sparse_opts_default();
     o.quantity = VB_FRF_TRANSMISSIBILITY;
     long two[2] = {0, 2};

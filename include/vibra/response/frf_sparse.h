@@ -19,8 +19,10 @@
  *
  * Massless DOFs (empty rows of M) stay in the equations, so a singular M is
  * handled exactly, without condensation. A direct solve at ω = 0 on a model
- * with a rigid-body mode is singular (VB_ESINGULAR saying so), as is an
- * undamped model exactly at a resonance.
+ * with a rigid-body mode is singular (VB_ESINGULAR saying so; Z(0) counts as
+ * singular when UMFPACK's reciprocal pivot ratio is below 1e-12, since
+ * rounding leaves a tiny pivot), as is an undamped model exactly at a
+ * resonance.
  *
  * Frequencies are independent: with threads > 1 they are shared among OpenMP
  * threads (one numeric factorisation per thread at a time, the symbolic one
