@@ -14,6 +14,7 @@
 #include "history_tee.h"
 #include "plotopt.h"
 #include "simulate_nonlinear.h"
+#include "simulate_sparse_cli.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot_response.h"
 #include "vibra/base/alloc.h"
@@ -24,6 +25,7 @@ static struct {
     const char *method, *format, *write;
     cli_plot_opts plot;
     int spring_forces, reaction;
+    int sparse, dense;  /* the large-model path (simulate_sparse_cli.c) */
     cli_nl_sim_args nl; /* the nonlinear options (simulate_nonlinear.h) */
 } opt;
 
@@ -48,7 +50,31 @@ static const cli_option options[] = {
     {"write", CLI_STRING, &opt.write, "FILE", NULL, "write to FILE instead of standard output"},
     CLI_PLOT_OPTIONS(opt.plot), /* x, v, a over time, at most 20000 points per line */
     CLI_NL_SIM_OPTIONS(opt.nl),
+    {"sparse", CLI_FLAG, &opt.sparse, NULL, NULL,
+     "newmark or hht on sparse matrices, for large models (automatic above 2000 DOFs; "
+     "see docs/simulate.md)"},
+    {"dense", CLI_FLAG, &opt.dense, NULL, NULL, "use the dense path whatever the size"},
 };
+
+/* The large-model path, when --sparse or the model's size asks for it. */
+static int sparse_hook(const char *path, int *handled)
+{
+    cli_simulate_sparse_args a = {.sparse = opt.sparse,
+                                  .dense = opt.dense,
+                                  .method = opt.method,
+                                  .duration = opt.duration,
+                                  .dt = opt.dt,
+                                  .beta = opt.beta,
+                                  .gamma = opt.gamma,
+                                  .alpha = opt.alpha,
+                                  .spp = opt.spp,
+                                  .format = opt.format,
+                                  .write = opt.write,
+                                  .spring_forces = opt.spring_forces,
+                                  .reaction = opt.reaction,
+                                  .plot = cli_plot_wanted(&opt.plot)};
+    return cli_simulate_sparse_run(path, &a, handled);
+}
 
 
 static void defaults(void)
@@ -157,7 +183,9 @@ static int run(int argc, char **argv)
     if (s >= 0) return s;
     if (npos != 1)
         return cli_fail(2, "simulate: give one MODEL file (see 'vibra simulate --help')");
-    if ((s = nonlinear_hook(pos[0])) >= 0) return s;
+    int handled = 0;
+    if (!opt.sparse && (s = nonlinear_hook(pos[0])) >= 0) return s;
+    if ((s = sparse_hook(pos[0], &handled)) || handled) return s;
     if (!opt.method) opt.method = "exact";
     vb_transient_opts to;
     if ((s = build_opts(&to)) >= 0) return s;
@@ -185,7 +213,8 @@ const cli_command cmd_simulate = {
     .usage = "MODEL --duration T [--dt H] [--method exact|newmark|hht|rk45|analytic] "
              "[--format csv|json] [--spring-forces] [--reaction] [--write FILE] [--plot F] "
              "[--plot-data F.csv] [--poincare FILE] [--phase F] [--lyapunov] [--dof D] "
-             "[--settle-periods P] [--record-periods Q] [--newton-tol TOL] [--newton-iter N]",
+             "[--settle-periods P] [--record-periods Q] [--newton-tol TOL] [--newton-iter N] "
+             "[--sparse | --dense]",
     .details = "Displacement, velocity and acceleration of every DOF (CSV columns\n"
                "t_s,<dof>_disp_m,<dof>_vel_m_s,<dof>_acc_m_s2; _rad, _rad_s, _rad_s2 for\n"
                "rotations), streamed as they are computed. exact: state-space\n"
