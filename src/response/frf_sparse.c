@@ -221,8 +221,9 @@ static int eval_one(const fs_plan *p, fs_work *w, double f, double *h_re, double
             for (size_t k = 0; k < p->n; k++)
                 if (wo[k] != 0) sr += wo[k] * w->xr[k], si += wo[k] * w->xi[k];
             size_t pr = o + p->n_out * i;
-            h_re[pr] = p->a0[o] + g_re * sr - g_im * si;
+            h_re[pr] = g_re * sr - g_im * si;
             h_im[pr] = g_re * si + g_im * sr;
+            if (p->q >= VB_FRF_TRANSMISSIBILITY) h_re[pr] += p->a0[o];
             if (!isfinite(h_re[pr]) || !isfinite(h_im[pr])) st = VB_ESINGULAR;
         }
     }
