@@ -173,6 +173,7 @@ static int plan_init(fs_plan *p, const vb_sparse_system *sys, const vb_frf_spars
     if (!p->U || !p->W || !p->a0) return vb_error_set(err, VB_ENOMEM, "out of memory");
     if ((st = set_vectors(p, input, output, err))) return st;
     umfpack_zl_defaults(p->control);
+    p->control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC; /* Z has a symmetric pattern */
     double info[UMFPACK_INFO];
     const vb_csc *z = p->sum.pat;
     long us = umfpack_zl_symbolic((long)p->n, (long)p->n, z->colptr, z->rowind, NULL, NULL,
