@@ -28,6 +28,8 @@
 #include "base/util_internal.h"
 #include "response/csc_sum_impl.h"
 #include "vibra/base/alloc.h"
+#include "vibra/base/sparse.h"
+#include "vibra/modal/modes_sparse.h"
 
 /* Below this reciprocal condition estimate Z(0) counts as singular: a
  * rigid-body mode leaves pivots of rounding size, about 1e-16 of the others,
@@ -327,4 +329,144 @@ void vb_frf_sparse_unit(const vb_sparse_system *sys, vb_frf_quantity q, long inp
                       : q == VB_FRF_MOBILITY ? "(%s/s)/%s"
                                              : "(%s/s^2)/%s";
     snprintf(unit, size, fmt, x, f);
+}
+
+/* Modal projections: wphi[o + n_out r] = w_oᵀφ_r, phiu[i + n_in r] = φ_rᵀu_i, c[r]. */
+typedef struct fs_modal {
+    double *wphi, *phiu, *c, *res; /* res: n_out × n_in residual flexibility (0 if none) */
+} fs_modal;
+
+static double dot(size_t n, const double *a, const double *b)
+{
+    double s = 0;
+    for (size_t k = 0; k < n; k++)
+        s += a[k] * b[k];
+    return s;
+}
+
+/* c_r: 2ζ_r ω_r from the modal ratios, else φ_rᵀCφ_r. */
+static void modal_damping(const vb_sparse_system *sys, const vb_modes_sparse *m, double *c,
+                          double *tmp)
+{
+    for (size_t r = 0; r < m->n_modes; r++) {
+        const double *phi = m->shape + r * m->n;
+        if (sys->n_zeta_modal > 0) {
+            double z = sys->zeta_modal[sys->n_zeta_modal == 1 ? 0
+                                       : r < sys->n_zeta_modal ? r
+                                                               : sys->n_zeta_modal - 1];
+            c[r] = 2 * z * sqrt(fabs(m->lambda[r]));
+        } else if (sys->C) {
+            vb_csc_matvec(sys->C, phi, tmp);
+            c[r] = dot(m->n, phi, tmp);
+        } else {
+            c[r] = 0;
+        }
+    }
+}
+
+/* R = WᵀK⁻¹U − Σ (Wᵀφ)(φᵀU)/λ over the elastic modes. */
+static int residual_flex(const fs_plan *p, const vb_modes_sparse *m, fs_modal *md, vb_error *err)
+{
+    vb_sparse_factor *F = NULL;
+    int st = vb_sparse_factor_create(p->sys->K, 0.0, NULL, VB_SPARSE_FACTOR_CHOLESKY, &F, err);
+    if (st == VB_ENOTPOSDEF || st == VB_ESINGULAR)
+        return vb_error_set(err, VB_EUNSUPPORTED,
+                            "the residual flexibility needs K without rigid-body modes (K is "
+                            "singular); drop the residual correction");
+    if (st) return st;
+    double *x = vb_util_zeros(p->n);
+    if (!x) st = vb_error_set(err, VB_ENOMEM, "out of memory");
+    for (size_t i = 0; st == VB_OK && i < p->n_in; i++) {
+        if ((st = vb_sparse_factor_solve(F, 1, p->U + i * p->n, x, err))) break;
+        for (size_t o = 0; o < p->n_out; o++) {
+            double r = dot(p->n, p->W + o * p->n, x);
+            for (size_t k = 0; k < m->n_modes; k++)
+                if (m->lambda[k] > 0)
+                    r -= md->wphi[o + p->n_out * k] * md->phiu[i + p->n_in * k] / m->lambda[k];
+            md->res[o + p->n_out * i] = r;
+        }
+    }
+    free(x);
+    vb_sparse_factor_free(F);
+    return st;
+}
+
+static int modal_setup(const fs_plan *p, const vb_modes_sparse *m, int residual, fs_modal *md,
+                       vb_error *err)
+{
+    size_t nm = m->n_modes ? m->n_modes : 1;
+    md->wphi = vb_util_zeros(p->n_out * nm), md->phiu = vb_util_zeros(p->n_in * nm);
+    md->c = vb_util_zeros(nm), md->res = vb_util_zeros(p->n_out * p->n_in);
+    double *tmp = vb_util_zeros(p->n);
+    int st = md->wphi && md->phiu && md->c && md->res && tmp
+                 ? VB_OK
+                 : vb_error_set(err, VB_ENOMEM, "out of memory");
+    for (size_t r = 0; st == VB_OK && r < m->n_modes; r++) {
+        const double *phi = m->shape + r * m->n;
+        for (size_t o = 0; o < p->n_out; o++)
+            md->wphi[o + p->n_out * r] = dot(p->n, p->W + o * p->n, phi);
+        for (size_t i = 0; i < p->n_in; i++)
+            md->phiu[i + p->n_in * r] = dot(p->n, phi, p->U + i * p->n);
+    }
+    if (st == VB_OK) modal_damping(p->sys, m, md->c, tmp);
+    free(tmp);
+    if (st == VB_OK && residual) st = residual_flex(p, m, md, err);
+    return st;
+}
+
+/* Σ_r and the residual at one frequency for pair (o, i), times g(ω), plus a0. */
+static int modal_one(const fs_plan *p, const vb_modes_sparse *m, const fs_modal *md, double f,
+                     size_t o, size_t i, double *hre, double *him)
+{
+    double om = VB_TWO_PI * f, eta = p->sys->loss_factor, sr = 0, si = 0;
+    for (size_t r = 0; r < m->n_modes; r++) {
+        double lam = m->lambda[r] > 0 ? m->lambda[r] : 0;
+        double dr = lam - om * om, di = lam * eta + om * md->c[r], d2 = dr * dr + di * di;
+        if (d2 == 0) return VB_ESINGULAR;
+        double a = md->wphi[o + p->n_out * r] * md->phiu[i + p->n_in * r];
+        sr += a * dr / d2, si -= a * di / d2;
+    }
+    double rs = md->res[o + p->n_out * i], d = 1 + eta * eta; /* R/(1 + iη) */
+    sr += rs / d, si -= rs * eta / d;
+    double g_re = p->q == VB_FRF_RECEPTANCE ? 1 : p->q == VB_FRF_MOBILITY ? 0 : -om * om;
+    double g_im = p->q == VB_FRF_MOBILITY ? om : 0;
+    if (p->q >= VB_FRF_TRANSMISSIBILITY) g_re = om * om;
+    *hre = g_re * sr - g_im * si, *him = g_re * si + g_im * sr;
+    if (p->q >= VB_FRF_TRANSMISSIBILITY) *hre += p->a0[o];
+    return isfinite(*hre) && isfinite(*him) ? VB_OK : VB_ESINGULAR;
+}
+
+int vb_frf_sparse_modal_eval(const vb_sparse_system *sys, const vb_modes_sparse *modes,
+                             int residual, size_t n_in, const long *input, size_t n_out,
+                             const long *output, const vb_frf_sparse_opts *opts, size_t n_freq,
+                             const double *freq_hz, double *re, double *im, vb_error *err)
+{
+    vb_frf_sparse_opts o = opts ? *opts : vb_frf_sparse_opts_default();
+    vb_sparse_system s2 = *sys;
+    s2.n_zeta_modal = 0; /* modal ratios are fine here; check the rest */
+    int st = check_args(&s2, n_in, n_out, &o, n_freq, freq_hz, err);
+    if (st) return st;
+    if (!modes || modes->n != sys->n)
+        return vb_error_set(err, VB_EINVAL, "the modes do not belong to this system");
+    fs_plan p;
+    memset(&p, 0, sizeof p);
+    p.sys = sys, p.q = o.quantity, p.n = sys->n, p.n_in = n_in, p.n_out = n_out;
+    p.U = vb_util_zeros(p.n * n_in), p.W = vb_util_zeros(p.n * n_out), p.a0 = vb_util_zeros(n_out);
+    fs_modal md = {0};
+    if (!p.U || !p.W || !p.a0) st = vb_error_set(err, VB_ENOMEM, "out of memory");
+    if (st == VB_OK) st = set_vectors(&p, input, output, err);
+    if (st == VB_OK) st = modal_setup(&p, modes, residual, &md, err);
+    for (size_t k = 0; st == VB_OK && k < n_freq; k++) {
+        for (size_t i = 0; st == VB_OK && i < n_in; i++)
+            for (size_t q = 0; st == VB_OK && q < n_out; q++) {
+                size_t pr = q + n_out * i;
+                st = modal_one(&p, modes, &md, freq_hz[k], q, i, re + pr * n_freq + k,
+                               im + pr * n_freq + k);
+            }
+        if (st) frequency_error(st, freq_hz[k], err);
+        if (o.progress.fn) o.progress.fn(o.progress.user, (double)(k + 1), (double)n_freq);
+    }
+    free(md.wphi), free(md.phiu), free(md.c), free(md.res);
+    free(p.U), free(p.W), free(p.a0);
+    return st;
 }

@@ -21,6 +21,7 @@
 #include "vibra/io/model_io.h"
 #include "vibra/response/frf.h"
 #include "vibra/response/frf_sparse.h"
+#include "vibra/modal/modes_sparse.h"
 
 /* Symmetric CSC (upper triangle) of the dense n×n column-major A; NULL if A is zero. */
 static vb_csc *csc_of_dense(size_t n, const double *A)
@@ -335,5 +336,54 @@ Test(frf_sparse, errors)
     o.quantity = VB_FRF_TRANSMISSIBILITY;
     long two[2] = {0, 2};
     cr_assert_eq(vb_frf_sparse_eval(&s, 2, two, 1, &out, &o, 1, &f1, re, im, &e), VB_EINVAL);
+    sparse_free(&s);
+}
+
+/* Modal superposition over the lowest modes against the direct solve on a
+ * grid with Rayleigh damping C = 0.05 M + 1e-4 K (classical, so the modal sum
+ * over all modes is exact): the error at a frequency below the first mode
+ * falls as modes are added, and the residual flexibility makes it much smaller. */
+Test(frf_sparse, modal_with_residual_flexibility)
+{
+    vb_sparse_system s;
+    grid(9, 7, 11, &s);
+    vb_csc_free(s.C);
+    const vb_csc *t[2] = {s.M, s.K};
+    (void)t;
+    size_t n = s.n, nt = 0;
+    int64_t *r = malloc(2 * s.K->nnz * sizeof *r), *c = malloc(2 * s.K->nnz * sizeof *c);
+    double *v = malloc(2 * s.K->nnz * sizeof *v);
+    for (size_t j = 0; j < n; j++) {
+        for (int64_t p = s.K->colptr[j]; p < s.K->colptr[j + 1]; p++)
+            r[nt] = s.K->rowind[p], c[nt] = (int64_t)j, v[nt++] = 1e-4 * s.K->values[p];
+        r[nt] = c[nt] = (int64_t)j, v[nt++] = 0.05 * vb_csc_get(s.M, j, j);
+    }
+    cr_assert_eq(vb_csc_from_triplets(n, n, 1, nt, r, c, v, &s.C, NULL), 0);
+    free(r), free(c), free(v);
+    long in = 10, out = 40;
+    double f[2] = {0.05, 2.0}, dre[2], dim[2];
+    vb_error e;
+    cr_assert_eq(vb_frf_sparse_eval(&s, 1, &in, 1, &out, NULL, 2, f, dre, dim, &e), 0);
+    double err_plain[2], err_res[2];
+    size_t nm[2] = {4, 16};
+    for (int k = 0; k < 2; k++) {
+        vb_modes_sparse_opts mo = vb_modes_sparse_opts_default();
+        mo.n_modes = nm[k];
+        vb_modes_sparse m;
+        cr_assert_eq(vb_modes_sparse_solve(&s, &mo, &m, &e), 0, "%s", e.message);
+        double re[2], im[2];
+        cr_assert_eq(vb_frf_sparse_modal_eval(&s, &m, 0, 1, &in, 1, &out, NULL, 2, f, re, im, &e),
+                     0, "%s", e.message);
+        err_plain[k] = hypot(re[0] - dre[0], im[0] - dim[0]) / hypot(dre[0], dim[0]);
+        cr_assert_eq(vb_frf_sparse_modal_eval(&s, &m, 1, 1, &in, 1, &out, NULL, 2, f, re, im, &e),
+                     0, "%s", e.message);
+        err_res[k] = hypot(re[0] - dre[0], im[0] - dim[0]) / hypot(dre[0], dim[0]);
+        vb_modes_sparse_free(&m);
+    }
+    cr_log_info("modal error at 0.05 Hz: %zu modes %g, %zu modes %g; with residual %g, %g", nm[0],
+                err_plain[0], nm[1], err_plain[1], err_res[0], err_res[1]);
+    cr_assert(err_plain[1] < err_plain[0], "plain: %g then %g", err_plain[0], err_plain[1]);
+    cr_assert(err_res[1] < err_res[0], "residual: %g then %g", err_res[0], err_res[1]);
+    cr_assert(err_res[0] < 0.1 * err_plain[0], "residual %g vs plain %g", err_res[0], err_plain[0]);
     sparse_free(&s);
 }

@@ -78,6 +78,24 @@ int vb_frf_sparse_eval(const vb_sparse_system *sys, size_t n_in, const long *inp
                        const long *output, const vb_frf_sparse_opts *opts, size_t n_freq,
                        const double *freq_hz, double *re, double *im, vb_error *err);
 
+/* The same H by modal superposition over the given modes (vb_modes_sparse_solve
+ * of vibra/modal/modes_sparse.h, M-normalised), for large models where only
+ * the lowest modes are wanted:
+ *   H ≈ a0 + g(ω) [Σ_r (wᵀφ_r)(φ_rᵀu) / (λ_r(1+iη) − ω² + iω c_r) + R/(1+iη)],
+ * c_r = φ_rᵀCφ_r (the diagonal of ΦᵀCΦ: exact for classical damping), or
+ * 2ζ_r ω_r from sys->zeta_modal (one ratio for all modes, or one per mode);
+ * with residual = 1 the residual flexibility of the truncated modes,
+ * R = wᵀK⁻¹u − Σ_r (wᵀφ_r)(φ_rᵀu)/λ_r (one sparse Cholesky solve of K per
+ * input), corrects their static part, which dominates below the truncated
+ * modes. Errors as vb_frf_sparse_eval, and VB_EUNSUPPORTED for the residual
+ * of a model whose K is singular (rigid-body modes), VB_EINVAL when modes
+ * does not match sys. opts->threads is not used. */
+typedef struct vb_modes_sparse vb_modes_sparse;
+int vb_frf_sparse_modal_eval(const vb_sparse_system *sys, const vb_modes_sparse *modes,
+                             int residual, size_t n_in, const long *input, size_t n_out,
+                             const long *output, const vb_frf_sparse_opts *opts, size_t n_freq,
+                             const double *freq_hz, double *re, double *im, vb_error *err);
+
 /* The unit of |H| for one pair, as vb_frf.unit gives it ("m/N", "(m/s)/N",
  * "rad/(N*m)", "1", ...), into unit (size bytes). */
 void vb_frf_sparse_unit(const vb_sparse_system *sys, vb_frf_quantity q, long input, long output,
