@@ -15,7 +15,7 @@ here=$(dirname "$0")
 OPENBLAS_NUM_THREADS=1 "$B/bench_frf_sparse" "$P" "$Q" "$NF" --h "$T/h.txt" | tee "$T/out"
 if $PY -c 'import scipy' 2>/dev/null; then
   head -n "$NFPY" "$T/h.txt" >"$T/hpy.txt"
-  $PY "$here/frf_sparse_scipy.py" "$P" "$Q" "$NFPY" "$T/hpy.txt" | tee "$T/py"
+  $PY "$here/frf_sparse_scipy.py" "$P" "$Q" "$NFPY" "$T/hpy.txt" "$NF" | tee "$T/py"
   sp=$(awk '$1=="scipy_s"{print $2}' "$T/py")
   lib=$(awk '$1=="lib1_s"{print $2}' "$T/out")
   awk -v s="$sp" -v l="$lib" -v nf="$NF" -v np="$NFPY" 'BEGIN {

@@ -4,7 +4,8 @@ C = 0.05 M + 1e-4 K, force and response at DOF (P/3, Q/3)) by a loop of
 scipy.sparse.linalg.spsolve((K - w^2 M + i w C).tocsc(), f) (SuperLU unless
 scikit-umfpack is installed), over the same NF frequencies in [0.1, 5] Hz.
 
-usage: /usr/bin/python3 frf_sparse_scipy.py P Q NF [HFILE]
+usage: /usr/bin/python3 frf_sparse_scipy.py P Q NF [HFILE [NF_GRID]]
+(NF_GRID: the first NF points of the NF_GRID-point grid vibra used; default NF)
 prints "scipy_s <time>", and with HFILE (vibra's "f re im" lines)
 "max_rel_err <max |H_scipy - H_vibra| / max |H_vibra|>".
 """
@@ -29,7 +30,8 @@ C = ra * M + rb * K
 i0 = (p // 3) * q + q // 3
 f = np.zeros(p * q, dtype=complex)
 f[i0] = 1
-freqs = 0.1 + (5.0 - 0.1) * np.arange(nf) / max(nf - 1, 1)
+ng = int(sys.argv[5]) if len(sys.argv) > 5 else nf
+freqs = 0.1 + (5.0 - 0.1) * np.arange(nf) / max(ng - 1, 1)
 h = np.empty(nf, dtype=complex)
 t0 = time.perf_counter()
 for j, fr in enumerate(freqs):
