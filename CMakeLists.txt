@@ -6,11 +6,16 @@
 # and the shared library. Sources are picked up by folder (src/AREA/*.c, cli/*.c,
 # tests/AREA/test_*.c), so adding a module means adding files, not editing this list.
 cmake_minimum_required(VERSION 3.18)
-project(vibra VERSION 0.1.0 LANGUAGES C)
+project(vibra VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
+# C++ only for the number-conversion shim (src/base/numconv.cc over fast_float and
+# double-conversion): no exceptions, no RTTI, every symbol hidden but vb_*.
+set(CMAKE_CXX_STANDARD 11)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -39,6 +44,11 @@ find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+# Exact, fast number text: fast_float (header-only) parses, double-conversion
+# writes the shortest round-trip digits (vibra/base/numconv.h).
+find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
+find_path(DOUBLE_CONVERSION_INCLUDE_DIR double-conversion/double-conversion.h REQUIRED)
+find_library(DOUBLE_CONVERSION_LIBRARY double-conversion REQUIRED)
 # MPI is optional: without it `vibra batch` runs on one machine only.
 find_package(MPI COMPONENTS C)
 pkg_check_modules(SNDFILE IMPORTED_TARGET sndfile)
@@ -88,7 +98,7 @@ set_source_files_properties(src/spectra/rspec.c PROPERTIES COMPILE_OPTIONS -fno-
 
 set(VIBRA_PUBLIC_DEPS PkgConfig::LAPACKE PkgConfig::BLAS PkgConfig::FYAML PkgConfig::GSL
     PkgConfig::FFTW PkgConfig::ARPACK PkgConfig::SQLITE3 ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY}
-    ${SUITESPARSECONFIG_LIBRARY} Threads::Threads m)
+    ${SUITESPARSECONFIG_LIBRARY} ${DOUBLE_CONVERSION_LIBRARY} Threads::Threads m)
 set(VIBRA_PC_REQUIRES "lapacke openblas libfyaml gsl fftw3 arpack sqlite3")
 set(VIBRA_DEFS "")
 if(SNDFILE_FOUND)
@@ -114,16 +124,20 @@ configure_file(include/vibra/version.h.in ${CMAKE_BINARY_DIR}/include/vibra/vers
 
 set(VIBRA_OBJECTS "")
 foreach(area ${VIBRA_AREAS})
-  file(GLOB area_sources CONFIGURE_DEPENDS src/${area}/*.c)
+  file(GLOB area_sources CONFIGURE_DEPENDS src/${area}/*.c src/${area}/*.cc)
   add_library(vibra_${area} OBJECT ${area_sources})
   target_include_directories(vibra_${area}
     PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
            $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
     PRIVATE ${CMAKE_SOURCE_DIR}/src ${SUITESPARSE_INCLUDE_DIR})
-  target_compile_options(vibra_${area} PRIVATE ${VIBRA_WARNINGS})
+  target_include_directories(vibra_${area} SYSTEM PRIVATE ${FAST_FLOAT_INCLUDE_DIR}
+    ${DOUBLE_CONVERSION_INCLUDE_DIR})
+  target_compile_options(vibra_${area} PRIVATE ${VIBRA_WARNINGS}
+    $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
   # Only what the public headers declare is exported: each header in include/vibra/
   # wraps its declarations in #pragma GCC visibility push(default) / pop.
-  set_target_properties(vibra_${area} PROPERTIES C_VISIBILITY_PRESET hidden)
+  set_target_properties(vibra_${area} PROPERTIES C_VISIBILITY_PRESET hidden
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_compile_definitions(vibra_${area} PUBLIC ${VIBRA_DEFS})
   target_link_libraries(vibra_${area} PUBLIC ${VIBRA_PUBLIC_DEPS})
   list(APPEND VIBRA_OBJECTS $<TARGET_OBJECTS:vibra_${area}>)

@@ -66,7 +66,7 @@ function area_of(path,   p) {
 }'
 
 # --- 1-3: the include graph -------------------------------------------------
-files=$(find src include/vibra cli -type f \( -name '*.c' -o -name '*.h' \) | sort)
+files=$(find src include/vibra cli -type f \( -name '*.c' -o -name '*.cc' -o -name '*.h' \) | sort)
 : >"$tmp/edges"
 # shellcheck disable=SC2086
 awk 'match($0, /^[ \t]*#[ \t]*include[ \t]*"[^"]*"/) {

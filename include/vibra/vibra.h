@@ -8,6 +8,7 @@
 #include "vibra/base/alloc.h"
 #include "vibra/base/error.h"
 #include "vibra/base/expm.h"
+#include "vibra/base/numconv.h"
 #include "vibra/base/progress.h"
 #include "vibra/base/sparse.h"
 #include "vibra/model/model.h"

@@ -1,0 +1,67 @@
+/*
+ * vibra/base/numconv.h: numbers to and from text, exactly and fast.
+ *
+ * Every reader and writer of vibra turns text into doubles and back; for a
+ * file of 15 M samples or a JSON result of 4 M numbers this conversion is most
+ * of the time spent. These two functions do it at memory speed without giving
+ * up exactness:
+ *
+ *   vb_numconv_strtod   strtod's contract, bit for bit: the same value, the
+ *                       same end pointer, errno = ERANGE in the same cases
+ *                       (overflow to ±HUGE_VAL, underflow to a subnormal or
+ *                       zero), leading white space skipped, an optional sign,
+ *                       decimal digits with an optional point and exponent,
+ *                       "inf", "infinity", "nan", "nan(...)" in any case and
+ *                       hexadecimal floats ("0x1.8p3"). The decimal point is
+ *                       '.' whatever the locale (the C locale's strtod, which
+ *                       is what vibra has always run in). Decimal input is
+ *                       rounded to nearest, ties to even, for any number of
+ *                       digits (Eisel-Lemire with a big-integer fallback,
+ *                       fast_float); the rest goes to the C library's strtod.
+ *
+ *   vb_numconv_format   the shortest decimal string that reads back (with
+ *                       strtod or vb_numconv_strtod) to the same double, in
+ *                       %g's layout: positional for decimal exponents -4..16,
+ *                       else d.ddde±XX with at least two exponent digits, as
+ *                       %.17g chooses, so it is never longer than %.17g
+ *                       (0.1 is "0.1" where %.17g writes
+ *                       "0.10000000000000001"). -0 is "-0"; a non-finite
+ *                       value is written "inf", "-inf" or "nan" as printf
+ *                       does (writers refuse those before they get here).
+ *                       Grisu3 with a bignum fallback (double-conversion's
+ *                       ToShortest).
+ *
+ * Both are thread-safe and allocate nothing.
+ *
+ * Validated (tests/base/test_numconv.c) against the C library's strtod and
+ * printf("%.17g") on millions of random bit patterns (subnormals included),
+ * powers of two and ten, the decimal halfway points between adjacent doubles,
+ * long digit strings and exponent extremes: parse equal to strtod bit for bit
+ * with the same end pointer and ERANGE; format then parse returns the same bits
+ * and is never longer than %.17g.
+ */
+#ifndef VIBRA_BASE_NUMCONV_H
+#define VIBRA_BASE_NUMCONV_H
+
+#include <stddef.h>
+
+#pragma GCC visibility push(default)
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Bytes a vb_numconv_format buffer needs (the longest output, NUL included). */
+#define VB_NUMCONV_BUF 32
+
+/* strtod(s, end) exactly (see above); end may be NULL. */
+double vb_numconv_strtod(const char *s, char **end);
+
+/* Shortest round-trip text of v into buf[VB_NUMCONV_BUF], NUL-terminated;
+ * returns its length (at most 24). */
+size_t vb_numconv_format(double v, char *buf);
+
+#ifdef __cplusplus
+}
+#endif
+#pragma GCC visibility pop
+#endif
