@@ -46,10 +46,20 @@ bool is_space(char c)
     return c == ' ' || (c >= '\t' && c <= '\r');
 }
 
-/* 1 for the characters a decimal number's text may hold. */
+/* 1 for the characters a decimal number's text may hold: 0-9 . e E + -. */
+struct number_chars {
+    unsigned char in[256];
+    number_chars() : in()
+    {
+        for (const char *c = "0123456789.eE+-"; *c; c++)
+            in[static_cast<unsigned char>(*c)] = 1;
+    }
+};
+const number_chars number_char;
+
 bool is_number_char(char c)
 {
-    return is_digit(c) || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-';
+    return number_char.in[static_cast<unsigned char>(c)] != 0;
 }
 
 /* 1 when [p, e) has a non-zero digit before its exponent. */

@@ -1,8 +1,15 @@
 /*
  * signal_csv.c: the text/CSV signal backend (format rules in vibra/signal_io.h).
  *
- * The file is streamed line by line (vb_file_getline: lines up to 1 MiB), so
- * its length is not bounded by memory; "-" is standard input. At open it reads the header (if any)
+ * The file is streamed in blocks of CSV_BLOCK bytes (fread into one buffer;
+ * lines up to VB_FILE_MAX_LINE, 1 MiB), so its length is not bounded by
+ * memory; "-" is standard input. Lines are cut in place in the buffer (the
+ * newline becomes a NUL) and their numbers parsed where they lie with
+ * vb_numconv_strtod (strtod's results, several times faster): a row of plain
+ * numbers is parsed in one pass without splitting or copying; any row that
+ * pass does not accept (quotes, odd spacing, a bad field) goes through the
+ * general split, which gives the same values and names the fault. At open
+ * it reads the header (if any)
  * and the first data rows ahead (up to CSV_AHEAD): they fix the separator and the column count and,
  * with a time column, fs from the time span of those rows (so a time column
  * printed with few decimals still gives fs to ~1e-6). Every error names the file, the line and the
@@ -21,11 +28,13 @@
 #include "io/file_impl.h"
 #include "io/signal_impl.h"
 #include "base/util_internal.h"
+#include "vibra/base/numconv.h"
 #include "vibra/io/freq_table.h"
 #include "vibra/base/alloc.h"
 
 #define CSV_MAX_COLS 4096
 #define CSV_AHEAD    1024 /* rows read at open: fs from a fit over them */
+#define CSV_BLOCK    ((size_t)1 << 20) /* bytes per fread */
 
 struct csv_state {
     FILE *f;
@@ -33,8 +42,10 @@ struct csv_state {
     char sep;     /* ',', ';', '\t' or ' ' (any run of blanks) */
     size_t ncols; /* columns per row, time column included */
     int time_col; /* 1 if column 1 is time */
-    char *text;   /* getline buffer */
-    size_t text_cap;
+    char *text;   /* the current line (NUL-terminated, inside buf) */
+    char *buf;    /* file bytes [beg, end) not yet cut into lines */
+    size_t cap, beg, end;
+    int eof;
     char *fields[CSV_MAX_COLS];
     double *pend; /* CSV_AHEAD rows of ncols, read ahead at open */
     long pend_line[CSV_AHEAD];
@@ -55,13 +66,67 @@ static char *trim(char *s)
     return s;
 }
 
+static int line_too_long(const char *path, long line, vb_error *err)
+{
+    vb_error_set(err, VB_ERANGE, "line longer than the limit of 1 MiB");
+    vb_error_locate(err, path, line, 0, NULL);
+    return VB_ERANGE;
+}
+
+/* Read the next block after the bytes still unused (moved to the front).
+ * 0, or < 0 (a status, err set) for a read error. */
+static int fill(struct csv_state *c, const char *path, vb_error *err)
+{
+    size_t left = c->end - c->beg;
+    memmove(c->buf, c->buf + c->beg, left);
+    c->beg = 0;
+    c->end = left;
+    if (c->cap - c->end < CSV_BLOCK + 1) {
+        size_t ncap = c->end + CSV_BLOCK + 1;
+        char *p = vb_realloc(c->buf, ncap);
+        if (!p) return vb_error_set(err, VB_ENOMEM, "out of memory");
+        c->buf = p;
+        c->cap = ncap;
+    }
+    size_t got = fread(c->buf + c->end, 1, CSV_BLOCK, c->f);
+    if (got == 0 && ferror(c->f)) {
+        vb_error_set(err, VB_EIO, "read failed: %s", strerror(errno));
+        vb_error_locate(err, path, 0, 0, NULL);
+        return VB_EIO;
+    }
+    if (got == 0) c->eof = 1;
+    c->end += got;
+    return VB_OK;
+}
+
+/* Next line, cut in place (no line end) into c->text; 1, 0 at end of file,
+ * < 0 (a status, err set) for a read error or an overlong line. */
+static int raw_line(struct csv_state *c, const char *path, vb_error *err)
+{
+    for (;;) {
+        char *p = c->buf + c->beg;
+        char *nl = c->end > c->beg ? memchr(p, '\n', c->end - c->beg) : NULL;
+        size_t k = nl ? (size_t)(nl - p) : c->end - c->beg;
+        if (k > VB_FILE_MAX_LINE) return line_too_long(path, c->line + 1, err);
+        if (nl || (c->eof && k > 0)) {
+            p[k] = '\0'; /* the newline, or the spare byte after the last block */
+            c->beg += k + (nl ? 1 : 0);
+            c->text = p;
+            return 1;
+        }
+        if (c->eof) return 0;
+        int s = fill(c, path, err);
+        if (s) return s;
+    }
+}
+
 /* Next non-blank, non-comment line into c->text; 0 at end of file, < 0 (a
  * status, err set) for a read error or an overlong line. */
 static int next_line(struct csv_state *c, const char *path, vb_error *err)
 {
     for (;;) {
-        long k = vb_file_getline(c->f, &c->text, &c->text_cap, path, c->line + 1, err);
-        if (k <= 0) return (int)k;
+        int k = raw_line(c, path, err);
+        if (k <= 0) return k;
         c->line++;
         char *p = c->text;
         while (isspace((unsigned char)*p))
@@ -105,7 +170,7 @@ static int parse_number(const char *field, double *v)
 {
     char *end = NULL;
     errno = 0;
-    *v = strtod(field, &end);
+    *v = vb_numconv_strtod(field, &end);
     return end != field && *end == '\0' && (errno != ERANGE || isfinite(*v)); /* subnormal ok */
 }
 
@@ -116,10 +181,45 @@ static const char *col_name(const vb_signal_reader *r, size_t j)
     return r->names[j - (size_t)c->time_col];
 }
 
+static int is_blank(char ch)
+{
+    return ch == ' ' || ch == '\t' || ch == '\r';
+}
+
+/* The current line as ncols plain finite numbers between separators (and
+ * blanks) into row, without changing the line: 1, or 0 when the line needs
+ * the general split (it may still be a valid row, or hold the error to name).
+ * Blanks skipped here are a subset of those split and trim skip, and a field
+ * is taken only when the number is all of it, so what this accepts split
+ * accepts with the same values. */
+static int parse_row_fast(const struct csv_state *c, double *row)
+{
+    const char *p = c->text;
+    for (size_t j = 0; j < c->ncols; j++) {
+        char *end;
+        errno = 0;
+        double v = vb_numconv_strtod(p, &end);
+        if (end == p || errno == ERANGE || !isfinite(v)) return 0;
+        row[j] = v;
+        const char *q = end;
+        while (is_blank(*q))
+            q++;
+        if (j + 1 == c->ncols) return *q == '\0';
+        if (c->sep == ' ') {
+            if (q == end) return 0;
+        } else if (*q++ != c->sep) {
+            return 0;
+        }
+        p = q;
+    }
+    return 0;
+}
+
 /* Parse the current line's fields into row[0..ncols-1]. */
 static int parse_row(vb_signal_reader *r, double *row, vb_error *err)
 {
     struct csv_state *c = r->csv;
+    if (parse_row_fast(c, row)) return VB_OK;
     size_t n = split(c);
     if (n != c->ncols)
         return vb_signal_fail_line(err, VB_EPARSE, r->path, c->line, NULL,
@@ -254,6 +354,10 @@ static int csv_read(vb_signal_reader *r, size_t max_frames, double *frames, size
     int s = VB_OK, k = 1;
     while (!s && n < max_frames && c->pend_pos < c->n_pend)
         s = emit(r, c->pend + c->ncols * c->pend_pos++, frames + nc * n++, err);
+    if (!c->time_col) { /* rows straight into frames */
+        while (!s && n < max_frames && (k = next_line(c, r->path, err)) > 0)
+            s = parse_row(r, frames + nc * n++, err);
+    }
     while (!s && n < max_frames && (k = next_line(c, r->path, err)) > 0) {
         if (!(s = parse_row(r, row, err))) s = emit(r, row, frames + nc * n++, err);
     }
@@ -266,7 +370,7 @@ static void csv_close(vb_signal_reader *r)
 {
     if (!r->csv) return;
     vb_file_close(r->csv->f);
-    free(r->csv->text);
+    free(r->csv->buf);
     free(r->csv->pend);
     free(r->csv);
     r->csv = NULL;

@@ -15,6 +15,7 @@
 #include "base/util_internal.h"
 #include "io/file_impl.h"
 #include "io/text_lines_impl.h"
+#include "vibra/base/numconv.h"
 #include "vibra/base/alloc.h"
 
 void rec_lines_init(rec_lines *L, const char *text, size_t len, const char *name, vb_error *err)
@@ -89,7 +90,7 @@ int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, s
         tok[j - i] = '\0';
         char *end = NULL;
         errno = 0;
-        double v = strtod(tok, &end);
+        double v = vb_numconv_strtod(tok, &end);
         if (end == tok || !isfinite(v)) { /* a subnormal (ERANGE) is a number */
             *bad = i;
             *count = k;

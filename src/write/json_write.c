@@ -2,10 +2,15 @@
  * json_write.c: streaming JSON writer (see vibra/json.h).
  *
  * Output is indented by two spaces per level, one item per line, so diffs
- * of results stay readable.
+ * of results stay readable. Numbers are written with the fewest digits that
+ * read back to the same double (vb_numconv_format: 0.1, not
+ * 0.10000000000000001), several times faster than printf's %.17g; a number
+ * in an array (the bulk of a large result: mode shapes, histories) goes out
+ * with its separator and indent in one fwrite.
  */
 #include "vibra/write/json.h"
 #include "vibra/base/error.h"
+#include "vibra/base/numconv.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -105,11 +110,29 @@ void vb_json_array_end(vb_json *j)
     close_level(j, ']');
 }
 
+/* ",\n" and the indent of an array item at the current depth, then value. */
+static void array_number(vb_json *j, double value)
+{
+    char buf[2 + 2 * VB_JSON_MAX_DEPTH + VB_NUMCONV_BUF];
+    size_t n = 0, indent = 2 * (size_t)j->depth;
+    if (j->count[j->depth]++ > 0) buf[n++] = ',';
+    buf[n++] = '\n';
+    memset(buf + n, ' ', indent);
+    n += indent;
+    n += vb_numconv_format(value, buf + n);
+    fwrite(buf, 1, n, j->out);
+}
+
 void vb_json_number(vb_json *j, const char *key, double value)
 {
+    if (!key && j->depth > 0 && isfinite(value)) {
+        array_number(j, value);
+        return;
+    }
     item_start(j, key);
     if (isfinite(value)) {
-        fprintf(j->out, "%.17g", value);
+        char buf[VB_NUMCONV_BUF];
+        fwrite(buf, 1, vb_numconv_format(value, buf), j->out);
     } else {
         fputs("null", j->out);
         j->nonfinite++;

@@ -1,8 +1,9 @@
 /*
  * vibra/write/json.h: a small streaming JSON writer for result output.
  *
- * Numbers are written with 17 significant digits (%.17g), so every double
- * round-trips. A non-finite number is never printed as a number: vb_json_number
+ * Numbers are written with the fewest significant digits that read back to
+ * the same double (vibra/base/numconv.h; never more than %.17g's 17), so
+ * every double round-trips. A non-finite number is never printed as a number: vb_json_number
  * writes null and records it (vb_json_status then says VB_ERANGE), since a
  * result that overflowed must not pass for one; vb_json_optional is for values
  * that are NaN on purpose ("none", written as null). Keys and strings are
