@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "load_args.h"
 #include "plotopt.h"
+#include "progress_line.h"
 #include "signal_cli.h"
 #include "vibra/nonlinear/hbm.h"
 #include "vibra/write/hbm_write.h"
@@ -221,6 +222,8 @@ static int solve(const char *path, const vb_model *model, const vb_nl_system *nl
     double a, b;
     int s;
     if ((s = options_to_lib(&o))) return s;
+    cli_progress pl;
+    o.progress = (vb_progress){cli_progress_cb, &pl};
     if ((s = range(nls, path, &a, &b)) >= 0) return s;
     s = 0;
     long dof = reported_dof(path, model, nls);
@@ -245,7 +248,10 @@ static int solve(const char *path, const vb_model *model, const vb_nl_system *nl
             s = cli_report(&err);
         }
     }
-    if (!s && vb_hbm_branch_solve_from(h, X0, a, b, &br, &err)) {
+    cli_progress_begin(&pl, "hbm", 0, "points"); /* on stderr (progress_line.h) */
+    int bs = s ? s : vb_hbm_branch_solve_from(h, X0, a, b, &br, &err);
+    cli_progress_end(&pl);
+    if (!s && bs) {
         if (!err.file[0]) vb_error_locate(&err, path, 0, 0, NULL);
         s = cli_report(&err);
     }

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "progress_line.h"
 #include "cli.h"
 #include "commands.h"
 #include "load_args.h"
@@ -126,7 +127,12 @@ static int simulate(const char *path, const vb_model *model, const vb_system *sy
     vb_error err;
     vb_error_clear(&err);
     s = vb_history_writer_init(&T.w, o.f, model, sys, &ho, &err);
-    if (s == VB_OK) s = vb_transient_solve(sys, loads, to, cli_tee_sink, &T, &err);
+    cli_progress pl; /* per 1 % of the steps, on stderr (progress_line.h) */
+    cli_progress_begin(&pl, "simulate", 0, "steps");
+    vb_transient_opts tp = *to;
+    tp.progress = (vb_progress){cli_progress_cb, &pl};
+    if (s == VB_OK) s = vb_transient_solve(sys, loads, &tp, cli_tee_sink, &T, &err);
+    cli_progress_end(&pl);
     if (s == VB_OK) s = vb_history_writer_finish(&T.w);
     vb_history_writer_free(&T.w);
     if (s == VB_EIO && !err.message[0]) vb_error_set(&err, VB_EIO, "writing the output failed");

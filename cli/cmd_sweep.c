@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "load_args.h"
 #include "plotopt.h"
+#include "progress_line.h"
 #include "record_args.h"
 #include "vibra/nonlinear/sweep.h"
 #include "vibra/write/sweep_write.h"
@@ -137,7 +138,12 @@ static int sweep(const char *path, const vb_model *model, const vb_nl_system *nl
     vb_error err;
     vb_error_clear(&err);
     vb_sweep res;
-    if ((s = vb_sweep_solve(nls, o, &res, &err))) {
+    cli_progress pl; /* runs done, on stderr (progress_line.h) */
+    cli_progress_begin(&pl, "sweep", 0, "runs");
+    o->progress = (vb_progress){cli_progress_cb, &pl};
+    s = vb_sweep_solve(nls, o, &res, &err);
+    cli_progress_end(&pl);
+    if (s) {
         if (!err.file[0]) vb_error_locate(&err, path, 0, 0, NULL);
         return cli_report(&err);
     }

@@ -1,5 +1,12 @@
 /*
  * progress_line.c: the progress line on stderr (progress_line.h).
+ *
+ * On a terminal the line is redrawn in place (carriage return, padded to 79
+ * columns) at most 5 times a second and cleared at the end; forced into a
+ * file or pipe (--progress) it is one line per report at most once a second,
+ * plus the final count, so a log keeps readable lines without carriage
+ * returns. The time left is the remaining units over the mean rate so far
+ * ("--:--" before the first unit is done).
  */
 #define _POSIX_C_SOURCE 200809L
 #include "progress_line.h"
@@ -47,27 +54,53 @@ void cli_progress_begin(cli_progress *p, const char *label, double total, const 
     p->unit = unit ? unit : "";
     p->total = total > 0 ? total : 0;
     p->t0 = now_s();
-    p->shown = progress_mode == CLI_PROGRESS_ON ||
-               (progress_mode == CLI_PROGRESS_AUTO && isatty(STDERR_FILENO));
+    p->tty = isatty(STDERR_FILENO);
+    p->shown = progress_mode == CLI_PROGRESS_ON || (progress_mode == CLI_PROGRESS_AUTO && p->tty);
     pthread_mutex_init(&p->lock, NULL);
 }
 
-static void draw(cli_progress *p, double t)
+/* "1:05" or "2:03:07"; "--:--" when unknown. */
+static void clock_text(char *out, size_t size, double s)
+{
+    if (!(s >= 0) || s > 1e7) {
+        snprintf(out, size, "--:--");
+        return;
+    }
+    long t = (long)(s + 0.5);
+    if (t >= 3600)
+        snprintf(out, size, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+    else
+        snprintf(out, size, "%ld:%02ld", t / 60, t % 60);
+}
+
+/* The line's text: "label: done/total unit (pct %), rate unit/s, m:ss left". */
+static void line_text(const cli_progress *p, double t, char *line, size_t size)
 {
     double el = t - p->t0, rate = el > 0 ? p->done / el : 0.0;
-    char line[160];
-    int len;
+    char rate_s[32], left_s[16];
+    snprintf(rate_s, sizeof rate_s, rate >= 100 ? "%.0f" : "%.3g", rate);
     if (p->total > 0) {
-        double left = rate > 0 ? (p->total - p->done) / rate : 0.0;
-        long s = (long)(left + 0.5);
-        len = snprintf(line, sizeof line, "%s: %.0f/%.0f %s (%.0f %%), %.3g/s, %ld:%02ld left",
-                       p->label, p->done, p->total, p->unit, 100.0 * p->done / p->total, rate,
-                       s / 60, s % 60);
+        double done = p->done < p->total ? p->done : p->total;
+        clock_text(left_s, sizeof left_s, rate > 0 ? (p->total - done) / rate : -1.0);
+        snprintf(line, size, "%s: %.0f/%.0f %s (%.0f %%), %s/s, %s left", p->label, done,
+                 p->total, p->unit, 100.0 * done / p->total, rate_s, left_s);
     } else {
-        len = snprintf(line, sizeof line, "%s: %.0f %s, %.3g/s", p->label, p->done, p->unit, rate);
+        clock_text(left_s, sizeof left_s, el);
+        snprintf(line, size, "%s: %.0f %s, %s/s, %s elapsed", p->label, p->done, p->unit, rate_s,
+                 left_s);
     }
-    (void)len;
-    fprintf(stderr, "\r%-79.79s", line);
+}
+
+/* On a terminal the line is redrawn in place; into a file or pipe (--progress)
+ * each report is a line of its own. */
+static void draw(cli_progress *p, double t)
+{
+    char line[160];
+    line_text(p, t, line, sizeof line);
+    if (p->tty)
+        fprintf(stderr, "\r%-79.79s", line);
+    else
+        fprintf(stderr, "%s\n", line);
     fflush(stderr);
     p->drawn = 1;
     p->last_draw = t;
@@ -79,15 +112,17 @@ void cli_progress_update(cli_progress *p, double done)
     pthread_mutex_lock(&p->lock);
     if (done > p->done) p->done = done;
     double t = now_s();
-    if (t - p->last_draw >= 0.2) draw(p, t);
+    if (t - p->last_draw >= (p->tty ? 0.2 : 1.0)) draw(p, t);
     pthread_mutex_unlock(&p->lock);
 }
 
 void cli_progress_end(cli_progress *p)
 {
-    if (p->shown && p->drawn) {
+    if (p->shown && p->drawn && p->tty) {
         fprintf(stderr, "\r%79s\r", "");
         fflush(stderr);
+    } else if (p->shown && p->drawn) {
+        draw(p, now_s()); /* the last count, into the log */
     }
     pthread_mutex_destroy(&p->lock);
 }

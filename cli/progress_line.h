@@ -3,8 +3,9 @@
  *
  * A command that runs long (batch, rspec on many records, long simulations,
  * sweep, hbm, large modes) opens a cli_progress with its label and total and
- * updates it; the line "label: done/total unit (pct %), rate/s, ETA m:ss" is
- * redrawn in place at most 5 times a second, and cleared at the end. It is
+ * updates it; the line "label: done/total unit (pct %), rate/s, m:ss left" is
+ * redrawn in place at most 5 times a second, and cleared at the end (forced
+ * into a file or pipe: one line a second and the last count). It is
  * shown only when stderr is a terminal, unless forced: `--progress` shows it
  * anyway, `--quiet` never (cli_progress_set_mode, read by main.c from any
  * command's arguments). Nothing ever goes to stdout. Updates may come from
@@ -27,6 +28,7 @@ typedef struct cli_progress {
     double total, done;
     double t0, last_draw; /* monotonic seconds */
     int shown;            /* 1 when this progress draws at all */
+    int tty;              /* 1 when stderr is a terminal (redrawn in place) */
     int drawn;            /* 1 when a line is on screen */
     pthread_mutex_t lock;
 } cli_progress;

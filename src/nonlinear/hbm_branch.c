@@ -168,6 +168,7 @@ int vb_hbm_branch_solve_from(vb_hbm *h, const double *X0, double omega_start, do
         }
         st = vb_hbm_cont_iterate(h, err);
         if (!st && push(h, &tr)) st = vb_error_set(err, VB_ENOMEM, "out of memory");
+        if (!st && h->o.progress.fn) h->o.progress.fn(h->o.progress.user, (double)out->n_points, 0);
     }
     if (!st && amplitudes(h, out)) st = vb_error_set(err, VB_ENOMEM, "out of memory");
     if (!st) st = stability(h, out, err);

@@ -19,6 +19,7 @@
  * or at a root of p' in (0, 1). Interpolation error <= h⁴/384 max|x''''|.
  */
 #include <math.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -108,7 +109,15 @@ typedef struct plan {
     long dof;       /* STATIC_LOAD: retained DOF */
     double *y0;     /* 2n: the model's initial state */
     vb_sweep *out;
+    atomic_size_t *done; /* runs finished, for o->progress */
 } plan;
+
+/* One more run finished: report runs done of all runs. */
+static void report(const plan *p)
+{
+    size_t k = atomic_fetch_add(p->done, 1) + 1;
+    if (p->o->progress.fn) p->o->progress.fn(p->o->progress.user, (double)k, (double)p->out->n_runs);
+}
 
 /* Largest harmonic force amplitude over the DOFs, and the DOF holding it
  * (*n_dofs: how many DOFs carry a harmonic force). */
@@ -365,6 +374,7 @@ static int run_continued(const plan *p, size_t r0, size_t cnt, vb_error *err)
         double v = run_value(p, r, &dir);
         p->out->direction[r] = dir;
         if ((s = run_one(&c, r, v, err))) s = locate(p, r, s, err);
+        report(p);
     }
     ctx_free(&c);
     return s;
@@ -377,6 +387,7 @@ static int run_fixed(const plan *p, size_t r, vb_error *err)
     double v = run_value(p, r, &dir);
     p->out->direction[r] = dir;
     if (!s && (s = run_one(&c, r, v, err))) s = locate(p, r, s, err);
+    report(p);
     ctx_free(&c);
     return s;
 }
@@ -423,7 +434,8 @@ int vb_sweep_solve(const vb_nl_system *nls, const vb_sweep_opts *opts, vb_sweep 
 {
     memset(out, 0, sizeof *out);
     vb_sweep_opts o = opts ? *opts : vb_sweep_opts_default();
-    plan p = {.nls = nls, .o = &o, .n = nls->n, .out = out};
+    atomic_size_t done = 0;
+    plan p = {.nls = nls, .o = &o, .n = nls->n, .out = out, .done = &done};
     int s = check_opts(&o, err);
     if (!s) s = check_system(&p, err);
     if (s) return s;

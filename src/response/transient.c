@@ -279,8 +279,16 @@ static int one_step(const vb_integrator *ig, void *state, vb_tr_problem *pb, dou
     return VB_OK;
 }
 
+/* Report k of steps done to pr every steps/100 steps (and at the end). */
+static void report(const vb_progress *pr, size_t k, size_t steps)
+{
+    size_t every = steps / 100 ? steps / 100 : 1;
+    if (pr->fn && (k % every == 0 || k == steps)) pr->fn(pr->user, (double)k, (double)steps);
+}
+
 static int run(const vb_integrator *ig, vb_tr_problem *pb, size_t steps, double *x, double *v,
-               double *a, vb_transient_sink sink, void *user, vb_error *err)
+               double *a, const vb_progress *pr, vb_transient_sink sink, void *user,
+               vb_error *err)
 {
     void *state = NULL;
     double h = pb->h, eps = ON_SAMPLE_RTOL * h;
@@ -297,6 +305,7 @@ static int run(const vb_integrator *ig, vb_tr_problem *pb, size_t steps, double 
         double t = (double)(k - 1) * h, t1 = (double)k * h;
         if ((s = one_step(ig, state, pb, t, x, v, a, err))) break;
         s = sink(user, t1, pb->n, x, v, a);
+        report(pr, k, steps);
     }
     ig->free(state);
     return s;
@@ -320,7 +329,7 @@ int vb_transient_solve(const vb_system *sys, const vb_loads *loads, const vb_tra
     if (s == VB_OK && (!x || !v || !a)) s = vb_error_set(err, VB_ENOMEM, "out of memory");
     pb.h = h;
     if (s == VB_OK) s = vb_loads_initial_state(loads, sys, x, v, err);
-    if (s == VB_OK) s = run(integrators[o.method], &pb, steps, x, v, a, sink, user, err);
+    if (s == VB_OK) s = run(integrators[o.method], &pb, steps, x, v, a, &o.progress, sink, user, err);
     problem_free(&pb);
     free(x);
     free(v);

@@ -89,6 +89,7 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
+#include "vibra/base/progress.h"
 #include "vibra/nonlinear/floquet.h"
 #include "vibra/nonlinear/nl_system.h"
 
@@ -123,6 +124,8 @@ typedef struct vb_hbm_opts {
     int locate;             /* 1 (default): detect and locate bifurcations */
     double flow_rtol;       /* monodromy integration tolerances, default 1e-10 */
     double flow_atol;       /*   and 1e-12 */
+    vb_progress progress;   /* branch points so far (total 0: not known ahead), after each
+                               continuation step of vb_hbm_branch_solve; default none */
 } vb_hbm_opts;
 
 vb_hbm_opts vb_hbm_opts_default(void);

@@ -57,6 +57,7 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
+#include "vibra/base/progress.h"
 #include "vibra/nonlinear/nl_flow.h"
 #include "vibra/nonlinear/nl_system.h"
 
@@ -95,6 +96,8 @@ typedef struct vb_sweep_opts {
                                      carrying the harmonic load (must be a single one) */
     int n_threads;                /* 0 (default): OpenMP's maximum; 1: no threads */
     vb_nl_flow_opts flow;         /* default vb_nl_flow_opts_default() (rtol 1e-9) */
+    vb_progress progress;         /* runs done of all runs, after each run (from the
+                                     threads running them); default none */
 } vb_sweep_opts;
 
 vb_sweep_opts vb_sweep_opts_default(void);

@@ -53,6 +53,7 @@
 #include <stddef.h>
 
 #include "vibra/base/error.h"
+#include "vibra/base/progress.h"
 #include "vibra/model/load.h"
 #include "vibra/model/system.h"
 
@@ -85,6 +86,9 @@ typedef struct vb_transient_opts {
      * a harmonic load needs as many steps per period. Default 10. Conditionally
      * stable Newmark parameters are always checked against their stability limit. */
     double steps_per_period;
+    /* Progress reports: done and total output steps, about every 1 % of them
+     * (vibra/base/progress.h). Default none (fn NULL). */
+    vb_progress progress;
 } vb_transient_opts;
 
 vb_transient_opts vb_transient_opts_default(void);
