@@ -12,7 +12,7 @@ set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
 # C++ only for the number-conversion shim (src/base/numconv.cc over fast_float and
-# double-conversion): no exceptions, no RTTI, every symbol hidden but vb_*.
+# {fmt}'s Dragonbox): no exceptions, no RTTI, every symbol hidden but vb_*.
 set(CMAKE_CXX_STANDARD 11)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -44,11 +44,10 @@ find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
-# Exact, fast number text: fast_float (header-only) parses, double-conversion
-# writes the shortest round-trip digits (vibra/base/numconv.h).
+# Exact, fast number text, both header-only: fast_float parses, {fmt}'s Dragonbox
+# gives the shortest round-trip digits (vibra/base/numconv.h, src/base/numconv.cc).
 find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
-find_path(DOUBLE_CONVERSION_INCLUDE_DIR double-conversion/double-conversion.h REQUIRED)
-find_library(DOUBLE_CONVERSION_LIBRARY double-conversion REQUIRED)
+find_path(FMT_INCLUDE_DIR fmt/format-inl.h REQUIRED)
 # MPI is optional: without it `vibra batch` runs on one machine only.
 find_package(MPI COMPONENTS C)
 pkg_check_modules(SNDFILE IMPORTED_TARGET sndfile)
@@ -98,7 +97,7 @@ set_source_files_properties(src/spectra/rspec.c PROPERTIES COMPILE_OPTIONS -fno-
 
 set(VIBRA_PUBLIC_DEPS PkgConfig::LAPACKE PkgConfig::BLAS PkgConfig::FYAML PkgConfig::GSL
     PkgConfig::FFTW PkgConfig::ARPACK PkgConfig::SQLITE3 ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY}
-    ${SUITESPARSECONFIG_LIBRARY} ${DOUBLE_CONVERSION_LIBRARY} Threads::Threads m)
+    ${SUITESPARSECONFIG_LIBRARY} Threads::Threads m)
 set(VIBRA_PC_REQUIRES "lapacke openblas libfyaml gsl fftw3 arpack sqlite3")
 set(VIBRA_DEFS "")
 if(SNDFILE_FOUND)
@@ -131,7 +130,7 @@ foreach(area ${VIBRA_AREAS})
            $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
     PRIVATE ${CMAKE_SOURCE_DIR}/src ${SUITESPARSE_INCLUDE_DIR})
   target_include_directories(vibra_${area} SYSTEM PRIVATE ${FAST_FLOAT_INCLUDE_DIR}
-    ${DOUBLE_CONVERSION_INCLUDE_DIR})
+    ${FMT_INCLUDE_DIR})
   target_compile_options(vibra_${area} PRIVATE ${VIBRA_WARNINGS}
     $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
   # Only what the public headers declare is exported: each header in include/vibra/

@@ -1,6 +1,7 @@
 /*
- * numconv.cc: the C-callable shim over fast_float (parsing) and
- * double-conversion (shortest formatting) behind vibra/base/numconv.h.
+ * numconv.cc: the C-callable shim over fast_float (parsing) and {fmt}'s
+ * Dragonbox (shortest formatting) behind vibra/base/numconv.h; both
+ * header-only, so libvibra gains no run-time dependency.
  *
  * Parsing. The text after the white space and the sign goes to
  * fast_float::from_chars (Eisel-Lemire, exact for any number of digits,
@@ -15,11 +16,14 @@
  * fast_float never sets errno, and strtod leaves errno alone on success, so
  * errno agrees too.
  *
- * Formatting. double-conversion's ToShortest (Grisu3, with a bignum fallback
- * when Grisu3 cannot decide) gives the fewest digits that read back to the
- * same double; the converter's layout is set to %g's: positional for
- * exponents -4 <= X < 17, else exponential with a sign and at least two
- * digits.
+ * Formatting. Dragonbox (fmt::detail::dragonbox::to_decimal, fmt 9) gives
+ * the shortest significand s and exponent e with s * 10^e reading back to
+ * the same double (the closest such when several have as few digits, which
+ * is what makes it exact: proven in Jeon's paper). layout() writes them in
+ * %g's layout: positional for exponents -4 <= X < 17, else exponential with
+ * a sign and at least two digits, as %.17g chooses, so the text is never
+ * longer than %.17g's. {fmt} is compiled header-only into this file
+ * (FMT_HEADER_ONLY), hidden like the rest.
  *
  * Compiled without exceptions or RTTI; only vb_numconv_* is exported (the
  * area is built with hidden visibility, inline C++ included).
@@ -28,10 +32,13 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 
-#include <double-conversion/double-conversion.h>
 #include <fast_float/fast_float.h>
+#define FMT_HEADER_ONLY
+#include <fmt/format.h>
 
 namespace {
 
@@ -70,9 +77,73 @@ bool nonzero_mantissa(const char *p, const char *e)
     return false;
 }
 
-const double_conversion::DoubleToStringConverter shortest(
-    double_conversion::DoubleToStringConverter::EMIT_POSITIVE_EXPONENT_SIGN, "inf", "nan", 'e',
-    -4, 17, 0, 0, 2);
+/* Write the n-digit decimal of u (n >= 1) at out, two digits at a time. */
+void put_digits(char *out, uint64_t u, int n)
+{
+    static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233"
+                                "34353637383940414243444546474849505152535455565758596061626364656667"
+                                "6869707172737475767778798081828384858687888990919293949596979899";
+    int i = n;
+    while (i >= 2) {
+        unsigned r = static_cast<unsigned>(u % 100);
+        u /= 100;
+        i -= 2;
+        out[i] = pairs[2 * r];
+        out[i + 1] = pairs[2 * r + 1];
+    }
+    if (i == 1) out[0] = static_cast<char>('0' + u);
+}
+
+int count_digits(uint64_t u)
+{
+    int n = 1;
+    for (uint64_t p = 10; n < 20 && u >= p; p *= 10)
+        n++;
+    return n;
+}
+
+/* significand * 10^exponent (significand > 0, no trailing zeros) in %g's
+ * layout with at most 17 digits: positional for -4 <= X < 17, X the
+ * scientific exponent, else d.ddde±XX. Returns the length written. */
+size_t layout(char *buf, uint64_t sig, int e)
+{
+    char d[20];
+    int n = count_digits(sig), x = n - 1 + e;
+    put_digits(d, sig, n);
+    size_t k = 0;
+    if (x >= -4 && x < 17) {
+        if (x < 0) { /* 0.000ddd */
+            buf[k++] = '0';
+            buf[k++] = '.';
+            for (int i = 0; i < -x - 1; i++)
+                buf[k++] = '0';
+            std::memcpy(buf + k, d, static_cast<size_t>(n));
+            return k + static_cast<size_t>(n);
+        }
+        int before = x + 1; /* digits before the point */
+        for (int i = 0; i < before; i++)
+            buf[k++] = i < n ? d[i] : '0';
+        if (n > before) {
+            buf[k++] = '.';
+            std::memcpy(buf + k, d + before, static_cast<size_t>(n - before));
+            k += static_cast<size_t>(n - before);
+        }
+        return k;
+    }
+    buf[k++] = d[0];
+    if (n > 1) {
+        buf[k++] = '.';
+        std::memcpy(buf + k, d + 1, static_cast<size_t>(n - 1));
+        k += static_cast<size_t>(n - 1);
+    }
+    buf[k++] = 'e';
+    buf[k++] = x < 0 ? '-' : '+';
+    int ax = x < 0 ? -x : x;
+    if (ax >= 100) buf[k++] = static_cast<char>('0' + ax / 100);
+    buf[k++] = static_cast<char>('0' + ax / 10 % 10);
+    buf[k++] = static_cast<char>('0' + ax % 10);
+    return k;
+}
 
 } // namespace
 
@@ -99,9 +170,23 @@ extern "C" double vb_numconv_strtod(const char *s, char **end)
 
 extern "C" size_t vb_numconv_format(double v, char *buf)
 {
-    double_conversion::StringBuilder sb(buf, VB_NUMCONV_BUF);
-    shortest.ToShortest(v, &sb);
-    size_t n = static_cast<size_t>(sb.position());
-    sb.Finalize();
-    return n;
+    size_t k = 0;
+    if (std::signbit(v) && !std::isnan(v)) buf[k++] = '-';
+    if (std::isnan(v)) {
+        std::memcpy(buf, "nan", 4);
+        return 3;
+    }
+    if (std::isinf(v)) {
+        std::memcpy(buf + k, "inf", 4);
+        return k + 3;
+    }
+    if (v == 0.0) {
+        buf[k++] = '0';
+    } else {
+        fmt::detail::dragonbox::decimal_fp<double> dec =
+            fmt::detail::dragonbox::to_decimal(std::fabs(v));
+        k += layout(buf + k, dec.significand, dec.exponent);
+    }
+    buf[k] = '\0';
+    return k;
 }

@@ -28,8 +28,9 @@
  *                       "0.10000000000000001"). -0 is "-0"; a non-finite
  *                       value is written "inf", "-inf" or "nan" as printf
  *                       does (writers refuse those before they get here).
- *                       Grisu3 with a bignum fallback (double-conversion's
- *                       ToShortest).
+ *                       Dragonbox (J. Jeon, "Dragonbox: a new floating-point
+ *                       binary-to-decimal conversion algorithm", 2020; the
+ *                       implementation of {fmt}, header-only).
  *
  * Both are thread-safe and allocate nothing.
  *
