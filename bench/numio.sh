@@ -20,7 +20,8 @@ here=$(dirname "$0")
 cpu_of() { # cpu_of CMD...: best user+sys seconds of 3 runs, output to /dev/null
   best=""
   for r in 1 2 3; do
-    t=$( { /usr/bin/time -f '%U %S' "$@" >/dev/null 2>/dev/null; } 2>&1 | tail -1 | awk '{ print $1 + $2 }')
+    /usr/bin/time -o "$dir/time.txt" -f '%U %S' "$@" >/dev/null 2>&1
+    t=$(tail -1 "$dir/time.txt" | awk '{ print $1 + $2 }')
     best=$(awk -v a="$best" -v b="$t" 'BEGIN { print (a == "" || b < a) ? b : a }')
   done
   echo "$best"
