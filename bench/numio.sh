@@ -59,15 +59,12 @@ echo "== JSON output: modes of a 2000-DOF chain =="
 } >"$dir/chain.yaml"
 "$build/vibra" modes "$dir/chain.yaml" --format json >"$dir/now.json"
 tn=$(cpu_of "$build/vibra" modes "$dir/chain.yaml" --format json)
-tt=$(cpu_of "$build/vibra" modes "$dir/chain.yaml" --format table)
 echo "vibra_modes_json $tn s, $(awk -v s="$(wc -c <"$dir/now.json")" 'BEGIN { printf "%.1f MB", s / 1e6 }')"
-echo "vibra_modes_table $tt s (the solve and a small table: the part that is not JSON)"
 if [ -n "$before" ]; then
   "$before" modes "$dir/chain.yaml" --format json >"$dir/before.json"
   tb=$(cpu_of "$before" modes "$dir/chain.yaml" --format json)
   echo "before_modes_json $tb s, $(awk -v s="$(wc -c <"$dir/before.json")" 'BEGIN { printf "%.1f MB", s / 1e6 }')"
-  awk -v b="$tb" -v n="$tn" -v t="$tt" 'BEGIN {
-    printf "ratio modes json before/now %.2f; JSON part alone (minus the table run) %.2f (aim >= 3)\n",
-      b / n, (b - t) / (n - t) }'
+  awk -v b="$tb" -v n="$tn" 'BEGIN {
+    printf "ratio modes json before/now %.2f (the whole command: the 2000-DOF eigensolution is most of it; the writer alone: json_17g/json_numconv below)\n", b / n }'
 fi
 "$build/bench_numio" rates | grep -v '^cpu:'
