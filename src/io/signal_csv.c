@@ -78,7 +78,7 @@ static int line_too_long(const char *path, long line, vb_error *err)
 static int fill(struct csv_state *c, const char *path, vb_error *err)
 {
     size_t left = c->end - c->beg;
-    memmove(c->buf, c->buf + c->beg, left);
+    if (left) memmove(c->buf, c->buf + c->beg, left);
     c->beg = 0;
     c->end = left;
     if (c->cap - c->end < CSV_BLOCK + 1) {
@@ -103,6 +103,8 @@ static int fill(struct csv_state *c, const char *path, vb_error *err)
  * < 0 (a status, err set) for a read error or an overlong line. */
 static int raw_line(struct csv_state *c, const char *path, vb_error *err)
 {
+    int s0 = c->buf ? VB_OK : fill(c, path, err); /* the first block */
+    if (s0) return s0;
     for (;;) {
         char *p = c->buf + c->beg;
         char *nl = c->end > c->beg ? memchr(p, '\n', c->end - c->beg) : NULL;
