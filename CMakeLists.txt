@@ -6,11 +6,16 @@
 # and the shared library. Sources are picked up by folder (src/AREA/*.c, cli/*.c,
 # tests/AREA/test_*.c), so adding a module means adding files, not editing this list.
 cmake_minimum_required(VERSION 3.18)
-project(vibra VERSION 0.1.0 LANGUAGES C)
+project(vibra VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
+# C++ only for the number-conversion shim (src/base/numconv.cc over fast_float and
+# {fmt}'s Dragonbox): no exceptions, no RTTI, every symbol hidden but vb_*.
+set(CMAKE_CXX_STANDARD 11)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
@@ -39,6 +44,10 @@ find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+# Exact, fast number text, both header-only: fast_float parses, {fmt}'s Dragonbox
+# gives the shortest round-trip digits (vibra/base/numconv.h, src/base/numconv.cc).
+find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
+find_path(FMT_INCLUDE_DIR fmt/format-inl.h REQUIRED)
 # MPI is optional: without it `vibra batch` runs on one machine only.
 find_package(MPI COMPONENTS C)
 pkg_check_modules(SNDFILE IMPORTED_TARGET sndfile)
@@ -114,16 +123,20 @@ configure_file(include/vibra/version.h.in ${CMAKE_BINARY_DIR}/include/vibra/vers
 
 set(VIBRA_OBJECTS "")
 foreach(area ${VIBRA_AREAS})
-  file(GLOB area_sources CONFIGURE_DEPENDS src/${area}/*.c)
+  file(GLOB area_sources CONFIGURE_DEPENDS src/${area}/*.c src/${area}/*.cc)
   add_library(vibra_${area} OBJECT ${area_sources})
   target_include_directories(vibra_${area}
     PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
            $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
     PRIVATE ${CMAKE_SOURCE_DIR}/src ${SUITESPARSE_INCLUDE_DIR})
-  target_compile_options(vibra_${area} PRIVATE ${VIBRA_WARNINGS})
+  target_include_directories(vibra_${area} SYSTEM PRIVATE ${FAST_FLOAT_INCLUDE_DIR}
+    ${FMT_INCLUDE_DIR})
+  target_compile_options(vibra_${area} PRIVATE ${VIBRA_WARNINGS}
+    $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
   # Only what the public headers declare is exported: each header in include/vibra/
   # wraps its declarations in #pragma GCC visibility push(default) / pop.
-  set_target_properties(vibra_${area} PROPERTIES C_VISIBILITY_PRESET hidden)
+  set_target_properties(vibra_${area} PROPERTIES C_VISIBILITY_PRESET hidden
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_compile_definitions(vibra_${area} PUBLIC ${VIBRA_DEFS})
   target_link_libraries(vibra_${area} PUBLIC ${VIBRA_PUBLIC_DEPS})
   list(APPEND VIBRA_OBJECTS $<TARGET_OBJECTS:vibra_${area}>)

@@ -1,0 +1,192 @@
+/*
+ * numconv.cc: the C-callable shim over fast_float (parsing) and {fmt}'s
+ * Dragonbox (shortest formatting) behind vibra/base/numconv.h; both
+ * header-only, so libvibra gains no run-time dependency.
+ *
+ * Parsing. The text after the white space and the sign goes to
+ * fast_float::from_chars (Eisel-Lemire, exact for any number of digits,
+ * round to nearest, ties to even) when it starts like a decimal number
+ * (a digit, or '.' and a digit) and is not hexadecimal ("0x"). The span
+ * handed to it is bounded by a scan over the characters a decimal number
+ * may hold ([0-9.eE+-]), so no strlen runs over a long line. What the fast
+ * path does not decide exactly as strtod would goes to the C library's
+ * strtod on the original text: a result that is infinite (overflow: ERANGE),
+ * subnormal (glibc sets ERANGE), or zero from digits that are not all zero
+ * (underflow: ERANGE), and every non-decimal form (inf, nan, hex, no digits).
+ * fast_float never sets errno, and strtod leaves errno alone on success, so
+ * errno agrees too.
+ *
+ * Formatting. Dragonbox (fmt::detail::dragonbox::to_decimal, fmt 9) gives
+ * the shortest significand s and exponent e with s * 10^e reading back to
+ * the same double (the closest such when several have as few digits, which
+ * is what makes it exact: proven in Jeon's paper). layout() writes them in
+ * %g's layout: positional for exponents -4 <= X < 17, else exponential with
+ * a sign and at least two digits, as %.17g chooses, so the text is never
+ * longer than %.17g's. {fmt} is compiled header-only into this file
+ * (FMT_HEADER_ONLY), hidden like the rest.
+ *
+ * Compiled without exceptions or RTTI; only vb_numconv_* is exported (the
+ * area is built with hidden visibility, inline C++ included).
+ */
+#include "vibra/base/numconv.h"
+
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include <fast_float/fast_float.h>
+#define FMT_HEADER_ONLY
+#include <fmt/format.h>
+
+namespace {
+
+bool is_digit(char c)
+{
+    return c >= '0' && c <= '9';
+}
+
+/* isspace in the C locale. */
+bool is_space(char c)
+{
+    return c == ' ' || (c >= '\t' && c <= '\r');
+}
+
+/* 1 for the characters a decimal number's text may hold: 0-9 . e E + -. */
+struct number_chars {
+    unsigned char in[256];
+    number_chars() : in()
+    {
+        for (const char *c = "0123456789.eE+-"; *c; c++)
+            in[static_cast<unsigned char>(*c)] = 1;
+    }
+};
+const number_chars number_char;
+
+bool is_number_char(char c)
+{
+    return number_char.in[static_cast<unsigned char>(c)] != 0;
+}
+
+/* 1 when [p, e) has a non-zero digit before its exponent. */
+bool nonzero_mantissa(const char *p, const char *e)
+{
+    for (; p < e && *p != 'e' && *p != 'E'; p++)
+        if (*p >= '1' && *p <= '9') return true;
+    return false;
+}
+
+/* Write the n-digit decimal of u (n >= 1) at out, two digits at a time. */
+void put_digits(char *out, uint64_t u, int n)
+{
+    static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233"
+                                "34353637383940414243444546474849505152535455565758596061626364656667"
+                                "6869707172737475767778798081828384858687888990919293949596979899";
+    int i = n;
+    while (i >= 2) {
+        unsigned r = static_cast<unsigned>(u % 100);
+        u /= 100;
+        i -= 2;
+        out[i] = pairs[2 * r];
+        out[i + 1] = pairs[2 * r + 1];
+    }
+    if (i == 1) out[0] = static_cast<char>('0' + u);
+}
+
+int count_digits(uint64_t u)
+{
+    int n = 1;
+    for (uint64_t p = 10; n < 20 && u >= p; p *= 10)
+        n++;
+    return n;
+}
+
+/* significand * 10^exponent (significand > 0, no trailing zeros) in %g's
+ * layout with at most 17 digits: positional for -4 <= X < 17, X the
+ * scientific exponent, else d.ddde±XX. Returns the length written. */
+size_t layout(char *buf, uint64_t sig, int e)
+{
+    char d[20];
+    int n = count_digits(sig), x = n - 1 + e;
+    put_digits(d, sig, n);
+    size_t k = 0;
+    if (x >= -4 && x < 17) {
+        if (x < 0) { /* 0.000ddd */
+            buf[k++] = '0';
+            buf[k++] = '.';
+            for (int i = 0; i < -x - 1; i++)
+                buf[k++] = '0';
+            std::memcpy(buf + k, d, static_cast<size_t>(n));
+            return k + static_cast<size_t>(n);
+        }
+        int before = x + 1; /* digits before the point */
+        for (int i = 0; i < before; i++)
+            buf[k++] = i < n ? d[i] : '0';
+        if (n > before) {
+            buf[k++] = '.';
+            std::memcpy(buf + k, d + before, static_cast<size_t>(n - before));
+            k += static_cast<size_t>(n - before);
+        }
+        return k;
+    }
+    buf[k++] = d[0];
+    if (n > 1) {
+        buf[k++] = '.';
+        std::memcpy(buf + k, d + 1, static_cast<size_t>(n - 1));
+        k += static_cast<size_t>(n - 1);
+    }
+    buf[k++] = 'e';
+    buf[k++] = x < 0 ? '-' : '+';
+    int ax = x < 0 ? -x : x;
+    if (ax >= 100) buf[k++] = static_cast<char>('0' + ax / 100);
+    buf[k++] = static_cast<char>('0' + ax / 10 % 10);
+    buf[k++] = static_cast<char>('0' + ax % 10);
+    return k;
+}
+
+} // namespace
+
+extern "C" double vb_numconv_strtod(const char *s, char **end)
+{
+    const char *p = s;
+    while (is_space(*p))
+        p++;
+    bool neg = *p == '-';
+    if (*p == '-' || *p == '+') p++;
+    bool decimal = is_digit(*p) || (*p == '.' && is_digit(p[1]));
+    if (!decimal || (p[0] == '0' && (p[1] == 'x' || p[1] == 'X'))) return std::strtod(s, end);
+    const char *last = p;
+    while (is_number_char(*last))
+        last++;
+    double v = 0.0;
+    fast_float::from_chars_result r = fast_float::from_chars(p, last, v);
+    if (r.ec != std::errc() || r.ptr == p || !std::isfinite(v) ||
+        (v != 0.0 && std::fabs(v) <= DBL_MIN) || (v == 0.0 && nonzero_mantissa(p, r.ptr)))
+        return std::strtod(s, end);
+    if (end) *end = const_cast<char *>(r.ptr);
+    return neg ? -v : v;
+}
+
+extern "C" size_t vb_numconv_format(double v, char *buf)
+{
+    size_t k = 0;
+    if (std::signbit(v) && !std::isnan(v)) buf[k++] = '-';
+    if (std::isnan(v)) {
+        std::memcpy(buf, "nan", 4);
+        return 3;
+    }
+    if (std::isinf(v)) {
+        std::memcpy(buf + k, "inf", 4);
+        return k + 3;
+    }
+    if (v == 0.0) {
+        buf[k++] = '0';
+    } else {
+        fmt::detail::dragonbox::decimal_fp<double> dec =
+            fmt::detail::dragonbox::to_decimal(std::fabs(v));
+        k += layout(buf + k, dec.significand, dec.exponent);
+    }
+    buf[k] = '\0';
+    return k;
+}
