@@ -142,7 +142,14 @@ int cli_frf_sparse_run(const char *path, const cli_frf_sparse_args *a, int *hand
     vb_error_clear(&err);
     vb_model *model = NULL;
     if (!a->sparse) { /* the size rule: read the model to count its DOFs */
-        if (vb_model_read_yaml(path, &model, &err)) return 0; /* the dense path reports it */
+        /* Out of memory is reported here (the dense path's second read could
+         * succeed and hide it); other errors the dense path reports its way. */
+        int rs = vb_model_read_yaml(path, &model, &err);
+        if (rs == VB_ENOMEM) {
+            *handled = 1;
+            return cli_report(&err);
+        }
+        if (rs) return 0;
         int big = model->n_dofs > CLI_MODES_SPARSE_THRESHOLD && model->n_nonlinear == 0;
         if (!big) {
             vb_model_free(model);

@@ -331,6 +331,7 @@ class vb_transient_opts(_Struct):
         ("adaptive", C.c_int),
         ("max_steps", C.c_size_t),
         ("steps_per_period", C.c_double),
+        ("progress", vb_progress),
     ]
 
 

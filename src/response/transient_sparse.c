@@ -518,6 +518,11 @@ int vb_transient_sparse_solve(const vb_sparse_system *sys, const vb_loads *loads
     if (!loads) loads = &none;
     int st = check_params(&o, err);
     if (st) return st;
+    if (sys->n_zeta_modal > 0) /* never integrate as if undamped */
+        return vb_error_set(err, VB_EUNSUPPORTED,
+                            "modal damping ratios are not a sparse damping matrix: sparse time "
+                            "integration needs element dampers or Rayleigh damping (or the dense "
+                            "path)");
     size_t steps = (size_t)ceil(o.duration_s / o.dt_s * (1 - 1e-12));
     ts_run R;
     memset(&R, 0, sizeof R);

@@ -224,11 +224,11 @@ bad_case "indefinite M (Cholesky; every 2x2 minor positive)" "matrices: {k: K3i.
 # (0.81 < 1) but has eigenvalues 1 + 1.8 cos(k pi/(n+1)) < 0 for large k.
 awk 'BEGIN { n = 2500; print "%%MatrixMarket matrix coordinate real symmetric";
   print n, n, 2 * n - 1; for (i = 1; i <= n; i++) { print i, i, 1; if (i > 1) print i, i - 1, 0.9 } }' \
-  >"$WORK/Mbig.mtx"
+  >"$WORK/Mind_big.mtx"
 awk 'BEGIN { n = 2500; print "%%MatrixMarket matrix coordinate real symmetric";
-  print n, n, n; for (i = 1; i <= n; i++) print i, i, 1e4 }' >"$WORK/Kbig.mtx"
+  print n, n, n; for (i = 1; i <= n; i++) print i, i, 1e4 }' >"$WORK/Kind_big.mtx"
 bad_case "indefinite M of 2500 rows (sparse Cholesky; every 2x2 minor positive)" \
-  "matrices: {k: Kbig.mtx, m: Mbig.mtx}" "bad.yaml' line 1" "not positive definite on its rows with mass"
+  "matrices: {k: Kind_big.mtx, m: Mind_big.mtx}" "bad.yaml' line 1" "not positive definite on its rows with mass"
 cat >"$WORK/Mzero.mtx" <<'EOF2'
 %%MatrixMarket matrix coordinate real symmetric
 2 2 0
@@ -269,11 +269,10 @@ expect_stderr_has "big.yaml' line 1"
 expect_stderr_has "3 × n² × 8 B = 240 GB for n = 100000 DOFs"
 expect_stderr_has "sparse path"
 [ $((end - start)) -le 20 ] || fail "refusal took $((end - start)) s"
-# frf (dense until a sparse FRF path takes such models): refused, nothing written
+# frf takes such a model on its sparse path; without the range it needs
+# (--to-hz) it is bad input, and nothing is written
 rm -f "$WORK/out.csv"
 run frf "$WORK/big.yaml" --input dof1 --output dof7 --write "$WORK/out.csv"
-if [ "$STATUS" -ne 0 ]; then
-  expect_status 2
-  expect_stderr_has "240 GB"
-  [ ! -e "$WORK/out.csv" ] || fail "frf wrote $WORK/out.csv after refusing"
-fi
+expect_status 2
+expect_stderr_has "--to-hz"
+[ ! -e "$WORK/out.csv" ] || fail "frf wrote $WORK/out.csv after refusing"

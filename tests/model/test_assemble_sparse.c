@@ -214,7 +214,7 @@ Test(assemble_sparse, rigid_gear_unsupported_and_whole_matrices)
     vb_csc_free(model->matrices->M);
     cr_assert_eq(vb_csc_from_triplets(2, 2, 1, 2, md, md, mv, &model->matrices->M, &err), VB_OK);
     cr_assert_eq(vb_model_assemble_sparse(model, &sp, &err), VB_EMODEL);
-    cr_assert(strstr(err.message, "2 x 2"), "%s", err.message);
+    cr_assert(strstr(err.message, "matrix M") && strstr(err.message, "3 x 3"), "%s", err.message);
     vb_model_free(model);
 }
 

@@ -352,3 +352,24 @@ Test(transient_sparse, selected_outputs_and_errors)
     remove(path);
     free(path);
 }
+
+/* Modal damping ratios have no sparse damping matrix: refused, never integrated
+ * as if undamped (examples/three-storey.yaml has damping: {modal: ...}). */
+Test(transient_sparse, modal_damping_refused)
+{
+    vb_error e;
+    vb_model *model;
+    cr_assert_eq(vb_model_read_yaml(src_path("examples/three-storey.yaml"), &model, &e), 0, "%s",
+                 e.message);
+    vb_sparse_system s;
+    cr_assert_eq(vb_model_assemble_sparse(model, &s, &e), 0, "%s", e.message);
+    cr_assert_gt(s.n_zeta_modal, 0);
+    size_t count = 0;
+    vb_transient_sparse_opts o = vb_transient_sparse_opts_default();
+    o.duration_s = 0.1, o.dt_s = 0.01;
+    cr_assert_eq(vb_transient_sparse_solve(&s, NULL, &o, count_sink, &count, &e), VB_EUNSUPPORTED);
+    cr_assert(strstr(e.message, "modal damping"), "%s", e.message);
+    cr_assert_eq(count, 0);
+    vb_sparse_system_free(&s);
+    vb_model_free(model);
+}
