@@ -137,6 +137,22 @@ static int run_dense(const char *path, vb_model *model, const cli_modes_sparse_a
     return s;
 }
 
+int cli_sparse_probe(const char *path, int sparse, int dense, vb_model **model)
+{
+    *model = NULL;
+    if (dense && !sparse) return 1;
+    if (sparse) return 0;
+    vb_error err;
+    vb_error_clear(&err);
+    int rs = vb_model_read_yaml(path, model, &err);
+    if (rs == VB_ENOMEM) return -cli_report(&err);
+    if (rs) return 1;
+    if ((*model)->n_dofs > CLI_MODES_SPARSE_THRESHOLD && (*model)->n_nonlinear == 0) return 0;
+    vb_model_free(*model);
+    *model = NULL;
+    return 1;
+}
+
 int cli_modes_sparse_run(const char *path, const cli_modes_sparse_args *a, int *handled)
 {
     *handled = 1;

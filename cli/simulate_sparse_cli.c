@@ -118,26 +118,12 @@ static int run_sparse(const char *path, vb_model *model, const cli_simulate_spar
 
 int cli_simulate_sparse_run(const char *path, const cli_simulate_sparse_args *a, int *handled)
 {
-    *handled = 0;
-    if (a->dense && !a->sparse) return 0;
     vb_error err;
     vb_error_clear(&err);
     vb_model *model = NULL;
-    if (!a->sparse) { /* the size rule: read the model to count its DOFs */
-        /* Out of memory is reported here (the dense path's second read could
-         * succeed and hide it); other errors the dense path reports its way. */
-        int rs = vb_model_read_yaml(path, &model, &err);
-        if (rs == VB_ENOMEM) {
-            *handled = 1;
-            return cli_report(&err);
-        }
-        if (rs) return 0;
-        if (!(model->n_dofs > CLI_MODES_SPARSE_THRESHOLD && model->n_nonlinear == 0)) {
-            vb_model_free(model);
-            return 0;
-        }
-    }
-    *handled = 1;
+    int path_rule = cli_sparse_probe(path, a->sparse, a->dense, &model);
+    *handled = path_rule <= 0;
+    if (path_rule != 0) return path_rule < 0 ? -path_rule : 0;
     vb_transient_sparse_opts o;
     int s = build_opts(a, &o);
     if (s < 0 && !model && vb_model_read_yaml(path, &model, &err)) s = cli_report(&err);
