@@ -49,8 +49,9 @@ static const cli_option options[] = {
     {"nyquist", CLI_FLAG, &opt.nyquist, NULL, NULL,
      "with --plot: the Nyquist plot instead of the Bode plot (magnitude over phase)"},
     {"sparse", CLI_FLAG, &opt.sparse, NULL, NULL,
-     "sparse direct solves, for large models (automatic above 2000 DOFs; needs --to-hz; "
-     "no refinement or peaks; see docs/frf.md)"},
+     "sparse direct solves (--method modal: modes below 2 f_top plus residual flexibility), "
+     "for large models (automatic above 2000 DOFs; needs --to-hz; no refinement or peaks; "
+     "see docs/frf.md)"},
     {"dense", CLI_FLAG, &opt.dense, NULL, NULL, "use the dense path whatever the size"},
 };
 

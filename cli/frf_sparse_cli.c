@@ -1,6 +1,9 @@
 /*
  * frf_sparse_cli.c: `vibra frf MODEL --sparse ...`: the FRF of a large model by
- * sparse direct solves (vibra/response/frf_sparse.h), written by the dense
+ * sparse direct solves, or with --method modal by superposition of the modes
+ * below twice the top frequency (vibra/modal/modes_sparse.h, band [0, 2·to_hz],
+ * complete by its Sturm counts) with the residual flexibility of the rest
+ * (vibra/response/frf_sparse.h; without it when K is singular), written by the dense
  * path's writers (same CSV columns and JSON keys). The sparse path samples
  * the grid as given: no resonance refinement and no peaks (--dense for
  * those), and --to-hz is required (no highest natural frequency is
@@ -18,14 +21,15 @@
 #include "progress_line.h"
 #include "vibra/base/alloc.h"
 #include "vibra/io/model_io.h"
+#include "vibra/modal/modes_sparse.h"
 #include "vibra/response/frf_sparse.h"
 #include "vibra/write/response_write.h"
 
 static int check_args(const cli_frf_sparse_args *a)
 {
     if (a->sparse && a->dense) return cli_fail(2, "frf: give --sparse or --dense, not both");
-    if (strcmp(a->method, "direct") != 0)
-        return cli_fail(2, "frf: the sparse path has the direct method only (--dense for modal)");
+    if (strcmp(a->method, "direct") != 0 && strcmp(a->method, "modal") != 0)
+        return cli_fail(2, "frf: --method must be direct or modal");
     if (a->peaks || a->plot)
         return cli_fail(2, "frf: --peaks and --plot need the dense path's resonance refinement "
                            "(add --dense)");
@@ -56,6 +60,40 @@ static int write(const cli_frf_sparse_args *a, const vb_frf *f, const vb_frf_lab
     s = strcmp(a->format, "json") == 0 ? vb_frf_write_json(o.f, f, l) : vb_frf_write_csv(o.f, f, l);
     if (s) s = cli_write_failed("frf", s);
     return cli_file_close(&o, s);
+}
+
+/* H on the grid into f by modal superposition (see the head comment); 0 Hz
+ * dropped when a rigid-body mode makes it singular. */
+static int solve_modal(const char *path, const vb_sparse_system *sys, long in, long out,
+                       const vb_frf_sparse_opts *so, vb_frf *f)
+{
+    vb_error err;
+    vb_error_clear(&err);
+    vb_modes_sparse_opts mo = vb_modes_sparse_opts_default();
+    mo.use_band = 1, mo.band_hz[0] = 0.0, mo.band_hz[1] = 2.0 * f->freq_hz[f->n - 1];
+    cli_progress p;
+    cli_progress_begin(&p, "frf: modes", 0, "solves");
+    mo.progress.fn = cli_progress_cb, mo.progress.user = &p;
+    vb_modes_sparse m;
+    int st = vb_modes_sparse_solve(sys, &mo, &m, &err);
+    cli_progress_end(&p);
+    if (st == VB_OK) {
+        int rigid = 0;
+        for (size_t r = 0; r < m.n_modes; r++)
+            rigid |= m.kind[r] != VB_MODE_ELASTIC;
+        if (rigid) cli_warn("frf: rigid-body modes: no residual flexibility (K is singular)");
+        size_t skip = rigid && f->freq_hz[0] == 0 ? 1 : 0;
+        f->n -= skip;
+        memmove(f->freq_hz, f->freq_hz + skip, f->n * sizeof *f->freq_hz);
+        st = vb_frf_sparse_modal_eval(sys, &m, !rigid, 1, &in, 1, &out, so, f->n, f->freq_hz,
+                                      f->re, f->im, &err);
+        vb_modes_sparse_free(&m);
+    }
+    if (st) {
+        if (!err.file[0]) vb_error_locate(&err, path, 0, 0, NULL);
+        return cli_report(&err);
+    }
+    return -1;
 }
 
 /* H on the grid into f; 0 Hz dropped first when it is singular. */
@@ -118,13 +156,15 @@ static int run_sparse(const char *path, vb_model *model, const cli_frf_sparse_ar
     f.freq_hz = grid(a, f.n);
     f.re = vb_malloc(f.n * sizeof(double)), f.im = vb_malloc(f.n * sizeof(double));
     int s = f.freq_hz && f.re && f.im ? -1 : cli_fail(1, "frf: out of memory");
-    if (s < 0) s = solve(path, &sys, in, out, &so, &f);
+    int modal = strcmp(a->method, "modal") == 0;
+    if (s < 0)
+        s = modal ? solve_modal(path, &sys, in, out, &so, &f) : solve(path, &sys, in, out, &so, &f);
     if (s < 0) {
         vb_frf_sparse_unit(&sys, so.quantity, in, out, f.unit, sizeof f.unit);
         vb_frf_labels l = {in >= 0 ? model->dofs[in].name : NULL,
                            so.quantity == VB_FRF_FORCE_TRANSMISSIBILITY ? NULL
                                                                         : model->dofs[out].name,
-                           "sparse-direct",
+                           modal ? "sparse-modal" : "sparse-direct",
                            "the sparse path samples the grid without resonance refinement "
                            "(--dense for peaks)"};
         s = write(a, &f, &l);

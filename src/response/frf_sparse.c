@@ -111,7 +111,8 @@ static int check_args(const vb_sparse_system *sys, size_t n_in, size_t n_out,
     if (sys->n_zeta_modal > 0)
         return vb_error_set(err, VB_EUNSUPPORTED,
                             "modal damping ratios are not a sparse damping matrix: the sparse "
-                            "direct FRF needs element dampers, Rayleigh damping or a loss factor");
+                            "direct FRF needs element dampers, Rayleigh damping or a loss factor "
+                            "(or the modal method)");
     if (o->threads < 0) return vb_error_set(err, VB_EINVAL, "threads must be >= 0");
     for (size_t k = 0; k < n_freq; k++)
         if (!(isfinite(freq_hz[k]) && freq_hz[k] >= 0))

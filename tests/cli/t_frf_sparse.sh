@@ -84,6 +84,26 @@ grep -q 'frequencies\|frf:' "$WORK/stdout" && fail "progress on stdout"
 expect_stderr_has 'frequencies'
 [ "$(grep -vc '^#' "$WORK/stdout")" -eq 12 ] || fail "not 11 rows and a header"
 
+case_begin "frf --sparse --method modal: modes below 2 f_top plus residual flexibility"
+# A 400-mass chain with Rayleigh (classical) damping: the modal sum over the
+# modes below 10 Hz with the residual flexibility of the rest agrees with the
+# direct solves to 2e-3 of max |H| over 0-5 Hz, and exactly (1e-10) at 0 Hz,
+# where the residual makes the static part exact; without the truncated modes'
+# residual it would not (tests/response/test_frf_sparse.c measures that).
+awk 'BEGIN { n = 400; print "masses:"; for (i = 1; i <= n; i++) printf "  - {dof: x%d, m: 1.5}\n", i;
+  print "springs:"; print "  - {between: [ground, x1], k: 2.0e4}"
+  for (i = 2; i <= n; i++) printf "  - {between: [x%d, x%d], k: 2.0e4}\n", i - 1, i
+  print "damping: {rayleigh: {alpha: 0.05, beta: 1.0e-5}}" }' >"$WORK/chain400.yaml"
+run frf "$WORK/chain400.yaml" --input x1 --output x300 --sparse --to-hz 5 --points 41
+expect_status 0; cp "$WORK/stdout" "$WORK/direct.out"
+run frf "$WORK/chain400.yaml" --input x1 --output x300 --sparse --method modal --to-hz 5 --points 41
+expect_status 0; cp "$WORK/stdout" "$WORK/modal.out"
+expect_stdout_has "method sparse-modal"
+same_csv "$WORK/modal.out" "$WORK/direct.out" 2e-3
+d0=$(grep -v '^#' "$WORK/direct.out" | awk -F, 'NR == 2 { print $4 }')
+m0=$(grep -v '^#' "$WORK/modal.out" | awk -F, 'NR == 2 { print $4 }')
+expect_near "$m0" "$d0" 1e-10
+
 case_begin "frf --sparse: bad input"
 while IFS='|' read -r want msg args; do
   # shellcheck disable=SC2086
@@ -94,7 +114,7 @@ done <<EOT
 2|needs --to-hz|$SRC/examples/absorber-floor.yaml --input beam --output beam --sparse
 2|not both|$SRC/examples/absorber-floor.yaml --input beam --output beam --to-hz 9 --sparse --dense
 2|dense path's resonance|$SRC/examples/absorber-floor.yaml --input beam --output beam --to-hz 9 --sparse --peaks
-2|direct method only|$SRC/examples/absorber-floor.yaml --input beam --output beam --to-hz 9 --sparse --method modal
+2|--method must be one of|$SRC/examples/absorber-floor.yaml --input beam --output beam --to-hz 9 --sparse --method exact
 2|unknown DOF|$SRC/examples/absorber-floor.yaml --input bean --output beam --to-hz 9 --sparse
 2|modal damping ratios|$SRC/examples/three-storey.yaml --input floor1 --output floor3 --to-hz 9 --sparse
 2|give --input|$SRC/examples/absorber-floor.yaml --output beam --to-hz 9 --sparse
