@@ -20,6 +20,7 @@ static struct {
     double from_hz, to_hz, points;
     int log, peaks, no_refine, nyquist;
     int sparse, dense; /* the large-model path (frf_sparse_cli.c) */
+    double modal_cutoff; /* sparse --method modal: modes below this multiple of --to-hz */
     cli_plot_opts plot;
 } opt;
 
@@ -53,6 +54,8 @@ static const cli_option options[] = {
      "for large models (automatic above 2000 DOFs; needs --to-hz; no refinement or peaks; "
      "see docs/frf.md)"},
     {"dense", CLI_FLAG, &opt.dense, NULL, NULL, "use the dense path whatever the size"},
+    {"modal-cutoff", CLI_DOUBLE, &opt.modal_cutoff, "X", NULL,
+     "sparse --method modal: sum the modes below X times --to-hz (default 2, > 1)"},
 };
 
 /* The large-model path, when --sparse or the model's size asks for it. */
@@ -67,6 +70,7 @@ static int sparse_hook(const char *path, int *handled)
                              .format = opt.format,
                              .write = opt.write,
                              .from_hz = opt.from_hz,
+                             .modal_cutoff = opt.modal_cutoff,
                              .to_hz = opt.to_hz,
                              .points = opt.points,
                              .log = opt.log,
@@ -173,6 +177,7 @@ static void defaults(void)
     opt.method = "direct";
     opt.format = "csv";
     opt.points = 1000;
+    opt.modal_cutoff = 2.0;
 }
 
 static int run(int argc, char **argv)

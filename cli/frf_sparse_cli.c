@@ -1,7 +1,7 @@
 /*
  * frf_sparse_cli.c: `vibra frf MODEL --sparse ...`: the FRF of a large model by
  * sparse direct solves, or with --method modal by superposition of the modes
- * below twice the top frequency (vibra/modal/modes_sparse.h, band [0, 2·to_hz],
+ * below twice (--modal-cutoff) the top frequency (vibra/modal/modes_sparse.h, band [0, 2·to_hz],
  * complete by its Sturm counts) with the residual flexibility of the rest
  * (vibra/response/frf_sparse.h; without it when K is singular), written by the dense
  * path's writers (same CSV columns and JSON keys). The sparse path samples
@@ -33,6 +33,8 @@ static int check_args(const cli_frf_sparse_args *a)
     if (a->peaks || a->plot)
         return cli_fail(2, "frf: --peaks and --plot need the dense path's resonance refinement "
                            "(add --dense)");
+    if (!(a->modal_cutoff > 1) || !isfinite(a->modal_cutoff))
+        return cli_fail(2, "frf: --modal-cutoff must be > 1 (got %g)", a->modal_cutoff);
     if (!(a->to_hz > 0))
         return cli_fail(2, "frf: the sparse path needs --to-hz B (it computes no natural "
                            "frequencies to choose the range by)");
@@ -65,12 +67,12 @@ static int write(const cli_frf_sparse_args *a, const vb_frf *f, const vb_frf_lab
 /* H on the grid into f by modal superposition (see the head comment); 0 Hz
  * dropped when a rigid-body mode makes it singular. */
 static int solve_modal(const char *path, const vb_sparse_system *sys, long in, long out,
-                       const vb_frf_sparse_opts *so, vb_frf *f)
+                       const vb_frf_sparse_opts *so, double cutoff, vb_frf *f)
 {
     vb_error err;
     vb_error_clear(&err);
     vb_modes_sparse_opts mo = vb_modes_sparse_opts_default();
-    mo.use_band = 1, mo.band_hz[0] = 0.0, mo.band_hz[1] = 2.0 * f->freq_hz[f->n - 1];
+    mo.use_band = 1, mo.band_hz[0] = 0.0, mo.band_hz[1] = cutoff * f->freq_hz[f->n - 1];
     cli_progress p;
     cli_progress_begin(&p, "frf: modes", 0, "solves");
     mo.progress.fn = cli_progress_cb, mo.progress.user = &p;
@@ -158,7 +160,7 @@ static int run_sparse(const char *path, vb_model *model, const cli_frf_sparse_ar
     int s = f.freq_hz && f.re && f.im ? -1 : cli_fail(1, "frf: out of memory");
     int modal = strcmp(a->method, "modal") == 0;
     if (s < 0)
-        s = modal ? solve_modal(path, &sys, in, out, &so, &f) : solve(path, &sys, in, out, &so, &f);
+        s = modal ? solve_modal(path, &sys, in, out, &so, a->modal_cutoff, &f) : solve(path, &sys, in, out, &so, &f);
     if (s < 0) {
         vb_frf_sparse_unit(&sys, so.quantity, in, out, f.unit, sizeof f.unit);
         vb_frf_labels l = {in >= 0 ? model->dofs[in].name : NULL,

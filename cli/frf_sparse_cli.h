@@ -13,6 +13,7 @@ typedef struct cli_frf_sparse_args {
     const char *quantity, *method;     /* as given (method must be direct on the sparse path) */
     const char *format, *write;        /* csv|json; output file or NULL */
     double from_hz, to_hz, points;     /* the grid (to_hz 0: not given) */
+    double modal_cutoff;               /* --method modal: modes below modal_cutoff · to_hz (> 1) */
     int log, peaks, plot;              /* --log, --peaks, --plot/--plot-data given */
 } cli_frf_sparse_args;
 

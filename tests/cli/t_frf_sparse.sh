@@ -114,6 +114,7 @@ done <<EOT
 2|needs --to-hz|$SRC/examples/absorber-floor.yaml --input beam --output beam --sparse
 2|not both|$SRC/examples/absorber-floor.yaml --input beam --output beam --to-hz 9 --sparse --dense
 2|dense path's resonance|$SRC/examples/absorber-floor.yaml --input beam --output beam --to-hz 9 --sparse --peaks
+2|--modal-cutoff must be > 1|$SRC/examples/absorber-floor.yaml --input beam --output beam --to-hz 9 --sparse --method modal --modal-cutoff 1
 2|--method must be one of|$SRC/examples/absorber-floor.yaml --input beam --output beam --to-hz 9 --sparse --method exact
 2|unknown DOF|$SRC/examples/absorber-floor.yaml --input bean --output beam --to-hz 9 --sparse
 2|modal damping ratios|$SRC/examples/three-storey.yaml --input floor1 --output floor3 --to-hz 9 --sparse
