@@ -162,6 +162,26 @@ static int run_all(batch_ctx *c, int jobs, int mpi)
     return c->n_done == c->n_todo ? 0 : 1;
 }
 
+/* 1 when a forked task could deadlock: AddressSanitizer's allocator (GCC 12)
+ * does not take its locks around fork(), so a child forked while another
+ * thread (a task thread, an MPI progress thread) held one of them blocks on
+ * its first allocation. Glibc's malloc resets its locks in the child. Under
+ * ASan every task is therefore spawned (--exec). */
+static int fork_unsafe(void)
+{
+#if defined(__SANITIZE_ADDRESS__)
+    return 1;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    return 1;
+#else
+    return 0;
+#endif
+#else
+    return 0;
+#endif
+}
+
 static int run(int argc, char **argv)
 {
     memset(&opt, 0, sizeof opt);
@@ -180,7 +200,7 @@ static int run(int argc, char **argv)
     memset(&c, 0, sizeof c);
     pthread_mutex_init(&c.lock, NULL);
     c.m = &m;
-    c.exe = opt.exec || opt.exe ? (opt.exe ? opt.exe : "/proc/self/exe") : NULL;
+    c.exe = opt.exec || opt.exe || fork_unsafe() ? (opt.exe ? opt.exe : "/proc/self/exe") : NULL;
     c.exchange = batch_local_exchange;
     int mpi = batch_mpi_launched(), rank = 0, size = 1;
     char msg[512];
