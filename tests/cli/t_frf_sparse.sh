@@ -1,24 +1,6 @@
 # vibra frf --sparse: equal to the dense path (--no-refine, same grid) to 1e-9
 # of each column's largest value, with the same columns; massless nodes; a
 # free-free model's 0 Hz left out; bad input.
-# same_csv A B RTOL: every number of A's data rows within RTOL·(column max) of B's.
-same_csv() {
-  grep -v '^#' "$1" >"$WORK/a.csv"; grep -v '^#' "$2" >"$WORK/b.csv"
-  [ "$(head -1 "$WORK/a.csv")" = "$(head -1 "$WORK/b.csv")" ] || { fail "headers differ"; return; }
-  [ "$(wc -l <"$WORK/a.csv")" -eq "$(wc -l <"$WORK/b.csv")" ] || { fail "row counts differ"; return; }
-  paste -d, "$WORK/a.csv" "$WORK/b.csv" | awk -F, -v r="$3" 'NR == 1 { for (i = 1; i <= NF; i++)
-      ph[i] = $i ~ /phase/ }
-    NR > 1 {
-      n = NF / 2
-      for (i = 1; i <= n; i++) { d = $i - $(i + n); if (d < 0) d = -d
-        if (ph[i] && 360 - d < d) d = 360 - d  # +180 and -180 are one phase
-        if (d > e[i]) e[i] = d
-        a = $(i + n); if (a < 0) a = -a; if (a > m[i]) m[i] = a }
-      if (n > nc) nc = n }
-    END { bad = 0; for (i = 1; i <= nc; i++) if (e[i] > r * m[i] + 1e-300) { bad = 1
-          printf "column %d: max difference %g of max %g\n", i, e[i], m[i] }
-        exit bad }' >"$WORK/diff" || fail "sparse and dense differ: $(cat "$WORK/diff")"
-}
 # sparse_vs_dense MODEL ARGS...: run both and compare.
 sparse_vs_dense() {
   m=$1; shift
