@@ -13,7 +13,10 @@ and reused. SD = max |u|, PSA = w^2 SD. Periods are at least 10 dt, so vibra
 does not resample the record and the two compute the same numbers.
 
 usage: batch_rspec_scipy.py MANIFEST.csv PERIODS_FIRST PERIODS_LAST N [CHECK.json]
-Prints the time of the loop (one line "seconds S cpu C records R": wall and CPU); with
+Prints one line "seconds S cpu C records R read_seconds RS read_cpu RC": the wall and
+CPU time of the compute loop (records already in memory), and of reading the records
+with pandas.read_csv (the fastest CSV reader in Python's stack; numpy.loadtxt is
+several times slower), so that the whole job a user would run is RS + S. With
 CHECK.json writes {id: psa list} of the first 20 records for the comparison.
 """
 import csv
@@ -23,11 +26,12 @@ import sys
 import time
 
 import numpy as np
+import pandas as pd
 from scipy import signal
 
 
 def read_record(path):
-    data = np.loadtxt(path, delimiter=",", skiprows=1)
+    data = pd.read_csv(path, engine="c", dtype=np.float64).to_numpy()
     return data[1, 0] - data[0, 0], np.ascontiguousarray(data[:, 1])
 
 
@@ -38,7 +42,9 @@ def main():
     zeta = 0.05
     base = os.path.dirname(manifest)
     tasks = list(csv.DictReader(open(manifest, newline="")))
+    r0, rc0 = time.perf_counter(), time.process_time()
     records = [(t["id"], read_record(os.path.join(base, t["input"]))) for t in tasks]
+    read_s, read_cpu = time.perf_counter() - r0, time.process_time() - rc0
     coeffs = {}
     out = {}
     t0, c0 = time.perf_counter(), time.process_time()
@@ -56,7 +62,8 @@ def main():
             psa[i] = w2 * np.max(np.abs(signal.lfilter(b, a, acc)))
         out[rid] = psa
     seconds, cpu = time.perf_counter() - t0, time.process_time() - c0
-    print(f"seconds {seconds:.3f} cpu {cpu:.3f} records {len(records)}")
+    print(f"seconds {seconds:.3f} cpu {cpu:.3f} records {len(records)} "
+          f"read_seconds {read_s:.3f} read_cpu {read_cpu:.3f}")
     if check:
         ids = [t["id"] for t in tasks[:20]]
         json.dump({i: out[i].tolist() for i in ids}, open(check, "w"))

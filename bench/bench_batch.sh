@@ -7,9 +7,12 @@
 # under a rise-and-decay envelope, 1 000 to 8 000 samples, dt 0.005, 0.01 or 0.02 s, as CSV.
 # Spectra: SD and PSA at 5 %, 100 log-spaced periods 0.2 to 10 s (>= 10 dt, so vibra does
 # not resample and both sides compute the same exact piecewise-linear response).
-# vibra's time is the whole batch: one process per record (start-up, reading the CSV,
-# the spectra, writing the row). Python's is the compute loop only (records already read,
-# filter coefficients cached per dt and period): a bound in Python's favour.
+# vibra's time is the whole batch: its worker processes (one per --jobs, started once)
+# read each CSV, compute the spectra and hand the table to the batch, which writes the
+# row. Python's is measured twice: the compute loop alone (records already in memory,
+# filter coefficients cached per dt and period; a bound in Python's favour) and the
+# whole job (the records read with pandas.read_csv, then the same loop). `--fresh`
+# (a process per task, as before the workers) is timed too.
 # Prints the CPU, the times, the ratios, and the largest relative PSA difference.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -54,6 +57,7 @@ timed() { # timed LABEL CMD...: run; print wall and CPU (user + sys, children in
 }
 timed "vibra batch --jobs 1" "$VIBRA" batch "$W/m.csv" --out "$W/j1.csv" --jobs 1 --quiet; t1=$T; c1=$C
 timed "vibra batch --jobs 2" "$VIBRA" batch "$W/m.csv" --out "$W/j2.csv" --jobs 2 --quiet; t2=$T
+timed "vibra batch --jobs 1 --fresh" "$VIBRA" batch "$W/m.csv" --out "$W/f1.csv" --jobs 1 --fresh --quiet; tf=$T
 tm=""
 if command -v mpirun >/dev/null 2>&1; then
   timed "mpirun -n 2 (--jobs 1 each)" mpirun -n 2 "$VIBRA" batch "$W/m.csv" --out "$W/mpi.csv" --jobs 1 --quiet
@@ -61,7 +65,9 @@ if command -v mpirun >/dev/null 2>&1; then
 fi
 py=$($PY "$here/batch_rspec_scipy.py" "$W/m.csv" 0.2 10 100 "$W/check.json")
 tp=$(echo "$py" | awk '{print $2}'); cp=$(echo "$py" | awk '{print $4}')
+tr=$(echo "$py" | awk '{print $8}'); cr=$(echo "$py" | awk '{print $10}')
 printf '%-28s %8.2f s wall %8.2f s CPU\n' "python loop (scipy lfilter)" "$tp" "$cp"
+printf '%-28s %8.2f s wall %8.2f s CPU\n' "python read (pandas)" "$tr" "$cr"
 
 $PY - "$W/j1.csv" "$W/check.json" <<'EOF'
 import csv, io, json, sys
@@ -75,7 +81,10 @@ for r in csv.DictReader(open(sys.argv[1], newline="")):
         worst = max(worst, abs(g - w) / abs(w))
 print(f"largest relative PSA difference vibra vs scipy (20 records x 100 periods): {worst:.2e}")
 EOF
-echo "ratio python / vibra --jobs 1:        $(echo "$tp / $t1" | bc -l | cut -c1-6) wall, $(echo "$cp / $c1" | bc -l | cut -c1-6) CPU  (aim >= 20)"
-echo "speed-up --jobs 1 -> --jobs 2:        $(echo "$t1 / $t2" | bc -l | cut -c1-6)  (aim >= 1.8)"
-[ -n "$tm" ] && echo "speed-up --jobs 1 -> mpirun -n 2:     $(echo "$t1 / $tm" | bc -l | cut -c1-6)  (aim >= 1.8)"
-echo "per record, vibra --jobs 1: $(echo "1000 * $t1 / $N" | bc -l | cut -c1-6) ms wall, $(echo "1000 * $c1 / $N" | bc -l | cut -c1-6) ms CPU; python: $(echo "1000 * $tp / $N" | bc -l | cut -c1-6) ms wall, $(echo "1000 * $cp / $N" | bc -l | cut -c1-6) ms CPU"
+r() { echo "($1) / ($2)" | bc -l | cut -c1-6; }
+echo "ratio python compute only / vibra --jobs 1: $(r "$tp" "$t1") wall, $(r "$cp" "$c1") CPU  (aim >= 20)"
+echo "ratio python read + compute / vibra --jobs 1: $(r "$tp + $tr" "$t1") wall, $(r "$cp + $cr" "$c1") CPU"
+echo "ratio vibra --fresh / workers (--jobs 1):    $(r "$tf" "$t1")"
+echo "speed-up --jobs 1 -> --jobs 2:        $(r "$t1" "$t2")  (aim >= 1.8)"
+[ -n "$tm" ] && echo "speed-up --jobs 1 -> mpirun -n 2:     $(r "$t1" "$tm")  (aim >= 1.8)"
+echo "per record, vibra --jobs 1: $(r "1000 * $t1" "$N") ms wall, $(r "1000 * $c1" "$N") ms CPU; python compute: $(r "1000 * $tp" "$N") ms wall; python read: $(r "1000 * $tr" "$N") ms wall"

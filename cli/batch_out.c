@@ -21,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "vibra/base/alloc.h"
@@ -41,7 +42,21 @@ struct batch_out {
     char *buf;    /* the row being formatted */
     size_t len, cap;
     int oom;
+    double synced_s; /* CLOCK_MONOTONIC time of the last fdatasync */
 };
+
+static double monotonic_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* fdatasync, where the descriptor can be synced (a pipe or terminal cannot). */
+static int sync_fd(int fd)
+{
+    return fdatasync(fd) == 0 || errno == EINVAL || errno == EROFS ? 0 : -1;
+}
 
 int batch_format_of(const char *path)
 {
@@ -190,6 +205,7 @@ static void format_row(batch_out *o, const batch_row *r)
     puts_(o, "}\n");
 }
 
+/* One write of the whole buffer, then a sync. */
 static int write_all(int fd, const char *b, size_t n)
 {
     while (n) {
@@ -199,8 +215,29 @@ static int write_all(int fd, const char *b, size_t n)
         b += k;
         n -= (size_t)k;
     }
-    /* a pipe or terminal cannot be synced; a file must be */
-    return fdatasync(fd) == 0 || errno == EINVAL || errno == EROFS ? 0 : -1;
+    return sync_fd(fd);
+}
+
+/* A row: one write (in the file as soon as it returns, so a killed batch
+ * keeps it), and a sync to the disk at most every ROW_SYNC_S seconds and at
+ * close: a sync per row would cost more than a short task, and a power cut
+ * then loses at most the last second of rows, which --resume runs again. */
+#define ROW_SYNC_S 1.0
+static int write_row(batch_out *o)
+{
+    const char *b = o->buf;
+    size_t n = o->len;
+    while (n) {
+        ssize_t k = write(o->fd, b, n);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) return -1;
+        b += k;
+        n -= (size_t)k;
+    }
+    double now = monotonic_s();
+    if (now - o->synced_s < ROW_SYNC_S) return 0;
+    o->synced_s = now;
+    return sync_fd(o->fd);
 }
 
 /* ---- columns ---- */
@@ -491,7 +528,10 @@ static int db_open(batch_out *o, const char *path, int resume, const id_index *x
         SQLITE_OK)
         return db_fail(o, path, msg, size);
     sqlite3_busy_timeout(o->db, 10000);
-    if (sqlite3_exec(o->db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;", NULL, NULL,
+    /* WAL with synchronous=NORMAL: a committed row survives the batch being
+     * killed; a power cut may roll back the last commits (synced at each
+     * checkpoint), as the text formats' once-a-second sync allows. */
+    if (sqlite3_exec(o->db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;", NULL, NULL,
                      NULL) != SQLITE_OK)
         return db_fail(o, path, msg, size);
     /* columns: the expected list, and the existing table's */
@@ -644,21 +684,23 @@ int batch_out_write(batch_out *o, const batch_row *r, char *msg, size_t size)
     if (o->fmt == BATCH_SQLITE) return db_write(o, r, msg, size);
     format_row(o, r);
     if (o->oom) return snprintf(msg, size, "out of memory formatting a row"), 3;
-    if (write_all(o->fd, o->buf, o->len) != 0)
+    if (write_row(o) != 0)
         return snprintf(msg, size, "writing a row failed: %s", strerror(errno)), 3;
     return 0;
 }
 
-void batch_out_close(batch_out *o)
+int batch_out_close(batch_out *o)
 {
-    if (!o) return;
+    if (!o) return 0;
+    int st = 0;
     if (o->insert) sqlite3_finalize(o->insert);
-    if (o->db) sqlite3_close(o->db);
-    if (o->fd >= 0) close(o->fd);
+    if (o->db && sqlite3_close(o->db) != SQLITE_OK) st = -1;
+    if (o->fd >= 0 && (sync_fd(o->fd) != 0 || close(o->fd) != 0)) st = -1;
     for (size_t s = 0; o->col && s < o->m->n_studies; s++)
         free(o->col[s]);
     free(o->col);
     free(o->extra);
     free(o->buf);
     free(o);
+    return st;
 }

@@ -37,9 +37,12 @@ int batch_out_open(batch_out **o, const char *path, batch_format fmt, const vb_b
                    int resume, int force, unsigned char *done, size_t *n_done, char *msg,
                    size_t size);
 
-/* Write one row atomically; 0, or 3 with msg set. Not thread-safe: one writer. */
+/* Write one row atomically (one write; synced to the disk at most once a
+ * second, and at close); 0, or 3 with msg set. Not thread-safe: one writer. */
 int batch_out_write(batch_out *o, const batch_row *r, char *msg, size_t size);
 
-void batch_out_close(batch_out *o);
+/* Sync and close the table and free o; 0, or -1 when the sync or close
+ * failed (errno set). NULL is a no-op. */
+int batch_out_close(batch_out *o);
 
 #endif

@@ -25,18 +25,21 @@ static void *thread_main(void *p)
     batch_row row;
     int have = 0;
     size_t task = 0;
+    batch_worker worker;
+    batch_worker_init(&worker, c->worker_exe);
     for (;;) {
         int more = c->exchange(c, a->slot, have ? &row : NULL, &task);
         if (have) batch_row_free(&row);
         have = 0;
         if (!more) break;
-        if (batch_task_run(c->m, task, c->exe, &row) != 0) {
+        if (batch_task_run(c->m, task, c->exe, c->worker_exe ? &worker : NULL, &row) != 0) {
             batch_row_free(&row);
             a->status = VB_ENOMEM;
             break;
         }
         have = 1;
     }
+    batch_worker_stop(&worker);
     return NULL;
 }
 

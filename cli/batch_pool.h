@@ -26,7 +26,8 @@ typedef int (*batch_exchange_fn)(batch_ctx *c, int slot, const batch_row *row, s
 
 struct batch_ctx {
     const vb_batch_manifest *m;
-    const char *exe;
+    const char *exe;        /* the program a task of its own runs (NULL: a fork) */
+    const char *worker_exe; /* the program of the long-lived workers (NULL: none, --fresh) */
     batch_exchange_fn exchange;
     pthread_mutex_t lock;
     /* the coordinator's state (rank 0 or the only process) */

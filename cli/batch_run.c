@@ -24,6 +24,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "batch_worker.h"
 #include "cli.h"
 #include "progress_line.h"
 #include "vibra/base/alloc.h"
@@ -48,7 +49,7 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static int temp_fd(void)
+int batch_temp_fd(void)
 {
     const char *dir = getenv("TMPDIR");
     char path[4096];
@@ -100,8 +101,7 @@ static void last_error(const char *err, char *message, size_t size)
     message[n] = '\0';
 }
 
-/* The exit code of a wait status (128 + N for signal N), message for a signal. */
-static int wait_status(int ws, int *code, char *message, size_t size)
+int batch_wait_status(int ws, int *code, char *message, size_t size)
 {
     if (WIFSIGNALED(ws)) {
         *code = 128 + WTERMSIG(ws);
@@ -139,7 +139,7 @@ static int spawn_wait(const char *exe, char *const argv[], int fd_out, int fd_er
             snprintf(message, size, "waiting for a task failed: %s", strerror(errno));
             return -1;
         }
-    return wait_status(ws, code, message, size);
+    return batch_wait_status(ws, code, message, size);
 }
 
 /* The command argv[0] in this (forked) process, as main.c's dispatch runs it. */
@@ -184,31 +184,44 @@ static int fork_wait(char *const argv[], int fd_out, int fd_err, int *code, char
             snprintf(message, size, "waiting for a task failed: %s", strerror(errno));
             return -1;
         }
-    return wait_status(ws, code, message, size);
+    return batch_wait_status(ws, code, message, size);
 }
 
-int batch_spawn(const char *exe, char *const argv[], char **out, size_t *out_len, char *message,
-                size_t size)
+/* The task's stdout into *out and its message (from stderr when it failed). */
+static int collect(int fo, int fe, int code, char **out, size_t *out_len, char *message,
+                   size_t size)
+{
+    *out = slurp(fo, out_len);
+    size_t elen = 0;
+    char *e = slurp(fe, &elen);
+    if (!*out || !e) {
+        snprintf(message, size, "out of memory reading a task's output");
+        code = -1;
+    } else if (code != 0 && !message[0])
+        last_error(e, message, size);
+    if (code != 0 && !message[0]) snprintf(message, size, "exit status %d", code);
+    free(e);
+    return code;
+}
+
+int batch_spawn(const char *exe, batch_worker *w, char *const argv[], char **out, size_t *out_len,
+                char *message, size_t size)
 {
     *out = NULL;
     *out_len = 0;
     message[0] = '\0';
-    int fo = temp_fd(), fe = fo >= 0 ? temp_fd() : -1, code = -1;
+    int code = -1;
+    if (w && batch_worker_reusable(argv[1])) {
+        if (batch_worker_run(w, argv + 1, &code, message, size) == 0)
+            code = collect(w->fd_out, w->fd_err, code, out, out_len, message, size);
+        return code;
+    }
+    int fo = batch_temp_fd(), fe = fo >= 0 ? batch_temp_fd() : -1;
     if (fo < 0 || fe < 0)
         snprintf(message, size, "cannot make a temporary file: %s", strerror(errno));
     else if ((exe ? spawn_wait(exe, argv, fo, fe, &code, message, size)
-                  : fork_wait(argv, fo, fe, &code, message, size)) == 0) {
-        *out = slurp(fo, out_len);
-        size_t elen = 0;
-        char *e = slurp(fe, &elen);
-        if (!*out || !e) {
-            snprintf(message, size, "out of memory reading a task's output");
-            code = -1;
-        } else if (code != 0 && !message[0])
-            last_error(e, message, size);
-        if (code != 0 && !message[0]) snprintf(message, size, "exit status %d", code);
-        free(e);
-    }
+                  : fork_wait(argv, fo, fe, &code, message, size)) == 0)
+        code = collect(fo, fe, code, out, out_len, message, size);
     if (fo >= 0) close(fo);
     if (fe >= 0) close(fe);
     return code;
@@ -264,7 +277,8 @@ static void set_status(batch_row *r, int code)
     r->status = code == 0 ? BATCH_OK : code == 2 ? BATCH_BAD_INPUT : BATCH_FAILED;
 }
 
-int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_row *r)
+int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_worker *w,
+                   batch_row *r)
 {
     memset(r, 0, sizeof *r);
     r->task = i;
@@ -282,7 +296,7 @@ int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_
         char **argv = make_argv(exe, t, model ? model : t->input, s ? s->args : t->args,
                                 s ? s->n_args : t->n_args, s != NULL);
         if (!argv) return VB_ENOMEM;
-        int code = batch_spawn(exe, argv, &r->output, &r->output_len, msg, sizeof msg);
+        int code = batch_spawn(exe, w, argv, &r->output, &r->output_len, msg, sizeof msg);
         free(argv);
         set_status(r, code < 0 ? 3 : code);
         if (model) unlink(model);

@@ -14,6 +14,7 @@
 
 #include <stddef.h>
 
+#include "batch_worker.h"
 #include "vibra/io/batch_manifest.h"
 
 typedef enum batch_status { BATCH_OK, BATCH_BAD_INPUT, BATCH_FAILED } batch_status;
@@ -35,18 +36,30 @@ typedef struct batch_row {
 
 void batch_row_free(batch_row *r);
 
-/* Run task i of m with the executable exe (NULL: in a fork of this process); fills r (never fails:
- * a failure becomes the row's status and message). Returns 0, or VB_ENOMEM when even the row could
+/* Run task i of m: in the worker w (NULL: none) when its command runs in
+ * workers, else in a new process of the executable exe (NULL: a fork of
+ * this process); fills r (never fails: a failure becomes the row's status
+ * and message). Returns 0, or VB_ENOMEM when even the row could
  * not be made. */
-int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_row *r);
+int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_worker *w,
+                   batch_row *r);
 
-/* Spawn exe with argv (NULL-terminated; exe NULL: fork and run argv[1]'s
- * command in the child), wait, capture. *out (malloc'ed,
+/* Run argv (NULL-terminated, argv[1] the command) and capture: in the worker
+ * w when w is not NULL and the command runs in workers (batch_worker.h),
+ * else in a new process: exe spawned with argv, or (exe NULL) a fork that
+ * runs argv[1]'s command. Waits for the end. *out (malloc'ed,
  * NUL-terminated) is stdout; message gets the last "vibra: error:" line of
  * stderr, else its last line. Returns the exit code (128+N for signal N) or
  * -1 when the child could not be started (message says why). */
-int batch_spawn(const char *exe, char *const argv[], char **out, size_t *out_len, char *message,
-                size_t message_size);
+int batch_spawn(const char *exe, batch_worker *w, char *const argv[], char **out, size_t *out_len,
+                char *message, size_t message_size);
+
+/* An unlinked temporary file (close-on-exec) in $TMPDIR or /tmp; -1 on failure. */
+int batch_temp_fd(void);
+
+/* *code: the exit code of wait status ws (128 + N for signal N; message
+ * names the signal). Returns 0. */
+int batch_wait_status(int ws, int *code, char *message, size_t message_size);
 
 /* The study part (batch_study.c): write the model of study task t from its
  * template into a new file (*path, malloc'ed; the caller unlinks and frees it).

@@ -13,6 +13,7 @@
  * row could not be written.
  */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -31,7 +32,7 @@ static struct {
     double jobs;
     const char *out;
     const char *format;
-    int resume, force, exec;
+    int resume, force, exec, fresh;
     const char *exe;
 } opt;
 
@@ -46,11 +47,14 @@ static const cli_option options[] = {
      "go on with an existing RESULTS: skip the tasks it holds, cut an incomplete last row"},
     {"force", CLI_FLAG, &opt.force, NULL, NULL,
      "replace an existing RESULTS (without it, one is refused)"},
+    {"fresh", CLI_FLAG, &opt.fresh, NULL, NULL,
+     "run every task in a process of its own (default: the commands that keep no state, such as "
+     "rspec, spectrum, modes, run one after another in long-lived worker processes)"},
     {"exec", CLI_FLAG, &opt.exec, NULL, NULL,
-     "run each task as a new vibra process (default: a fork of this one, without the start-up "
-     "cost)"},
+     "run every task as a new vibra program (implies --fresh; default for a task of its own: a "
+     "fork of this process, without the start-up cost)"},
     {"vibra", CLI_STRING, &opt.exe, "PATH", NULL,
-     "testing: with --exec, the vibra executable that runs the tasks (default this one)"},
+     "testing: the vibra executable of the workers and of --exec tasks (default this one)"},
 };
 
 static double now_s(void)
@@ -58,6 +62,19 @@ static double now_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Tasks running side by side share the cores: unless the user chose, each
+ * task's OpenMP and BLAS threads are cores / jobs (at least 1). Set before
+ * any thread starts; the workers and spawned tasks inherit it. */
+static void share_threads(int jobs)
+{
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    long each = cores > jobs ? cores / jobs : 1;
+    char v[32];
+    snprintf(v, sizeof v, "%ld", each);
+    setenv("OMP_NUM_THREADS", v, 0);
+    setenv("OPENBLAS_NUM_THREADS", v, 0);
 }
 
 /* The checked options; -1 to go on, else an exit status. */
@@ -200,7 +217,10 @@ static int run(int argc, char **argv)
     memset(&c, 0, sizeof c);
     pthread_mutex_init(&c.lock, NULL);
     c.m = &m;
-    c.exe = opt.exec || opt.exe || fork_unsafe() ? (opt.exe ? opt.exe : "/proc/self/exe") : NULL;
+    const char *self = opt.exe ? opt.exe : "/proc/self/exe";
+    c.exe = opt.exec || fork_unsafe() ? self : NULL;
+    c.worker_exe = opt.exec || opt.fresh ? NULL : self;
+    share_threads(jobs);
     c.exchange = batch_local_exchange;
     int mpi = batch_mpi_launched(), rank = 0, size = 1;
     char msg[512];
@@ -212,7 +232,9 @@ static int run(int argc, char **argv)
     if (!s && rank == 0) s = setup(&c, fmt);
     if (mpi) s = batch_mpi_agree(s);
     if (!s) s = rank == 0 ? run_all(&c, jobs, mpi) : batch_mpi_run(&c, jobs);
-    batch_out_close(c.out); /* before the manifest it points into */
+    if (batch_out_close(c.out) != 0 && !s) /* before the manifest it points into */
+        s = cli_fail(3, "batch: writing '%s' failed at the end: %s", opt.out ? opt.out : "-",
+                     strerror(errno));
     if (have_m) vb_batch_manifest_free(&m);
     free(c.todo);
     pthread_mutex_destroy(&c.lock);

@@ -16,6 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "batch_worker.h"
 #include "cli.h"
 #include "commands.h"
 #include "fail_alloc.h"
@@ -122,6 +123,7 @@ static int dispatch(int argc, char **argv)
         return 0;
     }
     if (strcmp(name, "help") == 0) return help_command(argc, argv);
+    if (strcmp(name, BATCH_WORKER_ARG) == 0) return batch_worker_main(); /* batch_worker.h */
     const cli_command *c = cli_find_command(name);
     if (!c) return cli_fail(2, "unknown command '%s' (see 'vibra --help')", name);
     /* --quiet and --progress are every command's (cli/progress_line.h). */

@@ -44,6 +44,10 @@
 #define RS_SEG         64 /* steps per segment of the peak-time search */
 #define RS_MAX_FACTORS 24
 #define RS_MAX_FACTOR  256 /* largest interpolation factor accepted */
+/* Below this many oscillator steps (samples x oscillators, ~0.5 ms of the
+ * vector kernel) one thread is faster: starting and parking a team costs
+ * more than it saves, and batches run many small records side by side. */
+#define RS_PARALLEL_MIN_STEPS (1u << 22)
 
 static const double default_damping[1] = {0.05};
 
@@ -498,6 +502,10 @@ int vb_rspec_solve(size_t n, double dt, const double *ag, const vb_rspec_opts *o
         int nth = 1;
 #ifdef _OPENMP
         nth = o.threads > 0 ? o.threads : omp_get_max_threads();
+        size_t steps = 0;
+        for (size_t i = 0; i < ntasks; i++)
+            steps += (((size_t)1 << tasks[i].factor_slot) * (n - 1) + 1) * RS_BLOCK;
+        if (o.threads <= 0 && steps < RS_PARALLEL_MIN_STEPS) nth = 1;
 #endif
         (void)nth;
         VB_OMP("omp parallel for schedule(dynamic, 1) num_threads(nth)")

@@ -120,7 +120,10 @@ int vb_srs_solve(size_t n, double fs, const double *x, size_t nf, const double *
     memcpy(s->freq_hz, freq, nf * sizeof *freq);
     for (size_t k = 0; k < nf; k++)
         s->n_undersampled += freq[k] > fs / 10;
-    VB_OMP("omp parallel for schedule(dynamic, 4)")
+    /* One thread for small work (~0.5 ms): a team costs more than it saves. */
+    int parallel = (double)n * (double)nf >= 4.0e6;
+    (void)parallel;
+    VB_OMP("omp parallel for schedule(dynamic, 4) if(parallel)")
     for (size_t k = 0; k < nf; k++) {
         double w = VB_TWO_PI * freq[k], pk[4];
         srs_filter f;

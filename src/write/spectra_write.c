@@ -8,6 +8,7 @@
 
 #include "base/util_internal.h"
 #include "write/finite_impl.h"
+#include "vibra/base/numconv.h"
 #include "vibra/write/json.h"
 #include "vibra/write/spectra_write.h"
 
@@ -16,15 +17,13 @@ static int done(FILE *out)
     return ferror(out) ? VB_EIO : VB_OK;
 }
 
-/* v with the fewest digits (15 to 17) that read back as v. */
+/* v with the fewest digits that read back as v (numconv.h). */
 static void num(FILE *out, double v, char sep)
 {
-    char buf[40];
-    for (int digits = 15; digits <= 17; digits++) {
-        snprintf(buf, sizeof buf, "%.*g", digits, v);
-        if (strtod(buf, NULL) == v) break;
-    }
-    fprintf(out, "%s%c", buf, sep);
+    char buf[VB_NUMCONV_BUF + 1];
+    size_t n = vb_numconv_format(v, buf);
+    buf[n] = sep;
+    fwrite(buf, 1, n + 1, out);
 }
 
 /* The numbers each writer prints, all finite (finite_impl.h). */

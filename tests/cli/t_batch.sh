@@ -79,6 +79,55 @@ run batch "$B/m.csv" --out "$B/r1e.csv" --exec --jobs 2
 expect_status 0
 [ "$(rows "$B/r1e.csv")" = "$(rows "$B/r1.csv")" ] || fail "rows differ"
 
+case_begin "batch: the long-lived workers give the rows of a process per task (--fresh)"
+# Tasks of one command with different options, one after another in the same worker:
+# an option of one task must not leak into the next (rs2 = rs4 = a direct run), and a
+# failed task (bo) or a command that is not run in workers (sdof) changes nothing.
+cat >"$B/w.csv" <<'EOF2'
+id,command,input,options
+rs1,rspec,sine.csv,--periods 1:2:3 --damping 0.02 --quantities sd --format json
+rs2,rspec,sine.csv,--periods 1:2:2
+bo,rspec,sine.csv,--no-such-option
+rs3,rspec,sine.csv,--periods 0.5:2:4 --max-dt-ratio 0.05
+rs4,rspec,sine.csv,--periods 1:2:2
+sd,sdof,,"--m 2 --k 800 --zeta 0.05"
+md,modes,two-dof.yaml,--format json
+lv,levels,sig.csv,--format json
+fr,frf,two-dof.yaml,"--input x1 --output x2 --from-hz 0.5 --to-hz 5 --points 5"
+EOF2
+run batch "$B/w.csv" --out "$B/w1.csv" --jobs 1
+expect_status 0
+expect_stderr_has "8 ok, 1 bad_input, 0 failed"
+run batch "$B/w.csv" --out "$B/w1f.csv" --jobs 1 --fresh
+expect_status 0
+[ "$(rows "$B/w1.csv")" = "$(rows "$B/w1f.csv")" ] || fail "rows differ from --fresh"
+output_of "$B/w1.csv" rs4
+"$VIBRA" rspec "$B/sine.csv" --periods 1:2:2 >"$WORK/direct"
+cmp -s "$WORK/task_out" "$WORK/direct" || fail "rs4 differs from a direct run"
+run batch "$B/w.csv" --out "$B/w2.csv" --jobs 2
+expect_status 0
+[ "$(rows "$B/w2.csv")" = "$(rows "$B/w1f.csv")" ] || fail "--jobs 2 rows differ"
+
+case_begin "batch: a worker killed in a task fails that task only, the next get a new worker"
+# task b is a long simulation (seconds): kill its worker once a's row is written
+printf 'id,command,input,options\na,rspec,sine.csv,--periods 1:2:2\nb,simulate,sdof-forced.yaml,--duration 3000 --dt 0.001 --write /dev/null\nc,rspec,sine.csv,--periods 1:2:2\n' >"$B/kw.csv"
+"$VIBRA" batch "$B/kw.csv" --out "$B/k.out.csv" --jobs 1 --quiet 2>"$WORK/k.err" &
+bpid=$!
+w=""
+for i in $(seq 1 300); do
+  grep -q '^a,' "$B/k.out.csv" 2>/dev/null && w=$(pgrep -P $bpid | head -1)
+  [ -n "$w" ] && break
+  sleep 0.1
+done
+sleep 0.3
+[ -n "$w" ] && kill -9 "$w"
+wait $bpid; st=$?
+[ -n "$w" ] || fail "no worker found"
+[ $st -eq 0 ] || fail "batch exit $st: $(cat "$WORK/k.err")"
+[ "$(field "$B/k.out.csv" a status)" = ok ] || fail "a not ok"
+[ "$(field "$B/k.out.csv" b message)" = "killed by signal SIGKILL" ] || fail "b: $(field "$B/k.out.csv" b message)"
+[ "$(field "$B/k.out.csv" c status)" = ok ] || fail "c not ok"
+
 case_begin "batch: a task killed by a signal or failing is a failed row with the reason"
 printf '#!/bin/sh\ncase "$1" in gm) kill -9 $$ ;; *) echo "vibra: error: no convergence after 2385 iterations" >&2; exit 1 ;; esac\n' >"$B/fake.sh"
 chmod +x "$B/fake.sh"

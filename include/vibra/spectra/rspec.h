@@ -84,7 +84,7 @@ typedef struct vb_rspec_opts {
     size_t n_periods;
     const double *period_s; /* periods > 0; default NULL: 200 log-spaced, 0.01..10 s */
     double max_dt_ratio;    /* resample when dt > ratio·T; default 0.1; > 0 */
-    int threads;            /* OpenMP threads; 0 = the OpenMP default */
+    int threads;            /* OpenMP threads; 0 = the OpenMP default (one for small work) */
     unsigned quantities;    /* VB_RSPEC_* bits, not empty; default VB_RSPEC_ALL */
     vb_rspec_isa isa;       /* kernel copy; default AUTO. One the CPU cannot run is VB_EINVAL */
 } vb_rspec_opts;
