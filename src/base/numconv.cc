@@ -168,6 +168,41 @@ extern "C" double vb_numconv_strtod(const char *s, char **end)
     return neg ? -v : v;
 }
 
+extern "C" size_t vb_numconv_parse(const char *s, size_t n, double *v)
+{
+    const char *p = s, *e = s + n;
+    while (p < e && is_space(*p))
+        p++;
+    bool neg = p < e && *p == '-';
+    if (p < e && (*p == '-' || *p == '+')) p++;
+    bool decimal = p < e && (is_digit(*p) || (*p == '.' && p + 1 < e && is_digit(p[1])));
+    bool hex = decimal && p[0] == '0' && p + 1 < e && (p[1] == 'x' || p[1] == 'X');
+    if (decimal && !hex) {
+        const char *last = p;
+        while (last < e && is_number_char(*last))
+            last++;
+        double x = 0.0;
+        fast_float::from_chars_result r = fast_float::from_chars(p, last, x);
+        if (r.ec == std::errc() && r.ptr != p && std::isfinite(x) &&
+            !(x != 0.0 && std::fabs(x) <= DBL_MIN) && !(x == 0.0 && nonzero_mantissa(p, r.ptr))) {
+            *v = neg ? -x : x;
+            return static_cast<size_t>(r.ptr - s);
+        }
+    }
+    /* the C library's strtod needs a NUL: a copy, on the heap only when long */
+    char small[1024];
+    char *buf = n < sizeof small ? small : static_cast<char *>(std::malloc(n + 1));
+    size_t k = n;
+    if (!buf) buf = small, k = sizeof small - 1;
+    std::memcpy(buf, s, k);
+    buf[k] = '\0';
+    char *end = nullptr;
+    *v = std::strtod(buf, &end);
+    size_t used = static_cast<size_t>(end - buf);
+    if (buf != small) std::free(buf);
+    return used;
+}
+
 extern "C" size_t vb_numconv_format(double v, char *buf)
 {
     size_t k = 0;

@@ -78,27 +78,23 @@ int rec_token_len(const char *s, size_t n)
 int rec_scan(const char *s, size_t n, double *vals, size_t max, size_t *count, size_t *bad)
 {
     size_t i = 0, k = 0;
-    char tok[64];
     while (i < n) {
         while (i < n && is_sep(s[i]))
             i++;
         if (i >= n) break;
         size_t j = i;
-        while (j < n && !is_sep(s[j]) && j - i < sizeof tok - 1)
+        while (j < n && !is_sep(s[j]))
             j++;
-        memcpy(tok, s + i, j - i);
-        tok[j - i] = '\0';
-        char *end = NULL;
-        errno = 0;
-        double v = vb_numconv_strtod(tok, &end);
-        if (end == tok || !isfinite(v)) { /* a subnormal (ERANGE) is a number */
+        double v;
+        size_t used = vb_numconv_parse(s + i, j - i, &v);
+        if (used == 0 || !isfinite(v)) { /* a subnormal (ERANGE) is a number */
             *bad = i;
             *count = k;
             return 1;
         }
         if (k < max) vals[k] = v;
         k++;
-        i += (size_t)(end - tok); /* a sign right after a number starts the next one */
+        i += used; /* a sign right after a number starts the next one */
     }
     *count = k;
     return 0;

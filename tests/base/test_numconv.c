@@ -1,6 +1,7 @@
 /*
  * test_numconv.c: vb_numconv_strtod against the C library's strtod and
- * vb_numconv_format against printf's %.17g (vibra/base/numconv.h).
+ * vb_numconv_format against printf's %.17g (vibra/base/numconv.h);
+ * vb_numconv_parse (bounded, no NUL) against strtod of the same text.
  *
  * The references are glibc's strtod (correctly rounded for any number of
  * digits) and printf (exact decimal expansion at any precision). Parsing must
@@ -71,6 +72,21 @@ static void check_parse(const char *s)
               (unsigned long long)bits_of(got), want, (unsigned long long)bits_of(want));
     cr_assert(e1 == e2, "'%.80s': end at %td, strtod's at %td", s, e2 - s, e1 - s);
     cr_assert(err1 == err2, "'%.80s': errno %d, strtod's %d", s, err2, err1);
+    /* vb_numconv_parse over the same bytes with no NUL after them: a digit
+     * follows, which it must not read */
+    char buf[1100];
+    size_t n = strlen(s);
+    if (n + 2 > sizeof buf) return;
+    memcpy(buf, s, n);
+    buf[n] = '7';
+    buf[n + 1] = '\0';
+    double got3;
+    errno = 0;
+    size_t used = vb_numconv_parse(buf, n, &got3);
+    int err3 = errno;
+    cr_assert(bits_of(got3) == bits_of(want) && used == (size_t)(e1 - s) && err3 == err1,
+              "'%.80s': vb_numconv_parse %.17g, %zu bytes, errno %d; strtod %.17g, %td, %d", s,
+              got3, used, err3, want, e1 - s, err1);
 }
 
 /* Significant digits of a formatted number (before any exponent). */

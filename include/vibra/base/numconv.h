@@ -3,7 +3,7 @@
  *
  * Every reader and writer of vibra turns text into doubles and back; for a
  * file of 15 M samples or a JSON result of 4 M numbers this conversion is most
- * of the time spent. These two functions do it at memory speed without giving
+ * of the time spent. These functions do it at memory speed without giving
  * up exactness:
  *
  *   vb_numconv_strtod   strtod's contract, bit for bit: the same value, the
@@ -32,7 +32,7 @@
  *                       binary-to-decimal conversion algorithm", 2020; the
  *                       implementation of {fmt}, header-only).
  *
- * Both are thread-safe and allocate nothing.
+ * All are thread-safe and allocate nothing (but see vb_numconv_parse).
  *
  * Validated (tests/base/test_numconv.c) against the C library's strtod and
  * printf("%.17g") on millions of random bit patterns (subnormals included),
@@ -56,6 +56,14 @@ extern "C" {
 
 /* strtod(s, end) exactly (see above); end may be NULL. */
 double vb_numconv_strtod(const char *s, char **end);
+
+/* The number at the start of s[0..n) (no NUL needed): what strtod would
+ * read if s[n] were '\0' (same value, same errno), into *v; returns the bytes
+ * it took, 0 when s holds no number (then *v = 0). Decimal text of any length
+ * is exact. The forms strtod alone decides (inf, nan, hex, over- and
+ * underflow) go to it through a copy, on the heap when longer than 1023
+ * bytes (if that allocation fails, only the first 1023 are read). */
+size_t vb_numconv_parse(const char *s, size_t n, double *v);
 
 /* Shortest round-trip text of v into buf[VB_NUMCONV_BUF], NUL-terminated;
  * returns its length (at most 24). */
