@@ -7,6 +7,8 @@
 
 #include "cli.h"
 #include "history_tee.h"
+
+#include "progress_line.h"
 #include "vibra/base/alloc.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot_response.h"
@@ -17,6 +19,7 @@ int cli_tee_sink(void *user, double t, size_t n, const double *x, const double *
 {
     cli_tee *T = user;
     int s = vb_history_sink(&T->w, t, n, x, v, a);
+    if (T->progress) cli_progress_update(T->progress, t);
     if (s || !T->t || T->k++ % T->stride != 0 || T->n >= T->cap) return s;
     T->t[T->n] = t;
     for (size_t d = 0; d < T->nf; d++) {

@@ -18,10 +18,12 @@ typedef struct cli_tee {
     vb_history_writer w;
     size_t stride, k, n, cap, nf;
     double *t, *x, *v, *a; /* DOF-major: x[d * cap + sample]; NULL without --plot */
+    struct cli_progress *progress; /* told the time of each sample; NULL: none */
 } cli_tee;
 
-/* A vb_transient_sink: writes the sample through T->w and keeps every
- * stride-th one when the arrays are allocated. */
+/* A vb_transient_sink: writes the sample through T->w, keeps every
+ * stride-th one when the arrays are allocated, and reports t to
+ * T->progress when set. */
 int cli_tee_sink(void *user, double t, size_t n, const double *x, const double *v,
                  const double *a);
 

@@ -12,6 +12,7 @@
 #include "base/util_internal.h"
 #include "history_tee.h"
 #include "load_args.h"
+#include "progress_line.h"
 #include "simulate_nonlinear.h"
 #include "vibra/base/alloc.h"
 #include "vibra/io/model_io.h"
@@ -114,7 +115,12 @@ static int history(const char *path, const vb_nl_system *nls, const cli_nl_sim_c
         vb_error err;
         vb_error_clear(&err);
         s = vb_history_writer_init(&T.w, o.f, model, &nls->sys, &ho, &err);
+        cli_progress pl; /* simulated time, on stderr (progress_line.h) */
+        cli_progress_begin(&pl, "simulate", so->duration_s, "s");
+        T.progress = &pl;
         if (s == VB_OK) s = vb_nl_simulate(nls, so, x0, v0, cli_tee_sink, &T, &ns, &err);
+        cli_progress_end(&pl);
+        T.progress = NULL;
         if (s == VB_OK) s = vb_history_writer_finish(&T.w);
         vb_history_writer_free(&T.w);
         if (s == VB_EIO && !err.message[0]) vb_error_set(&err, VB_EIO, "writing the output failed");

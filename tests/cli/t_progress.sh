@@ -32,6 +32,15 @@ run hbm "$SRC/examples/qzs-hbm.yaml" --progress
 expect_status 0
 expect_stderr_has '^hbm: [0-9]* points'
 
+case_begin "nonlinear simulate reports simulated time, stdout unchanged"
+run simulate "$SRC/examples/duffing.yaml" --duration 200 --dt 0.01 --progress
+expect_status 0
+expect_stderr_has '^simulate: 200/200 s (100 %), .*/s, 0:00 left$'
+cp "$WORK/stdout" "$WORK/nl_with.csv"
+run simulate "$SRC/examples/duffing.yaml" --duration 200 --dt 0.01
+expect_status 0
+cmp -s "$WORK/stdout" "$WORK/nl_with.csv" || fail "stdout differs with --progress"
+
 case_begin "a terminal gets the line redrawn in place and cleared"
 # script(1) (util-linux) runs the command on a pseudo-terminal; skipped without it.
 if command -v script >/dev/null 2>&1 &&
