@@ -177,12 +177,9 @@ extern "C" size_t vb_numconv_parse(const char *s, size_t n, double *v)
     if (p < e && (*p == '-' || *p == '+')) p++;
     bool decimal = p < e && (is_digit(*p) || (*p == '.' && p + 1 < e && is_digit(p[1])));
     bool hex = decimal && p[0] == '0' && p + 1 < e && (p[1] == 'x' || p[1] == 'X');
-    if (decimal && !hex) {
-        const char *last = p;
-        while (last < e && is_number_char(*last))
-            last++;
+    if (decimal && !hex) { /* from_chars stops at the first character not its */
         double x = 0.0;
-        fast_float::from_chars_result r = fast_float::from_chars(p, last, x);
+        fast_float::from_chars_result r = fast_float::from_chars(p, e, x);
         if (r.ec == std::errc() && r.ptr != p && std::isfinite(x) &&
             !(x != 0.0 && std::fabs(x) <= DBL_MIN) && !(x == 0.0 && nonzero_mantissa(p, r.ptr))) {
             *v = neg ? -x : x;
