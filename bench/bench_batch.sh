@@ -60,6 +60,8 @@ timed "vibra batch --jobs 2" "$VIBRA" batch "$W/m.csv" --out "$W/j2.csv" --jobs 
 timed "vibra batch --jobs 1 --fresh" "$VIBRA" batch "$W/m.csv" --out "$W/f1.csv" --jobs 1 --fresh --quiet; tf=$T
 tm=""
 if command -v mpirun >/dev/null 2>&1; then
+  timed "mpirun -n 1 (--jobs 1)" mpirun -n 1 "$VIBRA" batch "$W/m.csv" --out "$W/mpi1.csv" --jobs 1 --quiet
+  tm1=$T
   timed "mpirun -n 2 (--jobs 1 each)" mpirun -n 2 "$VIBRA" batch "$W/m.csv" --out "$W/mpi.csv" --jobs 1 --quiet
   tm=$T
 fi
@@ -87,4 +89,5 @@ echo "ratio python read + compute / vibra --jobs 1: $(r "$tp + $tr" "$t1") wall,
 echo "ratio vibra --fresh / workers (--jobs 1):    $(r "$tf" "$t1")"
 echo "speed-up --jobs 1 -> --jobs 2:        $(r "$t1" "$t2")  (aim >= 1.8)"
 [ -n "$tm" ] && echo "speed-up --jobs 1 -> mpirun -n 2:     $(r "$t1" "$tm")  (aim >= 1.8)"
+[ -n "$tm" ] && echo "speed-up mpirun -n 1 -> -n 2:         $(r "$tm1" "$tm")  (the same launcher start-up in both)"
 echo "per record, vibra --jobs 1: $(r "1000 * $t1" "$N") ms wall, $(r "1000 * $c1" "$N") ms CPU; python compute: $(r "1000 * $tp" "$N") ms wall; python read: $(r "1000 * $tr" "$N") ms wall"
