@@ -4,9 +4,17 @@
  * Output is indented by two spaces per level, one item per line, so diffs
  * of results stay readable. Numbers are written with the fewest digits that
  * read back to the same double (vb_numconv_format: 0.1, not
- * 0.10000000000000001), several times faster than printf's %.17g; a number
- * in an array (the bulk of a large result: mode shapes, histories) goes out
- * with its separator and indent in one fwrite.
+ * 0.10000000000000001), several times faster than printf's %.17g.
+ *
+ * Speed: a large result (the 4 M mode-shape members of a 2000-DOF model) is
+ * millions of items, so each item (separator, newline, indent, key, value)
+ * is assembled in a buffer on the stack and goes to the stream in one
+ * fwrite; the number is formatted straight into that buffer. Keys are
+ * scanned once for characters that need escaping (", \ and the controls
+ * below 0x20); a key that has one, or is longer than KEY_FAST bytes, takes
+ * the general path (the same text, written piece by piece). Nothing is kept
+ * between calls but the nesting in the caller's vb_json, so the stream may
+ * be written between calls as before.
  */
 #include "vibra/write/json.h"
 #include "vibra/base/error.h"
@@ -16,6 +24,11 @@
 #include <stdio.h>
 #include <string.h>
 
+/* Keys up to this many bytes are copied into the item's buffer. */
+#define KEY_FAST 256
+/* ",\n", the deepest indent, a quoted key with ": ", and the value. */
+#define ITEM_BUF (2 + 2 * VB_JSON_MAX_DEPTH + KEY_FAST + 4 + VB_NUMCONV_BUF)
+
 void vb_json_init(vb_json *j, FILE *out)
 {
     j->out = out;
@@ -24,14 +37,20 @@ void vb_json_init(vb_json *j, FILE *out)
     j->nonfinite = 0;
 }
 
-/* Quoted, escaped s. Plain strings (the usual case) go out in one fwrite. */
+static int needs_escape(unsigned char c)
+{
+    return c < 0x20 || c == '"' || c == '\\';
+}
+
+/* Quoted, escaped s, written piece by piece (the general path). */
 static void write_string(FILE *f, const char *s)
 {
-    size_t n = strcspn(s, "\"\\\x01\x02\x03\x04\x05\x06\x07\x08\t\n\x0b\x0c\r\x0e\x0f\x10\x11"
-                          "\x12\x13\x14\x15\x16\x17\x18\x19\x1a\x1b\x1c\x1d\x1e\x1f");
+    const unsigned char *p = (const unsigned char *)s, *run = p;
     fputc('"', f);
-    fwrite(s, 1, n, f);
-    for (const unsigned char *p = (const unsigned char *)s + n; *p; p++) {
+    for (; *p; p++) {
+        if (!needs_escape(*p)) continue;
+        fwrite(run, 1, (size_t)(p - run), f);
+        run = p + 1;
         switch (*p) {
         case '"':
             fputs("\\\"", f);
@@ -49,48 +68,71 @@ static void write_string(FILE *f, const char *s)
             fputs("\\t", f);
             break;
         default:
-            if (*p < 0x20)
-                fprintf(f, "\\u%04x", *p);
-            else
-                fputc(*p, f);
+            fprintf(f, "\\u%04x", *p);
         }
     }
+    fwrite(run, 1, (size_t)(p - run), f);
     fputc('"', f);
 }
 
-/* Separator, newline and indent before an item, then "key": when given. */
-static void item_start(vb_json *j, const char *key)
+/* Into b: the separator, newline and indent before an item, then "key": when
+ * given; returns the length. A key that needs escaping or is long is written
+ * to the stream with what came before it, and 0 is returned (b is empty). */
+static size_t item_head(vb_json *j, const char *key, char *b)
 {
-    static const char spaces[] =
-        "\n                                                                ";
-    if (j->count[j->depth]++ > 0) fputc(',', j->out);
+    size_t n = 0;
+    if (j->count[j->depth]++ > 0) b[n++] = ',';
     if (j->depth > 0) {
-        size_t indent = 2 * (size_t)j->depth, max = sizeof spaces - 2;
-        fwrite(spaces, 1, 1 + (indent < max ? indent : max), j->out);
+        size_t indent = 2 * (size_t)j->depth;
+        b[n++] = '\n';
+        memset(b + n, ' ', indent);
+        n += indent;
     }
-    if (key) {
+    if (!key) return n;
+    size_t k = 0;
+    while (k < KEY_FAST && key[k] && !needs_escape((unsigned char)key[k]))
+        k++;
+    if (key[k]) { /* the general path */
+        fwrite(b, 1, n, j->out);
         write_string(j->out, key);
         fwrite(": ", 1, 2, j->out);
+        return 0;
     }
+    b[n++] = '"';
+    memcpy(b + n, key, k);
+    n += k;
+    memcpy(b + n, "\": ", 3);
+    return n + 3;
+}
+
+/* An item whose value is the text v[0..len) (len < VB_NUMCONV_BUF). */
+static void item_text(vb_json *j, const char *key, const char *v, size_t len)
+{
+    char b[ITEM_BUF];
+    size_t n = item_head(j, key, b);
+    memcpy(b + n, v, len);
+    fwrite(b, 1, n + len, j->out);
 }
 
 static void open_level(vb_json *j, const char *key, char bracket)
 {
-    item_start(j, key);
-    fputc(bracket, j->out);
+    item_text(j, key, &bracket, 1);
     if (j->depth + 1 < VB_JSON_MAX_DEPTH) j->count[++j->depth] = 0;
 }
 
 static void close_level(vb_json *j, char bracket)
 {
+    char b[2 + 2 * VB_JSON_MAX_DEPTH];
+    size_t n = 0;
     int had_items = j->count[j->depth] > 0;
     if (j->depth > 0) j->depth--;
     if (had_items) {
-        fputc('\n', j->out);
-        for (int i = 0; i < j->depth; i++)
-            fputs("  ", j->out);
+        b[n++] = '\n';
+        memset(b + n, ' ', 2 * (size_t)j->depth);
+        n += 2 * (size_t)j->depth;
     }
-    fputc(bracket, j->out);
+    b[n++] = bracket;
+    fwrite(b, 1, n, j->out);
 }
 
 void vb_json_object_begin(vb_json *j, const char *key)
@@ -110,33 +152,18 @@ void vb_json_array_end(vb_json *j)
     close_level(j, ']');
 }
 
-/* ",\n" and the indent of an array item at the current depth, then value. */
-static void array_number(vb_json *j, double value)
-{
-    char buf[2 + 2 * VB_JSON_MAX_DEPTH + VB_NUMCONV_BUF];
-    size_t n = 0, indent = 2 * (size_t)j->depth;
-    if (j->count[j->depth]++ > 0) buf[n++] = ',';
-    buf[n++] = '\n';
-    memset(buf + n, ' ', indent);
-    n += indent;
-    n += vb_numconv_format(value, buf + n);
-    fwrite(buf, 1, n, j->out);
-}
-
 void vb_json_number(vb_json *j, const char *key, double value)
 {
-    if (!key && j->depth > 0 && isfinite(value)) {
-        array_number(j, value);
-        return;
-    }
-    item_start(j, key);
+    char b[ITEM_BUF];
+    size_t n = item_head(j, key, b);
     if (isfinite(value)) {
-        char buf[VB_NUMCONV_BUF];
-        fwrite(buf, 1, vb_numconv_format(value, buf), j->out);
+        n += vb_numconv_format(value, b + n);
     } else {
-        fputs("null", j->out);
+        memcpy(b + n, "null", 4);
+        n += 4;
         j->nonfinite++;
     }
+    fwrite(b, 1, n, j->out);
 }
 
 void vb_json_optional(vb_json *j, const char *key, double value)
@@ -150,29 +177,31 @@ void vb_json_optional(vb_json *j, const char *key, double value)
 
 void vb_json_integer(vb_json *j, const char *key, long long value)
 {
-    item_start(j, key);
-    fprintf(j->out, "%lld", value);
+    char v[VB_NUMCONV_BUF];
+    int len = snprintf(v, sizeof v, "%lld", value);
+    item_text(j, key, v, (size_t)len);
 }
 
 void vb_json_string(vb_json *j, const char *key, const char *value)
 {
-    item_start(j, key);
-    if (value)
-        write_string(j->out, value);
-    else
-        fputs("null", j->out);
+    if (!value) {
+        item_text(j, key, "null", 4);
+        return;
+    }
+    char b[ITEM_BUF];
+    size_t n = item_head(j, key, b);
+    fwrite(b, 1, n, j->out);
+    write_string(j->out, value);
 }
 
 void vb_json_bool(vb_json *j, const char *key, int value)
 {
-    item_start(j, key);
-    fputs(value ? "true" : "false", j->out);
+    item_text(j, key, value ? "true" : "false", value ? 4 : 5);
 }
 
 void vb_json_null(vb_json *j, const char *key)
 {
-    item_start(j, key);
-    fputs("null", j->out);
+    item_text(j, key, "null", 4);
 }
 
 void vb_json_finish(vb_json *j)

@@ -118,3 +118,53 @@ Test(json_write, layout_and_nonfinite)
     cr_assert_str_eq(text, "[\n  null,\n  null\n]\n");
     free(text);
 }
+
+/* Keys and strings that need escaping, or are longer than the writer's
+ * item buffer, take the general path and come out the same as plain ones
+ * would: every character escaped as before, nothing lost or reordered. */
+Test(json_write, keys_escaped_long_and_deep)
+{
+    char longkey[601];
+    for (int i = 0; i < 600; i++)
+        longkey[i] = (char)('a' + i % 26);
+    longkey[600] = '\0';
+    char *text = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&text, &len);
+    vb_json j;
+    vb_json_init(&j, f);
+    vb_json_object_begin(&j, NULL);
+    vb_json_number(&j, "q\"b\\s", 2.385);
+    vb_json_number(&j, "tab\tnl\n\x01", -1.5e-7);
+    vb_json_number(&j, longkey, 7.0);
+    vb_json_string(&j, "k\r", "v\"\x1f");
+    vb_json_string(&j, "n", NULL);
+    vb_json_integer(&j, "i", -42);
+    vb_json_bool(&j, "b", 0);
+    vb_json_array_begin(&j, "e");
+    vb_json_array_end(&j);
+    for (int d = 0; d < VB_JSON_MAX_DEPTH + 2; d++) /* past the depth limit: indent stays bounded */
+        vb_json_array_begin(&j, NULL);
+    vb_json_number(&j, NULL, 0.1);
+    for (int d = 0; d < VB_JSON_MAX_DEPTH + 2; d++)
+        vb_json_array_end(&j);
+    vb_json_object_end(&j);
+    vb_json_finish(&j);
+    cr_assert(vb_json_status(&j) == VB_OK);
+    fclose(f);
+    char want[8192];
+    int n = snprintf(want, sizeof want,
+                     "{\n  \"q\\\"b\\\\s\": 2.385,\n  \"tab\\tnl\\n\\u0001\": -1.5e-07,\n"
+                     "  \"%s\": 7,\n  \"k\\r\": \"v\\\"\\u001f\",\n  \"n\": null,\n"
+                     "  \"i\": -42,\n  \"b\": false,\n  \"e\": [],\n",
+                     longkey);
+    cr_assert(strncmp(text, want, (size_t)n) == 0, "got:\n%.*s\nwant:\n%s", n, text, want);
+    /* the deepest number is indented by 2 * (VB_JSON_MAX_DEPTH - 1) spaces */
+    const char *deep = strstr(text, "0.1");
+    cr_assert(deep != NULL);
+    size_t spaces = 0;
+    while (deep - (ptrdiff_t)spaces - 1 >= text && deep[-(ptrdiff_t)spaces - 1] == ' ')
+        spaces++;
+    cr_assert(spaces == 2 * (VB_JSON_MAX_DEPTH - 1), "%zu spaces", spaces);
+    free(text);
+}
