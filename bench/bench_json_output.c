@@ -141,13 +141,13 @@ static int eig_alone(const vb_system *sys, int repeat)
 
 int main(int argc, char **argv)
 {
+    bench_cpu_print(stdout);
     if (argc < 3) {
         fprintf(stderr, "usage: bench_json_output MODEL OUT [--repeat R]\n");
         return 2;
     }
     int repeat = argc > 4 && strcmp(argv[3], "--repeat") == 0 ? atoi(argv[4]) : 3;
     if (repeat < 1) repeat = 1;
-    bench_cpu_print(stdout);
     best rd = {1e30, 1e30}, as = {1e30, 1e30}, mo = {1e30, 1e30}, js = {1e30, 1e30};
     int status = 0;
     vb_system keep_sys;

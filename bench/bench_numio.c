@@ -9,7 +9,11 @@
  *                                snprintf %.17g vs vb_numconv_format (ns per
  *                                number), and the JSON writer over 4 M numbers
  *                                (a 2000-DOF mode-shape array) with %.17g (the
- *                                writer before) vs now, into /dev/null
+ *                                writer before) vs now, into /dev/null; and
+ *                                the same numbers as object members keyed
+ *                                m1..m2000 (the "shape" objects of `modes
+ *                                --format json`), the writer before (one
+ *                                stdio call per piece, %.17g) vs now
  *
  * Prints "name seconds rate" lines (best of --repeat R runs, default 3) and
  * the CPU line; bench/numio.sh adds `vibra levels`, pandas and the ratios.
@@ -124,6 +128,40 @@ static void json_now(FILE *f, size_t n, const double *x)
     vb_json_finish(&j);
 }
 
+/* The writer before for object members: separator, indent, quoted key and
+ * ": " each its own stdio call, then fprintf("%.17g"), as the old
+ * item_start + write_string + fprintf did. */
+static char keys[2000][8]; /* m1..m2000 */
+
+static void members_17g(FILE *f, size_t n, const double *x)
+{
+    fputs("{\n  \"shape\": {", f);
+    for (size_t i = 0; i < n; i++) {
+        const char *key = keys[i % 2000];
+        if (i) fputc(',', f);
+        fwrite("\n    ", 1, 5, f);
+        fputc('"', f);
+        fwrite(key, 1, strcspn(key, "\"\\\n"), f);
+        fputc('"', f);
+        fwrite(": ", 1, 2, f);
+        fprintf(f, "%.17g", x[i]);
+    }
+    fputs("\n  }\n}\n", f);
+}
+
+static void members_now(FILE *f, size_t n, const double *x)
+{
+    vb_json j;
+    vb_json_init(&j, f);
+    vb_json_object_begin(&j, NULL);
+    vb_json_object_begin(&j, "shape");
+    for (size_t i = 0; i < n; i++)
+        vb_json_number(&j, keys[i % 2000], x[i]);
+    vb_json_object_end(&j);
+    vb_json_object_end(&j);
+    vb_json_finish(&j);
+}
+
 static int rates(int repeat)
 {
     enum { N = 2000000, NJ = 4000000 };
@@ -132,12 +170,14 @@ static int rates(int repeat)
     char **at = malloc(N * sizeof *at);
     for (size_t i = 0; i < NJ; i++) /* mode-shape-like values: mixed magnitudes */
         x[i] = normal() * pow(10.0, floor(6 * uniform()) - 4);
+    for (int k = 0; k < 2000; k++)
+        snprintf(keys[k], sizeof keys[k], "m%d", k + 1);
     char *p = text;
     for (size_t i = 0; i < N; i++) {
         at[i] = p;
         p += snprintf(p, 32, "%.17g", x[i]) + 1;
     }
-    double best[6] = {1e30, 1e30, 1e30, 1e30, 1e30, 1e30}, sink = 0;
+    double best[8] = {1e30, 1e30, 1e30, 1e30, 1e30, 1e30, 1e30, 1e30}, sink = 0;
     char buf[64];
     FILE *null = fopen("/dev/null", "w");
     for (int r = 0; r < repeat; r++) {
@@ -160,8 +200,14 @@ static int rates(int repeat)
         json_now(null, NJ, x);
         fflush(null);
         double t6 = now();
-        double t[6] = {t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5};
-        for (int k = 0; k < 6; k++)
+        members_17g(null, NJ, x);
+        fflush(null);
+        double t7 = now();
+        members_now(null, NJ, x);
+        fflush(null);
+        double t8 = now();
+        double t[8] = {t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5, t7 - t6, t8 - t7};
+        for (int k = 0; k < 8; k++)
             if (t[k] < best[k]) best[k] = t[k];
     }
     printf("parse_strtod %.4f %.1f ns/number\n", best[0], 1e9 * best[0] / N);
@@ -170,9 +216,11 @@ static int rates(int repeat)
     printf("format_numconv %.4f %.1f ns/number\n", best[3], 1e9 * best[3] / N);
     printf("json_17g %.4f %.1f ns/number (4 M numbers)\n", best[4], 1e9 * best[4] / NJ);
     printf("json_numconv %.4f %.1f ns/number (4 M numbers)\n", best[5], 1e9 * best[5] / NJ);
-    printf("ratio parse strtod/numconv %.2f, format printf/numconv %.2f, json before/now %.2f "
-           "(aim >= 3)\n",
-           best[0] / best[1], best[2] / best[3], best[4] / best[5]);
+    printf("json_members_17g %.4f %.1f ns/member (4 M keyed numbers)\n", best[6], 1e9 * best[6] / NJ);
+    printf("json_members_now %.4f %.1f ns/member (4 M keyed numbers)\n", best[7], 1e9 * best[7] / NJ);
+    printf("ratio parse strtod/numconv %.2f, format printf/numconv %.2f, json before/now %.2f, "
+           "json members before/now %.2f (aim >= 3)\n",
+           best[0] / best[1], best[2] / best[3], best[4] / best[5], best[6] / best[7]);
     fprintf(null, "%g", sink);
     fclose(null);
     free(x), free(text), free(at);

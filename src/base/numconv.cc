@@ -77,29 +77,62 @@ bool nonzero_mantissa(const char *p, const char *e)
     return false;
 }
 
-/* Write the n-digit decimal of u (n >= 1) at out, two digits at a time. */
-void put_digits(char *out, uint64_t u, int n)
+const char digit_pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233"
+                          "34353637383940414243444546474849505152535455565758596061626364656667"
+                          "6869707172737475767778798081828384858687888990919293949596979899";
+
+/* The n-digit decimal of u < 10^n (1 <= n <= 9) at out, two digits at a time. */
+void put_small(char *out, uint32_t u, int n)
 {
-    static const char pairs[] = "00010203040506070809101112131415161718192021222324252627282930313233"
-                                "34353637383940414243444546474849505152535455565758596061626364656667"
-                                "6869707172737475767778798081828384858687888990919293949596979899";
     int i = n;
     while (i >= 2) {
-        unsigned r = static_cast<unsigned>(u % 100);
+        uint32_t r = u % 100;
         u /= 100;
         i -= 2;
-        out[i] = pairs[2 * r];
-        out[i + 1] = pairs[2 * r + 1];
+        std::memcpy(out + i, digit_pairs + 2 * r, 2);
     }
     if (i == 1) out[0] = static_cast<char>('0' + u);
 }
 
+/* The n-digit decimal of u (1 <= n <= 17, the most a double's shortest form
+ * has) at out: the low 8 digits and the rest each in 32-bit arithmetic,
+ * which keeps the chain of divisions short. */
+void put_digits(char *out, uint64_t u, int n)
+{
+    if (n <= 8) {
+        put_small(out, static_cast<uint32_t>(u), n);
+        return;
+    }
+    put_small(out, static_cast<uint32_t>(u / 100000000u), n - 8);
+    put_small(out + n - 8, static_cast<uint32_t>(u % 100000000u), 8);
+}
+
+/* Decimal digits of u >= 1: from its bit length (log10 2 ~ 1233 / 4096), then
+ * one comparison with a power of ten. */
 int count_digits(uint64_t u)
 {
-    int n = 1;
-    for (uint64_t p = 10; n < 20 && u >= p; p *= 10)
-        n++;
-    return n;
+    static const uint64_t pow10[20] = {1ull,
+                                       10ull,
+                                       100ull,
+                                       1000ull,
+                                       10000ull,
+                                       100000ull,
+                                       1000000ull,
+                                       10000000ull,
+                                       100000000ull,
+                                       1000000000ull,
+                                       10000000000ull,
+                                       100000000000ull,
+                                       1000000000000ull,
+                                       10000000000000ull,
+                                       100000000000000ull,
+                                       1000000000000000ull,
+                                       10000000000000000ull,
+                                       100000000000000000ull,
+                                       1000000000000000000ull,
+                                       10000000000000000000ull};
+    int t = ((64 - __builtin_clzll(u)) * 1233) >> 12;
+    return t - (u < pow10[t]) + 1;
 }
 
 /* significand * 10^exponent (significand > 0, no trailing zeros) in %g's
@@ -107,34 +140,32 @@ int count_digits(uint64_t u)
  * scientific exponent, else d.ddde±XX. Returns the length written. */
 size_t layout(char *buf, uint64_t sig, int e)
 {
-    char d[20];
     int n = count_digits(sig), x = n - 1 + e;
-    put_digits(d, sig, n);
-    size_t k = 0;
+    size_t un = static_cast<size_t>(n);
     if (x >= -4 && x < 17) {
-        if (x < 0) { /* 0.000ddd */
-            buf[k++] = '0';
-            buf[k++] = '.';
-            for (int i = 0; i < -x - 1; i++)
-                buf[k++] = '0';
-            std::memcpy(buf + k, d, static_cast<size_t>(n));
-            return k + static_cast<size_t>(n);
+        if (x < 0) { /* 0.000ddd: "0." and -x - 1 zeros, then the digits */
+            size_t k = static_cast<size_t>(1 - x);
+            std::memcpy(buf, "0.0000", 6);
+            put_digits(buf + k, sig, n);
+            return k + un;
         }
-        int before = x + 1; /* digits before the point */
-        for (int i = 0; i < before; i++)
-            buf[k++] = i < n ? d[i] : '0';
-        if (n > before) {
-            buf[k++] = '.';
-            std::memcpy(buf + k, d + before, static_cast<size_t>(n - before));
-            k += static_cast<size_t>(n - before);
+        size_t before = static_cast<size_t>(x) + 1; /* digits before the point */
+        if (un <= before) {                         /* an integer: ddd000 */
+            put_digits(buf, sig, n);
+            std::memset(buf + un, '0', before - un);
+            return before;
         }
-        return k;
+        put_digits(buf + 1, sig, n); /* ddd.ddd: the digits, the integer part moved left */
+        std::memmove(buf, buf + 1, before);
+        buf[before] = '.';
+        return un + 1;
     }
-    buf[k++] = d[0];
+    put_digits(buf + 1, sig, n); /* d.ddde±XX */
+    buf[0] = buf[1];
+    size_t k = 1;
     if (n > 1) {
-        buf[k++] = '.';
-        std::memcpy(buf + k, d + 1, static_cast<size_t>(n - 1));
-        k += static_cast<size_t>(n - 1);
+        buf[1] = '.';
+        k = un + 1;
     }
     buf[k++] = 'e';
     buf[k++] = x < 0 ? '-' : '+';
