@@ -11,7 +11,9 @@
 #                  its bench/ folder; without it the script builds one from
 #                  `git archive` into a temporary folder (several minutes).
 # Environment: N (DOFs, default 2000), ROUNDS (default 3), OPENBLAS_NUM_THREADS
-#   (default 1: the machine is shared; set it to compare threaded runs).
+#   (default 1: the machine is shared; set it to compare threaded runs),
+#   PREV (a third build, e.g. of the commit before the latest writer changes,
+#   timed in the same rounds and shown as prev).
 #
 # Each round runs old and new one after the other (interleaved), so both see
 # the same load; the best of the rounds is kept. Times are wall seconds and
@@ -67,11 +69,14 @@ phases() {
   grep '^phase' "$dir/out.txt" >>"$dir/$1.phases"
   awk '$1 == "eig_picked" && NF == 2 { print $2 }' "$dir/out.txt" >"$dir/routine"
 }
+prev=${PREV:-}
 r=1
 while [ $r -le "$rounds" ]; do
   whole old "$old"
+  [ -z "$prev" ] || whole prev "$prev"
   whole new "$build"
   phases old "$old"
+  [ -z "$prev" ] || phases prev "$prev"
   phases new "$build"
   r=$((r + 1))
 done
@@ -86,6 +91,16 @@ best() {
 }
 best old >"$dir/old.best"
 best new >"$dir/new.best"
+if [ -n "$prev" ]; then
+  best prev >"$dir/prev.best"
+  echo "prev ($prev), best of $rounds rounds, seconds: phase wall cpu, and old_cpu/prev_cpu, prev_cpu/new_cpu"
+  for p in write_json whole_command modal_solve eig_picked; do
+    awk -v p=$p 'FILENAME ~ /\/old\.best$/ && $1 == p { o = $3 } FILENAME ~ /\/prev\.best$/ && $1 == p { w = $2; c = $3 }
+      FILENAME ~ /\/new\.best$/ && $1 == p { n = $3 }
+      END { printf "prev %-14s %8.3f %8.3f  %6.2f %6.2f\n", p, w, c, o / c, c / n }' \
+      "$dir/old.best" "$dir/prev.best" "$dir/new.best"
+  done
+fi
 mb_old=$(awk -v s="$(wc -c <"$dir/old.json")" 'BEGIN { printf "%.1f", s / 1e6 }')
 mb_new=$(awk -v s="$(wc -c <"$dir/new.json")" 'BEGIN { printf "%.1f", s / 1e6 }')
 echo "== modes --format json, $n-DOF chain: old $mb_old MB (%.17g), new $mb_new MB (shortest) =="
