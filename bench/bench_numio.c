@@ -103,61 +103,45 @@ static int read_csv(const char *path, int repeat)
     return 0;
 }
 
-/* The JSON writer before: the same layout with fprintf("%.17g") per number. */
-static void json_17g(FILE *f, size_t n, const double *x)
+static char keys[2000][8]; /* m1..m2000, the members' keys */
+
+/* The JSON writer before: the same layout with fprintf("%.17g") per number;
+ * keyed, each object member's separator, indent, quoted key and ": " in its
+ * own stdio call, as the old item_start + write_string did. */
+static void json_17g(FILE *f, size_t n, const double *x, int keyed)
 {
-    fputs("{\n  \"shape\": [", f);
+    fputs(keyed ? "{\n  \"shape\": {" : "{\n  \"shape\": [", f);
     for (size_t i = 0; i < n; i++) {
         if (i) fputc(',', f);
         fwrite("\n    ", 1, 5, f);
+        if (keyed) {
+            const char *key = keys[i % 2000];
+            fputc('"', f);
+            fwrite(key, 1, strcspn(key, "\"\\\n"), f);
+            fputc('"', f);
+            fwrite(": ", 1, 2, f);
+        }
         fprintf(f, "%.17g", x[i]);
     }
-    fputs("\n  ]\n}\n", f);
+    fputs(keyed ? "\n  }\n}\n" : "\n  ]\n}\n", f);
 }
 
-static void json_now(FILE *f, size_t n, const double *x)
+/* The same documents through vibra's writer. */
+static void json_now(FILE *f, size_t n, const double *x, int keyed)
 {
     vb_json j;
     vb_json_init(&j, f);
     vb_json_object_begin(&j, NULL);
-    vb_json_array_begin(&j, "shape");
+    if (keyed)
+        vb_json_object_begin(&j, "shape");
+    else
+        vb_json_array_begin(&j, "shape");
     for (size_t i = 0; i < n; i++)
-        vb_json_number(&j, NULL, x[i]);
-    vb_json_array_end(&j);
-    vb_json_object_end(&j);
-    vb_json_finish(&j);
-}
-
-/* The writer before for object members: separator, indent, quoted key and
- * ": " each its own stdio call, then fprintf("%.17g"), as the old
- * item_start + write_string + fprintf did. */
-static char keys[2000][8]; /* m1..m2000 */
-
-static void members_17g(FILE *f, size_t n, const double *x)
-{
-    fputs("{\n  \"shape\": {", f);
-    for (size_t i = 0; i < n; i++) {
-        const char *key = keys[i % 2000];
-        if (i) fputc(',', f);
-        fwrite("\n    ", 1, 5, f);
-        fputc('"', f);
-        fwrite(key, 1, strcspn(key, "\"\\\n"), f);
-        fputc('"', f);
-        fwrite(": ", 1, 2, f);
-        fprintf(f, "%.17g", x[i]);
-    }
-    fputs("\n  }\n}\n", f);
-}
-
-static void members_now(FILE *f, size_t n, const double *x)
-{
-    vb_json j;
-    vb_json_init(&j, f);
-    vb_json_object_begin(&j, NULL);
-    vb_json_object_begin(&j, "shape");
-    for (size_t i = 0; i < n; i++)
-        vb_json_number(&j, keys[i % 2000], x[i]);
-    vb_json_object_end(&j);
+        vb_json_number(&j, keyed ? keys[i % 2000] : NULL, x[i]);
+    if (keyed)
+        vb_json_object_end(&j);
+    else
+        vb_json_array_end(&j);
     vb_json_object_end(&j);
     vb_json_finish(&j);
 }
@@ -194,16 +178,16 @@ static int rates(int repeat)
         for (size_t i = 0; i < N; i++)
             sink += (double)vb_numconv_format(x[i], buf);
         double t4 = now();
-        json_17g(null, NJ, x);
+        json_17g(null, NJ, x, 0);
         fflush(null);
         double t5 = now();
-        json_now(null, NJ, x);
+        json_now(null, NJ, x, 0);
         fflush(null);
         double t6 = now();
-        members_17g(null, NJ, x);
+        json_17g(null, NJ, x, 1);
         fflush(null);
         double t7 = now();
-        members_now(null, NJ, x);
+        json_now(null, NJ, x, 1);
         fflush(null);
         double t8 = now();
         double t[8] = {t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5, t7 - t6, t8 - t7};

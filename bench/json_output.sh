@@ -91,16 +91,6 @@ best() {
 }
 best old >"$dir/old.best"
 best new >"$dir/new.best"
-if [ -n "$prev" ]; then
-  best prev >"$dir/prev.best"
-  echo "prev ($prev), best of $rounds rounds, seconds: phase wall cpu, and old_cpu/prev_cpu, prev_cpu/new_cpu"
-  for p in write_json whole_command modal_solve eig_picked; do
-    awk -v p=$p 'FILENAME ~ /\/old\.best$/ && $1 == p { o = $3 } FILENAME ~ /\/prev\.best$/ && $1 == p { w = $2; c = $3 }
-      FILENAME ~ /\/new\.best$/ && $1 == p { n = $3 }
-      END { printf "prev %-14s %8.3f %8.3f  %6.2f %6.2f\n", p, w, c, o / c, c / n }' \
-      "$dir/old.best" "$dir/prev.best" "$dir/new.best"
-  done
-fi
 mb_old=$(awk -v s="$(wc -c <"$dir/old.json")" 'BEGIN { printf "%.1f", s / 1e6 }')
 mb_new=$(awk -v s="$(wc -c <"$dir/new.json")" 'BEGIN { printf "%.1f", s / 1e6 }')
 echo "== modes --format json, $n-DOF chain: old $mb_old MB (%.17g), new $mb_new MB (shortest) =="
@@ -125,6 +115,16 @@ awk 'FNR == NR { o[$1] = $3; next } { c[$1] = $3 }
            c["read_yaml"] + c["assemble"],
            c["whole_command"] - c["modal_solve"] - c["write_json"] - c["read_yaml"] - c["assemble"] }' \
   "$dir/old.best" "$dir/new.best"
+if [ -n "$prev" ]; then
+  best prev >"$dir/prev.best"
+  echo "prev ($prev), best of $rounds rounds, seconds: phase wall cpu, and old_cpu/prev_cpu, prev_cpu/new_cpu"
+  for p in write_json whole_command modal_solve eig_picked; do
+    awk -v p=$p 'FILENAME ~ /\/old\.best$/ && $1 == p { o = $3 } FILENAME ~ /\/prev\.best$/ && $1 == p { w = $2; c = $3 }
+      FILENAME ~ /\/new\.best$/ && $1 == p { n = $3 }
+      END { printf "prev %-14s %8.3f %8.3f  %6.2f %6.2f\n", p, w, c, o / c, c / n }' \
+      "$dir/old.best" "$dir/prev.best" "$dir/new.best"
+  done
+fi
 echo "LAPACK routine vibra picks here: $(cat "$dir/routine")"
 
 "$py" - "$dir/old.json" "$dir/new.json" <<'PY'
