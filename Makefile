@@ -14,11 +14,12 @@ BENCH_PKGS = python3-scipy python3-numpy python3-pandas octave octave-signal
 # libFuzzer comes with clang's runtime libraries.
 FUZZ_PKGS = clang-14 libclang-rt-14-dev
 FUZZ_CC ?= clang-14
+FUZZ_CXX ?= clang++-14
 # Seconds of fuzzing per target for `make fuzz` (docs/fuzzing.md).
 FUZZ_TIME ?= 60
 FUZZ_TARGETS = model_yaml record_at2 record_esm record_smc record_text signal_csv signal_uff \
                signal_mat signal_wav design_spectrum load_table machine_yaml design_table \
-               matrix_market
+               matrix_market batch_manifest
 JOBS ?= 2
 PREFIX ?= /usr/local
 # Sub-makes (cmake's) would print "Entering directory" lines between the results.
@@ -80,7 +81,7 @@ test: build build-asan
 # read, new inputs go to build-fuzz/corpus/<target>, findings to build-fuzz/findings/.
 build-fuzz: deps
 	@$(MAKE) --no-print-directory deps EXTRA_PKGS="$(FUZZ_PKGS)"
-	@CC=$(FUZZ_CC) cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIBRA_FUZZ=ON \
+	@CC=$(FUZZ_CC) CXX=$(FUZZ_CXX) cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVIBRA_FUZZ=ON \
 	  -DVIBRA_TESTS=OFF -DVIBRA_BENCH=OFF -DVIBRA_WITH_PLOT=OFF >/dev/null
 	@cmake --build build-fuzz -j$(JOBS)
 

@@ -1,5 +1,7 @@
 # vibra batch under mpirun: -n 2 and -n 3 --oversubscribe give the rows of the single-machine
-# run; a worker rank killed mid-batch, then --resume, gives every id exactly once.
+# run; a worker rank killed mid-batch under `mpirun --enable-recovery` has its unfinished tasks
+# re-run by the surviving ranks in the same job (complete output, every id exactly once); under
+# plain mpirun (which ends the job) --resume completes the output.
 # Skipped (with a line saying so) when mpirun is absent or vibra was built without MPI.
 
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -62,7 +64,46 @@ else
   expect_stderr_has "18 of 18 tasks run"
   [ "$(rows "$B/three.csv")" = "$(rows "$B/one.csv")" ] || fail "rows differ from the single-machine run"
 
-  case_begin "batch mpi: a rank killed mid-batch, then --resume: every id exactly once"
+  # once RESULTS: its rows equal the single-machine run's, each id exactly once
+  once() {
+    python3 - "$1" <<'EOF' || fail "ids not exactly once"
+import csv, sys, collections
+c = collections.Counter(r["id"] for r in csv.DictReader(open(sys.argv[1], newline="")))
+assert len(c) == 18 and all(v == 1 for v in c.values()), c
+EOF
+    [ "$(rows "$1")" = "$(rows "$B/one.csv")" ] || fail "rows differ from the single-machine run"
+  }
+
+  case_begin "batch mpi: rank 1 of 3 killed mid-batch, --enable-recovery: the others re-run its task"
+  VIBRA_BATCH_TEST_DIE_AFTER=2:1 VIBRA_BATCH_RANK_TIMEOUT=2 mpi -n 3 --oversubscribe \
+    --enable-recovery "$VIBRA" batch "$B/m.csv" --out "$B/rec1.csv" --jobs 1 \
+    >"$WORK/stdout" 2>"$WORK/stderr"
+  STATUS=$?
+  expect_status 0
+  expect_stderr_has "rank 1 sent nothing for .* s: taken for dead; its 1 unfinished task runs on the other ranks"
+  expect_stderr_has "18 of 18 tasks run"
+  grep -q "rank 2 .*taken for dead" "$WORK/stderr" && fail "rank 2 was alive"
+  once "$B/rec1.csv"
+
+  case_begin "batch mpi: both workers of 3 killed, --enable-recovery: rank 0 finishes alone"
+  VIBRA_BATCH_TEST_DIE_AFTER=2 VIBRA_BATCH_RANK_TIMEOUT=2 mpi -n 3 --oversubscribe \
+    --enable-recovery "$VIBRA" batch "$B/m.csv" --out "$B/rec2.csv" --jobs 1 \
+    >"$WORK/stdout" 2>"$WORK/stderr"
+  STATUS=$?
+  expect_status 0
+  [ "$(grep -c "taken for dead" "$WORK/stderr")" -eq 2 ] || fail "want two dead ranks"
+  expect_stderr_has "18 of 18 tasks run"
+  once "$B/rec2.csv"
+
+  case_begin "batch mpi: -n 2, 2 threads a rank, the worker killed, recovery set by the environment"
+  OMPI_MCA_orte_enable_recovery=1 VIBRA_BATCH_TEST_DIE_AFTER=1 VIBRA_BATCH_RANK_TIMEOUT=2 \
+    mpi -n 2 "$VIBRA" batch "$B/m.csv" --out "$B/rec3.csv" --jobs 2 >"$WORK/stdout" 2>"$WORK/stderr"
+  STATUS=$?
+  expect_status 0
+  expect_stderr_has "rank 1 sent nothing for .* taken for dead; its 2 unfinished tasks run"
+  once "$B/rec3.csv"
+
+  case_begin "batch mpi: a rank killed under plain mpirun ends the job; --resume: every id exactly once"
   VIBRA_BATCH_TEST_DIE_AFTER=2 mpi -n 3 --oversubscribe "$VIBRA" batch "$B/m.csv" \
     --out "$B/killed.csv" --jobs 1 >"$WORK/stdout" 2>"$WORK/stderr"
   STATUS=$?
@@ -72,12 +113,7 @@ else
   run batch "$B/m.csv" --out "$B/killed.csv" --resume --jobs 2
   expect_status 0
   expect_stderr_has "already in the results, skipped"
-  python3 - "$B/killed.csv" <<'EOF' || fail "ids not exactly once"
-import csv, sys, collections
-c = collections.Counter(r["id"] for r in csv.DictReader(open(sys.argv[1], newline="")))
-assert len(c) == 18 and all(v == 1 for v in c.values()), c
-EOF
-  [ "$(rows "$B/killed.csv")" = "$(rows "$B/one.csv")" ] || fail "rows differ from the single-machine run"
+  once "$B/killed.csv"
 
   case_begin "batch mpi: --resume under mpirun completes a partial output"
   head -5 "$B/one.csv" >"$B/part.csv"
