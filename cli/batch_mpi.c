@@ -96,7 +96,7 @@ enum { TAG_HELLO = 10, TAG_REQUEST = 11, TAG_BEAT = 12, TAG_TASK = 100 };
 #define CHECK_S 0.1
 #define BEAT_S 1.0
 #define RANK_TIMEOUT_S 10.0
-#define GRACE_S 2.0
+#define GRACE_S 0.25
 #define FINALIZE_WAIT_S 5
 
 static int mpi_rank;

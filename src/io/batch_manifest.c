@@ -614,7 +614,10 @@ static int read_yaml(const char *text, size_t len, const char *file, const char 
 {
     vb_yaml y;
     int st = vb_yaml_parse(&y, text, len, file, err);
-    if (st) return st;
+    if (st) {
+        vb_yaml_free(&y); /* a failed parse still holds the parser (yaml_impl.h) */
+        return st;
+    }
     struct fy_node *root = vb_yaml_root(&y), *n;
     size_t cap = 0;
     if (!root) {
@@ -795,7 +798,10 @@ int vb_batch_json_number(const char *json, size_t len, const char *path, double 
 {
     vb_yaml y;
     int st = vb_yaml_parse(&y, json, len, "output", err);
-    if (st) return st;
+    if (st) {
+        vb_yaml_free(&y);
+        return st;
+    }
     struct fy_node *n = vb_yaml_root(&y);
     const char *p = path;
     char key[VB_ERROR_KEY_MAX];

@@ -27,7 +27,8 @@ typedef struct vb_yaml {
  * error, on a byte that is not UTF-8, a NUL byte, a bare CR line end, a
  * directive other than %YAML, an anchor or alias, nesting deeper than 32, or
  * a second document.
- * An empty document gives a NULL root, not an error. */
+ * An empty document gives a NULL root, not an error. The caller frees y with
+ * vb_yaml_free after a failure too (it may hold the parser and its diagnostics). */
 int vb_yaml_parse(vb_yaml *y, const char *text, size_t len, const char *source, vb_error *err);
 
 /* 1-based line of the first line of y's text that is not blank, a comment or

@@ -110,6 +110,7 @@ EOF
   [ "$STATUS" -ne 0 ] || fail "mpirun should report the killed rank"
   n=$(python3 -c 'import csv,sys; print(len(list(csv.DictReader(open(sys.argv[1], newline="")))))' "$B/killed.csv")
   [ "$n" -lt 18 ] || fail "every task finished although a rank was killed ($n rows)"
+  expect_stderr_has "unless started with --enable-recovery): the rows finished are in the results, and --resume runs the rest"
   run batch "$B/m.csv" --out "$B/killed.csv" --resume --jobs 2
   expect_status 0
   expect_stderr_has "already in the results, skipped"

@@ -13,7 +13,7 @@ study:
     seed: 7
     parameters:
       k: {min: 1.5, max: 2.385}
-    collect: {peak: peaks[0].amplitude}
+    collect: {peak: "peaks[0].amplitude"}
   - id: g
     command: modes
     template: t.yaml

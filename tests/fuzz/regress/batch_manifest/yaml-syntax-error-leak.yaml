@@ -1,0 +1,2 @@
+tasks:
+  - {id: a, command: gm, input: x.csv
