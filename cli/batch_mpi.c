@@ -84,19 +84,19 @@ void batch_mpi_finalize(void) {}
 
 enum { TAG_HELLO = 10, TAG_REQUEST = 11, TAG_BEAT = 12, TAG_TASK = 100 };
 /* Replies to a request besides a task index. */
-#define TASK_STOP (-1)
-#define TASK_WAIT (-2)
+#define TASK_STOP       (-1)
+#define TASK_WAIT       (-2)
 /* Seconds: rank 0's poll nap, a waiting thread's nap before it asks again,
  * how often rank 0 looks for silent ranks, the longest pause between a
  * worker's heartbeats, the default silence after which a rank is taken for
  * dead (VIBRA_BATCH_RANK_TIMEOUT), and how long rank 0 still answers after an
  * interruption. */
-#define POLL_S 0.001
-#define WAIT_S 0.05
-#define CHECK_S 0.1
-#define BEAT_S 1.0
-#define RANK_TIMEOUT_S 10.0
-#define GRACE_S 0.25
+#define POLL_S          0.001
+#define WAIT_S          0.05
+#define CHECK_S         0.1
+#define BEAT_S          1.0
+#define RANK_TIMEOUT_S  10.0
+#define GRACE_S         0.25
 #define FINALIZE_WAIT_S 5
 
 static int mpi_rank;
@@ -500,8 +500,9 @@ static void declare_dead(coord *co, int r, const char *why)
             k++;
         }
     out_add(co, -k);
-    cli_warn("batch: rank %d %s: taken for dead; its %ld unfinished task%s run%s on the other ranks",
-             r, why, k, k == 1 ? "" : "s", k == 1 ? "s" : "");
+    cli_warn(
+        "batch: rank %d %s: taken for dead; its %ld unfinished task%s run%s on the other ranks", r,
+        why, k, k == 1 ? "" : "s", k == 1 ? "s" : "");
 }
 
 static int peer_done(const peer *p)
@@ -545,7 +546,8 @@ static void take_row(coord *co, int r, int32_t slot, wire *w)
         if (!c->write_status) {
             c->write_status = 1;
             snprintf(c->write_msg, sizeof c->write_msg,
-                     ok ? "rank %d handed in a task it was not given" : "a damaged row came from rank %d",
+                     ok ? "rank %d handed in a task it was not given"
+                        : "a damaged row came from rank %d",
                      r);
         }
         pthread_mutex_unlock(&c->lock);
@@ -570,8 +572,10 @@ static void answer(coord *co, MPI_Status *ps)
     wget(&w, &has, 4);
     if (e != MPI_SUCCESS || w.bad || !p->hello || slot < 0 || slot >= p->n_slots) {
         free(w.b);
-        if (e != MPI_SUCCESS) declare_dead(co, r, "could not be heard");
-        else if (!p->dead) declare_dead(co, r, "sent a damaged request");
+        if (e != MPI_SUCCESS)
+            declare_dead(co, r, "could not be heard");
+        else if (!p->dead)
+            declare_dead(co, r, "sent a damaged request");
         return;
     }
     if (has) take_row(co, r, slot, &w);
@@ -661,10 +665,10 @@ static int run_root(batch_ctx *c, int jobs)
     if (local) pthread_join(th, NULL);
     the_coord = NULL;
     /* for the finalize watchdog: cmd_batch.c's status, as far as known here */
-    final_status = c->write_status ? c->write_status
-                   : batch_interrupted ? 130
+    final_status = c->write_status                      ? c->write_status
+                   : batch_interrupted                  ? 130
                    : a.status || c->n_done != c->n_todo ? 1
-                                                         : 0;
+                                                        : 0;
     if (batch_interrupted && !recovery_on())
         cli_warn("batch: the job was stopped (under Open MPI 4.1 mpirun ends every rank when one "
                  "dies, unless started with --enable-recovery): the rows finished are in the "

@@ -53,12 +53,13 @@ static void check_manifest(const vb_batch_manifest *m)
         const vb_batch_task *t = &m->tasks[i];
         if (!t->id || !t->id[0] || !t->command || !t->input) bad("a task without its fields", i);
         for (const char *c = t->id; *c; c++)
-            if (*c == '/' || (unsigned char)*c < 0x20) bad("an id with '/' or a control character", i);
+            if (*c == '/' || (unsigned char)*c < 0x20)
+                bad("an id with '/' or a control character", i);
         if (t->n_args && !t->args) bad("n_args without args", i);
         for (size_t a = 0; a < t->n_args; a++)
             if (!t->args[a]) bad("a NULL word", i);
-        if (t->study >= 0 && ((size_t)t->study >= m->n_studies ||
-                              t->sample >= m->studies[t->study].n_samples))
+        if (t->study >= 0 &&
+            ((size_t)t->study >= m->n_studies || t->sample >= m->studies[t->study].n_samples))
             bad("a study task out of range", i);
         ids[i] = t->id;
     }
