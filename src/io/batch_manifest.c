@@ -217,6 +217,9 @@ static char *dir_of(const char *path)
 
 static int add_task(vb_batch_manifest *m, size_t *cap, vb_batch_task **out, vb_error *err)
 {
+    if (m->n_tasks >= VB_BATCH_MAX_TASKS)
+        return vb_error_set(err, VB_EMODEL, "more than %d tasks in one manifest",
+                            VB_BATCH_MAX_TASKS);
     if (m->n_tasks == *cap) {
         size_t nc = *cap ? 2 * *cap : 64;
         vb_batch_task *nt = vb_realloc(m->tasks, nc * sizeof *nt);
@@ -336,8 +339,10 @@ static int read_csv(const char *text, size_t len, const char *file, const char *
         }
         vb_batch_task *t = NULL;
         if ((st = add_task(m, &cap, &t, err)) ||
-            (st = fill_task(t, dir, r.f[0], r.f[1], r.f[2], r.line, err)))
+            (st = fill_task(t, dir, r.f[0], r.f[1], r.f[2], r.line, err))) {
+            vb_error_locate(err, file, r.line, 0, NULL);
             break;
+        }
         if ((st = vb_batch_split_options(r.f[3], &t->args, &t->n_args, err))) {
             vb_error_locate(err, file, r.line, 0, "options");
             break;
@@ -422,9 +427,13 @@ static int ytask(const vb_yaml *y, struct fy_node *node, size_t index, const cha
     vb_batch_task *t = NULL;
     if (!(st = ystr(y, node, "id", path, 1, &id)) &&
         !(st = ystr(y, node, "command", path, 1, &cmd)) &&
-        !(st = ystr(y, node, "input", path, 0, &input)) && !(st = add_task(m, cap, &t, y->err)) &&
-        !(st = fill_task(t, dir, id, cmd, input ? input : "", vb_yaml_line(node), y->err)))
-        st = yoptions(y, node, path, &t->args, &t->n_args);
+        !(st = ystr(y, node, "input", path, 0, &input))) {
+        if ((st = add_task(m, cap, &t, y->err)) ||
+            (st = fill_task(t, dir, id, cmd, input ? input : "", vb_yaml_line(node), y->err)))
+            vb_error_locate(y->err, y->source, vb_yaml_line(node), 0, path);
+        else
+            st = yoptions(y, node, path, &t->args, &t->n_args);
+    }
     free(id);
     free(cmd);
     free(input);
@@ -584,8 +593,8 @@ static int ystudy_fields(const vb_yaml *y, struct fy_node *node, const char *dir
     return ycollect(y, vb_yaml_get(node, "collect"), s);
 }
 
-static int ystudy(const vb_yaml *y, struct fy_node *node, const char *dir, vb_batch_manifest *m,
-                  size_t *cap)
+/* Read one study's fields (sampled later, expand_studies). */
+static int ystudy(const vb_yaml *y, struct fy_node *node, const char *dir, vb_batch_manifest *m)
 {
     vb_batch_study *ns = vb_realloc(m->studies, (m->n_studies + 1) * sizeof *ns);
     if (!ns) return vb_error_set(y->err, VB_ENOMEM, "out of memory");
@@ -593,18 +602,45 @@ static int ystudy(const vb_yaml *y, struct fy_node *node, const char *dir, vb_ba
     vb_batch_study *s = &ns[m->n_studies++];
     memset(s, 0, sizeof *s);
     s->line = vb_yaml_line(node);
-    int st = ystudy_fields(y, node, dir, s);
-    if (!st && (st = vb_batch_study_sample(s, y->err)))
-        vb_error_locate(y->err, y->source, s->line, 0, "study");
-    for (size_t i = 0; !st && i < s->n_samples; i++) {
-        vb_batch_task *t = NULL;
-        char id[VB_ERROR_KEY_MAX + 32];
-        snprintf(id, sizeof id, "%s-%zu", s->id, i);
-        if ((st = add_task(m, cap, &t, y->err)) ||
-            (st = fill_task(t, "", id, s->command, s->template_path, s->line, y->err)))
+    return ystudy_fields(y, node, dir, s);
+}
+
+static size_t grid_points(const vb_batch_study *s);
+
+/* Sample every study and add its tasks, once the task count they come to is
+ * known to stay within VB_BATCH_MAX_TASKS (checked before anything is drawn,
+ * so a short file cannot make the reader fill the memory). */
+static int expand_studies(const vb_yaml *y, vb_batch_manifest *m, size_t *cap)
+{
+    size_t total = m->n_tasks;
+    for (size_t k = 0; k < m->n_studies; k++) {
+        const vb_batch_study *s = &m->studies[k];
+        size_t n = s->sampling == VB_BATCH_GRID ? grid_points(s) : s->n_samples;
+        if (n > (size_t)VB_BATCH_MAX_TASKS - total) {
+            vb_error_set(y->err, VB_EMODEL, "study '%s' brings the manifest to more than %d tasks",
+                         s->id, VB_BATCH_MAX_TASKS);
+            vb_error_locate(y->err, y->source, s->line, 0, "study");
+            return VB_EMODEL;
+        }
+        total += n;
+    }
+    int st = VB_OK;
+    for (size_t k = 0; !st && k < m->n_studies; k++) {
+        vb_batch_study *s = &m->studies[k];
+        if ((st = vb_batch_study_sample(s, y->err))) {
+            vb_error_locate(y->err, y->source, s->line, 0, "study");
             break;
-        t->study = (int)(m->n_studies - 1);
-        t->sample = i;
+        }
+        for (size_t i = 0; !st && i < s->n_samples; i++) {
+            vb_batch_task *t = NULL;
+            char id[VB_ERROR_KEY_MAX + 32];
+            snprintf(id, sizeof id, "%s-%zu", s->id, i);
+            if ((st = add_task(m, cap, &t, y->err)) ||
+                (st = fill_task(t, "", id, s->command, s->template_path, s->line, y->err)))
+                break;
+            t->study = (int)k;
+            t->sample = i;
+        }
     }
     return st;
 }
@@ -636,9 +672,10 @@ static int read_yaml(const char *text, size_t len, const char *file, const char 
                 void *it = NULL;
                 struct fy_node *t;
                 while (!st && (t = fy_node_sequence_iterate(n, &it)))
-                    st = ystudy(&y, t, dir, m, &cap);
+                    st = ystudy(&y, t, dir, m);
             } else
-                st = ystudy(&y, n, dir, m, &cap);
+                st = ystudy(&y, n, dir, m);
+            if (!st) st = expand_studies(&y, m, &cap);
         }
     }
     vb_yaml_free(&y);
@@ -721,15 +758,36 @@ int vb_batch_manifest_read(const char *path, vb_batch_manifest *m, vb_error *err
 
 /* ---- sampling ---- */
 
-static int sample_grid(vb_batch_study *s, vb_error *err)
+/* The points of a grid study, or 0 when there are none or more than
+ * VB_BATCH_MAX_TASKS. */
+static size_t grid_points(const vb_batch_study *s)
 {
     size_t total = 1;
     for (size_t j = 0; j < s->n_params; j++) {
         size_t n = s->params[j].values ? s->params[j].n_values : s->params[j].n;
-        if (n == 0 || total > 10000000 / n)
-            return vb_error_set(err, VB_ERANGE, "the grid has more than 1e7 points");
+        if (n == 0 || total > (size_t)VB_BATCH_MAX_TASKS / n) return 0;
         total *= n;
     }
+    return total;
+}
+
+/* Samples times parameters: the numbers a study holds (and, for lhs, the
+ * permutation entries), at most VB_BATCH_MAX_VALUES. */
+static int check_values(size_t n, size_t np, vb_error *err)
+{
+    if (np > 0 && n > (size_t)VB_BATCH_MAX_VALUES / np)
+        return vb_error_set(err, VB_ERANGE,
+                            "%zu samples of %zu parameters: more than %.0e values in one study", n,
+                            np, (double)VB_BATCH_MAX_VALUES);
+    return VB_OK;
+}
+
+static int sample_grid(vb_batch_study *s, vb_error *err)
+{
+    size_t total = grid_points(s);
+    if (total == 0) return vb_error_set(err, VB_ERANGE, "the grid has more than 1e7 points");
+    int st = check_values(total, s->n_params, err);
+    if (st) return st;
     if (!(s->samples = vb_malloc(total * s->n_params * sizeof *s->samples)))
         return vb_error_set(err, VB_ENOMEM, "out of memory");
     s->n_samples = total;
@@ -755,6 +813,8 @@ int vb_batch_study_sample(vb_batch_study *s, vb_error *err)
     if (s->sampling == VB_BATCH_GRID) return sample_grid(s, err);
     size_t n = s->n_samples, np = s->n_params;
     if (n == 0) return vb_error_set(err, VB_EINVAL, "samples must be at least 1");
+    int st = check_values(n, np, err);
+    if (st) return st;
     if (!(s->samples = vb_malloc(n * np * sizeof *s->samples)))
         return vb_error_set(err, VB_ENOMEM, "out of memory");
     vb_batch_rng r;

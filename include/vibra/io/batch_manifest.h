@@ -45,6 +45,12 @@
 extern "C" {
 #endif
 
+/* Limits that keep a short manifest from filling the memory: tasks in one
+ * manifest (plain ones and every study's samples together; about 200 bytes
+ * each once read), and samples times parameters in one study. */
+#define VB_BATCH_MAX_TASKS  10000000
+#define VB_BATCH_MAX_VALUES 100000000
+
 typedef enum vb_batch_sampling {
     VB_BATCH_GRID,
     VB_BATCH_LHS,
@@ -103,7 +109,8 @@ typedef struct vb_batch_manifest {
  * sampled and expanded into tasks `<study-id>-<index>` (index from 0).
  * Errors (VB_EPARSE, VB_EMODEL with file, line and key): a missing column,
  * an unknown key (with the nearest allowed one), an empty or duplicate id
- * (naming both lines), a bad options string, a bad parameter. */
+ * (naming both lines), a bad options string, a bad parameter, more than
+ * VB_BATCH_MAX_TASKS tasks (studies are counted before any is sampled). */
 int vb_batch_manifest_read(const char *path, vb_batch_manifest *m, vb_error *err);
 void vb_batch_manifest_free(vb_batch_manifest *m);
 
@@ -113,7 +120,9 @@ int vb_batch_split_options(const char *s, char ***words, size_t *n, vb_error *er
 void vb_batch_args_free(char **words, size_t n);
 
 /* Draw the samples of a study whose params, sampling, seed and n_samples are
- * set (grid: n_samples is computed). Fills s->samples. */
+ * set (grid: n_samples is computed). Fills s->samples. VB_ERANGE when the
+ * grid has more than VB_BATCH_MAX_TASKS points or samples times parameters
+ * exceeds VB_BATCH_MAX_VALUES. */
 int vb_batch_study_sample(vb_batch_study *s, vb_error *err);
 
 /* The seeded generator: state from splitmix64(seed), then xoshiro256**. */
