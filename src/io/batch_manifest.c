@@ -567,7 +567,7 @@ static int ystudy_fields(const vb_yaml *y, struct fy_node *node, const char *dir
     if ((st = yoptions(y, node, "study", &s->args, &s->n_args)) || (st = ysampling(y, node, s)))
         return st;
     double samples = 0, seed = 0;
-    if ((st = ycount(y, node, "samples", 1e7, 0, &samples)) ||
+    if ((st = ycount(y, node, "samples", VB_BATCH_MAX_TASKS, 0, &samples)) ||
         (st = ycount(y, node, "seed", 9007199254740992.0, 1, &seed)))
         return st;
     s->n_samples = (size_t)samples;
@@ -785,7 +785,8 @@ static int check_values(size_t n, size_t np, vb_error *err)
 static int sample_grid(vb_batch_study *s, vb_error *err)
 {
     size_t total = grid_points(s);
-    if (total == 0) return vb_error_set(err, VB_ERANGE, "the grid has more than 1e7 points");
+    if (total == 0)
+        return vb_error_set(err, VB_ERANGE, "the grid has more than %d points", VB_BATCH_MAX_TASKS);
     int st = check_values(total, s->n_params, err);
     if (st) return st;
     if (!(s->samples = vb_malloc(total * s->n_params * sizeof *s->samples)))

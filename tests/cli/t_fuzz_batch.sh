@@ -15,14 +15,20 @@ expect_stdout_empty
 expect_stderr_one_line
 expect_stderr_has "yaml-syntax-error-leak.yaml' line 3: YAML syntax error"
 
-case_begin "two studies of 6e6 samples: refused before any is sampled (at most 1e7 tasks)"
+case_begin "two studies of 6e5 samples: refused before any is sampled (at most 1e6 tasks)"
 run_t batch "$REG/studies-too-many-tasks.yaml"
 expect_status 2
 expect_stderr_one_line
-expect_stderr_has "studies-too-many-tasks.yaml' line 3: study: study 'b' brings the manifest to more than 10000000 tasks"
+expect_stderr_has "studies-too-many-tasks.yaml' line 3: study: study 'b' brings the manifest to more than 1000000 tasks"
 
-case_begin "1e7 LHS samples of 11 parameters: refused (at most 1e8 values in a study)"
+case_begin "1e6 LHS samples of 11 parameters: refused (at most 1e7 values in a study)"
 run_t batch "$REG/study-too-many-values.yaml"
 expect_status 2
 expect_stderr_one_line
-expect_stderr_has "study-too-many-values.yaml' line 2: study: 10000000 samples of 11 parameters: more than 1e+08 values"
+expect_stderr_has "study-too-many-values.yaml' line 2: study: 1000000 samples of 11 parameters: more than 1e+07 values"
+
+case_begin "1e7 LHS samples of 10 parameters (a fuzzer timeout): refused at once"
+run_t batch "$REG/study-1e7-lhs-timeout.yaml"
+expect_status 2
+expect_stderr_one_line
+expect_stderr_has "study-1e7-lhs-timeout.yaml' line 6: study.samples: must be a whole number from 0 to 1000000"

@@ -47,9 +47,10 @@ extern "C" {
 
 /* Limits that keep a short manifest from filling the memory: tasks in one
  * manifest (plain ones and every study's samples together; about 200 bytes
- * each once read), and samples times parameters in one study. */
-#define VB_BATCH_MAX_TASKS  10000000
-#define VB_BATCH_MAX_VALUES 100000000
+ * each once read), and samples times parameters in one study. At both
+ * limits a manifest reads in a few seconds and a few hundred MB. */
+#define VB_BATCH_MAX_TASKS  1000000
+#define VB_BATCH_MAX_VALUES 10000000
 
 typedef enum vb_batch_sampling {
     VB_BATCH_GRID,

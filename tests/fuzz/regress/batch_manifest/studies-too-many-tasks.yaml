@@ -1,3 +1,3 @@
 study:
-  - {id: a, command: modes, template: t.yaml, sampling: monte-carlo, samples: 6e6, parameters: {k: {min: 1, max: 2}}}
-  - {id: b, command: modes, template: t.yaml, sampling: lhs, samples: 6e6, parameters: {k: {min: 1, max: 2}}}
+  - {id: a, command: modes, template: t.yaml, sampling: monte-carlo, samples: 6e5, parameters: {k: {min: 1, max: 2}}}
+  - {id: b, command: modes, template: t.yaml, sampling: lhs, samples: 6e5, parameters: {k: {min: 1, max: 2}}}

@@ -3,7 +3,7 @@ study:
   command: modes
   template: t.yaml
   sampling: lhs
-  samples: 1e7
+  samples: 1e6
   parameters:
     p0: {min: 1, max: 2}
     p1: {min: 1, max: 2}
