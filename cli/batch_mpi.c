@@ -576,6 +576,11 @@ static void answer(coord *co, MPI_Status *ps)
             declare_dead(co, r, "could not be heard");
         else if (!p->dead)
             declare_dead(co, r, "sent a damaged request");
+        if (e == MPI_SUCCESS && p->hello && slot >= 0 && slot < p->n_slots) {
+            int64_t stop = TASK_STOP; /* so that the thread does not wait for ever */
+            p->stopped[slot] = 1;
+            MPI_Send(&stop, 1, MPI_INT64_T, r, TAG_TASK + slot, MPI_COMM_WORLD);
+        }
         return;
     }
     if (has) take_row(co, r, slot, &w);
