@@ -86,6 +86,7 @@ enum { TAG_HELLO = 10, TAG_REQUEST = 11, TAG_BEAT = 12, TAG_TASK = 100 };
 /* Replies to a request besides a task index. */
 #define TASK_STOP       (-1)
 #define TASK_WAIT       (-2)
+#define TASK_STOP_DEAD  (-3) /* stop; a rank died, so do not wait in MPI_Finalize */
 /* Seconds: rank 0's poll nap, a waiting thread's nap before it asks again,
  * how often rank 0 looks for silent ranks, the longest pause between a
  * worker's heartbeats, the default silence after which a rank is taken for
@@ -136,12 +137,12 @@ int batch_mpi_agree(int status)
  * about one run in three; mpirun then waits for the survivors forever). Under
  * recovery mpirun accepts a process that exits without MPI_Finalize, so: rank
  * 0, which knows when it took a rank for dead, skips MPI_Finalize then (its
- * results are closed by now); every rank otherwise finalizes under a
- * watchdog that, after FINALIZE_WAIT_S, flushes stdio and _exit()s with the
- * rank's status. Without recovery mpirun has ended the job on the death, and
- * MPI_Finalize is called as usual. */
+ * results are closed by now), as does a worker told so with its last stop
+ * (TASK_STOP_DEAD); every rank otherwise finalizes under a watchdog that, after FINALIZE_WAIT_S,
+ * flushes stdio and _exit()s with the rank's status. Without recovery mpirun has ended the job on
+ * the death, and MPI_Finalize is called as usual. */
 static int final_status; /* this rank's exit status, for the watchdog */
-static int peer_died;    /* rank 0 took a worker rank for dead */
+static int peer_died;    /* rank 0 took a worker rank for dead (a worker: was told so) */
 
 static int recovery_on(void)
 {
@@ -179,7 +180,7 @@ void batch_mpi_finalize(void)
         MPI_Finalize();
         return;
     }
-    if (peer_died) return; /* rank 0: a rank died; MPI_Finalize could wait for it forever */
+    if (peer_died) return; /* a rank died: MPI_Finalize could wait for it forever */
     watchdog w = {PTHREAD_MUTEX_INITIALIZER, PTHREAD_COND_INITIALIZER, 0};
     pthread_t th;
     int watching = pthread_create(&th, NULL, watchdog_main, &w) == 0;
@@ -331,6 +332,7 @@ static int worker_exchange(batch_ctx *c, int slot, const batch_row *row, size_t 
             raise(SIGKILL); /* testing aid: the task just handed out stays unfinished */
         pthread_mutex_unlock(&mpi_lock);
         if (e != MPI_SUCCESS) next = TASK_STOP; /* rank 0 is gone: stop */
+        if (next == TASK_STOP_DEAD) peer_died = 1;
         if (next != TASK_WAIT) break;
         /* nothing to hand out now, but tasks are still out on other ranks */
         row = NULL;
@@ -595,7 +597,10 @@ static void answer(coord *co, MPI_Status *ps)
         out_add(co, 1);
     } else if (out_get(co) > 0 && !stopping(c))
         next = TASK_WAIT;
-    if (next == TASK_STOP) p->stopped[slot] = 1;
+    if (next == TASK_STOP) {
+        p->stopped[slot] = 1;
+        if (peer_died) next = TASK_STOP_DEAD;
+    }
     if (MPI_Send(&next, 1, MPI_INT64_T, r, TAG_TASK + slot, MPI_COMM_WORLD) != MPI_SUCCESS)
         declare_dead(co, r, "could not be reached");
 }
