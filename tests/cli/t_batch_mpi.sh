@@ -74,9 +74,12 @@ EOF
     [ "$(rows "$1")" = "$(rows "$B/one.csv")" ] || fail "rows differ from the single-machine run"
   }
 
+  # The killed-rank cases run every task in a process of its own (--fresh, a few ms a
+  # task) so that each rank holds tasks when it dies; with the long-lived workers these
+  # tasks take about a millisecond and rank 0 could run them all before the others start.
   case_begin "batch mpi: rank 1 of 3 killed mid-batch, --enable-recovery: the others re-run its task"
   VIBRA_BATCH_TEST_DIE_AFTER=2:1 VIBRA_BATCH_RANK_TIMEOUT=2 mpi -n 3 --oversubscribe \
-    --enable-recovery "$VIBRA" batch "$B/m.csv" --out "$B/rec1.csv" --jobs 1 \
+    --enable-recovery "$VIBRA" batch "$B/m.csv" --out "$B/rec1.csv" --jobs 1 --fresh \
     >"$WORK/stdout" 2>"$WORK/stderr"
   STATUS=$?
   expect_status 0
@@ -87,7 +90,7 @@ EOF
 
   case_begin "batch mpi: both workers of 3 killed, --enable-recovery: rank 0 finishes alone"
   VIBRA_BATCH_TEST_DIE_AFTER=2 VIBRA_BATCH_RANK_TIMEOUT=2 mpi -n 3 --oversubscribe \
-    --enable-recovery "$VIBRA" batch "$B/m.csv" --out "$B/rec2.csv" --jobs 1 \
+    --enable-recovery "$VIBRA" batch "$B/m.csv" --out "$B/rec2.csv" --jobs 1 --fresh \
     >"$WORK/stdout" 2>"$WORK/stderr"
   STATUS=$?
   expect_status 0
@@ -97,7 +100,7 @@ EOF
 
   case_begin "batch mpi: -n 2, 2 threads a rank, the worker killed, recovery set by the environment"
   OMPI_MCA_orte_enable_recovery=1 VIBRA_BATCH_TEST_DIE_AFTER=1 VIBRA_BATCH_RANK_TIMEOUT=2 \
-    mpi -n 2 "$VIBRA" batch "$B/m.csv" --out "$B/rec3.csv" --jobs 2 >"$WORK/stdout" 2>"$WORK/stderr"
+    mpi -n 2 "$VIBRA" batch "$B/m.csv" --out "$B/rec3.csv" --jobs 2 --fresh >"$WORK/stdout" 2>"$WORK/stderr"
   STATUS=$?
   expect_status 0
   expect_stderr_has "rank 1 sent nothing for .* taken for dead; its 2 unfinished tasks run"
@@ -105,7 +108,7 @@ EOF
 
   case_begin "batch mpi: a rank killed under plain mpirun ends the job; --resume: every id exactly once"
   VIBRA_BATCH_TEST_DIE_AFTER=2 mpi -n 3 --oversubscribe "$VIBRA" batch "$B/m.csv" \
-    --out "$B/killed.csv" --jobs 1 >"$WORK/stdout" 2>"$WORK/stderr"
+    --out "$B/killed.csv" --jobs 1 --fresh >"$WORK/stdout" 2>"$WORK/stderr"
   STATUS=$?
   [ "$STATUS" -ne 0 ] || fail "mpirun should report the killed rank"
   n=$(python3 -c 'import csv,sys; print(len(list(csv.DictReader(open(sys.argv[1], newline="")))))' "$B/killed.csv")
