@@ -11,7 +11,9 @@
  * Z is complex symmetric, so H_oi = H_io (reciprocity) holds to the solver's
  * accuracy. Threads take frequencies in a dynamic schedule, each with its own
  * values, vectors and numeric object; the first failing frequency (lowest
- * index) is the one reported. Reference: T. A. Davis, "Algorithm 832: UMFPACK
+ * index) is the one reported. The LU storage of one frequency is reused by
+ * the next (lu_cache_internal.h): a fresh 100-MB block per frequency cost
+ * more in page faults than the factorisation itself. Reference: T. A. Davis, "Algorithm 832: UMFPACK
  * V4.3, an unsymmetric-pattern multifrontal method", ACM TOMS 30, 2004.
  */
 #include "vibra/response/frf_sparse.h"
@@ -27,6 +29,7 @@
 
 #include "base/util_internal.h"
 #include "response/csc_sum_impl.h"
+#include "response/lu_cache_internal.h"
 #include "vibra/base/alloc.h"
 #include "vibra/base/sparse.h"
 #include "vibra/modal/modes_sparse.h"
@@ -306,8 +309,12 @@ int vb_frf_sparse_eval(const vb_sparse_system *sys, size_t n_in, const long *inp
     p.n_freq = n_freq;
     int *status = st ? NULL : vb_calloc(n_freq ? n_freq : 1, sizeof *status);
     if (st == VB_OK && !status) st = vb_error_set(err, VB_ENOMEM, "out of memory");
-    if (st == VB_OK && run(&p, &o, freq_hz, re, im, status))
-        st = vb_error_set(err, VB_ENOMEM, "out of memory for the sparse LU workspaces");
+    if (st == VB_OK) {
+        vb_lu_cache_begin(); /* each LU reuses the memory of the one before */
+        if (run(&p, &o, freq_hz, re, im, status))
+            st = vb_error_set(err, VB_ENOMEM, "out of memory for the sparse LU workspaces");
+        vb_lu_cache_end();
+    }
     for (size_t k = 0; st == VB_OK && k < n_freq; k++)
         if (status[k]) st = frequency_error(status[k], freq_hz[k], err);
     free(status);
