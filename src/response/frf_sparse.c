@@ -19,6 +19,7 @@
 #include "vibra/response/frf_sparse.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,6 +34,37 @@
 #include "vibra/base/alloc.h"
 #include "vibra/base/sparse.h"
 #include "vibra/modal/modes_sparse.h"
+
+/* OpenBLAS, the BLAS libvibra links (its cblas.h is not on every include path). */
+int openblas_get_num_threads(void);
+void openblas_set_num_threads(int num_threads);
+
+/* While runs with several frequency threads are under way, the BLAS that
+ * UMFPACK calls runs single-threaded: its own threads would compete with the
+ * frequency threads for the same cores (measured on 10 frequencies of the
+ * 100 172-DOF lattice, 2 cores: 50 % more CPU time, no gain in wall time).
+ * The first such run saves the BLAS thread count, the last one restores it. */
+static struct {
+    pthread_mutex_t mu;
+    int runs, saved;
+} blas = {.mu = PTHREAD_MUTEX_INITIALIZER};
+
+static void blas_serial_begin(void)
+{
+    pthread_mutex_lock(&blas.mu);
+    if (blas.runs++ == 0) {
+        blas.saved = openblas_get_num_threads();
+        if (blas.saved > 1) openblas_set_num_threads(1);
+    }
+    pthread_mutex_unlock(&blas.mu);
+}
+
+static void blas_serial_end(void)
+{
+    pthread_mutex_lock(&blas.mu);
+    if (--blas.runs == 0 && blas.saved > 1) openblas_set_num_threads(blas.saved);
+    pthread_mutex_unlock(&blas.mu);
+}
 
 /* Below this reciprocal condition estimate Z(0) counts as singular: a
  * rigid-body mode leaves pivots of rounding size, about 1e-16 of the others,
@@ -271,7 +303,7 @@ static int run(const fs_plan *p, const vb_frf_sparse_opts *o, const double *freq
     size_t nf = p->n_freq, np = p->n_in * p->n_out;
     int nt = thread_count(o, nf), oom = 0;
     double done = 0;
-    (void)nt;
+    if (nt > 1) blas_serial_begin();
     VB_OMP("omp parallel num_threads(nt)")
     {
         fs_work w = {0};
@@ -294,6 +326,7 @@ static int run(const fs_plan *p, const vb_frf_sparse_opts *o, const double *freq
         free(hr), free(hi);
         work_free(&w);
     }
+    if (nt > 1) blas_serial_end();
     return oom ? VB_ENOMEM : VB_OK;
 }
 
