@@ -47,6 +47,7 @@ while [ "$r" -le "$RUNS" ]; do
   if [ $have_scipy = 1 ]; then
     run scipy $PY "$here/frf_sparse_scipy.py" "$P" "$Q" "$NF" --stride "$S" --route "$route" \
       --h "$T/h_vibra1.txt"
+    [ "$route" != auto ] || grep '^route_' "$T/cur" | tr '\n' ' ' | sed 's/ $//' >"$T/routes"
     route=$(get "$T/scipy" route)
   fi
   r=$((r + 1))
@@ -72,7 +73,7 @@ echo "vibra vs raw UMFPACK loop: max |dH| / max |H| = $(diff_h "$T/h_vibra1.txt"
 awk -v a="$w1" -v b="$w2" -v r="$wr" 'BEGIN {
   printf "vibra1/raw %.3f   vibra1/vibra2 %.2f (speed-up of 2 threads)\n", a / r, a / b }'
 if [ -f "$T/scipy" ]; then
-  echo "scipy route: $(get "$T/scipy" route) ($(grep '^route_' "$T/scipy" | tr '\n' ' '| sed 's/ $//'))"
+  echo "scipy route: $(get "$T/scipy" route) (chosen on the first frequency: $(cat "$T/routes"))"
   echo "vibra vs scipy: max |dH| / max |H| = $(get "$T/scipy" max_rel_err)," \
     "max pointwise |dH| / |H| = $(get "$T/scipy" max_pointwise_rel_err)"
   awk -v a="$w1" -v b="$w2" -v s="$(get "$T/scipy" scipy_s)" 'BEGIN {

@@ -28,7 +28,11 @@
  * threads (one numeric factorisation per thread at a time, the symbolic one
  * shared); each frequency is computed by the same operations whatever the
  * thread count, so the results do not depend on it. Memory: the pattern of
- * K + M + C (complex values) and one LU factor per thread.
+ * K + M + C (complex values) and one LU factor per thread; the LU storage of
+ * one frequency is reused by the next (SuiteSparse's allocation functions
+ * are hooked, once per process, to keep large freed blocks while a run is
+ * under way; nothing is kept after it). While a run uses more than one
+ * thread, OpenBLAS runs single-threaded (its thread count is restored after).
  *
  * Modal damping ratios (sys->zeta_modal) are not a sparse C: the direct
  * method refuses a system that has them (VB_EUNSUPPORTED).
