@@ -199,7 +199,8 @@ int main(int argc, char **argv)
     vb_sparse_system s;
     lattice(p, q, k, m, ra, rb, &s);
     size_t nf = (ng + stride - 1) / stride;
-    double *f = malloc(nf * sizeof *f), *re = malloc(nf * sizeof *re), *im = malloc(nf * sizeof *im);
+    double *f = malloc(nf * sizeof *f), *re = malloc(nf * sizeof *re),
+           *im = malloc(nf * sizeof *im);
     for (size_t i = 0; i < nf; i++)
         f[i] = 0.1 + (5.0 - 0.1) * (double)(i * stride) / (double)(ng > 1 ? ng - 1 : 1);
     printf("n %zu\nnnz_upper %zu\nfrequencies %zu\nmethod %s\nthreads %d\nload1 %.2f\n", n,
@@ -230,8 +231,7 @@ int main(int argc, char **argv)
     double wall = now_s() - t0, cpu = clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
-    if (nf)
-        printf("wall_s %.4f\ncpu_s %.4f\nper_freq_s %.4f\n", wall, cpu, wall / (double)nf);
+    if (nf) printf("wall_s %.4f\ncpu_s %.4f\nper_freq_s %.4f\n", wall, cpu, wall / (double)nf);
     printf("maxrss_bytes %.0f\n", 1024.0 * (double)ru.ru_maxrss);
     if (hfile && nf) {
         FILE *h = fopen(hfile, "w");

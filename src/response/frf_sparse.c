@@ -12,9 +12,10 @@
  * accuracy. Threads take frequencies in a dynamic schedule, each with its own
  * values, vectors and numeric object; the first failing frequency (lowest
  * index) is the one reported. The LU storage of one frequency is reused by
- * the next (lu_cache_internal.h): a fresh 100-MB block per frequency cost
- * more in page faults than the factorisation itself. Reference: T. A. Davis, "Algorithm 832: UMFPACK
- * V4.3, an unsymmetric-pattern multifrontal method", ACM TOMS 30, 2004.
+ * the next (lu_cache_internal.h): a fresh 160-MB block per frequency cost
+ * more in page faults than the factorisation itself. Reference: T. A. Davis,
+ * "Algorithm 832: UMFPACK V4.3, an unsymmetric-pattern multifrontal method",
+ * ACM TOMS 30, 2004.
  */
 #include "vibra/response/frf_sparse.h"
 

@@ -1,6 +1,7 @@
 /*
  * lu_cache_internal.h: reuse of SuiteSparse's large memory blocks between the
- * numeric factorisations of one run (library-internal, not installed; used by frf_sparse.c and its test).
+ * numeric factorisations of one run (library-internal, not installed; used
+ * by frf_sparse.c and its test).
  *
  * Each umfpack_zl_numeric allocates its LU storage afresh (one block of about
  * 1.6× the factor, 160 MB for a 100 000-DOF lattice) and umfpack_zl_free_numeric
