@@ -11,12 +11,16 @@
  * Z is complex symmetric, so H_oi = H_io (reciprocity) holds to the solver's
  * accuracy. Threads take frequencies in a dynamic schedule, each with its own
  * values, vectors and numeric object; the first failing frequency (lowest
- * index) is the one reported. Reference: T. A. Davis, "Algorithm 832: UMFPACK
- * V4.3, an unsymmetric-pattern multifrontal method", ACM TOMS 30, 2004.
+ * index) is the one reported. The LU storage of one frequency is reused by
+ * the next (lu_cache_internal.h): a fresh 160-MB block per frequency cost
+ * more in page faults than the factorisation itself. Reference: T. A. Davis,
+ * "Algorithm 832: UMFPACK V4.3, an unsymmetric-pattern multifrontal method",
+ * ACM TOMS 30, 2004.
  */
 #include "vibra/response/frf_sparse.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,9 +31,41 @@
 
 #include "base/util_internal.h"
 #include "response/csc_sum_impl.h"
+#include "response/lu_cache_internal.h"
 #include "vibra/base/alloc.h"
 #include "vibra/base/sparse.h"
 #include "vibra/modal/modes_sparse.h"
+
+/* OpenBLAS, the BLAS libvibra links (its cblas.h is not on every include path). */
+int openblas_get_num_threads(void);
+void openblas_set_num_threads(int num_threads);
+
+/* While runs with several frequency threads are under way, the BLAS that
+ * UMFPACK calls runs single-threaded: its own threads would compete with the
+ * frequency threads for the same cores (measured on 10 frequencies of the
+ * 100 172-DOF lattice, 2 cores: 50 % more CPU time, no gain in wall time).
+ * The first such run saves the BLAS thread count, the last one restores it. */
+static struct {
+    pthread_mutex_t mu;
+    int runs, saved;
+} blas = {.mu = PTHREAD_MUTEX_INITIALIZER};
+
+static void blas_serial_begin(void)
+{
+    pthread_mutex_lock(&blas.mu);
+    if (blas.runs++ == 0) {
+        blas.saved = openblas_get_num_threads();
+        if (blas.saved > 1) openblas_set_num_threads(1);
+    }
+    pthread_mutex_unlock(&blas.mu);
+}
+
+static void blas_serial_end(void)
+{
+    pthread_mutex_lock(&blas.mu);
+    if (--blas.runs == 0 && blas.saved > 1) openblas_set_num_threads(blas.saved);
+    pthread_mutex_unlock(&blas.mu);
+}
 
 /* Below this reciprocal condition estimate Z(0) counts as singular: a
  * rigid-body mode leaves pivots of rounding size, about 1e-16 of the others,
@@ -268,7 +304,7 @@ static int run(const fs_plan *p, const vb_frf_sparse_opts *o, const double *freq
     size_t nf = p->n_freq, np = p->n_in * p->n_out;
     int nt = thread_count(o, nf), oom = 0;
     double done = 0;
-    (void)nt;
+    if (nt > 1) blas_serial_begin();
     VB_OMP("omp parallel num_threads(nt)")
     {
         fs_work w = {0};
@@ -291,6 +327,7 @@ static int run(const fs_plan *p, const vb_frf_sparse_opts *o, const double *freq
         free(hr), free(hi);
         work_free(&w);
     }
+    if (nt > 1) blas_serial_end();
     return oom ? VB_ENOMEM : VB_OK;
 }
 
@@ -306,8 +343,12 @@ int vb_frf_sparse_eval(const vb_sparse_system *sys, size_t n_in, const long *inp
     p.n_freq = n_freq;
     int *status = st ? NULL : vb_calloc(n_freq ? n_freq : 1, sizeof *status);
     if (st == VB_OK && !status) st = vb_error_set(err, VB_ENOMEM, "out of memory");
-    if (st == VB_OK && run(&p, &o, freq_hz, re, im, status))
-        st = vb_error_set(err, VB_ENOMEM, "out of memory for the sparse LU workspaces");
+    if (st == VB_OK) {
+        vb_lu_cache_begin(); /* each LU reuses the memory of the one before */
+        if (run(&p, &o, freq_hz, re, im, status))
+            st = vb_error_set(err, VB_ENOMEM, "out of memory for the sparse LU workspaces");
+        vb_lu_cache_end();
+    }
     for (size_t k = 0; st == VB_OK && k < n_freq; k++)
         if (status[k]) st = frequency_error(status[k], freq_hz[k], err);
     free(status);
