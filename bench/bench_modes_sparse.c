@@ -17,7 +17,11 @@
  * The raw loop is what vibra's path reduces to, written directly: one
  * cholmod_l_analyze + cholmod_l_factorize (supernodal LLᵀ) of K − σM, then
  * dsaupd/dseupd (mode 3, ncv 30 and tol 1e-12 as vibra's defaults) with cholmod_l_solve2 and the
- * CSC product by M; σ the same as vibra's.
+ * CSC product by M; σ the same as vibra's, and the same start vector (vibra's fixed
+ * pseudo-random vector through OP, start_vector below), so both do the same
+ * iterations: ARPACK's own random start would converge in a different number of
+ * restarts by luck (46 against 57 solves on the 316 x 317 lattice) and the ratio
+ * would measure that, not the overhead.
  */
 #include <math.h>
 #include <stdio.h>
@@ -115,6 +119,17 @@ static cholmod_sparse view(const vb_csc *a)
     return s;
 }
 
+/* vibra's start vector before OP (src/modal/modes_sparse.c, lanczos_run): xorshift64*
+ * from a fixed seed, uniform in [-1, 1). */
+static void start_vector(size_t n, double *r)
+{
+    unsigned long long seed = 0x9e3779b97f4a7c15ull;
+    for (size_t i = 0; i < n; i++) {
+        seed ^= seed >> 12, seed ^= seed << 25, seed ^= seed >> 27;
+        r[i] = (double)((seed * 2685821657736338717ull) >> 11) * 0x1.0p-52 - 1.0;
+    }
+}
+
 /* The raw loop: returns the time; lambda gets the NEV eigenvalues. */
 static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambda, size_t *fbytes)
 {
@@ -131,7 +146,7 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
     *fbytes = 8 * (L->xsize + L->ssize);
     double t_factor = now_s() - t0;
     long ops = 0;
-    a_int n = (a_int)sys->n, ido = 0, info = 0, iparam[11] = {0}, ipntr[14] = {0};
+    a_int n = (a_int)sys->n, ido = 0, info = 1, iparam[11] = {0}, ipntr[14] = {0};
     a_int lworkl = NCV * (NCV + 8), select[NCV];
     double *resid = calloc((size_t)n, 8), *v = calloc((size_t)n * NCV, 8);
     double *workd = calloc(3 * (size_t)n, 8), *workl = calloc((size_t)lworkl, 8);
@@ -141,6 +156,12 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
     memset(&B, 0, sizeof B);
     B.nrow = (size_t)n, B.ncol = 1, B.nzmax = (size_t)n, B.d = (size_t)n;
     B.xtype = CHOLMOD_REAL, B.dtype = CHOLMOD_DOUBLE;
+    start_vector(sys->n, resid); /* resid = OP r, as vibra */
+    vb_csc_matvec(sys->M, resid, tmp);
+    B.x = tmp;
+    cholmod_l_solve2(CHOLMOD_A, L, &B, NULL, &X, NULL, &Y, &E, &c);
+    memcpy(resid, X->x, (size_t)n * 8);
+    ops++;
     for (;;) {
         dsaupd_c(&ido, "G", n, "LM", NEV, TOL, resid, NCV, v, n, iparam, ipntr, workd, workl,
                  lworkl, &info);

@@ -4,8 +4,12 @@
 # (vb_modes_sparse_solve: CHOLMOD + ARPACK shift-invert Lanczos) against
 # scipy.sparse.linalg.eigsh in shift-invert mode and against the raw
 # ARPACK + CHOLMOD loop written directly in bench_modes_sparse.c (the bound).
-# Each method runs in its own process, so its peak memory (getrusage maxrss)
-# is its own; the factor's bytes are CHOLMOD's L. Best of RUNS times.
+# All three start Lanczos from the same vector with the same shift, ncv and
+# tolerance, so they do the same iterations. Each method runs in its own
+# process, so its peak memory (getrusage maxrss) is its own; the factor's bytes
+# are CHOLMOD's L. The three are interleaved RUNS times (the machine may be
+# shared: a slow spell hits all three alike) and the best time of each is kept;
+# the load average is printed before and after.
 # Aims (issue 15): vibra >= 3x faster than SciPy, <= 1.2x the raw loop,
 # peak memory within 2x of the factor's.
 # usage: bench/modes_sparse.sh BUILD_DIR [P Q RUNS]
@@ -18,18 +22,34 @@ PY=/usr/bin/python3
 here=$(dirname "$0")
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
-OPENBLAS_NUM_THREADS=1 "$B/bench_modes_sparse" "$P" "$Q" vibra "$RUNS" >"$T/vibra"
-OPENBLAS_NUM_THREADS=1 "$B/bench_modes_sparse" "$P" "$Q" raw "$RUNS" >"$T/raw"
-grep '^cpu:' "$T/vibra"
 get() { awk -v k="$2" '$1 == k { print $2 }' "$1"; }
-sigma=$(get "$T/vibra" sigma)
-if $PY -c 'import scipy' 2>/dev/null; then
-  OPENBLAS_NUM_THREADS=1 $PY "$here/modes_sparse_scipy.py" "$P" "$Q" "$sigma" "$RUNS" >"$T/scipy"
-else
-  printf 'scipy_s nan\nmax_rel_err nan\nmaxrss_bytes 0\n' >"$T/scipy"
-  echo "(python3-scipy missing: make bench-deps)" >&2
-fi
-echo "lattice $P x $Q: n = $(get "$T/vibra" n) DOFs, nnz(K upper) = $(get "$T/vibra" nnz_K), sigma = $sigma"
+have_scipy=1
+$PY -c 'import scipy' 2>/dev/null || { have_scipy=0; echo "(python3-scipy missing: make bench-deps)" >&2; }
+echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
+# keep, per method, the run with the smallest time
+keep() { # method file time-key
+  if [ ! -f "$T/$1" ] || awk -v a="$(get "$3" "$2")" -v b="$(get "$T/$1" "$2")" 'BEGIN { exit !(a < b) }'; then
+    cp "$3" "$T/$1"
+  fi
+}
+r=0
+sigma=
+while [ $r -lt "$RUNS" ]; do
+  OPENBLAS_NUM_THREADS=1 "$B/bench_modes_sparse" "$P" "$Q" vibra 1 >"$T/run"
+  keep vibra solve_s "$T/run"
+  sigma=$(get "$T/run" sigma)
+  OPENBLAS_NUM_THREADS=1 "$B/bench_modes_sparse" "$P" "$Q" raw 1 >"$T/run"
+  keep raw solve_s "$T/run"
+  if [ $have_scipy = 1 ]; then
+    OPENBLAS_NUM_THREADS=1 $PY "$here/modes_sparse_scipy.py" "$P" "$Q" "$sigma" 1 >"$T/run"
+    keep scipy scipy_s "$T/run"
+  fi
+  r=$((r + 1))
+done
+[ $have_scipy = 1 ] || printf 'scipy_s nan\nmax_rel_err nan\nmaxrss_bytes 0\n' >"$T/scipy"
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
+grep '^cpu:' "$T/vibra"
+echo "lattice $P x $Q: n = $(get "$T/vibra" n) DOFs, nnz(K upper) = $(get "$T/vibra" nnz_K), sigma = $sigma; best of $RUNS interleaved runs"
 printf '%-8s %10s %12s %14s %18s %12s\n' method solve_s max_rel_err peak_rss_MB solve_rss_MB factor_MB
 for m in vibra raw scipy; do
   awk -v m=$m -v t="$(get "$T/$m" solve_s)$(get "$T/$m" scipy_s)" -v e="$(get "$T/$m" max_rel_err)" \

@@ -1,7 +1,9 @@
 """SciPy peer for bench/modes_sparse.sh: the lowest 10 modes of the same
 P x Q lattice (masses m = 2 kg, springs k = 1e4 N/m, edges held to ground) by
 scipy.sparse.linalg.eigsh(K, 10, M, sigma, which='LM') in shift-invert mode,
-with vibra's ncv (30) and ARPACK tolerance (1e-12), so the three do the same work.
+with vibra's ncv (30), ARPACK tolerance (1e-12) and start vector (v0: vibra's fixed
+pseudo-random vector through OP, made before the clock starts), so the three do the
+same iterations.
 
 usage: /usr/bin/python3 modes_sparse_scipy.py P Q SIGMA RUNS
 prints "scipy_s <best>", "max_rel_err <vs closed form>", "rss_before_bytes <resident
@@ -29,10 +31,24 @@ K = (sp.kron(chain(p), sp.identity(q)) + sp.kron(sp.identity(p), chain(q))).tocs
 M = (m * sp.identity(p * q)).tocsc()
 with open("/proc/self/statm") as f:
     rss0 = int(f.read().split()[1]) * resource.getpagesize()
+
+
+def start_vector(n):
+    """vibra's start before OP (src/modal/modes_sparse.c): xorshift64*, uniform in [-1, 1)."""
+    r, s, mask = np.empty(n), 0x9E3779B97F4A7C15, (1 << 64) - 1
+    for i in range(n):
+        s ^= s >> 12
+        s ^= (s << 25) & mask
+        s ^= s >> 27
+        r[i] = (((s * 2685821657736338717) & mask) >> 11) * 2.0**-52 - 1.0
+    return r
+
+
+v0 = sla.splu((K - sigma * M).tocsc()).solve(M @ start_vector(p * q))  # OP r, as vibra
 best = 1e300
 for _ in range(runs):
     t0 = time.perf_counter()
-    w, v = sla.eigsh(K, 10, M, sigma=sigma, which="LM", ncv=30, tol=1e-12)
+    w, v = sla.eigsh(K, 10, M, sigma=sigma, which="LM", ncv=30, tol=1e-12, v0=v0)
     best = min(best, time.perf_counter() - t0)
 i = np.arange(1, p + 1)[:, None]
 j = np.arange(1, q + 1)[None, :]
