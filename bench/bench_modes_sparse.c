@@ -14,6 +14,7 @@
  *   max_rel_err <largest |f − f_exact| / f_exact over the 10>
  *   rss_before_bytes <resident memory before the solves (model and matrices)>
  *   maxrss_bytes <peak resident memory of the process>
+ *   lambda_1 .. lambda_10 <the eigenvalues, rad²/s², as computed (%.17g)>
  * The raw loop is what vibra's path reduces to, written directly: one
  * cholmod_l_analyze + cholmod_l_factorize (supernodal LLᵀ) of K − σM, then
  * dsaupd/dseupd (mode 3, ncv 30 and tol 1e-12 as vibra's defaults) with cholmod_l_solve2 and the
@@ -242,6 +243,8 @@ int main(int argc, char **argv)
     if (!raw) printf("assemble_s %.6f\n", t_asm);
     printf("solve_s %.6f\nfactor_bytes %zu\nmax_rel_err %.3g\nmaxrss_bytes %ld\n", best, fbytes,
            max_rel_err(p, q, k, m, lambda), ru.ru_maxrss * 1024L);
+    for (int j = 0; j < NEV; j++)
+        printf("lambda_%d %.17g\n", j + 1, lambda[j]);
     vb_sparse_system_free(&sys);
     vb_model_free(model);
     return 0;

@@ -51,6 +51,7 @@
 
 #include <cholmod.h>
 
+#include "hugepage_internal.h"
 #include "vibra/base/alloc.h"
 
 struct vb_sparse_factor {
@@ -196,8 +197,24 @@ static double estimate_bytes(const vb_sparse_factor *f)
     return 16.0 * f->c.lnz + 56.0 * n;
 }
 
+/* Allocate a supernodal symbolic factor's values (what cholmod_l_factorize
+ * does first, by the same call) and advise them onto huge pages. */
+static int allocate_super(vb_sparse_factor *f, vb_error *err)
+{
+    cholmod_factor *L = f->L;
+    if (!L->is_super || L->xtype != CHOLMOD_PATTERN) return VB_OK;
+    if (!cholmod_l_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, L, &f->c) || L->xtype != CHOLMOD_REAL) {
+        if (f->c.status >= CHOLMOD_OK) f->c.status = CHOLMOD_OUT_OF_MEMORY;
+        return cholmod_fail(&f->c, "factor allocation", err);
+    }
+    vb_hugepage_advise(L->x, L->xsize * sizeof(double));
+    return VB_OK;
+}
+
 static int numeric(vb_sparse_factor *f, cholmod_sparse *s, vb_error *err)
 {
+    int st = allocate_super(f, err);
+    if (st) return st;
     int ok = cholmod_l_factorize(s, f->L, &f->c);
     if (!ok || f->c.status < CHOLMOD_OK || f->L->xtype == CHOLMOD_PATTERN) {
         if (f->c.status >= CHOLMOD_OK) f->c.status = CHOLMOD_OUT_OF_MEMORY;

@@ -21,6 +21,7 @@
 
 #include <arpack.h>
 
+#include "base/hugepage_internal.h"
 #include "vibra/base/alloc.h"
 #include "vibra/base/sparse.h"
 
@@ -185,6 +186,7 @@ static int lanczos_alloc(lanczos *w, size_t n, size_t nev, size_t ncv)
     w->d = vb_calloc(nev, sizeof(double));
     w->tmp = vb_malloc(n * sizeof(double));
     w->select = vb_calloc(ncv, sizeof(a_int));
+    if (w->v) vb_hugepage_advise(w->v, n * ncv * sizeof(double));
     return w->resid && w->v && w->workd && w->workl && w->d && w->tmp && w->select ? VB_OK
                                                                                    : VB_ENOMEM;
 }
@@ -284,6 +286,7 @@ static int alloc_result(vb_modes_sparse *m, size_t n, size_t k)
     m->participation = vb_calloc(a, sizeof(double));
     m->effective_mass = vb_calloc(a, sizeof(double));
     m->residual = vb_calloc(a, sizeof(double));
+    if (m->shape) vb_hugepage_advise(m->shape, n * a * sizeof(double));
     return m->kind && m->lambda && m->omega_rad_s && m->freq_hz && m->period_s && m->shape &&
                    m->participation && m->effective_mass && m->residual
                ? VB_OK
