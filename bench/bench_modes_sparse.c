@@ -10,6 +10,7 @@
  *   n <DOFs>, nnz_K <stored entries>, sigma <shift>
  *   assemble_s <vb_model_assemble_sparse>            (vibra only)
  *   solve_s <best of RUNS: the 10 modes from the assembled matrices>
+ *   solve_cpu_s <processor time of that best run, all threads>
  *   factor_bytes <the factor of K − σM>
  *   max_rel_err <largest |f − f_exact| / f_exact over the 10>
  *   rss_before_bytes <resident memory before the solves (model and matrices)>
@@ -46,6 +47,14 @@ static double now_s(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Processor time of the process (all threads), s. */
+static double cpu_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
@@ -213,17 +222,19 @@ int main(int argc, char **argv)
     double t_asm = now_s() - t0;
     vb_modes_sparse_opts o = vb_modes_sparse_opts_default();
     o.n_modes = NEV;
-    double best = 1e300, lambda[NEV], sigma = 0;
+    double best = 1e300, best_cpu = 0, lambda[NEV], sigma = 0;
     long rss0 = rss_now(); /* model and matrices built: the solve's memory comes on top */
     size_t fbytes = 0;
     for (int r = 0; r < runs && !raw; r++) {
         vb_modes_sparse res;
+        double c0 = cpu_s();
         t0 = now_s();
         if (vb_modes_sparse_solve(&sys, &o, &res, &err)) {
             fprintf(stderr, "%s\n", err.message);
             return 1;
         }
-        best = fmin(best, now_s() - t0);
+        double t = now_s() - t0, c = cpu_s() - c0;
+        if (t < best) best = t, best_cpu = c;
         fprintf(stderr, "vibra: %zu solves, %zu restarts, %.3f s\n", res.op_applications,
                 res.iterations, now_s() - t0);
         sigma = res.sigma;
@@ -234,15 +245,17 @@ int main(int argc, char **argv)
     if (raw) {
         /* vibra's shift: -shift_rel times the Gershgorin bound 8k/m of this lattice */
         sigma = -vb_modes_sparse_opts_default().shift_rel * 8.0 * k / m;
-        for (int r = 0; r < runs; r++)
-            best = fmin(best, raw_modes(&sys, sigma, lambda, &fbytes));
+        for (int r = 0; r < runs; r++) {
+            double c0 = cpu_s(), t = raw_modes(&sys, sigma, lambda, &fbytes);
+            if (t < best) best = t, best_cpu = cpu_s() - c0;
+        }
     }
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     printf("n %zu\nnnz_K %zu\nsigma %.17g\nrss_before_bytes %ld\n", sys.n, sys.K->nnz, sigma, rss0);
     if (!raw) printf("assemble_s %.6f\n", t_asm);
-    printf("solve_s %.6f\nfactor_bytes %zu\nmax_rel_err %.3g\nmaxrss_bytes %ld\n", best, fbytes,
-           max_rel_err(p, q, k, m, lambda), ru.ru_maxrss * 1024L);
+    printf("solve_s %.6f\nsolve_cpu_s %.6f\nfactor_bytes %zu\nmax_rel_err %.3g\nmaxrss_bytes %ld\n", best, best_cpu,
+           fbytes, max_rel_err(p, q, k, m, lambda), ru.ru_maxrss * 1024L);
     for (int j = 0; j < NEV; j++)
         printf("lambda_%d %.17g\n", j + 1, lambda[j]);
     vb_sparse_system_free(&sys);

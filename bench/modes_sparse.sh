@@ -50,18 +50,22 @@ done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 grep '^cpu:' "$T/vibra"
 echo "lattice $P x $Q: n = $(get "$T/vibra" n) DOFs, nnz(K upper) = $(get "$T/vibra" nnz_K), sigma = $sigma; best of $RUNS interleaved runs"
-printf '%-8s %10s %12s %14s %18s %12s\n' method solve_s max_rel_err peak_rss_MB solve_rss_MB factor_MB
+printf '%-8s %10s %10s %12s %14s %18s %12s\n' method solve_s cpu_s max_rel_err peak_rss_MB solve_rss_MB factor_MB
 for m in vibra raw scipy; do
   awk -v m=$m -v t="$(get "$T/$m" solve_s)$(get "$T/$m" scipy_s)" -v e="$(get "$T/$m" max_rel_err)" \
+      -v c="$(get "$T/$m" solve_cpu_s)" \
       -v r="$(get "$T/$m" maxrss_bytes)" -v r0="$(get "$T/$m" rss_before_bytes)" \
       -v f="$(get "$T/vibra" factor_bytes)" 'BEGIN {
-    printf "%-8s %10.4f %12s %14.1f %18.1f %12.1f\n", m, t, e, r / 1e6, (r - r0) / 1e6, f / 1e6 }'
+    printf "%-8s %10.4f %10.4f %12s %14.1f %18.1f %12.1f\n", m, t, c, e, r / 1e6, (r - r0) / 1e6, f / 1e6 }'
 done
-echo "(solve_rss: peak resident memory minus that before the solves, i.e. with the model and matrices built)"
+echo "(cpu_s: processor time of the best run, all threads; solve_rss: peak resident memory minus that"
+echo " before the solves, i.e. with the model and matrices built)"
 awk -v v="$(get "$T/vibra" solve_s)" -v r="$(get "$T/raw" solve_s)" -v s="$(get "$T/scipy" scipy_s)" \
     -v mv="$(get "$T/vibra" maxrss_bytes)" -v m0="$(get "$T/vibra" rss_before_bytes)" \
-    -v f="$(get "$T/vibra" factor_bytes)" \
+    -v f="$(get "$T/vibra" factor_bytes)" -v cv="$(get "$T/vibra" solve_cpu_s)" \
+    -v cr="$(get "$T/raw" solve_cpu_s)" -v cs="$(get "$T/scipy" solve_cpu_s)" \
     -v a="$(get "$T/vibra" assemble_s)" 'BEGIN {
   printf "vibra assembly (vb_model_assemble_sparse): %.4f s (not in solve_s)\n", a
   printf "scipy/vibra %.2f (aim >= 3)   vibra/raw %.3f (aim <= 1.2)   vibra solve memory/factor %.2f (aim <= 2)\n",
-    s / v, v / r, (mv - m0) / f }'
+    s / v, v / r, (mv - m0) / f
+  printf "processor time: scipy/vibra %.2f   vibra/raw %.3f\n", cs / cv, cv / cr }'

@@ -6,7 +6,7 @@ pseudo-random vector through OP, made before the clock starts), so the three do 
 same iterations.
 
 usage: /usr/bin/python3 modes_sparse_scipy.py P Q SIGMA RUNS
-prints "scipy_s <best>", "max_rel_err <vs closed form>", "rss_before_bytes <resident
+prints "scipy_s <best>", "solve_cpu_s <its processor time>", "max_rel_err <vs closed form>", "rss_before_bytes <resident
 before eigsh>", "maxrss_bytes <peak>".
 """
 import resource
@@ -45,17 +45,20 @@ def start_vector(n):
 
 
 v0 = sla.splu((K - sigma * M).tocsc()).solve(M @ start_vector(p * q))  # OP r, as vibra
-best = 1e300
+best, best_cpu = 1e300, 0.0
 for _ in range(runs):
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     w, v = sla.eigsh(K, 10, M, sigma=sigma, which="LM", ncv=30, tol=1e-12, v0=v0)
-    best = min(best, time.perf_counter() - t0)
+    t, c = time.perf_counter() - t0, time.process_time() - c0
+    if t < best:
+        best, best_cpu = t, c
 i = np.arange(1, p + 1)[:, None]
 j = np.arange(1, q + 1)[None, :]
 exact = np.sort((k / m * 4 * (np.sin(i * np.pi / (2 * (p + 1))) ** 2
                               + np.sin(j * np.pi / (2 * (q + 1))) ** 2)).ravel())[:10]
 err = np.max(np.abs(np.sqrt(np.sort(w)) - np.sqrt(exact)) / np.sqrt(exact))
 print(f"scipy_s {best:.6f}")
+print(f"solve_cpu_s {best_cpu:.6f}")
 print(f"max_rel_err {err:.3g}")
 print(f"rss_before_bytes {rss0}")
 print(f"maxrss_bytes {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}")

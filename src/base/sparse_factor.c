@@ -50,6 +50,9 @@
 #include <unistd.h>
 
 #include <cholmod.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "hugepage_internal.h"
 #include "vibra/base/alloc.h"
@@ -215,7 +218,14 @@ static int numeric(vb_sparse_factor *f, cholmod_sparse *s, vb_error *err)
 {
     int st = allocate_super(f, err);
     if (st) return st;
+#ifdef _OPENMP
+    int dynamic = omp_get_dynamic();
+    omp_set_dynamic(1);
+#endif
     int ok = cholmod_l_factorize(s, f->L, &f->c);
+#ifdef _OPENMP
+    omp_set_dynamic(dynamic);
+#endif
     if (!ok || f->c.status < CHOLMOD_OK || f->L->xtype == CHOLMOD_PATTERN) {
         if (f->c.status >= CHOLMOD_OK) f->c.status = CHOLMOD_OUT_OF_MEMORY;
         return cholmod_fail(&f->c, "factorisation", err);
