@@ -27,6 +27,9 @@
  * arithmetic (17 ms against 11 ms for a 100 172-DOF lattice); the
  * substitution is the same, only the order of the sums in a dot product
  * differs (round-off). LDLᵀ solves stay with cholmod_l_solve2.
+ * After the first factorisation CHOLMOD's workspace is freed and the heap
+ * trimmed (release_transients), so the resident memory is the factor's: on
+ * the 100 172-DOF lattice the analysis left 20 MB beside the 48 MB factor.
  * Each factor has its own cholmod_common, so factors may be used from
  * different threads. CHOLMOD never prints (print = 0, no error handler,
  * SuiteSparse_config.printf_func NULL, set once). CHOLMOD's own allocations
@@ -50,6 +53,9 @@
 #include <unistd.h>
 
 #include <cholmod.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -244,6 +250,18 @@ static int numeric(vb_sparse_factor *f, cholmod_sparse *s, vb_error *err)
     return VB_OK;
 }
 
+/* After a factorisation: free CHOLMOD's workspace (Flag, Head, Iwork, Xwork;
+ * cholmod_l_factorize makes it again when it needs it) and hand the heap
+ * memory that the analysis and the sum A + beta·B left free back to the
+ * system (glibc malloc_trim), so that what stays resident is the factor. */
+static void release_transients(vb_sparse_factor *f)
+{
+    cholmod_l_free_work(&f->c);
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
+}
+
 /* Most rows below the diagonal block of any supernode. */
 static size_t max_below(const cholmod_factor *L)
 {
@@ -306,6 +324,7 @@ int vb_sparse_factor_create(const vb_csc *a, double beta, const vb_csc *b,
     if (st) goto fail;
     if (f->L->is_super && f->L->is_ll && (st = super_workspace(f, err))) goto fail;
     cholmod_l_free_sparse(&owned, &f->c);
+    release_transients(f);
     *out = f;
     return VB_OK;
 fail:

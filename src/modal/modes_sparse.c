@@ -478,6 +478,8 @@ int vb_modes_sparse_solve(const vb_sparse_system *sys, const vb_modes_sparse_opt
         goto done;
     }
     if ((st = lanczos_run(&w, f, sys, sigma, &o, m, err))) goto done;
+    vb_sparse_factor_free(f); /* not needed by collect: the shapes take its memory */
+    f = NULL;
     if ((st = collect(&w, sys, &o, &sc, m, err))) goto done;
     if (o.use_band) st = check_band(m, lam, err);
 done:
