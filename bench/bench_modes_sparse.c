@@ -254,8 +254,8 @@ int main(int argc, char **argv)
     getrusage(RUSAGE_SELF, &ru);
     printf("n %zu\nnnz_K %zu\nsigma %.17g\nrss_before_bytes %ld\n", sys.n, sys.K->nnz, sigma, rss0);
     if (!raw) printf("assemble_s %.6f\n", t_asm);
-    printf("solve_s %.6f\nsolve_cpu_s %.6f\nfactor_bytes %zu\nmax_rel_err %.3g\nmaxrss_bytes %ld\n", best, best_cpu,
-           fbytes, max_rel_err(p, q, k, m, lambda), ru.ru_maxrss * 1024L);
+    printf("solve_s %.6f\nsolve_cpu_s %.6f\nfactor_bytes %zu\nmax_rel_err %.3g\nmaxrss_bytes %ld\n",
+           best, best_cpu, fbytes, max_rel_err(p, q, k, m, lambda), ru.ru_maxrss * 1024L);
     for (int j = 0; j < NEV; j++)
         printf("lambda_%d %.17g\n", j + 1, lambda[j]);
     vb_sparse_system_free(&sys);
