@@ -365,18 +365,39 @@ static double dot4(size_t n, const double *a, const double *b)
     return (s0 + s1) + (s2 + s3);
 }
 
+/* Supernode s of L: columns k1 .. k1 + nc − 1, nr rows (the nc of the
+ * diagonal block, then ne = nr − nc below it, at rows[0 .. ne − 1]), values lx
+ * column-major with leading dimension nr. */
+typedef struct snode {
+    size_t k1, nc, nr, ne;
+    const double *lx;
+    const SuiteSparse_long *rows;
+} snode;
+
+static snode supernode(const cholmod_factor *L, size_t s)
+{
+    const SuiteSparse_long *sup = L->super, *pi = L->pi, *px = L->px, *ls = L->s;
+    snode sn;
+    sn.k1 = (size_t)sup[s];
+    sn.nc = (size_t)(sup[s + 1] - sup[s]);
+    sn.nr = (size_t)(pi[s + 1] - pi[s]);
+    sn.ne = sn.nr - sn.nc;
+    sn.lx = (const double *)L->x + px[s];
+    sn.rows = ls + pi[s] + sn.nc;
+    return sn;
+}
+
 /* Forward substitution L y = w in place over supernode s: its diagonal block
  * L11 (nc×nc, lower) and the rows below, L21 (ne×nc), stored column-major
  * with leading dimension nc + ne; t (ne) gathers L21·y before it is
  * subtracted from the rows it belongs to. */
 static void lsolve_super(const cholmod_factor *L, size_t s, double *w, double *t)
 {
-    const SuiteSparse_long *sup = L->super, *pi = L->pi, *px = L->px, *ls = L->s;
-    size_t k1 = (size_t)sup[s], nc = (size_t)(sup[s + 1] - sup[s]);
-    size_t nr = (size_t)(pi[s + 1] - pi[s]), ne = nr - nc;
-    const double *lx = (const double *)L->x + px[s];
-    const SuiteSparse_long *rows = ls + pi[s] + nc;
-    double *y = w + k1;
+    snode sn = supernode(L, s);
+    size_t nc = sn.nc, nr = sn.nr, ne = sn.ne;
+    const double *lx = sn.lx;
+    const SuiteSparse_long *rows = sn.rows;
+    double *y = w + sn.k1;
     memset(t, 0, ne * sizeof *t);
     for (size_t j = 0; j < nc; j++) {
         const double *col = lx + j * nr;
@@ -395,12 +416,11 @@ static void lsolve_super(const cholmod_factor *L, size_t s, double *w, double *t
  * gathered). */
 static void ltsolve_super(const cholmod_factor *L, size_t s, double *w, double *t)
 {
-    const SuiteSparse_long *sup = L->super, *pi = L->pi, *px = L->px, *ls = L->s;
-    size_t k1 = (size_t)sup[s], nc = (size_t)(sup[s + 1] - sup[s]);
-    size_t nr = (size_t)(pi[s + 1] - pi[s]), ne = nr - nc;
-    const double *lx = (const double *)L->x + px[s];
-    const SuiteSparse_long *rows = ls + pi[s] + nc;
-    double *y = w + k1;
+    snode sn = supernode(L, s);
+    size_t nc = sn.nc, nr = sn.nr, ne = sn.ne;
+    const double *lx = sn.lx;
+    const SuiteSparse_long *rows = sn.rows;
+    double *y = w + sn.k1;
     for (size_t r = 0; r < ne; r++)
         t[r] = w[rows[r]];
     for (size_t j = nc; j-- > 0;) {
