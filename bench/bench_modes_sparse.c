@@ -10,14 +10,20 @@
  *   n <DOFs>, nnz_K <stored entries>, sigma <shift>
  *   assemble_s <vb_model_assemble_sparse>            (vibra only)
  *   solve_s <best of RUNS: the 10 modes from the assembled matrices>
+ *   solve_cpu_s <processor time of that best run, all threads>
  *   factor_bytes <the factor of K − σM>
  *   max_rel_err <largest |f − f_exact| / f_exact over the 10>
  *   rss_before_bytes <resident memory before the solves (model and matrices)>
  *   maxrss_bytes <peak resident memory of the process>
+ *   lambda_1 .. lambda_10 <the eigenvalues, rad²/s², as computed (%.17g)>
  * The raw loop is what vibra's path reduces to, written directly: one
  * cholmod_l_analyze + cholmod_l_factorize (supernodal LLᵀ) of K − σM, then
  * dsaupd/dseupd (mode 3, ncv 30 and tol 1e-12 as vibra's defaults) with cholmod_l_solve2 and the
- * CSC product by M; σ the same as vibra's.
+ * CSC product by M; σ the same as vibra's, and the same start vector (vibra's fixed
+ * pseudo-random vector through OP, start_vector below), so both do the same
+ * iterations: ARPACK's own random start would converge in a different number of
+ * restarts by luck (46 against 57 solves on the 316 x 317 lattice) and the ratio
+ * would measure that, not the overhead.
  */
 #include <math.h>
 #include <stdio.h>
@@ -41,6 +47,14 @@ static double now_s(void)
 {
     struct timespec t;
     clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* Processor time of the process (all threads), s. */
+static double cpu_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
@@ -115,6 +129,17 @@ static cholmod_sparse view(const vb_csc *a)
     return s;
 }
 
+/* vibra's start vector before OP (src/modal/modes_sparse.c, lanczos_run): xorshift64*
+ * from a fixed seed, uniform in [-1, 1). */
+static void start_vector(size_t n, double *r)
+{
+    unsigned long long seed = 0x9e3779b97f4a7c15ull;
+    for (size_t i = 0; i < n; i++) {
+        seed ^= seed >> 12, seed ^= seed << 25, seed ^= seed >> 27;
+        r[i] = (double)((seed * 2685821657736338717ull) >> 11) * 0x1.0p-52 - 1.0;
+    }
+}
+
 /* The raw loop: returns the time; lambda gets the NEV eigenvalues. */
 static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambda, size_t *fbytes)
 {
@@ -131,7 +156,7 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
     *fbytes = 8 * (L->xsize + L->ssize);
     double t_factor = now_s() - t0;
     long ops = 0;
-    a_int n = (a_int)sys->n, ido = 0, info = 0, iparam[11] = {0}, ipntr[14] = {0};
+    a_int n = (a_int)sys->n, ido = 0, info = 1, iparam[11] = {0}, ipntr[14] = {0};
     a_int lworkl = NCV * (NCV + 8), select[NCV];
     double *resid = calloc((size_t)n, 8), *v = calloc((size_t)n * NCV, 8);
     double *workd = calloc(3 * (size_t)n, 8), *workl = calloc((size_t)lworkl, 8);
@@ -141,6 +166,12 @@ static double raw_modes(const vb_sparse_system *sys, double sigma, double *lambd
     memset(&B, 0, sizeof B);
     B.nrow = (size_t)n, B.ncol = 1, B.nzmax = (size_t)n, B.d = (size_t)n;
     B.xtype = CHOLMOD_REAL, B.dtype = CHOLMOD_DOUBLE;
+    start_vector(sys->n, resid); /* resid = OP r, as vibra */
+    vb_csc_matvec(sys->M, resid, tmp);
+    B.x = tmp;
+    cholmod_l_solve2(CHOLMOD_A, L, &B, NULL, &X, NULL, &Y, &E, &c);
+    memcpy(resid, X->x, (size_t)n * 8);
+    ops++;
     for (;;) {
         dsaupd_c(&ido, "G", n, "LM", NEV, TOL, resid, NCV, v, n, iparam, ipntr, workd, workl,
                  lworkl, &info);
@@ -191,17 +222,19 @@ int main(int argc, char **argv)
     double t_asm = now_s() - t0;
     vb_modes_sparse_opts o = vb_modes_sparse_opts_default();
     o.n_modes = NEV;
-    double best = 1e300, lambda[NEV], sigma = 0;
+    double best = 1e300, best_cpu = 0, lambda[NEV], sigma = 0;
     long rss0 = rss_now(); /* model and matrices built: the solve's memory comes on top */
     size_t fbytes = 0;
     for (int r = 0; r < runs && !raw; r++) {
         vb_modes_sparse res;
+        double c0 = cpu_s();
         t0 = now_s();
         if (vb_modes_sparse_solve(&sys, &o, &res, &err)) {
             fprintf(stderr, "%s\n", err.message);
             return 1;
         }
-        best = fmin(best, now_s() - t0);
+        double t = now_s() - t0, c = cpu_s() - c0;
+        if (t < best) best = t, best_cpu = c;
         fprintf(stderr, "vibra: %zu solves, %zu restarts, %.3f s\n", res.op_applications,
                 res.iterations, now_s() - t0);
         sigma = res.sigma;
@@ -212,15 +245,19 @@ int main(int argc, char **argv)
     if (raw) {
         /* vibra's shift: -shift_rel times the Gershgorin bound 8k/m of this lattice */
         sigma = -vb_modes_sparse_opts_default().shift_rel * 8.0 * k / m;
-        for (int r = 0; r < runs; r++)
-            best = fmin(best, raw_modes(&sys, sigma, lambda, &fbytes));
+        for (int r = 0; r < runs; r++) {
+            double c0 = cpu_s(), t = raw_modes(&sys, sigma, lambda, &fbytes);
+            if (t < best) best = t, best_cpu = cpu_s() - c0;
+        }
     }
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     printf("n %zu\nnnz_K %zu\nsigma %.17g\nrss_before_bytes %ld\n", sys.n, sys.K->nnz, sigma, rss0);
     if (!raw) printf("assemble_s %.6f\n", t_asm);
-    printf("solve_s %.6f\nfactor_bytes %zu\nmax_rel_err %.3g\nmaxrss_bytes %ld\n", best, fbytes,
-           max_rel_err(p, q, k, m, lambda), ru.ru_maxrss * 1024L);
+    printf("solve_s %.6f\nsolve_cpu_s %.6f\nfactor_bytes %zu\nmax_rel_err %.3g\nmaxrss_bytes %ld\n",
+           best, best_cpu, fbytes, max_rel_err(p, q, k, m, lambda), ru.ru_maxrss * 1024L);
+    for (int j = 0; j < NEV; j++)
+        printf("lambda_%d %.17g\n", j + 1, lambda[j]);
     vb_sparse_system_free(&sys);
     vb_model_free(model);
     return 0;
