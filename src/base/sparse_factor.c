@@ -20,13 +20,6 @@
  * values and indices) and a factorisation that would not fit in the machine's
  * available memory (vb_memory_available_bytes) is refused with VB_ENOMEM and
  * the estimate, instead of swapping.
- * Solves with a supernodal LLᵀ run our own forward and back substitution over
- * CHOLMOD's supernodes (super_solve below), not cholmod_l_solve2: on a 2-D
- * lattice most supernodes are 1 to 16 columns wide, and cholmod_l_solve2's
- * two BLAS calls (dtrsv, dgemv) per supernode and pass cost more than the
- * arithmetic (17 ms against 11 ms for a 100 172-DOF lattice); the
- * substitution is the same, only the order of the sums in a dot product
- * differs (round-off). LDLᵀ solves stay with cholmod_l_solve2.
  * After the first factorisation CHOLMOD's workspace is freed and the heap
  * trimmed (release_transients), so the resident memory is the factor's: on
  * the 100 172-DOF lattice the analysis left 20 MB beside the 48 MB factor.
@@ -67,8 +60,6 @@ struct vb_sparse_factor {
     cholmod_common c;
     cholmod_factor *L;
     cholmod_dense *X, *Y, *E; /* cholmod_l_solve2 workspaces, kept between solves */
-    double *w, *t;            /* super_solve workspaces: n and ne + 1 */
-    size_t ne;                /* most rows below a supernode's diagonal block */
     size_t n;
     vb_sparse_factor_kind kind;
     size_t negative;
@@ -262,32 +253,6 @@ static void release_transients(vb_sparse_factor *f)
 #endif
 }
 
-/* Most rows below the diagonal block of any supernode. */
-static size_t max_below(const cholmod_factor *L)
-{
-    const SuiteSparse_long *sup = L->super, *pi = L->pi;
-    size_t m = 0;
-    for (size_t s = 0; s < L->nsuper; s++) {
-        size_t e = (size_t)((pi[s + 1] - pi[s]) - (sup[s + 1] - sup[s]));
-        if (e > m) m = e;
-    }
-    return m;
-}
-
-/* super_solve's workspaces: n + max_below(L) doubles. */
-static int super_workspace(vb_sparse_factor *f, vb_error *err)
-{
-    f->ne = max_below(f->L);
-    f->w = vb_malloc(f->n * sizeof *f->w);
-    f->t = vb_malloc((f->ne + 1) * sizeof *f->t);
-    if (!f->w || !f->t) {
-        free(f->w), free(f->t);
-        f->w = f->t = NULL;
-        return vb_error_set(err, VB_ENOMEM, "sparse factor: out of memory");
-    }
-    return VB_OK;
-}
-
 int vb_sparse_factor_create(const vb_csc *a, double beta, const vb_csc *b,
                             vb_sparse_factor_kind kind, vb_sparse_factor **out, vb_error *err)
 {
@@ -322,7 +287,6 @@ int vb_sparse_factor_create(const vb_csc *a, double beta, const vb_csc *b,
     }
     st = numeric(f, s, err);
     if (st) goto fail;
-    if (f->L->is_super && f->L->is_ll && (st = super_workspace(f, err))) goto fail;
     cholmod_l_free_sparse(&owned, &f->c);
     release_transients(f);
     *out = f;
@@ -348,115 +312,10 @@ int vb_sparse_factor_refactor(vb_sparse_factor *f, const vb_csc *a, double beta,
     return st;
 }
 
-/* Σ_r a[r]·b[r] in four interleaved partial sums (independent chains; the
- * compiler may not reorder a floating-point sum itself). */
-static double dot4(size_t n, const double *a, const double *b)
-{
-    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
-    size_t r = 0;
-    for (; r + 4 <= n; r += 4) {
-        s0 += a[r] * b[r];
-        s1 += a[r + 1] * b[r + 1];
-        s2 += a[r + 2] * b[r + 2];
-        s3 += a[r + 3] * b[r + 3];
-    }
-    for (; r < n; r++)
-        s0 += a[r] * b[r];
-    return (s0 + s1) + (s2 + s3);
-}
-
-/* Supernode s of L: columns k1 .. k1 + nc − 1, nr rows (the nc of the
- * diagonal block, then ne = nr − nc below it, at rows[0 .. ne − 1]), values lx
- * column-major with leading dimension nr. */
-typedef struct snode {
-    size_t k1, nc, nr, ne;
-    const double *lx;
-    const SuiteSparse_long *rows;
-} snode;
-
-static snode supernode(const cholmod_factor *L, size_t s)
-{
-    const SuiteSparse_long *sup = L->super, *pi = L->pi, *px = L->px, *ls = L->s;
-    snode sn;
-    sn.k1 = (size_t)sup[s];
-    sn.nc = (size_t)(sup[s + 1] - sup[s]);
-    sn.nr = (size_t)(pi[s + 1] - pi[s]);
-    sn.ne = sn.nr - sn.nc;
-    sn.lx = (const double *)L->x + px[s];
-    sn.rows = ls + pi[s] + sn.nc;
-    return sn;
-}
-
-/* Forward substitution L y = w in place over supernode s: its diagonal block
- * L11 (nc×nc, lower) and the rows below, L21 (ne×nc), stored column-major
- * with leading dimension nc + ne; t (ne) gathers L21·y before it is
- * subtracted from the rows it belongs to. */
-static void lsolve_super(const cholmod_factor *L, size_t s, double *w, double *t)
-{
-    snode sn = supernode(L, s);
-    size_t nc = sn.nc, nr = sn.nr, ne = sn.ne;
-    const double *lx = sn.lx;
-    const SuiteSparse_long *rows = sn.rows;
-    double *y = w + sn.k1;
-    memset(t, 0, ne * sizeof *t);
-    for (size_t j = 0; j < nc; j++) {
-        const double *col = lx + j * nr;
-        double yj = y[j] / col[j];
-        y[j] = yj;
-        for (size_t i = j + 1; i < nc; i++)
-            y[i] -= col[i] * yj;
-        for (size_t r = 0; r < ne; r++)
-            t[r] += col[nc + r] * yj;
-    }
-    for (size_t r = 0; r < ne; r++)
-        w[rows[r]] -= t[r];
-}
-
-/* Back substitution Lᵀ x = w in place over supernode s (t: the rows below,
- * gathered). */
-static void ltsolve_super(const cholmod_factor *L, size_t s, double *w, double *t)
-{
-    snode sn = supernode(L, s);
-    size_t nc = sn.nc, nr = sn.nr, ne = sn.ne;
-    const double *lx = sn.lx;
-    const SuiteSparse_long *rows = sn.rows;
-    double *y = w + sn.k1;
-    for (size_t r = 0; r < ne; r++)
-        t[r] = w[rows[r]];
-    for (size_t j = nc; j-- > 0;) {
-        const double *col = lx + j * nr;
-        double sum = dot4(ne, col + nc, t);
-        for (size_t i = j + 1; i < nc; i++)
-            sum += col[i] * y[i];
-        y[j] = (y[j] - sum) / col[j];
-    }
-}
-
-/* x = A⁻¹ b with A(p, p) = L Lᵀ (L supernodal): w = b(p), L y = w, Lᵀ z = y,
- * x(p) = z. x may be b. */
-static void super_solve(const cholmod_factor *L, const double *b, double *x, double *w, double *t)
-{
-    const SuiteSparse_long *perm = L->Perm;
-    size_t n = L->n, ns = L->nsuper;
-    for (size_t i = 0; i < n; i++)
-        w[i] = b[perm[i]];
-    for (size_t s = 0; s < ns; s++)
-        lsolve_super(L, s, w, t);
-    for (size_t s = ns; s-- > 0;)
-        ltsolve_super(L, s, w, t);
-    for (size_t i = 0; i < n; i++)
-        x[perm[i]] = w[i];
-}
-
 int vb_sparse_factor_solve(vb_sparse_factor *f, size_t nrhs, const double *rhs, double *x,
                            vb_error *err)
 {
     if (nrhs == 0) return VB_OK;
-    if (f->w) {
-        for (size_t k = 0; k < nrhs; k++)
-            super_solve(f->L, rhs + k * f->n, x + k * f->n, f->w, f->t);
-        return VB_OK;
-    }
     cholmod_dense bv;
     memset(&bv, 0, sizeof bv);
     bv.nrow = f->n;
@@ -491,7 +350,6 @@ size_t vb_sparse_factor_bytes(const vb_sparse_factor *f)
     const cholmod_dense *w[3] = {f->X, f->Y, f->E};
     for (int k = 0; k < 3; k++)
         if (w[k]) bytes += w[k]->nzmax * sizeof(double);
-    if (f->w) bytes += (f->n + f->ne + 1) * sizeof(double);
     return bytes;
 }
 
@@ -508,7 +366,5 @@ void vb_sparse_factor_free(vb_sparse_factor *f)
     cholmod_l_free_dense(&f->Y, &f->c);
     cholmod_l_free_dense(&f->E, &f->c);
     cholmod_l_finish(&f->c);
-    free(f->w);
-    free(f->t);
     free(f);
 }

@@ -1,6 +1,6 @@
 /*
  * test_sparse_factor_super.c: the supernodal Cholesky solve of
- * base/sparse_factor.c (our own substitution over CHOLMOD's supernodes)
+ * base/sparse_factor.c (CHOLMOD's supernodal factor and cholmod_l_solve2)
  * against dense LAPACK (dposv) on matrices large enough for supernodes of
  * every shape: a P×Q lattice (the fill-reducing order gives supernodes from
  * one column to a dense top separator of about min(P, Q) columns), with
@@ -104,11 +104,12 @@ static void check_against_dposv(vb_sparse_factor *f, const vb_csc *K, const vb_c
         cr_assert_lt(rho, 20.0 * N * 2.220446049250313e-16, "rhs %zu: scaled residual %.3g", k,
                      rho);
     }
-    /* one right-hand side at a time gives the same bits as R at once */
+    /* one right-hand side at a time agrees with R at once (CHOLMOD's blocked
+     * multi-column path sums in another order: round-off only) */
     double x1[N];
     cr_assert_eq(vb_sparse_factor_solve(f, 1, b + N, x1, &err), VB_OK);
     for (size_t i = 0; i < N; i++)
-        check_close(x1[i], x[N + i], 0, 0);
+        check_close(x1[i], x[N + i], 0, 1e-14 * scale);
     /* in place */
     cr_assert_eq(vb_sparse_factor_solve(f, R, b, b, &err), VB_OK);
     for (size_t i = 0; i < N * R; i++)
