@@ -205,8 +205,8 @@ static void format_row(batch_out *o, const batch_row *r)
     puts_(o, "}\n");
 }
 
-/* One write of the whole buffer, then a sync. */
-static int write_all(int fd, const char *b, size_t n)
+/* The whole buffer written (write() again after a short write or EINTR). */
+static int write_fully(int fd, const char *b, size_t n)
 {
     while (n) {
         ssize_t k = write(fd, b, n);
@@ -215,7 +215,13 @@ static int write_all(int fd, const char *b, size_t n)
         b += k;
         n -= (size_t)k;
     }
-    return sync_fd(fd);
+    return 0;
+}
+
+/* The whole buffer written, then synced. */
+static int write_all(int fd, const char *b, size_t n)
+{
+    return write_fully(fd, b, n) != 0 ? -1 : sync_fd(fd);
 }
 
 /* A row: one write (in the file as soon as it returns, so a killed batch
@@ -225,15 +231,7 @@ static int write_all(int fd, const char *b, size_t n)
 #define ROW_SYNC_S 1.0
 static int write_row(batch_out *o)
 {
-    const char *b = o->buf;
-    size_t n = o->len;
-    while (n) {
-        ssize_t k = write(o->fd, b, n);
-        if (k < 0 && errno == EINTR) continue;
-        if (k <= 0) return -1;
-        b += k;
-        n -= (size_t)k;
-    }
+    if (write_fully(o->fd, o->buf, o->len) != 0) return -1;
     double now = monotonic_s();
     if (now - o->synced_s < ROW_SYNC_S) return 0;
     o->synced_s = now;
