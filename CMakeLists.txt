@@ -44,6 +44,8 @@ find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 pkg_check_modules(ARPACK REQUIRED IMPORTED_TARGET arpack)
 pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+# SHA-256 content hashes of stored measurements (src/store/).
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 # Exact, fast number text, both header-only: fast_float parses, {fmt}'s Dragonbox
 # gives the shortest round-trip digits (vibra/base/numconv.h, src/base/numconv.cc).
 find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
@@ -82,7 +84,7 @@ endif()
 
 # Areas in rank order: an area may use only those before it (signal: only base);
 # tests/layering.sh checks it.
-set(VIBRA_AREAS base model modal response spectra rotor machine isolation nonlinear signal io write)
+set(VIBRA_AREAS base model modal response spectra rotor machine isolation nonlinear signal io store write)
 if(VIBRA_WITH_PLOT)
   list(APPEND VIBRA_AREAS plot report)
 endif()
@@ -96,9 +98,9 @@ add_compile_options(-ffp-contract=off)
 set_source_files_properties(src/spectra/rspec.c PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 
 set(VIBRA_PUBLIC_DEPS PkgConfig::LAPACKE PkgConfig::BLAS PkgConfig::FYAML PkgConfig::GSL
-    PkgConfig::FFTW PkgConfig::ARPACK PkgConfig::SQLITE3 ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY}
+    PkgConfig::FFTW PkgConfig::ARPACK PkgConfig::SQLITE3 PkgConfig::NETTLE ${CHOLMOD_LIBRARY} ${UMFPACK_LIBRARY}
     ${SUITESPARSECONFIG_LIBRARY} Threads::Threads m)
-set(VIBRA_PC_REQUIRES "lapacke openblas libfyaml gsl fftw3 arpack sqlite3")
+set(VIBRA_PC_REQUIRES "lapacke openblas libfyaml gsl fftw3 arpack sqlite3 nettle")
 set(VIBRA_DEFS "")
 if(SNDFILE_FOUND)
   list(APPEND VIBRA_PUBLIC_DEPS PkgConfig::SNDFILE)

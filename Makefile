@@ -9,7 +9,7 @@ PKGS = build-essential cmake pkg-config liblapacke-dev libopenblas-dev libfftw3-
        libgsl-dev libfyaml-dev libsndfile1-dev libmatio-dev libplplot-dev \
        plplot-driver-cairo libcriterion-dev libxml2-utils chromium \
        libsuitesparse-dev libarpack2-dev libsqlite3-dev libopenmpi-dev openmpi-bin \
-       python3-numpy python3-scipy python3-pytest libfast-float-dev libfmt-dev
+       python3-numpy python3-scipy python3-pytest libfast-float-dev libfmt-dev nettle-dev
 BENCH_PKGS = python3-scipy python3-numpy python3-pandas octave octave-signal
 # libFuzzer comes with clang's runtime libraries.
 FUZZ_PKGS = clang-14 libclang-rt-14-dev

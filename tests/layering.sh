@@ -6,7 +6,7 @@
 # From the sources (always):
 #  1. every quoted #include of src/, include/vibra/ and cli/ goes to the same or a
 #     lower area: base < model < modal < response < {spectra, rotor, machine,
-#     isolation} < nonlinear; signal uses only base; io < write < plot < report sit
+#     isolation} < nonlinear; signal uses only base; io < store < write < plot < report sit
 #     above the core (and signal); cli above all; include/vibra/vibra.h (the umbrella
 #     header) may include every public header and is used by nobody in the library;
 #  2. a *_impl.h is included only from its own folder (src/AREA/);
@@ -40,11 +40,12 @@ function rank(a) {
     if (a == "nonlinear") return 5;
     if (a == "signal") return 1;
     if (a == "io") return 10;
-    if (a == "write") return 11;
-    if (a == "plot") return 12;
-    if (a == "report") return 13;
-    if (a == "umbrella") return 14;
-    if (a == "cli") return 15;
+    if (a == "store") return 11;
+    if (a == "write") return 12;
+    if (a == "plot") return 13;
+    if (a == "report") return 14;
+    if (a == "umbrella") return 15;
+    if (a == "cli") return 16;
     return -1;
 }
 function allowed(from, to) {
