@@ -56,6 +56,7 @@
 #include "vibra/write/spectra_write.h"
 #include "vibra/store/measure.h"
 #include "vibra/store/store.h"
+#include "vibra/store/trend.h"
 #include "vibra/write/json.h"
 #include "vibra/write/outfile.h"
 #include "vibra/modal/torsion.h"
