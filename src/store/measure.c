@@ -26,10 +26,10 @@
 #include "vibra/signal/levels.h"
 #include "vibra/store/measure.h"
 
-#define G_STANDARD   9.80665 /* m/s^2 per g (ISO 80000-3) */
-#define LEVELS_NFFT  8192    /* as cli/cmd_levels.c */
-#define MIN_SAMPLES  16      /* the shortest PSD segment `vibra levels` fits */
-#define LOW_RPM      600     /* ISO 10816-3: 2-1000 Hz below this speed */
+#define G_STANDARD  9.80665 /* m/s^2 per g (ISO 80000-3) */
+#define LEVELS_NFFT 8192    /* as cli/cmd_levels.c */
+#define MIN_SAMPLES 16      /* the shortest PSD segment `vibra levels` fits */
+#define LOW_RPM     600     /* ISO 10816-3: 2-1000 Hz below this speed */
 
 /* Physical units a signal may carry: kind (1 acceleration, 2 velocity), to SI. */
 static const struct {
@@ -63,8 +63,8 @@ static int input_scale(const char *unit, const vb_route_point *p, double *scale,
     double point_si = 1;
     *kind = unit_kind(p->units, &point_si);
     if (!*kind)
-        return vb_error_set(err, VB_EINVAL, "point '%s': units '%s' are not a sensor unit",
-                            p->name, p->units);
+        return vb_error_set(err, VB_EINVAL, "point '%s': units '%s' are not a sensor unit", p->name,
+                            p->units);
     double file_si = 1;
     int fk = unit_kind(unit, &file_si);
     if (fk == *kind) {
@@ -247,14 +247,13 @@ static int check_args(const vb_signal *sig, size_t channel, const vb_route_machi
         return vb_error_set(err, VB_EINVAL, "point '%s': sensitivity must be > 0", p->name);
     const double *x = vb_signal_channel(sig, channel);
     for (size_t i = 0; i < sig->n_samples; i++)
-        if (!isfinite(x[i]))
-            return vb_error_set(err, VB_EINVAL, "sample %zu is not finite", i + 1);
+        if (!isfinite(x[i])) return vb_error_set(err, VB_EINVAL, "sample %zu is not finite", i + 1);
     return VB_OK;
 }
 
 /* The analysis proper on the SI samples x. */
-static int analyze(vb_measure *out, size_t n, const double *x, int accel,
-                   const vb_route_machine *m, const vb_route_point *p, double rpm, vb_error *err)
+static int analyze(vb_measure *out, size_t n, const double *x, int accel, const vb_route_machine *m,
+                   const vb_route_point *p, double rpm, vb_error *err)
 {
     statistics(out, n, x, accel);
     vb_spectrum psd;
