@@ -19,7 +19,7 @@ FUZZ_CXX ?= clang++-14
 FUZZ_TIME ?= 60
 FUZZ_TARGETS = model_yaml record_at2 record_esm record_smc record_text signal_csv signal_uff \
                signal_mat signal_wav design_spectrum load_table machine_yaml design_table \
-               matrix_market batch_manifest
+               matrix_market batch_manifest route_yaml
 JOBS ?= 2
 PREFIX ?= /usr/local
 # Sub-makes (cmake's) would print "Entering directory" lines between the results.

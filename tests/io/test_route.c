@@ -452,3 +452,17 @@ Test(route, alloc_failures)
         vb_route_free(r);
     }
 }
+
+/* The bundled example (examples/route/route.yaml) reads. */
+Test(route, example)
+{
+    vb_route *r = NULL;
+    vb_error err;
+    vb_error_clear(&err);
+    cr_assert_eq(vb_route_read(src_path("examples/route/route.yaml"), &r, &err), VB_OK,
+                 "%s line %ld key %s", err.message, err.line, err.key);
+    cr_assert_eq(r->n_machines, 3);
+    cr_assert_eq(vb_route_find_machine(r, "gearbox-1")->gear_teeth[1], 61);
+    cr_assert_eq(vb_route_find_machine(r, "fan-7")->foundation, VB_ISO_FLEXIBLE);
+    vb_route_free(r);
+}

@@ -1,0 +1,4 @@
+machines:
+  - name: a
+    points:
+      - {name: p, units: g, bearing: X}

@@ -1,0 +1,4 @@
+machines:
+  - name: a
+    rpm: -3
+    points: [{name: p, units: Pa}]

@@ -1,0 +1,4 @@
+machines:
+  - name: m
+    speed_channel: tacho
+    points: [{name: p, units: g}]
