@@ -98,8 +98,9 @@ Test(measure, sine_at_1x)
     double v = A / (2 * PI * F1) / sqrt(2) * 1000;
     /* The Hann PSD spreads the line over ~4 bins of 1.5625 Hz, each weighted by
      * 1/(2 pi f_k)^2 in the integration: a second-order error (df/f)^2 ~ 0.4 %. */
-    check_close(value(&mr, "velocity_rms"), v, 1e-2, 0);
-    check_close(value(&mr, "order_1x"), v, 1e-2, 0);
+    check_close(value(&mr, "velocity_rms"), v, 5e-3, 0); /* measured 0.2 % */
+    /* the line on a whole number of cycles, Hann-interpolated: measured 2e-7 */
+    check_close(value(&mr, "order_1x"), v, 1e-5, 0);
     cr_assert_lt(value(&mr, "order_2x"), 1e-3 * v);
     cr_assert_lt(value(&mr, "order_3x"), 1e-3 * v);
     check_close(value(&mr, "accel_rms"), A / sqrt(2), 1e-12, 0);
@@ -107,7 +108,7 @@ Test(measure, sine_at_1x)
     cr_assert_leq(value(&mr, "accel_peak"), A);
     check_close(value(&mr, "crest"), sqrt(2), 1e-4, 0);
     check_close(value(&mr, "kurtosis"), 1.5, 1e-9, 0);
-    check_close(value(&mr, "accel_band_10_1000"), A / sqrt(2), 1e-3, 0);
+    check_close(value(&mr, "accel_band_10_1000"), A / sqrt(2), 1e-6, 0); /* measured 5e-8 */
     check_close(value(&mr, "accel_band_1000_5000"), 0, 0, 1e-6 * A);
     cr_assert_null(vb_measure_find(&mr, "accel_band_5000_20000")); /* above Nyquist 6400 */
     cr_assert_null(vb_measure_find(&mr, "gmf"));                   /* no gear */
