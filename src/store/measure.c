@@ -229,6 +229,41 @@ static int zone(vb_measure *mr, const vb_route_machine *m, vb_error *err)
     return s;
 }
 
+/* Once-per-revolution speed from a tachometer channel: rising edges through
+ * 70 % of the channel's range after it was below 30 % (hysteresis against
+ * noise), each edge timed by linear interpolation between the samples around
+ * the 70 % level; speed = (edges - 1) / (last edge - first edge). */
+static int tacho_hz(const vb_signal *sig, const char *name, double *hz, vb_error *err)
+{
+    size_t c = 0;
+    int s = vb_signal_find_channel(sig, name, &c, err);
+    if (s) return s;
+    const double *x = vb_signal_channel(sig, c);
+    double lo = x[0], hi = x[0];
+    for (size_t i = 1; i < sig->n_samples; i++) {
+        lo = fmin(lo, x[i]);
+        hi = fmax(hi, x[i]);
+    }
+    double low = lo + 0.3 * (hi - lo), high = lo + 0.7 * (hi - lo), first = 0, last = 0;
+    size_t edges = 0;
+    int armed = 0;
+    for (size_t i = 1; hi > lo && i < sig->n_samples; i++) {
+        if (x[i] < low) armed = 1;
+        if (!armed || !(x[i - 1] < high && x[i] >= high)) continue;
+        double t = ((double)(i - 1) + (high - x[i - 1]) / (x[i] - x[i - 1])) / sig->fs_hz;
+        if (edges++ == 0) first = t;
+        last = t;
+        armed = 0;
+    }
+    if (edges < 2 || !(last > first))
+        return vb_error_set(err, VB_EINVAL,
+                            "speed channel '%s': fewer than two once-per-revolution pulses "
+                            "(give the speed with the measurement)",
+                            name);
+    *hz = (double)(edges - 1) / (last - first);
+    return VB_OK;
+}
+
 static int check_args(const vb_signal *sig, size_t channel, const vb_route_machine *m,
                       const vb_route_point *p, double rpm, vb_error *err)
 {
@@ -276,6 +311,11 @@ int vb_measure_analyze(const vb_signal *sig, size_t channel, const vb_route_mach
     if (!s) s = input_scale(sig->unit, p, &scale, &kind, err);
     if (s) return s;
     if (rpm == 0) rpm = m->rpm;
+    if (rpm == 0 && m->speed_channel) {
+        double hz = 0;
+        if ((s = tacho_hz(sig, m->speed_channel, &hz, err))) return s;
+        rpm = 60 * hz;
+    }
     size_t n = sig->n_samples, nq = 0;
     vb_route_quantities(&nq);
     out->fs_hz = sig->fs_hz;

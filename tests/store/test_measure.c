@@ -36,6 +36,9 @@ static const char *route_text = "machines:\n"
                                 "    points: [{name: A, units: m/s2}]\n"
                                 "  - name: gears\n"
                                 "    gear: {teeth: [23, 61]}\n"
+                                "    points: [{name: A, units: m/s2}]\n"
+                                "  - name: tacho\n"
+                                "    speed_channel: key\n"
                                 "    points: [{name: A, units: m/s2}]\n";
 
 static vb_route *route(void)
@@ -407,6 +410,47 @@ Test(measure, refused)
     check_close(value(&mr, "velocity_rms"), 0, 0, 0);
     cr_assert_null(vb_measure_find(&mr, "crest"));
     vb_measure_free(&mr);
+    vb_signal_free(s);
+    vb_route_free(r);
+}
+
+/* The speed from a once-per-revolution channel: pulses of 10 % duty at
+ * 24.609375 Hz (plus seeded noise of 2 % of the pulse height) give shaft_hz to
+ * 1e-4 (an edge is timed within a sample, 1/12800 s, over a 5 s record). */
+Test(measure, speed_channel)
+{
+    vb_route *r = route();
+    const vb_route_machine *m = vb_route_find_machine(r, "tacho");
+    vb_signal *s = NULL;
+    cr_assert_eq(vb_signal_create(N, 2, FS, &s, NULL), VB_OK);
+    snprintf(s->unit, sizeof s->unit, "m/s^2");
+    cr_assert_eq(vb_signal_set_name(s, 1, "key", NULL), VB_OK);
+    unsigned long long seed = 99;
+    for (size_t i = 0; i < N; i++) {
+        double t = (double)i / FS, ph = fmod(t * F1 + 0.37, 1.0);
+        s->data[i] = 0.8 * sin(2 * PI * F1 * t);
+        s->data[N + i] = (ph < 0.1 ? 5.0 : 0.0) + 0.1 * (test_rand(&seed) - 0.5);
+    }
+    vb_measure mr;
+    vb_error err;
+    vb_error_clear(&err);
+    cr_assert_eq(vb_measure_analyze(s, 0, m, &m->points[0], 0, &mr, &err), VB_OK, "%s",
+                 err.message);
+    check_close(mr.shaft_hz, F1, 1e-4, 0);
+    cr_assert_eq(mr.shaft_estimated, 0);
+    check_close(value(&mr, "order_1x"), 0.8 / (2 * PI * F1) / sqrt(2) * 1000, 1e-3, 0);
+    vb_measure_free(&mr);
+    /* a speed given with the measurement wins over the channel */
+    cr_assert_eq(vb_measure_analyze(s, 0, m, &m->points[0], 1500, &mr, &err), VB_OK);
+    check_close(mr.shaft_hz, 25, 1e-15, 0);
+    vb_measure_free(&mr);
+    /* a flat channel, or none of that name: refused */
+    for (size_t i = 0; i < N; i++)
+        s->data[N + i] = 1;
+    cr_assert_eq(vb_measure_analyze(s, 0, m, &m->points[0], 0, &mr, &err), VB_EINVAL);
+    cr_assert(strstr(err.message, "'key'"), "%s", err.message);
+    cr_assert_eq(vb_signal_set_name(s, 1, "other", NULL), VB_OK);
+    cr_assert_eq(vb_measure_analyze(s, 0, m, &m->points[0], 0, &mr, &err), VB_EINVAL);
     vb_signal_free(s);
     vb_route_free(r);
 }

@@ -68,7 +68,9 @@ typedef struct vb_measure {
 } vb_measure;
 
 /* Analyse channel `channel` (0-based) of sig, measured at point p of machine m,
- * at rpm (> 0; 0: the machine's rpm, else estimated from the spectrum). */
+ * at rpm (> 0; 0: the machine's rpm, else from the machine's speed_channel in
+ * sig (once-per-revolution pulses; VB_EINVAL when the channel is missing or
+ * holds fewer than two pulses), else estimated from the spectrum). */
 int vb_measure_analyze(const vb_signal *sig, size_t channel, const vb_route_machine *m,
                        const vb_route_point *p, double rpm, vb_measure *out, vb_error *err);
 void vb_measure_free(vb_measure *mr);
