@@ -46,6 +46,7 @@
 
 #include "batch_pool.h"
 #include "cli.h"
+#include "progress_line.h"
 #include "vibra/base/alloc.h"
 
 int batch_mpi_launched(void)
@@ -288,13 +289,6 @@ static int unpack(wire *w, size_t n_tasks, batch_row *r)
 }
 
 /* ---- timing ---- */
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void nap_s(double s)
 {
@@ -617,7 +611,7 @@ static void poll_once(coord *co)
     }
     int r = ps.MPI_SOURCE;
     if (r <= 0 || r >= co->size) return;
-    co->peers[r].last_s = now_s();
+    co->peers[r].last_s = cli_now_s();
     if (ps.MPI_TAG == TAG_REQUEST) {
         answer(co, &ps);
         return;
@@ -632,7 +626,7 @@ static void poll_once(coord *co)
 /* Every rank done or dead; after an interruption, GRACE_S at most. */
 static int all_done(coord *co, double interrupted_at)
 {
-    if (interrupted_at > 0 && now_s() - interrupted_at > GRACE_S) return 1;
+    if (interrupted_at > 0 && cli_now_s() - interrupted_at > GRACE_S) return 1;
     for (int r = 1; r < co->size; r++)
         if (!peer_done(&co->peers[r])) return 0;
     return 1;
@@ -640,7 +634,7 @@ static int all_done(coord *co, double interrupted_at)
 
 static void check_silence(coord *co)
 {
-    double t = now_s();
+    double t = cli_now_s();
     char why[64];
     for (int r = 1; r < co->size; r++) {
         peer *p = &co->peers[r];
@@ -656,7 +650,7 @@ static int run_root(batch_ctx *c, int jobs)
     coord co = {c, 1, NULL, rank_timeout_s(), PTHREAD_MUTEX_INITIALIZER, 0};
     MPI_Comm_size(MPI_COMM_WORLD, &co.size);
     if (!(co.peers = vb_calloc((size_t)co.size, sizeof *co.peers))) return VB_ENOMEM;
-    double t0 = now_s(), last_check = t0, interrupted_at = 0;
+    double t0 = cli_now_s(), last_check = t0, interrupted_at = 0;
     for (int r = 1; r < co.size; r++)
         co.peers[r].last_s = t0;
     the_coord = &co;
@@ -666,10 +660,10 @@ static int run_root(batch_ctx *c, int jobs)
     int local = pthread_create(&th, NULL, local_main, &a) == 0;
     while (!all_done(&co, interrupted_at)) {
         poll_once(&co);
-        if (batch_interrupted && interrupted_at == 0) interrupted_at = now_s();
-        if (now_s() - last_check > CHECK_S) {
+        if (batch_interrupted && interrupted_at == 0) interrupted_at = cli_now_s();
+        if (cli_now_s() - last_check > CHECK_S) {
             check_silence(&co);
-            last_check = now_s();
+            last_check = cli_now_s();
         }
     }
     if (local) pthread_join(th, NULL);

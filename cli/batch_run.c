@@ -42,13 +42,6 @@ void batch_row_free(batch_row *r)
     memset(r, 0, sizeof *r);
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 int batch_temp_fd(void)
 {
     const char *dir = getenv("TMPDIR");
@@ -285,7 +278,7 @@ int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_
     const vb_batch_task *t = &m->tasks[i];
     const vb_batch_study *s = t->study >= 0 ? &m->studies[t->study] : NULL;
     char msg[1024] = "";
-    double t0 = now_s();
+    double t0 = cli_now_s();
     char *model = NULL;
     precheck(t, msg, sizeof msg);
     if (msg[0])
@@ -315,6 +308,6 @@ int batch_task_run(const vb_batch_manifest *m, size_t i, const char *exe, batch_
     if (!r->output && !(r->output = vb_calloc(1, 1))) return VB_ENOMEM;
     if (!(r->message = vb_malloc(strlen(msg) + 1))) return VB_ENOMEM;
     strcpy(r->message, msg);
-    r->seconds = now_s() - t0;
+    r->seconds = cli_now_s() - t0;
     return 0;
 }

@@ -26,6 +26,7 @@
 #include "batch_pool.h"
 #include "cli.h"
 #include "commands.h"
+#include "progress_line.h"
 #include "vibra/base/alloc.h"
 
 static struct {
@@ -56,13 +57,6 @@ static const cli_option options[] = {
     {"vibra", CLI_STRING, &opt.exe, "PATH", NULL,
      "testing: the vibra executable of the workers and of --exec tasks (default this one)"},
 };
-
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* Tasks running side by side share the cores: unless the user chose, each
  * task's OpenMP and BLAS threads are cores / jobs (at least 1). Set before
@@ -165,13 +159,13 @@ static void catch_signals(void)
 
 static int run_all(batch_ctx *c, int jobs, int mpi)
 {
-    double t0 = now_s();
+    double t0 = cli_now_s();
     catch_signals();
     cli_progress_begin(&c->progress, "batch", (double)c->n_todo, "tasks");
     int s = mpi ? batch_mpi_run(c, jobs) : batch_pool_run(c, jobs);
     cli_progress_end(&c->progress);
     if (c->write_status) return cli_fail(c->write_status, "batch: %s", c->write_msg);
-    summary(c, now_s() - t0);
+    summary(c, cli_now_s() - t0);
     if (batch_interrupted)
         return cli_fail(130, "batch: interrupted; %zu tasks not run ('--resume' runs them)",
                         c->n_todo - c->n_done);

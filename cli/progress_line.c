@@ -40,7 +40,7 @@ int cli_progress_take_options(int argc, char **argv)
     return w;
 }
 
-static double now_s(void)
+double cli_now_s(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -53,7 +53,7 @@ void cli_progress_begin(cli_progress *p, const char *label, double total, const 
     p->label = label;
     p->unit = unit ? unit : "";
     p->total = total > 0 ? total : 0;
-    p->t0 = now_s();
+    p->t0 = cli_now_s();
     p->tty = isatty(STDERR_FILENO);
     p->shown = progress_mode == CLI_PROGRESS_ON || (progress_mode == CLI_PROGRESS_AUTO && p->tty);
     pthread_mutex_init(&p->lock, NULL);
@@ -111,7 +111,7 @@ void cli_progress_update(cli_progress *p, double done)
     if (!p->shown) return;
     pthread_mutex_lock(&p->lock);
     if (done > p->done) p->done = done;
-    double t = now_s();
+    double t = cli_now_s();
     if (t - p->last_draw >= (p->tty ? 0.2 : 1.0)) draw(p, t);
     pthread_mutex_unlock(&p->lock);
 }
@@ -122,7 +122,7 @@ void cli_progress_end(cli_progress *p)
         fprintf(stderr, "\r%79s\r", "");
         fflush(stderr);
     } else if (p->shown && p->drawn) {
-        draw(p, now_s()); /* the last count, into the log */
+        draw(p, cli_now_s()); /* the last count, into the log */
     }
     pthread_mutex_destroy(&p->lock);
 }

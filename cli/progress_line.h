@@ -33,6 +33,9 @@ typedef struct cli_progress {
     pthread_mutex_t lock;
 } cli_progress;
 
+/* Monotonic clock, seconds (CLOCK_MONOTONIC). */
+double cli_now_s(void);
+
 void cli_progress_set_mode(cli_progress_mode mode);
 cli_progress_mode cli_progress_get_mode(void);
 
