@@ -96,13 +96,13 @@ static void statistics(vb_measure *mr, size_t n, const double *x, int accel)
     vb_stats st;
     vb_stats_init(&st);
     vb_stats_push(&st, n, x);
-    vb_stats_result r;
+    vb_stats_result r; /* rms and peak are set even when crest and kurtosis are not */
     int ok = vb_stats_result_get(&st, &r, NULL) == VB_OK;
     if (accel) {
-        put(mr, "accel_rms", ok ? r.rms : 0);
-        put(mr, "accel_peak", ok ? r.peak : fmax(fabs(st.min), fabs(st.max)));
+        put(mr, "accel_rms", r.rms);
+        put(mr, "accel_peak", r.peak);
     }
-    if (!ok) return; /* a record of zeros: no crest, no kurtosis */
+    if (!ok) return; /* a constant record: no crest, no kurtosis */
     put(mr, "crest", r.crest);
     put(mr, "kurtosis", r.kurtosis);
 }

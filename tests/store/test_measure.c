@@ -410,6 +410,16 @@ Test(measure, refused)
     check_close(value(&mr, "velocity_rms"), 0, 0, 0);
     cr_assert_null(vb_measure_find(&mr, "crest"));
     vb_measure_free(&mr);
+    /* a constant 2.5 m/s^2 (a sensor's offset): rms and peak 2.5, no crest or kurtosis */
+    for (size_t i = 0; i < s->n_samples; i++)
+        s->data[i] = 2.5;
+    analyze(s, m, "A", 0, &mr);
+    check_close(value(&mr, "accel_rms"), 2.5, 1e-15, 0);
+    check_close(value(&mr, "accel_peak"), 2.5, 0, 0);
+    cr_assert_null(vb_measure_find(&mr, "kurtosis"));
+    for (size_t i = 0; i < mr.n_values; i++)
+        cr_assert(isfinite(mr.values[i].value));
+    vb_measure_free(&mr);
     vb_signal_free(s);
     vb_route_free(r);
 }
