@@ -24,9 +24,10 @@
  *            sensitivity: 1.0, location: drive end, channel: 1, limits: {...}}
  *
  * Units of a point: what the sensor measures, after the sensitivity: m/s2
- * (also m/s^2), g, m/s, mm/s. Sensitivity: file units per physical unit
- * (e.g. 0.0102 for 10.2 mV/(m/s^2) with the file in volts); 1 when the file
- * holds physical units already. Limits: quantity names of vibra/store/measure.h,
+ * (also m/s^2), g, m/s, mm/s. Sensitivity: volts per physical unit
+ * (e.g. 0.0102 for 10.2 mV/(m/s^2)); a file in mV is taken to volts first, a
+ * file without a unit is divided by it as it is, and a file in physical units
+ * does not use it (vibra/store/measure.h); 1 by default. Limits: quantity names of vibra/store/measure.h,
  * alert < danger, in the quantity's unit; a point's limits override its
  * machine's for the same quantity.
  *
