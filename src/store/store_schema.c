@@ -273,7 +273,9 @@ static int migrate(vb_store *s, vb_error *err)
     int st = store_exec(s, "BEGIN IMMEDIATE", "migrating", err);
     if (!st) st = read_version(s, err); /* another process may have migrated it */
     if (!st && s->version == 1) st = store_exec(s, migrate_1_2, "migrating to version 2", err);
-    if (!st) return store_exec(s, "COMMIT", "migrating", err);
+    if (!st) st = store_exec(s, "COMMIT", "migrating", err);
+    if (!st) s->version = VB_STORE_SCHEMA_VERSION;
+    if (!st) return VB_OK;
     sqlite3_exec(s->db, "ROLLBACK", NULL, NULL, NULL);
     return st;
 }
