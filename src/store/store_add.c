@@ -371,6 +371,12 @@ static int add_locked(vb_store *s, const vb_store_entry *e, const char *taken, l
     return st;
 }
 
+int vb_store_find_sha256(vb_store *s, const char *sha256, long long *id, vb_error *err)
+{
+    *id = 0;
+    return find_sha(s, sha256, id, err);
+}
+
 int vb_store_add(vb_store *s, const vb_store_entry *e, int *stored, long long *id, vb_error *err)
 {
     *stored = 0;

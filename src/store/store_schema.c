@@ -247,10 +247,14 @@ static int read_version(vb_store *s, vb_error *err)
         return vb_error_set(err, VB_EINVAL, "'%s' is not a readable SQLite database (%s)",
                             s->path, sqlite3_errmsg(s->db));
     q = NULL;
-    ok = sqlite3_prepare_v2(s->db, "SELECT value FROM meta WHERE key = 'route_text'", -1, &q,
-                            NULL) == SQLITE_OK &&
-         sqlite3_step(q) == SQLITE_ROW;
+    int rc = sqlite3_prepare_v2(s->db, "SELECT value FROM meta WHERE key = 'route_text'", -1, &q,
+                                NULL);
+    if (rc == SQLITE_OK) rc = sqlite3_step(q);
     sqlite3_finalize(q);
+    ok = rc == SQLITE_ROW;
+    if ((rc & 0xff) == SQLITE_CORRUPT || (rc & 0xff) == SQLITE_NOTADB)
+        return vb_error_set(err, VB_EINVAL, "store '%s' is damaged (%s): it cannot be read",
+                            s->path, sqlite3_errstr(rc));
     if (!ok || s->version < 1)
         return vb_error_set(err, VB_EINVAL, "'%s' is not a vibra store (no route in it; make one "
                                             "with 'vibra store init')", s->path);

@@ -274,6 +274,11 @@ Test(store_add, duplicate_stored_once)
     int stored;
     long long id, id2;
     cr_assert_eq(vb_store_add(s, &x.entry, &stored, &id, &err), VB_OK, "%s", err.message);
+    long long found = -1;
+    cr_assert_eq(vb_store_find_sha256(s, x.entry.sha256, &found, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(found, id);
+    cr_assert_eq(vb_store_find_sha256(s, "00", &found, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(found, 0);
     char before[65], after[65];
     dump_hash(x.path, before);
     /* another name, point and time: the same bytes are the same measurement */

@@ -99,6 +99,11 @@ typedef struct vb_store_entry {
 int vb_store_add(vb_store *s, const vb_store_entry *e, int *stored, long long *id,
                  vb_error *err);
 
+/* The id of the measurement whose file had this SHA-256 (*id = 0 when none),
+ * so that a caller can skip the analysis of a file already stored;
+ * vb_store_add tests again inside its transaction. VB_EIO on a failed query. */
+int vb_store_find_sha256(vb_store *s, const char *sha256, long long *id, vb_error *err);
+
 /* PRAGMA integrity_check and foreign_key_check, and the schema version: VB_OK
  * when clean; VB_EINVAL with the first problem in the message otherwise. */
 int vb_store_check(vb_store *s, vb_error *err);
