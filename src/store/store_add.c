@@ -107,8 +107,7 @@ static void route_file(vb_store *s, char *buf, size_t n)
     snprintf(buf, n, "%s", "the route");
     if (sqlite3_prepare_v2(s->db, "SELECT value FROM meta WHERE key = 'route_file'", -1, &q,
                            NULL) == SQLITE_OK &&
-        sqlite3_step(q) == SQLITE_ROW && sqlite3_column_text(q, 0) &&
-        sqlite3_column_text(q, 0)[0])
+        sqlite3_step(q) == SQLITE_ROW && sqlite3_column_text(q, 0) && sqlite3_column_text(q, 0)[0])
         snprintf(buf, n, "route '%s'", (const char *)sqlite3_column_text(q, 0));
     sqlite3_finalize(q);
 }
@@ -277,18 +276,21 @@ static unsigned char *pack_le(size_t n, const double *x, int width)
         } else {
             memcpy(&u, &x[i], 8);
         }
-        for (int k = 0; k < width; k++) b[i * (size_t)width + (size_t)k] = (unsigned char)(u >> (8 * k));
+        for (int k = 0; k < width; k++)
+            b[i * (size_t)width + (size_t)k] = (unsigned char)(u >> (8 * k));
     }
     return b;
 }
 
 /* A blob row: (id, blob) for the signal, (id, f0, df, n, blob) for the spectrum. */
-static int insert_blob(vb_store *s, const char *sql, long long id, const vb_spectrum *sp,
-                       size_t n, const double *x, int width, const char *doing, vb_error *err)
+static int insert_blob(vb_store *s, const char *sql, long long id, const vb_spectrum *sp, size_t n,
+                       const double *x, int width, const char *doing, vb_error *err)
 {
     if (n * (size_t)width > (size_t)INT32_MAX)
-        return vb_error_set(err, VB_EINVAL, "store '%s': %s: %zu values are too many for one "
-                                            "row", s->path, doing, n);
+        return vb_error_set(err, VB_EINVAL,
+                            "store '%s': %s: %zu values are too many for one "
+                            "row",
+                            s->path, doing, n);
     unsigned char *b = pack_le(n, x, width);
     if (!b) return vb_error_set(err, VB_ENOMEM, "out of memory");
     sqlite3_stmt *q = NULL;
@@ -392,8 +394,10 @@ int vb_store_add(vb_store *s, const vb_store_entry *e, int *stored, long long *i
         /* a damaged file is bad input (exit 2), not an I/O failure */
         int code = sqlite3_errcode(s->db) & 0xff;
         if (st == VB_EIO && (code == SQLITE_CORRUPT || code == SQLITE_NOTADB))
-            st = vb_error_set(err, VB_EINVAL, "store '%s' is damaged (%s): run 'vibra store "
-                                              "check'", s->path, sqlite3_errmsg(s->db));
+            st = vb_error_set(err, VB_EINVAL,
+                              "store '%s' is damaged (%s): run 'vibra store "
+                              "check'",
+                              s->path, sqlite3_errmsg(s->db));
         sqlite3_exec(s->db, "ROLLBACK", NULL, NULL, NULL);
         *stored = 0;
         *id = 0;

@@ -52,8 +52,7 @@ static int first_text(vb_store *s, const char *sql, char *buf, size_t n, int *ha
 
 int vb_store_check(vb_store *s, vb_error *err)
 {
-    static const char *const meta_keys[] = {"route_file", "route_text", "created",
-                                            "vibra_version"};
+    static const char *const meta_keys[] = {"route_file", "route_text", "created", "vibra_version"};
     char buf[512];
     int row = 0;
     int st = first_text(s, "PRAGMA integrity_check", buf, sizeof buf, &row, err);

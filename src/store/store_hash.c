@@ -48,7 +48,8 @@ int vb_sha256_file(const char *path, char hex[65], vb_error *err)
     unsigned char buf[1 << 16], d[SHA256_DIGEST_SIZE];
     sha256_init(&c);
     size_t got;
-    while ((got = fread(buf, 1, sizeof buf, f)) > 0) sha256_update(&c, got, buf);
+    while ((got = fread(buf, 1, sizeof buf, f)) > 0)
+        sha256_update(&c, got, buf);
     int bad = ferror(f);
     int e = errno;
     fclose(f);

@@ -38,7 +38,8 @@ Test(store_hash, fips_vectors)
     int fd = mkstemp(path);
     cr_assert(fd >= 0);
     FILE *f = fdopen(fd, "wb");
-    for (int i = 0; i < 1000000; i++) fputc('a', f);
+    for (int i = 0; i < 1000000; i++)
+        fputc('a', f);
     fclose(f);
     vb_error err;
     cr_assert_eq(vb_sha256_file(path, hex, &err), VB_OK, "%s", err.message);
@@ -95,8 +96,10 @@ static void fixture_init(fixture *x, int k)
     snprintf(x->findings[1].evidence, sizeof x->findings[1].evidence, "BPFO in the envelope");
     x->findings[1].freq_hz = 75.2, x->findings[1].amplitude = 0.42;
     x->findings[1].amplitude_unit = "m/s^2", x->findings[1].score = 0.3;
-    for (int i = 0; i < 5; i++) x->freq[i] = 1.25 * i, x->amp[i] = 1.0 / (3.0 + i);
-    for (int i = 0; i < 7; i++) x->samples[i] = sin(0.7 * i + k) * 9.80665;
+    for (int i = 0; i < 5; i++)
+        x->freq[i] = 1.25 * i, x->amp[i] = 1.0 / (3.0 + i);
+    for (int i = 0; i < 7; i++)
+        x->samples[i] = sin(0.7 * i + k) * 9.80665;
     x->result.fs_hz = 5120;
     x->result.n_samples = 7;
     x->result.shaft_hz = 24.67;
@@ -170,7 +173,8 @@ static void dump_hash(const char *path, char hex[65])
             for (int c = 0; c < sqlite3_column_count(q); c++) {
                 const void *b = sqlite3_column_blob(q, c);
                 size_t n = (size_t)sqlite3_column_bytes(q, c);
-                while (len + n + 2 > cap) buf = realloc(buf, cap *= 2);
+                while (len + n + 2 > cap)
+                    buf = realloc(buf, cap *= 2);
                 if (n) memcpy(buf + len, b, n);
                 len += n;
                 buf[len++] = (char)(sqlite3_column_type(q, c) + '0');
@@ -214,9 +218,9 @@ Test(store_add, rows)
              taken_s);
     cr_assert_eq(int_of(db, sql), 4);
     sqlite3_stmt *q;
-    cr_assert_eq(sqlite3_prepare_v2(db, "SELECT value FROM value WHERE quantity = ?1", -1, &q,
-                                    NULL),
-                 SQLITE_OK);
+    cr_assert_eq(
+        sqlite3_prepare_v2(db, "SELECT value FROM value WHERE quantity = ?1", -1, &q, NULL),
+        SQLITE_OK);
     for (int i = 0; i < 4; i++) {
         sqlite3_bind_text(q, 1, x.values[i].name, -1, SQLITE_STATIC);
         cr_assert_eq(sqlite3_step(q), SQLITE_ROW);
@@ -229,9 +233,9 @@ Test(store_add, rows)
                  1);
     cr_assert_eq(int_of(db, "SELECT count(*) FROM finding"), 2);
     /* the spectrum: float32 LE, each line the float nearest the double given */
-    cr_assert_eq(sqlite3_prepare_v2(db, "SELECT f0_hz, df_hz, n, amplitude FROM spectrum", -1, &q,
-                                    NULL),
-                 SQLITE_OK);
+    cr_assert_eq(
+        sqlite3_prepare_v2(db, "SELECT f0_hz, df_hz, n, amplitude FROM spectrum", -1, &q, NULL),
+        SQLITE_OK);
     cr_assert_eq(sqlite3_step(q), SQLITE_ROW);
     cr_assert_eq(sqlite3_column_double(q, 1), 1.25);
     cr_assert_eq(sqlite3_column_int(q, 2), 5);
@@ -246,15 +250,16 @@ Test(store_add, rows)
     }
     sqlite3_finalize(q);
     /* the samples: float64 LE, bit for bit */
-    cr_assert_eq(sqlite3_prepare_v2(db, "SELECT samples FROM signal WHERE measurement_id = 1", -1,
-                                    &q, NULL),
-                 SQLITE_OK);
+    cr_assert_eq(
+        sqlite3_prepare_v2(db, "SELECT samples FROM signal WHERE measurement_id = 1", -1, &q, NULL),
+        SQLITE_OK);
     cr_assert_eq(sqlite3_step(q), SQLITE_ROW);
     cr_assert_eq(sqlite3_column_bytes(q, 0), 56);
     b = sqlite3_column_blob(q, 0);
     for (int i = 0; i < 7; i++) {
         uint64_t u = 0;
-        for (int k = 7; k >= 0; k--) u = u << 8 | b[8 * i + k];
+        for (int k = 7; k >= 0; k--)
+            u = u << 8 | b[8 * i + k];
         double d;
         memcpy(&d, &u, 8);
         cr_assert_eq(d, x.samples[i], "sample %d", i);
@@ -496,8 +501,8 @@ Test(store_add, migrate_from_version_1)
                  SQLITE_OK);
     int covering = 0;
     while (sqlite3_step(q) == SQLITE_ROW)
-        covering |= strstr((const char *)sqlite3_column_text(q, 3), "COVERING INDEX value_trend") !=
-                    NULL;
+        covering |=
+            strstr((const char *)sqlite3_column_text(q, 3), "COVERING INDEX value_trend") != NULL;
     sqlite3_finalize(q);
     cr_assert(covering, "trend query not answered from the covering index");
     sqlite3_close(db);
@@ -553,8 +558,9 @@ Test(store_check, finds_damage_and_backs_up)
     vb_store_close(s);
     /* a value without its measurement: the foreign key check */
     db = raw_open(x.path);
-    cr_assert_eq(sqlite3_exec(db, "UPDATE value SET point_id = 1; INSERT INTO value VALUES (99, "
-                                  "1, 'crest', 0, 1)",
+    cr_assert_eq(sqlite3_exec(db,
+                              "UPDATE value SET point_id = 1; INSERT INTO value VALUES (99, "
+                              "1, 'crest', 0, 1)",
                               NULL, NULL, NULL),
                  SQLITE_OK);
     sqlite3_close(db);
