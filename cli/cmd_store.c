@@ -25,6 +25,7 @@
 #include <sys/stat.h>
 
 #include "commands.h"
+#include "progress_line.h"
 #include "signal_cli.h"
 #include "vibra/base/alloc.h"
 #include "vibra/io/route.h"
@@ -43,27 +44,22 @@ static void opt_reset(void)
     opt.keep = "reference";
 }
 
-#define OPT_KEEP                                                                                   \
-    {                                                                                              \
-        "keep", CLI_CHOICE, &opt.keep, NULL, "raw|reference",                                      \
-            "store the samples in the database (raw) or only the file's path and hash "            \
-            "(reference, "                                                                         \
-            "the default)"                                                                         \
-    }
-#define OPT_CHANNEL                                                                                \
-    {                                                                                              \
-        "channel", CLI_STRING, &opt.channel, "C", NULL,                                            \
-            "column name or 1-based number (default: the point's channel, else the first)"         \
-    }
-#define OPT_RPM                                                                                    \
-    {                                                                                              \
-        "rpm", CLI_DOUBLE, &opt.rpm, "R", NULL,                                                    \
-            "running speed during the measurement (default: the machine's, else estimated)"        \
-    }
+/* clang-format off */
+#define OPT_KEEP                                                                               \
+    {"keep", CLI_CHOICE, &opt.keep, NULL, "raw|reference",                                     \
+     "store the samples in the database (raw) or only the file's path and hash "             \
+     "(reference, the default)"}
+#define OPT_CHANNEL                                                                            \
+    {"channel", CLI_STRING, &opt.channel, "C", NULL,                                           \
+     "column name or 1-based number (default: the point's channel, else the first)"}
+#define OPT_RPM                                                                                \
+    {"rpm", CLI_DOUBLE, &opt.rpm, "R", NULL,                                                   \
+     "running speed during the measurement (default: the machine's, else estimated)"}
+/* clang-format on */
 
 /* ---- one measurement ------------------------------------------------------ */
 
-/* The counts of an import, and how the last add ended. */
+/* The counts of an import and the worst exit status of a refused file. */
 typedef struct tally {
     long added, duplicates, refused, skipped;
     int worst; /* highest exit status of a refused file */
@@ -552,8 +548,13 @@ static int run_import(int argc, char **argv)
         return s;
     }
     tally t = {0, 0, 0, 0, 0};
-    for (size_t i = 0; i < l.n; i++)
+    cli_progress pr;
+    cli_progress_begin(&pr, "store import", (double)l.n, "files");
+    for (size_t i = 0; i < l.n; i++) {
         import_one(st, pos[0], route, pos[1], l.path[i], &t);
+        cli_progress_update(&pr, (double)(i + 1));
+    }
+    cli_progress_end(&pr);
     printf("import '%s': %ld added, %ld duplicates (already stored), %ld refused, %ld skipped "
            "(not matching '%s')\n",
            pos[1], t.added, t.duplicates, t.refused, t.skipped, opt.pattern);
