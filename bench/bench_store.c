@@ -13,9 +13,9 @@
  *   json files + fsync     + fsync of each file, the durability the store gives
  *
  * usage: bench_store [N (default 10000)] [DIR (default a new temporary folder)]
- * Prints the CPU line, one line per contender (seconds, ms per measurement)
- * and the ratios to json files. bench/bench_store.sh adds the end-to-end CLI
- * comparison.
+ * Prints the CPU line, one line per contender (seconds, ms per measurement,
+ * the best of three interleaved rounds after a warm-up) and the ratios. bench/bench_store.sh adds
+ * the end-to-end CLI comparison.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -42,11 +42,15 @@ static const char route_text[] =
     "    points:\n"
     "      - {name: DE-H, bearing: DE, direction: horizontal, units: m/s2, sensitivity: 1.0}\n";
 
-static double now(void)
+static double clock_s(clockid_t c)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(c, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+static double now(void)
+{
+    return clock_s(CLOCK_MONOTONIC);
 }
 
 static unsigned long long rng = 2385;
@@ -108,7 +112,7 @@ enum { ANALYSIS, STORE, JSON, JSON_FSYNC, N_MODES };
 static const char *const mode_names[N_MODES] = {"analysis only", "store (sqlite)", "json files",
                                                 "json files + fsync"};
 
-static double run(int mode, long n, const char *dir, const vb_route *route)
+static double run(int mode, long n, const char *dir, const vb_route *route, double *cpu)
 {
     const vb_route_machine *m = vb_route_find_machine(route, "pump-3");
     const vb_route_point *p = vb_route_find_point(m, "DE-H");
@@ -128,7 +132,7 @@ static double run(int mode, long n, const char *dir, const vb_route *route)
         }
     }
     rng = 2385;
-    double t0 = now();
+    double t0 = now(), c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
     for (long i = 0; i < n; i++) {
         synth(s, i);
         vb_measure r;
@@ -155,6 +159,7 @@ static double run(int mode, long n, const char *dir, const vb_route *route)
         if (bad) exit(1);
     }
     double t = now() - t0;
+    *cpu = clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0;
     vb_store_close(st);
     vb_signal_free(s);
     return t;
@@ -173,11 +178,18 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_store: %s\n", err.message);
         return 1;
     }
-    double t[N_MODES];
-    for (int k = 0; k < N_MODES; k++) {
-        t[k] = run(k, n, dir, route);
-        printf("%-22s %8.3f s %8.3f ms/measurement\n", mode_names[k], t[k], 1e3 * t[k] / n);
-    }
+    /* a warm-up (FFTW plans, page faults), then the best of three rounds, the
+     * modes interleaved so that a change of load hits them alike */
+    double t[N_MODES], c[N_MODES], ck;
+    run(ANALYSIS, n < 50 ? n : 50, dir, route, &ck);
+    for (int round = 0; round < 3; round++)
+        for (int k = 0; k < N_MODES; k++) {
+            double tk = run(k, n, dir, route, &ck);
+            if (round == 0 || tk < t[k]) t[k] = tk, c[k] = ck;
+        }
+    for (int k = 0; k < N_MODES; k++)
+        printf("%-22s %8.3f s %8.3f ms/measurement wall, %8.3f CPU (best of 3)\n", mode_names[k],
+               t[k], 1e3 * t[k] / n, 1e3 * c[k] / n);
     printf("ratio store / json files:          %.3f\n", t[STORE] / t[JSON]);
     printf("ratio store / json files + fsync:  %.3f\n", t[STORE] / t[JSON_FSYNC]);
     printf("storage alone, ms/measurement: store %.3f, json %.3f, json + fsync %.3f\n",

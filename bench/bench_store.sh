@@ -13,7 +13,10 @@
 #   files                 per file `vibra levels --group 2 --format json` and `vibra analyze
 #                         --rpm R [--bearing-geometry ...] --format json`, each into a file of
 #                         its own (two processes per file): timed on the first N_FILES
-#                         files and scaled to N (stated in the output)
+#                         files, against the import of the same files (both with the files
+#                         read once before, so the page cache is warm for both), and scaled
+#                         to N (stated in the output). The import of all N is timed too
+#                         (right after writing them: the disk may be part of its time).
 # Prints the CPU, the times, the ratios.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -90,8 +93,13 @@ timed "vibra store import ($N)" "$VIBRA" store import "$W/s.db" "$W/in"; ti=$T; 
 cat "$W/out"
 echo "store: $(du -h "$W/s.db" | cut -f1) for $N measurements"
 
-# the files way: two processes per file, each result in a file of its own
+# the same NF files both ways, each after reading them once (warm page cache, so
+# neither side pays the disk for the other): import into a fresh store, and the
+# files way (two processes per file, each result in a file of its own)
 find "$W/in" -name '*.csv' | sort | head -n "$NF" >"$W/list"
+while read -r f; do
+  r=${f#"$W/in/"}; mkdir -p "$W/sub/$(dirname "$r")"; ln "$f" "$W/sub/$r"
+done <"$W/list"
 cat >"$W/files.sh" <<SH
 mkdir -p "$W/out_files"
 i=0
@@ -105,13 +113,17 @@ while read -r f; do
   "$VIBRA" analyze "\$f" \$a --format json >"$W/out_files/\$i.analyze.json" 2>/dev/null
 done <"$W/list"
 SH
+"$VIBRA" store init "$W/sub.db" --route "$W/route.yaml" >/dev/null
+xargs cat <"$W/list" >/dev/null
+timed "vibra store import ($NF, warm)" "$VIBRA" store import "$W/sub.db" "$W/sub"; ts=$T; cs=$C
+xargs cat <"$W/list" >/dev/null
 timed "levels + analyze to files ($NF)" sh "$W/files.sh"; tf=$T; cf=$C
-awk -v ti="$ti" -v ci="$ci" -v tf="$tf" -v cf="$cf" -v n="$N" -v nf="$NF" 'BEGIN {
-  sf = n / nf
-  printf "files, scaled to %d (x%.1f):        %9.2f s wall %9.2f s CPU%s\n", n, sf, tf * sf, cf * sf,
-    (sf > 1 ? "  (timed on " nf " files)" : "")
-  printf "per measurement: import %.2f ms, files %.2f ms (wall)\n", 1e3 * ti / n, 1e3 * tf / nf
-  printf "ratio files / import: %.2f wall, %.2f CPU\n", tf * sf / ti, cf * sf / ci }'
+awk -v ti="$ti" -v ci="$ci" -v ts="$ts" -v cs="$cs" -v tf="$tf" -v cf="$cf" -v n="$N" -v nf="$NF" 'BEGIN {
+  printf "per measurement (wall / CPU ms): import of %d %.2f / %.2f, import of %d warm %.2f / %.2f, files %.2f / %.2f\n",
+    n, 1e3 * ti / n, 1e3 * ci / n, nf, 1e3 * ts / nf, 1e3 * cs / nf, 1e3 * tf / nf, 1e3 * cf / nf
+  printf "ratio files / import (same %d files): %.2f wall, %.2f CPU\n", nf, tf / ts, cf / cs
+  printf "files way scaled to %d: %.0f s wall, %.0f s CPU (against the import of all %d: %.0f s wall, %.0f s CPU)\n",
+    n, tf * n / nf, cf * n / nf, n, ti, ci }'
 
 if [ -x "$BENCH" ]; then
   echo "== in-process (bench_store $NI): analysis alone, + store, + one JSON file each =="
