@@ -8,9 +8,9 @@
  * point_id and taken_s (the trend index's columns) agree with its
  * measurement. The first problem found is the message.
  *
- * The backup uses SQLite's online backup API (sqlite3_backup_*), which copies
- * a consistent snapshot page by page while other connections go on reading
- * and writing (WAL). It is written to a temporary file next to dest, closed,
+ * The backup uses SQLite's online backup API (sqlite3_backup_*), copying
+ * every page in one step, inside one read transaction: a consistent snapshot,
+ * while other connections go on reading and writing (WAL). It is written to a temporary file next to dest, closed,
  * then linked to dest (link(2) refuses an existing name), so dest is either
  * absent or a complete copy.
  */
@@ -100,10 +100,14 @@ static int copy_to(vb_store *s, const char *tmp, const char *dest, vb_error *err
     int rc = sqlite3_open_v2(tmp, &d, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, NULL);
     sqlite3_backup *b = rc == SQLITE_OK ? sqlite3_backup_init(d, "main", s->db, "main") : NULL;
     if (b) {
-        /* 256 pages a step; a busy or locked source is waited for, briefly */
-        while ((rc = sqlite3_backup_step(b, 256)) == SQLITE_OK || rc == SQLITE_BUSY ||
-               rc == SQLITE_LOCKED)
-            if (rc != SQLITE_OK) sqlite3_sleep(20);
+        /* All pages in one step: one read transaction, so the copy is one
+         * snapshot, and writers (WAL) go on meanwhile. Steps of a few pages
+         * would restart whenever another process commits, possibly forever. */
+        for (int tries = 0; tries < 500; tries++) {
+            rc = sqlite3_backup_step(b, -1);
+            if (rc != SQLITE_BUSY && rc != SQLITE_LOCKED) break;
+            sqlite3_sleep(20);
+        }
         int fin = sqlite3_backup_finish(b); /* SQLITE_OK when no step failed */
         rc = rc == SQLITE_DONE ? fin : rc;
     } else if (rc == SQLITE_OK) {
