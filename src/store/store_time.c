@@ -59,7 +59,7 @@ int vb_time_parse(const char *text, long long *seconds, char canon[20], vb_error
              text[7] == '-' && digits(text + 8, 2, &d);
     const char *t = text + 10;
     if (ok && n > 10) {
-        char sep = t[3];
+        char sep = n >= 19 ? t[3] : '\0'; /* t[3] lies past the end of a shorter text */
         ok = n >= 19 && (t[0] == 'T' || t[0] == ' ') && digits(t + 1, 2, &h) &&
              (sep == ':' || sep == '-') && digits(t + 4, 2, &mi) && t[6] == sep &&
              digits(t + 7, 2, &s) && (n == 19 || (n == 20 && t[9] == 'Z'));
