@@ -10,9 +10,9 @@
  *
  * The backup uses SQLite's online backup API (sqlite3_backup_*), copying
  * every page in one step, inside one read transaction: a consistent snapshot,
- * while other connections go on reading and writing (WAL). It is written to a temporary file next to dest, closed,
- * then linked to dest (link(2) refuses an existing name), so dest is either
- * absent or a complete copy.
+ * while other connections go on reading and writing (WAL). It is written to
+ * a temporary file next to dest, closed, then linked to dest (link(2) refuses
+ * an existing name), so dest is either absent or a complete copy.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
