@@ -40,5 +40,7 @@ extern const cli_command cmd_rotor_cantilever; /* a `rotor` analysis (cmd_rotor.
 extern const cli_command cmd_equilibria;
 extern const cli_command cmd_duffing;
 extern const cli_command cmd_batch;
+extern const cli_command cmd_trend;
+extern const cli_command cmd_alarms;
 
 #endif

@@ -42,6 +42,7 @@ const cli_command *const cli_commands[] = {
     &cmd_sweep,
     &cmd_hbm,
     &cmd_batch,
+    &cmd_trend, &cmd_alarms,
 };
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
 

@@ -57,6 +57,7 @@
 #include "vibra/store/measure.h"
 #include "vibra/store/store.h"
 #include "vibra/store/trend.h"
+#include "vibra/write/trend_write.h"
 #include "vibra/write/json.h"
 #include "vibra/write/outfile.h"
 #include "vibra/modal/torsion.h"
@@ -152,6 +153,7 @@
 #include "vibra/plot/plot_nonlinear_a.h"
 #include "vibra/plot/plot_phase.h"
 #include "vibra/plot/plot_sweep.h"
+#include "vibra/plot/plot_trend.h"
 #endif
 
 #endif

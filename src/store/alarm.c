@@ -95,7 +95,7 @@ static int point_alarms(vb_store *s, alarm_stmts *q, const trend_point *p, const
     char quantity[VB_QUANTITY_MAX] = "";
     int found = 1, st = VB_OK;
     while (!st && !(st = next_quantity(s, q->quantity, p->id, quantity, &found, err)) && found) {
-        if (!trend_quantity_unit(quantity)) continue; /* a name this vibra does not know */
+        if (!vb_quantity_unit(quantity)) continue; /* a name this vibra does not know */
         trend_rules r;
         vb_alarm x;
         memset(&x, 0, sizeof x);

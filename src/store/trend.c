@@ -105,7 +105,7 @@ static int find_point(vb_store *s, const char *machine, const char *point, trend
 
 int trend_check_quantity(const char *quantity, vb_error *err)
 {
-    if (trend_quantity_unit(quantity)) return VB_OK;
+    if (vb_quantity_unit(quantity)) return VB_OK;
     return vb_error_set(err, VB_EINVAL,
                         "unknown quantity '%s' (velocity_rms, accel_rms, accel_peak, crest, "
                         "kurtosis, order_1x, order_2x, order_3x, gmf, envelope_bpfo, "
@@ -243,7 +243,7 @@ int vb_trend_query(vb_store *s, const char *machine, const char *point, const ch
     snprintf(out->machine, sizeof out->machine, "%s", machine);
     snprintf(out->point, sizeof out->point, "%s", point);
     snprintf(out->quantity, sizeof out->quantity, "%s", quantity);
-    out->unit = trend_quantity_unit(quantity);
+    out->unit = vb_quantity_unit(quantity);
     out->limits = r.limits;
     st = read_samples(s, &p, quantity, since_s, &r, out, err);
     if (!st) st = project(s, &p, quantity, &r, &out->projection, err);
@@ -257,4 +257,36 @@ void vb_trend_free(vb_trend *t)
     free(t->samples);
     t->samples = NULL;
     t->n = 0;
+}
+
+int vb_trend_points(vb_store *s, const char *machine, char (**names)[VB_NAME_MAX], size_t *n,
+                    vb_error *err)
+{
+    *names = NULL, *n = 0;
+    long long mid = 0;
+    trend_point p;
+    sqlite3_stmt *q;
+    int st = trend_find_machine(s, machine, &mid, &p, err);
+    if (st || (st = trend_prepare(s, "SELECT name FROM point WHERE machine_id = ? ORDER BY id", &q,
+                                  err)))
+        return st;
+    sqlite3_bind_int64(q, 1, mid);
+    size_t cap = 0;
+    int rc;
+    while (!st && (rc = sqlite3_step(q)) == SQLITE_ROW) {
+        if (*n == cap) {
+            cap = cap ? 2 * cap : 8;
+            char(*more)[VB_NAME_MAX] = vb_realloc_array(*names, cap, sizeof *more);
+            if (!more) {
+                st = vb_error_set(err, VB_ENOMEM, "out of memory");
+                break;
+            }
+            *names = more;
+        }
+        snprintf((*names)[(*n)++], VB_NAME_MAX, "%s", (const char *)sqlite3_column_text(q, 0));
+    }
+    if (!st && rc != SQLITE_DONE) st = store_fail(s, "reading points", err);
+    sqlite3_finalize(q);
+    if (st) free(*names), *names = NULL, *n = 0;
+    return st;
 }

@@ -34,9 +34,6 @@ int trend_find_machine(vb_store *s, const char *machine, long long *id, trend_po
 /* VB_OK for a quantity name of vibra/store/measure.h, else VB_EINVAL listing them. */
 int trend_check_quantity(const char *quantity, vb_error *err);
 
-/* The unit of a known quantity, NULL for an unknown name. */
-const char *trend_quantity_unit(const char *quantity);
-
 /* Absolute limits, ISO boundaries, the baseline median and the history size. */
 int trend_rules_get(vb_store *s, const trend_point *p, const char *quantity, trend_rules *r,
                     vb_error *err);

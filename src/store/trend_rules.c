@@ -32,8 +32,9 @@ int trend_prepare(vb_store *s, const char *sql, sqlite3_stmt **q, vb_error *err)
     return VB_OK;
 }
 
-/* The quantities of vibra/store/measure.h and their units. Kept here until
- * the store's measure module (vb_quantity_unit) is merged; then that serves. */
+/* The quantities of vibra/store/measure.h and their units: a weak stand-in
+ * for vb_quantity_unit until the store's measure module is merged (its
+ * definition then wins at link time and this one is to be removed). */
 static const struct {
     const char *name, *unit;
 } quantities[] = {
@@ -47,7 +48,7 @@ static const struct {
     {"accel_band_1000_5000", "m/s^2"}, {"accel_band_5000_20000", "m/s^2"},
 };
 
-const char *trend_quantity_unit(const char *quantity)
+__attribute__((weak)) const char *vb_quantity_unit(const char *quantity)
 {
     for (size_t i = 0; i < sizeof quantities / sizeof quantities[0]; i++)
         if (strcmp(quantities[i].name, quantity) == 0) return quantities[i].unit;

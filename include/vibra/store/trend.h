@@ -92,6 +92,12 @@ int vb_trend_query(vb_store *s, const char *machine, const char *point, const ch
                    long long since_s, vb_trend *out, vb_error *err);
 void vb_trend_free(vb_trend *t);
 
+/* The names of a machine's points, in route order (*n of them, into a
+ * malloc'ed array the caller frees with free()). VB_EINVAL for a machine
+ * that is not in the store. */
+int vb_trend_points(vb_store *s, const char *machine, char (**names)[VB_NAME_MAX], size_t *n,
+                    vb_error *err);
+
 typedef struct vb_alarm {
     char machine[VB_NAME_MAX], point[VB_NAME_MAX], quantity[VB_QUANTITY_MAX];
     vb_alarm_state state; /* ALERT or DANGER */
