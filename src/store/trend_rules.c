@@ -32,29 +32,6 @@ int trend_prepare(vb_store *s, const char *sql, sqlite3_stmt **q, vb_error *err)
     return VB_OK;
 }
 
-/* The quantities of vibra/store/measure.h and their units: a weak stand-in
- * for vb_quantity_unit until the store's measure module is merged (its
- * definition then wins at link time and this one is to be removed). */
-static const struct {
-    const char *name, *unit;
-} quantities[] = {
-    {"velocity_rms", "mm/s"},         {"accel_rms", "m/s^2"},
-    {"accel_peak", "m/s^2"},          {"crest", "1"},
-    {"kurtosis", "1"},                {"order_1x", "mm/s"},
-    {"order_2x", "mm/s"},             {"order_3x", "mm/s"},
-    {"gmf", "m/s^2"},                 {"envelope_bpfo", "m/s^2"},
-    {"envelope_bpfi", "m/s^2"},       {"envelope_bsf", "m/s^2"},
-    {"envelope_ftf", "m/s^2"},        {"accel_band_10_1000", "m/s^2"},
-    {"accel_band_1000_5000", "m/s^2"}, {"accel_band_5000_20000", "m/s^2"},
-};
-
-__attribute__((weak)) const char *vb_quantity_unit(const char *quantity)
-{
-    for (size_t i = 0; i < sizeof quantities / sizeof quantities[0]; i++)
-        if (strcmp(quantities[i].name, quantity) == 0) return quantities[i].unit;
-    return NULL;
-}
-
 /* Level quantities take the baseline rule; the dimensionless crest factor
  * and kurtosis do not (their normal values are not small). */
 static int is_level(const char *quantity)
