@@ -76,20 +76,21 @@ static void limits(panel_data *d, const vb_trend *t, double x0, double x1, doubl
 {
     const vb_trend_limits *L = &t->limits;
     if (L->has_iso) {
-        band(d, x0, x1, top, "zone D", VERMILLION);
-        band(d, x0, x1, L->iso_cd, "zone C", ORANGE);
-        band(d, x0, x1, L->iso_bc, "zone B", SKY);
-        band(d, x0, x1, L->iso_ab, "zone A", GREEN);
+        band(d, x0, x1, top, NULL, VERMILLION); /* the title names the zones */
+        band(d, x0, x1, L->iso_cd, NULL, ORANGE);
+        band(d, x0, x1, L->iso_bc, NULL, SKY);
+        band(d, x0, x1, L->iso_ab, NULL, GREEN);
     }
     if (L->has_absolute && strcmp(L->absolute_source, "iso") != 0) {
         segment(d, x0, L->alert, x1, L->alert, "alert", ORANGE, 0);
         segment(d, x0, L->danger, x1, L->danger, "danger", VERMILLION, 0);
     }
     if (L->has_baseline) {
+        /* black over the bands, where orange and vermillion would vanish */
+        int c = L->has_iso ? BLACK : ORANGE, cd = L->has_iso ? BLACK : VERMILLION;
         segment(d, x0, L->baseline, x1, L->baseline, "baseline", GREY, 1);
-        segment(d, x0, L->baseline_alert, x1, L->baseline_alert, "baseline alert", ORANGE, 1);
-        segment(d, x0, L->baseline_danger, x1, L->baseline_danger, "baseline danger", VERMILLION,
-                1);
+        segment(d, x0, L->baseline_alert, x1, L->baseline_alert, "baseline alert, danger", c, 1);
+        segment(d, x0, L->baseline_danger, x1, L->baseline_danger, NULL, cd, 1);
     }
 }
 
@@ -98,7 +99,7 @@ static void history(panel_data *d, const vb_trend *t, long long t0)
     if (!t->n) return;
     double *x = take(d, t->n), *y = take(d, t->n);
     for (size_t i = 0; i < t->n; i++) x[i] = day_of(t->samples[i].taken_s, t0), y[i] = t->samples[i].value;
-    d->s[d->ns++] = (vb_series){.label = t->quantity, .n = t->n, .x = x, .y = y,
+    d->s[d->ns++] = (vb_series){.label = NULL, .n = t->n, .x = x, .y = y,
                                 .style = VB_SERIES_LINE_POINTS, .color = BLACK};
 }
 
@@ -155,7 +156,9 @@ static int build(vb_plot_owned *o, const vb_trend *t, size_t n, size_t with)
     for (size_t k = 0; k < n; k++) {
         if (!t[k].n) continue;
         char *title = text + 2 * k * LABEL_MAX, *ylabel = title + LABEL_MAX;
-        snprintf(title, LABEL_MAX, "%s / %s", t[k].machine, t[k].point);
+        snprintf(title, LABEL_MAX, "%s / %s%s", t[k].machine, t[k].point,
+                 t[k].limits.has_iso ? ": ISO 10816-3 zones A green, B blue, C orange, D red"
+                                     : "");
         snprintf(ylabel, LABEL_MAX, "%s (%s)", t[k].quantity, t[k].unit ? t[k].unit : "");
         double top = y_top(&t[k]);
         d.s = s + k * SERIES_MAX, d.ns = 0;

@@ -68,13 +68,13 @@ static void csv_preamble(FILE *out, const vb_trend *t)
     fprintf(out, "# %s/%s %s (%s): %zu measurements\n", t->machine, t->point, t->quantity, u,
             t->n);
     if (L->has_absolute)
-        fprintf(out, "#   absolute (%s): alert %.17g, danger %.17g\n", L->absolute_source,
+        fprintf(out, "#   absolute (%s): alert %.6g, danger %.6g\n", L->absolute_source,
                 L->alert, L->danger);
     if (L->has_iso)
-        fprintf(out, "#   ISO 10816-3 zone boundaries A/B %.17g, B/C %.17g, C/D %.17g mm/s\n",
+        fprintf(out, "#   ISO 10816-3 zone boundaries A/B %.6g, B/C %.6g, C/D %.6g mm/s\n",
                 L->iso_ab, L->iso_bc, L->iso_cd);
     if (L->has_baseline)
-        fprintf(out, "#   baseline: median of the first %zu = %.17g; alert %.17g, danger %.17g\n",
+        fprintf(out, "#   baseline: median of the first %zu = %.6g; alert %.6g, danger %.6g\n",
                 L->baseline_count, L->baseline, L->baseline_alert, L->baseline_danger);
     const vb_trend_projection *p = &t->projection;
     if (!p->valid) {
@@ -89,7 +89,7 @@ static void csv_preamble(FILE *out, const vb_trend *t)
         snprintf(late, sizeof late, "no upper bound");
     else
         stamp(p->danger_late_s, late);
-    fprintf(out, "#   projection: danger %.17g reached about %s (90 %%: %s to %s); slope %.17g "
+    fprintf(out, "#   projection: danger %.6g reached about %s (90 %%: %s to %s); slope %.6g "
                  "%s/day over %zu measurements; %s\n",
             p->danger, at, early, late, p->slope_per_day, u, p->n_fit, ASSUMPTION);
 }

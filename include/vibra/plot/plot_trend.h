@@ -7,9 +7,10 @@
  * as a black line with a dot per measurement; behind it, for velocity_rms on
  * a machine with an ISO group, the ISO 10816-3 zones as bands (A bluish
  * green, B sky blue, C orange, D vermillion: the Okabe-Ito colours nearest
- * the usual green / yellow / orange / red); user absolute limits as solid
- * orange (alert) and vermillion (danger) lines; the baseline median as a
- * grey dashed line with its alert and danger levels dashed; and, when the
+ * the usual green / yellow / orange / red, named in the panel title); user
+ * absolute limits as solid orange (alert) and vermillion (danger) lines;
+ * the baseline median as a grey dashed line with its alert and danger
+ * levels dashed (black over the bands, else orange and vermillion); and, when the
  * trend has a projection, its fitted line from the first fitted measurement
  * to the danger limit (reddish purple, dashed). The figure holds copies of
  * everything it draws; the caller frees it with vb_figure_free.
