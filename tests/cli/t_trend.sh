@@ -99,7 +99,7 @@ case_begin "--plot writes an SVG of the trend"
 run trend "$DB" --machine pump-3 --plot "$T/trend.svg" --plot-data "$T/trend.csv"
 expect_status 0
 grep -q '<svg' "$T/trend.svg" 2>/dev/null || fail "no SVG written"
-grep -q 'zone D' "$T/trend.csv" 2>/dev/null || fail "no zone bands in the plot data"
+grep -q '^1,2,,[0-9.]*,4.5,$' "$T/trend.csv" 2>/dev/null || fail "no zone C band up to C/D 4.5"
 grep -q 'projection' "$T/trend.csv" 2>/dev/null || fail "no projection in the plot data"
 
 case_begin "alarms: the point in alert with the date it first held"
