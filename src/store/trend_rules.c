@@ -6,9 +6,11 @@
  * its first `count` measurements, with the route's alert and danger factors)
  * and the state of a measurement under both.
  *
- * The baseline is the practice of ISO 13373-1:2002 section 6 and ISO
- * 17359:2018 Annex: alarms relative to a machine's own reference values
- * taken when it was known to be in good condition. A baseline of 0 (a line
+ * The baseline is the practice of alarms relative to a machine's own
+ * reference values taken in good condition (baseline measurements: ISO
+ * 13373-1:2002; alarm criteria from the baseline: ISO 17359:2018); the
+ * factors are the route's (defaults 2.5 and 5: common practice, not a
+ * number from a standard). A baseline of 0 (a line
  * searched and not found) gives no baseline rule: any factor of 0 is 0 and
  * would put every later value in danger.
  *
