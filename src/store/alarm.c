@@ -87,6 +87,7 @@ static int next_quantity(vb_store *s, sqlite3_stmt *q, long long point_id, char 
 
 typedef struct alarm_stmts {
     sqlite3_stmt *points, *quantity, *run;
+    vb_route_baseline baseline;
 } alarm_stmts;
 
 static int point_alarms(vb_store *s, alarm_stmts *q, const trend_point *p, const char *machine,
@@ -100,7 +101,7 @@ static int point_alarms(vb_store *s, alarm_stmts *q, const trend_point *p, const
         vb_alarm x;
         memset(&x, 0, sizeof x);
         int held = 0;
-        if ((st = trend_rules_get(s, p, quantity, &r, err)) ||
+        if ((st = trend_rules_get(s, p, quantity, &q->baseline, &r, err)) ||
             (st = latest_run(s, q->run, p, quantity, &r, &x, &held, err)) || !held)
             continue;
         snprintf(x.machine, sizeof x.machine, "%s", machine);
@@ -148,7 +149,8 @@ int vb_alarms_current(vb_store *s, const char *machine, vb_alarm **out, size_t *
     long long mid = 0;
     trend_point mp;
     int st = machine ? trend_find_machine(s, machine, &mid, &mp, err) : VB_OK;
-    alarm_stmts q = {NULL, NULL, NULL};
+    alarm_stmts q = {NULL, NULL, NULL, {0, 0, 0}};
+    if (!st) st = trend_baseline(s, &q.baseline, err);
     if (!st)
         st = trend_prepare(s, "SELECT p.id, m.iso_group, m.foundation, m.name, p.name "
                               "FROM point p JOIN machine m ON m.id = p.machine_id "

@@ -237,8 +237,10 @@ int vb_trend_query(vb_store *s, const char *machine, const char *point, const ch
     int st = trend_check_quantity(quantity, err);
     trend_point p = {0, 0, VB_ISO_RIGID};
     trend_rules r;
+    vb_route_baseline b;
     if (!st) st = find_point(s, machine, point, &p, err);
-    if (!st) st = trend_rules_get(s, &p, quantity, &r, err);
+    if (!st) st = trend_baseline(s, &b, err);
+    if (!st) st = trend_rules_get(s, &p, quantity, &b, &r, err);
     if (st) return st;
     snprintf(out->machine, sizeof out->machine, "%s", machine);
     snprintf(out->point, sizeof out->point, "%s", point);

@@ -34,9 +34,13 @@ int trend_find_machine(vb_store *s, const char *machine, long long *id, trend_po
 /* VB_OK for a quantity name of vibra/store/measure.h, else VB_EINVAL listing them. */
 int trend_check_quantity(const char *quantity, vb_error *err);
 
-/* Absolute limits, ISO boundaries, the baseline median and the history size. */
-int trend_rules_get(vb_store *s, const trend_point *p, const char *quantity, trend_rules *r,
-                    vb_error *err);
+/* The baseline settings of the store's route (meta.route_text). */
+int trend_baseline(vb_store *s, vb_route_baseline *b, vb_error *err);
+
+/* Absolute limits, ISO boundaries, the baseline median (settings b) and the
+ * history size. */
+int trend_rules_get(vb_store *s, const trend_point *p, const char *quantity,
+                    const vb_route_baseline *b, trend_rules *r, vb_error *err);
 
 /* State of the measurement at position index (0 = the point's first) with
  * value v; *by gets the VB_ALARM_BY_* bits of the rules at that state. */

@@ -41,12 +41,30 @@ static int is_level(const char *quantity)
     return strcmp(quantity, "crest") != 0 && strcmp(quantity, "kurtosis") != 0;
 }
 
-/* The route's baseline settings. The store keeps the route (meta.route_text);
- * until its reader (vb_store_route) is merged the route's defaults serve. */
-static vb_route_baseline baseline_settings(void)
+/* vb_store_route: a stand-in until the store's own (store_route.c) is merged;
+ * its definition then wins at link time and this one is to be removed. */
+__attribute__((weak)) int vb_store_route(vb_store *s, vb_route **out, vb_error *err)
 {
-    vb_route_baseline b = {5, 2.5, 5.0};
-    return b;
+    sqlite3_stmt *q;
+    *out = NULL;
+    int st = trend_prepare(s, "SELECT value FROM meta WHERE key = 'route_text'", &q, err);
+    if (st) return st;
+    if (sqlite3_step(q) == SQLITE_ROW)
+        st = vb_route_parse((const char *)sqlite3_column_text(q, 0),
+                            (size_t)sqlite3_column_bytes(q, 0), s->path, out, err);
+    else
+        st = vb_error_set(err, VB_EINVAL, "store '%s' holds no route", s->path);
+    sqlite3_finalize(q);
+    return st;
+}
+
+int trend_baseline(vb_store *s, vb_route_baseline *b, vb_error *err)
+{
+    vb_route *r = NULL;
+    int st = vb_store_route(s, &r, err);
+    if (!st) *b = r->baseline;
+    vb_route_free(r);
+    return st;
 }
 
 static int absolute_limits(vb_store *s, const trend_point *p, const char *quantity,
@@ -129,11 +147,11 @@ static int baseline_median(vb_store *s, const trend_point *p, const char *quanti
     return st;
 }
 
-int trend_rules_get(vb_store *s, const trend_point *p, const char *quantity, trend_rules *r,
-                    vb_error *err)
+int trend_rules_get(vb_store *s, const trend_point *p, const char *quantity,
+                    const vb_route_baseline *bs, trend_rules *r, vb_error *err)
 {
     memset(r, 0, sizeof *r);
-    vb_route_baseline b = baseline_settings();
+    vb_route_baseline b = *bs;
     r->baseline_window = b.count;
     int st = absolute_limits(s, p, quantity, &r->limits, err);
     if (!st) st = count_rows(s, p, quantity, &r->total, err);

@@ -44,25 +44,41 @@ static long long stamp(const char *t)
     return s;
 }
 
-static vb_route *test_route(void)
+/* The route as its file would say it; the store keeps the text. */
+static const char route_text[] =
+    "machines:\n"
+    "  - name: fan-1\n"
+    "    rpm: 1480\n"
+    "    iso_group: 2\n"
+    "    foundation: rigid\n"
+    "    bearings:\n"
+    "      DE: {orders: {bpfo: 3.05, bpfi: 4.95, bsf: 1.99, ftf: 0.38}}\n"
+    "    points:\n"
+    "      - {name: lin, bearing: DE, direction: horizontal, units: m/s2, sensitivity: 1.0,\n"
+    "         limits: {envelope_bpfo: {alert: 2.0, danger: 4.0}}}\n"
+    "      - {name: step, direction: vertical, units: m/s2, sensitivity: 1.0}\n"
+    "      - {name: run, direction: axial, units: m/s2, sensitivity: 1.0,\n"
+    "         limits: {accel_rms: {alert: 3.0, danger: 6.0}}}\n"
+    "      - {name: iso2, direction: horizontal, units: m/s2, sensitivity: 1.0}\n"
+    "      - {name: tie, direction: horizontal, units: m/s2, sensitivity: 1.0,\n"
+    "         limits: {accel_rms: {alert: 3.0, danger: 6.0}}}\n"
+    "  - name: blower-2\n"
+    "    rpm: 2960\n"
+    "    iso_group: 1\n"
+    "    foundation: flexible\n"
+    "    points:\n"
+    "      - {name: iso1, direction: horizontal, units: m/s2, sensitivity: 1.0}\n"
+    "      - {name: ok, direction: vertical, units: m/s2, sensitivity: 1.0}\n";
+
+/* A store at path from route text. */
+static void create(const char *at, const char *text)
 {
-    static vb_route_limit lin[] = {{"envelope_bpfo", 2.0, 4.0}};
-    static vb_route_limit acc[] = {{"accel_rms", 3.0, 6.0}};
-    static vb_route_point fan[] = {
-        {"lin", "drive end", "horizontal", "DE", "m/s^2", 1.0, NULL, lin, 1, 5},
-        {"step", "", "vertical", NULL, "m/s^2", 1.0, NULL, NULL, 0, 6},
-        {"run", "", "axial", NULL, "m/s^2", 1.0, NULL, acc, 1, 7},
-        {"iso2", "", "horizontal", NULL, "m/s^2", 1.0, NULL, NULL, 0, 8},
-        {"tie", "", "horizontal", NULL, "m/s^2", 1.0, NULL, acc, 1, 9}};
-    static vb_route_point blower[] = {
-        {"iso1", "", "horizontal", NULL, "m/s^2", 1.0, NULL, NULL, 0, 12},
-        {"ok", "", "vertical", NULL, "m/s^2", 1.0, NULL, NULL, 0, 13}};
-    static vb_route_bearing br[1] = {{"DE", 0, {0, 0, 0, 0}, {3.05, 4.95, 1.99, 0.38}}};
-    static vb_route_machine m[2] = {
-        {"fan-1", "", 1480, NULL, 2, VB_ISO_RIGID, {0, 0}, br, 1, fan, 5, NULL, 0, 3},
-        {"blower-2", "", 2960, NULL, 1, VB_ISO_FLEXIBLE, {0, 0}, NULL, 0, blower, 2, NULL, 0, 10}};
-    static vb_route r = {"route.yaml", {5, 2.5, 5}, m, 2};
-    return &r;
+    vb_route *r;
+    vb_error err;
+    cr_assert_eq(vb_route_parse(text, strlen(text), "route.yaml", &r, &err), VB_OK, "%s",
+                 err.message);
+    cr_assert_eq(vb_store_create(at, r, text, strlen(text), &err), VB_OK, "%s", err.message);
+    vb_route_free(r);
 }
 
 static char dir[] = "/tmp/vibra_trend_XXXXXX";
@@ -136,10 +152,7 @@ static void fill(void)
 {
     cr_assert(mkdtemp(dir));
     snprintf(path, sizeof path, "%s/s.db", dir);
-    vb_error err;
-    const char text[] = "machines: []\n";
-    cr_assert_eq(vb_store_create(path, test_route(), text, sizeof text - 1, &err), VB_OK, "%s",
-                 err.message);
+    create(path, route_text);
     cr_assert_eq(sqlite3_open(path, &db), SQLITE_OK);
     cr_assert_eq(sqlite3_exec(db, "BEGIN", NULL, NULL, NULL), SQLITE_OK);
     t0 = stamp("2026-01-05T08:00:00");
@@ -456,4 +469,77 @@ Test(trend, covering_index)
                   plan);
         cr_assert(!strstr(plan, "SCAN") && !strstr(plan, "TEMP B-TREE"), "%s: %s", sql[i], plan);
     }
+}
+
+/* The route's baseline block: 4 measurements (an even count: the mean of the
+ * middle two), alert at 1.6 x, danger at 3.2 x. */
+Test(trend, route_baseline_settings)
+{
+    char other[80];
+    snprintf(other, sizeof other, "%s/b.db", dir);
+    static const char text[] = "baseline: {count: 4, alert: 1.6, danger: 3.2}\n"
+                               "machines:\n"
+                               "  - name: fan-1\n"
+                               "    points:\n"
+                               "      - {name: step, direction: vertical, units: m/s2}\n";
+    create(other, text);
+    sqlite3_close(db);
+    cr_assert_eq(sqlite3_open(other, &db), SQLITE_OK);
+    const double v[] = {0.82, 0.91, 0.77, 0.88, 1.5, 2.9};
+    for (int i = 0; i < 6; i++) add("fan-1", "step", t0 + i * DAY, "order_1x", v[i]);
+    vb_store *s;
+    vb_error err;
+    cr_assert_eq(vb_store_open(other, VB_STORE_READ_ONLY, &s, &err), VB_OK, "%s", err.message);
+    vb_trend t;
+    query(s, "fan-1", "step", "order_1x", LLONG_MIN, &t);
+    cr_assert_eq(t.limits.baseline_count, 4);
+    double med = 0.5 * (0.82 + 0.88); /* sorted .77 .82 .88 .91 */
+    check_close(t.limits.baseline, med, 1e-15, 0);
+    check_close(t.limits.baseline_alert, 1.6 * med, 1e-15, 0);
+    check_close(t.limits.baseline_danger, 3.2 * med, 1e-15, 0);
+    cr_assert_eq(t.samples[4].state, VB_ALARM_ALERT);  /* 1.5 >= 1.36 */
+    cr_assert_eq(t.samples[5].state, VB_ALARM_DANGER); /* 2.9 >= 2.72 */
+    vb_trend_free(&t);
+    vb_store_close(s);
+}
+
+/* Every allocation of a query made to fail in turn: VB_ENOMEM, nothing leaked
+ * (ASan), and the query succeeds once none fails. */
+Test(trend, fault_injection)
+{
+    vb_store *s = open_ro();
+    for (long k = 1;; k++) {
+        vb_trend t;
+        vb_error err;
+        vb_alloc_fail_at(k, 0);
+        int st = vb_trend_query(s, "fan-1", "lin", "envelope_bpfo", LLONG_MIN, &t, &err);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        if (!failed) {
+            cr_assert_eq(st, VB_OK, "%s", err.message);
+            cr_assert_eq(t.n, 16);
+            vb_trend_free(&t);
+            break;
+        }
+        cr_assert_eq(st, VB_ENOMEM, "allocation %ld: status %d (%s)", k, st, err.message);
+        cr_assert(k < 1000);
+    }
+    for (long k = 1;; k++) {
+        vb_alarm *a;
+        size_t n;
+        vb_error err;
+        vb_alloc_fail_at(k, 0);
+        int st = vb_alarms_current(s, NULL, &a, &n, &err);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        if (!failed) {
+            cr_assert_eq(st, VB_OK, "%s", err.message);
+            cr_assert_eq(n, 6);
+            vb_alarms_free(a);
+            break;
+        }
+        cr_assert_eq(st, VB_ENOMEM, "allocation %ld: status %d (%s)", k, st, err.message);
+        cr_assert(k < 1000);
+    }
+    vb_store_close(s);
 }
