@@ -32,8 +32,7 @@
 #define NPOINT 50
 #define DAY    86400LL
 
-static const char *const quantity[4] = {"velocity_rms", "accel_rms", "envelope_bpfo",
-                                        "order_1x"};
+static const char *const quantity[4] = {"velocity_rms", "accel_rms", "envelope_bpfo", "order_1x"};
 
 static double wall(void)
 {
@@ -54,8 +53,8 @@ static vb_route *route(void)
         snprintf(names[i], sizeof names[i], "P%02d", i);
         pts[i] = (vb_route_point){names[i], "", "horizontal", "DE", "m/s^2", 1.0, NULL, NULL, 0, i};
     }
-    m[0] = (vb_route_machine){"pump-1", "", 1480, NULL, 2, VB_ISO_RIGID, {0, 0}, br, 1, pts,
-                              NPOINT, NULL, 0, 1};
+    m[0] = (vb_route_machine){"pump-1", "",     1480, NULL, 2, VB_ISO_RIGID, {0, 0}, br, 1,
+                              pts,      NPOINT, NULL, 0,    1};
     r = (vb_route){"bench", {5, 2.5, 5}, m, 1};
     return &r;
 }
@@ -76,10 +75,11 @@ static void fill(const char *path, long m)
     must(sqlite3_open(path, &db), db, "open");
     must(sqlite3_exec(db, "PRAGMA journal_mode=WAL; BEGIN", NULL, NULL, NULL), db, "begin");
     sqlite3_stmt *qm, *qv;
-    must(sqlite3_prepare_v2(db, "INSERT INTO measurement(point_id, taken, taken_s, fs_hz, "
-                                "n_samples, units, source, sha256, keep, added) VALUES (?, ?, ?, "
-                                "25600, 25600, 'm/s^2', 'bench', ?, 'reference', "
-                                "'2026-01-01T00:00:00')",
+    must(sqlite3_prepare_v2(db,
+                            "INSERT INTO measurement(point_id, taken, taken_s, fs_hz, "
+                            "n_samples, units, source, sha256, keep, added) VALUES (?, ?, ?, "
+                            "25600, 25600, 'm/s^2', 'bench', ?, 'reference', "
+                            "'2026-01-01T00:00:00')",
                             -1, &qm, NULL),
          db, "prepare");
     must(sqlite3_prepare_v2(db, "INSERT INTO value VALUES (?, ?, ?, ?, ?)", -1, &qv, NULL), db,

@@ -111,13 +111,15 @@ static int run(int argc, char **argv)
     size_t n = 0;
     s = query(st, since_s, &t, &n);
     size_t with = 0;
-    for (size_t i = 0; i < n; i++) with += t[i].n > 0;
+    for (size_t i = 0; i < n; i++)
+        with += t[i].n > 0;
     if (!s && !with)
         cli_warn("trend: no measurement of %s at machine '%s'%s%s%s", opt.quantity, opt.machine,
                  opt.point ? " point '" : "", opt.point ? opt.point : "", opt.point ? "'" : "");
     if (!s && with) s = plot_trends(t, n);
     if (!s) s = write_trends(t, n);
-    for (size_t i = 0; i < n; i++) vb_trend_free(&t[i]);
+    for (size_t i = 0; i < n; i++)
+        vb_trend_free(&t[i]);
     free(t);
     vb_store_close(st);
     return s;

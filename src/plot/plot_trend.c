@@ -40,8 +40,13 @@ static void band(panel_data *d, double x0, double x1, double top, const char *la
 {
     double *x = take(d, 1), *y = take(d, 1);
     x[0] = 0.5 * (x0 + x1), y[0] = top;
-    d->s[d->ns++] = (vb_series){.label = label, .n = 1, .x = x, .y = y, .style = VB_SERIES_BAR,
-                                .color = color, .bar_width = x1 - x0};
+    d->s[d->ns++] = (vb_series){.label = label,
+                                .n = 1,
+                                .x = x,
+                                .y = y,
+                                .style = VB_SERIES_BAR,
+                                .color = color,
+                                .bar_width = x1 - x0};
 }
 
 static void segment(panel_data *d, double x0, double y0, double x1, double y1, const char *label,
@@ -49,8 +54,13 @@ static void segment(panel_data *d, double x0, double y0, double x1, double y1, c
 {
     double *x = take(d, 2), *y = take(d, 2);
     x[0] = x0, x[1] = x1, y[0] = y0, y[1] = y1;
-    d->s[d->ns++] = (vb_series){.label = label, .n = 2, .x = x, .y = y, .color = color,
-                                .dashed = dashed, .line_width = 1.2};
+    d->s[d->ns++] = (vb_series){.label = label,
+                                .n = 2,
+                                .x = x,
+                                .y = y,
+                                .color = color,
+                                .dashed = dashed,
+                                .line_width = 1.2};
 }
 
 static double day_of(long long t, long long t0)
@@ -98,9 +108,10 @@ static void history(panel_data *d, const vb_trend *t, long long t0)
 {
     if (!t->n) return;
     double *x = take(d, t->n), *y = take(d, t->n);
-    for (size_t i = 0; i < t->n; i++) x[i] = day_of(t->samples[i].taken_s, t0), y[i] = t->samples[i].value;
-    d->s[d->ns++] = (vb_series){.label = NULL, .n = t->n, .x = x, .y = y,
-                                .style = VB_SERIES_LINE_POINTS, .color = BLACK};
+    for (size_t i = 0; i < t->n; i++)
+        x[i] = day_of(t->samples[i].taken_s, t0), y[i] = t->samples[i].value;
+    d->s[d->ns++] = (vb_series){
+        .label = NULL, .n = t->n, .x = x, .y = y, .style = VB_SERIES_LINE_POINTS, .color = BLACK};
 }
 
 /* The fitted line from the first fitted measurement to the danger crossing,
@@ -139,7 +150,8 @@ static int build(vb_plot_owned *o, const vb_trend *t, size_t n, size_t with)
     long long t0, t1;
     span(t, n, &t0, &t1);
     size_t npts = 0;
-    for (size_t k = 0; k < n; k++) npts += 2 * t[k].n + 4 * SERIES_MAX;
+    for (size_t k = 0; k < n; k++)
+        npts += 2 * t[k].n + 4 * SERIES_MAX;
     vb_panel *pn = vb_plot_owned_alloc(o, with, sizeof *pn);
     vb_series *s = vb_plot_owned_alloc(o, n * SERIES_MAX, sizeof *s);
     double *xy = vb_plot_owned_alloc(o, npts, sizeof(double));
@@ -157,8 +169,7 @@ static int build(vb_plot_owned *o, const vb_trend *t, size_t n, size_t with)
         if (!t[k].n) continue;
         char *title = text + 2 * k * LABEL_MAX, *ylabel = title + LABEL_MAX;
         snprintf(title, LABEL_MAX, "%s / %s%s", t[k].machine, t[k].point,
-                 t[k].limits.has_iso ? ": ISO 10816-3 zones A green, B blue, C orange, D red"
-                                     : "");
+                 t[k].limits.has_iso ? ": ISO 10816-3 zones A green, B blue, C orange, D red" : "");
         snprintf(ylabel, LABEL_MAX, "%s (%s)", t[k].quantity, t[k].unit ? t[k].unit : "");
         double top = y_top(&t[k]);
         d.s = s + k * SERIES_MAX, d.ns = 0;
@@ -167,10 +178,10 @@ static int build(vb_plot_owned *o, const vb_trend *t, size_t n, size_t with)
         projection(&d, &t[k], t0, x1);
         vb_legend_mode legend = np == 0 ? VB_LEGEND_AUTO : VB_LEGEND_NONE;
         pn[np++] = (vb_panel){.title = title,
-                           .x = {.label = xlabel, .min = x0, .max = x1},
-                           .y = {.label = ylabel, .min = 0, .max = top},
-                           .n_series = d.ns,
-                           .series = d.s,
+                              .x = {.label = xlabel, .min = x0, .max = x1},
+                              .y = {.label = ylabel, .min = 0, .max = top},
+                              .n_series = d.ns,
+                              .series = d.s,
                               .legend = legend};
     }
     o->fig.n_panels = with, o->fig.panels = pn, o->fig.n_cols = 1, o->fig.share_x = 1;
@@ -182,7 +193,8 @@ int vb_plot_trend_figure(const vb_trend *t, size_t n, vb_figure **fig, vb_error 
 {
     *fig = NULL;
     size_t with = 0;
-    for (size_t k = 0; k < n; k++) with += t[k].n > 0;
+    for (size_t k = 0; k < n; k++)
+        with += t[k].n > 0;
     if (!with) return vb_error_set(err, VB_EINVAL, "no measurement to draw in the trend");
     vb_plot_owned *o = vb_calloc(1, sizeof *o);
     if (!o) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");

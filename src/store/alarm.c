@@ -70,8 +70,8 @@ static int latest_run(vb_store *s, sqlite3_stmt *q, const trend_point *p, const 
 }
 
 /* The next quantity stored for the point after prev (in name order); *found = 0 at the end. */
-static int next_quantity(vb_store *s, sqlite3_stmt *q, long long point_id, char *prev,
-                         int *found, vb_error *err)
+static int next_quantity(vb_store *s, sqlite3_stmt *q, long long point_id, char *prev, int *found,
+                         vb_error *err)
 {
     sqlite3_reset(q);
     sqlite3_bind_int64(q, 1, point_id);
@@ -152,14 +152,13 @@ int vb_alarms_current(vb_store *s, const char *machine, vb_alarm **out, size_t *
     alarm_stmts q = {NULL, NULL, NULL, {0, 0, 0}};
     if (!st) st = trend_baseline(s, &q.baseline, err);
     if (!st)
-        st = trend_prepare(s, "SELECT p.id, m.iso_group, m.foundation, m.name, p.name "
-                              "FROM point p JOIN machine m ON m.id = p.machine_id "
-                              "WHERE ?1 IS NULL OR m.id = ?1 ORDER BY m.name, p.id",
+        st = trend_prepare(s,
+                           "SELECT p.id, m.iso_group, m.foundation, m.name, p.name "
+                           "FROM point p JOIN machine m ON m.id = p.machine_id "
+                           "WHERE ?1 IS NULL OR m.id = ?1 ORDER BY m.name, p.id",
                            &q.points, err);
-    if (!st)
-        st = trend_prepare(s, TREND_SQL_NEXT_QUANTITY, &q.quantity, err);
-    if (!st)
-        st = trend_prepare(s, TREND_SQL_NEWEST, &q.run, err);
+    if (!st) st = trend_prepare(s, TREND_SQL_NEXT_QUANTITY, &q.quantity, err);
+    if (!st) st = trend_prepare(s, TREND_SQL_NEWEST, &q.run, err);
     alarm_list l = {NULL, 0, 0};
     if (!st) st = all_points(s, &q, mid, &l, err);
     sqlite3_finalize(q.run);

@@ -62,8 +62,8 @@ int trend_find_machine(vb_store *s, const char *machine, long long *id, trend_po
                        vb_error *err)
 {
     sqlite3_stmt *q;
-    int st = trend_prepare(s, "SELECT id, iso_group, foundation FROM machine WHERE name = ?", &q,
-                           err);
+    int st =
+        trend_prepare(s, "SELECT id, iso_group, foundation FROM machine WHERE name = ?", &q, err);
     if (st) return st;
     sqlite3_bind_text(q, 1, machine, -1, SQLITE_STATIC);
     int rc = sqlite3_step(q);
@@ -86,8 +86,8 @@ static int find_point(vb_store *s, const char *machine, const char *point, trend
     long long mid = 0;
     int st = trend_find_machine(s, machine, &mid, p, err);
     sqlite3_stmt *q;
-    if (st || (st = trend_prepare(s, "SELECT id FROM point WHERE machine_id = ? AND name = ?", &q,
-                                  err)))
+    if (st ||
+        (st = trend_prepare(s, "SELECT id FROM point WHERE machine_id = ? AND name = ?", &q, err)))
         return st;
     sqlite3_bind_int64(q, 1, mid);
     sqlite3_bind_text(q, 2, point, -1, SQLITE_STATIC);
@@ -97,8 +97,10 @@ static int find_point(vb_store *s, const char *machine, const char *point, trend
     if (rc == SQLITE_ROW) return VB_OK;
     if (rc != SQLITE_DONE) return store_fail(s, "reading points", err);
     char names[256];
-    some_names(s, "SELECT p.name FROM point p JOIN machine m ON m.id = p.machine_id "
-                  "WHERE m.name = ? ORDER BY p.id", machine, names, sizeof names);
+    some_names(s,
+               "SELECT p.name FROM point p JOIN machine m ON m.id = p.machine_id "
+               "WHERE m.name = ? ORDER BY p.id",
+               machine, names, sizeof names);
     return vb_error_set(err, VB_EINVAL, "store '%s': machine '%s' has no point '%s' (points: %s)",
                         s->path, machine, point, names[0] ? names : "none");
 }
@@ -134,8 +136,8 @@ static int count_before(vb_store *s, const trend_point *p, const char *quantity,
     return st;
 }
 
-static int read_samples(vb_store *s, const trend_point *p, const char *quantity,
-                        long long since_s, const trend_rules *r, vb_trend *t, vb_error *err)
+static int read_samples(vb_store *s, const trend_point *p, const char *quantity, long long since_s,
+                        const trend_rules *r, vb_trend *t, vb_error *err)
 {
     long long first = 0;
     int st = count_before(s, p, quantity, since_s, &first, err);
@@ -144,8 +146,7 @@ static int read_samples(vb_store *s, const trend_point *p, const char *quantity,
     t->samples = cap ? vb_calloc(cap, sizeof *t->samples) : NULL;
     if (cap && !t->samples) return vb_error_set(err, VB_ENOMEM, "out of memory");
     sqlite3_stmt *q;
-    if ((st = trend_prepare(s, TREND_SQL_SAMPLES, &q, err)))
-        return st;
+    if ((st = trend_prepare(s, TREND_SQL_SAMPLES, &q, err))) return st;
     sqlite3_bind_int64(q, 1, p->id);
     sqlite3_bind_text(q, 2, quantity, -1, SQLITE_STATIC);
     sqlite3_bind_int64(q, 3, since_s);
@@ -211,7 +212,8 @@ static int project(vb_store *s, const trend_point *p, const char *quantity, cons
     pr->danger = danger;
     if (!(c1 > 0) || !isfinite(c1) || y[k - 1] >= danger) return VB_OK;
     double xm = 0, ym = 0;
-    for (int i = 0; i < k; i++) xm += x[i] / k, ym += y[i] / k;
+    for (int i = 0; i < k; i++)
+        xm += x[i] / k, ym += y[i] / k;
     double half = gsl_cdf_tdist_Pinv(0.95, (double)(k - 2)) * sqrt(v11);
     double hi = c1 + half, lo = c1 - half;
     pr->danger_s = at_day(t_last, xm + (danger - ym) / c1);
@@ -269,8 +271,8 @@ int vb_trend_points(vb_store *s, const char *machine, char (**names)[VB_NAME_MAX
     trend_point p;
     sqlite3_stmt *q;
     int st = trend_find_machine(s, machine, &mid, &p, err);
-    if (st || (st = trend_prepare(s, "SELECT name FROM point WHERE machine_id = ? ORDER BY id", &q,
-                                  err)))
+    if (st ||
+        (st = trend_prepare(s, "SELECT name FROM point WHERE machine_id = ? ORDER BY id", &q, err)))
         return st;
     sqlite3_bind_int64(q, 1, mid);
     size_t cap = 0;

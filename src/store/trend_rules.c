@@ -71,8 +71,10 @@ static int absolute_limits(vb_store *s, const trend_point *p, const char *quanti
                            vb_trend_limits *L, vb_error *err)
 {
     sqlite3_stmt *q;
-    int st = trend_prepare(s, "SELECT alert, danger, source FROM alarm_limit "
-                              "WHERE point_id = ? AND quantity = ?", &q, err);
+    int st = trend_prepare(s,
+                           "SELECT alert, danger, source FROM alarm_limit "
+                           "WHERE point_id = ? AND quantity = ?",
+                           &q, err);
     if (st) return st;
     sqlite3_bind_int64(q, 1, p->id);
     sqlite3_bind_text(q, 2, quantity, -1, SQLITE_STATIC);
@@ -135,7 +137,8 @@ static int baseline_median(vb_store *s, const trend_point *p, const char *quanti
         sqlite3_bind_int64(q, 1, p->id);
         sqlite3_bind_text(q, 2, quantity, -1, SQLITE_STATIC);
         sqlite3_bind_int(q, 3, count);
-        while (n < count && (rc = sqlite3_step(q)) == SQLITE_ROW) v[n++] = sqlite3_column_double(q, 0);
+        while (n < count && (rc = sqlite3_step(q)) == SQLITE_ROW)
+            v[n++] = sqlite3_column_double(q, 0);
         if (rc != SQLITE_ROW && rc != SQLITE_DONE) st = store_fail(s, "reading the baseline", err);
         sqlite3_finalize(q);
     }

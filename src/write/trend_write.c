@@ -13,7 +13,7 @@
 #include "vibra/write/trend_write.h"
 
 #define ASSUMPTION                                                                                 \
-    "estimate under linear growth: least-squares line through the latest measurements after "    \
+    "estimate under linear growth: least-squares line through the latest measurements after "      \
     "the baseline; interval from the slope's 90 % confidence interval (Student t) only"
 
 const char *vb_alarm_state_name(vb_alarm_state s)
@@ -39,8 +39,9 @@ static void column_name(const vb_trend *t, char *buf, size_t n)
 
 static int limits_finite(const vb_trend_limits *L)
 {
-    double x[9] = {L->alert,          L->danger, L->baseline, L->baseline_alert,
-                   L->baseline_danger, L->iso_ab, L->iso_bc,   L->iso_cd, 0};
+    double x[9] = {L->alert,          L->danger,          L->baseline,
+                   L->baseline_alert, L->baseline_danger, L->iso_ab,
+                   L->iso_bc,         L->iso_cd,          0};
     return vb_write_finite(8, x);
 }
 
@@ -65,11 +66,10 @@ static void csv_preamble(FILE *out, const vb_trend *t)
 {
     const vb_trend_limits *L = &t->limits;
     const char *u = t->unit ? t->unit : "";
-    fprintf(out, "# %s/%s %s (%s): %zu measurements\n", t->machine, t->point, t->quantity, u,
-            t->n);
+    fprintf(out, "# %s/%s %s (%s): %zu measurements\n", t->machine, t->point, t->quantity, u, t->n);
     if (L->has_absolute)
-        fprintf(out, "#   absolute (%s): alert %.6g, danger %.6g\n", L->absolute_source,
-                L->alert, L->danger);
+        fprintf(out, "#   absolute (%s): alert %.6g, danger %.6g\n", L->absolute_source, L->alert,
+                L->danger);
     if (L->has_iso)
         fprintf(out, "#   ISO 10816-3 zone boundaries A/B %.6g, B/C %.6g, C/D %.6g mm/s\n",
                 L->iso_ab, L->iso_bc, L->iso_cd);
@@ -89,15 +89,17 @@ static void csv_preamble(FILE *out, const vb_trend *t)
         snprintf(late, sizeof late, "no upper bound");
     else
         stamp(p->danger_late_s, late);
-    fprintf(out, "#   projection: danger %.6g reached about %s (90 %%: %s to %s); slope %.6g "
-                 "%s/day over %zu measurements; %s\n",
+    fprintf(out,
+            "#   projection: danger %.6g reached about %s (90 %%: %s to %s); slope %.6g "
+            "%s/day over %zu measurements; %s\n",
             p->danger, at, early, late, p->slope_per_day, u, p->n_fit, ASSUMPTION);
 }
 
 int vb_trend_write_csv(FILE *out, const vb_trend *t, size_t n)
 {
     if (!trends_finite(t, n)) return VB_ERANGE;
-    for (size_t k = 0; k < n; k++) csv_preamble(out, &t[k]);
+    for (size_t k = 0; k < n; k++)
+        csv_preamble(out, &t[k]);
     char col[VB_QUANTITY_MAX + 16];
     if (n)
         column_name(&t[0], col, sizeof col);
@@ -212,7 +214,8 @@ int vb_trend_write_json(FILE *out, const vb_trend *t, size_t n)
     vb_json_string(&js, "quantity", n ? t[0].quantity : "");
     vb_json_string(&js, "unit", n && t[0].unit ? t[0].unit : "");
     vb_json_array_begin(&js, "points");
-    for (size_t k = 0; k < n; k++) json_point(&js, &t[k]);
+    for (size_t k = 0; k < n; k++)
+        json_point(&js, &t[k]);
     vb_json_array_end(&js);
     vb_json_object_end(&js);
     vb_json_finish(&js);

@@ -33,7 +33,7 @@
 #include "store/trend_sql_internal.h"
 #include "vibra/vibra.h"
 
-#define DAY 86400LL
+#define DAY  86400LL
 #define RATE 0.0385 /* m/s^2 a day, fan-1/lin */
 
 static long long stamp(const char *t)
@@ -89,8 +89,9 @@ static long long t0;
 static long long point_id(const char *machine, const char *point)
 {
     sqlite3_stmt *q;
-    cr_assert_eq(sqlite3_prepare_v2(db, "SELECT p.id FROM point p JOIN machine m ON "
-                                        "m.id = p.machine_id WHERE m.name = ? AND p.name = ?",
+    cr_assert_eq(sqlite3_prepare_v2(db,
+                                    "SELECT p.id FROM point p JOIN machine m ON "
+                                    "m.id = p.machine_id WHERE m.name = ? AND p.name = ?",
                                     -1, &q, NULL),
                  SQLITE_OK);
     sqlite3_bind_text(q, 1, machine, -1, SQLITE_STATIC);
@@ -111,10 +112,11 @@ static void add(const char *machine, const char *point, long long taken_s, const
     vb_time_format(taken_s, taken);
     snprintf(sha, sizeof sha, "%064d", ++serial);
     sqlite3_stmt *q;
-    cr_assert_eq(sqlite3_prepare_v2(db, "INSERT INTO measurement(point_id, taken, taken_s, fs_hz, "
-                                        "n_samples, units, source, sha256, keep, added) VALUES "
-                                        "(?, ?, ?, 25600, 25600, 'm/s^2', 'test', ?, 'reference', "
-                                        "'2026-01-01T00:00:00')",
+    cr_assert_eq(sqlite3_prepare_v2(db,
+                                    "INSERT INTO measurement(point_id, taken, taken_s, fs_hz, "
+                                    "n_samples, units, source, sha256, keep, added) VALUES "
+                                    "(?, ?, ?, 25600, 25600, 'm/s^2', 'test', ?, 'reference', "
+                                    "'2026-01-01T00:00:00')",
                                     -1, &q, NULL),
                  SQLITE_OK, "%s", sqlite3_errmsg(db));
     sqlite3_bind_int64(q, 1, pid);
@@ -124,8 +126,9 @@ static void add(const char *machine, const char *point, long long taken_s, const
     cr_assert_eq(sqlite3_step(q), SQLITE_DONE, "%s", sqlite3_errmsg(db));
     sqlite3_finalize(q);
     long long mid = sqlite3_last_insert_rowid(db);
-    cr_assert_eq(sqlite3_prepare_v2(db, "INSERT INTO value(measurement_id, point_id, quantity, "
-                                        "taken_s, value) VALUES (?, ?, ?, ?, ?)",
+    cr_assert_eq(sqlite3_prepare_v2(db,
+                                    "INSERT INTO value(measurement_id, point_id, quantity, "
+                                    "taken_s, value) VALUES (?, ?, ?, ?, ?)",
                                     -1, &q, NULL),
                  SQLITE_OK);
     sqlite3_bind_int64(q, 1, mid);
@@ -164,14 +167,14 @@ static void fill(void)
         add("fan-1", "step", t0 + (long long)i * 14 * DAY, "order_1x", step_values[i]);
     for (size_t i = 0; i < sizeof run_values / sizeof *run_values; i++) {
         add("fan-1", "run", t0 + (long long)i * 10 * DAY, "accel_rms", run_values[i]);
-        add("fan-1", "tie", t0 + (long long)i * 10 * DAY, "accel_rms",
-            i < 5 ? 1.5 : run_values[9]);
+        add("fan-1", "tie", t0 + (long long)i * 10 * DAY, "accel_rms", i < 5 ? 1.5 : run_values[9]);
     }
-    for (size_t i = 0; i < 3; i++) add("fan-1", "iso2", t0 + (long long)i * DAY, "velocity_rms",
-                                       iso2_values[i]);
-    for (size_t i = 0; i < 5; i++) add("blower-2", "iso1", t0 + (long long)i * DAY, "velocity_rms",
-                                       iso1_values[i]);
-    for (int i = 0; i < 6; i++) add("blower-2", "ok", t0 + i * DAY, "velocity_rms", 1.0);
+    for (size_t i = 0; i < 3; i++)
+        add("fan-1", "iso2", t0 + (long long)i * DAY, "velocity_rms", iso2_values[i]);
+    for (size_t i = 0; i < 5; i++)
+        add("blower-2", "iso1", t0 + (long long)i * DAY, "velocity_rms", iso1_values[i]);
+    for (int i = 0; i < 6; i++)
+        add("blower-2", "ok", t0 + i * DAY, "velocity_rms", 1.0);
     cr_assert_eq(sqlite3_exec(db, "COMMIT", NULL, NULL, NULL), SQLITE_OK);
 }
 
@@ -259,10 +262,13 @@ static void closed_form(int k, const double *x, const double *y, double tq, doub
                         double *cross, double *early, double *late)
 {
     double xm = 0, ym = 0, sxx = 0, sxy = 0, sse = 0;
-    for (int i = 0; i < k; i++) xm += x[i] / k, ym += y[i] / k;
-    for (int i = 0; i < k; i++) sxx += (x[i] - xm) * (x[i] - xm), sxy += (x[i] - xm) * (y[i] - ym);
+    for (int i = 0; i < k; i++)
+        xm += x[i] / k, ym += y[i] / k;
+    for (int i = 0; i < k; i++)
+        sxx += (x[i] - xm) * (x[i] - xm), sxy += (x[i] - xm) * (y[i] - ym);
     double b = sxy / sxx;
-    for (int i = 0; i < k; i++) sse += pow(y[i] - ym - b * (x[i] - xm), 2);
+    for (int i = 0; i < k; i++)
+        sse += pow(y[i] - ym - b * (x[i] - xm), 2);
     double se = sqrt(sse / (k - 2) / sxx);
     *cross = xm + (danger - ym) / b;
     *early = xm + (danger - ym) / (b + tq * se);
@@ -347,7 +353,8 @@ Test(trend, iso_zones)
     check_close(t.limits.alert, 7.1, 0, 0);
     check_close(t.limits.danger, 11.0, 0, 0);
     const vb_alarm_state want1[] = {0, 0, 0, 1, 2}; /* a boundary value is in the higher zone */
-    for (size_t i = 0; i < t.n; i++) cr_assert_eq(t.samples[i].state, want1[i], "sample %zu", i);
+    for (size_t i = 0; i < t.n; i++)
+        cr_assert_eq(t.samples[i].state, want1[i], "sample %zu", i);
     vb_trend_free(&t);
     query(s, "fan-1", "iso2", "velocity_rms", LLONG_MIN, &t);
     check_close(t.limits.iso_ab, 1.4, 0, 0); /* group 2 rigid */
@@ -355,7 +362,8 @@ Test(trend, iso_zones)
     check_close(t.limits.danger, 4.5, 0, 0);
     cr_assert(!t.limits.has_baseline); /* three measurements, fewer than the count of 5 */
     const vb_alarm_state want2[] = {0, 1, 2};
-    for (size_t i = 0; i < t.n; i++) cr_assert_eq(t.samples[i].state, want2[i], "sample %zu", i);
+    for (size_t i = 0; i < t.n; i++)
+        cr_assert_eq(t.samples[i].state, want2[i], "sample %zu", i);
     vb_trend_free(&t);
     vb_store_close(s);
 }
@@ -366,7 +374,8 @@ Test(trend, broken_run)
     vb_trend t;
     query(s, "fan-1", "run", "accel_rms", LLONG_MIN, &t);
     const vb_alarm_state want[] = {0, 0, 0, 0, 0, 1, 1, 0, 1, 1};
-    for (size_t i = 0; i < t.n; i++) cr_assert_eq(t.samples[i].state, want[i], "sample %zu", i);
+    for (size_t i = 0; i < t.n; i++)
+        cr_assert_eq(t.samples[i].state, want[i], "sample %zu", i);
     vb_trend_free(&t);
     vb_alarm *a;
     size_t n;
@@ -451,8 +460,8 @@ Test(trend, unknown_names)
 /* Every trend query is a search of the covering index, never a table scan. */
 Test(trend, covering_index)
 {
-    const char *sql[] = {TREND_SQL_COUNT,  TREND_SQL_COUNT_BEFORE, TREND_SQL_BASELINE,
-                         TREND_SQL_SAMPLES, TREND_SQL_LATEST,      TREND_SQL_NEWEST,
+    const char *sql[] = {TREND_SQL_COUNT,        TREND_SQL_COUNT_BEFORE, TREND_SQL_BASELINE,
+                         TREND_SQL_SAMPLES,      TREND_SQL_LATEST,       TREND_SQL_NEWEST,
                          TREND_SQL_NEXT_QUANTITY};
     for (size_t i = 0; i < sizeof sql / sizeof *sql; i++) {
         char eq[512];
@@ -486,7 +495,8 @@ Test(trend, route_baseline_settings)
     sqlite3_close(db);
     cr_assert_eq(sqlite3_open(other, &db), SQLITE_OK);
     const double v[] = {0.82, 0.91, 0.77, 0.88, 1.5, 2.9};
-    for (int i = 0; i < 6; i++) add("fan-1", "step", t0 + i * DAY, "order_1x", v[i]);
+    for (int i = 0; i < 6; i++)
+        add("fan-1", "step", t0 + i * DAY, "order_1x", v[i]);
     vb_store *s;
     vb_error err;
     cr_assert_eq(vb_store_open(other, VB_STORE_READ_ONLY, &s, &err), VB_OK, "%s", err.message);

@@ -28,8 +28,8 @@ static vb_trend sample_trend(vb_trend_sample *x, const char *quantity, const cha
     t.samples = x, t.n = 2;
     t.limits.has_absolute = 1, t.limits.alert = 2.8, t.limits.danger = 4.5;
     snprintf(t.limits.absolute_source, sizeof t.limits.absolute_source, "iso");
-    t.projection = (vb_trend_projection){1, 3, 0.0385, 4.5, 1767600000LL + 40 * 86400,
-                                         1767600000LL + 30 * 86400, LLONG_MAX};
+    t.projection = (vb_trend_projection){
+        1, 3, 0.0385, 4.5, 1767600000LL + 40 * 86400, 1767600000LL + 30 * 86400, LLONG_MAX};
     return t;
 }
 
@@ -51,8 +51,8 @@ Test(trend_write, csv)
     char *out = written(vb_trend_write_csv, &t, &st);
     cr_assert_eq(st, VB_OK);
     cr_assert(strstr(out, "\nmachine,point,taken,velocity_rms_mm_s,state,by\n"), "%s", out);
-    cr_assert(strstr(out, "pump-3,DE-H,2026-01-06T08:00:00,2.875,alert,absolute+baseline\n"),
-              "%s", out);
+    cr_assert(strstr(out, "pump-3,DE-H,2026-01-06T08:00:00,2.875,alert,absolute+baseline\n"), "%s",
+              out);
     cr_assert(strstr(out, "pump-3,DE-H,2026-01-05T08:00:00,1.25,ok,\n"), "%s", out);
     cr_assert(strstr(out, "no upper bound"), "%s", out);
     cr_assert_eq(out[0], '#');
