@@ -160,7 +160,14 @@ int vb_alarms_current(vb_store *s, const char *machine, vb_alarm **out, size_t *
     if (!st) st = trend_prepare(s, TREND_SQL_NEXT_QUANTITY, &q.quantity, err);
     if (!st) st = trend_prepare(s, TREND_SQL_NEWEST, &q.run, err);
     alarm_list l = {NULL, 0, 0};
+    /* one read transaction: one snapshot of the store (WAL) */
+    int began = !st && sqlite3_get_autocommit(s->db) &&
+                !(st = store_exec(s, "BEGIN", "reading alarms", err));
     if (!st) st = all_points(s, &q, mid, &l, err);
+    sqlite3_reset(q.points);
+    sqlite3_reset(q.quantity);
+    sqlite3_reset(q.run);
+    if (began) sqlite3_exec(s->db, st ? "ROLLBACK" : "COMMIT", NULL, NULL, NULL);
     sqlite3_finalize(q.run);
     sqlite3_finalize(q.quantity);
     sqlite3_finalize(q.points);

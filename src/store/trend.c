@@ -232,10 +232,25 @@ static int project(vb_store *s, const trend_point *p, const char *quantity, cons
     return VB_OK;
 }
 
+/* The queries of one trend in one read transaction: one snapshot of the
+ * store, whatever another process commits meanwhile (WAL). */
+static int query_all(vb_store *s, const char *machine, const char *point, const char *quantity,
+                     long long since_s, vb_trend *out, vb_error *err);
+
 int vb_trend_query(vb_store *s, const char *machine, const char *point, const char *quantity,
                    long long since_s, vb_trend *out, vb_error *err)
 {
     memset(out, 0, sizeof *out);
+    int own = sqlite3_get_autocommit(s->db); /* not inside a caller's transaction */
+    int st = own ? store_exec(s, "BEGIN", "reading the trend", err) : VB_OK;
+    if (!st) st = query_all(s, machine, point, quantity, since_s, out, err);
+    if (own) sqlite3_exec(s->db, st ? "ROLLBACK" : "COMMIT", NULL, NULL, NULL);
+    return st;
+}
+
+static int query_all(vb_store *s, const char *machine, const char *point, const char *quantity,
+                     long long since_s, vb_trend *out, vb_error *err)
+{
     int st = trend_check_quantity(quantity, err);
     trend_point p = {0, 0, VB_ISO_RIGID};
     trend_rules r;
