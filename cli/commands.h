@@ -41,5 +41,7 @@ extern const cli_command cmd_equilibria;
 extern const cli_command cmd_duffing;
 extern const cli_command cmd_batch;
 extern const cli_command cmd_store;
+extern const cli_command cmd_trend;
+extern const cli_command cmd_alarms;
 
 #endif

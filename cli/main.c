@@ -43,6 +43,7 @@ const cli_command *const cli_commands[] = {
     &cmd_hbm,
     &cmd_batch,
     &cmd_store,
+    &cmd_trend, &cmd_alarms,
 };
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
 
