@@ -57,6 +57,7 @@
 #include "vibra/store/measure.h"
 #include "vibra/store/store.h"
 #include "vibra/store/trend.h"
+#include "vibra/store/query.h"
 #include "vibra/write/json.h"
 #include "vibra/write/outfile.h"
 #include "vibra/modal/torsion.h"
