@@ -180,7 +180,24 @@ static const char *col_class(const vb_report_table *t, size_t c)
     return t->numeric && t->numeric[c] ? " class=\"num\"" : "";
 }
 
+/* "" or the class attribute of a cell in a state (numeric column too). */
+static void cell_open(strbuf *b, const vb_report_table *t, size_t c, vb_report_state st)
+{
+    static const char *const names[] = {"", "good", "fair", "alert", "danger"};
+    int num = t->numeric && t->numeric[c];
+    if (st > VB_REPORT_STATE_NONE && st <= VB_REPORT_STATE_DANGER)
+        sb_printf(b, "<td class=\"st-%s%s\">", names[st], num ? " num" : "");
+    else
+        sb_printf(b, "<td%s>", col_class(t, c));
+}
+
 int vb_report_table_add(vb_report *rep, const vb_report_table *t, vb_error *err)
+{
+    return vb_report_table_states(rep, t, NULL, err);
+}
+
+int vb_report_table_states(vb_report *rep, const vb_report_table *t,
+                           const vb_report_state *states, vb_error *err)
 {
     if (!t || t->n_cols == 0 || !t->header || (t->n_rows && !t->cells))
         return vb_error_set(err, VB_EINVAL, "report table needs columns and cells");
@@ -206,7 +223,7 @@ int vb_report_table_add(vb_report *rep, const vb_report_table *t, vb_error *err)
     for (size_t r = 0; r < t->n_rows; r++) {
         sb_puts(b, "<tr>");
         for (size_t c = 0; c < t->n_cols; c++) {
-            sb_printf(b, "<td%s>", col_class(t, c));
+            cell_open(b, t, c, states ? states[r * t->n_cols + c] : VB_REPORT_STATE_NONE);
             sb_text(b, t->cells[r * t->n_cols + c]);
             sb_puts(b, "</td>");
         }
@@ -293,6 +310,8 @@ static const char style_sheet[] =
     "thead th{border-bottom:2px solid var(--ink);font-weight:600;white-space:nowrap}\n"
     "td.num,th.num{text-align:right;white-space:nowrap}\n"
     "tbody tr:nth-child(even){background:var(--band)}\n"
+    "td.st-good{background:#cdebd3}td.st-fair{background:#e8f4c4}"
+    "td.st-alert{background:#ffd89a}td.st-danger{background:#f6a6a0}\n"
     "dl.facts{display:grid;grid-template-columns:max-content 1fr;gap:.35rem 2rem;"
     "margin:.5rem 0 1.75rem}\n"
     "dl.facts dt{color:var(--muted)}\n"

@@ -63,6 +63,21 @@ typedef struct vb_report_table {
 
 int vb_report_table_add(vb_report *rep, const vb_report_table *t, vb_error *err);
 
+/* States a table cell can show as its background colour (the cell's text
+ * should say the state too, for print and for colour-blind readers). */
+typedef enum vb_report_state {
+    VB_REPORT_STATE_NONE = 0, /* no colour */
+    VB_REPORT_STATE_GOOD,     /* green: ISO zone A, no alarm */
+    VB_REPORT_STATE_FAIR,     /* light green: ISO zone B */
+    VB_REPORT_STATE_ALERT,    /* amber: ISO zone C, alert */
+    VB_REPORT_STATE_DANGER    /* red: ISO zone D, danger */
+} vb_report_state;
+
+/* A table as vb_report_table_add with each cell coloured by
+ * states[r * n_cols + c] (NULL: none coloured). */
+int vb_report_table_states(vb_report *rep, const vb_report_table *t,
+                           const vb_report_state *states, vb_error *err);
+
 /* The figure, inlined as SVG, with an optional caption ("Figure n: ..."). The
  * same checks as vb_plot_write apply (VB_EINVAL for bad data). */
 int vb_report_figure(vb_report *rep, const vb_figure *fig, const char *caption, vb_error *err);
