@@ -4,7 +4,9 @@
  * frequency response, and the time response when the model defines loads; or,
  * for a signal file (anything not .yaml/.yml), the signal's levels, ISO zone
  * and diagnosis (cli/report_signal.c). With --spectrum, models also get the
- * response-spectrum section (vb_report_rsa).
+ * response-spectrum section (vb_report_rsa). A measurement store (a file
+ * that starts with SQLite's header) gets the fleet report
+ * (vb_report_fleet), opened read-only, for every machine or --machine M.
  */
 #include <math.h>
 #include <stdio.h>
@@ -31,6 +33,7 @@
 #include "vibra/report/report_torsion.h"
 #include "vibra/report/report_estimate.h"
 #include "vibra/report/report_rotor.h"
+#include "vibra/report/report_fleet.h"
 #endif
 #include "record_args.h"
 #include "vibra/io/rotor_io.h"
@@ -42,6 +45,7 @@ static struct {
     const char *spectrum, *combine; /* models: response-spectrum section */
     double damping;                 /* NaN: not given (0.05) */
     const char *operating;          /* rotors: operating range MIN:MAX rpm */
+    const char *machine;            /* stores: one machine's page */
 } opt;
 
 #ifdef VIBRA_HAVE_PLOT
@@ -68,6 +72,8 @@ static const cli_option options[] = {
      "model: modal combination of the response-spectrum section (default cqc)"},
     {"operating", CLI_STRING, &opt.operating, "MIN:MAX", NULL,
      "rotor: operating speed range, rpm (--rpm: the operating speed)"},
+    {"machine", CLI_STRING, &opt.machine, "M", NULL,
+     "store: the page of machine M only (default: every machine of the store)"},
 };
 
 static const cli_alias aliases[] = {{'o', "output"}};
@@ -206,6 +212,46 @@ static int machine_file(const char *path, int rsa_opts)
                     vb_yaml_kind_name(kind), "balance masses");
 }
 
+/* 1 when the file starts with SQLite's 16-byte header (a measurement store,
+ * or another SQLite database, which the store's open refuses by name). */
+static int is_sqlite(const char *path)
+{
+    if (strcmp(path, "-") == 0) return 0;
+    FILE *f = fopen(path, "rb");
+    if (!f) return 0; /* the readers below say why */
+    char h[16];
+    size_t got = fread(h, 1, sizeof h, f);
+    fclose(f);
+    return got == sizeof h && memcmp(h, "SQLite format 3", 16) == 0;
+}
+
+/* The fleet report of a store (vibra/report/report_fleet.h). */
+static int fleet_report(const char *path, int other_opts)
+{
+    if (other_opts)
+        return cli_fail(2, "report: a store '%s' takes --machine and --title, not the model, "
+                           "signal or rotor options", path);
+#ifndef VIBRA_HAVE_PLOT
+    return cli_fail(2, "report: vibra was built without PLplot, which the report needs");
+#else
+    vb_error err;
+    vb_error_clear(&err);
+    vb_store *s = NULL;
+    if (vb_store_open(path, VB_STORE_READ_ONLY, &s, &err)) return cli_report(&err);
+    char title[160];
+    if (opt.title) snprintf(title, sizeof title, "%s", opt.title);
+    else if (opt.machine) snprintf(title, sizeof title, "Machine %s", opt.machine);
+    else snprintf(title, sizeof title, "Fleet report");
+    vb_report *rep = NULL;
+    int st = vb_report_create(title, path, &rep, &err);
+    if (!st) st = vb_report_fleet(rep, s, opt.machine, &err);
+    if (!st) st = vb_report_write(rep, opt.output, &err);
+    vb_report_free(rep);
+    vb_store_close(s);
+    return st ? cli_report(&err) : 0;
+#endif
+}
+
 static int run(int argc, char **argv)
 {
     opt.output = NULL;
@@ -215,6 +261,7 @@ static int run(int argc, char **argv)
     opt.spectrum = opt.combine = NULL;
     opt.damping = NAN;
     opt.operating = NULL;
+    opt.machine = NULL;
     cli_signal_args_reset();
     cli_machine_args_reset();
     const char *pos[1];
@@ -224,6 +271,13 @@ static int run(int argc, char **argv)
     if (npos != 1) return cli_fail(2, "report: give one MODEL file (see 'vibra report --help')");
     if (!opt.output) return cli_fail(2, "report: give the output file with -o FILE.html");
     int rsa_opts = opt.spectrum || opt.combine || !isnan(opt.damping);
+    if (is_sqlite(pos[0]))
+        return fleet_report(pos[0], rsa_opts || opt.operating || opt.group ||
+                                        cli_mach.rpm || cli_mach.gear || cli_mach.bearing ||
+                                        cli_mach.geometry || cli_mach.env_band || cli_mach.nfft);
+    if (opt.machine)
+        return cli_fail(2, "report: --machine needs a measurement store (vibra store init), not "
+                           "'%s'", pos[0]);
     if (cli_is_signal_file(pos[0])) {
         if (rsa_opts)
             return cli_fail(2,
@@ -262,14 +316,17 @@ const cli_command cmd_report = {
     .run = run,
     .summary = "a self-contained HTML report: model, modes, frequency and time response; "
                "or a signal's levels and diagnosis",
-    .usage = "MODEL|SIGNAL -o FILE.html [--title TEXT] [model: --spectrum FILE --damping Z "
+    .usage = "MODEL|SIGNAL|STORE -o FILE.html [--title TEXT] [model: --spectrum FILE --damping Z "
              "--combine srss|cqc|abs] [signal: --fs F --unit g --rpm R "
-             "--bearing-geometry ... --group 1|2]",
+             "--bearing-geometry ... --group 1|2] [store: --machine M]",
     .details = "A MODEL with --spectrum also gets the section Response-spectrum analysis\n"
                "(per-mode table, combined peaks, base shear, the spectrum with the modal\n"
                "periods marked), as 'vibra rsa' computes it.\n"
                "A SIGNAL (CSV, WAV, .mat, UFF) gets the sections Signal (levels, ISO zone)\n"
                "and Diagnosis (findings, lines, spectrum and envelope figure) of 'vibra analyze'.\n"
+               "A STORE (vibra store init) gets the fleet report: the state of every point\n"
+               "(ISO zone, alarms), the alarms with projections, and per machine the trends,\n"
+               "the latest spectrum beside the baseline and the findings (--machine M: one).\n"
                "One HTML file with everything inline (styles and SVG figures), viewable\n"
                "offline in any browser and printable. See docs/report.md.",
     .options = options,

@@ -150,6 +150,7 @@
 #include "vibra/report/report_rotor.h"
 #include "vibra/plot/plot_shoot.h"
 #include "vibra/report/report_nonlinear.h"
+#include "vibra/report/report_fleet.h"
 #include "vibra/plot/plot_nonlinear_a.h"
 #include "vibra/plot/plot_phase.h"
 #include "vibra/plot/plot_sweep.h"
