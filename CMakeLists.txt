@@ -225,6 +225,12 @@ if(VIBRA_TESTS)
     set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
                          ENVIRONMENT
       "OPENBLAS_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
+    # The fleet report of a synthetic plant's store in headless Chromium (issue 16).
+    add_test(NAME fleet_browser COMMAND sh ${CMAKE_SOURCE_DIR}/tests/browser/fleet_browser.sh
+             $<TARGET_FILE:vibra> ${CMAKE_SOURCE_DIR})
+    set_tests_properties(fleet_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                         ENVIRONMENT
+      "OPENBLAS_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0")
   endif()
 endif()
 
