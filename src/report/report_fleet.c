@@ -321,9 +321,10 @@ static int point_trends(vb_report *rep, const fleet *f, size_t i, vb_error *err)
     }
     char cap[300];
     snprintf(cap, sizeof cap,
-             "Trends at %s %s, one point per measurement: the overall velocity%s; dashed: the "
-             "alert and danger levels in force (ISO 10816-3 zone boundaries, route limits, "
-             "baseline factors).",
+             "Trends at %s %s, one dot per measurement: the overall velocity%s; behind them "
+             "the ISO 10816-3 zones (for a machine with a group), the route limits, the "
+             "baseline median with its alert and danger levels dashed, and the projection "
+             "where the trend rises.",
              p->machine, p->point, n > 1 ? " and the quantities in alarm" : "");
     if (!st) st = fleet_trend_figure(rep, t, n, cap, err);
     for (size_t k = f->velocity[i].n ? 1 : 0; k < n; k++)

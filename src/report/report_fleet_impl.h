@@ -11,8 +11,8 @@
 #include "vibra/store/query.h"
 #include "vibra/store/trend.h"
 
-/* A trend figure per quantity, all on one time axis (days since the earliest
- * first measurement), the caption under the last; nothing for n = 0. */
+/* A trend figure per quantity (vb_plot_trend_figure), the caption under the
+ * last; nothing for n = 0. */
 int fleet_trend_figure(vb_report *rep, const vb_trend *trends, size_t n, const char *caption,
                        vb_error *err);
 
