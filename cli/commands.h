@@ -42,5 +42,6 @@ extern const cli_command cmd_duffing;
 extern const cli_command cmd_batch;
 extern const cli_command cmd_trend;
 extern const cli_command cmd_alarms;
+extern const cli_command cmd_store;
 
 #endif
