@@ -112,16 +112,15 @@ static void point_row(const fleet *f, size_t i, grid *g)
     const vb_trend *v = &f->velocity[i];
     snprintf(cell(g, i, 0), CELL, "%s", p->machine);
     snprintf(cell(g, i, 1), CELL, "%s", p->point);
-    snprintf(cell(g, i, 2), CELL, "%s%s%s", p->location, p->location[0] ? ", " : "", p->direction);
-    snprintf(cell(g, i, 3), CELL, "%zu", p->n_measurements);
+    snprintf(cell(g, i, 2), CELL, "%zu", p->n_measurements);
     if (!p->latest_id) {
-        snprintf(cell(g, i, 4), CELL, "none yet");
+        snprintf(cell(g, i, 3), CELL, "none yet");
         return;
     }
-    stamp(cell(g, i, 4), CELL, p->latest_s);
-    if (v->n) snprintf(cell(g, i, 5), CELL, "%.3g", v->samples[v->n - 1].value);
-    snprintf(cell(g, i, 6), CELL, "%s", p->latest_zone ? (char[2]){p->latest_zone, 0} : "-");
-    g->states[i * g->cols + 6] = zone_state(p->latest_zone);
+    stamp(cell(g, i, 3), CELL, p->latest_s);
+    if (v->n) snprintf(cell(g, i, 4), CELL, "%.3g", v->samples[v->n - 1].value);
+    snprintf(cell(g, i, 5), CELL, "%s", p->latest_zone ? (char[2]){p->latest_zone, 0} : "-");
+    g->states[i * g->cols + 5] = zone_state(p->latest_zone);
     const vb_alarm *worst = NULL;
     size_t more = 0;
     for (size_t k = 0; k < f->na; k++)
@@ -130,26 +129,26 @@ static void point_row(const fleet *f, size_t i, grid *g)
             else more++;
         }
     if (!worst) {
-        snprintf(cell(g, i, 7), CELL, "ok");
-        g->states[i * g->cols + 7] = VB_REPORT_STATE_GOOD;
+        snprintf(cell(g, i, 6), CELL, "ok");
+        g->states[i * g->cols + 6] = VB_REPORT_STATE_GOOD;
         return;
     }
     if (more)
-        snprintf(cell(g, i, 7), CELL, "%s: %s (+%zu more)", state_name(worst->state),
+        snprintf(cell(g, i, 6), CELL, "%s: %s (+%zu more)", state_name(worst->state),
                  worst->quantity, more);
     else
-        snprintf(cell(g, i, 7), CELL, "%s: %s", state_name(worst->state), worst->quantity);
-    g->states[i * g->cols + 7] =
+        snprintf(cell(g, i, 6), CELL, "%s: %s", state_name(worst->state), worst->quantity);
+    g->states[i * g->cols + 6] =
         worst->state == VB_ALARM_DANGER ? VB_REPORT_STATE_DANGER : VB_REPORT_STATE_ALERT;
-    stamp(cell(g, i, 8), CELL, worst->since_s);
+    stamp(cell(g, i, 7), CELL, worst->since_s);
 }
 
 static int points_section(vb_report *rep, const fleet *f, vb_error *err)
 {
-    static const char *const header[] = {"machine", "point",     "where",     "measurements",
-                                         "latest",  "velocity (mm/s rms)",  "ISO zone",
-                                         "alarm",   "alarm since"};
-    static const int numeric[] = {0, 0, 0, 1, 0, 1, 0, 0, 0};
+    static const char *const header[] = {"machine",    "point", "measurements",
+                                         "latest",     "velocity (mm/s rms)",
+                                         "ISO zone",   "alarm", "alarm since"};
+    static const int numeric[] = {0, 0, 1, 0, 1, 0, 0, 0};
     int st = vb_report_section(rep, "Points", err);
     if (!st)
         st = vb_report_paragraph(
@@ -161,7 +160,7 @@ static int points_section(vb_report *rep, const fleet *f, vb_error *err)
             "first measurement of its latest unbroken run at or above alert).",
             err);
     grid g;
-    if (!st) st = grid_init(&g, f->np, 9, err);
+    if (!st) st = grid_init(&g, f->np, 8, err);
     if (st) return st;
     for (size_t i = 0; i < f->np; i++)
         point_row(f, i, &g);

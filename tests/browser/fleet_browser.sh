@@ -37,7 +37,7 @@ chrome() { # chrome OUT_STDOUT OUT_STDERR ARGS...
 
 "$PY" "$SRC/tests/cli/fleet_synth.py" "$WORK/plant" --seed 7 --weeks 14 --seconds 0.5 >/dev/null ||
   { fail "fleet_synth.py failed"; exit 1; }
-"$VIBRA" store init "$WORK/plant.db" --route "$WORK/plant/route.yaml" || fail "store init failed"
+"$VIBRA" store init "$WORK/plant.db" --route "$WORK/plant/route.yaml" >/dev/null || fail "store init failed"
 "$VIBRA" store import "$WORK/plant.db" "$WORK/plant" --pattern '{machine}/{point}/{taken}.csv' \
   >/dev/null || fail "store import failed"
 page="$WORK/fleet.html"
@@ -50,12 +50,12 @@ grep -oE '(src|href)="https?:[^"]*|url\(https?:[^)]*' "$page" | grep -q . && fai
 chrome "$WORK/dom.html" "$WORK/dom.err" --dump-dom "file://$page" || fail "chromium --dump-dom failed"
 dom="$WORK/dom.html"
 for s in 'Points and their state' 'Alarms, worst first' 'Machine pump-3' 'Machine fan-1' \
-  'Machine gearbox-1' 'Findings at pump-3 DE-H' 'baseline (median of 5)' 'days since 2026-01-05'; do
+  'Machine gearbox-1' 'Findings at pump-3 DE-H' 'median of the first 5 measurements' 'Trends at pump-3 DE-H'; do
   grep -q "$s" "$dom" || fail "DOM lacks '$s'"
 done
 n=$(grep -o '<svg' "$dom" | wc -l)
 [ "$n" -ge 12 ] || fail "DOM has $n SVG figures, want >= 12 (a trend and a spectrum per point)"
-rows=$(grep -o '<tr><td>\(pump-3\|fan-1\|gearbox-1\)</td><td>[A-Z-]*</td><td>[a-z ,-]*</td><td class="num">14</td>' "$dom" | wc -l)
+rows=$(grep -o '<tr><td>\(pump-3\|fan-1\|gearbox-1\)</td><td>[A-Z-]*</td><td class="num">14</td>' "$dom" | wc -l)
 [ "$rows" -eq 6 ] || fail "points table has $rows rows of 14 measurements, want 6"
 grep -q '<td class="st-danger">danger' "$dom" || fail "no danger cell"
 grep -q '<td class="st-good">ok</td>' "$dom" || fail "no ok cell"

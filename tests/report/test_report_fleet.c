@@ -199,7 +199,7 @@ Test(report_fleet, plant)
                         "<td>2026-02-16T09:20:00</td>"),
               "DE-H alarm cell");
     cr_assert(strstr(h, "<td class=\"st-good\">ok</td>"), "NDE-V ok cell");
-    cr_assert(strstr(h, "<td>fan-1</td><td>DE-A</td><td>axial</td><td class=\"num\">0</td>"
+    cr_assert(strstr(h, "<td>fan-1</td><td>DE-A</td><td class=\"num\">0</td>"
                         "<td>none yet</td>"),
               "fan-1 without measurements");
     /* alarms, worst first: velocity (5.3/4.5) before envelope (0.35/0.5) */
