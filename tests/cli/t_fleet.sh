@@ -100,11 +100,11 @@ if s[-1]["state"] != "danger":
 sys.exit(bad)
 EOF
 
-case_begin "the fleet report of the store (read-only) shows the states and the alarms"
-chmod a-w "$DB"
+case_begin "the fleet report of the store (read-only: the file unchanged) shows the states and the alarms"
+sum0=$(cksum <"$DB")
 run report "$DB" -o "$WORK/plant.html"
 expect_status 0
-chmod u+w "$DB"
+[ "$(cksum <"$DB")" = "$sum0" ] || fail "the report changed the store file"
 for s in 'Machine pump-3' 'Machine fan-1' 'Machine gearbox-1' 'Alarms, worst first' \
   'st-danger' 'envelope_bpfo (m/s^2)' 'outer race'; do
   grep -q "$s" "$WORK/plant.html" || fail "report lacks '$s'"
