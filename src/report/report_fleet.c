@@ -395,6 +395,11 @@ static int load(fleet *f, const char *machine, vb_error *err)
         if (!f->pts[i].latest_id) continue;
         st = vb_trend_query(f->s, f->pts[i].machine, f->pts[i].point, "velocity_rms", LLONG_MIN,
                             &f->velocity[i], err);
+        if (st == VB_EINVAL) { /* no velocity stored at this point: no velocity trend */
+            memset(&f->velocity[i], 0, sizeof f->velocity[i]);
+            vb_error_clear(err);
+            st = VB_OK;
+        }
     }
     return st;
 }
