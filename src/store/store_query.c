@@ -232,10 +232,12 @@ static int first_ids(vb_store *s, long long point_id, size_t count, long long *i
     sqlite3_bind_int64(q, 1, point_id);
     sqlite3_bind_int64(q, 2, (sqlite3_int64)count);
     *k = 0;
-    while (*k < count && sqlite3_step(q) == SQLITE_ROW)
+    int rc = SQLITE_DONE;
+    while (*k < count && (rc = sqlite3_step(q)) == SQLITE_ROW)
         ids[(*k)++] = sqlite3_column_int64(q, 0);
+    if (rc != SQLITE_ROW && rc != SQLITE_DONE) st = store_fail(s, "reading the baseline", err);
     sqlite3_finalize(q);
-    return VB_OK;
+    return st;
 }
 
 /* Collect the spectra of ids sharing the first one's grid into all (k x n) and
