@@ -19,7 +19,7 @@
 #include "vibra/base/alloc.h"
 #include "vibra/report/report_fleet.h"
 
-#define CELL 160
+#define CELL       160
 #define MAX_TRENDS 4 /* panels per point: velocity_rms and up to 3 quantities in alarm */
 
 typedef struct fleet {
@@ -125,8 +125,10 @@ static void point_row(const fleet *f, size_t i, grid *g)
     size_t more = 0;
     for (size_t k = 0; k < f->na; k++)
         if (same_point(&f->alarms[k], p)) {
-            if (!worst) worst = &f->alarms[k];
-            else more++;
+            if (!worst)
+                worst = &f->alarms[k];
+            else
+                more++;
         }
     if (!worst) {
         snprintf(cell(g, i, 6), CELL, "ok");
@@ -145,9 +147,9 @@ static void point_row(const fleet *f, size_t i, grid *g)
 
 static int points_section(vb_report *rep, const fleet *f, vb_error *err)
 {
-    static const char *const header[] = {"machine",    "point", "measurements",
-                                         "latest",     "velocity (mm/s rms)",
-                                         "ISO zone",   "alarm", "alarm since"};
+    static const char *const header[] = {
+        "machine",  "point", "measurements", "latest", "velocity (mm/s rms)",
+        "ISO zone", "alarm", "alarm since"};
     static const int numeric[] = {0, 0, 1, 0, 1, 0, 0, 0};
     int st = vb_report_section(rep, "Points", err);
     if (!st)
@@ -186,10 +188,11 @@ static int trend_cells(vb_store *s, const vb_alarm *a, char *quantity, char *pro
         char d[20], e[20], l[20];
         vb_time_format(p->danger_s, d);
         vb_time_format(p->danger_early_s, e);
-        if (p->danger_late_s == LLONG_MAX) snprintf(l, sizeof l, "open");
-        else vb_time_format(p->danger_late_s, l);
-        snprintf(projection, CELL, "%.10s (90 %%: %.10s to %.10s; %zu points)", d, e, l,
-                 p->n_fit);
+        if (p->danger_late_s == LLONG_MAX)
+            snprintf(l, sizeof l, "open");
+        else
+            vb_time_format(p->danger_late_s, l);
+        snprintf(projection, CELL, "%.10s (90 %%: %.10s to %.10s; %zu points)", d, e, l, p->n_fit);
     }
     vb_trend_free(&t);
     return VB_OK;
@@ -216,14 +219,13 @@ static int alarm_rows(vb_store *s, const vb_alarm *a, size_t n, grid *g, vb_erro
 
 static int alarms_section(vb_report *rep, const fleet *f, vb_error *err)
 {
-    static const char *const header[] = {"machine", "point",    "quantity (unit)", "state",
-                                         "latest",  "danger",   "latest/danger",   "rule",
+    static const char *const header[] = {"machine", "point",           "quantity (unit)", "state",
+                                         "latest",  "danger",          "latest/danger",   "rule",
                                          "since",   "danger projected"};
     static const int numeric[] = {0, 0, 0, 0, 1, 1, 1, 0, 0, 0};
     int st = vb_report_section(rep, "Alarms", err);
     if (st) return st;
-    if (f->na == 0)
-        return vb_report_paragraph(rep, "No point is in alert or danger.", err);
+    if (f->na == 0) return vb_report_paragraph(rep, "No point is in alert or danger.", err);
     st = vb_report_paragraph(
         rep,
         "Points in alert or danger at their latest measurement, worst first. Absolute rule: the "
@@ -246,8 +248,7 @@ static int alarms_section(vb_report *rep, const fleet *f, vb_error *err)
 
 /* ---- machine sections --------------------------------------------------- */
 
-static int findings_table(vb_report *rep, vb_store *s, const vb_store_point_info *p,
-                          vb_error *err)
+static int findings_table(vb_report *rep, vb_store *s, const vb_store_point_info *p, vb_error *err)
 {
     vb_store_finding_info *fi = NULL;
     size_t n = 0;
@@ -257,7 +258,7 @@ static int findings_table(vb_report *rep, vb_store *s, const vb_store_point_info
         vb_store_findings_free(fi);
         return vb_report_paragraph(rep, "No finding in any measurement of this point.", err);
     }
-    static const char *const header[] = {"finding", "first found", "in the latest",
+    static const char *const header[] = {"finding",        "first found",  "in the latest",
                                          "unbroken since", "measurements", "latest amplitude",
                                          "latest evidence"};
     static const int numeric[] = {0, 0, 0, 0, 1, 1, 0};
@@ -289,8 +290,8 @@ static int spectra_figure(vb_report *rep, vb_store *s, const vb_store_point_info
     vb_error e2;
     if (vb_store_spectrum_get(s, p->latest_id, &latest, &e2))
         return vb_report_paragraph(rep, "The latest measurement has no stored spectrum.", err);
-    int st = vb_store_baseline_spectrum(s, p->point_id, baseline_count ? baseline_count : 1, &base,
-                                        err);
+    int st =
+        vb_store_baseline_spectrum(s, p->point_id, baseline_count ? baseline_count : 1, &base, err);
     char label[64], cap[300];
     stamp(label, sizeof label, p->latest_s);
     snprintf(cap, sizeof cap,
@@ -349,17 +350,20 @@ static int point_part(vb_report *rep, const fleet *f, size_t i, vb_error *err)
     return findings_table(rep, f->s, p, err);
 }
 
-static int machine_section(vb_report *rep, const fleet *f, size_t first, size_t end,
-                           vb_error *err)
+static int machine_section(vb_report *rep, const fleet *f, size_t first, size_t end, vb_error *err)
 {
     const vb_store_point_info *p = &f->pts[first];
     char heading[100], v[4][CELL];
     snprintf(heading, sizeof heading, "Machine %s", p->machine);
     snprintf(v[0], CELL, "%s", p->machine_type[0] ? p->machine_type : "-");
-    if (p->rpm > 0) snprintf(v[1], CELL, "%.6g rpm (%.5g Hz)", p->rpm, p->rpm / 60);
-    else snprintf(v[1], CELL, "per measurement");
-    if (p->iso_group) snprintf(v[2], CELL, "group %d, %s foundation", p->iso_group, p->foundation);
-    else snprintf(v[2], CELL, "none (no group on the route)");
+    if (p->rpm > 0)
+        snprintf(v[1], CELL, "%.6g rpm (%.5g Hz)", p->rpm, p->rpm / 60);
+    else
+        snprintf(v[1], CELL, "per measurement");
+    if (p->iso_group)
+        snprintf(v[2], CELL, "group %d, %s foundation", p->iso_group, p->foundation);
+    else
+        snprintf(v[2], CELL, "none (no group on the route)");
     snprintf(v[3], CELL, "%zu", end - first);
     const char *keys[] = {"type", "running speed", "ISO 10816-3", "points"};
     const char *vals[] = {v[0], v[1], v[2], v[3]};

@@ -47,8 +47,7 @@ int fleet_spectrum_figure(vb_report *rep, const vb_store_spectrum *latest,
     size_t n = latest->n + baseline->n;
     double *buf = vb_calloc(2 * n, sizeof *buf);
     if (!buf) return vb_error_set(err, VB_ENOMEM, "out of memory");
-    double *lx = buf, *ly = buf + latest->n, *bx = buf + 2 * latest->n,
-           *by = bx + baseline->n;
+    double *lx = buf, *ly = buf + latest->n, *bx = buf + 2 * latest->n, *by = bx + baseline->n;
     size_t nl = spectrum_xy(latest, fmax, lx, ly), nb = spectrum_xy(baseline, fmax, bx, by);
     char blabel[64];
     snprintf(blabel, sizeof blabel, "baseline (median of %zu)", baseline->n_used);

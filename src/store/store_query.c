@@ -257,7 +257,8 @@ static int baseline_median(vb_store *s, const long long *ids, size_t k, vb_store
     for (size_t j = 1; !st && j < k; j++) {
         vb_store_spectrum o = {0};
         st = read_spectrum(s, ids[j], &o, err);
-        if (st == 1) st = VB_OK;
+        if (st == 1)
+            st = VB_OK;
         else if (!st && o.n == n && o.f0_hz == first->f0_hz && o.df_hz == first->df_hz)
             memcpy(all + used++ * n, o.amplitude, n * sizeof *all);
         free(o.amplitude);
@@ -308,7 +309,8 @@ static const char findings_sql[] =
     "  LIMIT 1) "
     "SELECT f.fault, MIN(f.taken_s), MAX(f.taken_s), COUNT(DISTINCT f.mid), "
     "  (SELECT g.rank FROM f g WHERE g.fault = f.fault AND g.mid = (SELECT id FROM latest)), "
-    "  (SELECT g.freq_hz FROM f g WHERE g.fault = f.fault ORDER BY g.taken_s DESC, g.rank LIMIT 1), "
+    "  (SELECT g.freq_hz FROM f g WHERE g.fault = f.fault ORDER BY g.taken_s DESC, g.rank LIMIT "
+    "1), "
     "  (SELECT g.amplitude FROM f g WHERE g.fault = f.fault ORDER BY g.taken_s DESC, g.rank "
     "   LIMIT 1), "
     "  (SELECT g.unit FROM f g WHERE g.fault = f.fault ORDER BY g.taken_s DESC, g.rank LIMIT 1), "

@@ -30,8 +30,8 @@
 #include "vibra/vibra.h"
 
 #define WEEK (7 * 86400LL)
-#define T0 1767604800LL /* 2026-01-05T09:20:00 */
-#define NW 8
+#define T0   1767604800LL /* 2026-01-05T09:20:00 */
+#define NW   8
 
 static const double vel[NW] = {1.0, 1.0, 1.0, 1.0, 1.0, 1.1, 3.0, 5.3};
 static const double env[NW] = {0.1, 0.1, 0.1, 0.1, 0.1, 0.2, 0.3, 0.35};
@@ -78,9 +78,9 @@ static void spectrum(sqlite3 *db, int id, double scale)
             blob[4 * i + b] = (unsigned char)(u >> (8 * b));
     }
     sqlite3_stmt *q;
-    cr_assert_eq(sqlite3_prepare_v2(db, "INSERT INTO spectrum VALUES (?, 0, 2.5, ?, ?)", -1, &q,
-                                    NULL),
-                 SQLITE_OK);
+    cr_assert_eq(
+        sqlite3_prepare_v2(db, "INSERT INTO spectrum VALUES (?, 0, 2.5, ?, ?)", -1, &q, NULL),
+        SQLITE_OK);
     sqlite3_bind_int(q, 1, id);
     sqlite3_bind_int(q, 2, N);
     sqlite3_bind_blob(q, 3, blob, sizeof blob, SQLITE_STATIC);

@@ -28,7 +28,7 @@
 #include "refdata.h"
 #include "vibra/vibra.h"
 
-#define G 9.80665
+#define G       9.80665
 #define CHANNEL 4 /* bearing 3, x (the readme's channel 5) */
 
 static const char route_text[] =

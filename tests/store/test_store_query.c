@@ -35,8 +35,8 @@ static vb_route *small_route(void)
  * (k = 3 is on another grid and left out). */
 static const double factor[7] = {2.385, 0.731, 1.618, 4.2, 0.917, 9.25, 7.5};
 #define NLINES 6
-#define WEEK (7 * 86400LL)
-#define T0 1767604800LL /* 2026-01-05T09:20:00 */
+#define WEEK   (7 * 86400LL)
+#define T0     1767604800LL /* 2026-01-05T09:20:00 */
 
 static void exec(sqlite3 *db, const char *sql)
 {
@@ -64,9 +64,9 @@ static void add_measurement(sqlite3 *db, int k, const char *zone)
             blob[4 * i + b] = (unsigned char)(u >> (8 * b));
     }
     sqlite3_stmt *q;
-    cr_assert_eq(sqlite3_prepare_v2(db, "INSERT INTO spectrum VALUES (?, 0, ?, ?, ?)", -1, &q,
-                                    NULL),
-                 SQLITE_OK);
+    cr_assert_eq(
+        sqlite3_prepare_v2(db, "INSERT INTO spectrum VALUES (?, 0, ?, ?, ?)", -1, &q, NULL),
+        SQLITE_OK);
     sqlite3_bind_int(q, 1, 100 + k);
     sqlite3_bind_double(q, 2, k == 3 ? 1.5 : 1.5625);
     sqlite3_bind_int(q, 3, NLINES);

@@ -38,7 +38,7 @@
 extern "C" {
 #endif
 
-#define VB_QUERY_TEXT 64
+#define VB_QUERY_TEXT     64
 #define VB_QUERY_EVIDENCE 256
 
 typedef struct vb_store_point_info {
