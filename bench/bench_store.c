@@ -125,7 +125,7 @@ static double run(int mode, long n, const char *dir, const vb_route *route, doub
     if (mode == STORE) {
         snprintf(path, sizeof path, "%s/bench.db", dir);
         unlink(path);
-        if (vb_store_create(path, route, route_text, sizeof route_text - 1, &err) ||
+        if (vb_store_create(path, route_text, sizeof route_text - 1, "bench-route", &err) ||
             vb_store_open(path, 0, &st, &err)) {
             fprintf(stderr, "bench_store: %s\n", err.message);
             exit(1);

@@ -41,22 +41,20 @@ static double wall(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static char names[NPOINT][8];
-static vb_route_point pts[NPOINT];
-
-static vb_route *route(void)
+/* The route: one pump with a bearing and NPOINT points P00, P01, ... */
+static const char *route_text(void)
 {
-    static vb_route_bearing br[1] = {{"DE", 0, {0, 0, 0, 0}, {3.05, 4.95, 1.99, 0.38}}};
-    static vb_route_machine m[1];
-    static vb_route r;
-    for (int i = 0; i < NPOINT; i++) {
-        snprintf(names[i], sizeof names[i], "P%02d", i);
-        pts[i] = (vb_route_point){names[i], "", "horizontal", "DE", "m/s^2", 1.0, NULL, NULL, 0, i};
-    }
-    m[0] = (vb_route_machine){"pump-1", "",     1480, NULL, 2, VB_ISO_RIGID, {0, 0}, br, 1,
-                              pts,      NPOINT, NULL, 0,    1};
-    r = (vb_route){"bench", {5, 2.5, 5}, m, 1};
-    return &r;
+    static char t[128 * NPOINT + 512];
+    size_t n = (size_t)snprintf(t, sizeof t,
+                                "machines:\n  - name: pump-1\n    rpm: 1480\n    iso_group: 2\n"
+                                "    bearings:\n      DE: {orders: {bpfo: 3.05, bpfi: 4.95, "
+                                "bsf: 1.99, ftf: 0.38}}\n    points:\n");
+    for (int i = 0; i < NPOINT; i++)
+        n += (size_t)snprintf(t + n, sizeof t - n,
+                              "      - {name: P%02d, direction: horizontal, bearing: DE, "
+                              "units: m/s2, sensitivity: 1}\n",
+                              i);
+    return t;
 }
 
 static int must(int rc, sqlite3 *db, const char *what)
@@ -171,8 +169,8 @@ int main(int argc, char **argv)
     char path[512];
     snprintf(path, sizeof path, "%s/bench_trend_%ld.db", dir, (long)getpid());
     vb_error err;
-    const char text[] = "machines: []\n";
-    if (vb_store_create(path, route(), text, sizeof text - 1, &err)) {
+    const char *text = route_text();
+    if (vb_store_create(path, text, strlen(text), "bench", &err)) {
         fprintf(stderr, "bench_trend: %s\n", err.message);
         return 1;
     }

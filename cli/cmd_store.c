@@ -251,7 +251,7 @@ static int run_init(int argc, char **argv)
     vb_route *route = NULL;
     if ((s = read_whole(opt.route, &text, &len, &err)) == VB_OK)
         s = vb_route_parse(text, len, opt.route, &route, &err);
-    if (!s) s = vb_store_create(pos[0], route, text, len, &err);
+    if (!s) s = vb_store_create(pos[0], text, len, opt.route, &err);
     size_t np = 0;
     for (size_t i = 0; !s && i < route->n_machines; i++)
         np += route->machines[i].n_points;

@@ -198,8 +198,9 @@ static int fill_new(vb_store *s, const vb_route *route, const char *text, size_t
     return st;
 }
 
-int vb_store_create(const char *path, const vb_route *route, const char *route_text,
-                    size_t route_len, vb_error *err)
+/* The new store's file: built under a temporary name, then linked to path. */
+static int create_file(const char *path, const vb_route *route, const char *route_text,
+                       size_t route_len, vb_error *err)
 {
     struct stat sb;
     if (stat(path, &sb) == 0)
@@ -222,6 +223,16 @@ int vb_store_create(const char *path, const vb_route *route, const char *route_t
                           errno == EEXIST ? "already exists" : strerror(errno));
     unlink(tmp);
     free(tmp);
+    return st;
+}
+
+int vb_store_create(const char *path, const char *route_text, size_t route_len,
+                    const char *route_name, vb_error *err)
+{
+    vb_route *route = NULL;
+    int st = vb_route_parse(route_text, route_len, route_name, &route, err);
+    if (!st) st = create_file(path, route, route_text, route_len, err);
+    vb_route_free(route);
     return st;
 }
 

@@ -37,19 +37,23 @@ static const double vel[NW] = {1.0, 1.0, 1.0, 1.0, 1.0, 1.1, 3.0, 5.3};
 static const double env[NW] = {0.1, 0.1, 0.1, 0.1, 0.1, 0.2, 0.3, 0.35};
 static const char zone[NW] = {'A', 'A', 'A', 'A', 'A', 'A', 'C', 'D'};
 
-static vb_route *route(void)
-{
-    static vb_route_point pts[3] = {
-        {"DE-H", "drive end", "horizontal", "DE", "m/s^2", 1.0, NULL, NULL, 0, 7},
-        {"NDE-V", "", "vertical", NULL, "m/s^2", 1.0, NULL, NULL, 0, 8},
-        {"DE-A", "", "axial", NULL, "m/s^2", 1.0, NULL, NULL, 0, 12}};
-    static vb_route_bearing br[1] = {{"DE", 0, {0, 0, 0, 0}, {3.05, 4.95, 1.99, 0.38}}};
-    static vb_route_machine m[2] = {
-        {"pump-3", "pump", 1480, NULL, 2, VB_ISO_RIGID, {0, 0}, br, 1, pts, 2, NULL, 0, 3},
-        {"fan-1", "", 990, NULL, 0, VB_ISO_RIGID, {0, 0}, NULL, 0, pts + 2, 1, NULL, 0, 10}};
-    static vb_route r = {"route.yaml", {5, 2.5, 5}, m, 2};
-    return &r;
-}
+static const char route_text[] =
+    "machines:\n"
+    "  - name: pump-3\n"
+    "    type: pump\n"
+    "    rpm: 1480\n"
+    "    iso_group: 2\n"
+    "    foundation: rigid\n"
+    "    bearings:\n"
+    "      DE: {orders: {bpfo: 3.05, bpfi: 4.95, bsf: 1.99, ftf: 0.38}}\n"
+    "    points:\n"
+    "      - {name: DE-H, location: drive end, direction: horizontal, bearing: DE, units: m/s2, sensitivity: 1.0}\n"
+    "      - {name: NDE-V, direction: vertical, units: m/s2, sensitivity: 1.0}\n"
+    "  - name: fan-1\n"
+    "    rpm: 990\n"
+    "    foundation: rigid\n"
+    "    points:\n"
+    "      - {name: DE-A, direction: axial, units: m/s2, sensitivity: 1.0}\n";
 
 static void exec(sqlite3 *db, const char *sql)
 {
@@ -111,8 +115,7 @@ static void fill(void)
     snprintf(path, sizeof path, "%s/plant.db", dir);
     snprintf(html, sizeof html, "%s/plant.html", dir);
     vb_error err;
-    const char text[] = "machines: []\n";
-    cr_assert_eq(vb_store_create(path, route(), text, sizeof text - 1, &err), VB_OK, "%s",
+    cr_assert_eq(vb_store_create(path, route_text, sizeof route_text - 1, "route.yaml", &err), VB_OK, "%s",
                  err.message);
     sqlite3 *db;
     cr_assert_eq(sqlite3_open(path, &db), SQLITE_OK);

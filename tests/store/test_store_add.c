@@ -51,18 +51,23 @@ Test(store_hash, fips_vectors)
 
 /* ---- a store to add to --------------------------------------------------- */
 
-static vb_route *small_route(void)
-{
-    static vb_route_point pts[2] = {
-        {"DE-H", "drive end", "horizontal", "DE", "m/s^2", 1.0, NULL, NULL, 0, 7},
-        {"NDE-V", "", "vertical", NULL, "m/s^2", 0.0102, NULL, NULL, 0, 8}};
-    static vb_route_bearing br[1] = {{"DE", 0, {0, 0, 0, 0}, {3.05, 4.95, 1.99, 0.38}}};
-    static vb_route_machine m[2] = {
-        {"pump-3", "", 1480, NULL, 2, VB_ISO_RIGID, {0, 0}, br, 1, pts, 2, NULL, 0, 3},
-        {"fan-1", "", 990, NULL, 1, VB_ISO_FLEXIBLE, {0, 0}, NULL, 0, pts + 1, 1, NULL, 0, 12}};
-    static vb_route r = {"plant.yaml", {5, 2.5, 5}, m, 2};
-    return &r;
-}
+static const char route_text[] =
+    "machines:\n"
+    "  - name: pump-3\n"
+    "    rpm: 1480\n"
+    "    iso_group: 2\n"
+    "    foundation: rigid\n"
+    "    bearings:\n"
+    "      DE: {orders: {bpfo: 3.05, bpfi: 4.95, bsf: 1.99, ftf: 0.38}}\n"
+    "    points:\n"
+    "      - {name: DE-H, location: drive end, direction: horizontal, bearing: DE, units: m/s2, sensitivity: 1.0}\n"
+    "      - {name: NDE-V, direction: vertical, units: m/s2, sensitivity: 0.0102}\n"
+    "  - name: fan-1\n"
+    "    rpm: 990\n"
+    "    iso_group: 1\n"
+    "    foundation: flexible\n"
+    "    points:\n"
+    "      - {name: NDE-V, direction: vertical, units: m/s2, sensitivity: 0.0102}\n";
 
 typedef struct fixture {
     char dir[32], path[64];
@@ -80,8 +85,7 @@ static void fixture_init(fixture *x, int k)
     cr_assert(mkdtemp(x->dir));
     snprintf(x->path, sizeof x->path, "%s/s.db", x->dir);
     vb_error err;
-    const char text[] = "machines: []\n";
-    cr_assert_eq(vb_store_create(x->path, small_route(), text, sizeof text - 1, &err), VB_OK, "%s",
+    cr_assert_eq(vb_store_create(x->path, route_text, sizeof route_text - 1, "plant.yaml", &err), VB_OK, "%s",
                  err.message);
     static const char *names[4] = {"velocity_rms", "accel_rms", "crest", "envelope_bpfo"};
     for (int i = 0; i < 4; i++) {

@@ -107,7 +107,7 @@ Test(store_ims, first_snapshot)
     char dir[] = "/tmp/vibra_ims_XXXXXX", db_path[64];
     cr_assert(mkdtemp(dir));
     snprintf(db_path, sizeof db_path, "%s/ims.db", dir);
-    cr_assert_eq(vb_store_create(db_path, route, route_text, sizeof route_text - 1, &err), VB_OK,
+    cr_assert_eq(vb_store_create(db_path, route_text, sizeof route_text - 1, "ims.yaml", &err), VB_OK,
                  "%s", err.message);
     vb_store *s = NULL;
     cr_assert_eq(vb_store_open(db_path, 0, &s, &err), VB_OK, "%s", err.message);

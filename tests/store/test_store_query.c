@@ -18,18 +18,23 @@
 #include "check.h"
 #include "vibra/vibra.h"
 
-static vb_route *small_route(void)
-{
-    static vb_route_point pts[2] = {
-        {"DE-H", "drive end", "horizontal", "DE", "m/s^2", 1.0, NULL, NULL, 0, 7},
-        {"NDE-V", "", "vertical", NULL, "m/s^2", 1.0, NULL, NULL, 0, 8}};
-    static vb_route_bearing br[1] = {{"DE", 0, {0, 0, 0, 0}, {3.05, 4.95, 1.99, 0.38}}};
-    static vb_route_machine m[2] = {
-        {"pump-3", "pump", 1480, NULL, 2, VB_ISO_RIGID, {0, 0}, br, 1, pts, 2, NULL, 0, 3},
-        {"fan-1", "", 990, NULL, 0, VB_ISO_FLEXIBLE, {0, 0}, NULL, 0, pts + 1, 1, NULL, 0, 9}};
-    static vb_route r = {"route.yaml", {5, 2.5, 5}, m, 2};
-    return &r;
-}
+static const char route_text[] =
+    "machines:\n"
+    "  - name: pump-3\n"
+    "    type: pump\n"
+    "    rpm: 1480\n"
+    "    iso_group: 2\n"
+    "    foundation: rigid\n"
+    "    bearings:\n"
+    "      DE: {orders: {bpfo: 3.05, bpfi: 4.95, bsf: 1.99, ftf: 0.38}}\n"
+    "    points:\n"
+    "      - {name: DE-H, location: drive end, direction: horizontal, bearing: DE, units: m/s2, sensitivity: 1.0}\n"
+    "      - {name: NDE-V, direction: vertical, units: m/s2, sensitivity: 1.0}\n"
+    "  - name: fan-1\n"
+    "    rpm: 990\n"
+    "    foundation: flexible\n"
+    "    points:\n"
+    "      - {name: NDE-V, direction: vertical, units: m/s2, sensitivity: 1.0}\n";
 
 /* Spectrum factor of measurement k; the baseline is the median of the first 5
  * (k = 3 is on another grid and left out). */
@@ -93,8 +98,7 @@ static vb_store *filled_store(void)
     cr_assert(mkdtemp(dir));
     snprintf(path, sizeof path, "%s/s.db", dir);
     vb_error err;
-    const char text[] = "machines: []\n";
-    cr_assert_eq(vb_store_create(path, small_route(), text, sizeof text - 1, &err), VB_OK, "%s",
+    cr_assert_eq(vb_store_create(path, route_text, sizeof route_text - 1, "route.yaml", &err), VB_OK, "%s",
                  err.message);
     sqlite3 *db;
     cr_assert_eq(sqlite3_open(path, &db), SQLITE_OK);

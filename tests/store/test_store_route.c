@@ -30,12 +30,9 @@ static void make_store(char *dir, char *path, size_t n)
 {
     cr_assert(mkdtemp(dir));
     snprintf(path, n, "%s/s.db", dir);
-    vb_route *r = NULL;
     vb_error err;
-    cr_assert_eq(vb_route_parse(text, sizeof text - 1, "plant/route.yaml", &r, &err), VB_OK, "%s",
-                 err.message);
-    cr_assert_eq(vb_store_create(path, r, text, sizeof text - 1, &err), VB_OK, "%s", err.message);
-    vb_route_free(r);
+    cr_assert_eq(vb_store_create(path, text, sizeof text - 1, "plant/route.yaml", &err), VB_OK,
+                 "%s", err.message);
 }
 
 static void remove_dir(const char *dir)

@@ -64,20 +64,20 @@ Test(store_time, refused)
     }
 }
 
-/* A route of one machine with two points, built by hand. */
-static vb_route *small_route(void)
-{
-    static vb_route_limit mlim[] = {{"velocity_rms", 2.8, 4.5}, {"envelope_bpfo", 1, 2}};
-    static vb_route_limit plim[] = {{"velocity_rms", 3.0, 6.0}};
-    static vb_route_point pts[2] = {
-        {"DE-H", "drive end", "horizontal", "DE", "m/s^2", 1.0, NULL, plim, 1, 7},
-        {"NDE-V", "", "vertical", NULL, "m/s^2", 0.0102, NULL, NULL, 0, 8}};
-    static vb_route_bearing br[1] = {{"DE", 0, {0, 0, 0, 0}, {3.05, 4.95, 1.99, 0.38}}};
-    static vb_route_machine m[1] = {{"pump-3", "", 1480, NULL, 2, VB_ISO_RIGID, {0, 0}, br, 1,
-                                     pts, 2, mlim, 2, 3}};
-    static vb_route r = {"route.yaml", {5, 2.5, 5}, m, 1};
-    return &r;
-}
+/* A route of one machine with two points. */
+static const char route_text[] =
+    "machines:\n"
+    "  - name: pump-3\n"
+    "    rpm: 1480\n"
+    "    iso_group: 2\n"
+    "    foundation: rigid\n"
+    "    bearings:\n"
+    "      DE: {orders: {bpfo: 3.05, bpfi: 4.95, bsf: 1.99, ftf: 0.38}}\n"
+    "    limits: {velocity_rms: {alert: 2.8, danger: 4.5}, envelope_bpfo: {alert: 1, danger: 2}}\n"
+    "    points:\n"
+    "      - {name: DE-H, location: drive end, direction: horizontal, bearing: DE, units: m/s2,\n"
+    "         sensitivity: 1.0, limits: {velocity_rms: {alert: 3.0, danger: 6.0}}}\n"
+    "      - {name: NDE-V, direction: vertical, units: m/s2, sensitivity: 0.0102}\n";
 
 static int count(sqlite3 *db, const char *sql)
 {
@@ -95,10 +95,10 @@ Test(store_schema, create_open)
     cr_assert(mkdtemp(dir));
     snprintf(path, sizeof path, "%s/s.db", dir);
     vb_error err;
-    const char text[] = "machines: []\n";
-    cr_assert_eq(vb_store_create(path, small_route(), text, sizeof text - 1, &err), VB_OK, "%s",
+    const char *text = route_text;
+    cr_assert_eq(vb_store_create(path, text, strlen(text), "route.yaml", &err), VB_OK, "%s",
                  err.message);
-    cr_assert_eq(vb_store_create(path, small_route(), text, sizeof text - 1, &err), VB_EINVAL);
+    cr_assert_eq(vb_store_create(path, text, strlen(text), "route.yaml", &err), VB_EINVAL);
     cr_assert(strstr(err.message, "already exists"), "%s", err.message);
     vb_store *s;
     cr_assert_eq(vb_store_open(path, VB_STORE_READ_ONLY, &s, &err), VB_OK, "%s", err.message);

@@ -73,12 +73,9 @@ static const char route_text[] =
 /* A store at path from route text. */
 static void create(const char *at, const char *text)
 {
-    vb_route *r;
     vb_error err;
-    cr_assert_eq(vb_route_parse(text, strlen(text), "route.yaml", &r, &err), VB_OK, "%s",
+    cr_assert_eq(vb_store_create(at, text, strlen(text), "route.yaml", &err), VB_OK, "%s",
                  err.message);
-    cr_assert_eq(vb_store_create(at, r, text, strlen(text), &err), VB_OK, "%s", err.message);
-    vb_route_free(r);
 }
 
 static char dir[] = "/tmp/vibra_trend_XXXXXX";

@@ -60,11 +60,14 @@ typedef struct vb_store vb_store;
 
 enum { VB_STORE_READ_ONLY = 1 };
 
-/* A new store at path holding the route (route_text: the route file's bytes,
- * kept in meta so the store is self-contained). VB_EINVAL when path exists;
- * VB_EIO when it cannot be written. Nothing is left at path on failure. */
-int vb_store_create(const char *path, const vb_route *route, const char *route_text,
-                    size_t route_len, vb_error *err);
+/* A new store at path holding the route given as the text of a route file
+ * (route_len bytes; route_name labels errors and is kept as meta.route_file):
+ * the text is parsed (vb_route_parse) and kept in meta, so the store is
+ * self-contained and its tables always agree with the route it keeps.
+ * VB_EINVAL when path exists or the route is bad (file, line, key); VB_EIO
+ * when it cannot be written. Nothing is left at path on failure. */
+int vb_store_create(const char *path, const char *route_text, size_t route_len,
+                    const char *route_name, vb_error *err);
 
 /* Open an existing store. flags: 0 or VB_STORE_READ_ONLY. VB_EINVAL (naming
  * the file) for a file that is not a vibra store, a corrupt database, or a
