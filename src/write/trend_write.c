@@ -243,14 +243,22 @@ int vb_alarms_write_table(FILE *out, const vb_alarm *a, size_t n)
         fprintf(out, "no point in alert or danger\n");
         return ferror(out) ? VB_EIO : VB_OK;
     }
-    fprintf(out, "%-14s %-10s %-16s %-7s %10s %10s %6s %-6s %-19s %-19s %s\n", "machine", "point",
-            "quantity", "state", "value", "danger", "ratio", "unit", "latest", "since", "by");
+    /* name columns as wide as their longest entry, so the columns stay aligned */
+    int wm = 7, wp = 5, wq = 8;
+    for (size_t i = 0; i < n; i++) {
+        wm = (int)fmax(wm, (double)strlen(a[i].machine));
+        wp = (int)fmax(wp, (double)strlen(a[i].point));
+        wq = (int)fmax(wq, (double)strlen(a[i].quantity));
+    }
+    fprintf(out, "%-*s %-*s %-*s %-7s %10s %10s %6s %-6s %-19s %-19s %s\n", wm, "machine", wp,
+            "point", wq, "quantity", "state", "value", "danger", "ratio", "unit", "latest", "since",
+            "by");
     for (size_t i = 0; i < n; i++) {
         char latest[20], since[20];
         stamp(a[i].taken_s, latest);
         stamp(a[i].since_s, since);
-        fprintf(out, "%-14s %-10s %-16s %-7s %10.4g %10.4g %6.3f %-6s %-19s %-19s %s\n",
-                a[i].machine, a[i].point, a[i].quantity, vb_alarm_state_name(a[i].state),
+        fprintf(out, "%-*s %-*s %-*s %-7s %10.4g %10.4g %6.3f %-6s %-19s %-19s %s\n", wm,
+                a[i].machine, wp, a[i].point, wq, a[i].quantity, vb_alarm_state_name(a[i].state),
                 a[i].value, a[i].danger, a[i].ratio, alarm_unit(a[i].quantity), latest, since,
                 vb_alarm_by_name(a[i].by));
     }
