@@ -82,9 +82,10 @@ if(VIBRA_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Areas in rank order: an area may use only those before it (signal: only base);
+# Areas in rank order: an area may use only those before it (signal: only base;
+# ident: only base and signal);
 # tests/layering.sh checks it.
-set(VIBRA_AREAS base model modal response spectra rotor machine isolation nonlinear signal io store write)
+set(VIBRA_AREAS base model modal response spectra rotor machine isolation nonlinear signal ident io store write)
 if(VIBRA_WITH_PLOT)
   list(APPEND VIBRA_AREAS plot report)
 endif()

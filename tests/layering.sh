@@ -6,8 +6,9 @@
 # From the sources (always):
 #  1. every quoted #include of src/, include/vibra/ and cli/ goes to the same or a
 #     lower area: base < model < modal < response < {spectra, rotor, machine,
-#     isolation} < nonlinear; signal uses only base; io < store < write < plot < report sit
-#     above the core (and signal); cli above all; include/vibra/vibra.h (the umbrella
+#     isolation} < nonlinear; signal uses only base; ident uses only base and
+#     signal; io < store < write < plot < report sit above the core (and signal,
+#     ident); cli above all; include/vibra/vibra.h (the umbrella
 #     header) may include every public header and is used by nobody in the library;
 #  2. a *_impl.h is included only from its own folder (src/AREA/);
 #  3. no cycle between files in the include graph;
@@ -39,6 +40,7 @@ function rank(a) {
     if (a == "spectra" || a == "rotor" || a == "machine" || a == "isolation") return 4;
     if (a == "nonlinear") return 5;
     if (a == "signal") return 1;
+    if (a == "ident") return 2;
     if (a == "io") return 10;
     if (a == "store") return 11;
     if (a == "write") return 12;
@@ -52,7 +54,9 @@ function allowed(from, to) {
     if (from == to || to == "base") return 1;
     if (rank(from) < 0 || rank(to) < 0) return 0;
     if (from == "signal") return 0;             # signal uses only base
-    if (to == "signal") return rank(from) >= 10; # and only io and above use it
+    if (from == "ident") return to == "signal";  # ident: only base and signal
+    if (to == "signal") return rank(from) >= 10; # and only ident, io and above use them
+    if (to == "ident") return rank(from) >= 10;
     if (to == "umbrella") return from == "cli";
     return rank(to) < rank(from);
 }
