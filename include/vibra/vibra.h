@@ -158,6 +158,7 @@
 #include "vibra/report/report_nonlinear.h"
 #include "vibra/report/report_fleet.h"
 #include "vibra/plot/plot_nonlinear_a.h"
+#include "vibra/plot/plot_stab.h"
 #include "vibra/plot/plot_phase.h"
 #include "vibra/plot/plot_sweep.h"
 #include "vibra/plot/plot_trend.h"
