@@ -12,10 +12,19 @@
 
 #include <complex.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+
+#include <cblas.h>
+#include <lapacke.h>
+#include <string.h>
 
 #include "check.h"
 #include "vibra/ident/frfset.h"
+#include "vibra/io/model_io.h"
+#include "vibra/model/model.h"
+#include "vibra/model/system.h"
+#include "vibra/response/frf.h"
 
 #define SYN_PI 3.14159265358979323846
 #define SYN_MAX_MODES 8
@@ -28,14 +37,14 @@ typedef struct syn_model {
     double complex L[SYN_MAX_MODES][SYN_MAX_DOF];   /* participation over the references */
 } syn_model;
 
-static double complex syn_pole(const syn_model *m, size_t j)
+__attribute__((unused)) static double complex syn_pole(const syn_model *m, size_t j)
 {
     double w = 2 * SYN_PI * m->f_hz[j], z = m->zeta[j];
     return CMPLX(-z * w, w * sqrt(1 - z * z));
 }
 
 /* The set on lines f0 + k df, k < nf. */
-static vb_frfset *syn_set(const syn_model *m, size_t nf, double f0, double df)
+__attribute__((unused)) static vb_frfset *syn_set(const syn_model *m, size_t nf, double f0, double df)
 {
     vb_frfset *set = NULL;
     cr_assert_eq(vb_frfset_create(nf, m->n_out, m->n_ref, &set, NULL), VB_OK);
@@ -70,7 +79,7 @@ static double syn_gauss(unsigned long long *state)
 
 /* Complex Gaussian noise on every FRF: per line, variance (rms |H| over the
  * FRF)^2 10^(-snr_db/10), split equally between real and imaginary parts. */
-static void syn_noise(vb_frfset *set, double snr_db, unsigned long long seed)
+__attribute__((unused)) static void syn_noise(vb_frfset *set, double snr_db, unsigned long long seed)
 {
     unsigned long long st = seed;
     for (size_t c = 0; c < set->n_out * set->n_ref; c++) {
@@ -81,6 +90,114 @@ static void syn_noise(vb_frfset *set, double snr_db, unsigned long long seed)
         for (size_t k = 0; k < set->n_freq; k++)
             re[k] += sd * syn_gauss(&st), im[k] += sd * syn_gauss(&st);
     }
+}
+
+/* Three well separated real normal modes, four responses, one reference. */
+__attribute__((unused)) static syn_model syn_model_single(void)
+{
+    syn_model m = {.n_modes = 3, .n_out = 4, .n_ref = 1,
+                   .f_hz = {23.7, 41.3, 58.9}, .zeta = {0.012, 0.021, 0.0083}};
+    const double psi[3][4] = {{0.31, 0.62, 0.87, 1.0}, {0.93, 0.71, -0.38, -0.88},
+                              {0.77, -0.92, -0.21, 0.64}};
+    for (size_t j = 0; j < 3; j++) {
+        for (size_t o = 0; o < 4; o++)
+            m.psi[j][o] = psi[j][o] * 1e-3 * (double)(j + 1);
+        m.L[j][0] = CMPLX(0, -1.0 / (2 * 2 * SYN_PI * m.f_hz[j])); /* unit modal mass */
+    }
+    return m;
+}
+
+/* Four modes, two references: 31.2 and 31.42 Hz 0.7 % apart with different
+ * participation, one complex mode (psi with a 35 degree phase spread), one at
+ * 97 % of the band's top. */
+__attribute__((unused)) static syn_model syn_model_poly(void)
+{
+    syn_model m = {.n_modes = 4, .n_out = 5, .n_ref = 2,
+                   .f_hz = {18.3, 31.2, 31.42, 77.6}, .zeta = {0.015, 0.009, 0.011, 0.006}};
+    const double psi[4][5] = {{0.2, 0.5, 0.8, 1.0, 0.9}, {1.0, 0.4, -0.6, -0.9, 0.3},
+                              {0.3, -1.0, 0.2, 0.7, -0.5}, {0.6, -0.4, 1.0, -0.8, 0.35}};
+    const double L[4][2] = {{1.0, 0.45}, {1.0, -0.8}, {0.3, 1.0}, {0.7, 0.9}};
+    for (size_t j = 0; j < 4; j++) {
+        for (size_t o = 0; o < 5; o++) {
+            double ph = j == 2 ? (double)o * 35.0 / 4 * SYN_PI / 180 : 0;
+            m.psi[j][o] = psi[j][o] * cexp(I * ph);
+        }
+        for (size_t r = 0; r < 2; r++)
+            m.L[j][r] = CMPLX(0, -L[j][r] / (4 * SYN_PI * m.f_hz[j]));
+    }
+    return m;
+}
+
+/* The poles of a vibra model: eigenvalues of [0 I; -M^-1 K  -M^-1 C]. */
+__attribute__((unused)) static size_t syn_model_poles(const vb_system *sys, double complex *s)
+{
+    size_t n = sys->n, n2 = 2 * n;
+    double *A = calloc(n2 * n2, sizeof(double)), *Mi = calloc(n * n, sizeof(double));
+    double wr[32], wi[32];
+    lapack_int ipiv[16];
+    for (size_t i = 0; i < n; i++)
+        Mi[i * n + i] = 1;
+    double *Mc = malloc(n * n * sizeof(double));
+    memcpy(Mc, sys->M, n * n * sizeof(double));
+    cr_assert_eq(LAPACKE_dgesv(LAPACK_COL_MAJOR, (int)n, (int)n, Mc, (int)n, ipiv, Mi, (int)n), 0);
+    for (size_t i = 0; i < n; i++)
+        A[(n + i) * n2 + i] = 1;
+    double *MK = malloc(n * n * sizeof(double)), *MC = malloc(n * n * sizeof(double));
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)n, (int)n, -1, Mi, (int)n,
+                sys->K, (int)n, 0, MK, (int)n);
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)n, (int)n, -1, Mi, (int)n,
+                sys->C, (int)n, 0, MC, (int)n);
+    for (size_t j = 0; j < n; j++)
+        for (size_t i = 0; i < n; i++)
+            A[j * n2 + n + i] = MK[j * n + i], A[(n + j) * n2 + n + i] = MC[j * n + i];
+    cr_assert_eq(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)n2, A, (int)n2, wr, wi, NULL, 1,
+                               NULL, 1),
+                 0);
+    size_t m = 0;
+    for (size_t i = 0; i < n2; i++)
+        if (wi[i] > 0) s[m++] = CMPLX(wr[i], wi[i]);
+    free(A), free(Mi), free(Mc), free(MK), free(MC);
+    return m;
+}
+
+/* A vibra model (three masses, non-proportional dampers), its receptances
+ * from mass a to every mass on 600 lines from 1 Hz to 1.4 x its highest
+ * natural frequency (vibra/response/frf.h, direct), and its poles s (3). */
+__attribute__((unused)) static vb_frfset *syn_vibra_set(vb_model **model, vb_system *sys,
+                                                        double complex *s)
+{
+    const char *yaml = "name: three masses, non-proportional dampers\n"
+                       "masses:\n"
+                       "  - {dof: a, m: 2.3}\n"
+                       "  - {dof: b, m: 1.7}\n"
+                       "  - {dof: c, m: 0.9}\n"
+                       "springs:\n"
+                       "  - {between: [ground, a], k: 4.1e4}\n"
+                       "  - {between: [a, b], k: 2.7e4}\n"
+                       "  - {between: [b, c], k: 1.9e4}\n"
+                       "dampers:\n"
+                       "  - {between: [ground, a], c: 6.5}\n"
+                       "  - {between: [b, c], c: 2.1}\n";
+    cr_assert_eq(vb_model_parse_yaml(yaml, strlen(yaml), "t.yaml", model, NULL), VB_OK);
+    cr_assert_eq(vb_model_assemble(*model, sys, NULL), VB_OK);
+    size_t nm = syn_model_poles(sys, s);
+    cr_assert_eq(nm, 3);
+    double ftop = 0;
+    for (size_t j = 0; j < nm; j++)
+        ftop = fmax(ftop, cabs(s[j]) / (2 * SYN_PI));
+    size_t nf = 600;
+    vb_frfset *set = NULL;
+    cr_assert_eq(vb_frfset_create(nf, 3, 1, &set, NULL), VB_OK);
+    set->kind = VB_FRF_KIND_RECEPTANCE;
+    for (size_t k = 0; k < nf; k++)
+        set->freq_hz[k] = 1.0 + (double)k * (1.4 * ftop / (double)nf);
+    vb_frf_opts fo = vb_frf_opts_default();
+    for (size_t o = 0; o < 3; o++)
+        cr_assert_eq(vb_frf_eval(sys, 0, (long)o, &fo, nf, set->freq_hz,
+                                 set->re + vb_frfset_index(set, o, 0),
+                                 set->im + vb_frfset_index(set, o, 0), NULL),
+                     VB_OK);
+    return set;
 }
 
 #endif

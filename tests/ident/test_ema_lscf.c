@@ -16,16 +16,12 @@
  *  - poles per order as the file states (at most p N_ref / 2);
  *  - bad sizes refused with both numbers, and every allocation made to fail.
  */
-#include <cblas.h>
 #include <lapacke.h>
 #include <string.h>
 
 #include "ema_synth.h"
 #include "ident/ema_impl.h"
 #include "vibra/base/alloc.h"
-#include "vibra/io/model_io.h"
-#include "vibra/model/system.h"
-#include "vibra/response/frf.h"
 
 #define NORD_MAX 64
 
@@ -90,42 +86,6 @@ static double mac_c(size_t n, const double *re, const double *im, const double c
     return creal(ab * conj(ab)) / (aa * bb);
 }
 
-/* Three well separated real normal modes, four responses, one reference. */
-static syn_model model_single(void)
-{
-    syn_model m = {.n_modes = 3, .n_out = 4, .n_ref = 1,
-                   .f_hz = {23.7, 41.3, 58.9}, .zeta = {0.012, 0.021, 0.0083}};
-    const double psi[3][4] = {{0.31, 0.62, 0.87, 1.0}, {0.93, 0.71, -0.38, -0.88},
-                              {0.77, -0.92, -0.21, 0.64}};
-    for (size_t j = 0; j < 3; j++) {
-        for (size_t o = 0; o < 4; o++)
-            m.psi[j][o] = psi[j][o] * 1e-3 * (double)(j + 1);
-        m.L[j][0] = CMPLX(0, -1.0 / (2 * 2 * SYN_PI * m.f_hz[j])); /* unit modal mass */
-    }
-    return m;
-}
-
-/* Four modes, two references: 31.2 and 31.42 Hz 0.7 % apart with different
- * participation, one complex mode (psi with a 35 degree phase spread), one at
- * 97 % of the band's top. */
-static syn_model model_poly(void)
-{
-    syn_model m = {.n_modes = 4, .n_out = 5, .n_ref = 2,
-                   .f_hz = {18.3, 31.2, 31.42, 77.6}, .zeta = {0.015, 0.009, 0.011, 0.006}};
-    const double psi[4][5] = {{0.2, 0.5, 0.8, 1.0, 0.9}, {1.0, 0.4, -0.6, -0.9, 0.3},
-                              {0.3, -1.0, 0.2, 0.7, -0.5}, {0.6, -0.4, 1.0, -0.8, 0.35}};
-    const double L[4][2] = {{1.0, 0.45}, {1.0, -0.8}, {0.3, 1.0}, {0.7, 0.9}};
-    for (size_t j = 0; j < 4; j++) {
-        for (size_t o = 0; o < 5; o++) {
-            double ph = j == 2 ? (double)o * 35.0 / 4 * SYN_PI / 180 : 0;
-            m.psi[j][o] = psi[j][o] * cexp(I * ph);
-        }
-        for (size_t r = 0; r < 2; r++)
-            m.L[j][r] = CMPLX(0, -L[j][r] / (4 * SYN_PI * m.f_hz[j]));
-    }
-    return m;
-}
-
 /* Noise-free convergence (tolerances in tests/data/README.md, "LSCE and LSCF"):
  * at the minimal order pmin (2 N_modes / N_ref) every mode is there within
  * 1e-4 (the z-domain model's bias on continuous-time FRFs), at 2 pmin within
@@ -149,7 +109,7 @@ static const ema_order_poles *check_convergence(const syn_model *m, const sweep 
 
 Test(ema_lscf, single_reference_noise_free)
 {
-    syn_model m = model_single();
+    syn_model m = syn_model_single();
     vb_frfset *set = syn_set(&m, 381, 5.0, 0.25); /* 5 .. 100 Hz */
     sweep sw;
     run_sweep(set, 0, set->n_freq, 2, 40, 2, &sw);
@@ -161,7 +121,7 @@ Test(ema_lscf, single_reference_noise_free)
 
 Test(ema_lscf, poly_reference_close_modes_complex_mode_band_edge)
 {
-    syn_model m = model_poly();
+    syn_model m = syn_model_poly();
     vb_frfset *set = syn_set(&m, 321, 0.0, 0.25); /* 0 .. 80 Hz: 77.6 Hz at 97 % */
     sweep sw;
     run_sweep(set, 8, set->n_freq, 2, 30, 1, &sw); /* band 2 .. 80 Hz */
@@ -178,78 +138,17 @@ Test(ema_lscf, poly_reference_close_modes_complex_mode_band_edge)
     vb_frfset_free(set);
 }
 
-/* The poles of a vibra model: eigenvalues of [0 I; -M^-1 K  -M^-1 C]. */
-static size_t model_poles(const vb_system *sys, double complex *s)
-{
-    size_t n = sys->n, n2 = 2 * n;
-    double *A = calloc(n2 * n2, sizeof(double)), *Mi = calloc(n * n, sizeof(double));
-    double wr[32], wi[32];
-    lapack_int ipiv[16];
-    for (size_t i = 0; i < n; i++)
-        Mi[i * n + i] = 1;
-    double *Mc = malloc(n * n * sizeof(double));
-    memcpy(Mc, sys->M, n * n * sizeof(double));
-    cr_assert_eq(LAPACKE_dgesv(LAPACK_COL_MAJOR, (int)n, (int)n, Mc, (int)n, ipiv, Mi, (int)n), 0);
-    for (size_t i = 0; i < n; i++)
-        A[(n + i) * n2 + i] = 1;
-    double *MK = malloc(n * n * sizeof(double)), *MC = malloc(n * n * sizeof(double));
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)n, (int)n, -1, Mi, (int)n,
-                sys->K, (int)n, 0, MK, (int)n);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)n, (int)n, -1, Mi, (int)n,
-                sys->C, (int)n, 0, MC, (int)n);
-    for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++)
-            A[j * n2 + n + i] = MK[j * n + i], A[(n + j) * n2 + n + i] = MC[j * n + i];
-    cr_assert_eq(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)n2, A, (int)n2, wr, wi, NULL, 1,
-                               NULL, 1),
-                 0);
-    size_t m = 0;
-    for (size_t i = 0; i < n2; i++)
-        if (wi[i] > 0) s[m++] = CMPLX(wr[i], wi[i]);
-    free(A), free(Mi), free(Mc), free(MK), free(MC);
-    return m;
-}
-
 Test(ema_lscf, vibra_model_frfs)
 {
-    const char *yaml = "name: three masses, non-proportional dampers\n"
-                       "masses:\n"
-                       "  - {dof: a, m: 2.3}\n"
-                       "  - {dof: b, m: 1.7}\n"
-                       "  - {dof: c, m: 0.9}\n"
-                       "springs:\n"
-                       "  - {between: [ground, a], k: 4.1e4}\n"
-                       "  - {between: [a, b], k: 2.7e4}\n"
-                       "  - {between: [b, c], k: 1.9e4}\n"
-                       "dampers:\n"
-                       "  - {between: [ground, a], c: 6.5}\n"
-                       "  - {between: [b, c], c: 2.1}\n";
     vb_model *model = NULL;
     vb_system sys;
-    cr_assert_eq(vb_model_parse_yaml(yaml, strlen(yaml), "t.yaml", &model, NULL), VB_OK);
-    cr_assert_eq(vb_model_assemble(model, &sys, NULL), VB_OK);
     double complex s[16];
-    size_t nm = model_poles(&sys, s);
-    cr_assert_eq(nm, 3);
-    double ftop = 0;
-    for (size_t j = 0; j < nm; j++)
-        ftop = fmax(ftop, cabs(s[j]) / (2 * SYN_PI));
-    size_t nf = 600;
-    vb_frfset *set = NULL;
-    cr_assert_eq(vb_frfset_create(nf, 3, 1, &set, NULL), VB_OK);
-    for (size_t k = 0; k < nf; k++)
-        set->freq_hz[k] = 1.0 + (double)k * (1.4 * ftop / (double)nf);
-    vb_frf_opts fo = vb_frf_opts_default();
-    for (size_t o = 0; o < 3; o++)
-        cr_assert_eq(vb_frf_eval(&sys, 0, (long)o, &fo, nf, set->freq_hz,
-                                 set->re + vb_frfset_index(set, o, 0),
-                                 set->im + vb_frfset_index(set, o, 0), NULL),
-                     VB_OK);
+    vb_frfset *set = syn_vibra_set(&model, &sys, s);
     sweep sw;
-    run_sweep(set, 0, nf, 2, 32, 2, &sw);
+    run_sweep(set, 0, set->n_freq, 2, 32, 2, &sw);
     const ema_order_poles *P = at_order(&sw, 12);
     double worst = 0;
-    for (size_t j = 0; j < nm; j++) {
+    for (size_t j = 0; j < 3; j++) {
         double best = INFINITY;
         for (size_t i = 0; i < P->n; i++)
             best = fmin(best, cabs(CMPLX(P->s_re[i], P->s_im[i]) - s[j]) / cabs(s[j]));
@@ -333,7 +232,7 @@ static size_t full_solve(const vb_frfset *set, size_t lo, size_t hi, size_t p, s
 
 Test(ema_lscf, sweep_equals_full_solve_of_each_order)
 {
-    syn_model m = model_poly();
+    syn_model m = syn_model_poly();
     m.n_out = 3;
     vb_frfset *set = syn_set(&m, 161, 10.0, 0.5); /* 10 .. 90 Hz */
     syn_noise(set, 30, 0x5eedULL);
@@ -365,7 +264,7 @@ Test(ema_lscf, sweep_equals_full_solve_of_each_order)
 
 Test(ema_lscf, noise_40db_poles_within_tolerance)
 {
-    syn_model m = model_poly();
+    syn_model m = syn_model_poly();
     vb_frfset *set = syn_set(&m, 321, 0.0, 0.25);
     syn_noise(set, 40, 0xfeedbeefULL);
     sweep sw;
@@ -397,7 +296,7 @@ Test(ema_lscf, noise_40db_poles_within_tolerance)
 
 Test(ema_lscf, bad_sizes_are_refused)
 {
-    syn_model m = model_single();
+    syn_model m = syn_model_single();
     vb_frfset *set = syn_set(&m, 40, 5.0, 2.0);
     size_t orders[2] = {10, 40};
     ema_order_poles per[2] = {{0}};
@@ -419,7 +318,7 @@ Test(ema_lscf, bad_sizes_are_refused)
 
 Test(ema_lscf, out_of_memory_at_every_allocation)
 {
-    syn_model m = model_poly();
+    syn_model m = syn_model_poly();
     vb_frfset *set = syn_set(&m, 121, 0.0, 0.7);
     size_t orders[3] = {4, 6, 8};
     for (long n = 1;; n++) {
