@@ -8,8 +8,13 @@
  *   MAC(a, b) = |a^H b|^2 / ((a^H a)(b^H b))                 in [0, 1]
  *     (Allemang & Brown 1982; Allemang, "The modal assurance criterion -
  *      twenty years of use and abuse", Sound and Vibration 37(8), 2003).
- *   COMAC_i   = (sum_j |a_ij| |b_ij|)^2 / (sum_j |a_ij|^2 sum_j |b_ij|^2)
- *     over the mode pairs j, per DOF i (Lieven & Ewins 1988).
+ *   COMAC_i   = |sum_j a_ij conj(b'_ij)|^2 / (sum_j |a_ij|^2 sum_j |b'_ij|^2)
+ *     over the mode pairs j, per DOF i (Lieven & Ewins 1988, "Spatial
+ *     correlation of mode shapes, the coordinate modal assurance criterion",
+ *     6th IMAC), where each pair is first brought to one scale: a_j and b_j
+ *     to unit norm and b'_j = b_j e^(i arg(b_j^H a_j)), so that a sign flip
+ *     or a wrong amplitude at DOF i lowers COMAC_i whatever the shapes'
+ *     normalisation.
  *   MPC = ((l1 - l2) / (l1 + l2))^2 with l1 >= l2 the eigenvalues of the 2x2
  *     covariance [Sxx Sxy; Sxy Syy] of the (real, imaginary) parts of the
  *     components: 1 for a shape whose components all lie on one line in the

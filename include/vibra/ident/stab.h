@@ -20,9 +20,9 @@
  * frequency, walking them in increasing frequency and starting a new group
  * whenever the next pole is more than freq_rel above the group's first;
  * a group is a physical mode when it holds stable poles from at least
- * min_orders distinct orders; its representative is the group's pole at
- * the highest order (ties: the one nearest the group's median frequency).
- * Groups closer than freq_rel to a kept group are merged into it.
+ * min_orders distinct orders (or n_orders - 1 of them when fewer orders
+ * were computed, at least 2); its representative is the group's pole at the
+ * highest order (ties: the one nearest the group's median frequency).
  */
 #ifndef VIBRA_STAB_H
 #define VIBRA_STAB_H
