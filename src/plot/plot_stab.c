@@ -138,7 +138,7 @@ static void backdrop_series(size_t n, const double *f, const double *b, double y
         x[k] = f[k];
         y[k] = y_top * (log10(fmax(b[k], lo)) - l0) / span;
     }
-    snprintf(legend, LEGEND_MAX, "mode indicator, log: %.3g to %.3g over the order axis", lo, hi);
+    snprintf(legend, LEGEND_MAX, "mode indicator (log, %.2g to %.2g)", lo, hi);
     *s = (vb_series){.label = legend, .n = n, .x = x, .y = y, .color = BLUE, .line_width = 1.0};
 }
 

@@ -12,7 +12,13 @@
  *    unreduced equations, numerator order = the sweep's highest): stable
  *    poles to 1e-10, the unstable noise poles to 1e-8;
  *  - 40 dB noise: a pole within 0.1 % in frequency and 5 % in damping for
- *    every mode at every order from twice the minimal one;
+ *    every mode at every order from twice the minimal one; the diagram
+ *    (vb_stab_build with the participation vectors, vb_stab_select) selects
+ *    exactly the four modes (default tolerances with modes 2.5 % apart;
+ *    freq_rel 0.2 % for the pair 0.7 % apart, closer than the default
+ *    grouping), within 0.1 % and 5 %, with shapes from a least-squares
+ *    residue fit at MAC > 0.99, while hundreds of noise poles at orders
+ *    >= 20 are none of them stable;
  *  - poles per order as the file states (at most p N_ref / 2);
  *  - bad sizes refused with both numbers, and every allocation made to fail.
  */
@@ -22,6 +28,7 @@
 #include "ema_synth.h"
 #include "ident/ema_impl.h"
 #include "vibra/base/alloc.h"
+#include "vibra/ident/stab.h"
 
 #define NORD_MAX 64
 
@@ -336,4 +343,128 @@ Test(ema_lscf, out_of_memory_at_every_allocation)
         cr_assert_eq(st, VB_ENOMEM, "allocation %ld: status %d", n, st);
     }
     vb_frfset_free(set);
+}
+
+/* ---- the stabilisation diagram over a noisy sweep ------------------------- */
+
+/* Residues A_om of reference r with the poles s fixed: per FRF, real least
+ * squares on sum_m (A/(iw - s) + conj(A)/(iw - conj s)) + UR - LR/w^2. */
+static void fit_shapes(const vb_frfset *set, size_t lo, size_t hi, size_t r, size_t n,
+                       const double complex *s, double complex *A /* n x n_out */)
+{
+    size_t nf = hi - lo, rows = 2 * nf, cols = 2 * n + 2;
+    double *J = malloc(rows * cols * sizeof(double)), *b = malloc(rows * sizeof(double));
+    for (size_t o = 0; o < set->n_out; o++) {
+        size_t at = vb_frfset_index(set, o, r);
+        for (size_t k = 0; k < nf; k++) {
+            double w = 2 * SYN_PI * set->freq_hz[lo + k];
+            double complex iw = I * w;
+            for (size_t m = 0; m < n; m++) {
+                double complex a = 1 / (iw - s[m]), c = 1 / (iw - conj(s[m]));
+                double complex u = a + c, v = I * a - I * c;
+                J[(2 * m) * rows + 2 * k] = creal(u), J[(2 * m) * rows + 2 * k + 1] = cimag(u);
+                J[(2 * m + 1) * rows + 2 * k] = creal(v);
+                J[(2 * m + 1) * rows + 2 * k + 1] = cimag(v);
+            }
+            J[(2 * n) * rows + 2 * k] = 1, J[(2 * n) * rows + 2 * k + 1] = 0;
+            J[(2 * n + 1) * rows + 2 * k] = -1 / (w * w), J[(2 * n + 1) * rows + 2 * k + 1] = 0;
+            b[2 * k] = set->re[at + lo + k], b[2 * k + 1] = set->im[at + lo + k];
+        }
+        cr_assert_eq(LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (int)rows, (int)cols, 1, J, (int)rows, b,
+                                   (int)rows),
+                     0);
+        for (size_t m = 0; m < n; m++)
+            A[m * set->n_out + o] = CMPLX(b[2 * m], b[2 * m + 1]);
+    }
+    free(J), free(b);
+}
+
+/* 40 dB noise, orders 2..40, the diagram with the participation vectors and
+ * the selection rule of stab.h with tolerances tol. */
+static void stab_case(const syn_model *mm, double freq_rel)
+{
+    syn_model m = *mm;
+    vb_frfset *set = syn_set(&m, 321, 0.0, 0.25);
+    syn_noise(set, 40, 0xfeedbeefULL);
+    size_t lo = 8, hi = set->n_freq;
+    sweep sw;
+    run_sweep(set, lo, hi, 2, 40, 2, &sw); /* vb_ema_opts_default's orders */
+    size_t nper[NORD_MAX], total = 0;
+    for (size_t i = 0; i < sw.n; i++)
+        nper[i] = sw.per[i].n, total += sw.per[i].n;
+    double *f = malloc(total * sizeof(double)), *z = malloc(total * sizeof(double));
+    double *vr = malloc(total * 2 * sizeof(double)), *vi = malloc(total * 2 * sizeof(double));
+    size_t q = 0;
+    for (size_t i = 0; i < sw.n; i++)
+        for (size_t k = 0; k < sw.per[i].n; k++, q++) {
+            double complex s = CMPLX(sw.per[i].s_re[k], sw.per[i].s_im[k]);
+            f[q] = cabs(s) / (2 * SYN_PI), z[q] = -creal(s) / cabs(s);
+            for (size_t r = 0; r < 2; r++)
+                vr[q * 2 + r] = sw.per[i].part_re[k * 2 + r],
+                          vi[q * 2 + r] = sw.per[i].part_im[k * 2 + r];
+        }
+    vb_stab_tol tol = vb_stab_tol_default();
+    tol.freq_rel = freq_rel;
+    vb_stab_diagram d;
+    vb_error err;
+    vb_error_clear(&err);
+    cr_assert_eq(vb_stab_build(sw.n, sw.orders, nper, f, z, 2, vr, vi, &tol, &d, &err), VB_OK,
+                 "%s", err.message);
+    size_t n_sel = 0, *sel = NULL;
+    cr_assert_eq(vb_stab_select(&d, &tol, &n_sel, &sel, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(n_sel, m.n_modes, "selected %zu poles, want %zu", n_sel, m.n_modes);
+    double complex s_sel[SYN_MAX_MODES];
+    for (size_t j = 0; j < n_sel; j++) {
+        const vb_stab_pole *p = &d.pole[sel[j]];
+        double df = fabs(p->freq_hz - m.f_hz[j]) / m.f_hz[j];
+        double dz = fabs(p->zeta - m.zeta[j]) / m.zeta[j];
+        cr_assert(df < 1e-3 && dz < 0.05, "selected %zu (%g Hz, order %zu): off %.3g, %.3g", j,
+                  p->freq_hz, p->order, df, dz);
+        cr_log_info("mode %zu: %.4f Hz (true %.4f), zeta %.5f (true %.5f), order %zu", j,
+                    p->freq_hz, m.f_hz[j], p->zeta, m.zeta[j], p->order);
+        double w = 2 * SYN_PI * p->freq_hz;
+        s_sel[j] = CMPLX(-p->zeta * w, w * sqrt(1 - p->zeta * p->zeta));
+    }
+    /* noise poles: plenty at the high orders, none stable */
+    size_t noise = 0, noise_stable = 0;
+    for (size_t p = 0; p < d.n_poles; p++) {
+        int near = 0;
+        for (size_t j = 0; j < m.n_modes; j++)
+            near |= fabs(d.pole[p].freq_hz - m.f_hz[j]) < 0.01 * m.f_hz[j];
+        if (near || d.pole[p].order < 20) continue;
+        noise++;
+        noise_stable += d.pole[p].status == VB_STAB_STABLE;
+    }
+    cr_log_info("noise poles at orders >= 20: %zu, stable %zu", noise, noise_stable);
+    cr_assert(noise >= 50, "only %zu noise poles at orders >= 20", noise);
+    cr_assert_eq(noise_stable, 0, "%zu noise poles are stable", noise_stable);
+    /* shapes by a least-squares residue fit with the selected poles: MAC > 0.99 */
+    double complex A[SYN_MAX_MODES * SYN_MAX_DOF];
+    fit_shapes(set, lo, hi, 0, n_sel, s_sel, A);
+    for (size_t j = 0; j < n_sel; j++) {
+        double re[SYN_MAX_DOF], im[SYN_MAX_DOF];
+        for (size_t o = 0; o < m.n_out; o++)
+            re[o] = creal(A[j * m.n_out + o]), im[o] = cimag(A[j * m.n_out + o]);
+        double mac = mac_c(m.n_out, re, im, m.psi[j]);
+        cr_assert(mac > 0.99, "mode %zu: shape MAC %.5f", j, mac);
+        cr_log_info("mode %zu: shape MAC %.6f", j, mac);
+    }
+    free(sel);
+    vb_stab_diagram_free(&d);
+    free(f), free(z), free(vr), free(vi);
+    sweep_free(&sw);
+    vb_frfset_free(set);
+}
+
+Test(ema_lscf, stabilisation_default_tolerances)
+{
+    syn_model m = syn_model_poly();
+    m.f_hz[2] = 32.0; /* 2.5 % above its neighbour: beyond freq_rel = 1 % */
+    stab_case(&m, vb_stab_tol_default().freq_rel);
+}
+
+Test(ema_lscf, stabilisation_close_modes)
+{
+    syn_model m = syn_model_poly(); /* 31.2 and 31.42 Hz: 0.7 % apart */
+    stab_case(&m, 0.002);
 }
