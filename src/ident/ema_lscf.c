@@ -36,9 +36,13 @@
  * coefficients are eliminated:
  *     M = sum_o (T_o - S_o^T R^-1 S_o),
  * with R^-1 applied through its eigen-decomposition R = V L V^T
- * (vb_eig_sym_solve); eigenvalues below (q+1) 1e-13 max L are dropped (a
- * numerator basis the band cannot tell apart, as on a narrow band), so
- * W_o = L^-1/2 V^T S_o and M = sum_o T_o - sum_o W_o^T W_o (dsyrk).
+ * (vb_eig_sym_solve); eigenvalues below 1e-9 max L are dropped, so
+ * W_o = L^-1/2 V^T S_o and M = sum_o T_o - sum_o W_o^T W_o (dsyrk). R is
+ * rank-deficient here by construction: the band covers 80 % of the unit
+ * circle (with its mirror image), so about 20 % of the numerator basis is
+ * next to zero on the band (eigenvalues falling geometrically to rounding).
+ * Dropping those directions costs the fit nothing measurable; keeping the
+ * ones near rounding would amplify it (eps / L_min into M).
  *
  * Sweep. M is built ONCE, for the highest order p_max; its leading block of
  * (p+1) N_i rows and columns is exactly the reduced normal matrix of
@@ -65,10 +69,13 @@
  *
  * Poles. The block companion matrix of A^T,
  *     C = [0 I 0 ..; 0 0 I ..; ..; -alpha_0^T -alpha_1^T .. -alpha_{p-1}^T],
- * has eigenvalues z_m (dgeev), the roots of det A(z), and eigenvectors
- * [l; z l; ..; z^{p-1} l] with l^T A(z_m) = 0: the last block row is the
- * participation vector (l^T, the left null vector of A, is the row of
- * the residue B v l^T over the references). The poles are
+ * has eigenvalues z_m (dgeev, eigenvalues only), the roots of det A(z), and
+ * eigenvectors [l; z l; ..; z^{p-1} l] with l^T A(z_m) = 0: their last
+ * block row is the participation vector (l^T, the left null vector of A,
+ * is the row of the residue B v l^T over the references). It is computed
+ * directly as that null vector, the smallest right singular vector of the
+ * N_i x N_i matrix A(z_m)^T (zgesvd), which costs far less than the m
+ * eigenvectors of the companion. The poles are
  *     s_m = -ln(z_m) / dt,
  * kept when Im s > 0 (one of each conjugate pair; real z, i.e. real or
  * Nyquist poles, are dropped). Model order p gives p N_i eigenvalues, so at
@@ -105,7 +112,9 @@
 #include "vibra/base/alloc.h"
 
 #define PI 3.14159265358979323846
-/* Relative size under which an eigenvalue of R or M_ll counts as zero, per row. */
+/* Relative size under which an eigenvalue of R counts as zero (see "Normal
+ * equations"), and one of M_ll, per row, in the pseudo-inverse fallback. */
+#define GRAM_RTOL 1e-9
 #define RANK_RTOL 1e-13
 /* The model's Nyquist frequency over the band's top line (see "Model"). */
 #define NYQUIST_MARGIN 1.25
@@ -216,7 +225,7 @@ static int numerator_gram(lscf_ws *w, vb_error *err)
         w->eye[j * q1 + j] = 1;
     int st = vb_eig_sym_solve(q1, w->eye, w->R, w->lam, w->V, err);
     if (st) return st;
-    double tol = (double)q1 * RANK_RTOL * w->lam[q1 - 1];
+    double tol = GRAM_RTOL * w->lam[q1 - 1];
     size_t drop = 0;
     while (drop < q1 && w->lam[drop] <= tol)
         drop++;
@@ -298,13 +307,16 @@ static int sym_solve(size_t m, size_t nr, double *A, double *b, double *work, vb
 }
 
 typedef struct order_ws {
-    double *A, *x, *C, *wr, *wi, *vr, *work;
+    double *A, *x, *C, *wr, *wi, *work;
+    double complex *Az, *vt; /* ni x ni: A(z)^T, its right singular vectors */
+    double *sv, *superb;     /* ni each */
     size_t *idx;
 } order_ws;
 
 static void order_ws_free(order_ws *o)
 {
-    free(o->A), free(o->x), free(o->C), free(o->wr), free(o->wi), free(o->vr);
+    free(o->A), free(o->x), free(o->C), free(o->wr), free(o->wi), free(o->Az), free(o->vt);
+    free(o->sv), free(o->superb);
     free(o->work), free(o->idx);
 }
 
@@ -315,10 +327,16 @@ static int order_ws_alloc(order_ws *o, size_t m, size_t ni)
     o->C = vb_malloc(m * m * sizeof(double));
     o->wr = vb_malloc(m * sizeof(double));
     o->wi = vb_malloc(m * sizeof(double));
-    o->vr = vb_malloc(m * m * sizeof(double));
+    o->Az = vb_malloc(ni * ni * sizeof(double complex));
+    o->vt = vb_malloc(ni * ni * sizeof(double complex));
+    o->sv = vb_malloc(ni * sizeof(double));
+    o->superb = vb_malloc(ni * sizeof(double));
     o->work = vb_malloc((3 * m * m + m + m * ni) * sizeof(double));
     o->idx = vb_malloc(m * sizeof(size_t));
-    return o->A && o->x && o->C && o->wr && o->wi && o->vr && o->work && o->idx ? VB_OK : VB_ENOMEM;
+    return o->A && o->x && o->C && o->wr && o->wi && o->Az && o->vt && o->sv && o->superb &&
+                   o->work && o->idx
+               ? VB_OK
+               : VB_ENOMEM;
 }
 
 static double complex pole_of(double zr, double zi, double dt)
@@ -326,8 +344,45 @@ static double complex pole_of(double zr, double zi, double dt)
     return -clog(CMPLX(zr, zi)) / dt;
 }
 
+/* The participation vector l of root z, l^T A(z) = 0: the right singular
+ * vector of A(z)^T = sum_j z^j alpha_j^T for its smallest singular value
+ * (zgesvd; the same vector, up to scale, as the companion's eigenvector's
+ * last block row, without computing the m eigenvectors). Unit length, the
+ * largest component real and positive. */
+static int participation(const lscf_ws *w, size_t m, const order_ws *o, double complex z,
+                         double *l_re, double *l_im)
+{
+    size_t ni = w->ni, p = m / ni;
+    if (ni == 1) {
+        l_re[0] = 1, l_im[0] = 0;
+        return VB_OK;
+    }
+    double complex *Az = o->Az, zj = 1;
+    memset(Az, 0, ni * ni * sizeof *Az);
+    for (size_t j = 0; j <= p; j++, zj *= z)
+        for (size_t c = 0; c < ni; c++)
+            for (size_t r = 0; r < ni; r++) /* Az(c, r) = A(z)(r, c) */
+                Az[r * ni + c] += zj * (j < p ? o->x[c * m + j * ni + r] : (double)(r == c));
+    if (LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'N', 'A', (int)ni, (int)ni, (lapack_complex_double *)Az,
+                       (int)ni, o->sv, NULL, 1, (lapack_complex_double *)o->vt, (int)ni,
+                       o->superb) != 0)
+        return VB_ELAPACK;
+    double complex big = 0;
+    for (size_t r = 0; r < ni; r++) {
+        double complex v = conj(o->vt[r * ni + ni - 1]);
+        if (cabs(v) > cabs(big)) big = v;
+    }
+    double complex scale = big != 0 ? conj(big) / cabs(big) : 1;
+    for (size_t r = 0; r < ni; r++) {
+        double complex v = conj(o->vt[r * ni + ni - 1]) * scale;
+        l_re[r] = creal(v), l_im[r] = cimag(v);
+    }
+    return VB_OK;
+}
+
 /* The kept poles of the companion's eigenvalues, in increasing |s|, into out. */
-static int collect(const lscf_ws *w, size_t m, const order_ws *o, ema_order_poles *out)
+static int collect(const lscf_ws *w, size_t m, const order_ws *o, ema_order_poles *out,
+                   vb_error *err)
 {
     size_t ni = w->ni, n = 0;
     for (size_t e = 0; e < m; e++) {
@@ -353,21 +408,11 @@ static int collect(const lscf_ws *w, size_t m, const order_ws *o, ema_order_pole
         size_t e = o->idx[i];
         double complex s = pole_of(o->wr[e], o->wi[e], w->dt);
         out->s_re[i] = creal(s), out->s_im[i] = cimag(s);
-        /* wi[e] < 0: the second of its pair, vector vr[e-1] - i vr[e] */
-        const double *vre = o->vr + (e - 1) * m, *vim = o->vr + e * m;
-        double complex l[64], big = 0;
-        double norm = 0;
-        size_t at = (m - ni);
-        for (size_t r = 0; r < ni && r < 64; r++) {
-            l[r] = CMPLX(vre[at + r], -vim[at + r]);
-            norm += creal(l[r] * conj(l[r]));
-            if (cabs(l[r]) > cabs(big)) big = l[r];
-        }
-        double complex scale = big != 0 ? conj(big) / cabs(big) / sqrt(norm) : 1;
-        for (size_t r = 0; r < ni; r++) {
-            double complex v = r < 64 ? l[r] * scale : 0;
-            out->part_re[i * ni + r] = creal(v), out->part_im[i * ni + r] = cimag(v);
-        }
+        int st = participation(w, m, o, CMPLX(o->wr[e], o->wi[e]), out->part_re + i * ni,
+                               out->part_im + i * ni);
+        if (st)
+            return vb_error_set(err, VB_ELAPACK, "LSCF order %zu: the participation SVD failed",
+                                m / ni);
     }
     return VB_OK;
 }
@@ -391,11 +436,11 @@ static int solve_order(const lscf_ws *w, size_t p, order_ws *o, ema_order_poles 
         for (size_t c = 0; c < ni; c++)
             for (size_t r = 0; r < ni; r++)
                 o->C[(j * ni + c) * m + (m - ni) + r] = -o->x[r * m + j * ni + c];
-    if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'V', (int)m, o->C, (int)m, o->wr, o->wi, NULL, 1,
-                      o->vr, (int)m) != 0)
+    if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)m, o->C, (int)m, o->wr, o->wi, NULL, 1,
+                      NULL, 1) != 0)
         return vb_error_set(err, VB_ELAPACK,
                             "LSCF order %zu: the companion eigenproblem did not converge", p);
-    return collect(w, m, o, out);
+    return collect(w, m, o, out, err);
 }
 
 static int check_sizes(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_orders,
@@ -409,7 +454,6 @@ static int check_sizes(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_
         if (orders[i] > *pmax) *pmax = orders[i];
     }
     size_t nf = k_hi - k_lo, ni = set->n_ref, no = set->n_out;
-    if (set->n_ref > 64) return vb_error_set(err, VB_EINVAL, "LSCF: more than 64 references");
     if (nf < *pmax + 2)
         return vb_error_set(err, VB_EINVAL,
                             "LSCF model order %zu needs at least %zu lines in the band; it has %zu",
