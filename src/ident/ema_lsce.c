@@ -37,8 +37,8 @@
  * Poles. The roots z of sum_j a_j z^j (the eigenvalues of its companion
  * matrix, zgeev) give
  *     s = ln(z) / dt + i w_lo,
- * kept when Im s > 0 and finite. Model order n gives n roots, so at most n
- * poles (complex coefficients: no conjugate pairs, the IRF holds only the
+ * kept when Im s > 0, finite and with |s| / 2 pi in the band [f_lo, f_hi].
+ * Model order n gives n roots, so at most n poles (complex coefficients: no conjugate pairs, the IRF holds only the
  * band's positive frequencies). No participation vectors (part_* NULL).
  *
  * Validated (tests/ident/test_ema_lsce.c): noise-free modal sums (one and
@@ -154,8 +154,8 @@ static void gram(lsce_ws *w)
             w->G[l * n1 + j] = conj(w->G[j * n1 + l]);
 }
 
-static int solve_order(lsce_ws *w, size_t n, double dt, double w_lo, ema_order_poles *out,
-                       vb_error *err)
+static int solve_order(lsce_ws *w, size_t n, double dt, double w_lo, double w_hi,
+                       ema_order_poles *out, vb_error *err)
 {
     size_t n1 = w->n1;
     for (size_t l = 0; l < n; l++) {
@@ -186,7 +186,9 @@ static int solve_order(lsce_ws *w, size_t n, double dt, double w_lo, ema_order_p
     size_t m = 0;
     for (size_t e = 0; e < n; e++) {
         double complex s = clog(w->w[e]) / dt + I * w_lo;
-        if (isfinite(creal(s)) && isfinite(cimag(s)) && cimag(s) > 0) w->w[m++] = s;
+        if (isfinite(creal(s)) && isfinite(cimag(s)) && cimag(s) > 0 && cabs(s) >= w_lo &&
+            cabs(s) <= w_hi)
+            w->w[m++] = s;
     }
     for (size_t i = 1; i < m; i++) /* by |s| */
         for (size_t j = i; j > 0 && cabs(w->w[j - 1]) > cabs(w->w[j]); j--) {
@@ -243,13 +245,14 @@ int ema_lsce_poles(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_orde
     w.nfft = 2 * w.nb, w.nr = w.nb - nmax;
     double df = (set->freq_hz[k_hi - 1] - set->freq_hz[k_lo]) / (double)(w.nb - 1);
     double dt = 1 / ((double)w.nfft * df), w_lo = 2 * PI * set->freq_hz[k_lo];
+    double w_hi = 2 * PI * set->freq_hz[k_hi - 1];
     if ((st = ws_alloc(&w)) != VB_OK || (st = impulse_responses(&w, set, k_lo)) != VB_OK) {
         st = vb_error_set(err, VB_ENOMEM, "LSCE: out of memory");
         goto done;
     }
     gram(&w);
     for (size_t i = 0; i < n_orders; i++) {
-        st = solve_order(&w, orders[i], dt, w_lo, &per[i], err);
+        st = solve_order(&w, orders[i], dt, w_lo, w_hi, &per[i], err);
         if (st == VB_ENOMEM) vb_error_set(err, st, "LSCE: out of memory");
         if (st) goto done;
     }

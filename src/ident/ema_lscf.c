@@ -78,10 +78,12 @@
  * eigenvectors of the companion. The poles are
  *     s_m = -ln(z_m) / dt,
  * kept when Im s > 0 (one of each conjugate pair; real z, i.e. real or
- * Nyquist poles, are dropped). Model order p gives p N_i eigenvalues, so at
- * most p N_i / 2 poles (exactly that when no eigenvalue is real). Poles
- * with Re s >= 0 are kept (the diagram marks them unphysical); every
- * frequency lies below 2 f_hi. Participation vectors are scaled to unit
+ * Nyquist poles, are dropped) and the undamped frequency |s| / 2 pi lies in
+ * the band [f_lo, f_hi] (the model reaches 1.25 f_hi; what lies outside the
+ * band is not identified by it). Model order p gives p N_i eigenvalues, so
+ * at most p N_i / 2 poles (exactly that when no eigenvalue is real and all
+ * fall in the band). Poles with Re s >= 0 are kept (the diagram marks them
+ * unphysical). Participation vectors are scaled to unit
  * length with their largest component real and positive. Poles come in
  * increasing |s|.
  *
@@ -124,6 +126,7 @@
 typedef struct lscf_ws {
     size_t nf, no, ni, q, pmax, n; /* n = (pmax + 1) ni, M's size */
     double dt;
+    double w_lo, w_hi; /* the band, rad/s: poles with |s| outside are dropped */
     double *cs, *sn;   /* nf x (q+1): cos, sin of th_k m */
     double *a, *b;     /* (q+1) x (no ni): cos transform of Re H, sin transform of Im H */
     double *gr, *gi;   /* nf x ni^2: G_k */
@@ -387,7 +390,8 @@ static int collect(const lscf_ws *w, size_t m, const order_ws *o, ema_order_pole
     size_t ni = w->ni, n = 0;
     for (size_t e = 0; e < m; e++) {
         double complex s = pole_of(o->wr[e], o->wi[e], w->dt);
-        if (o->wi[e] < 0 && isfinite(creal(s)) && isfinite(cimag(s)) && cimag(s) > 0)
+        if (o->wi[e] < 0 && isfinite(creal(s)) && isfinite(cimag(s)) && cimag(s) > 0 &&
+            cabs(s) >= w->w_lo && cabs(s) <= w->w_hi)
             o->idx[n++] = e;
     }
     for (size_t i = 1; i < n; i++) /* insertion sort by |s| */
@@ -487,6 +491,7 @@ int ema_lscf_poles(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_orde
     lscf_ws w = {.nf = k_hi - k_lo, .no = set->n_out, .ni = set->n_ref, .q = pmax, .pmax = pmax};
     w.n = (pmax + 1) * w.ni;
     w.dt = 1 / (2 * NYQUIST_MARGIN * set->freq_hz[k_hi - 1]);
+    w.w_lo = 2 * PI * set->freq_hz[k_lo], w.w_hi = 2 * PI * set->freq_hz[k_hi - 1];
     order_ws o = {0};
     if ((st = ws_alloc(&w)) != VB_OK || (st = order_ws_alloc(&o, pmax * w.ni, w.ni)) != VB_OK) {
         st = vb_error_set(err, VB_ENOMEM, "LSCF: out of memory");

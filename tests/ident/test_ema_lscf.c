@@ -226,7 +226,9 @@ static size_t full_solve(const vb_frfset *set, size_t lo, size_t hi, size_t p, s
     size_t n = 0;
     for (size_t e = 0; e < m; e++) {
         double complex s = -clog(CMPLX(wr[e], wi[e])) / dt;
-        if (wi[e] < 0 && cimag(s) > 0) poles[n++] = s;
+        double f = cabs(s) / (2 * SYN_PI); /* in the band, as ema_lscf.c keeps them */
+        if (wi[e] < 0 && cimag(s) > 0 && f >= set->freq_hz[lo] && f <= set->freq_hz[hi - 1])
+            poles[n++] = s;
     }
     for (size_t i = 1; i < n; i++)
         for (size_t j = i; j > 0 && cabs(poles[j - 1]) > cabs(poles[j]); j--) {
