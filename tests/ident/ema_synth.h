@@ -20,6 +20,8 @@
 #include <string.h>
 
 #include "check.h"
+#include "ident/ema_impl.h"
+#include "vibra/base/alloc.h"
 #include "vibra/ident/frfset.h"
 #include "vibra/io/model_io.h"
 #include "vibra/model/model.h"
@@ -198,6 +200,60 @@ __attribute__((unused)) static vb_frfset *syn_vibra_set(vb_model **model, vb_sys
                                  set->im + vb_frfset_index(set, o, 0), NULL),
                      VB_OK);
     return set;
+}
+
+/* ---- sweeps of a parametric estimator (ema_impl.h) ---- */
+
+#define SYN_NORD_MAX 64
+
+typedef int (*syn_estimator)(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_orders,
+                             const size_t *orders, ema_order_poles *per, vb_error *err);
+
+typedef struct sweep {
+    size_t n;
+    size_t orders[SYN_NORD_MAX];
+    ema_order_poles per[SYN_NORD_MAX];
+} sweep;
+
+/* est on lines [lo, hi) at orders pmin, pmin + step, .., pmax, asserting success. */
+__attribute__((unused)) static void syn_sweep(syn_estimator est, const vb_frfset *set, size_t lo,
+                                              size_t hi, size_t pmin, size_t pmax, size_t step,
+                                              sweep *sw)
+{
+    memset(sw, 0, sizeof *sw);
+    for (size_t p = pmin; p <= pmax; p += step)
+        sw->orders[sw->n++] = p;
+    vb_error err;
+    vb_error_clear(&err);
+    int st = est(set, lo, hi, sw->n, sw->orders, sw->per, &err);
+    cr_assert_eq(st, VB_OK, "%s", err.message);
+}
+
+__attribute__((unused)) static void sweep_free(sweep *sw)
+{
+    for (size_t i = 0; i < sw->n; i++)
+        ema_order_poles_free(&sw->per[i]);
+}
+
+/* Every allocation of est at orders 4, 6, 8 on a small two-reference set made
+ * to fail in turn: VB_ENOMEM each time, nothing leaked, then VB_OK. */
+__attribute__((unused)) static void syn_fault_injection(syn_estimator est, const vb_frfset *set)
+{
+    size_t orders[3] = {4, 6, 8};
+    for (long n = 1;; n++) {
+        ema_order_poles per[3] = {{0}};
+        vb_alloc_fail_at(n, 0);
+        int st = est(set, 0, set->n_freq, 3, orders, per, NULL);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        for (int i = 0; i < 3; i++)
+            ema_order_poles_free(&per[i]);
+        if (!failed) {
+            cr_assert_eq(st, VB_OK);
+            break;
+        }
+        cr_assert_eq(st, VB_ENOMEM, "allocation %ld: status %d", n, st);
+    }
 }
 
 #endif

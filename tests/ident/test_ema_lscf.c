@@ -30,30 +30,10 @@
 #include "vibra/base/alloc.h"
 #include "vibra/ident/stab.h"
 
-#define NORD_MAX 64
-
-typedef struct sweep {
-    size_t n;
-    size_t orders[NORD_MAX];
-    ema_order_poles per[NORD_MAX];
-} sweep;
-
 static void run_sweep(const vb_frfset *set, size_t lo, size_t hi, size_t pmin, size_t pmax,
                       size_t step, sweep *sw)
 {
-    memset(sw, 0, sizeof *sw);
-    for (size_t p = pmin; p <= pmax; p += step)
-        sw->orders[sw->n++] = p;
-    vb_error err;
-    vb_error_clear(&err);
-    int st = ema_lscf_poles(set, lo, hi, sw->n, sw->orders, sw->per, &err);
-    cr_assert_eq(st, VB_OK, "%s", err.message);
-}
-
-static void sweep_free(sweep *sw)
-{
-    for (size_t i = 0; i < sw->n; i++)
-        ema_order_poles_free(&sw->per[i]);
+    syn_sweep(ema_lscf_poles, set, lo, hi, pmin, pmax, step, sw);
 }
 
 static const ema_order_poles *at_order(const sweep *sw, size_t p)
@@ -329,21 +309,7 @@ Test(ema_lscf, out_of_memory_at_every_allocation)
 {
     syn_model m = syn_model_poly();
     vb_frfset *set = syn_set(&m, 121, 0.0, 0.7);
-    size_t orders[3] = {4, 6, 8};
-    for (long n = 1;; n++) {
-        ema_order_poles per[3] = {{0}};
-        vb_alloc_fail_at(n, 0);
-        int st = ema_lscf_poles(set, 0, 121, 3, orders, per, NULL);
-        long failed = vb_alloc_failed();
-        vb_alloc_fail_at(0, 0);
-        for (int i = 0; i < 3; i++)
-            ema_order_poles_free(&per[i]);
-        if (!failed) {
-            cr_assert_eq(st, VB_OK);
-            break;
-        }
-        cr_assert_eq(st, VB_ENOMEM, "allocation %ld: status %d", n, st);
-    }
+    syn_fault_injection(ema_lscf_poles, set);
     vb_frfset_free(set);
 }
 
@@ -391,7 +357,7 @@ static void stab_case(const syn_model *mm, double freq_rel)
     size_t lo = 8, hi = set->n_freq;
     sweep sw;
     run_sweep(set, lo, hi, 2, 40, 2, &sw); /* vb_ema_opts_default's orders */
-    size_t nper[NORD_MAX], total = 0;
+    size_t nper[SYN_NORD_MAX], total = 0;
     for (size_t i = 0; i < sw.n; i++)
         nper[i] = sw.per[i].n, total += sw.per[i].n;
     double *f = malloc(total * sizeof(double)), *z = malloc(total * sizeof(double));
