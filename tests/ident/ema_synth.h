@@ -235,6 +235,33 @@ __attribute__((unused)) static void sweep_free(sweep *sw)
         ema_order_poles_free(&sw->per[i]);
 }
 
+/* The refusals every estimator owes on 40 lines: order top needing `lines`
+ * lines (the message names the order and both counts), order 0, an empty
+ * band, an all-zero set. */
+__attribute__((unused)) static void syn_bad_sizes(syn_estimator est, size_t top,
+                                                  const char *lines)
+{
+    syn_model m = syn_model_single();
+    vb_frfset *set = syn_set(&m, 40, 5.0, 2.0);
+    size_t orders[2] = {10, top}, zero = 0;
+    ema_order_poles per[2] = {{0}};
+    vb_error err;
+    vb_error_clear(&err);
+    char what[32];
+    snprintf(what, sizeof what, "order %zu", top);
+    cr_assert_eq(est(set, 0, 40, 2, orders, per, &err), VB_EINVAL);
+    cr_assert(strstr(err.message, what) && strstr(err.message, lines) &&
+                  strstr(err.message, "has 40"),
+              "%s", err.message);
+    cr_assert_eq(est(set, 0, 40, 1, &zero, per, &err), VB_EINVAL);
+    cr_assert_eq(est(set, 5, 5, 1, orders, per, &err), VB_EINVAL);
+    memset(set->re, 0, 40 * 4 * sizeof(double));
+    memset(set->im, 0, 40 * 4 * sizeof(double));
+    cr_assert_eq(est(set, 0, 40, 1, orders, per, &err), VB_EINVAL);
+    cr_assert(strstr(err.message, "zero"), "%s", err.message);
+    vb_frfset_free(set);
+}
+
 /* Every allocation of est at orders 4, 6, 8 on a small two-reference set made
  * to fail in turn: VB_ENOMEM each time, nothing leaked, then VB_OK. */
 __attribute__((unused)) static void syn_fault_injection(syn_estimator est, const vb_frfset *set)

@@ -155,24 +155,7 @@ Test(ema_lsce, noise_40db)
 
 Test(ema_lsce, bad_sizes_are_refused)
 {
-    syn_model m = syn_model_single();
-    vb_frfset *set = syn_set(&m, 40, 5.0, 2.0);
-    size_t orders[2] = {10, 20};
-    ema_order_poles per[2] = {{0}};
-    vb_error err;
-    vb_error_clear(&err);
-    cr_assert_eq(ema_lsce_poles(set, 0, 40, 2, orders, per, &err), VB_EINVAL);
-    cr_assert(strstr(err.message, "order 20") && strstr(err.message, "41") &&
-                  strstr(err.message, "40"),
-              "%s", err.message);
-    size_t zero = 0;
-    cr_assert_eq(ema_lsce_poles(set, 0, 40, 1, &zero, per, &err), VB_EINVAL);
-    cr_assert_eq(ema_lsce_poles(set, 5, 5, 1, orders, per, &err), VB_EINVAL);
-    memset(set->re, 0, 40 * 4 * sizeof(double));
-    memset(set->im, 0, 40 * 4 * sizeof(double));
-    cr_assert_eq(ema_lsce_poles(set, 0, 40, 1, orders, per, &err), VB_EINVAL);
-    cr_assert(strstr(err.message, "zero"), "%s", err.message);
-    vb_frfset_free(set);
+    syn_bad_sizes(ema_lsce_poles, 20, "41");
 }
 
 Test(ema_lsce, out_of_memory_at_every_allocation)
