@@ -37,7 +37,12 @@
  * Poles. The roots z of sum_j a_j z^j (the eigenvalues of its companion
  * matrix, zgeev) give
  *     s = ln(z) / dt + i w_lo,
- * kept when Im s > 0, finite and with |s| / 2 pi in the band [f_lo, f_hi].
+ * kept when Im s > 0, finite and with |s| / 2 pi in the band less 2.5 % of
+ * its width at either edge (but not at a lower edge at 0 Hz): the cut at
+ * an edge is fitted by computational poles just inside it that stay put from
+ * order to order, so the stabilisation diagram would take them for modes
+ * (measured: three of them within 2.3 % of the top of a 5-100 Hz band at
+ * 40 dB). Choose a band that leaves that room around the modes.
  * Model order n gives n roots, so at most n poles (complex coefficients: no conjugate pairs, the IRF holds only the
  * band's positive frequencies). No participation vectors (part_* NULL).
  *
@@ -59,6 +64,9 @@
 #include "vibra/base/alloc.h"
 
 #define PI 3.14159265358979323846
+/* Poles closer than this fraction of the band's width to one of its edges are
+ * dropped (see "Poles"). */
+#define EDGE_GUARD 0.025
 /* Reciprocal condition under which zgelsd treats singular values as zero. */
 #define RCOND 1e-13
 
@@ -154,7 +162,7 @@ static void gram(lsce_ws *w)
             w->G[l * n1 + j] = conj(w->G[j * n1 + l]);
 }
 
-static int solve_order(lsce_ws *w, size_t n, double dt, double w_lo, double w_hi,
+static int solve_order(lsce_ws *w, size_t n, double dt, double w_shift, double w_lo, double w_hi,
                        ema_order_poles *out, vb_error *err)
 {
     size_t n1 = w->n1;
@@ -185,7 +193,7 @@ static int solve_order(lsce_ws *w, size_t n, double dt, double w_lo, double w_hi
                             "LSCE order %zu: the companion eigenproblem did not converge", n);
     size_t m = 0;
     for (size_t e = 0; e < n; e++) {
-        double complex s = clog(w->w[e]) / dt + I * w_lo;
+        double complex s = clog(w->w[e]) / dt + I * w_shift;
         if (isfinite(creal(s)) && isfinite(cimag(s)) && cimag(s) > 0 && cabs(s) >= w_lo &&
             cabs(s) <= w_hi)
             w->w[m++] = s;
@@ -245,14 +253,16 @@ int ema_lsce_poles(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_orde
     w.nfft = 2 * w.nb, w.nr = w.nb - nmax;
     double df = (set->freq_hz[k_hi - 1] - set->freq_hz[k_lo]) / (double)(w.nb - 1);
     double dt = 1 / ((double)w.nfft * df), w_lo = 2 * PI * set->freq_hz[k_lo];
-    double w_hi = 2 * PI * set->freq_hz[k_hi - 1];
+    double guard = EDGE_GUARD * 2 * PI * (set->freq_hz[k_hi - 1] - set->freq_hz[k_lo]);
+    double w_hi = 2 * PI * set->freq_hz[k_hi - 1] - guard;
+    w_lo += guard * (set->freq_hz[k_lo] > 0); /* no edge effect at 0 Hz */
     if ((st = ws_alloc(&w)) != VB_OK || (st = impulse_responses(&w, set, k_lo)) != VB_OK) {
         st = vb_error_set(err, VB_ENOMEM, "LSCE: out of memory");
         goto done;
     }
     gram(&w);
     for (size_t i = 0; i < n_orders; i++) {
-        st = solve_order(&w, orders[i], dt, w_lo, w_hi, &per[i], err);
+        st = solve_order(&w, orders[i], dt, 2 * PI * set->freq_hz[k_lo], w_lo, w_hi, &per[i], err);
         if (st == VB_ENOMEM) vb_error_set(err, st, "LSCE: out of memory");
         if (st) goto done;
     }
