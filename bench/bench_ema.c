@@ -35,9 +35,9 @@
 #include "ident/ema_impl.h"
 #include "vibra/base/alloc.h"
 
-#define PI 3.14159265358979323846
+#define PI      3.14159265358979323846
 #define N_MODES 12
-#define REPS 3
+#define REPS    3
 
 static double now_s(void)
 {
@@ -81,7 +81,8 @@ static vb_frfset *make_set(size_t no, size_t ni, size_t nf)
     }
     for (size_t r = 0; r < ni; r++)
         for (size_t o = 0; o < no; o++) {
-            double *re = set->re + vb_frfset_index(set, o, r), *im = set->im + vb_frfset_index(set, o, r);
+            double *re = set->re + vb_frfset_index(set, o, r),
+                   *im = set->im + vb_frfset_index(set, o, r);
             double p = 0;
             for (size_t k = 0; k < nf; k++) {
                 double complex iw = I * 2 * PI * set->freq_hz[k], h = 0;

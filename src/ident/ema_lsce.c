@@ -43,8 +43,8 @@
  * order to order, so the stabilisation diagram would take them for modes
  * (measured: three of them within 2.3 % of the top of a 5-100 Hz band at
  * 40 dB). Choose a band that leaves that room around the modes.
- * Model order n gives n roots, so at most n poles (complex coefficients: no conjugate pairs, the IRF holds only the
- * band's positive frequencies). No participation vectors (part_* NULL).
+ * Model order n gives n roots, so at most n poles (complex coefficients: no conjugate pairs, the
+ * IRF holds only the band's positive frequencies). No participation vectors (part_* NULL).
  *
  * Validated (tests/ident/test_ema_lsce.c): noise-free modal sums (one and
  * two references, close modes) and a vibra model's FRFs give the poles to
@@ -72,11 +72,11 @@
 
 typedef struct lsce_ws {
     size_t nb, nfft, nc, nr, nmax, n1; /* n1 = nmax + 1 */
-    double complex *h;   /* nc x nb: the first half of each IRF */
-    double complex *G;   /* n1 x n1 */
-    double complex *P, *Q; /* nc x n1: h[N_r + j], h[j] */
-    double complex *A, *x, *C, *w; /* order work: nmax^2, nmax, nmax^2, nmax */
-    double *sv;          /* nmax */
+    double complex *h;                 /* nc x nb: the first half of each IRF */
+    double complex *G;                 /* n1 x n1 */
+    double complex *P, *Q;             /* nc x n1: h[N_r + j], h[j] */
+    double complex *A, *x, *C, *w;     /* order work: nmax^2, nmax, nmax^2, nmax */
+    double *sv;                        /* nmax */
 } lsce_ws;
 
 static void ws_free(lsce_ws *w)
@@ -98,7 +98,7 @@ static int ws_alloc(lsce_ws *w)
     w->w = vb_malloc(m * sizeof(double complex));
     w->sv = vb_malloc(m * sizeof(double));
     return w->h && w->G && w->P && w->Q && w->A && w->x && w->C && w->w && w->sv ? VB_OK
-                                                                                : VB_ENOMEM;
+                                                                                 : VB_ENOMEM;
 }
 
 /* The IRFs' first halves, scaled by 1 / max |H| (FFTW backward, unnormalised). */
@@ -247,7 +247,8 @@ int ema_lsce_poles(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_orde
     double big = 0;
     for (size_t c = 0; c < set->n_out * set->n_ref; c++)
         for (size_t k = k_lo; k < k_hi; k++)
-            big = fmax(big, fabs(set->re[c * set->n_freq + k]) + fabs(set->im[c * set->n_freq + k]));
+            big =
+                fmax(big, fabs(set->re[c * set->n_freq + k]) + fabs(set->im[c * set->n_freq + k]));
     if (!(big > 0)) return vb_error_set(err, VB_EINVAL, "LSCE: every FRF is zero in the band");
     lsce_ws w = {.nb = k_hi - k_lo, .nc = set->n_out * set->n_ref, .nmax = nmax, .n1 = nmax + 1};
     w.nfft = 2 * w.nb, w.nr = w.nb - nmax;

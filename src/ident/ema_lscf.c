@@ -126,21 +126,21 @@
 typedef struct lscf_ws {
     size_t nf, no, ni, q, pmax, n; /* n = (pmax + 1) ni, M's size */
     double dt;
-    double w_lo, w_hi; /* the band, rad/s: poles with |s| outside are dropped */
-    double *cs, *sn;   /* nf x (q+1): cos, sin of th_k m */
-    double *a, *b;     /* (q+1) x (no ni): cos transform of Re H, sin transform of Im H */
-    double *gr, *gi;   /* nf x ni^2: G_k */
-    double *ta, *tb;   /* (pmax+1) x ni^2: transforms of G */
+    double w_lo, w_hi;         /* the band, rad/s: poles with |s| outside are dropped */
+    double *cs, *sn;           /* nf x (q+1): cos, sin of th_k m */
+    double *a, *b;             /* (q+1) x (no ni): cos transform of Re H, sin transform of Im H */
+    double *gr, *gi;           /* nf x ni^2: G_k */
+    double *ta, *tb;           /* (pmax+1) x ni^2: transforms of G */
     double *R, *lam, *V, *eye; /* (q+1)^2, q+1, (q+1)^2, (q+1)^2 */
-    double *S, *W;     /* (q+1) x n each */
-    double *M;         /* n x n */
-    size_t rank;       /* kept eigenvalues of R */
+    double *S, *W;             /* (q+1) x n each */
+    double *M;                 /* n x n */
+    size_t rank;               /* kept eigenvalues of R */
 } lscf_ws;
 
 static void ws_free(lscf_ws *w)
 {
-    double *p[] = {w->cs, w->sn, w->a, w->b, w->gr, w->gi, w->ta, w->tb,
-                   w->R, w->lam, w->V, w->eye, w->S, w->W, w->M};
+    double *p[] = {w->cs, w->sn,  w->a, w->b,   w->gr, w->gi, w->ta, w->tb,
+                   w->R,  w->lam, w->V, w->eye, w->S,  w->W,  w->M};
     for (size_t i = 0; i < sizeof p / sizeof p[0]; i++)
         free(p[i]);
 }
@@ -198,8 +198,10 @@ static void transforms(lscf_ws *w, const vb_frfset *set, size_t k_lo, double h)
         for (size_t c = 0; c < ni; c++) {
             double *gr = w->gr + (r * ni + c) * nf, *gi = w->gi + (r * ni + c) * nf;
             for (size_t o = 0; o < no; o++) {
-                const double *ar = hr + (r * no + o) * set->n_freq, *ai = hi + (r * no + o) * set->n_freq;
-                const double *cr = hr + (c * no + o) * set->n_freq, *ci = hi + (c * no + o) * set->n_freq;
+                const double *ar = hr + (r * no + o) * set->n_freq,
+                             *ai = hi + (r * no + o) * set->n_freq;
+                const double *cr = hr + (c * no + o) * set->n_freq,
+                             *ci = hi + (c * no + o) * set->n_freq;
                 for (size_t k = 0; k < nf; k++) {
                     gr[k] += ar[k] * cr[k] + ai[k] * ci[k];
                     gi[k] += ar[k] * ci[k] - ai[k] * cr[k];
@@ -273,8 +275,8 @@ static void reduced_matrix(lscf_ws *w)
                 for (size_t j = 0; j < q1; j++)
                     col[j] = -lag_h(w, r * w->no + o, (long)j - (long)l);
             }
-        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)w->rank, (int)n, (int)q1, 1,
-                    w->V, (int)q1, w->S, (int)q1, 0, w->W, (int)w->rank);
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, (int)w->rank, (int)n, (int)q1, 1, w->V,
+                    (int)q1, w->S, (int)q1, 0, w->W, (int)w->rank);
         cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, (int)n, (int)w->rank, -1, w->W,
                     (int)w->rank, 1, w->M, (int)n);
     }
@@ -397,7 +399,8 @@ static int collect(const lscf_ws *w, size_t m, const order_ws *o, ema_order_pole
     for (size_t i = 1; i < n; i++) /* insertion sort by |s| */
         for (size_t j = i; j > 0; j--) {
             size_t a = o->idx[j - 1], b = o->idx[j];
-            if (cabs(pole_of(o->wr[a], o->wi[a], w->dt)) <= cabs(pole_of(o->wr[b], o->wi[b], w->dt)))
+            if (cabs(pole_of(o->wr[a], o->wi[a], w->dt)) <=
+                cabs(pole_of(o->wr[b], o->wi[b], w->dt)))
                 break;
             o->idx[j - 1] = b, o->idx[j] = a;
         }
@@ -422,8 +425,7 @@ static int collect(const lscf_ws *w, size_t m, const order_ws *o, ema_order_pole
 }
 
 /* The poles of denominator order p from the leading block of M. */
-static int solve_order(const lscf_ws *w, size_t p, order_ws *o, ema_order_poles *out,
-                       vb_error *err)
+static int solve_order(const lscf_ws *w, size_t p, order_ws *o, ema_order_poles *out, vb_error *err)
 {
     size_t ni = w->ni, m = p * ni, n = w->n;
     for (size_t j = 0; j < m; j++)
@@ -440,8 +442,8 @@ static int solve_order(const lscf_ws *w, size_t p, order_ws *o, ema_order_poles 
         for (size_t c = 0; c < ni; c++)
             for (size_t r = 0; r < ni; r++)
                 o->C[(j * ni + c) * m + (m - ni) + r] = -o->x[r * m + j * ni + c];
-    if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)m, o->C, (int)m, o->wr, o->wi, NULL, 1,
-                      NULL, 1) != 0)
+    if (LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)m, o->C, (int)m, o->wr, o->wi, NULL, 1, NULL,
+                      1) != 0)
         return vb_error_set(err, VB_ELAPACK,
                             "LSCF order %zu: the companion eigenproblem did not converge", p);
     return collect(w, m, o, out, err);

@@ -94,8 +94,7 @@ static int inside(double f, double x0, double x1)
 }
 
 /* Scatter series for each status with poles inside [x0, x1]; count. */
-static size_t pole_series(const vb_stab_diagram *d, double x0, double x1, double *xy,
-                          vb_series *s)
+static size_t pole_series(const vb_stab_diagram *d, double x0, double x1, double *xy, vb_series *s)
 {
     size_t ns = 0, np = d ? d->n_poles : 0;
     for (size_t k = 0; k < N_STYLES; k++) {
@@ -168,8 +167,8 @@ static int build(vb_plot_owned *o, const vb_stab_diagram *d, size_t n_freq, cons
     size_t ns = pole_series(d, x0, x1, xy, s), top = max_order(d);
     double y_top = top ? (double)top : 1.0;
     if (n_freq)
-        backdrop_series(n_freq, freq_hz, backdrop, y_top, xy + 2 * np, text + n_sel * MARK_LABEL_MAX,
-                        &s[ns++]);
+        backdrop_series(n_freq, freq_hz, backdrop, y_top, xy + 2 * np,
+                        text + n_sel * MARK_LABEL_MAX, &s[ns++]);
     size_t nm = 0;
     for (size_t i = 0; i < n_sel; i++) {
         double f = d->pole[sel[i]].freq_hz;
@@ -193,8 +192,8 @@ static int build(vb_plot_owned *o, const vb_stab_diagram *d, size_t n_freq, cons
 }
 
 int vb_plot_stab_figure(const vb_stab_diagram *d, size_t n_freq, const double *freq_hz,
-                        const double *backdrop, const size_t *sel, size_t n_sel,
-                        const char *title, vb_figure **fig, vb_error *err)
+                        const double *backdrop, const size_t *sel, size_t n_sel, const char *title,
+                        vb_figure **fig, vb_error *err)
 {
     *fig = NULL;
     int st = check_args(d, n_freq, freq_hz, backdrop, sel, n_sel, err);

@@ -28,9 +28,9 @@
 #include "vibra/model/system.h"
 #include "vibra/response/frf.h"
 
-#define SYN_PI 3.14159265358979323846
+#define SYN_PI        3.14159265358979323846
 #define SYN_MAX_MODES 8
-#define SYN_MAX_DOF 16
+#define SYN_MAX_DOF   16
 
 typedef struct syn_model {
     size_t n_modes, n_out, n_ref;
@@ -46,7 +46,8 @@ __attribute__((unused)) static double complex syn_pole(const syn_model *m, size_
 }
 
 /* The set on lines f0 + k df, k < nf. */
-__attribute__((unused)) static vb_frfset *syn_set(const syn_model *m, size_t nf, double f0, double df)
+__attribute__((unused)) static vb_frfset *syn_set(const syn_model *m, size_t nf, double f0,
+                                                  double df)
 {
     vb_frfset *set = NULL;
     cr_assert_eq(vb_frfset_create(nf, m->n_out, m->n_ref, &set, NULL), VB_OK);
@@ -81,7 +82,8 @@ static double syn_gauss(unsigned long long *state)
 
 /* Complex Gaussian noise on every FRF: per line, variance (rms |H| over the
  * FRF)^2 10^(-snr_db/10), split equally between real and imaginary parts. */
-__attribute__((unused)) static void syn_noise(vb_frfset *set, double snr_db, unsigned long long seed)
+__attribute__((unused)) static void syn_noise(vb_frfset *set, double snr_db,
+                                              unsigned long long seed)
 {
     unsigned long long st = seed;
     for (size_t c = 0; c < set->n_out * set->n_ref; c++) {
@@ -97,10 +99,13 @@ __attribute__((unused)) static void syn_noise(vb_frfset *set, double snr_db, uns
 /* Three well separated real normal modes, four responses, one reference. */
 __attribute__((unused)) static syn_model syn_model_single(void)
 {
-    syn_model m = {.n_modes = 3, .n_out = 4, .n_ref = 1,
-                   .f_hz = {23.7, 41.3, 58.9}, .zeta = {0.012, 0.021, 0.0083}};
-    const double psi[3][4] = {{0.31, 0.62, 0.87, 1.0}, {0.93, 0.71, -0.38, -0.88},
-                              {0.77, -0.92, -0.21, 0.64}};
+    syn_model m = {.n_modes = 3,
+                   .n_out = 4,
+                   .n_ref = 1,
+                   .f_hz = {23.7, 41.3, 58.9},
+                   .zeta = {0.012, 0.021, 0.0083}};
+    const double psi[3][4] = {
+        {0.31, 0.62, 0.87, 1.0}, {0.93, 0.71, -0.38, -0.88}, {0.77, -0.92, -0.21, 0.64}};
     for (size_t j = 0; j < 3; j++) {
         for (size_t o = 0; o < 4; o++)
             m.psi[j][o] = psi[j][o] * 1e-3 * (double)(j + 1);
@@ -114,10 +119,15 @@ __attribute__((unused)) static syn_model syn_model_single(void)
  * 97 % of the band's top. */
 __attribute__((unused)) static syn_model syn_model_poly(void)
 {
-    syn_model m = {.n_modes = 4, .n_out = 5, .n_ref = 2,
-                   .f_hz = {18.3, 31.2, 31.42, 77.6}, .zeta = {0.015, 0.009, 0.011, 0.006}};
-    const double psi[4][5] = {{0.2, 0.5, 0.8, 1.0, 0.9}, {1.0, 0.4, -0.6, -0.9, 0.3},
-                              {0.3, -1.0, 0.2, 0.7, -0.5}, {0.6, -0.4, 1.0, -0.8, 0.35}};
+    syn_model m = {.n_modes = 4,
+                   .n_out = 5,
+                   .n_ref = 2,
+                   .f_hz = {18.3, 31.2, 31.42, 77.6},
+                   .zeta = {0.015, 0.009, 0.011, 0.006}};
+    const double psi[4][5] = {{0.2, 0.5, 0.8, 1.0, 0.9},
+                              {1.0, 0.4, -0.6, -0.9, 0.3},
+                              {0.3, -1.0, 0.2, 0.7, -0.5},
+                              {0.6, -0.4, 1.0, -0.8, 0.35}};
     const double L[4][2] = {{1.0, 0.45}, {1.0, -0.8}, {0.3, 1.0}, {0.7, 0.9}};
     for (size_t j = 0; j < 4; j++) {
         for (size_t o = 0; o < 5; o++) {
@@ -152,9 +162,9 @@ __attribute__((unused)) static size_t syn_model_poles(const vb_system *sys, doub
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < n; i++)
             A[j * n2 + n + i] = MK[j * n + i], A[(n + j) * n2 + n + i] = MC[j * n + i];
-    cr_assert_eq(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)n2, A, (int)n2, wr, wi, NULL, 1,
-                               NULL, 1),
-                 0);
+    cr_assert_eq(
+        LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)n2, A, (int)n2, wr, wi, NULL, 1, NULL, 1),
+        0);
     size_t m = 0;
     for (size_t i = 0; i < n2; i++)
         if (wi[i] > 0) s[m++] = CMPLX(wr[i], wi[i]);
@@ -238,8 +248,7 @@ __attribute__((unused)) static void sweep_free(sweep *sw)
 /* The refusals every estimator owes on 40 lines: order top needing `lines`
  * lines (the message names the order and both counts), order 0, an empty
  * band, an all-zero set. */
-__attribute__((unused)) static void syn_bad_sizes(syn_estimator est, size_t top,
-                                                  const char *lines)
+__attribute__((unused)) static void syn_bad_sizes(syn_estimator est, size_t top, const char *lines)
 {
     syn_model m = syn_model_single();
     vb_frfset *set = syn_set(&m, 40, 5.0, 2.0);

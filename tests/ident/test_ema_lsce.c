@@ -50,8 +50,8 @@ static double converged(const syn_model *m, const sweep *sw, size_t pmin, double
     for (size_t i = 0; i < sw->n; i++) {
         if (sw->orders[i] < pmin) continue;
         double w = worst_of(m, &sw->per[i]);
-        cr_assert(w <= rtol, "%s, order %zu: a pole off by %.3g (rtol %g)", what, sw->orders[i],
-                  w, rtol);
+        cr_assert(w <= rtol, "%s, order %zu: a pole off by %.3g (rtol %g)", what, sw->orders[i], w,
+                  rtol);
         worst = fmax(worst, w);
     }
     cr_log_info("%s: worst relative pole error %.2e from order %zu", what, worst, pmin);
@@ -65,8 +65,7 @@ Test(ema_lsce, single_reference_noise_free)
     sweep sw;
     run_sweep(set, 0, set->n_freq, 2, 60, 2, &sw);
     for (size_t i = 0; i < sw.n; i++)
-        cr_assert(sw.per[i].n <= sw.orders[i], "order %zu: %zu poles", sw.orders[i],
-                  sw.per[i].n);
+        cr_assert(sw.per[i].n <= sw.orders[i], "order %zu: %zu poles", sw.orders[i], sw.per[i].n);
     converged(&m, &sw, 18, 1e-7, "one reference");
     sweep_free(&sw);
     vb_frfset_free(set);
@@ -100,8 +99,7 @@ Test(ema_lsce, vibra_model_frfs)
             double best = INFINITY;
             for (size_t k = 0; k < P->n; k++)
                 best = fmin(best, cabs(CMPLX(P->s_re[k], P->s_im[k]) - s[j]) / cabs(s[j]));
-            cr_assert(best < 1e-7, "order %zu, model pole %zu: off by %.3g", sw.orders[i], j,
-                      best);
+            cr_assert(best < 1e-7, "order %zu, model pole %zu: off by %.3g", sw.orders[i], j, best);
             worst = fmax(worst, best);
         }
     }
@@ -129,8 +127,8 @@ static void check_noisy(const syn_model *m, const sweep *sw, size_t pmin, const 
                     dz = fabs(-creal(e) / cabs(e) / m->zeta[j] - 1);
             }
             cr_assert(df < 1e-3 && dz < 0.05,
-                      "%s, order %zu, mode %zu (%g Hz): frequency off %.3g, damping off %.3g",
-                      what, sw->orders[i], j, m->f_hz[j], df, dz);
+                      "%s, order %zu, mode %zu (%g Hz): frequency off %.3g, damping off %.3g", what,
+                      sw->orders[i], j, m->f_hz[j], df, dz);
             fw = fmax(fw, df), zw = fmax(zw, dz);
         }
     }

@@ -200,9 +200,8 @@ static size_t full_solve(const vb_frfset *set, size_t lo, size_t hi, size_t p, s
         for (size_t c = 0; c < ni; c++)
             for (size_t r = 0; r < ni; r++)
                 C[(j * ni + c) * m + (m - ni) + r] = -alpha[r * m + j * ni + c];
-    cr_assert_eq(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)m, C, (int)m, wr, wi, NULL, 1,
-                               NULL, 1),
-                 0);
+    cr_assert_eq(
+        LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)m, C, (int)m, wr, wi, NULL, 1, NULL, 1), 0);
     size_t n = 0;
     for (size_t e = 0; e < m; e++) {
         double complex s = -clog(CMPLX(wr[e], wi[e])) / dt;
@@ -238,10 +237,12 @@ Test(ema_lscf, sweep_equals_full_solve_of_each_order)
             double d = cabs(CMPLX(P->s_re[j], P->s_im[j]) - ref[j]) / cabs(ref[j]);
             /* stable poles to 1e-10; the unstable (noise) ones are more sensitive */
             double tol = creal(ref[j]) < 0 ? 1e-10 : 1e-8;
-            cr_assert(d < tol, "order %zu pole %zu (%g Hz): sweep and full solve differ by %.3g",
-                      p, j, cabs(ref[j]) / 2 / SYN_PI, d);
-            if (creal(ref[j]) < 0) worst = fmax(worst, d);
-            else worst_u = fmax(worst_u, d);
+            cr_assert(d < tol, "order %zu pole %zu (%g Hz): sweep and full solve differ by %.3g", p,
+                      j, cabs(ref[j]) / 2 / SYN_PI, d);
+            if (creal(ref[j]) < 0)
+                worst = fmax(worst, d);
+            else
+                worst_u = fmax(worst_u, d);
         }
     }
     cr_log_info("sweep vs full solve: worst relative difference %.2e (stable poles), %.2e "
@@ -352,15 +353,15 @@ static void stab_case(const syn_model *mm, double freq_rel)
             f[q] = cabs(s) / (2 * SYN_PI), z[q] = -creal(s) / cabs(s);
             for (size_t r = 0; r < 2; r++)
                 vr[q * 2 + r] = sw.per[i].part_re[k * 2 + r],
-                          vi[q * 2 + r] = sw.per[i].part_im[k * 2 + r];
+                           vi[q * 2 + r] = sw.per[i].part_im[k * 2 + r];
         }
     vb_stab_tol tol = vb_stab_tol_default();
     tol.freq_rel = freq_rel;
     vb_stab_diagram d;
     vb_error err;
     vb_error_clear(&err);
-    cr_assert_eq(vb_stab_build(sw.n, sw.orders, nper, f, z, 2, vr, vi, &tol, &d, &err), VB_OK,
-                 "%s", err.message);
+    cr_assert_eq(vb_stab_build(sw.n, sw.orders, nper, f, z, 2, vr, vi, &tol, &d, &err), VB_OK, "%s",
+                 err.message);
     size_t n_sel = 0, *sel = NULL;
     cr_assert_eq(vb_stab_select(&d, &tol, &n_sel, &sel, &err), VB_OK, "%s", err.message);
     cr_assert_eq(n_sel, m.n_modes, "selected %zu poles, want %zu", n_sel, m.n_modes);

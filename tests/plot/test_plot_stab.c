@@ -16,16 +16,18 @@
 
 /* Three orders (4, 6, 8) with three poles each, statuses of every kind. */
 static vb_stab_pole poles[NP] = {
-    {12.5, 0.02, 4, VB_STAB_NEW},    {31.7, 0.015, 4, VB_STAB_NEW},   {55.0, 0.3, 4, VB_STAB_NEW},
-    {12.51, 0.021, 6, VB_STAB_DAMP}, {31.69, 0.015, 6, VB_STAB_VEC},  {47.3, 0.05, 6, VB_STAB_NEW},
-    {12.5, 0.02, 8, VB_STAB_STABLE}, {31.7, 0.0151, 8, VB_STAB_STABLE}, {47.9, 0.04, 8, VB_STAB_FREQ},
+    {12.5, 0.02, 4, VB_STAB_NEW},    {31.7, 0.015, 4, VB_STAB_NEW},
+    {55.0, 0.3, 4, VB_STAB_NEW},     {12.51, 0.021, 6, VB_STAB_DAMP},
+    {31.69, 0.015, 6, VB_STAB_VEC},  {47.3, 0.05, 6, VB_STAB_NEW},
+    {12.5, 0.02, 8, VB_STAB_STABLE}, {31.7, 0.0151, 8, VB_STAB_STABLE},
+    {47.9, 0.04, 8, VB_STAB_FREQ},
 };
 static size_t orders[3] = {4, 6, 8}, first[4] = {0, 3, 6, 9};
 
 static vb_stab_diagram diagram(void)
 {
-    return (vb_stab_diagram){.n_orders = 3, .order = orders, .first = first, .n_poles = NP,
-                             .pole = poles};
+    return (vb_stab_diagram){
+        .n_orders = 3, .order = orders, .first = first, .n_poles = NP, .pole = poles};
 }
 
 static const vb_series *find(const vb_panel *p, const char *label)
@@ -59,8 +61,7 @@ Test(plot_stab, series_hold_the_poles_by_status)
             for (int q = 0; q < NP; q++)
                 hit |= poles[q].status == st[i] && poles[q].freq_hz == s->x[k] &&
                        (double)poles[q].order == s->y[k];
-            cr_assert(hit, "%s point %zu (%g, %g) is no such pole", names[i], k, s->x[k],
-                      s->y[k]);
+            cr_assert(hit, "%s point %zu (%g, %g) is no such pole", names[i], k, s->x[k], s->y[k]);
         }
     }
     /* the backdrop: largest value at the top order, the rest log-scaled */

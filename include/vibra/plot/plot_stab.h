@@ -49,8 +49,8 @@ extern "C" {
  * draw (no pole and no backdrop), a selected index out of range, a
  * non-finite value, frequencies not increasing. VB_ENOMEM. */
 int vb_plot_stab_figure(const vb_stab_diagram *d, size_t n_freq, const double *freq_hz,
-                        const double *backdrop, const size_t *sel, size_t n_sel,
-                        const char *title, vb_figure **fig, vb_error *err);
+                        const double *backdrop, const size_t *sel, size_t n_sel, const char *title,
+                        vb_figure **fig, vb_error *err);
 
 #ifdef __cplusplus
 }
