@@ -7,7 +7,7 @@ R = Re X^H X, S_o = Re X^H Y_o, T_o = Re Y_o^H Y_o, M = sum_o T_o - S_o^T R^-1 S
 (R^-1 by numpy.linalg.eigh with the small eigenvalues dropped, as in C),
 then per order the leading block solved (numpy.linalg.solve), the block
 companion matrix and numpy.linalg.eig (eigenvalues and vectors, the
-participation vectors being its last block rows), s = -ln(z) / dt, Im s > 0.
+participation vectors being its last block rows), s = -ln(z) / dt, Im s > 0, |s| / 2 pi in the band.
 
 usage: lscf_numpy.py DIR P_MAX
 Reads DIR/frf.bin (bench_ema --dump), prints numpy_s (best of 3) and, when
@@ -63,7 +63,8 @@ def lscf(f, H, orders):
             C[m - ni:, j * ni:(j + 1) * ni] = -alpha[j * ni:(j + 1) * ni, :].T
         z, V = np.linalg.eig(C)
         s = -np.log(z) / dt
-        keep = (z.imag < 0) & (s.imag > 0)
+        keep = (z.imag < 0) & (s.imag > 0) & (np.abs(s) >= 2 * np.pi * f[0]) & \
+            (np.abs(s) <= 2 * np.pi * f[-1])
         s = s[keep]
         part = V[m - ni:, keep]
         order = np.argsort(np.abs(s))
@@ -83,15 +84,15 @@ def compare(poles, d):
     for p, (s, _) in sorted(poles.items()):
         mine = lib[lib[:, 0] == p]
         sl = mine[:, 1] + 1j * mine[:, 2]
-        if p < 2 * t.size or not s.size or not sl.size:
-            continue  # too low an order for every mode
+        if p < 40 or not s.size or not sl.size:
+            continue  # from order 40: every mode is there, one reference or three
         near = s[np.abs(s[None, :] - t[:, None]).argmin(axis=1)]
         e_np = np.abs(near - t) / np.abs(t)
         e_lib = np.abs(sl[None, :] - t[:, None]).min(axis=1) / np.abs(t)
         diff = np.abs(sl[None, :] - near[:, None]).min(axis=1) / np.abs(near)
         rows.append((p, diff.max(), e_np.max(), e_lib.max()))
     for p, df, en, el in rows:
-        if p in (24, 40, 60, 80):
+        if p in (40, 60, 80):
             print(f"order {p}: vibra vs numpy {df:.1e}, numpy vs true {en:.1e}, "
                   f"vibra vs true {el:.1e} (max over the modes, relative)")
     if rows:
