@@ -54,7 +54,9 @@
  *     M_ll alpha_lo = -M_lp,  alpha_lo = [alpha_0; ...; alpha_{p-1}]
  * (M_ll the leading p N_i block, M_lp the next N_i columns), by Cholesky
  * (dposv), or, when M_ll is numerically singular (noise-free data fitted
- * above its order), by the pseudo-inverse from its eigen-decomposition.
+ * above its order, over-specified poly-reference orders whose matrix
+ * fractions are not unique), by the pseudo-inverse from its
+ * eigen-decomposition.
  * The z-domain model is not exact for a continuous-time modal model: at the
  * minimal order (2 N_modes / N_i) the poles are biased (measured: 3e-5 to
  * 6e-5 relative, tests/data/README.md), from about twice that order on they
@@ -89,7 +91,12 @@
  *
  * Cost: two dgemm of (q+1) x N_f by N_f x N_o N_i (the transforms), then per
  * output a (q+1)-row product and a dsyrk of rank q+1 on the ((p_max+1) N_i)^2
- * matrix, then per order an O((p N_i)^3) solve and eigenproblem.
+ * matrix, then per order an O((p N_i)^3) solve and eigenproblem. Measured
+ * (bench/bench_ema.sh, 100 FRFs x 4000 lines, orders 2..80, one thread):
+ * 0.12 s with one reference, 22x faster than the same algorithm in NumPy
+ * and 7x faster than the BLAS calls alone of forming the normal equations
+ * from the data matrices; 1.2 s with three references (13x, 3x), where the
+ * per-order eigenproblems of size up to 240 dominate.
  *
  * Validated (tests/ident/test_ema_lscf.c): noise-free FRF sets of modal sums
  * (single and poly-reference, real and complex modes, two modes 0.7 %
@@ -100,7 +107,7 @@
  * (dgels on the unreduced equations) to 1e-10 for the stable poles (1e-8
  * for the unstable noise poles); with 40 dB noise every mode has a pole
  * within 0.1 % in frequency and 5 % in damping at every order from twice
- * the minimal one.
+ * the minimal one, and vb_stab_select picks exactly the physical modes.
  */
 #include <cblas.h>
 #include <complex.h>
