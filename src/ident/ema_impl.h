@@ -57,4 +57,23 @@ int ema_peak_pick(const vb_frfset *set, size_t k_lo, size_t k_hi, const vb_ema_o
 int ema_circle_fit(const vb_frfset *set, size_t k_lo, size_t k_hi, const vb_ema_opts *opts,
                    vb_ema_result *res, vb_error *err);
 
+/* Helpers shared by ema.c, ema_peak.c and ema_lsfd.c. */
+/* res->mode[0..n_modes) with shape and residue arrays (zeroed), stab_index
+ * (size_t)-1; res->n_out, n_ref set before. VB_ENOMEM (res keeps what was
+ * made, for vb_ema_result_free). */
+int ema_modes_alloc(vb_ema_result *res, size_t n_modes, vb_error *err);
+/* s = -zeta w + i w sqrt(1 - zeta^2), w = 2 pi freq_hz. */
+void ema_pole_from_modal(double freq_hz, double zeta, double *s_re, double *s_im);
+/* (i w)^p; the power p of the set's kind (unknown: 0, receptance). */
+void ema_iw_power(double w, int p, double *re, double *im);
+int ema_kind_power(const vb_frfset *set);
+/* res->fit_error (allocated here) from vb_ema_synthesise over [k_lo, k_hi). */
+int ema_fit_error(const vb_frfset *set, vb_ema_result *res, vb_error *err);
+/* mode m's shape from its residues (ema_lsfd's rule above). */
+int ema_shape_from_residues(vb_ema_result *res, size_t m, vb_error *err);
+/* The dominant left singular vector of the n x nc complex matrix (column
+ * major, column c at re + c * n) into u (LAPACK zgesvd). VB_ELAPACK. */
+int ema_dominant_vector(size_t n, size_t nc, const double *re, const double *im, double *u_re,
+                        double *u_im, vb_error *err);
+
 #endif
