@@ -42,6 +42,7 @@ extern const cli_command cmd_duffing;
 extern const cli_command cmd_batch;
 extern const cli_command cmd_store;
 extern const cli_command cmd_trend;
+extern const cli_command cmd_ema;
 extern const cli_command cmd_alarms;
 
 #endif

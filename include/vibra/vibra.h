@@ -130,6 +130,9 @@
 #include "vibra/nonlinear/sweep.h"
 #include "vibra/write/sweep_write.h"
 #include "vibra/io/batch_manifest.h"
+#include "vibra/io/frfset_io.h"
+#include "vibra/io/geometry_io.h"
+#include "vibra/write/ema_write.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot.h"
 #include "vibra/plot/plot_response.h"
@@ -161,6 +164,8 @@
 #include "vibra/plot/plot_phase.h"
 #include "vibra/plot/plot_sweep.h"
 #include "vibra/plot/plot_trend.h"
+#include "vibra/plot/plot_ema.h"
+#include "vibra/report/report_ema.h"
 #endif
 
 #endif
