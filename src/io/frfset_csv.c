@@ -58,6 +58,8 @@ int vb_dof_label_parse(const char *s, vb_dof_label *d, vb_error *err)
             }
             break;
         }
+    int bare = 0; /* the whole text a signed direction: no point */
+    if ((s[0] == '+' || s[0] == '-') && vb_dof_dir_parse(s, &bare, NULL) == VB_OK) cut = 0;
     if (cut == 0 || cut >= VB_DOF_NAME_MAX)
         return vb_error_set(err, VB_EINVAL, "DOF '%s': need a point name of 1 to %d characters "
                             "and an optional direction (+X, -Z, +RY, ...)",
@@ -211,9 +213,11 @@ static int read_rows(rec_lines *L, csv_meta *m, csv_rows *r, long *first)
         }
         double v[MAX_COLS];
         size_t cnt = 0, bad = 0;
-        if (rec_scan(s, n, v, MAX_COLS, &cnt, &bad))
+        if (rec_scan(s, n, v, MAX_COLS, &cnt, &bad)) {
+            while (bad > 0 && !strchr(",; \t", s[bad - 1])) bad--; /* the token's start */
             return rec_fail(L, L->line, VB_EPARSE, "'%.*s' is not a finite number",
                             rec_token_len(s + bad, n - bad), s + bad);
+        }
         if (cnt != (size_t)c.n)
             return rec_fail(L, L->line, VB_EPARSE, "%zu values where the header names %d columns",
                             cnt, c.n);

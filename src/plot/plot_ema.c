@@ -49,17 +49,24 @@ static int finish(vb_plot_owned *o, int st, vb_figure **fig, vb_error *err)
 
 /* ---- MAC ---- */
 
+/* Sub-cells per MAC cell: the map is drawn on a grid SUB times finer, each
+ * cell repeated, so every mode's cell is a clear square whatever way the
+ * renderer places the first and last cells. */
+#define SUB 16
+
 static int mac_build(vb_plot_owned *o, const vb_ema_result *r)
 {
-    size_t n = r->n_modes, no = r->n_out;
+    size_t n = r->n_modes, no = r->n_out, ng = n * SUB;
     double *ax = vb_plot_owned_alloc(o, n, sizeof(double));
-    double *z = vb_plot_owned_alloc(o, n * n, sizeof(double));
+    double *gx = vb_plot_owned_alloc(o, ng, sizeof(double));
+    double *z = vb_plot_owned_alloc(o, ng * ng, sizeof(double));
     double *sh = vb_plot_owned_alloc(o, 2 * n * no, sizeof(double));
     char *lab = vb_plot_owned_alloc(o, n, LAB);
     const char **labp = vb_plot_owned_alloc(o, n, sizeof(char *));
     vb_colormap *map = vb_plot_owned_alloc(o, 1, sizeof *map);
     vb_panel *p = vb_plot_owned_alloc(o, 1, sizeof *p);
-    if (!ax || !z || !sh || !lab || !labp || !map || !p) return VB_ENOMEM;
+    if (!ax || !gx || !z || !sh || !lab || !labp || !map || !p) return VB_ENOMEM;
+    for (size_t k = 0; k < ng; k++) gx[k] = 0.5 + ((double)k + 0.5) / SUB;
     for (size_t m = 0; m < n; m++) {
         ax[m] = (double)(m + 1);
         memcpy(sh + m * no, r->mode[m].shape_re, no * sizeof(double));
@@ -70,10 +77,10 @@ static int mac_build(vb_plot_owned *o, const vb_ema_result *r)
     double *mac = vb_malloc(n * n * sizeof *mac);
     if (!mac) return VB_ENOMEM;
     vb_mac_matrix(no, n, sh, sh + n * no, no, n, sh, sh + n * no, no, mac);
-    for (size_t i = 0; i < n; i++)
-        for (size_t j = 0; j < n; j++) z[i + n * j] = mac[i * n + j];
+    for (size_t i = 0; i < ng; i++)
+        for (size_t j = 0; j < ng; j++) z[i + ng * j] = mac[(i / SUB) * n + j / SUB];
     free(mac);
-    *map = (vb_colormap){.nx = n, .ny = n, .x = ax, .y = ax, .z = z, .label = "MAC", .zmin = 0,
+    *map = (vb_colormap){.nx = ng, .ny = ng, .x = gx, .y = gx, .z = z, .label = "MAC", .zmin = 0,
                          .zmax = 1};
     vb_axis a = {.label = "mode (Hz)", .min = 0.5, .max = (double)n + 0.5, .n_ticks = n,
                  .tick_at = ax, .tick_labels = labp};
@@ -147,7 +154,7 @@ int vb_plot_ema_frf_figure(const vb_frfset *set, const vb_ema_result *res, size_
     char a[VB_DOF_NAME_MAX + 8], b[VB_DOF_NAME_MAX + 8], t[160];
     vb_dof_label_format(&set->out[o], a, sizeof a);
     vb_dof_label_format(&set->ref[r], b, sizeof b);
-    snprintf(t, sizeof t, "FRF %s / %s: measured and synthesised (%s, fit error %.3g)", a, b,
+    snprintf(t, sizeof t, "FRF %s / %s, %s fit error %.2g", a, b,
              vb_ema_method_name(res->method), res->fit_error ? res->fit_error[r * set->n_out + o] : 0);
     vb_plot_owned *ow = owned_new(t);
     if (!ow) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
