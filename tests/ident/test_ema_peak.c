@@ -21,6 +21,7 @@
 
 #include "check.h"
 #include "ema_synth.h"
+#include "vibra/base/alloc.h"
 #include "vibra/ident/ema.h"
 #include "vibra/ident/mac.h"
 
@@ -125,5 +126,28 @@ Test(ema_peak, errors)
     cr_assert_eq(vb_ema_method_parse("prony", &mm, &err), VB_EINVAL);
     cr_assert(strstr(err.message, "lscf"), "%s", err.message);
     cr_assert_str_eq(vb_ema_method_name(VB_EMA_LSCE), "lsce");
+    vb_frfset_free(s);
+}
+
+Test(ema_circle, fault_injection)
+{
+    synth_model m = model(VB_FRF_KIND_MOBILITY);
+    vb_frfset *s = synth_set(&m, 801, 0, 0.1, 0, 1);
+    vb_ema_opts o = vb_ema_opts_default();
+    o.method = VB_EMA_CIRCLE;
+    for (long n = 1;; n++) {
+        vb_ema_result res;
+        vb_error err;
+        vb_alloc_fail_at(n, 0);
+        int rc = vb_ema_identify(s, &o, &res, &err);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        if (!failed) {
+            cr_assert_eq(rc, VB_OK, "%s", err.message);
+            vb_ema_result_free(&res);
+            break;
+        }
+        cr_assert_eq(rc, VB_ENOMEM, "allocation %ld: status %d (%s)", n, rc, err.message);
+    }
     vb_frfset_free(s);
 }

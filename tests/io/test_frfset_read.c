@@ -16,6 +16,7 @@
 
 #include "check.h"
 #include "refdata.h"
+#include "vibra/base/alloc.h"
 #include "vibra/io/frfset_io.h"
 #include "vibra/io/geometry_io.h"
 
@@ -509,4 +510,38 @@ Test(geometry, pyuff_testlab_nodes_and_lines)
     size_t a = vb_geometry_find(g, "2"), b = vb_geometry_find(g, "5");
     cr_assert(g->line[0] == a && g->line[1] == b, "first segment %zu-%zu", g->line[0], g->line[1]);
     vb_geometry_free(g);
+}
+
+/* Every allocation made to fail in turn: VB_ENOMEM, nothing leaked (ASan build). */
+static void inject(const char *path)
+{
+    for (long n = 1;; n++) {
+        vb_frfset *s = NULL;
+        vb_error err;
+        vb_alloc_fail_at(n, 0);
+        int rc = read_set(path, &s, &err);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        if (!failed) {
+            cr_assert_eq(rc, VB_OK, "%s", err.message);
+            vb_frfset_free(s);
+            break;
+        }
+        cr_assert_eq(rc, VB_ENOMEM, "allocation %ld: status %d (%s)", n, rc, err.message);
+        cr_assert_null(s);
+    }
+}
+
+Test(frfset_manifest, fault_injection)
+{
+    manifest_dir();
+    const char *p = put("m.yaml", "frfs:\n  - {file: a.csv, point: 1, reference: 1}\n"
+                                  "  - {file: b.csv, point: 2, reference: 1}\n");
+    char path[160];
+    snprintf(path, sizeof path, "%s", p);
+    inject(path);
+    const char *u = write_uff("f.uff", 2, 2, 7, 1, 0);
+    snprintf(path, sizeof path, "%s", u);
+    inject(path);
+    cleanup();
 }
