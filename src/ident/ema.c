@@ -24,9 +24,10 @@
 
 #define TWO_PI 6.283185307179586476925286766559
 
-/* The parametric estimators live in ema_lsce.c and ema_lscf.c. */
+/* The parametric estimators live in ema_lsce.c and ema_lscf.c; LSCE is
+ * referenced weakly until its file is in the tree (a NULL address then:
+ * VB_EUNSUPPORTED). */
 #pragma weak ema_lsce_poles
-#pragma weak ema_lscf_poles
 
 static const vb_enum_entry METHODS[] = {
     {"peak", VB_EMA_PEAK},
@@ -63,16 +64,6 @@ vb_ema_opts vb_ema_opts_default(void)
     o.residuals = 1;
     o.lsfd = 0;
     return o;
-}
-
-void ema_order_poles_free(ema_order_poles *p)
-{
-    if (!p) return;
-    free(p->s_re);
-    free(p->s_im);
-    free(p->part_re);
-    free(p->part_im);
-    memset(p, 0, sizeof *p);
 }
 
 static void mode_free(vb_ema_mode *m)

@@ -1,96 +1,86 @@
 /*
- * ema_synth.h: closed-form FRF sets for the EMA tests (test_ema_lsfd.c,
- * test_ema_peak.c), written independently of src/ident with C99 complex
- * arithmetic:
- *   H_or(w) = (i w)^p [ sum_m ( A_orm / (i w - s_m) + conj(A_orm) / (i w - conj s_m) )
- *                       + UR_or - LR_or / w^2 ],
- *   s_m = -zeta_m w_m + i w_m sqrt(1 - zeta_m^2),  A_orm = psi_om L_rm,
- * plus optional complex Gaussian noise of rms noise_rel times each FRF's rms
- * (seeded, Box-Muller on test_rand).
+ * ema_synth.h: synthetic FRF sets for the parametric EMA tests
+ * (test_ema_lscf.c, test_ema_lsce.c), in closed form from a modal model:
+ *     H_or(w) = sum_m ( A_orm / (i w - s_m) + conj(A_orm) / (i w - conj s_m) ),
+ *     A_orm = psi_om L_rm,  s_m = -zeta_m w_m + i w_m sqrt(1 - zeta_m^2),
+ * receptance, on a uniform grid; and seeded complex Gaussian noise at a
+ * stated signal-to-noise ratio per FRF. Header-only (static functions), so
+ * each test file is one translation unit as the build expects.
  */
 #ifndef VIBRA_TESTS_EMA_SYNTH_H
 #define VIBRA_TESTS_EMA_SYNTH_H
-#define SYNTH_PI 3.14159265358979323846
 
 #include <complex.h>
-#include <stdio.h>
 #include <math.h>
-#include <string.h>
+#include <stdlib.h>
 
 #include "check.h"
 #include "vibra/ident/frfset.h"
 
-typedef struct synth_model {
+#define SYN_PI 3.14159265358979323846
+#define SYN_MAX_MODES 8
+#define SYN_MAX_DOF 16
+
+typedef struct syn_model {
     size_t n_modes, n_out, n_ref;
-    const double *f_hz, *zeta;   /* n_modes */
-    const double *psi_re, *psi_im; /* n_out per mode, mode m at m * n_out; psi_im may be NULL */
-    const double *l_re, *l_im;     /* n_ref per mode; l_im may be NULL */
-    double ur_re, ur_im, lr_re, lr_im; /* residuals, times (1 + 0.1 j) for FRF j */
-    int kind;                      /* vb_frf_kind, power p */
-} synth_model;
+    double f_hz[SYN_MAX_MODES], zeta[SYN_MAX_MODES];
+    double complex psi[SYN_MAX_MODES][SYN_MAX_DOF]; /* shape over the responses */
+    double complex L[SYN_MAX_MODES][SYN_MAX_DOF];   /* participation over the references */
+} syn_model;
 
-static inline double complex synth_residue(const synth_model *m, size_t o, size_t r, size_t k)
+static double complex syn_pole(const syn_model *m, size_t j)
 {
-    double complex psi = m->psi_re[k * m->n_out + o] + I * (m->psi_im ? m->psi_im[k * m->n_out + o] : 0);
-    double complex l = m->l_re[k * m->n_ref + r] + I * (m->l_im ? m->l_im[k * m->n_ref + r] : 0);
-    return psi * l;
+    double w = 2 * SYN_PI * m->f_hz[j], z = m->zeta[j];
+    return CMPLX(-z * w, w * sqrt(1 - z * z));
 }
 
-static inline double complex synth_pole(const synth_model *m, size_t k)
+/* The set on lines f0 + k df, k < nf. */
+static vb_frfset *syn_set(const syn_model *m, size_t nf, double f0, double df)
 {
-    double w = 2 * SYNTH_PI * m->f_hz[k], z = m->zeta[k];
-    return -z * w + I * w * sqrt(1 - z * z);
-}
-
-static inline double synth_gauss(unsigned long long *st)
-{
-    double u = test_rand(st), v = test_rand(st);
-    if (u < 1e-300) u = 1e-300;
-    return sqrt(-2 * log(u)) * cos(2 * SYNTH_PI * v);
-}
-
-static inline vb_frfset *synth_set(const synth_model *m, size_t n_freq, double f0, double df,
-                                   double noise_rel, unsigned long long seed)
-{
-    vb_frfset *s = NULL;
-    vb_error err;
-    cr_assert_eq(vb_frfset_create(n_freq, m->n_out, m->n_ref, &s, &err), VB_OK);
-    s->kind = (vb_frf_kind)m->kind;
-    for (size_t k = 0; k < n_freq; k++) s->freq_hz[k] = f0 + (double)k * df;
-    for (size_t o = 0; o < m->n_out; o++) {
-        snprintf(s->out[o].point, sizeof s->out[o].point, "%zu", o + 1);
-        s->out[o].dir = 3;
-    }
-    for (size_t r = 0; r < m->n_ref; r++) {
-        snprintf(s->ref[r].point, sizeof s->ref[r].point, "%zu", 2 * r + 1);
-        s->ref[r].dir = 3;
-    }
-    unsigned long long st = seed;
+    vb_frfset *set = NULL;
+    cr_assert_eq(vb_frfset_create(nf, m->n_out, m->n_ref, &set, NULL), VB_OK);
+    set->kind = VB_FRF_KIND_RECEPTANCE;
+    for (size_t k = 0; k < nf; k++)
+        set->freq_hz[k] = f0 + (double)k * df;
     for (size_t r = 0; r < m->n_ref; r++)
         for (size_t o = 0; o < m->n_out; o++) {
-            size_t j = r * m->n_out + o, i0 = vb_frfset_index(s, o, r);
-            double g = 1 + 0.1 * (double)j, ss = 0;
-            for (size_t k = 0; k < n_freq; k++) {
-                double w = 2 * SYNTH_PI * s->freq_hz[k];
-                double complex iw = I * w, h = 0;
-                for (size_t q = 0; q < m->n_modes; q++) {
-                    double complex a = synth_residue(m, o, r, q), p = synth_pole(m, q);
-                    h += a / (iw - p) + conj(a) / (iw - conj(p));
+            size_t at = vb_frfset_index(set, o, r);
+            for (size_t k = 0; k < nf; k++) {
+                double complex iw = I * 2 * SYN_PI * set->freq_hz[k], h = 0;
+                for (size_t j = 0; j < m->n_modes; j++) {
+                    double complex A = m->psi[j][o] * m->L[j][r], s = syn_pole(m, j);
+                    h += A / (iw - s) + conj(A) / (iw - conj(s));
                 }
-                h += g * (m->ur_re + I * m->ur_im);
-                if (w > 0) h -= g * (m->lr_re + I * m->lr_im) / (w * w);
-                for (int q = 0; q < m->kind; q++) h *= iw;
-                s->re[i0 + k] = creal(h);
-                s->im[i0 + k] = cimag(h);
-                ss += creal(h) * creal(h) + cimag(h) * cimag(h);
-            }
-            double sd = noise_rel * sqrt(ss / (double)n_freq / 2);
-            for (size_t k = 0; noise_rel > 0 && k < n_freq; k++) {
-                s->re[i0 + k] += sd * synth_gauss(&st);
-                s->im[i0 + k] += sd * synth_gauss(&st);
+                set->re[at + k] = creal(h), set->im[at + k] = cimag(h);
             }
         }
-    return s;
+    for (size_t o = 0; o < m->n_out; o++)
+        snprintf(set->out[o].point, VB_DOF_NAME_MAX, "%zu", o + 1), set->out[o].dir = 3;
+    for (size_t r = 0; r < m->n_ref; r++)
+        snprintf(set->ref[r].point, VB_DOF_NAME_MAX, "%zu", r + 1), set->ref[r].dir = 3;
+    return set;
+}
+
+static double syn_gauss(unsigned long long *state)
+{
+    double u = test_rand(state), v = test_rand(state);
+    if (u < 1e-300) u = 1e-300;
+    return sqrt(-2 * log(u)) * cos(2 * SYN_PI * v);
+}
+
+/* Complex Gaussian noise on every FRF: per line, variance (rms |H| over the
+ * FRF)^2 10^(-snr_db/10), split equally between real and imaginary parts. */
+static void syn_noise(vb_frfset *set, double snr_db, unsigned long long seed)
+{
+    unsigned long long st = seed;
+    for (size_t c = 0; c < set->n_out * set->n_ref; c++) {
+        double *re = set->re + c * set->n_freq, *im = set->im + c * set->n_freq, p = 0;
+        for (size_t k = 0; k < set->n_freq; k++)
+            p += re[k] * re[k] + im[k] * im[k];
+        double sd = sqrt(p / (double)set->n_freq * pow(10, -snr_db / 10) / 2);
+        for (size_t k = 0; k < set->n_freq; k++)
+            re[k] += sd * syn_gauss(&st), im[k] += sd * syn_gauss(&st);
+    }
 }
 
 #endif

@@ -2,7 +2,7 @@
  * test_ema_lsfd.c: the least-squares frequency-domain fit of residues and
  * residuals with the poles fixed (src/ident/ema_lsfd.c), and the EMA
  * pipeline's synthesis and fit error, on closed-form FRF sets
- * (ema_synth.h; tests/data/README.md, "Experimental modal analysis").
+ * (ema_fixture.h; tests/data/README.md, "Experimental modal analysis").
  *
  *   - exact poles, residues and residuals, no noise: residues, residuals and
  *     shapes recovered to 1e-10 (relative to the largest), the synthesised
@@ -15,7 +15,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "ema_synth.h"
+#include "ema_fixture.h"
 #include "ident/ema_impl.h"
 #include "vibra/base/alloc.h"
 #include "vibra/ident/ema.h"

@@ -1,7 +1,7 @@
 /*
  * test_ema_peak.c: the single-mode methods (src/ident/ema_peak.c), peak
  * picking with half-power damping and the Kennedy-Pancu circle fit, on
- * closed-form FRF sets of three well-separated modes (ema_synth.h;
+ * closed-form FRF sets of three well-separated modes (ema_fixture.h;
  * tests/data/README.md, "Experimental modal analysis").
  *
  * Tolerances are what these methods achieve on well-separated light
@@ -20,7 +20,7 @@
 #include <stdlib.h>
 
 #include "check.h"
-#include "ema_synth.h"
+#include "ema_fixture.h"
 #include "vibra/base/alloc.h"
 #include "vibra/ident/ema.h"
 #include "vibra/ident/mac.h"
