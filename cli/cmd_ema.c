@@ -163,9 +163,8 @@ static int plot(const vb_frfset *set, const vb_ema_result *r, const vb_geometry 
     vb_figure *fig = NULL;
     int st;
     if (strcmp(what, "stab") == 0)
-        return cli_fail(2, "ema: the stabilisation diagram figure is not built into this vibra; "
-                           "--stabilisation lists it in the table output");
-    if (strcmp(what, "mac") == 0)
+        st = vb_plot_ema_stab_figure(set, r, &fig, &err);
+    else if (strcmp(what, "mac") == 0)
         st = vb_plot_ema_mac_figure(r, &fig, &err);
     else if (strcmp(what, "shapes") == 0)
         st = vb_plot_ema_shapes_figure(set, r, g, NULL, &fig, &err);

@@ -17,6 +17,7 @@
 #include "vibra/base/alloc.h"
 #include "vibra/ident/mac.h"
 #include "vibra/plot/plot_ema.h"
+#include "vibra/plot/plot_stab.h"
 
 #define PI_ 3.1415926535897932384626433832795
 #define LAB 48
@@ -323,4 +324,34 @@ int vb_plot_ema_shapes_figure(const vb_frfset *set, const vb_ema_result *res,
                                       : "mode shapes (normalised, largest component 1)");
     if (!o) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
     return finish(o, geom ? shapes_geom(o, &c) : shapes_index(o, &c), fig, err);
+}
+
+/* ---- stabilisation ---- */
+
+int vb_plot_ema_stab_figure(const vb_frfset *set, const vb_ema_result *res, vb_figure **fig,
+                            vb_error *err)
+{
+    *fig = NULL;
+    if (res->stab.n_orders == 0)
+        return vb_error_set(err, VB_EINVAL, "stabilisation plot: method %s makes no diagram "
+                            "(lsce and lscf do)", vb_ema_method_name(res->method));
+    size_t nk = res->k_hi - res->k_lo, ns = 0;
+    double *P = vb_malloc(set->n_freq * sizeof *P);
+    size_t *sel = vb_malloc((res->n_modes + 1) * sizeof *sel);
+    if (!P || !sel) {
+        free(P);
+        free(sel);
+        return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
+    }
+    vb_frfset_power_sum(set, P);
+    for (size_t m = 0; m < res->n_modes; m++)
+        if (res->mode[m].stab_index < res->stab.n_poles) sel[ns++] = res->mode[m].stab_index;
+    char title[96];
+    snprintf(title, sizeof title, "stabilisation diagram (%s), %zu modes selected",
+             vb_ema_method_name(res->method), ns);
+    int st = vb_plot_stab_figure(&res->stab, nk, set->freq_hz + res->k_lo, P + res->k_lo, sel, ns,
+                                 title, fig, err);
+    free(P);
+    free(sel);
+    return st;
 }

@@ -123,14 +123,15 @@ static void chosen_frfs(const vb_frfset *set, const vb_ema_result *r, size_t *dp
         if (r->fit_error[j] > r->fit_error[*worst]) *worst = j;
 }
 
-enum { FIG_MAC, FIG_SHAPES, FIG_FRF };
+enum { FIG_MAC, FIG_SHAPES, FIG_FRF, FIG_STAB };
 
 /* Build figure `which` (FRF j for FIG_FRF) and add it with caption. */
 static int figure(vb_report *rep, int which, const vb_frfset *set, const vb_ema_result *res,
                   const vb_geometry *geom, size_t j, const char *caption, vb_error *err)
 {
     vb_figure *fig = NULL;
-    int st = which == FIG_MAC      ? vb_plot_ema_mac_figure(res, &fig, err)
+    int st = which == FIG_STAB     ? vb_plot_ema_stab_figure(set, res, &fig, err)
+             : which == FIG_MAC    ? vb_plot_ema_mac_figure(res, &fig, err)
              : which == FIG_SHAPES ? vb_plot_ema_shapes_figure(set, res, geom, NULL, &fig, err)
                                    : vb_plot_ema_frf_figure(set, res, j % set->n_out,
                                                             j / set->n_out, &fig, err);
@@ -146,6 +147,9 @@ int vb_report_ema(vb_report *rep, const vb_frfset *set, const vb_ema_result *res
     if (!st) st = facts(rep, set, res, err);
     if (!st && stab_fig)
         st = vb_report_figure(rep, stab_fig, "Stabilisation diagram over the model orders", err);
+    else if (!st && res->stab.n_orders)
+        st = figure(rep, FIG_STAB, set, res, geom, 0, "Stabilisation diagram over the model orders",
+                    err);
     if (!st && res->n_modes) st = mode_table(rep, res, err);
     if (!st && res->n_modes >= 2) {
         st = figure(rep, FIG_MAC, set, res, geom, 0, "Auto-MAC matrix", err);

@@ -65,13 +65,13 @@ int vb_ema_write_table(FILE *out, const vb_frfset *set, const vb_ema_result *r)
     return ferror(out) ? VB_EIO : VB_OK;
 }
 
-static const char STATUS_CHAR[] = {'o', 'f', 'd', 'v', 's'};
+static const char STATUS_CHAR[] = {'o', 'f', 'd', 'v', '+'};
 
 int vb_ema_write_stab(FILE *out, const vb_ema_result *r)
 {
     if (!result_finite(r)) return VB_ERANGE;
     const vb_stab_diagram *d = &r->stab;
-    fprintf(out, "# stabilisation: o new, f frequency, d + damping, v + vector, s stable\n");
+    fprintf(out, "# stabilisation: o new, f frequency, d frequency + damping, v frequency + vector, + stable\n");
     for (size_t i = 0; i < d->n_orders; i++) {
         fprintf(out, "order %3zu:", d->order[i]);
         for (size_t p = d->first[i]; p < d->first[i + 1]; p++) {

@@ -49,6 +49,40 @@ expect_status 0
 cp "$WORK/stdout" "$WORK/ema.json"
 compare_modes 2e-3 0.05
 
+case_begin "lscf: stabilisation diagram, selection, LSFD: 0.01 % frequency, 0.5 % damping"
+run ema "$WORK/frfs.yaml" --method lscf --format json
+expect_status 0
+cp "$WORK/stdout" "$WORK/ema.json"
+compare_modes 1e-4 5e-3
+python3 - "$WORK/ema.json" <<'PY' || fail "stabilisation JSON"
+import json, sys
+e = json.load(open(sys.argv[1]))
+o = e["stabilisation"]["orders"]
+assert o[0]["order"] == 2 and o[-1]["order"] == 40, (o[0]["order"], o[-1]["order"])
+st = {p["status"] for x in o for p in x["poles"]}
+assert "stable" in st and st <= {"new", "freq", "damp", "vec", "stable"}, st
+PY
+
+case_begin "lscf --stabilisation: the listing and the diagram figure"
+run ema "$WORK/frfs.yaml" --method lscf --stabilisation --plot "$WORK/stab.svg" --plot-data "$WORK/stab.csv"
+expect_status 0
+expect_stdout_has '^order  40:'
+expect_stdout_has '2.1841+'
+grep -q '<svg' "$WORK/stab.svg" || fail "no stabilisation SVG"
+run ema "$WORK/frfs.yaml" --method circle --figure stab --plot "$WORK/x.svg"
+expect_status 2
+expect_stderr_has 'makes no diagram'
+
+case_begin "lscf report has the stabilisation diagram"
+run ema "$WORK/frfs.yaml" --method lscf --report "$WORK/rl.html"
+expect_status 0
+grep -q 'Stabilisation diagram' "$WORK/rl.html" || fail "no stabilisation figure in the report"
+
+case_begin "lscf: too few orders for a stable pole exits 1 naming them"
+run ema "$WORK/frfs.yaml" --method lscf --order-max 4
+expect_status 1
+expect_stderr_has 'orders 2..4'
+
 case_begin "circle poles with LSFD and residuals fit every FRF to 1 %"
 run ema "$WORK/frfs.yaml" --method circle --lsfd --format json
 expect_status 0

@@ -242,3 +242,53 @@ Test(ema_lsfd, fault_injection)
     }
     vb_frfset_free(s);
 }
+
+/* The parametric pipeline: LSCF poles over orders, the stabilisation
+ * diagram and its selection, LSFD shapes with residuals; two references,
+ * accelerance, noise 1 % rms (SNR 40 dB): frequencies within 0.1 %, damping
+ * within 5 %, shapes MAC > 0.99 (issue 17's targets), each pole stable in
+ * the diagram. */
+Test(ema_lsfd, identify_lscf_two_references_noise_40db)
+{
+    synth_model m = model(2, VB_FRF_KIND_ACCELERANCE, 1);
+    vb_frfset *s = synth_set(&m, 1201, 0, 0.05, 0.01, 4242);
+    vb_ema_opts o = vb_ema_opts_default();
+    o.method = VB_EMA_LSCF;
+    o.band_lo_hz = 5;
+    o.band_hi_hz = 55;
+    o.order_max = 30;
+    vb_ema_result res;
+    vb_error err;
+    int rc = vb_ema_identify(s, &o, &res, &err);
+    cr_assert_eq(rc, VB_OK, "%s", err.message);
+    cr_assert_eq(res.n_modes, 3, "%zu modes", res.n_modes);
+    cr_assert_gt(res.stab.n_orders, 0);
+    for (size_t q = 0; q < 3; q++) {
+        const vb_ema_mode *md = &res.mode[q];
+        cr_log_info("lscf mode %zu: f %.6g (%.3g %%) zeta %.5g (%.3g %%)", q + 1, md->freq_hz,
+                    100 * (md->freq_hz / F[q] - 1), md->zeta, 100 * (md->zeta / Z[q] - 1));
+        check_close(md->freq_hz, F[q], 1e-3, 0);
+        check_close(md->zeta, Z[q], 0.05, 0);
+        double mac = vb_mac(6, md->shape_re, md->shape_im, PSI_RE + 6 * q, PSI_IM + 6 * q);
+        cr_assert_gt(mac, 0.99, "mode %zu MAC %g", q + 1, mac);
+        cr_assert_lt(md->stab_index, res.stab.n_poles);
+        cr_assert_eq(res.stab.pole[md->stab_index].status, VB_STAB_STABLE);
+    }
+    vb_ema_result_free(&res);
+    vb_frfset_free(s);
+}
+
+Test(ema_lsfd, lscf_without_stable_pole_is_enocon)
+{
+    synth_model m = model(1, VB_FRF_KIND_RECEPTANCE, 0);
+    vb_frfset *s = synth_set(&m, 1201, 0, 0.05, 0, 1);
+    vb_ema_opts o = vb_ema_opts_default();
+    o.method = VB_EMA_LSCF;
+    o.order_min = 2;
+    o.order_max = 4; /* two orders: no pole can be stable in 5 */
+    vb_ema_result res;
+    vb_error err;
+    cr_assert_eq(vb_ema_identify(s, &o, &res, &err), VB_ENOCONV);
+    cr_assert(strstr(err.message, "orders 2..4"), "%s", err.message);
+    vb_frfset_free(s);
+}

@@ -3,8 +3,9 @@
  * (vibra/ident/ema.h): the auto-MAC matrix as a colour map, the mode
  * shapes on the test geometry (the undeformed geometry in grey and
  * deformed frames overlaid, a static picture of the animation), and a
- * measured FRF against the one the identified model synthesises. The
- * stabilisation diagram is vibra/plot/plot_stab.h's.
+ * measured FRF against the one the identified model synthesises, and the
+ * stabilisation diagram (vibra/plot/plot_stab.h's figure over the set's
+ * power sum).
  *
  * Each builder fills *fig with memory it owns: free with vb_figure_free.
  * VB_EINVAL (naming what is missing), VB_ENOMEM.
@@ -50,6 +51,12 @@ int vb_plot_ema_shapes_figure(const vb_frfset *set, const vb_ema_result *res,
  * over the result's band. VB_EINVAL for o, r out of range. */
 int vb_plot_ema_frf_figure(const vb_frfset *set, const vb_ema_result *res, size_t o, size_t r,
                            vb_figure **fig, vb_error *err);
+
+/* The stabilisation diagram of a parametric result (vb_plot_stab_figure)
+ * over the band's power sum sum |H|^2, markers at the selected poles.
+ * VB_EINVAL when the method made no diagram (peak, circle). */
+int vb_plot_ema_stab_figure(const vb_frfset *set, const vb_ema_result *res, vb_figure **fig,
+                            vb_error *err);
 
 #ifdef __cplusplus
 }

@@ -5,7 +5,8 @@
  * Table: mode, f (Hz), zeta (%), MPC, MPD (deg), then the fit summary (mean
  * and worst relative fit error over the FRFs, and the worst FRF).
  * Stabilisation listing: per model order, its poles with one letter of
- * status each (o new, f frequency, d damping, v vector, s stable).
+ * status each (o new, f frequency, d frequency and damping, v frequency and
+ * vector, + stable), the letters of vibra/plot/plot_stab.h's legend.
  * JSON (the shape `vibra oma` and `vibra correlate` share):
  *   {"method", "band_hz": [lo, hi], "dofs": [...],
  *    "modes": [{"freq_hz", "zeta", "mpc", "mpd_deg",
