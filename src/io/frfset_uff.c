@@ -181,7 +181,7 @@ static int assemble(uff_cursor *c, frf_rec *rec, size_t nrec, const vb_frfset_re
 }
 
 static int parse(uff_cursor *c, const vb_frfset_read_opts *o, vb_frfset **out,
-                 vb_frfset_read_info *info)
+                 vb_frfset_read_info *info, long *grid_line)
 {
     frf_rec *rec = NULL;
     size_t nrec = 0, cap = 0, n58 = 0;
@@ -216,6 +216,7 @@ static int parse(uff_cursor *c, const vb_frfset_read_opts *o, vb_frfset **out,
                              "no dataset 58 record holding an FRF (function type 4)");
     }
     if (!st) st = assemble(c, rec, nrec, o, out);
+    if (!st) *grid_line = rec[0].h.line7;
     for (size_t k = 0; k < nrec; k++) free(rec[k].y);
     free(rec);
     return st;
@@ -232,9 +233,10 @@ int frfset_uff_read(const char *path, const vb_frfset_read_opts *o, vb_frfset **
     size_t len = 0;
     int st = vb_file_read(path, &buf, &len, err);
     uff_cursor c = {buf, len, 0, 0, path, err};
-    if (!st) st = parse(&c, o, out, info);
-    if (lines) {
-        lines->first = 0;
+    long grid_line = 0;
+    if (!st) st = parse(&c, o, out, info, &grid_line);
+    if (lines) { /* record 7 of the first FRF defines the grid */
+        lines->first = grid_line;
         lines->per_row = 0;
     }
     free(buf);
