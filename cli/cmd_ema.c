@@ -47,8 +47,7 @@ static const cli_option options[] = {
      "LSFD without upper and lower residuals"},
     {"response", CLI_STRING, &opt.response, "DOF", NULL,
      "single-FRF CSV: its response DOF (\"12+Z\")"},
-    {"reference", CLI_STRING, &opt.reference, "DOF", NULL,
-     "single-FRF CSV: its reference DOF"},
+    {"reference", CLI_STRING, &opt.reference, "DOF", NULL, "single-FRF CSV: its reference DOF"},
     {"quantity", CLI_CHOICE, &opt.quantity, NULL, "receptance|mobility|accelerance",
      "what the FRFs are when the files do not say"},
     {"geometry", CLI_STRING, &opt.geometry, "G", NULL,
@@ -147,8 +146,8 @@ static int frf_choice(const vb_frfset *set, size_t *o, size_t *r)
     unsigned long a = strtoul(opt.frf, &end, 10), b = 1;
     if (*end == '/') b = strtoul(end + 1, &end, 10);
     if (*end || a < 1 || b < 1 || a > set->n_out || b > set->n_ref)
-        return cli_fail(2, "ema: --frf: '%s' is not O/R with 1 <= O <= %zu, 1 <= R <= %zu",
-                        opt.frf, set->n_out, set->n_ref);
+        return cli_fail(2, "ema: --frf: '%s' is not O/R with 1 <= O <= %zu, 1 <= R <= %zu", opt.frf,
+                        set->n_out, set->n_ref);
     *o = a - 1;
     *r = b - 1;
     return 0;
@@ -244,8 +243,9 @@ const cli_command cmd_ema = {
     .name = "ema",
     .run = run,
     .summary = "experimental modal analysis: modes, damping and shapes from measured FRFs",
-    .usage = "FRFSET [--method peak|circle|lsce|lscf] [--band A:B] [--order-max N] [--order-min N]\n"
-             "       [--stabilisation] [--geometry G] [--format table|json] [--plot F] [--report F]",
+    .usage =
+        "FRFSET [--method peak|circle|lsce|lscf] [--band A:B] [--order-max N] [--order-min N]\n"
+        "       [--stabilisation] [--geometry G] [--format table|json] [--plot F] [--report F]",
     .details = "FRFSET is a manifest (YAML: frfs: [{file, point, direction, reference}]), a UFF\n"
                "file of dataset 58 FRF records, or one CSV of 'vibra frf --no-refine' or 'vibra\n"
                "frf-estimate'. peak: peak picking of sum |H|^2 with half-power damping; circle:\n"

@@ -30,11 +30,8 @@
 #pragma weak ema_lsce_poles
 
 static const vb_enum_entry METHODS[] = {
-    {"peak", VB_EMA_PEAK},
-    {"circle", VB_EMA_CIRCLE},
-    {"lsce", VB_EMA_LSCE},
-    {"lscf", VB_EMA_LSCF},
-    {"polymax", VB_EMA_LSCF},
+    {"peak", VB_EMA_PEAK}, {"circle", VB_EMA_CIRCLE}, {"lsce", VB_EMA_LSCE},
+    {"lscf", VB_EMA_LSCF}, {"polymax", VB_EMA_LSCF},
 };
 
 const char *vb_ema_method_name(vb_ema_method m)
@@ -77,7 +74,8 @@ static void mode_free(vb_ema_mode *m)
 void vb_ema_result_free(vb_ema_result *res)
 {
     if (!res) return;
-    for (size_t m = 0; m < res->n_modes; m++) mode_free(&res->mode[m]);
+    for (size_t m = 0; m < res->n_modes; m++)
+        mode_free(&res->mode[m]);
     free(res->mode);
     vb_stab_diagram_free(&res->stab);
     free(res->ur_re);
@@ -156,9 +154,11 @@ static int run_orders(const vb_frfset *set, size_t k_lo, size_t k_hi, const vb_e
     ema_order_poles *per = vb_calloc(n_ord, sizeof *per);
     double *f = NULL, *z = NULL, *vr = NULL, *vi = NULL;
     int rc = orders && cnt && per ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
-    for (size_t i = 0; !rc && i < n_ord; i++) orders[i] = o->order_min + i * o->order_step;
+    for (size_t i = 0; !rc && i < n_ord; i++)
+        orders[i] = o->order_min + i * o->order_step;
     if (!rc) rc = est(set, k_lo, k_hi, n_ord, orders, per, err);
-    for (size_t i = 0; !rc && i < n_ord; i++) tot += (cnt[i] = per[i].n);
+    for (size_t i = 0; !rc && i < n_ord; i++)
+        tot += (cnt[i] = per[i].n);
     size_t vlen = set->n_ref > 1 ? set->n_ref : 0;
     for (size_t i = 0; vlen && !rc && i < n_ord; i++)
         if (per[i].n && !per[i].part_re) vlen = 0;
@@ -174,17 +174,18 @@ static int run_orders(const vb_frfset *set, size_t k_lo, size_t k_hi, const vb_e
             pole_to_modal(per[i].s_re[j], per[i].s_im[j], &f[p], &z[p]);
             if (!vlen) continue;
             memcpy(vr + p * vlen, per[i].part_re + j * vlen, vlen * sizeof(double));
-            if (per[i].part_im) memcpy(vi + p * vlen, per[i].part_im + j * vlen, vlen * sizeof(double));
+            if (per[i].part_im)
+                memcpy(vi + p * vlen, per[i].part_im + j * vlen, vlen * sizeof(double));
         }
-    if (!rc)
-        rc = vb_stab_build(n_ord, orders, cnt, f, z, vlen, vr, vi, &o->tol, &res->stab, err);
+    if (!rc) rc = vb_stab_build(n_ord, orders, cnt, f, z, vlen, vr, vi, &o->tol, &res->stab, err);
     if (!rc) rc = vb_stab_select(&res->stab, &o->tol, n_sel, sel, err);
     if (!rc && *n_sel == 0)
         rc = vb_error_set(err, VB_ENOCONV,
                           "no pole is stable over model orders %zu..%zu (step %zu; a mode must "
                           "be stable in %zu orders)",
                           o->order_min, o->order_max, o->order_step, o->tol.min_orders);
-    for (size_t i = 0; per && i < n_ord; i++) ema_order_poles_free(&per[i]);
+    for (size_t i = 0; per && i < n_ord; i++)
+        ema_order_poles_free(&per[i]);
     free(per);
     free(orders);
     free(cnt);
@@ -261,8 +262,10 @@ int vb_ema_identify(const vb_frfset *set, const vb_ema_opts *opts, vb_ema_result
     int lr_needs_w = opts->residuals && (opts->method >= VB_EMA_LSCE || opts->lsfd);
     if (!rc && lr_needs_w && set->freq_hz[k_lo] <= 0) k_lo++;
     if (!rc && k_hi - k_lo < min_lines)
-        rc = vb_error_set(err, VB_EINVAL, "band %g:%g Hz holds %zu lines above 0 Hz; at least %zu "
-                          "needed", opts->band_lo_hz, opts->band_hi_hz, k_hi - k_lo, min_lines);
+        rc = vb_error_set(err, VB_EINVAL,
+                          "band %g:%g Hz holds %zu lines above 0 Hz; at least %zu "
+                          "needed",
+                          opts->band_lo_hz, opts->band_hi_hz, k_hi - k_lo, min_lines);
     if (rc) return rc;
     out->method = opts->method;
     out->n_out = set->n_out;

@@ -43,8 +43,8 @@ static void put_col(double *X, size_t ld, size_t c, size_t L, size_t k, double v
     (void)L;
 }
 
-static void design(const vb_frfset *set, size_t k_lo, size_t L, size_t n_modes,
-                   const double *s_re, const double *s_im, int residuals, double *X, size_t ld)
+static void design(const vb_frfset *set, size_t k_lo, size_t L, size_t n_modes, const double *s_re,
+                   const double *s_im, int residuals, double *X, size_t ld)
 {
     int p = ema_kind_power(set);
     for (size_t k = 0; k < L; k++) {
@@ -54,8 +54,8 @@ static void design(const vb_frfset *set, size_t k_lo, size_t L, size_t n_modes,
             double d1r = -s_re[m], d1i = w - s_im[m], d2r = -s_re[m], d2i = w + s_im[m];
             double n1 = d1r * d1r + d1i * d1i, n2 = d2r * d2r + d2i * d2i;
             double ar = d1r / n1, ai = -d1i / n1, br = d2r / n2, bi = -d2i / n2;
-            double c1r = ar + br, c1i = ai + bi;     /* a + b */
-            double c2r = -(ai - bi), c2i = ar - br;  /* i (a - b) */
+            double c1r = ar + br, c1i = ai + bi;    /* a + b */
+            double c2r = -(ai - bi), c2i = ar - br; /* i (a - b) */
             put_col(X, ld, 2 * m, L, k, c1r * pr - c1i * pi, c1r * pi + c1i * pr);
             put_col(X, ld, 2 * m + 1, L, k, c2r * pr - c2i * pi, c2r * pi + c2i * pr);
         }
@@ -104,9 +104,11 @@ static int solve(double *X, size_t rows, size_t nc, double *B, size_t nf, double
 {
     for (size_t c = 0; c < nc; c++) {
         double s = 0;
-        for (size_t i = 0; i < rows; i++) s += X[c * rows + i] * X[c * rows + i];
+        for (size_t i = 0; i < rows; i++)
+            s += X[c * rows + i] * X[c * rows + i];
         scale[c] = s > 0 ? 1 / sqrt(s) : 1;
-        for (size_t i = 0; i < rows; i++) X[c * rows + i] *= scale[c];
+        for (size_t i = 0; i < rows; i++)
+            X[c * rows + i] *= scale[c];
     }
     lapack_int info = LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (lapack_int)rows, (lapack_int)nc,
                                     (lapack_int)nf, X, (lapack_int)rows, B, (lapack_int)rows);
@@ -119,9 +121,8 @@ static int solve(double *X, size_t rows, size_t nc, double *B, size_t nf, double
     return VB_OK;
 }
 
-int ema_lsfd(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_modes,
-             const double *s_re, const double *s_im, int residuals, vb_ema_result *res,
-             vb_error *err)
+int ema_lsfd(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_modes, const double *s_re,
+             const double *s_im, int residuals, vb_ema_result *res, vb_error *err)
 {
     size_t L = k_hi - k_lo, rows = 2 * L, nc = 2 * n_modes + (residuals ? 4 : 0);
     size_t nf = set->n_out * set->n_ref;
@@ -171,10 +172,11 @@ int ema_dominant_vector(size_t n, size_t nc, const double *re, const double *im,
     double *s = vb_malloc(kmin * sizeof *s), *sup = vb_malloc((kmin + 1) * sizeof *sup);
     int rc = a && u && vt && s && sup ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
     if (!rc) {
-        for (size_t i = 0; i < n * nc; i++) a[i] = re[i] + I * im[i];
-        lapack_int info = LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'S', 'N', (lapack_int)n,
-                                         (lapack_int)nc, a, (lapack_int)n, s, u, (lapack_int)n, vt,
-                                         (lapack_int)kmin, sup);
+        for (size_t i = 0; i < n * nc; i++)
+            a[i] = re[i] + I * im[i];
+        lapack_int info =
+            LAPACKE_zgesvd(LAPACK_COL_MAJOR, 'S', 'N', (lapack_int)n, (lapack_int)nc, a,
+                           (lapack_int)n, s, u, (lapack_int)n, vt, (lapack_int)kmin, sup);
         if (info != 0)
             rc = vb_error_set(err, info > 0 ? VB_ENOCONV : VB_ELAPACK,
                               "residue matrix SVD (zgesvd) failed: info %d", (int)info);

@@ -52,13 +52,13 @@
 
 #define TWO_PI 6.283185307179586476925286766559
 #define GOLDEN 0.6180339887498948482
-#define PI_ 3.1415926535897932384626433832795
+#define PI_    3.1415926535897932384626433832795
 
 typedef struct peak {
-    size_t i;        /* line index in the set */
-    size_t lo, hi;   /* valleys either side (lines) */
-    double p;        /* P at the peak line */
-    double f, zeta;  /* interpolated peak frequency, half-power damping */
+    size_t i;       /* line index in the set */
+    size_t lo, hi;  /* valleys either side (lines) */
+    double p;       /* P at the peak line */
+    double f, zeta; /* interpolated peak frequency, half-power damping */
 } peak;
 
 static int by_power(const void *a, const void *b)
@@ -124,8 +124,10 @@ static int find_peaks(const vb_frfset *set, const double *P, size_t k_lo, size_t
     for (size_t i = k_lo + 1; i + 1 < k_hi; i++) {
         if (!(P[i] > P[i - 1] && P[i] >= P[i + 1])) continue;
         size_t lo = i, hi = i;
-        while (lo > k_lo && P[lo - 1] <= P[lo]) lo--;
-        while (hi + 1 < k_hi && P[hi + 1] <= P[hi]) hi++;
+        while (lo > k_lo && P[lo - 1] <= P[lo])
+            lo--;
+        while (hi + 1 < k_hi && P[hi + 1] <= P[hi])
+            hi++;
         double valley = P[lo] < P[hi] ? P[lo] : P[hi];
         if (!(P[i] >= o->peak_prominence * valley) || !(P[i] > 0)) continue;
         peak c = {i, lo, hi, P[i], 0, 0};
@@ -235,7 +237,8 @@ static int kasa(size_t n, const double *x, const double *y, circle *c)
     for (size_t k = 0; k < n; k++) {
         double row[3] = {x[k], y[k], 1}, rhs = -(x[k] * x[k] + y[k] * y[k]);
         for (int a = 0; a < 3; a++) {
-            for (int b = 0; b < 3; b++) S[a][b] += row[a] * row[b];
+            for (int b = 0; b < 3; b++)
+                S[a][b] += row[a] * row[b];
             S[a][3] += row[a] * rhs;
         }
     }
@@ -252,7 +255,8 @@ static int kasa(size_t n, const double *x, const double *y, circle *c)
         for (int a = 0; a < 3; a++) {
             if (a == col) continue;
             double q = S[a][col] / S[col][col];
-            for (int b = col; b < 4; b++) S[a][b] -= q * S[col][b];
+            for (int b = col; b < 4; b++)
+                S[a][b] -= q * S[col][b];
         }
     }
     double D = S[0][3] / S[0][0], E = S[1][3] / S[1][1], F = S[2][3] / S[2][2];
@@ -266,8 +270,10 @@ static int kasa(size_t n, const double *x, const double *y, circle *c)
 
 static double wrap(double a)
 {
-    while (a > PI_) a -= TWO_PI;
-    while (a <= -PI_) a += TWO_PI;
+    while (a > PI_)
+        a -= TWO_PI;
+    while (a <= -PI_)
+        a += TWO_PI;
     return a;
 }
 
@@ -298,7 +304,8 @@ static int circle_one(size_t n, const double *w, const double *x, const double *
 {
     if (!kasa(n, x, y, c)) return 0;
     double psi[64];
-    for (size_t k = 0; k < n; k++) psi[k] = atan2(y[k] - c->yc, x[k] - c->xc);
+    for (size_t k = 0; k < n; k++)
+        psi[k] = atan2(y[k] - c->yc, x[k] - c->xc);
     size_t kb = 0;
     double best = -1;
     for (size_t k = 0; k + 1 < n; k++) {

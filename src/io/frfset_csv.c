@@ -26,7 +26,7 @@
 #include <strings.h>
 
 #define GRID_RTOL 1e-6
-#define MAX_COLS 32
+#define MAX_COLS  32
 
 int frfset_fail(vb_error *err, int status, const char *file, long line, const char *key,
                 const char *fmt, ...)
@@ -61,7 +61,8 @@ int vb_dof_label_parse(const char *s, vb_dof_label *d, vb_error *err)
     int bare = 0; /* the whole text a signed direction: no point */
     if ((s[0] == '+' || s[0] == '-') && vb_dof_dir_parse(s, &bare, NULL) == VB_OK) cut = 0;
     if (cut == 0 || cut >= VB_DOF_NAME_MAX)
-        return vb_error_set(err, VB_EINVAL, "DOF '%s': need a point name of 1 to %d characters "
+        return vb_error_set(err, VB_EINVAL,
+                            "DOF '%s': need a point name of 1 to %d characters "
                             "and an optional direction (+X, -Z, +RY, ...)",
                             s, VB_DOF_NAME_MAX - 1);
     memcpy(d->point, s, cut);
@@ -74,7 +75,8 @@ vb_frf_kind vb_frf_kind_from_text(const char *s)
     char t[128];
     size_t k = 0;
     for (; *s && k + 1 < sizeof t; s++)
-        if (*s != '(' && *s != ')' && !isspace((unsigned char)*s)) t[k++] = (char)tolower((unsigned char)*s);
+        if (*s != '(' && *s != ')' && !isspace((unsigned char)*s))
+            t[k++] = (char)tolower((unsigned char)*s);
     t[k] = '\0';
     static const struct {
         const char *w;
@@ -112,9 +114,11 @@ static void comment(const char *s, size_t n, csv_meta *m)
     memcpy(t, s, k);
     t[k] = '\0';
     for (char *p = strtok(t + 1, ","); p; p = strtok(NULL, ",")) {
-        while (isspace((unsigned char)*p)) p++;
+        while (isspace((unsigned char)*p))
+            p++;
         char *e = p + strlen(p);
-        while (e > p && isspace((unsigned char)e[-1])) *--e = '\0';
+        while (e > p && isspace((unsigned char)e[-1]))
+            *--e = '\0';
         if (strncmp(p, "input ", 6) == 0)
             snprintf(m->input, sizeof m->input, "%s", p + 6);
         else if (strncmp(p, "output ", 7) == 0)
@@ -147,14 +151,17 @@ static int find_cols(const char *s, size_t n, csv_cols *c)
     memcpy(t, s, k);
     t[k] = '\0';
     for (char *p = strtok(t, ",;\t"); p && c->n < MAX_COLS; p = strtok(NULL, ",;\t"), c->n++) {
-        while (isspace((unsigned char)*p)) p++;
+        while (isspace((unsigned char)*p))
+            p++;
         size_t l = strcspn(p, " \r");
         p[l] = '\0';
         if (!strcmp(p, "freq_hz") || !strcmp(p, "frequency_hz") || !strcmp(p, "freq"))
             c->f = c->n;
-        else if (!strcmp(p, "re") || !strcmp(p, "h1_re") || !strcmp(p, "h2_re") || !strcmp(p, "h_re"))
+        else if (!strcmp(p, "re") || !strcmp(p, "h1_re") || !strcmp(p, "h2_re") ||
+                 !strcmp(p, "h_re"))
             c->re = c->n;
-        else if (!strcmp(p, "im") || !strcmp(p, "h1_im") || !strcmp(p, "h2_im") || !strcmp(p, "h_im"))
+        else if (!strcmp(p, "im") || !strcmp(p, "h1_im") || !strcmp(p, "h2_im") ||
+                 !strcmp(p, "h_im"))
             c->im = c->n;
         else if (!strcmp(p, "coherence"))
             c->coh = c->n;
@@ -178,8 +185,8 @@ static int grid_step(rec_lines *L, const rec_buf *f, double x)
 {
     size_t n = f->n;
     if (n >= 1 && !(x > f->v[n - 1]))
-        return rec_fail(L, L->line, VB_EINVAL, "frequency %.9g Hz does not increase (after %.9g Hz)",
-                        x, f->v[n - 1]);
+        return rec_fail(L, L->line, VB_EINVAL,
+                        "frequency %.9g Hz does not increase (after %.9g Hz)", x, f->v[n - 1]);
     if (n < 2) return VB_OK;
     double df = f->v[1] - f->v[0], step = x - f->v[n - 1];
     if (fabs(step - df) <= GRID_RTOL * df + 1e-12 * fabs(x)) return VB_OK;
@@ -214,7 +221,8 @@ static int read_rows(rec_lines *L, csv_meta *m, csv_rows *r, long *first)
         double v[MAX_COLS];
         size_t cnt = 0, bad = 0;
         if (rec_scan(s, n, v, MAX_COLS, &cnt, &bad)) {
-            while (bad > 0 && !strchr(",; \t", s[bad - 1])) bad--; /* the token's start */
+            while (bad > 0 && !strchr(",; \t", s[bad - 1]))
+                bad--; /* the token's start */
             return rec_fail(L, L->line, VB_EPARSE, "'%.*s' is not a finite number",
                             rec_token_len(s + bad, n - bad), s + bad);
         }

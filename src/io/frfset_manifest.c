@@ -35,8 +35,8 @@ typedef struct entry {
     frfset_lines lines;
 } entry;
 
-static const char *const entry_keys[] = {"file", "point", "direction", "reference",
-                                         "reference_direction", NULL};
+static const char *const entry_keys[] = {
+    "file", "point", "direction", "reference", "reference_direction", NULL};
 static const char *const top_keys[] = {"frfs", "quantity", NULL};
 
 static char *resolve(const char *manifest, const char *path)
@@ -57,8 +57,8 @@ static int has_ext(const char *path, const char *ext)
 }
 
 /* Label from map[point_key] and map[dir_key] (dir_key absent: dir_default). */
-static int ylabel(const vb_yaml *y, struct fy_node *map, const char *point_key,
-                  const char *dir_key, int dir_default, vb_dof_label *d, const char *path)
+static int ylabel(const vb_yaml *y, struct fy_node *map, const char *point_key, const char *dir_key,
+                  int dir_default, vb_dof_label *d, const char *path)
 {
     struct fy_node *p = vb_yaml_get(map, point_key), *dn = vb_yaml_get(map, dir_key);
     char *s = NULL, key[96];
@@ -167,8 +167,8 @@ static int missing_list(const char *have, const vb_dof_label *outs, size_t no,
             char a[VB_DOF_NAME_MAX + 8], b[VB_DOF_NAME_MAX + 8];
             vb_dof_label_format(&outs[j % no], a, sizeof a);
             vb_dof_label_format(&refs[j / no], b, sizeof b);
-            len += (size_t)snprintf(msg + len, sizeof msg - len, "%s%s/%s", miss > 1 ? ", " : "",
-                                    a, b);
+            len += (size_t)snprintf(msg + len, sizeof msg - len, "%s%s/%s", miss > 1 ? ", " : "", a,
+                                    b);
             if (len >= sizeof msg) len = sizeof msg - 1;
         }
     }
@@ -185,7 +185,8 @@ static int build(entry *e, size_t ne, vb_frf_kind kind, const char *manifest, vb
     vb_dof_label *outs = vb_calloc(ne, sizeof *outs), *refs = vb_calloc(ne, sizeof *refs);
     size_t *oi = vb_calloc(ne, sizeof *oi), *ri = vb_calloc(ne, sizeof *ri), no = 0, nr = 0;
     char *have = vb_calloc(ne * ne, 1);
-    int st = outs && refs && oi && ri && have ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
+    int st =
+        outs && refs && oi && ri && have ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t i = 0; !st && i < ne; i++) {
         oi[i] = add_dof(outs, &no, &e[i].out);
         ri[i] = add_dof(refs, &nr, &e[i].ref);
@@ -199,12 +200,14 @@ static int build(entry *e, size_t ne, vb_frf_kind kind, const char *manifest, vb
     }
     char *h2 = st ? NULL : vb_calloc(no * nr, 1);
     if (!st && !h2) st = vb_error_set(err, VB_ENOMEM, "out of memory");
-    for (size_t i = 0; !st && i < ne; i++) h2[ri[i] * no + oi[i]] = 1;
+    for (size_t i = 0; !st && i < ne; i++)
+        h2[ri[i] * no + oi[i]] = 1;
     if (!st) st = missing_list(h2, outs, no, refs, nr, manifest, err);
     vb_frfset *s = NULL;
     if (!st) st = vb_frfset_create(e[0].set->n_freq, no, nr, &s, err);
     int coh = 1;
-    for (size_t i = 0; i < ne; i++) coh = coh && e[i].set->coherence;
+    for (size_t i = 0; i < ne; i++)
+        coh = coh && e[i].set->coherence;
     size_t nf = st ? 0 : e[0].set->n_freq;
     if (!st && coh && !(s->coherence = vb_calloc(no * nr * nf, sizeof(double))))
         st = vb_error_set(err, VB_ENOMEM, "out of memory");
@@ -261,8 +264,8 @@ static int set_kind(const vb_yaml *y, struct fy_node *root, const entry *e, size
         if (*kind == VB_FRF_KIND_UNKNOWN) *kind = k;
         if (k != *kind && !(o && o->kind != VB_FRF_KIND_UNKNOWN) && !q)
             return frfset_fail(y->err, VB_EINVAL, y->source, e[i].line, "file",
-                               "'%s' is a %s where the set's FRFs are %ss", e[i].path,
-                               kind_word(k), kind_word(*kind));
+                               "'%s' is a %s where the set's FRFs are %ss", e[i].path, kind_word(k),
+                               kind_word(*kind));
     }
     return VB_OK;
 }

@@ -32,10 +32,20 @@ typedef struct frf_rec {
 
 static const char *func_name(int t)
 {
-    static const char *const names[] = {"general", "time response", "auto spectrum",
-                                        "cross spectrum", "FRF", "transmissibility",
-                                        "coherence", "auto correlation", "cross correlation",
-                                        "PSD", "CSD", "ESD", "PDF", "spectrum"};
+    static const char *const names[] = {"general",
+                                        "time response",
+                                        "auto spectrum",
+                                        "cross spectrum",
+                                        "FRF",
+                                        "transmissibility",
+                                        "coherence",
+                                        "auto correlation",
+                                        "cross correlation",
+                                        "PSD",
+                                        "CSD",
+                                        "ESD",
+                                        "PDF",
+                                        "spectrum"};
     return t >= 0 && t < (int)(sizeof names / sizeof names[0]) ? names[t] : "other";
 }
 
@@ -50,7 +60,8 @@ static int read_frf(uff_cursor *c, const char *s, size_t n, frf_rec *r, vb_frfse
     if (!st) st = uff58_read_header(c, &r->h);
     if (!st && binary) st = uff58_binary_size(c, nb, &nbytes);
     if (!st && binary && order != 1 && order != 2)
-        st = uff_fail(c, "%s", "58b header: byte order must be 1 (little endian) or 2 (big endian)");
+        st =
+            uff_fail(c, "%s", "58b header: byte order must be 1 (little endian) or 2 (big endian)");
     if (st) return st;
     if (r->h.func_type != 4) {
         if (info && info->n_skipped++ == 0) info->skipped_type = r->h.func_type;
@@ -217,7 +228,8 @@ static int parse(uff_cursor *c, const vb_frfset_read_opts *o, vb_frfset **out,
     }
     if (!st) st = assemble(c, rec, nrec, o, out);
     if (!st) *grid_line = rec[0].h.line7;
-    for (size_t k = 0; k < nrec; k++) free(rec[k].y);
+    for (size_t k = 0; k < nrec; k++)
+        free(rec[k].y);
     free(rec);
     return st;
 }

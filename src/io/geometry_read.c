@@ -87,13 +87,15 @@ static int uff15(uff_cursor *c, gbuild *b, int two_line)
             if (!uff_get_line(c, &s, &n) || uff_numbers(s, n, xyz, 3) != 3)
                 return uff_fail(c, "%s", "dataset 2411: node needs x, y, z on its second line");
         } else {
-            if (k != 7) return uff_fail(c, "%s", "dataset 15: a node line needs label, 3 fields, x, y, z");
+            if (k != 7)
+                return uff_fail(c, "%s", "dataset 15: a node line needs label, 3 fields, x, y, z");
             memcpy(xyz, v + 4, sizeof xyz);
         }
         char name[32];
         snprintf(name, sizeof name, "%.0f", v[0]);
         if (vb_geometry_find(b->g, name) != (size_t)-1)
-            return fail_at(c->err, VB_EPARSE, c->path, c->line, "node", "node %s defined twice", name);
+            return fail_at(c->err, VB_EPARSE, c->path, c->line, "node", "node %s defined twice",
+                           name);
         int st = add_point(b, name, xyz, c->err);
         if (st) return st;
     }
@@ -106,7 +108,8 @@ static int uff82(uff_cursor *c, gbuild *b, size_t **pend, size_t *npend, size_t 
     size_t n;
     double h[3];
     if (!uff_get_line(c, &s, &n) || uff_numbers(s, n, h, 3) < 2 || !(h[1] >= 0) || h[1] > 1e7)
-        return uff_fail(c, "%s", "dataset 82: record 1 needs trace line number, node count, colour");
+        return uff_fail(c, "%s",
+                        "dataset 82: record 1 needs trace line number, node count, colour");
     size_t count = (size_t)h[1], got = 0;
     if (!uff_get_line(c, &s, &n)) return uff_fail(c, "%s", "dataset 82 ends before its name line");
     long prev = 0;
@@ -117,7 +120,8 @@ static int uff82(uff_cursor *c, gbuild *b, size_t **pend, size_t *npend, size_t 
         size_t k = uff_numbers(s, n, v, 8);
         for (size_t i = 0; i < k && got < count; i++, got++) {
             long node = uff_whole(v[i], -1);
-            if (node < 0) return uff_fail(c, "%s", "dataset 82: node labels must be whole numbers >= 0");
+            if (node < 0)
+                return uff_fail(c, "%s", "dataset 82: node labels must be whole numbers >= 0");
             if (node != 0 && prev != 0) {
                 if (vb_util_grow((void **)pend, cap, *npend + 2, sizeof **pend))
                     return vb_error_set(c->err, VB_ENOMEM, "out of memory");
@@ -160,8 +164,8 @@ static int read_uff(const char *path, gbuild *b, vb_error *err)
         snprintf(z, sizeof z, "%zu", pend[i + 1]);
         size_t ia = vb_geometry_find(b->g, a), iz = vb_geometry_find(b->g, z);
         if (ia == (size_t)-1 || iz == (size_t)-1)
-            st = fail_at(err, VB_EPARSE, path, 0, "dataset 82", "trace line node %s is not a node of the file",
-                         ia == (size_t)-1 ? a : z);
+            st = fail_at(err, VB_EPARSE, path, 0, "dataset 82",
+                         "trace line node %s is not a node of the file", ia == (size_t)-1 ? a : z);
         else
             st = add_line(b, ia, iz, err);
     }
@@ -228,7 +232,8 @@ static int read_yaml(const char *path, gbuild *b, vb_error *err)
     memset(&y, 0, sizeof y);
     if (!st) st = vb_yaml_parse(&y, text, len, path, err);
     struct fy_node *root = st ? NULL : vb_yaml_root(&y), *n;
-    if (!st && !root) st = fail_at(err, VB_EMODEL, path, 1, "points", "%s", "the geometry file is empty");
+    if (!st && !root)
+        st = fail_at(err, VB_EMODEL, path, 1, "points", "%s", "the geometry file is empty");
     if (!st) st = vb_yaml_expect_map(&y, root, "geometry");
     if (!st) st = vb_yaml_check_keys(&y, root, top_keys, "");
     if (!st && !(n = vb_yaml_get(root, "points")))
@@ -236,11 +241,13 @@ static int read_yaml(const char *path, gbuild *b, vb_error *err)
     if (!st) st = vb_yaml_expect_seq(&y, n, "points");
     void *it = NULL;
     struct fy_node *t;
-    for (size_t i = 0; !st && (t = fy_node_sequence_iterate(n, &it)); i++) st = ypoint(&y, t, i, b);
+    for (size_t i = 0; !st && (t = fy_node_sequence_iterate(n, &it)); i++)
+        st = ypoint(&y, t, i, b);
     if (!st && b->g->n_points == 0) st = vb_yaml_fail(&y, n, "points", VB_EMODEL, "no points");
     if (!st && (n = vb_yaml_get(root, "lines")) && !(st = vb_yaml_expect_seq(&y, n, "lines"))) {
         it = NULL;
-        for (size_t i = 0; !st && (t = fy_node_sequence_iterate(n, &it)); i++) st = yline(&y, t, i, b);
+        for (size_t i = 0; !st && (t = fy_node_sequence_iterate(n, &it)); i++)
+            st = yline(&y, t, i, b);
     }
     vb_yaml_free(&y);
     free(text);
@@ -253,7 +260,8 @@ int vb_geometry_read(const char *path, vb_geometry **out, vb_error *err)
     gbuild b = {vb_calloc(1, sizeof(vb_geometry)), 0, 0};
     if (!b.g) return vb_error_set(err, VB_ENOMEM, "out of memory");
     size_t n = strlen(path);
-    int uff = n > 4 && (strcasecmp(path + n - 4, ".uff") == 0 || strcasecmp(path + n - 4, ".unv") == 0);
+    int uff =
+        n > 4 && (strcasecmp(path + n - 4, ".uff") == 0 || strcasecmp(path + n - 4, ".unv") == 0);
     int st = uff ? read_uff(path, &b, err) : read_yaml(path, &b, err);
     if (st)
         vb_geometry_free(b.g);

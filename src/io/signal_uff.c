@@ -68,7 +68,8 @@ static int read_58(cursor *c, const char *s, size_t n, record *r, int *kept)
     if ((s_ = uff58_read_header(c, &r->h))) return s_;
     if (binary && (s_ = uff58_binary_size(c, nb, &nbytes))) return s_;
     if (binary && order != 1 && order != 2)
-        return uff_fail(c, "%s", "58b header: byte order must be 1 (little endian) or 2 (big endian)");
+        return uff_fail(c, "%s",
+                        "58b header: byte order must be 1 (little endian) or 2 (big endian)");
     if (r->h.func_type != 1 || !is_real(r) || !r->h.even) {
         c->pos += nbytes;
         uff_skip_dataset(c);

@@ -36,8 +36,10 @@ int uff_fail(uff_cursor *c, const char *fmt, const char *what)
 
 int uff_is_delim(const char *s, size_t n)
 {
-    while (n && isspace((unsigned char)*s)) s++, n--;
-    while (n && isspace((unsigned char)s[n - 1])) n--;
+    while (n && isspace((unsigned char)*s))
+        s++, n--;
+    while (n && isspace((unsigned char)s[n - 1]))
+        n--;
     return n == 2 && s[0] == '-' && s[1] == '1';
 }
 
@@ -61,11 +63,14 @@ size_t uff_numbers(const char *s, size_t n, double *v, size_t max)
 void uff_field(const char *s, size_t n, size_t from, size_t w, char *out, size_t cap)
 {
     size_t k = 0;
-    for (size_t i = from; i < from + w && i < n && k + 1 < cap; i++) out[k++] = s[i];
-    while (k && isspace((unsigned char)out[k - 1])) k--;
+    for (size_t i = from; i < from + w && i < n && k + 1 < cap; i++)
+        out[k++] = s[i];
+    while (k && isspace((unsigned char)out[k - 1]))
+        k--;
     out[k] = '\0';
     char *p = out;
-    while (isspace((unsigned char)*p)) p++;
+    while (isspace((unsigned char)*p))
+        p++;
     memmove(out, p, strlen(p) + 1);
 }
 
@@ -104,8 +109,8 @@ static int record6(uff_cursor *c, const char *s, size_t n, uff58_header *h)
     uff_field(s, n, 66, 10, b, sizeof b);
     uff_field(s, n, 76, 4, d2, sizeof d2);
     double x, y;
-    if (uff_numbers(d1, strlen(d1), &x, 1) == 1 && uff_numbers(d2, strlen(d2), &y, 1) == 1 && a[0] &&
-        b[0]) {
+    if (uff_numbers(d1, strlen(d1), &x, 1) == 1 && uff_numbers(d2, strlen(d2), &y, 1) == 1 &&
+        a[0] && b[0]) {
         snprintf(h->resp_node, sizeof h->resp_node, "%s", a);
         snprintf(h->ref_node, sizeof h->ref_node, "%s", b);
         h->resp_dir = uff_whole(x, 99);
@@ -117,7 +122,8 @@ static int record6(uff_cursor *c, const char *s, size_t n, uff58_header *h)
     size_t k = n < sizeof tmp - 1 ? n : sizeof tmp - 1, nt = 0;
     memcpy(tmp, s, k);
     tmp[k] = '\0';
-    for (char *p = strtok(tmp, " \t"); p && nt < 12; p = strtok(NULL, " \t")) tok[nt++] = p;
+    for (char *p = strtok(tmp, " \t"); p && nt < 12; p = strtok(NULL, " \t"))
+        tok[nt++] = p;
     if (nt == 10) {
         snprintf(h->resp_node, sizeof h->resp_node, "%s", tok[5]);
         snprintf(h->ref_node, sizeof h->ref_node, "%s", tok[8]);
@@ -203,7 +209,8 @@ double uff_load_float(const unsigned char *p, int size, int order)
 {
     int swap = (order == 1) != host_little();
     unsigned char b[8];
-    for (int i = 0; i < size; i++) b[i] = swap ? p[size - 1 - i] : p[i];
+    for (int i = 0; i < size; i++)
+        b[i] = swap ? p[size - 1 - i] : p[i];
     if (size == 4) {
         float f;
         memcpy(&f, b, 4);
@@ -220,7 +227,8 @@ int uff_read_ascii(uff_cursor *c, size_t w, size_t count, double *y)
     const char *s;
     size_t n;
     while (got < count) {
-        if (!uff_get_line(c, &s, &n)) return uff_fail(c, "%s", "data ends before the stated points");
+        if (!uff_get_line(c, &s, &n))
+            return uff_fail(c, "%s", "data ends before the stated points");
         if (uff_is_delim(s, n)) return uff_fail(c, "%s", "fewer data values than record 7 states");
         for (size_t from = 0; from < n && got < count; from += w) {
             char f[32];
@@ -229,7 +237,8 @@ int uff_read_ascii(uff_cursor *c, size_t w, size_t count, double *y)
             char *end = NULL;
             errno = 0;
             double x = strtod(f, &end);
-            if (end == f || *end || !isfinite(x)) return uff_fail(c, "'%s' is not a finite number", f);
+            if (end == f || *end || !isfinite(x))
+                return uff_fail(c, "'%s' is not a finite number", f);
             y[got++] = x;
         }
     }

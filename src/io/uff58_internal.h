@@ -32,15 +32,15 @@ typedef struct uff_cursor {
 } uff_cursor;
 
 typedef struct uff58_header {
-    char name[96];             /* record 1 */
-    int func_type;             /* record 6: 1 time, 4 FRF, 9 PSD, ... */
+    char name[96]; /* record 1 */
+    int func_type; /* record 6: 1 time, 4 FRF, 9 PSD, ... */
     char resp_node[24], ref_node[24];
-    int resp_dir, ref_dir;     /* -6..6 */
-    int ord_type, even;        /* record 7 */
+    int resp_dir, ref_dir; /* -6..6 */
+    int ord_type, even;    /* record 7 */
     size_t n;
     double x0, dx;
-    long line6, line7;         /* lines of records 6 and 7 */
-    int abs_type, num_type, den_type;     /* records 8-10 specific data types */
+    long line6, line7;                /* lines of records 6 and 7 */
+    int abs_type, num_type, den_type; /* records 8-10 specific data types */
     char abs_unit[32], unit[32], den_unit[32];
 } uff58_header;
 

@@ -19,8 +19,8 @@
 #include "vibra/plot/plot_ema.h"
 #include "vibra/plot/plot_stab.h"
 
-#define PI_ 3.1415926535897932384626433832795
-#define LAB 48
+#define PI_  3.1415926535897932384626433832795
+#define LAB  48
 #define GREY 7
 
 static vb_plot_owned *owned_new(const char *title)
@@ -67,7 +67,8 @@ static int mac_build(vb_plot_owned *o, const vb_ema_result *r)
     vb_colormap *map = vb_plot_owned_alloc(o, 1, sizeof *map);
     vb_panel *p = vb_plot_owned_alloc(o, 1, sizeof *p);
     if (!ax || !gx || !z || !sh || !lab || !labp || !map || !p) return VB_ENOMEM;
-    for (size_t k = 0; k < ng; k++) gx[k] = 0.5 + ((double)k + 0.5) / SUB;
+    for (size_t k = 0; k < ng; k++)
+        gx[k] = 0.5 + ((double)k + 0.5) / SUB;
     for (size_t m = 0; m < n; m++) {
         ax[m] = (double)(m + 1);
         memcpy(sh + m * no, r->mode[m].shape_re, no * sizeof(double));
@@ -79,12 +80,17 @@ static int mac_build(vb_plot_owned *o, const vb_ema_result *r)
     if (!mac) return VB_ENOMEM;
     vb_mac_matrix(no, n, sh, sh + n * no, no, n, sh, sh + n * no, no, mac);
     for (size_t i = 0; i < ng; i++)
-        for (size_t j = 0; j < ng; j++) z[i + ng * j] = mac[(i / SUB) * n + j / SUB];
+        for (size_t j = 0; j < ng; j++)
+            z[i + ng * j] = mac[(i / SUB) * n + j / SUB];
     free(mac);
-    *map = (vb_colormap){.nx = ng, .ny = ng, .x = gx, .y = gx, .z = z, .label = "MAC", .zmin = 0,
-                         .zmax = 1};
-    vb_axis a = {.label = "mode (Hz)", .min = 0.5, .max = (double)n + 0.5, .n_ticks = n,
-                 .tick_at = ax, .tick_labels = labp};
+    *map = (vb_colormap){
+        .nx = ng, .ny = ng, .x = gx, .y = gx, .z = z, .label = "MAC", .zmin = 0, .zmax = 1};
+    vb_axis a = {.label = "mode (Hz)",
+                 .min = 0.5,
+                 .max = (double)n + 0.5,
+                 .n_ticks = n,
+                 .tick_at = ax,
+                 .tick_labels = labp};
     *p = (vb_panel){.x = a, .y = a, .map = map, .legend = VB_LEGEND_NONE};
     o->fig.n_panels = 1, o->fig.panels = p, o->fig.width_px = 640, o->fig.height_px = 560;
     return VB_OK;
@@ -116,7 +122,8 @@ static int frf_build(vb_plot_owned *o, const vb_frfset *set, const vb_ema_result
     if (!st) st = vb_ema_synthesise(set, r, sre, sim, err);
     size_t n = 0; /* lines drawn: both magnitudes > 0 (log axis; accelerance is 0 at 0 Hz) */
     for (size_t k = 0; !st && k < nk; k++) {
-        double hr = set->re[j * set->n_freq + r->k_lo + k], hi = set->im[j * set->n_freq + r->k_lo + k];
+        double hr = set->re[j * set->n_freq + r->k_lo + k],
+               hi = set->im[j * set->n_freq + r->k_lo + k];
         double gr = sre[j * nk + k], gi = sim[j * nk + k];
         if (!(hypot(hr, hi) > 0) || !(hypot(gr, gi) > 0)) continue;
         f[n] = set->freq_hz[r->k_lo + k];
@@ -132,15 +139,21 @@ static int frf_build(vb_plot_owned *o, const vb_frfset *set, const vb_ema_result
         st = vb_error_set(err, VB_EINVAL, "FRF plot: fewer than 2 lines with a magnitude above 0");
     if (st) return st;
     s[0] = (vb_series){.label = "measured", .n = n, .x = f, .y = y, .color = 0};
-    s[1] = (vb_series){.label = "synthesised", .n = n, .x = f, .y = y + nk, .color = 1, .dashed = 1};
+    s[1] =
+        (vb_series){.label = "synthesised", .n = n, .x = f, .y = y + nk, .color = 1, .dashed = 1};
     s[2] = (vb_series){.label = "measured", .n = n, .x = f, .y = y + 2 * nk, .color = 0};
-    s[3] = (vb_series){.label = "synthesised", .n = n, .x = f, .y = y + 3 * nk, .color = 1, .dashed = 1};
+    s[3] = (vb_series){
+        .label = "synthesised", .n = n, .x = f, .y = y + 3 * nk, .color = 1, .dashed = 1};
     p[0] = (vb_panel){.x = {.label = "frequency (Hz)"},
                       .y = {.label = set->unit[0] ? set->unit : "|H|", .scale = VB_AXIS_LOG},
-                      .n_series = 2, .series = s, .legend = VB_LEGEND_SHOW};
+                      .n_series = 2,
+                      .series = s,
+                      .legend = VB_LEGEND_SHOW};
     p[1] = (vb_panel){.x = {.label = "frequency (Hz)"},
                       .y = {.label = "phase (deg)", .min = -180, .max = 180},
-                      .n_series = 2, .series = s + 2, .legend = VB_LEGEND_NONE};
+                      .n_series = 2,
+                      .series = s + 2,
+                      .legend = VB_LEGEND_NONE};
     o->fig.n_panels = 2, o->fig.panels = p, o->fig.share_x = 1, o->fig.height_px = 700;
     return VB_OK;
 }
@@ -155,8 +168,8 @@ int vb_plot_ema_frf_figure(const vb_frfset *set, const vb_ema_result *res, size_
     char a[VB_DOF_NAME_MAX + 8], b[VB_DOF_NAME_MAX + 8], t[160];
     vb_dof_label_format(&set->out[o], a, sizeof a);
     vb_dof_label_format(&set->ref[r], b, sizeof b);
-    snprintf(t, sizeof t, "FRF %s / %s, %s fit error %.2g", a, b,
-             vb_ema_method_name(res->method), res->fit_error ? res->fit_error[r * set->n_out + o] : 0);
+    snprintf(t, sizeof t, "FRF %s / %s, %s fit error %.2g", a, b, vb_ema_method_name(res->method),
+             res->fit_error ? res->fit_error[r * set->n_out + o] : 0);
     vb_plot_owned *ow = owned_new(t);
     if (!ow) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
     return finish(ow, frf_build(ow, set, res, o, r, err), fig, err);
@@ -192,7 +205,8 @@ static void plane(const vb_geometry *g, const vb_frfset *set, int *ax, int *ay, 
     if (!(emax > 0)) emax = 1;
     for (int c = 0; c < 3; c++) {
         int used = 0;
-        for (size_t o = 0; o < set->n_out; o++) used |= abs(set->out[o].dir) == c + 1;
+        for (size_t o = 0; o < set->n_out; o++)
+            used |= abs(set->out[o].dir) == c + 1;
         sc[c] = e[c] + (used ? 0.5 * emax : 0) + 1e-9 * (3 - c); /* ties: x before y before z */
     }
     int lo = sc[0] <= sc[1] && sc[0] <= sc[2] ? 0 : sc[1] <= sc[2] ? 1 : 2;
@@ -215,7 +229,8 @@ static void displacement(const shape_ctx *c, size_t m, double *d, double *dmax)
         d[6 * p + 2 * (a - 1) + 1] += sg * c->res->mode[m].shape_im[o];
     }
     *dmax = 0;
-    for (size_t i = 0; i < 6 * g->n_points; i += 2) *dmax = fmax(*dmax, hypot(d[i], d[i + 1]));
+    for (size_t i = 0; i < 6 * g->n_points; i += 2)
+        *dmax = fmax(*dmax, hypot(d[i], d[i + 1]));
 }
 
 static int shapes_geom(vb_plot_owned *o, const shape_ctx *c)
@@ -228,7 +243,8 @@ static int shapes_geom(vb_plot_owned *o, const shape_ctx *c)
     double *xy = vb_plot_owned_alloc(o, 2 * nser * npts, sizeof(double));
     vb_panel *p = vb_plot_owned_alloc(o, c->nm, sizeof *p);
     char *lab = vb_plot_owned_alloc(o, c->nm, LAB);
-    double *d = vb_malloc(6 * g->n_points * sizeof *d), *pos = vb_malloc(2 * g->n_points * sizeof *pos);
+    double *d = vb_malloc(6 * g->n_points * sizeof *d),
+           *pos = vb_malloc(2 * g->n_points * sizeof *pos);
     int st = s && xy && p && lab && d && pos ? VB_OK : VB_ENOMEM;
     double extent;
     int ax, ay;
@@ -243,8 +259,10 @@ static int shapes_geom(vb_plot_owned *o, const shape_ctx *c)
             double th = fr ? (double)(fr - 1) * PI_ / (double)c->nfr : 0, w = fr ? amp : 0;
             double cs = cos(th), sn = sin(th);
             for (size_t q = 0; q < g->n_points; q++) {
-                pos[2 * q] = g->xyz[3 * q + ax] + w * (d[6 * q + 2 * ax] * cs - d[6 * q + 2 * ax + 1] * sn);
-                pos[2 * q + 1] = g->xyz[3 * q + ay] + w * (d[6 * q + 2 * ay] * cs - d[6 * q + 2 * ay + 1] * sn);
+                pos[2 * q] =
+                    g->xyz[3 * q + ax] + w * (d[6 * q + 2 * ax] * cs - d[6 * q + 2 * ax + 1] * sn);
+                pos[2 * q + 1] =
+                    g->xyz[3 * q + ay] + w * (d[6 * q + 2 * ay] * cs - d[6 * q + 2 * ay + 1] * sn);
             }
             for (size_t l = 0; l < per; l++, k++) {
                 double *x = xy + 2 * k * npts, *y = x + npts;
@@ -252,18 +270,27 @@ static int shapes_geom(vb_plot_owned *o, const shape_ctx *c)
                     size_t q = lines ? g->line[2 * l + i] : i;
                     x[i] = pos[2 * q], y[i] = pos[2 * q + 1];
                 }
-                s[k] = (vb_series){.label = l ? NULL : fr ? (fr == 1 ? "deformed" : NULL) : "undeformed",
-                                   .n = npts, .x = x, .y = y,
+                s[k] = (vb_series){.label = l    ? NULL
+                                            : fr ? (fr == 1 ? "deformed" : NULL)
+                                                 : "undeformed",
+                                   .n = npts,
+                                   .x = x,
+                                   .y = y,
                                    .style = lines ? VB_SERIES_LINE_POINTS : VB_SERIES_SCATTER,
                                    .color = fr ? (int)((fr - 1) % 6) : GREY,
-                                   .dashed = fr == 0, .line_width = fr == 1 ? 1.8 : 1.0};
+                                   .dashed = fr == 0,
+                                   .line_width = fr == 1 ? 1.8 : 1.0};
             }
         }
         snprintf(lab + m * LAB, LAB, "mode %zu: %.4g Hz, %.2f %%", m + 1, c->res->mode[m].freq_hz,
                  100 * c->res->mode[m].zeta);
         static const char *const AX[] = {"x", "y", "z"};
-        p[m] = (vb_panel){.title = lab + m * LAB, .x = {.label = AX[ax]}, .y = {.label = AX[ay]},
-                          .n_series = k - first, .series = s + first, .legend = VB_LEGEND_NONE};
+        p[m] = (vb_panel){.title = lab + m * LAB,
+                          .x = {.label = AX[ax]},
+                          .y = {.label = AX[ay]},
+                          .n_series = k - first,
+                          .series = s + first,
+                          .legend = VB_LEGEND_NONE};
     }
     free(d);
     free(pos);
@@ -284,17 +311,28 @@ static int shapes_index(vb_plot_owned *o, const shape_ctx *c)
     vb_panel *p = vb_plot_owned_alloc(o, c->nm, sizeof *p);
     char *lab = vb_plot_owned_alloc(o, c->nm, LAB);
     if (!s || !v || !p || !lab) return VB_ENOMEM;
-    for (size_t i = 0; i < no; i++) v[i] = (double)(i + 1);
+    for (size_t i = 0; i < no; i++)
+        v[i] = (double)(i + 1);
     for (size_t m = 0; m < c->nm; m++) {
         double *re = v + (2 * m + 1) * no, *im = re + no;
         memcpy(re, c->res->mode[m].shape_re, no * sizeof(double));
         memcpy(im, c->res->mode[m].shape_im, no * sizeof(double));
-        s[2 * m] = (vb_series){.label = "real", .n = no, .x = v, .y = re, .style = VB_SERIES_LINE_POINTS, .color = 0};
-        s[2 * m + 1] = (vb_series){.label = "imaginary", .n = no, .x = v, .y = im, .style = VB_SERIES_LINE_POINTS, .color = 1, .dashed = 1};
+        s[2 * m] = (vb_series){
+            .label = "real", .n = no, .x = v, .y = re, .style = VB_SERIES_LINE_POINTS, .color = 0};
+        s[2 * m + 1] = (vb_series){.label = "imaginary",
+                                   .n = no,
+                                   .x = v,
+                                   .y = im,
+                                   .style = VB_SERIES_LINE_POINTS,
+                                   .color = 1,
+                                   .dashed = 1};
         snprintf(lab + m * LAB, LAB, "mode %zu: %.4g Hz", m + 1, c->res->mode[m].freq_hz);
-        p[m] = (vb_panel){.title = lab + m * LAB, .x = {.label = "response"},
-                          .y = {.label = "shape", .min = -1.1, .max = 1.1}, .n_series = 2,
-                          .series = s + 2 * m, .legend = m == 0 ? VB_LEGEND_SHOW : VB_LEGEND_NONE};
+        p[m] = (vb_panel){.title = lab + m * LAB,
+                          .x = {.label = "response"},
+                          .y = {.label = "shape", .min = -1.1, .max = 1.1},
+                          .n_series = 2,
+                          .series = s + 2 * m,
+                          .legend = m == 0 ? VB_LEGEND_SHOW : VB_LEGEND_NONE};
     }
     o->fig.n_panels = c->nm, o->fig.panels = p, o->fig.n_cols = c->nm < 3 ? c->nm : 3;
     o->fig.share_y = 1, o->fig.width_px = 1000, o->fig.height_px = (int)(320 * ((c->nm + 2) / 3));
@@ -309,8 +347,14 @@ int vb_plot_ema_shapes_figure(const vb_frfset *set, const vb_ema_result *res,
     vb_ema_shape_plot_opts d = {0, 0, 0};
     if (!opts) opts = &d;
     if (res->n_modes == 0) return vb_error_set(err, VB_EINVAL, "shape plot: no mode to draw");
-    shape_ctx c = {set, res, geom, res->n_modes, opts->n_frames ? opts->n_frames : 4,
-                   opts->scale > 0 ? opts->scale : 0.15, 0, 1};
+    shape_ctx c = {set,
+                   res,
+                   geom,
+                   res->n_modes,
+                   opts->n_frames ? opts->n_frames : 4,
+                   opts->scale > 0 ? opts->scale : 0.15,
+                   0,
+                   1};
     size_t mx = opts->max_modes ? opts->max_modes : 6;
     if (c.nm > mx) c.nm = mx;
     if (c.nfr > 12) c.nfr = 12;
@@ -333,8 +377,10 @@ int vb_plot_ema_stab_figure(const vb_frfset *set, const vb_ema_result *res, vb_f
 {
     *fig = NULL;
     if (res->stab.n_orders == 0)
-        return vb_error_set(err, VB_EINVAL, "stabilisation plot: method %s makes no diagram "
-                            "(lsce and lscf do)", vb_ema_method_name(res->method));
+        return vb_error_set(err, VB_EINVAL,
+                            "stabilisation plot: method %s makes no diagram "
+                            "(lsce and lscf do)",
+                            vb_ema_method_name(res->method));
     size_t nk = res->k_hi - res->k_lo, ns = 0;
     double *P = vb_malloc(set->n_freq * sizeof *P);
     size_t *sel = vb_malloc((res->n_modes + 1) * sizeof *sel);

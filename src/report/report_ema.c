@@ -26,7 +26,8 @@ static int facts(vb_report *rep, const vb_frfset *set, const vb_ema_result *r, v
     char v[4][CELL * 2];
     snprintf(v[0], sizeof v[0], "%zu responses x %zu references, %zu lines, df %.4g Hz", set->n_out,
              set->n_ref, set->n_freq, set->n_freq > 1 ? set->freq_hz[1] - set->freq_hz[0] : 0);
-    snprintf(v[1], sizeof v[1], "%s%s%s", kind_name(set->kind), set->unit[0] ? ", " : "", set->unit);
+    snprintf(v[1], sizeof v[1], "%s%s%s", kind_name(set->kind), set->unit[0] ? ", " : "",
+             set->unit);
     snprintf(v[2], sizeof v[2], "%s, band %.5g..%.5g Hz", vb_ema_method_name(r->method),
              set->freq_hz[r->k_lo], set->freq_hz[r->k_hi - 1]);
     snprintf(v[3], sizeof v[3], "%zu", r->n_modes);
@@ -54,13 +55,18 @@ static int mode_table(vb_report *rep, const vb_ema_result *r, vb_error *err)
         snprintf(t + 2 * CELL, CELL, "%.4g", 100 * md->zeta);
         snprintf(t + 3 * CELL, CELL, "%.4f", md->mpc);
         snprintf(t + 4 * CELL, CELL, "%.3f", md->mpd_deg);
-        for (int c = 0; c < NC; c++) cells[m * NC + (size_t)c] = t + (size_t)c * CELL;
+        for (int c = 0; c < NC; c++)
+            cells[m * NC + (size_t)c] = t + (size_t)c * CELL;
     }
     static const char *const header[NC] = {"mode", "frequency (Hz)", "damping (%)", "MPC",
                                            "MPD (deg)"};
     static const int numeric[NC] = {1, 1, 1, 1, 1};
-    vb_report_table t = {.caption = "Identified modes", .n_cols = NC, .n_rows = n,
-                         .header = header, .cells = cells, .numeric = numeric};
+    vb_report_table t = {.caption = "Identified modes",
+                         .n_cols = NC,
+                         .n_rows = n,
+                         .header = header,
+                         .cells = cells,
+                         .numeric = numeric};
     int st = vb_report_table_add(rep, &t, err);
     free(text);
     free(cells);
@@ -70,11 +76,14 @@ static int mode_table(vb_report *rep, const vb_ema_result *r, vb_error *err)
 static int mac_table(vb_report *rep, const vb_ema_result *r, vb_error *err)
 {
     size_t n = r->n_modes, no = r->n_out, nc = n + 1;
-    double *sh = vb_malloc((2 * n * no + 1) * sizeof *sh), *mac = vb_malloc((n * n + 1) * sizeof *mac);
+    double *sh = vb_malloc((2 * n * no + 1) * sizeof *sh),
+           *mac = vb_malloc((n * n + 1) * sizeof *mac);
     char *text = vb_calloc(n * nc + nc + 1, CELL);
     const char **cells = vb_calloc(n * nc + 1, sizeof *cells), **hdr = vb_calloc(nc, sizeof *hdr);
     int *num = vb_calloc(nc, sizeof *num);
-    int st = sh && mac && text && cells && hdr && num ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
+    int st = sh && mac && text && cells && hdr && num
+                 ? VB_OK
+                 : vb_error_set(err, VB_ENOMEM, "out of memory");
     if (!st) {
         for (size_t m = 0; m < n; m++) {
             memcpy(sh + m * no, r->mode[m].shape_re, no * sizeof(double));
@@ -88,7 +97,8 @@ static int mac_table(vb_report *rep, const vb_ema_result *r, vb_error *err)
             snprintf(h + (j + 1) * CELL, CELL, "%zu (%.4g Hz)", j + 1, r->mode[j].freq_hz);
             hdr[j + 1] = h + (j + 1) * CELL;
         }
-        for (size_t c = 0; c < nc; c++) num[c] = 1;
+        for (size_t c = 0; c < nc; c++)
+            num[c] = 1;
         for (size_t i = 0; i < n; i++)
             for (size_t c = 0; c < nc; c++) {
                 char *t = text + (i * nc + c) * CELL;
@@ -98,8 +108,12 @@ static int mac_table(vb_report *rep, const vb_ema_result *r, vb_error *err)
                     snprintf(t, CELL, "%.3f", mac[i * n + c - 1]);
                 cells[i * nc + c] = t;
             }
-        vb_report_table t = {.caption = "Auto-MAC of the identified shapes", .n_cols = nc,
-                             .n_rows = n, .header = hdr, .cells = cells, .numeric = num};
+        vb_report_table t = {.caption = "Auto-MAC of the identified shapes",
+                             .n_cols = nc,
+                             .n_rows = n,
+                             .header = hdr,
+                             .cells = cells,
+                             .numeric = num};
         st = vb_report_table_add(rep, &t, err);
     }
     free(sh);
@@ -130,11 +144,11 @@ static int figure(vb_report *rep, int which, const vb_frfset *set, const vb_ema_
                   const vb_geometry *geom, size_t j, const char *caption, vb_error *err)
 {
     vb_figure *fig = NULL;
-    int st = which == FIG_STAB     ? vb_plot_ema_stab_figure(set, res, &fig, err)
-             : which == FIG_MAC    ? vb_plot_ema_mac_figure(res, &fig, err)
-             : which == FIG_SHAPES ? vb_plot_ema_shapes_figure(set, res, geom, NULL, &fig, err)
-                                   : vb_plot_ema_frf_figure(set, res, j % set->n_out,
-                                                            j / set->n_out, &fig, err);
+    int st = which == FIG_STAB  ? vb_plot_ema_stab_figure(set, res, &fig, err)
+             : which == FIG_MAC ? vb_plot_ema_mac_figure(res, &fig, err)
+             : which == FIG_SHAPES
+                 ? vb_plot_ema_shapes_figure(set, res, geom, NULL, &fig, err)
+                 : vb_plot_ema_frf_figure(set, res, j % set->n_out, j / set->n_out, &fig, err);
     if (!st) st = vb_report_figure(rep, fig, caption, err);
     vb_figure_free(fig);
     return st;

@@ -59,7 +59,8 @@ int vb_ema_write_table(FILE *out, const vb_frfset *set, const vb_ema_result *r)
         char a[VB_DOF_NAME_MAX + 8], b[VB_DOF_NAME_MAX + 8];
         vb_dof_label_format(&set->out[jw % r->n_out], a, sizeof a);
         vb_dof_label_format(&set->ref[jw / r->n_out], b, sizeof b);
-        fprintf(out, "# fit error |H_synth - H| / |H| over the band: mean %.3g, worst %.3g (%s/%s)%s\n",
+        fprintf(out,
+                "# fit error |H_synth - H| / |H| over the band: mean %.3g, worst %.3g (%s/%s)%s\n",
                 mean, worst, a, b, r->ur_re ? ", with upper and lower residuals" : "");
     }
     return ferror(out) ? VB_EIO : VB_OK;
@@ -71,7 +72,8 @@ int vb_ema_write_stab(FILE *out, const vb_ema_result *r)
 {
     if (!result_finite(r)) return VB_ERANGE;
     const vb_stab_diagram *d = &r->stab;
-    fprintf(out, "# stabilisation: o new, f frequency, d frequency + damping, v frequency + vector, + stable\n");
+    fprintf(out, "# stabilisation: o new, f frequency, d frequency + damping, v frequency + "
+                 "vector, + stable\n");
     for (size_t i = 0; i < d->n_orders; i++) {
         fprintf(out, "order %3zu:", d->order[i]);
         for (size_t p = d->first[i]; p < d->first[i + 1]; p++) {
@@ -196,7 +198,8 @@ int vb_ema_write_json(FILE *out, const vb_frfset *set, const vb_ema_result *r)
     vb_json_array_begin(&js, "auto_mac");
     for (size_t i = 0; i < r->n_modes; i++) {
         vb_json_array_begin(&js, NULL);
-        for (size_t k = 0; k < r->n_modes; k++) vb_json_number(&js, NULL, mac[i * r->n_modes + k]);
+        for (size_t k = 0; k < r->n_modes; k++)
+            vb_json_number(&js, NULL, mac[i * r->n_modes + k]);
         vb_json_array_end(&js);
     }
     vb_json_array_end(&js);

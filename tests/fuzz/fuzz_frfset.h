@@ -16,7 +16,8 @@ static inline void fuzz_ema_of(const vb_frfset *s)
 {
     size_t nf = s->n_out * s->n_ref, n = nf * s->n_freq;
     if (s->n_freq > 20000 || nf > 64) return;
-    if (fuzz_max_abs(s->re, n) >= FUZZ_NEXT_STAGE_MAX || fuzz_max_abs(s->im, n) >= FUZZ_NEXT_STAGE_MAX)
+    if (fuzz_max_abs(s->re, n) >= FUZZ_NEXT_STAGE_MAX ||
+        fuzz_max_abs(s->im, n) >= FUZZ_NEXT_STAGE_MAX)
         return;
     vb_ema_opts o = vb_ema_opts_default();
     o.method = VB_EMA_PEAK;

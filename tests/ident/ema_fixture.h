@@ -22,16 +22,17 @@
 
 typedef struct synth_model {
     size_t n_modes, n_out, n_ref;
-    const double *f_hz, *zeta;   /* n_modes */
-    const double *psi_re, *psi_im; /* n_out per mode, mode m at m * n_out; psi_im may be NULL */
-    const double *l_re, *l_im;     /* n_ref per mode; l_im may be NULL */
+    const double *f_hz, *zeta;         /* n_modes */
+    const double *psi_re, *psi_im;     /* n_out per mode, mode m at m * n_out; psi_im may be NULL */
+    const double *l_re, *l_im;         /* n_ref per mode; l_im may be NULL */
     double ur_re, ur_im, lr_re, lr_im; /* residuals, times (1 + 0.1 j) for FRF j */
-    int kind;                      /* vb_frf_kind, power p */
+    int kind;                          /* vb_frf_kind, power p */
 } synth_model;
 
 static inline double complex synth_residue(const synth_model *m, size_t o, size_t r, size_t k)
 {
-    double complex psi = m->psi_re[k * m->n_out + o] + I * (m->psi_im ? m->psi_im[k * m->n_out + o] : 0);
+    double complex psi =
+        m->psi_re[k * m->n_out + o] + I * (m->psi_im ? m->psi_im[k * m->n_out + o] : 0);
     double complex l = m->l_re[k * m->n_ref + r] + I * (m->l_im ? m->l_im[k * m->n_ref + r] : 0);
     return psi * l;
 }
@@ -56,7 +57,8 @@ static inline vb_frfset *synth_set(const synth_model *m, size_t n_freq, double f
     vb_error err;
     cr_assert_eq(vb_frfset_create(n_freq, m->n_out, m->n_ref, &s, &err), VB_OK);
     s->kind = (vb_frf_kind)m->kind;
-    for (size_t k = 0; k < n_freq; k++) s->freq_hz[k] = f0 + (double)k * df;
+    for (size_t k = 0; k < n_freq; k++)
+        s->freq_hz[k] = f0 + (double)k * df;
     for (size_t o = 0; o < m->n_out; o++) {
         snprintf(s->out[o].point, sizeof s->out[o].point, "%zu", o + 1);
         s->out[o].dir = 3;
@@ -79,7 +81,8 @@ static inline vb_frfset *synth_set(const synth_model *m, size_t n_freq, double f
                 }
                 h += g * (m->ur_re + I * m->ur_im);
                 if (w > 0) h -= g * (m->lr_re + I * m->lr_im) / (w * w);
-                for (int q = 0; q < m->kind; q++) h *= iw;
+                for (int q = 0; q < m->kind; q++)
+                    h *= iw;
                 s->re[i0 + k] = creal(h);
                 s->im[i0 + k] = cimag(h);
                 ss += creal(h) * creal(h) + cimag(h) * cimag(h);

@@ -23,12 +23,10 @@
 
 static const double F[3] = {11.37, 27.91, 46.23}, Z[3] = {0.0137, 0.0219, 0.0171};
 /* 6 responses: three bending-like real shapes plus a complex part */
-static const double PSI_RE[18] = {0.31, 0.58, 0.79, 0.93, 1.00, 0.97,
-                                  0.85, 0.92, 0.21, -0.46, -0.88, -0.99,
-                                  0.95, 0.27, -0.81, -0.66, 0.48, 0.91};
-static const double PSI_IM[18] = {0.02, -0.03, 0.05, 0.01, -0.04, 0.06,
-                                  -0.05, 0.02, 0.03, 0.07, -0.01, 0.04,
-                                  0.03, -0.06, 0.02, 0.05, -0.03, 0.01};
+static const double PSI_RE[18] = {0.31,  0.58,  0.79,  0.93, 1.00, 0.97,  0.85,  0.92, 0.21,
+                                  -0.46, -0.88, -0.99, 0.95, 0.27, -0.81, -0.66, 0.48, 0.91};
+static const double PSI_IM[18] = {0.02, -0.03, 0.05, 0.01, -0.04, 0.06, -0.05, 0.02,  0.03,
+                                  0.07, -0.01, 0.04, 0.03, -0.06, 0.02, 0.05,  -0.03, 0.01};
 static const double L_RE[6] = {1.7e-2, 0.9e-2, -1.1e-2, 2.3e-2, 0.6e-2, 1.4e-2};
 static const double L_IM[6] = {-0.3e-2, 0.5e-2, 0.2e-2, -0.1e-2, 0.4e-2, -0.2e-2};
 
@@ -66,7 +64,8 @@ static double max_residue(const synth_model *m)
     double a = 0;
     for (size_t q = 0; q < m->n_modes; q++)
         for (size_t r = 0; r < m->n_ref; r++)
-            for (size_t o = 0; o < m->n_out; o++) a = fmax(a, cabs(synth_residue(m, o, r, q)));
+            for (size_t o = 0; o < m->n_out; o++)
+                a = fmax(a, cabs(synth_residue(m, o, r, q)));
     return a;
 }
 
@@ -99,17 +98,26 @@ static void exact_case(size_t n_ref, int kind)
         cr_assert_lt(res.fit_error[j], 1e-10, "fit error %g of FRF %zu", res.fit_error[j], j);
     }
     for (size_t q = 0; q < 3; q++) {
-        double mac = vb_mac(6, res.mode[q].shape_re, res.mode[q].shape_im, PSI_RE + 6 * q,
-                            PSI_IM + 6 * q);
+        double mac =
+            vb_mac(6, res.mode[q].shape_re, res.mode[q].shape_im, PSI_RE + 6 * q, PSI_IM + 6 * q);
         check_close(mac, 1, 0, 1e-12);
     }
     vb_ema_result_free(&res);
     vb_frfset_free(s);
 }
 
-Test(ema_lsfd, exact_receptance_one_reference) { exact_case(1, VB_FRF_KIND_RECEPTANCE); }
-Test(ema_lsfd, exact_mobility_two_references) { exact_case(2, VB_FRF_KIND_MOBILITY); }
-Test(ema_lsfd, exact_accelerance_two_references) { exact_case(2, VB_FRF_KIND_ACCELERANCE); }
+Test(ema_lsfd, exact_receptance_one_reference)
+{
+    exact_case(1, VB_FRF_KIND_RECEPTANCE);
+}
+Test(ema_lsfd, exact_mobility_two_references)
+{
+    exact_case(2, VB_FRF_KIND_MOBILITY);
+}
+Test(ema_lsfd, exact_accelerance_two_references)
+{
+    exact_case(2, VB_FRF_KIND_ACCELERANCE);
+}
 
 Test(ema_lsfd, noise_40db_shapes_mac)
 {
@@ -122,11 +130,12 @@ Test(ema_lsfd, noise_40db_shapes_mac)
     vb_error err;
     cr_assert_eq(ema_lsfd(s, 1, s->n_freq, 3, sr, si, 1, &res, &err), VB_OK, "%s", err.message);
     for (size_t q = 0; q < 3; q++) {
-        double mac = vb_mac(6, res.mode[q].shape_re, res.mode[q].shape_im, PSI_RE + 6 * q,
-                            PSI_IM + 6 * q);
+        double mac =
+            vb_mac(6, res.mode[q].shape_re, res.mode[q].shape_im, PSI_RE + 6 * q, PSI_IM + 6 * q);
         cr_assert_gt(mac, 0.99, "mode %zu MAC %g", q + 1, mac);
     }
-    for (size_t j = 0; j < 12; j++) cr_assert_lt(res.fit_error[j], 0.05);
+    for (size_t j = 0; j < 12; j++)
+        cr_assert_lt(res.fit_error[j], 0.05);
     vb_ema_result_free(&res);
     vb_frfset_free(s);
 }
@@ -144,7 +153,8 @@ Test(ema_lsfd, wrong_pole_raises_fit_error)
     vb_error err;
     cr_assert_eq(ema_lsfd(s, 1, s->n_freq, 3, sr, si, 0, &res, &err), VB_OK);
     double worst = 0;
-    for (size_t j = 0; j < 6; j++) worst = fmax(worst, res.fit_error[j]);
+    for (size_t j = 0; j < 6; j++)
+        worst = fmax(worst, res.fit_error[j]);
     cr_assert_gt(worst, 0.05, "a 1 %% frequency error left fit error %g", worst);
     vb_ema_result_free(&res);
     vb_frfset_free(s);
@@ -208,8 +218,8 @@ Test(ema_lsfd, identify_with_lsfd_and_synthesise)
         cr_assert_lt(res.fit_error[j], 0.2, "FRF %zu fit error %g", j, res.fit_error[j]);
     }
     for (size_t q = 0; q < 3; q++) {
-        double mac = vb_mac(6, res.mode[q].shape_re, res.mode[q].shape_im, PSI_RE + 6 * q,
-                            PSI_IM + 6 * q);
+        double mac =
+            vb_mac(6, res.mode[q].shape_re, res.mode[q].shape_im, PSI_RE + 6 * q, PSI_IM + 6 * q);
         cr_assert_gt(mac, 0.99, "mode %zu MAC %g", q + 1, mac);
         check_close(hypot(res.mode[q].shape_re[0], 0) <= 1 + 1e-12, 1, 0, 0);
     }

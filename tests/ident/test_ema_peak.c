@@ -26,9 +26,9 @@
 #include "vibra/ident/mac.h"
 
 static const double F[3] = {12.31, 31.73, 58.94}, Z[3] = {0.0121, 0.0207, 0.0153};
-static const double PSI[24] = {0.21, 0.43, 0.62, 0.78, 0.90, 0.97, 1.00, 0.98,
-                               0.62, 0.98, 0.86, 0.34, -0.27, -0.79, -1.00, -0.83,
-                               0.93, 0.71, -0.22, -0.95, -0.64, 0.38, 0.99, 0.55};
+static const double PSI[24] = {0.21, 0.43, 0.62,  0.78,  0.90,  0.97,  1.00,  0.98,
+                               0.62, 0.98, 0.86,  0.34,  -0.27, -0.79, -1.00, -0.83,
+                               0.93, 0.71, -0.22, -0.95, -0.64, 0.38,  0.99,  0.55};
 static const double L[3] = {2.1e-2, 1.3e-2, 0.8e-2};
 
 static synth_model model(int kind)
@@ -69,14 +69,38 @@ static void run(vb_ema_method method, int kind, double noise, tol t)
     vb_frfset_free(s);
 }
 
-Test(ema_peak, receptance) { run(VB_EMA_PEAK, VB_FRF_KIND_RECEPTANCE, 0, (tol){1e-3, 0.05, 0.985}); }
-Test(ema_peak, mobility) { run(VB_EMA_PEAK, VB_FRF_KIND_MOBILITY, 0, (tol){1e-3, 0.05, 0.985}); }
-Test(ema_peak, accelerance) { run(VB_EMA_PEAK, VB_FRF_KIND_ACCELERANCE, 0, (tol){1e-3, 0.05, 0.985}); }
-Test(ema_peak, noise_40db) { run(VB_EMA_PEAK, VB_FRF_KIND_ACCELERANCE, 0.01, (tol){1e-3, 0.05, 0.985}); }
-Test(ema_circle, receptance) { run(VB_EMA_CIRCLE, VB_FRF_KIND_RECEPTANCE, 0, (tol){1e-4, 0.01, 0.9999}); }
-Test(ema_circle, mobility) { run(VB_EMA_CIRCLE, VB_FRF_KIND_MOBILITY, 0, (tol){1e-4, 0.01, 0.9999}); }
-Test(ema_circle, accelerance) { run(VB_EMA_CIRCLE, VB_FRF_KIND_ACCELERANCE, 0, (tol){1e-4, 0.01, 0.9999}); }
-Test(ema_circle, noise_40db) { run(VB_EMA_CIRCLE, VB_FRF_KIND_ACCELERANCE, 0.01, (tol){2e-4, 0.01, 0.9999}); }
+Test(ema_peak, receptance)
+{
+    run(VB_EMA_PEAK, VB_FRF_KIND_RECEPTANCE, 0, (tol){1e-3, 0.05, 0.985});
+}
+Test(ema_peak, mobility)
+{
+    run(VB_EMA_PEAK, VB_FRF_KIND_MOBILITY, 0, (tol){1e-3, 0.05, 0.985});
+}
+Test(ema_peak, accelerance)
+{
+    run(VB_EMA_PEAK, VB_FRF_KIND_ACCELERANCE, 0, (tol){1e-3, 0.05, 0.985});
+}
+Test(ema_peak, noise_40db)
+{
+    run(VB_EMA_PEAK, VB_FRF_KIND_ACCELERANCE, 0.01, (tol){1e-3, 0.05, 0.985});
+}
+Test(ema_circle, receptance)
+{
+    run(VB_EMA_CIRCLE, VB_FRF_KIND_RECEPTANCE, 0, (tol){1e-4, 0.01, 0.9999});
+}
+Test(ema_circle, mobility)
+{
+    run(VB_EMA_CIRCLE, VB_FRF_KIND_MOBILITY, 0, (tol){1e-4, 0.01, 0.9999});
+}
+Test(ema_circle, accelerance)
+{
+    run(VB_EMA_CIRCLE, VB_FRF_KIND_ACCELERANCE, 0, (tol){1e-4, 0.01, 0.9999});
+}
+Test(ema_circle, noise_40db)
+{
+    run(VB_EMA_CIRCLE, VB_FRF_KIND_ACCELERANCE, 0.01, (tol){2e-4, 0.01, 0.9999});
+}
 
 Test(ema_peak, prominence_and_limit)
 {

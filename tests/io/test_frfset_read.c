@@ -53,9 +53,10 @@ static char *frf_csv(double f0, double df, size_t n, const char *extra_header)
 {
     size_t cap = 200 + n * 120;
     char *t = malloc(cap);
-    size_t len = (size_t)snprintf(t, cap, "# receptance, input p1, output p2, method direct\n"
-                                          "# abs in m/N, phase_deg in degrees\n%s"
-                                          "freq_hz,re,im,abs,phase_deg\n",
+    size_t len = (size_t)snprintf(t, cap,
+                                  "# receptance, input p1, output p2, method direct\n"
+                                  "# abs in m/N, phase_deg in degrees\n%s"
+                                  "freq_hz,re,im,abs,phase_deg\n",
                                   extra_header);
     for (size_t k = 0; k < n; k++) {
         double f = f0 + (double)k * df, w = 2 * 3.14159265358979 * f;
@@ -99,10 +100,10 @@ Test(frfset_csv, vibra_frf_flavour_with_labels_and_kind)
 Test(frfset_csv, frf_estimate_flavour_with_coherence)
 {
     make_dir();
-    const char *p = put("est.csv",
-                        "# vibra frf-estimate: H1 = Gxy/Gxx in (m/s^2)/(N), 8 averages, df 1 Hz\n"
-                        "freq_hz,h1_re,h1_im,h1_mag,h1_phase_deg,coherence\n"
-                        "0,1,0,1,0,0.5\n1,2,1,2.2,26,0.9\n2,3,-1,3.1,-18,0.95\n3,1.5,0.5,1.6,18,0.97\n");
+    const char *p = put(
+        "est.csv", "# vibra frf-estimate: H1 = Gxy/Gxx in (m/s^2)/(N), 8 averages, df 1 Hz\n"
+                   "freq_hz,h1_re,h1_im,h1_mag,h1_phase_deg,coherence\n"
+                   "0,1,0,1,0,0.5\n1,2,1,2.2,26,0.9\n2,3,-1,3.1,-18,0.95\n3,1.5,0.5,1.6,18,0.97\n");
     vb_frfset_read_opts o = vb_frfset_read_opts_default();
     o.response = "12+Z";
     o.reference = "3-Y";
@@ -194,9 +195,11 @@ static const char *write_uff(const char *name, size_t no, size_t nr, size_t n, i
     FILE *f = fopen(path, "wb");
     fprintf(f, "    -1\n    58\n");
     fprintf(f, "%-80s\n%-80s\n%-80s\n%-80s\n%-80s\n", "time", "NONE", "NONE", "NONE", "NONE");
-    fprintf(f, "%5d%10d%5d%10d %-10s%10s%4d %-10s%10s%4d\n", 1, 1, 0, 0, "NONE", "1", 3, "NONE", "1", 3);
+    fprintf(f, "%5d%10d%5d%10d %-10s%10s%4d %-10s%10s%4d\n", 1, 1, 0, 0, "NONE", "1", 3, "NONE",
+            "1", 3);
     fprintf(f, "%10d%10d%10d%13.5e%13.5e%13.5e\n", 2, 2, 1, 0.0, 0.001, 0.0);
-    for (int i = 0; i < 4; i++) fprintf(f, "%10d%5d%5d%5d  %-20s %-20s\n", 0, 0, 0, 0, "NONE", "NONE");
+    for (int i = 0; i < 4; i++)
+        fprintf(f, "%10d%5d%5d%5d  %-20s %-20s\n", 0, 0, 0, 0, "NONE", "NONE");
     fprintf(f, "  1.00000E+00  2.00000E+00\n    -1\n");
     for (size_t r = 0; r < nr; r++)
         for (size_t o = 0; o < no; o++) {
@@ -206,7 +209,9 @@ static const char *write_uff(const char *name, size_t no, size_t nr, size_t n, i
             snprintf(ref, sizeof ref, "%zu", 10 + r);
             snprintf(nm, sizeof nm, "H%zu_%zu", o + 1, r + 1);
             if (binary)
-                fprintf(f, "    -1\n    58b     1     2          11%12zu     0     0           0           0\n",
+                fprintf(f,
+                        "    -1\n    58b     1     2          11%12zu     0     0           0      "
+                        "     0\n",
                         2 * n * 4);
             else
                 fprintf(f, "    -1\n    58\n");
@@ -257,8 +262,14 @@ static void uff_case(int binary)
     cleanup();
 }
 
-Test(frfset_uff, ascii_type6) { uff_case(0); }
-Test(frfset_uff, binary_58b_type5) { uff_case(1); }
+Test(frfset_uff, ascii_type6)
+{
+    uff_case(0);
+}
+Test(frfset_uff, binary_58b_type5)
+{
+    uff_case(1);
+}
 
 Test(frfset_uff, not_rectangular_lists_missing)
 {
@@ -363,7 +374,8 @@ static void manifest_fails(const char *text, const char *want, long line, const 
     cr_assert_neq(rc, VB_OK);
     cr_assert(strstr(err.message, want) || strstr(err.file, want), "message '%s' lacks '%s'",
               err.message, want);
-    if (line >= 0) cr_assert_eq(err.line, line, "line %ld, want %ld (%s)", err.line, line, err.message);
+    if (line >= 0)
+        cr_assert_eq(err.line, line, "line %ld, want %ld (%s)", err.line, line, err.message);
     if (key) cr_assert(strstr(err.key, key), "key '%s', want '%s'", err.key, key);
     cr_assert(strstr(err.file, "m.yaml") || strstr(err.file, ".csv"), "file '%s'", err.file);
     cr_assert_null(s);
@@ -398,7 +410,8 @@ Test(frfset_manifest, kinds_must_agree)
     make_dir();
     char *a = frf_csv(0, 0.5, 11, "");
     put("a.csv", a);
-    for (char *p = strstr(a, "receptance"); p; p = NULL) memcpy(p, "mobility  ", 10);
+    for (char *p = strstr(a, "receptance"); p; p = NULL)
+        memcpy(p, "mobility  ", 10);
     put("b.csv", a);
     free(a);
     vb_frfset *s = NULL;
@@ -430,7 +443,8 @@ Test(geometry, yaml_points_and_lines)
     vb_geometry_free(g);
     const char *bad[][3] = {
         {"points:\n  - {name: a, x: 0}\n", "missing key 'y'", "2"},
-        {"points:\n  - {name: a, x: 0, y: 0}\nlines:\n  - [a, q]\n", "'q' is not one of the points", "4"},
+        {"points:\n  - {name: a, x: 0, y: 0}\nlines:\n  - [a, q]\n", "'q' is not one of the points",
+         "4"},
         {"points:\n  - {name: a, x: 0, y: 0}\n  - {name: a, x: 1, y: 0}\n", "defined twice", "3"},
         {"points:\n  - {name: a, x: 0, y: 0, w: 1}\n", "w", "2"},
         {"lines: []\n", "missing key 'points'", "1"},
@@ -441,7 +455,8 @@ Test(geometry, yaml_points_and_lines)
         cr_assert_neq(vb_geometry_read(p, &g, &err), VB_OK, "case %zu", i);
         cr_assert(strstr(err.message, bad[i][1]) || strstr(err.key, bad[i][1]),
                   "case %zu: '%s' lacks '%s'", i, err.message, bad[i][1]);
-        cr_assert_eq(err.line, atol(bad[i][2]), "case %zu: line %ld (%s)", i, err.line, err.message);
+        cr_assert_eq(err.line, atol(bad[i][2]), "case %zu: line %ld (%s)", i, err.line,
+                     err.message);
         cr_assert_null(g);
     }
     cleanup();
@@ -450,12 +465,13 @@ Test(geometry, yaml_points_and_lines)
 Test(geometry, uff_2411_and_82)
 {
     make_dir();
-    const char *p = put("g.unv", "    -1\n  2411\n         1         0         0        11\n"
-                                 "   1.5000000000000000E+00   2.0000000000000000E+00   0.0000000000000000E+00\n"
-                                 "         2         0         0        11\n"
-                                 "  -1.0000000000000000E+00   0.0000000000000000E+00   3.2500000000000000E+00\n"
-                                 "    -1\n    -1\n    82\n         1         3         8\nframe\n"
-                                 "         1         2         1\n    -1\n");
+    const char *p =
+        put("g.unv", "    -1\n  2411\n         1         0         0        11\n"
+                     "   1.5000000000000000E+00   2.0000000000000000E+00   0.0000000000000000E+00\n"
+                     "         2         0         0        11\n"
+                     "  -1.0000000000000000E+00   0.0000000000000000E+00   3.2500000000000000E+00\n"
+                     "    -1\n    -1\n    82\n         1         3         8\nframe\n"
+                     "         1         2         1\n    -1\n");
     vb_geometry *g = NULL;
     vb_error err;
     cr_assert_eq(vb_geometry_read(p, &g, &err), VB_OK, "%s", err.message);
@@ -463,7 +479,9 @@ Test(geometry, uff_2411_and_82)
     check_close(g->xyz[5], 3.25, 0, 0);
     cr_assert_eq(g->n_lines, 2);
     vb_geometry_free(g);
-    p = put("h.unv", "    -1\n    82\n         1         2         8\nframe\n         1         2\n    -1\n");
+    p = put(
+        "h.unv",
+        "    -1\n    82\n         1         2         8\nframe\n         1         2\n    -1\n");
     cr_assert_eq(vb_geometry_read(p, &g, &err), VB_EPARSE);
     cr_assert(strstr(err.message, "no node dataset"), "%s", err.message);
     cleanup();
@@ -488,12 +506,15 @@ Test(geometry, pyuff_testlab_nodes_and_lines)
     size_t seen = 0;
     while (fgets(line, sizeof line, f)) {
         int delim = strncmp(line, "    -1", 6) == 0;
-        if (prev_delim && strncmp(line, "    15", 6) == 0) in15 = 1;
-        else if (in15 && delim) in15 = 0;
+        if (prev_delim && strncmp(line, "    15", 6) == 0)
+            in15 = 1;
+        else if (in15 && delim)
+            in15 = 0;
         else if (in15) {
             long label, a, b, c;
             double x, y, z;
-            cr_assert_eq(sscanf(line, "%ld %ld %ld %ld %lf %lf %lf", &label, &a, &b, &c, &x, &y, &z), 7);
+            cr_assert_eq(
+                sscanf(line, "%ld %ld %ld %ld %lf %lf %lf", &label, &a, &b, &c, &x, &y, &z), 7);
             char name[16];
             snprintf(name, sizeof name, "%ld", label);
             size_t i = vb_geometry_find(g, name);

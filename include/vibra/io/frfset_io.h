@@ -60,8 +60,8 @@ vb_frfset_read_opts vb_frfset_read_opts_default(void);
 
 /* What a reader passed over (for the caller's notes). */
 typedef struct vb_frfset_read_info {
-    size_t n_skipped;      /* UFF records that are not FRFs */
-    int skipped_type;      /* function type of the first skipped record */
+    size_t n_skipped; /* UFF records that are not FRFs */
+    int skipped_type; /* function type of the first skipped record */
 } vb_frfset_read_info;
 
 /* Read path by its extension (above). info may be NULL. */

@@ -36,7 +36,7 @@ typedef struct vb_geometry {
     char (*name)[VB_DOF_NAME_MAX]; /* n_points names */
     double *xyz;                   /* 3 n_points: x, y, z of point i at 3 i */
     size_t n_lines;
-    size_t *line;                  /* 2 n_lines point indices: line l joins line[2l], line[2l+1] */
+    size_t *line; /* 2 n_lines point indices: line l joins line[2l], line[2l+1] */
 } vb_geometry;
 
 int vb_geometry_read(const char *path, vb_geometry **out, vb_error *err);
