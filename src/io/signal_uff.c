@@ -114,13 +114,7 @@ static int parse(cursor *c, vb_signal **out)
     const char *s;
     size_t n;
     int st = VB_OK;
-    while (!st && uff_get_line(c, &s, &n)) {
-        if (!uff_is_delim(s, n) || !uff_get_line(c, &s, &n)) continue;
-        int binary;
-        if (uff_dataset_type(s, n, &binary) != 58) {
-            uff_skip_dataset(c);
-            continue;
-        }
+    while (!st && uff_next_58(c, &s, &n)) {
         if (vb_util_grow((void **)&rec, &cap, nrec + 1, sizeof *rec)) {
             st = vb_error_set(c->err, VB_ENOMEM, "out of memory");
             break;

@@ -95,6 +95,17 @@ int uff_dataset_type(const char *s, size_t n, int *binary)
     return uff_whole(type, -1);
 }
 
+int uff_next_58(uff_cursor *c, const char **s, size_t *n)
+{
+    while (uff_get_line(c, s, n)) {
+        if (!uff_is_delim(*s, *n) || !uff_get_line(c, s, n)) continue;
+        int binary;
+        if (uff_dataset_type(*s, *n, &binary) == 58) return 1;
+        uff_skip_dataset(c);
+    }
+    return 0;
+}
+
 /* Record 6: by columns (I5,I10,I5,I10,1X,A10,I10,I4,1X,A10,I10,I4), or by
  * whitespace tokens when the columns do not hold numbers. */
 static int record6(uff_cursor *c, const char *s, size_t n, uff58_header *h)

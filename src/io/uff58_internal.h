@@ -61,6 +61,9 @@ void uff_skip_dataset(uff_cursor *c);
 /* The dataset number of the line after a delimiter (s, n): 58 for "58b" too;
  * -1 when it is not a number. *binary: 1 for 58b. */
 int uff_dataset_type(const char *s, size_t n, int *binary);
+/* Walk to the next dataset 58 / 58b, skipping datasets of other numbers:
+ * its "58" line into (s, n); 0 at the end of the file. */
+int uff_next_58(uff_cursor *c, const char **s, size_t *n);
 /* The 11 header lines after the dataset line. */
 int uff58_read_header(uff_cursor *c, uff58_header *h);
 /* The 58b header's byte count (field 4 of the "58b" line), checked against

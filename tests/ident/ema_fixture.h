@@ -18,6 +18,8 @@
 #include <string.h>
 
 #include "check.h"
+#include "vibra/base/alloc.h"
+#include "vibra/ident/ema.h"
 #include "vibra/ident/frfset.h"
 
 typedef struct synth_model {
@@ -94,6 +96,26 @@ static inline vb_frfset *synth_set(const synth_model *m, size_t n_freq, double f
             }
         }
     return s;
+}
+
+/* vb_ema_identify with every allocation made to fail in turn: VB_ENOMEM each
+ * time one failed, VB_OK once none did. */
+static inline void fixture_inject(const vb_frfset *s, const vb_ema_opts *o)
+{
+    for (long n = 1;; n++) {
+        vb_ema_result res;
+        vb_error err;
+        vb_alloc_fail_at(n, 0);
+        int rc = vb_ema_identify(s, o, &res, &err);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        if (!failed) {
+            cr_assert_eq(rc, VB_OK, "%s", err.message);
+            vb_ema_result_free(&res);
+            return;
+        }
+        cr_assert_eq(rc, VB_ENOMEM, "allocation %ld: status %d (%s)", n, rc, err.message);
+    }
 }
 
 #endif

@@ -236,20 +236,7 @@ Test(ema_lsfd, fault_injection)
     vb_ema_opts o = vb_ema_opts_default();
     o.method = VB_EMA_PEAK;
     o.lsfd = 1;
-    for (long n = 1;; n++) {
-        vb_ema_result res;
-        vb_error err;
-        vb_alloc_fail_at(n, 0);
-        int rc = vb_ema_identify(s, &o, &res, &err);
-        long failed = vb_alloc_failed();
-        vb_alloc_fail_at(0, 0);
-        if (!failed) {
-            cr_assert_eq(rc, VB_OK, "%s", err.message);
-            vb_ema_result_free(&res);
-            break;
-        }
-        cr_assert_eq(rc, VB_ENOMEM, "allocation %ld: status %d (%s)", n, rc, err.message);
-    }
+    fixture_inject(s, &o);
     vb_frfset_free(s);
 }
 

@@ -159,19 +159,6 @@ Test(ema_circle, fault_injection)
     vb_frfset *s = synth_set(&m, 801, 0, 0.1, 0, 1);
     vb_ema_opts o = vb_ema_opts_default();
     o.method = VB_EMA_CIRCLE;
-    for (long n = 1;; n++) {
-        vb_ema_result res;
-        vb_error err;
-        vb_alloc_fail_at(n, 0);
-        int rc = vb_ema_identify(s, &o, &res, &err);
-        long failed = vb_alloc_failed();
-        vb_alloc_fail_at(0, 0);
-        if (!failed) {
-            cr_assert_eq(rc, VB_OK, "%s", err.message);
-            vb_ema_result_free(&res);
-            break;
-        }
-        cr_assert_eq(rc, VB_ENOMEM, "allocation %ld: status %d (%s)", n, rc, err.message);
-    }
+    fixture_inject(s, &o);
     vb_frfset_free(s);
 }
