@@ -12,20 +12,23 @@
  *    unreduced equations, numerator order = the sweep's highest): stable
  *    poles to 1e-10, the unstable noise poles to 1e-8;
  *  - 40 dB noise: a pole within 0.1 % in frequency and 5 % in damping for
- *    every mode at every order from twice the minimal one;
+ *    every mode at every order from twice the minimal one; the diagram
+ *    (vb_stab_build with the participation vectors, vb_stab_select) selects
+ *    exactly the four modes (default tolerances with modes 2.5 % apart;
+ *    freq_rel 0.2 % for the pair 0.7 % apart, closer than the default
+ *    grouping), within 0.1 % and 5 %, with shapes from a least-squares
+ *    residue fit at MAC > 0.99, while hundreds of noise poles at orders
+ *    >= 20 are none of them stable;
  *  - poles per order as the file states (at most p N_ref / 2);
  *  - bad sizes refused with both numbers, and every allocation made to fail.
  */
-#include <cblas.h>
 #include <lapacke.h>
 #include <string.h>
 
 #include "ema_synth.h"
 #include "ident/ema_impl.h"
 #include "vibra/base/alloc.h"
-#include "vibra/io/model_io.h"
-#include "vibra/model/system.h"
-#include "vibra/response/frf.h"
+#include "vibra/ident/stab.h"
 
 #define NORD_MAX 64
 
@@ -90,42 +93,6 @@ static double mac_c(size_t n, const double *re, const double *im, const double c
     return creal(ab * conj(ab)) / (aa * bb);
 }
 
-/* Three well separated real normal modes, four responses, one reference. */
-static syn_model model_single(void)
-{
-    syn_model m = {.n_modes = 3, .n_out = 4, .n_ref = 1,
-                   .f_hz = {23.7, 41.3, 58.9}, .zeta = {0.012, 0.021, 0.0083}};
-    const double psi[3][4] = {{0.31, 0.62, 0.87, 1.0}, {0.93, 0.71, -0.38, -0.88},
-                              {0.77, -0.92, -0.21, 0.64}};
-    for (size_t j = 0; j < 3; j++) {
-        for (size_t o = 0; o < 4; o++)
-            m.psi[j][o] = psi[j][o] * 1e-3 * (double)(j + 1);
-        m.L[j][0] = CMPLX(0, -1.0 / (2 * 2 * SYN_PI * m.f_hz[j])); /* unit modal mass */
-    }
-    return m;
-}
-
-/* Four modes, two references: 31.2 and 31.42 Hz 0.7 % apart with different
- * participation, one complex mode (psi with a 35 degree phase spread), one at
- * 97 % of the band's top. */
-static syn_model model_poly(void)
-{
-    syn_model m = {.n_modes = 4, .n_out = 5, .n_ref = 2,
-                   .f_hz = {18.3, 31.2, 31.42, 77.6}, .zeta = {0.015, 0.009, 0.011, 0.006}};
-    const double psi[4][5] = {{0.2, 0.5, 0.8, 1.0, 0.9}, {1.0, 0.4, -0.6, -0.9, 0.3},
-                              {0.3, -1.0, 0.2, 0.7, -0.5}, {0.6, -0.4, 1.0, -0.8, 0.35}};
-    const double L[4][2] = {{1.0, 0.45}, {1.0, -0.8}, {0.3, 1.0}, {0.7, 0.9}};
-    for (size_t j = 0; j < 4; j++) {
-        for (size_t o = 0; o < 5; o++) {
-            double ph = j == 2 ? (double)o * 35.0 / 4 * SYN_PI / 180 : 0;
-            m.psi[j][o] = psi[j][o] * cexp(I * ph);
-        }
-        for (size_t r = 0; r < 2; r++)
-            m.L[j][r] = CMPLX(0, -L[j][r] / (4 * SYN_PI * m.f_hz[j]));
-    }
-    return m;
-}
-
 /* Noise-free convergence (tolerances in tests/data/README.md, "LSCE and LSCF"):
  * at the minimal order pmin (2 N_modes / N_ref) every mode is there within
  * 1e-4 (the z-domain model's bias on continuous-time FRFs), at 2 pmin within
@@ -149,7 +116,7 @@ static const ema_order_poles *check_convergence(const syn_model *m, const sweep 
 
 Test(ema_lscf, single_reference_noise_free)
 {
-    syn_model m = model_single();
+    syn_model m = syn_model_single();
     vb_frfset *set = syn_set(&m, 381, 5.0, 0.25); /* 5 .. 100 Hz */
     sweep sw;
     run_sweep(set, 0, set->n_freq, 2, 40, 2, &sw);
@@ -161,7 +128,7 @@ Test(ema_lscf, single_reference_noise_free)
 
 Test(ema_lscf, poly_reference_close_modes_complex_mode_band_edge)
 {
-    syn_model m = model_poly();
+    syn_model m = syn_model_poly();
     vb_frfset *set = syn_set(&m, 321, 0.0, 0.25); /* 0 .. 80 Hz: 77.6 Hz at 97 % */
     sweep sw;
     run_sweep(set, 8, set->n_freq, 2, 30, 1, &sw); /* band 2 .. 80 Hz */
@@ -178,78 +145,17 @@ Test(ema_lscf, poly_reference_close_modes_complex_mode_band_edge)
     vb_frfset_free(set);
 }
 
-/* The poles of a vibra model: eigenvalues of [0 I; -M^-1 K  -M^-1 C]. */
-static size_t model_poles(const vb_system *sys, double complex *s)
-{
-    size_t n = sys->n, n2 = 2 * n;
-    double *A = calloc(n2 * n2, sizeof(double)), *Mi = calloc(n * n, sizeof(double));
-    double wr[32], wi[32];
-    lapack_int ipiv[16];
-    for (size_t i = 0; i < n; i++)
-        Mi[i * n + i] = 1;
-    double *Mc = malloc(n * n * sizeof(double));
-    memcpy(Mc, sys->M, n * n * sizeof(double));
-    cr_assert_eq(LAPACKE_dgesv(LAPACK_COL_MAJOR, (int)n, (int)n, Mc, (int)n, ipiv, Mi, (int)n), 0);
-    for (size_t i = 0; i < n; i++)
-        A[(n + i) * n2 + i] = 1;
-    double *MK = malloc(n * n * sizeof(double)), *MC = malloc(n * n * sizeof(double));
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)n, (int)n, -1, Mi, (int)n,
-                sys->K, (int)n, 0, MK, (int)n);
-    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)n, (int)n, (int)n, -1, Mi, (int)n,
-                sys->C, (int)n, 0, MC, (int)n);
-    for (size_t j = 0; j < n; j++)
-        for (size_t i = 0; i < n; i++)
-            A[j * n2 + n + i] = MK[j * n + i], A[(n + j) * n2 + n + i] = MC[j * n + i];
-    cr_assert_eq(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)n2, A, (int)n2, wr, wi, NULL, 1,
-                               NULL, 1),
-                 0);
-    size_t m = 0;
-    for (size_t i = 0; i < n2; i++)
-        if (wi[i] > 0) s[m++] = CMPLX(wr[i], wi[i]);
-    free(A), free(Mi), free(Mc), free(MK), free(MC);
-    return m;
-}
-
 Test(ema_lscf, vibra_model_frfs)
 {
-    const char *yaml = "name: three masses, non-proportional dampers\n"
-                       "masses:\n"
-                       "  - {dof: a, m: 2.3}\n"
-                       "  - {dof: b, m: 1.7}\n"
-                       "  - {dof: c, m: 0.9}\n"
-                       "springs:\n"
-                       "  - {between: [ground, a], k: 4.1e4}\n"
-                       "  - {between: [a, b], k: 2.7e4}\n"
-                       "  - {between: [b, c], k: 1.9e4}\n"
-                       "dampers:\n"
-                       "  - {between: [ground, a], c: 6.5}\n"
-                       "  - {between: [b, c], c: 2.1}\n";
     vb_model *model = NULL;
     vb_system sys;
-    cr_assert_eq(vb_model_parse_yaml(yaml, strlen(yaml), "t.yaml", &model, NULL), VB_OK);
-    cr_assert_eq(vb_model_assemble(model, &sys, NULL), VB_OK);
     double complex s[16];
-    size_t nm = model_poles(&sys, s);
-    cr_assert_eq(nm, 3);
-    double ftop = 0;
-    for (size_t j = 0; j < nm; j++)
-        ftop = fmax(ftop, cabs(s[j]) / (2 * SYN_PI));
-    size_t nf = 600;
-    vb_frfset *set = NULL;
-    cr_assert_eq(vb_frfset_create(nf, 3, 1, &set, NULL), VB_OK);
-    for (size_t k = 0; k < nf; k++)
-        set->freq_hz[k] = 1.0 + (double)k * (1.4 * ftop / (double)nf);
-    vb_frf_opts fo = vb_frf_opts_default();
-    for (size_t o = 0; o < 3; o++)
-        cr_assert_eq(vb_frf_eval(&sys, 0, (long)o, &fo, nf, set->freq_hz,
-                                 set->re + vb_frfset_index(set, o, 0),
-                                 set->im + vb_frfset_index(set, o, 0), NULL),
-                     VB_OK);
+    vb_frfset *set = syn_vibra_set(&model, &sys, s);
     sweep sw;
-    run_sweep(set, 0, nf, 2, 32, 2, &sw);
+    run_sweep(set, 0, set->n_freq, 2, 32, 2, &sw);
     const ema_order_poles *P = at_order(&sw, 12);
     double worst = 0;
-    for (size_t j = 0; j < nm; j++) {
+    for (size_t j = 0; j < 3; j++) {
         double best = INFINITY;
         for (size_t i = 0; i < P->n; i++)
             best = fmin(best, cabs(CMPLX(P->s_re[i], P->s_im[i]) - s[j]) / cabs(s[j]));
@@ -333,7 +239,7 @@ static size_t full_solve(const vb_frfset *set, size_t lo, size_t hi, size_t p, s
 
 Test(ema_lscf, sweep_equals_full_solve_of_each_order)
 {
-    syn_model m = model_poly();
+    syn_model m = syn_model_poly();
     m.n_out = 3;
     vb_frfset *set = syn_set(&m, 161, 10.0, 0.5); /* 10 .. 90 Hz */
     syn_noise(set, 30, 0x5eedULL);
@@ -365,7 +271,7 @@ Test(ema_lscf, sweep_equals_full_solve_of_each_order)
 
 Test(ema_lscf, noise_40db_poles_within_tolerance)
 {
-    syn_model m = model_poly();
+    syn_model m = syn_model_poly();
     vb_frfset *set = syn_set(&m, 321, 0.0, 0.25);
     syn_noise(set, 40, 0xfeedbeefULL);
     sweep sw;
@@ -397,7 +303,7 @@ Test(ema_lscf, noise_40db_poles_within_tolerance)
 
 Test(ema_lscf, bad_sizes_are_refused)
 {
-    syn_model m = model_single();
+    syn_model m = syn_model_single();
     vb_frfset *set = syn_set(&m, 40, 5.0, 2.0);
     size_t orders[2] = {10, 40};
     ema_order_poles per[2] = {{0}};
@@ -419,7 +325,7 @@ Test(ema_lscf, bad_sizes_are_refused)
 
 Test(ema_lscf, out_of_memory_at_every_allocation)
 {
-    syn_model m = model_poly();
+    syn_model m = syn_model_poly();
     vb_frfset *set = syn_set(&m, 121, 0.0, 0.7);
     size_t orders[3] = {4, 6, 8};
     for (long n = 1;; n++) {
@@ -437,4 +343,128 @@ Test(ema_lscf, out_of_memory_at_every_allocation)
         cr_assert_eq(st, VB_ENOMEM, "allocation %ld: status %d", n, st);
     }
     vb_frfset_free(set);
+}
+
+/* ---- the stabilisation diagram over a noisy sweep ------------------------- */
+
+/* Residues A_om of reference r with the poles s fixed: per FRF, real least
+ * squares on sum_m (A/(iw - s) + conj(A)/(iw - conj s)) + UR - LR/w^2. */
+static void fit_shapes(const vb_frfset *set, size_t lo, size_t hi, size_t r, size_t n,
+                       const double complex *s, double complex *A /* n x n_out */)
+{
+    size_t nf = hi - lo, rows = 2 * nf, cols = 2 * n + 2;
+    double *J = malloc(rows * cols * sizeof(double)), *b = malloc(rows * sizeof(double));
+    for (size_t o = 0; o < set->n_out; o++) {
+        size_t at = vb_frfset_index(set, o, r);
+        for (size_t k = 0; k < nf; k++) {
+            double w = 2 * SYN_PI * set->freq_hz[lo + k];
+            double complex iw = I * w;
+            for (size_t m = 0; m < n; m++) {
+                double complex a = 1 / (iw - s[m]), c = 1 / (iw - conj(s[m]));
+                double complex u = a + c, v = I * a - I * c;
+                J[(2 * m) * rows + 2 * k] = creal(u), J[(2 * m) * rows + 2 * k + 1] = cimag(u);
+                J[(2 * m + 1) * rows + 2 * k] = creal(v);
+                J[(2 * m + 1) * rows + 2 * k + 1] = cimag(v);
+            }
+            J[(2 * n) * rows + 2 * k] = 1, J[(2 * n) * rows + 2 * k + 1] = 0;
+            J[(2 * n + 1) * rows + 2 * k] = -1 / (w * w), J[(2 * n + 1) * rows + 2 * k + 1] = 0;
+            b[2 * k] = set->re[at + lo + k], b[2 * k + 1] = set->im[at + lo + k];
+        }
+        cr_assert_eq(LAPACKE_dgels(LAPACK_COL_MAJOR, 'N', (int)rows, (int)cols, 1, J, (int)rows, b,
+                                   (int)rows),
+                     0);
+        for (size_t m = 0; m < n; m++)
+            A[m * set->n_out + o] = CMPLX(b[2 * m], b[2 * m + 1]);
+    }
+    free(J), free(b);
+}
+
+/* 40 dB noise, orders 2..40, the diagram with the participation vectors and
+ * the selection rule of stab.h with tolerances tol. */
+static void stab_case(const syn_model *mm, double freq_rel)
+{
+    syn_model m = *mm;
+    vb_frfset *set = syn_set(&m, 321, 0.0, 0.25);
+    syn_noise(set, 40, 0xfeedbeefULL);
+    size_t lo = 8, hi = set->n_freq;
+    sweep sw;
+    run_sweep(set, lo, hi, 2, 40, 2, &sw); /* vb_ema_opts_default's orders */
+    size_t nper[NORD_MAX], total = 0;
+    for (size_t i = 0; i < sw.n; i++)
+        nper[i] = sw.per[i].n, total += sw.per[i].n;
+    double *f = malloc(total * sizeof(double)), *z = malloc(total * sizeof(double));
+    double *vr = malloc(total * 2 * sizeof(double)), *vi = malloc(total * 2 * sizeof(double));
+    size_t q = 0;
+    for (size_t i = 0; i < sw.n; i++)
+        for (size_t k = 0; k < sw.per[i].n; k++, q++) {
+            double complex s = CMPLX(sw.per[i].s_re[k], sw.per[i].s_im[k]);
+            f[q] = cabs(s) / (2 * SYN_PI), z[q] = -creal(s) / cabs(s);
+            for (size_t r = 0; r < 2; r++)
+                vr[q * 2 + r] = sw.per[i].part_re[k * 2 + r],
+                          vi[q * 2 + r] = sw.per[i].part_im[k * 2 + r];
+        }
+    vb_stab_tol tol = vb_stab_tol_default();
+    tol.freq_rel = freq_rel;
+    vb_stab_diagram d;
+    vb_error err;
+    vb_error_clear(&err);
+    cr_assert_eq(vb_stab_build(sw.n, sw.orders, nper, f, z, 2, vr, vi, &tol, &d, &err), VB_OK,
+                 "%s", err.message);
+    size_t n_sel = 0, *sel = NULL;
+    cr_assert_eq(vb_stab_select(&d, &tol, &n_sel, &sel, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(n_sel, m.n_modes, "selected %zu poles, want %zu", n_sel, m.n_modes);
+    double complex s_sel[SYN_MAX_MODES];
+    for (size_t j = 0; j < n_sel; j++) {
+        const vb_stab_pole *p = &d.pole[sel[j]];
+        double df = fabs(p->freq_hz - m.f_hz[j]) / m.f_hz[j];
+        double dz = fabs(p->zeta - m.zeta[j]) / m.zeta[j];
+        cr_assert(df < 1e-3 && dz < 0.05, "selected %zu (%g Hz, order %zu): off %.3g, %.3g", j,
+                  p->freq_hz, p->order, df, dz);
+        cr_log_info("mode %zu: %.4f Hz (true %.4f), zeta %.5f (true %.5f), order %zu", j,
+                    p->freq_hz, m.f_hz[j], p->zeta, m.zeta[j], p->order);
+        double w = 2 * SYN_PI * p->freq_hz;
+        s_sel[j] = CMPLX(-p->zeta * w, w * sqrt(1 - p->zeta * p->zeta));
+    }
+    /* noise poles: plenty at the high orders, none stable */
+    size_t noise = 0, noise_stable = 0;
+    for (size_t p = 0; p < d.n_poles; p++) {
+        int near = 0;
+        for (size_t j = 0; j < m.n_modes; j++)
+            near |= fabs(d.pole[p].freq_hz - m.f_hz[j]) < 0.01 * m.f_hz[j];
+        if (near || d.pole[p].order < 20) continue;
+        noise++;
+        noise_stable += d.pole[p].status == VB_STAB_STABLE;
+    }
+    cr_log_info("noise poles at orders >= 20: %zu, stable %zu", noise, noise_stable);
+    cr_assert(noise >= 50, "only %zu noise poles at orders >= 20", noise);
+    cr_assert_eq(noise_stable, 0, "%zu noise poles are stable", noise_stable);
+    /* shapes by a least-squares residue fit with the selected poles: MAC > 0.99 */
+    double complex A[SYN_MAX_MODES * SYN_MAX_DOF];
+    fit_shapes(set, lo, hi, 0, n_sel, s_sel, A);
+    for (size_t j = 0; j < n_sel; j++) {
+        double re[SYN_MAX_DOF], im[SYN_MAX_DOF];
+        for (size_t o = 0; o < m.n_out; o++)
+            re[o] = creal(A[j * m.n_out + o]), im[o] = cimag(A[j * m.n_out + o]);
+        double mac = mac_c(m.n_out, re, im, m.psi[j]);
+        cr_assert(mac > 0.99, "mode %zu: shape MAC %.5f", j, mac);
+        cr_log_info("mode %zu: shape MAC %.6f", j, mac);
+    }
+    free(sel);
+    vb_stab_diagram_free(&d);
+    free(f), free(z), free(vr), free(vi);
+    sweep_free(&sw);
+    vb_frfset_free(set);
+}
+
+Test(ema_lscf, stabilisation_default_tolerances)
+{
+    syn_model m = syn_model_poly();
+    m.f_hz[2] = 32.0; /* 2.5 % above its neighbour: beyond freq_rel = 1 % */
+    stab_case(&m, vb_stab_tol_default().freq_rel);
+}
+
+Test(ema_lscf, stabilisation_close_modes)
+{
+    syn_model m = syn_model_poly(); /* 31.2 and 31.42 Hz: 0.7 % apart */
+    stab_case(&m, 0.002);
 }
