@@ -24,10 +24,6 @@
 
 #define TWO_PI 6.283185307179586476925286766559
 
-/* The parametric estimators live in ema_lsce.c and ema_lscf.c; LSCE is
- * referenced weakly until its file is in the tree (a NULL address then:
- * VB_EUNSUPPORTED). */
-#pragma weak ema_lsce_poles
 
 static const vb_enum_entry METHODS[] = {
     {"peak", VB_EMA_PEAK}, {"circle", VB_EMA_CIRCLE}, {"lsce", VB_EMA_LSCE},
@@ -146,9 +142,6 @@ static int run_orders(const vb_frfset *set, size_t k_lo, size_t k_hi, const vb_e
 {
     int (*est)(const vb_frfset *, size_t, size_t, size_t, const size_t *, ema_order_poles *,
                vb_error *) = o->method == VB_EMA_LSCE ? ema_lsce_poles : ema_lscf_poles;
-    if (!est)
-        return vb_error_set(err, VB_EUNSUPPORTED, "EMA method %s is not built into this vibra",
-                            vb_ema_method_name(o->method));
     size_t n_ord = (o->order_max - o->order_min) / o->order_step + 1, tot = 0;
     size_t *orders = vb_calloc(n_ord, sizeof *orders), *cnt = vb_calloc(n_ord, sizeof *cnt);
     ema_order_poles *per = vb_calloc(n_ord, sizeof *per);

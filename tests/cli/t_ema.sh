@@ -63,6 +63,12 @@ st = {p["status"] for x in o for p in x["poles"]}
 assert "stable" in st and st <= {"new", "freq", "damp", "vec", "stable"}, st
 PY
 
+case_begin "lsce: 0.01 % frequency, 0.5 % damping"
+run ema "$WORK/frfs.yaml" --method lsce --format json
+expect_status 0
+cp "$WORK/stdout" "$WORK/ema.json"
+compare_modes 1e-4 5e-3
+
 case_begin "lscf --stabilisation: the listing and the diagram figure"
 run ema "$WORK/frfs.yaml" --method lscf --stabilisation --plot "$WORK/stab.svg" --plot-data "$WORK/stab.csv"
 expect_status 0

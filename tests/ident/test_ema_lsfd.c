@@ -245,12 +245,12 @@ Test(ema_lsfd, fault_injection)
  * accelerance, noise 1 % rms (SNR 40 dB): frequencies within 0.1 %, damping
  * within 5 %, shapes MAC > 0.99 (issue 17's targets), each pole stable in
  * the diagram. */
-Test(ema_lsfd, identify_lscf_two_references_noise_40db)
+static void parametric_case(vb_ema_method method)
 {
     synth_model m = model(2, VB_FRF_KIND_ACCELERANCE, 1);
     vb_frfset *s = synth_set(&m, 1201, 0, 0.05, 0.01, 4242);
     vb_ema_opts o = vb_ema_opts_default();
-    o.method = VB_EMA_LSCF;
+    o.method = method;
     o.band_lo_hz = 5;
     o.band_hi_hz = 55;
     o.order_max = 30;
@@ -262,8 +262,9 @@ Test(ema_lsfd, identify_lscf_two_references_noise_40db)
     cr_assert_gt(res.stab.n_orders, 0);
     for (size_t q = 0; q < 3; q++) {
         const vb_ema_mode *md = &res.mode[q];
-        cr_log_info("lscf mode %zu: f %.6g (%.3g %%) zeta %.5g (%.3g %%)", q + 1, md->freq_hz,
-                    100 * (md->freq_hz / F[q] - 1), md->zeta, 100 * (md->zeta / Z[q] - 1));
+        cr_log_info("%s mode %zu: f %.6g (%.3g %%) zeta %.5g (%.3g %%)", vb_ema_method_name(method),
+                    q + 1, md->freq_hz, 100 * (md->freq_hz / F[q] - 1), md->zeta,
+                    100 * (md->zeta / Z[q] - 1));
         check_close(md->freq_hz, F[q], 1e-3, 0);
         check_close(md->zeta, Z[q], 0.05, 0);
         double mac = vb_mac(6, md->shape_re, md->shape_im, PSI_RE + 6 * q, PSI_IM + 6 * q);
@@ -273,6 +274,15 @@ Test(ema_lsfd, identify_lscf_two_references_noise_40db)
     }
     vb_ema_result_free(&res);
     vb_frfset_free(s);
+}
+
+Test(ema_lsfd, identify_lscf_two_references_noise_40db)
+{
+    parametric_case(VB_EMA_LSCF);
+}
+Test(ema_lsfd, identify_lsce_two_references_noise_40db)
+{
+    parametric_case(VB_EMA_LSCE);
 }
 
 Test(ema_lsfd, lscf_without_stable_pole_is_enocon)
