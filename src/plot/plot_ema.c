@@ -50,14 +50,18 @@ static int finish(vb_plot_owned *o, int st, vb_figure **fig, vb_error *err)
 
 /* ---- MAC ---- */
 
-/* Sub-cells per MAC cell: the map is drawn on a grid SUB times finer, each
+/* Sub-cells per MAC cell: the map is drawn on a grid sub times finer, each
  * cell repeated, so every mode's cell is a clear square whatever way the
- * renderer places the first and last cells. */
-#define SUB 16
+ * renderer places the first and last cells; sub = max(4, 48 / n) keeps the
+ * grid near 48 x 48 cells (a small SVG). */
+static size_t sub_cells(size_t n)
+{
+    return n >= 12 ? 4 : 48 / n;
+}
 
 static int mac_build(vb_plot_owned *o, const vb_ema_result *r)
 {
-    size_t n = r->n_modes, no = r->n_out, ng = n * SUB;
+    size_t n = r->n_modes, no = r->n_out, sub = sub_cells(n), ng = n * sub;
     double *ax = vb_plot_owned_alloc(o, n, sizeof(double));
     double *gx = vb_plot_owned_alloc(o, ng, sizeof(double));
     double *z = vb_plot_owned_alloc(o, ng * ng, sizeof(double));
@@ -68,7 +72,7 @@ static int mac_build(vb_plot_owned *o, const vb_ema_result *r)
     vb_panel *p = vb_plot_owned_alloc(o, 1, sizeof *p);
     if (!ax || !gx || !z || !sh || !lab || !labp || !map || !p) return VB_ENOMEM;
     for (size_t k = 0; k < ng; k++)
-        gx[k] = 0.5 + ((double)k + 0.5) / SUB;
+        gx[k] = 0.5 + ((double)k + 0.5) / (double)sub;
     for (size_t m = 0; m < n; m++) {
         ax[m] = (double)(m + 1);
         memcpy(sh + m * no, r->mode[m].shape_re, no * sizeof(double));
@@ -81,7 +85,7 @@ static int mac_build(vb_plot_owned *o, const vb_ema_result *r)
     vb_mac_matrix(no, n, sh, sh + n * no, no, n, sh, sh + n * no, no, mac);
     for (size_t i = 0; i < ng; i++)
         for (size_t j = 0; j < ng; j++)
-            z[i + ng * j] = mac[(i / SUB) * n + j / SUB];
+            z[i + ng * j] = mac[(i / sub) * n + j / sub];
     free(mac);
     *map = (vb_colormap){
         .nx = ng, .ny = ng, .x = gx, .y = gx, .z = z, .label = "MAC", .zmin = 0, .zmax = 1};
