@@ -223,3 +223,11 @@ if [ -r "$psd" ]; then
   expect_stderr_has 'no FRF (function type 4)'
   expect_stderr_has 'PSD (function type 9)'
 fi
+
+case_begin "UFF 58 and 58b FRF records: one SDOF mode (12.3 Hz, 2 %) by the circle fit, exactly"
+for f in ascii-two-frfs binary-two-frfs; do
+  run ema "$SRC/tests/fuzz/corpus/frfset_uff/$f.uff" --method circle --format json
+  expect_status 0
+  expect_number freq_hz 12.3 1e-5
+  expect_number zeta 0.02 1e-4
+done
