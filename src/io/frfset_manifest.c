@@ -184,24 +184,21 @@ static int build(entry *e, size_t ne, vb_frf_kind kind, const char *manifest, vb
 {
     vb_dof_label *outs = vb_calloc(ne, sizeof *outs), *refs = vb_calloc(ne, sizeof *refs);
     size_t *oi = vb_calloc(ne, sizeof *oi), *ri = vb_calloc(ne, sizeof *ri), no = 0, nr = 0;
-    char *have = vb_calloc(ne * ne, 1);
-    int st =
-        outs && refs && oi && ri && have ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
+    int st = outs && refs && oi && ri ? VB_OK : vb_error_set(err, VB_ENOMEM, "out of memory");
     for (size_t i = 0; !st && i < ne; i++) {
         oi[i] = add_dof(outs, &no, &e[i].out);
         ri[i] = add_dof(refs, &nr, &e[i].ref);
-        if (have[ri[i] * ne + oi[i]]++) {
+    }
+    char *h2 = st ? NULL : vb_calloc(no * nr, 1);
+    if (!st && !h2) st = vb_error_set(err, VB_ENOMEM, "out of memory");
+    for (size_t i = 0; !st && i < ne; i++)
+        if (h2[ri[i] * no + oi[i]]++) {
             char a[VB_DOF_NAME_MAX + 8], b[VB_DOF_NAME_MAX + 8];
             vb_dof_label_format(&e[i].out, a, sizeof a);
             vb_dof_label_format(&e[i].ref, b, sizeof b);
             st = frfset_fail(err, VB_EINVAL, manifest, e[i].line, "frfs",
                              "FRF %s/%s (response/reference) is listed twice", a, b);
         }
-    }
-    char *h2 = st ? NULL : vb_calloc(no * nr, 1);
-    if (!st && !h2) st = vb_error_set(err, VB_ENOMEM, "out of memory");
-    for (size_t i = 0; !st && i < ne; i++)
-        h2[ri[i] * no + oi[i]] = 1;
     if (!st) st = missing_list(h2, outs, no, refs, nr, manifest, err);
     vb_frfset *s = NULL;
     if (!st) st = vb_frfset_create(e[0].set->n_freq, no, nr, &s, err);
@@ -230,7 +227,6 @@ static int build(entry *e, size_t ne, vb_frf_kind kind, const char *manifest, vb
     free(refs);
     free(oi);
     free(ri);
-    free(have);
     free(h2);
     return st;
 }
