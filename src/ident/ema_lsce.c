@@ -53,6 +53,9 @@
  * and every failed allocation are reported.
  */
 #include <complex.h> /* before fftw3.h: fftw_complex is then double complex */
+#ifndef CMPLX /* glibc defines it for GCC only; clang has the builtin */
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#endif
 #include <fftw3.h>
 #include <lapacke.h>
 #include <math.h>

@@ -111,6 +111,9 @@
  */
 #include <cblas.h>
 #include <complex.h>
+#ifndef CMPLX /* glibc defines it for GCC only; clang has the builtin */
+#define CMPLX(x, y) __builtin_complex((double)(x), (double)(y))
+#endif
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
