@@ -466,25 +466,34 @@ static void draw_legend(const vb_plot_frame *f, const vb_panel *pn)
 
 /* ---- colour map ---- */
 
+/* plimagefr without a transform takes the values as the corners of the cells:
+ * an nx x ny map would come out as (nx-1) x (ny-1) cells, each coloured by its
+ * lower-left corner. So the values go in as an (nx+1) x (ny+1) corner grid, the
+ * last row and column repeated, over the cells' outer edges: cell (i, j) is
+ * then centred at (x[i], y[j]) and coloured by z[i + nx*j], as plot.h states. */
 static int draw_map(const vb_panel *pn)
 {
     const vb_colormap *m = pn->map;
-    double *data = vb_malloc(m->nx * m->ny * sizeof *data);
-    double **rows = vb_malloc(m->nx * sizeof *rows);
+    size_t cx = m->nx + 1, cy = m->ny + 1;
+    double *data = vb_malloc(cx * cy * sizeof *data);
+    double **rows = vb_malloc(cx * sizeof *rows);
     if (!data || !rows) {
         free(data);
         free(rows);
         return VB_ENOMEM;
     }
     vb_plot_range z = vb_plot_map_zrange(m);
-    for (size_t i = 0; i < m->nx; i++) { /* clamped: PLplot leaves values outside blank */
-        rows[i] = data + i * m->ny;
-        for (size_t j = 0; j < m->ny; j++)
-            rows[i][j] = fmin(z.hi, fmax(z.lo, m->z[i + m->nx * j]));
+    for (size_t i = 0; i < cx; i++) { /* clamped: PLplot leaves values outside blank */
+        rows[i] = data + i * cy;
+        size_t si = i < m->nx ? i : m->nx - 1;
+        for (size_t j = 0; j < cy; j++) {
+            size_t sj = j < m->ny ? j : m->ny - 1;
+            rows[i][j] = fmin(z.hi, fmax(z.lo, m->z[si + m->nx * sj]));
+        }
     }
     double hx = 0.5 * (m->x[m->nx - 1] - m->x[0]) / (double)(m->nx - 1);
     double hy = 0.5 * (m->y[m->ny - 1] - m->y[0]) / (double)(m->ny - 1);
-    plimagefr((const double *const *)rows, (PLINT)m->nx, (PLINT)m->ny, m->x[0] - hx,
+    plimagefr((const double *const *)rows, (PLINT)cx, (PLINT)cy, m->x[0] - hx,
               m->x[m->nx - 1] + hx, m->y[0] - hy, m->y[m->ny - 1] + hy, z.lo, z.hi, z.lo, z.hi,
               NULL, NULL);
     free(rows);
