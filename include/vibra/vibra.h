@@ -36,6 +36,7 @@
 #include "vibra/io/freq_table.h"
 #include "vibra/io/acoustics_io.h"
 #include "vibra/io/spectrum_read.h"
+#include "vibra/signal/runup.h"
 #include "vibra/signal/spectrum.h"
 #include "vibra/signal/window.h"
 #include "vibra/signal/levels.h"
