@@ -225,21 +225,23 @@ double runup_angle_on(const vb_speed_law *l, size_t k, double t, double *slope)
            (s3 - s2) * d1;
 }
 
-/* Newton on the monotone cubic, kept inside a shrinking bracket (bisection
- * when a step leaves it); converges to a few ulps of the segment's time. */
+/* Newton on the monotone cubic from the secant guess, kept inside a
+ * shrinking bracket (bisection when a step leaves it); stops when the step is
+ * below 1e-14 of the segment (a few ulps of the time), in 3-4 steps. */
 double runup_time_on(const vb_speed_law *l, size_t k, double th)
 {
-    double a = l->t[k], b = l->t[k + 1];
+    double a = l->t[k], b = l->t[k + 1], tol = 1e-14 * (b - a + fabs(b));
     double t = a + (b - a) * (th - l->theta[k]) / (l->theta[k + 1] - l->theta[k]);
-    for (int it = 0; it < 60; it++) {
+    for (int it = 0; it < 40; it++) {
         double d, f = runup_angle_on(l, k, t, &d) - th;
+        if (f == 0) return t;
         if (f > 0)
             b = t;
         else
             a = t;
         double tn = d > 0 ? t - f / d : 0.5 * (a + b);
         if (!(tn > a && tn < b)) tn = 0.5 * (a + b);
-        if (fabs(tn - t) <= 1e-15 * fabs(t) + 1e-300) return tn;
+        if (fabs(tn - t) <= tol) return tn;
         t = tn;
     }
     return t;
