@@ -138,6 +138,7 @@
 #include "vibra/report/report_estimate.h"
 #include "vibra/report/report_engine.h"
 #include "vibra/report/report_signal.h"
+#include "vibra/report/report_runup.h"
 #include "vibra/plot/plot_torsion.h"
 #include "vibra/report/report_torsion.h"
 #include "vibra/plot/plot_continuous.h"
