@@ -118,7 +118,7 @@ int vb_plot_runup_bode_figure(const vb_order_result *r, size_t oi, const vb_runu
                       .n_markers = nm,
                       .markers = mk};
     p[1] = (vb_panel){.x = {.label = "speed (rpm)"},
-                      .y = {.label = "phase lag behind the tacho pulse (deg)"},
+                      .y = {.label = "phase lag (deg)"},
                       .n_series = 1,
                       .series = se + 1,
                       .n_markers = nm,
