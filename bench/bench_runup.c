@@ -76,8 +76,9 @@ int main(int argc, char **argv)
     double orders[3] = {1, 2, 3};
     vb_order_opts o = vb_order_opts_default();
     o.samples_per_rev = 128, o.block_revs = 8, o.orders = orders, o.n_orders = 3;
-    if (vb_tacho_edges(n, tacho, FS, NULL, &e, &ne, &err) ||
-        vb_speed_law_from_pulses(ne, e, 1, &law, &err) ||
+    int bad = vb_tacho_edges(n, tacho, FS, NULL, &e, &ne, &err);
+    double t_edges = now() - t0;
+    if (bad || vb_speed_law_from_pulses(ne, e, 1, &law, &err) ||
         vb_order_plan_create(&o, FS, law, &p, &err)) {
         fprintf(stderr, "bench_runup: %s\n", err.message);
         return 1;
@@ -96,7 +97,8 @@ int main(int argc, char **argv)
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     printf("samples %zu pulses %zu blocks %zu\n", n, ne, r.n_blocks);
-    printf("vibra %.4f s (%.4g samples/s)\n", t1 - t0, (double)n / (t1 - t0));
+    printf("vibra %.4f s (%.4g samples/s; tacho edges %.4f s)\n", t1 - t0, (double)n / (t1 - t0),
+           t_edges);
     printf("vibra 1x max relative amplitude error vs closed form %.3g\n", emax);
     printf("vibra peak RSS %.1f MB, input (2 channels) %.1f MB\n", (double)ru.ru_maxrss / 1024,
            2.0 * (double)n * sizeof(double) / 1048576);

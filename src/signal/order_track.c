@@ -39,7 +39,14 @@
 struct vb_order_plan {
     size_t S, R, N, n_orders;
     double *orders;
-    double fs;
+    double fs; /* rate of buf: the input's, or the decimated rate fs / D */
+    /* stage 1 (D > 1): linear-phase FIR low-pass h[0..2M] and decimation */
+    size_t D, M;
+    double *fir;
+    double *raw; /* input samples raw_base .. raw_base + raw_len - 1 */
+    size_t raw_cap, raw_len, raw_base, next_m;
+    size_t n_pushed;
+    double last_t, last_th, last_w; /* the last angle sample's time, angle, speed */
     const vb_speed_law *law;
     double theta_end;
     double *tab, *dtab; /* kernel table and its forward differences */
@@ -129,6 +136,8 @@ void vb_order_plan_free(vb_order_plan *p)
     fftw_free(p->in);
     fftw_free(p->out);
     free(p->orders);
+    free(p->fir);
+    free(p->raw);
     free(p->tab);
     free(p->dtab);
     free(p->buf);
@@ -158,6 +167,44 @@ static int plan_alloc(vb_order_plan *p)
     return p->fft ? VB_OK : VB_ENOMEM;
 }
 
+/* Stage 1: when the highest tracked frequency (n_max at the highest speed)
+ * is far below fs, the record is first low-passed and decimated by D so that
+ * fs / D >= 4.4 n_max f_max: a Kaiser-windowed sinc FIR (90 dB, beta 8.96,
+ * Kaiser's length formula) passing 0.26 fs/D (above every tracked order, and
+ * the kernel's whole passband at its cap 0.75 fs/D / 2) and stopping at
+ * fs/(2D); odd length 2M + 1, symmetric, so its delay of M samples is exact
+ * and decimated sample m is the input at time m D / fs. */
+static int design_stage1(vb_order_plan *p, const vb_speed_law *law)
+{
+    double lo, hi, nmax = 0;
+    vb_speed_law_range(law, &lo, &hi);
+    for (size_t i = 0; i < p->n_orders; i++)
+        nmax = fmax(nmax, p->orders[i]);
+    if (p->keep) nmax = fmax(nmax, (double)p->S / 4); /* spectra valid to S/4 */
+    double need = 4.4 * nmax * hi / 60;
+    size_t D = need > 0 ? (size_t)floor(p->fs / need) : 1;
+    p->D = D < 2 ? 1 : (D > 512 ? 512 : D);
+    if (p->D == 1) return VB_OK;
+    double fsd = p->fs / (double)p->D, fp = 0.26 * fsd, fst = 0.5 * fsd;
+    double wc = 0.5 * (fp + fst) / p->fs, dw = 2 * PI * (fst - fp) / p->fs, beta = 8.96;
+    p->M = (size_t)ceil((90.0 - 8) / (2.285 * dw) / 2) + 1;
+    p->fir = vb_calloc(2 * p->M + 1, sizeof *p->fir);
+    if (!p->fir) return VB_ENOMEM;
+    double i0b = bessel_i0(beta), sum = 0;
+    for (size_t k = 0; k <= 2 * p->M; k++) {
+        double u = (double)k - (double)p->M, r = u / (double)p->M;
+        double sinc = u == 0 ? 2 * wc : sin(2 * PI * wc * u) / (PI * u);
+        p->fir[k] = sinc * bessel_i0(beta * sqrt(fmax(0, 1 - r * r))) / i0b;
+        sum += p->fir[k];
+    }
+    for (size_t k = 0; k <= 2 * p->M; k++)
+        p->fir[k] /= sum;
+    p->fs = fsd;
+    p->next_m = (p->M + p->D - 1) / p->D; /* the first output with all its input */
+    p->base = p->next_m;
+    return VB_OK;
+}
+
 int vb_order_plan_create(const vb_order_opts *opts, double fs_hz, const vb_speed_law *law,
                          vb_order_plan **out, vb_error *err)
 {
@@ -176,6 +223,10 @@ int vb_order_plan_create(const vb_order_opts *opts, double fs_hz, const vb_speed
     }
     for (size_t i = 0; i < p->n_orders; i++)
         p->orders[i] = o.orders ? o.orders[i] : 1;
+    if (design_stage1(p, law)) {
+        vb_order_plan_free(p);
+        return vb_error_set(err, VB_ENOMEM, "out of memory for the order plan");
+    }
     fill_table(p->tab, p->dtab);
     vb_window w = {VB_WINDOW_HANN, 0};
     vb_window_fill(&w, p->N, p->win);
@@ -185,13 +236,20 @@ int vb_order_plan_create(const vb_order_opts *opts, double fs_hz, const vb_speed
     return VB_OK;
 }
 
-/* Time at angle th, moving the segment cursor forward (angles only grow). */
+/* Time at angle th, moving the segment cursor forward (angles only grow);
+ * Newton starts from the last sample's time and speed (1-2 steps). */
 static double time_at(vb_order_plan *p, double th)
 {
     const vb_speed_law *l = p->law;
+    size_t k0 = p->seg;
     while (p->seg + 2 < l->n && l->theta[p->seg + 1] <= th)
         p->seg++;
-    return runup_time_on(l, p->seg, th);
+    double t = p->seg == k0 && p->last_w > 0
+                   ? runup_time_near(l, p->seg, th, p->last_t + (th - p->last_th) / p->last_w)
+                   : runup_time_on(l, p->seg, th);
+    runup_angle_on(l, p->seg, t, &p->last_w);
+    p->last_t = t, p->last_th = th;
+    return t;
 }
 
 /* Time at angle th anywhere in the law (binary search on the angles). */
@@ -330,19 +388,74 @@ static int append(vb_order_plan *p, size_t n, const double *x)
     return VB_OK;
 }
 
+/* One decimated sample: the symmetric FIR centred on input c. */
+static double fir_at(const vb_order_plan *p, size_t c)
+{
+    const double *x = p->raw + (c - p->raw_base), *h = p->fir + p->M;
+    double a0 = h[0] * x[0], a1 = 0, a2 = 0, a3 = 0;
+    size_t k = 1, M = p->M;
+    for (; k + 3 <= M; k += 4) {
+        a0 += h[k] * (x[-(long)k] + x[k]);
+        a1 += h[k + 1] * (x[-(long)k - 1] + x[k + 1]);
+        a2 += h[k + 2] * (x[-(long)k - 2] + x[k + 2]);
+        a3 += h[k + 3] * (x[-(long)k - 3] + x[k + 3]);
+    }
+    for (; k <= M; k++)
+        a0 += h[k] * (x[-(long)k] + x[k]);
+    return (a0 + a1) + (a2 + a3);
+}
+
+static int raw_append(vb_order_plan *p, size_t n, const double *x)
+{
+    if (p->raw_len + n > p->raw_cap) {
+        size_t c = p->raw_cap ? p->raw_cap : CHUNK;
+        while (c < p->raw_len + n)
+            c *= 2;
+        double *b = vb_realloc_array(p->raw, c, sizeof *b);
+        if (!b) return VB_ENOMEM;
+        p->raw = b, p->raw_cap = c;
+    }
+    memcpy(p->raw + p->raw_len, x, n * sizeof *x);
+    p->raw_len += n;
+    return VB_OK;
+}
+
+/* Stage 1 on the new raw samples: decimated samples into buf, then produce. */
+static int decimate(vb_order_plan *p, size_t n, const double *x)
+{
+    double out[512];
+    if (raw_append(p, n, x)) return VB_ENOMEM;
+    size_t end = p->raw_base + p->raw_len;
+    while (p->next_m * p->D + p->M < end) {
+        size_t k = 0;
+        while (k < 512 && p->next_m * p->D + p->M < end)
+            out[k++] = fir_at(p, p->next_m++ * p->D);
+        if (append(p, k, out) || produce(p)) return VB_ENOMEM;
+        if (p->done) break;
+    }
+    size_t keep = p->next_m * p->D - p->M; /* first input the next output needs */
+    if (keep > p->raw_base) {
+        size_t drop = keep - p->raw_base;
+        memmove(p->raw, p->raw + drop, (p->raw_len - drop) * sizeof *p->raw);
+        p->raw_len -= drop, p->raw_base += drop;
+    }
+    return VB_OK;
+}
+
 int vb_order_plan_push(vb_order_plan *p, size_t n, const double *x, vb_error *err)
 {
+    double z = 0; /* 0 * Inf and 0 * NaN are NaN */
     for (size_t i = 0; i < n; i++)
+        z += 0 * x[i];
+    for (size_t i = 0; z != 0 && i < n; i++)
         if (!isfinite(x[i]))
-            return vb_error_set(err, VB_EINVAL, "sample %zu is not finite", p->base + p->len + i + 1);
-    if (p->done) {
-        p->base += p->len + n, p->len = 0;
-        return VB_OK;
-    }
+            return vb_error_set(err, VB_EINVAL, "sample %zu is not finite", p->n_pushed + i + 1);
+    p->n_pushed += n;
+    if (p->done) return VB_OK;
     for (size_t off = 0; off < n; off += CHUNK) {
         size_t m = n - off < CHUNK ? n - off : CHUNK;
-        if (append(p, m, x + off) || produce(p))
-            return vb_error_set(err, VB_ENOMEM, "out of memory while order tracking");
+        int s = p->D > 1 ? decimate(p, m, x + off) : (append(p, m, x + off) || produce(p));
+        if (s) return vb_error_set(err, VB_ENOMEM, "out of memory while order tracking");
     }
     return VB_OK;
 }

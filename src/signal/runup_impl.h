@@ -24,5 +24,7 @@ size_t runup_segment_at_time(const vb_speed_law *law, double t);
 double runup_angle_on(const vb_speed_law *law, size_t k, double t, double *slope);
 /* The time on segment k where theta(t) = th (th within the segment's angles). */
 double runup_time_on(const vb_speed_law *law, size_t k, double th);
+/* The same from the first guess t (inside the segment, else its middle). */
+double runup_time_near(const vb_speed_law *law, size_t k, double th, double t);
 
 #endif

@@ -24,14 +24,24 @@ vb_tacho_opts vb_tacho_opts_default(void)
     return o;
 }
 
+/* Range of x; one multiply per sample checks finiteness (0 * Inf and
+ * 0 * NaN are NaN), the failing sample is looked for only then. */
 static int range_of(size_t n, const double *x, double *lo, double *hi, vb_error *err)
 {
-    *lo = INFINITY, *hi = -INFINITY;
+    double a = x[0], b = x[0], z = 0;
     for (size_t i = 0; i < n; i++) {
-        if (!isfinite(x[i]))
-            return vb_error_set(err, VB_EINVAL, "tacho sample %zu is not finite", i + 1);
-        *lo = fmin(*lo, x[i]), *hi = fmax(*hi, x[i]);
+        double v = x[i];
+        z += 0 * v;
+        a = v < a ? v : a;
+        b = v > b ? v : b;
     }
+    if (z != 0 || !isfinite(a) || !isfinite(b)) {
+        size_t i = 0;
+        while (i < n && isfinite(x[i]))
+            i++;
+        return vb_error_set(err, VB_EINVAL, "tacho sample %zu is not finite", i + 1);
+    }
+    *lo = a, *hi = b;
     return VB_OK;
 }
 
@@ -55,7 +65,7 @@ int vb_tacho_edges(size_t n, const double *x, double fs_hz, const vb_tacho_opts 
     if (n < 2) return vb_error_set(err, VB_EINVAL, "tacho channel has fewer than two samples");
     if (!(fs_hz > 0 && isfinite(fs_hz)))
         return vb_error_set(err, VB_EINVAL, "tacho sample rate must be > 0");
-    double lo, hi;
+    double lo = 0, hi = 0;
     int s = range_of(n, x, &lo, &hi, err);
     if (s) return s;
     if (!(hi > lo))
@@ -65,17 +75,19 @@ int vb_tacho_edges(size_t n, const double *x, double fs_hz, const vb_tacho_opts 
     if (!isfinite(level) || !(hyst >= 0) || !isfinite(hyst))
         return vb_error_set(err, VB_EINVAL, "tacho level must be finite and hysteresis >= 0");
     size_t cap = 0;
-    int armed = 0;
-    for (size_t i = 0; i < n; i++) {
-        if (x[i] < level - hyst) armed = 1;
-        if (!(armed && i > 0 && x[i - 1] < level && x[i] >= level)) continue;
+    double arm = level - hyst;
+    for (size_t i = 1; i < n;) {
+        while (i < n && !(x[i] < arm)) /* wait to be armed */
+            i++;
+        while (i < n && x[i] < level) /* armed: wait for the crossing */
+            i++;
+        if (i >= n) break;
         double frac = (level - x[i - 1]) / (x[i] - x[i - 1]);
         if (push_edge(edges_s, n_edges, &cap, ((double)(i - 1) + frac) / fs_hz)) {
             free(*edges_s);
             *edges_s = NULL, *n_edges = 0;
             return vb_error_set(err, VB_ENOMEM, "out of memory for tacho edges");
         }
-        armed = 0;
     }
     return VB_OK;
 }
@@ -230,8 +242,14 @@ double runup_angle_on(const vb_speed_law *l, size_t k, double t, double *slope)
  * below 1e-14 of the segment (a few ulps of the time), in 3-4 steps. */
 double runup_time_on(const vb_speed_law *l, size_t k, double th)
 {
+    double a = l->t[k], b = l->t[k + 1];
+    return runup_time_near(l, k, th, a + (b - a) * (th - l->theta[k]) / (l->theta[k + 1] - l->theta[k]));
+}
+
+double runup_time_near(const vb_speed_law *l, size_t k, double th, double t)
+{
     double a = l->t[k], b = l->t[k + 1], tol = 1e-14 * (b - a + fabs(b));
-    double t = a + (b - a) * (th - l->theta[k]) / (l->theta[k + 1] - l->theta[k]);
+    if (!(t > a && t < b)) t = 0.5 * (a + b);
     for (int it = 0; it < 40; it++) {
         double d, f = runup_angle_on(l, k, t, &d) - th;
         if (f == 0) return t;
