@@ -7,7 +7,8 @@ with its resonance at 1800 rpm, zeta 0.04, 4 mm/s at high speed; a constant
 2x of 0.5 mm/s lagging 30 deg; white noise 0.02 mm/s rms), tacho (a 0/5 V
 once-per-rev pulse whose rising edge is at theta = 2 pi k, ramps 5 % of a
 revolution wide). The expected critical speed is 1800 / sqrt(1 - 2 zeta^2)
-= 1805.8 rpm with AF about 1 / (2 zeta) = 12.5.
+= 1802.9 rpm with AF = 12.42 by the closed form's half-power points
+(about 1 / (2 zeta) = 12.5).
 
 Usage: python3 make-coastdown.py [OUT.csv]   (default coastdown.csv here)
 """

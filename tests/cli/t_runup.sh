@@ -1,15 +1,15 @@
 # vibra runup: order tracking of the synthetic coast-down (examples/runup), the
 # speed sources, figures, report, and bad input as a table.
 # The coast-down: 3000 -> 600 rpm in 20 s, 1x = SDOF unbalance response with
-# fn = 1800 rpm, zeta = 0.04: peak at 1800 / sqrt(1 - 2 zeta^2) = 1805.79 rpm,
-# AF ~ 1 / (2 zeta) = 12.5 (approximate), 90 deg phase change between N1, N2.
+# fn = 1800 rpm, zeta = 0.04: peak at 1800 / sqrt(1 - 2 zeta^2) = 1802.89 rpm,
+# AF = 12.42 from the closed form's half-power points (~ 1 / (2 zeta) = 12.5), 90 deg phase change between N1, N2.
 CD="$SRC/examples/runup/coastdown.csv"
 
 case_begin "coast-down from the tacho: critical speed within 0.5 %, AF, 90 deg"
 run runup "$CD" --tacho tacho --orders 1,2 --format json
 expect_status 0
-expect_number rpm 1805.79 0.005 2
-expect_number amplification_factor 12.5 0.06
+expect_number rpm 1802.89 0.005 2
+expect_number amplification_factor 12.42 0.04
 expect_number phase_change_deg 90 0.05
 expect_stdout_has '"phase_convention"'
 if grep -qi nan "$WORK/stdout"; then fail "NaN in output"; fi
@@ -28,13 +28,13 @@ case_begin "rpm profile instead of the tacho: same critical speed"
 awk 'BEGIN { print "time_s,rpm"; for (i = 0; i <= 40; i++) printf "%.2f,%.6f\n", i * 0.5, 3000 - 120 * i * 0.5 }' >"$WORK/profile.csv"
 run runup "$CD" --channel vel_mm_s --rpm-profile "$WORK/profile.csv" --format json
 expect_status 0
-expect_number rpm 1805.79 0.005 2
+expect_number rpm 1802.89 0.005 2
 
 case_begin "rpm channel: same critical speed"
 grep -v '^#' "$CD" | awk -F, 'NR == 1 { print $0 ",rpm"; next } { printf "%s,%.6f\n", $0, 3000 - 120 * $1 }' >"$WORK/withrpm.csv"
 run runup "$WORK/withrpm.csv" --channel vel_mm_s --rpm-channel rpm --format json
 expect_status 0
-expect_number rpm 1805.79 0.005 2
+expect_number rpm 1802.89 0.005 2
 
 case_begin "figures: tracks, bode, nyquist, waterfall; report"
 for k in tracks bode nyquist waterfall; do

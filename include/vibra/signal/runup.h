@@ -24,6 +24,13 @@
  * a signal linear between them. Defaults: L = (min + max) / 2 of the channel
  * (mid-range), H = 10 % of max - min.
  *
+ * Stage 1. When the highest tracked frequency (largest order times highest
+ * speed) is far below fs, the record is first low-passed by a linear-phase
+ * Kaiser-windowed sinc FIR (90 dB, pass 0.26 fs/D, stop fs/(2D), odd length,
+ * delay removed exactly) and decimated by D so that fs/D >= 4.4 times that
+ * frequency (with keep_spectra, S/4 orders count as tracked); fs below means
+ * fs/D from here on.
+ *
  * Resampling. Output samples are at uniform angle, S per revolution
  * (samples_per_rev), at theta_j = 2 pi j / S from the first pulse; their times
  * t_j solve theta(t_j) = theta_j (Newton on the cubic, bracketed). The value
