@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "vibra/base/alloc.h"
 #include "vibra/signal/runup.h"
 
 #define PI 3.14159265358979323846
@@ -314,4 +315,51 @@ Test(runup, errors)
     cr_assert_eq(vb_order_plan_push(p, 2, nanx, &err), VB_EINVAL);
     vb_order_plan_free(p);
     vb_speed_law_free(law);
+}
+
+/* Fault injection: every allocation made to fail in turn gives VB_ENOMEM (or
+ * success when the failed one was not needed), never a crash or a leak
+ * (leaks show under the sanitizer build). */
+static int whole_chain(size_t n, const double *x, const double *tacho, double fs)
+{
+    double *e = NULL, orders[2] = {1, 2};
+    size_t ne = 0, nc = 0;
+    vb_speed_law *law = NULL;
+    vb_order_result res;
+    memset(&res, 0, sizeof res);
+    vb_runup_critical *c = NULL;
+    vb_order_opts o = vb_order_opts_default();
+    o.orders = orders, o.n_orders = 2, o.keep_spectra = 1;
+    int s = vb_tacho_edges(n, tacho, fs, NULL, &e, &ne, NULL);
+    if (!s) s = vb_speed_law_from_pulses(ne, e, 1, &law, NULL);
+    if (!s) s = vb_order_track(n, x, fs, law, &o, &res, NULL);
+    if (!s) s = vb_runup_critical_speeds(&res, 0, NULL, &c, &nc, NULL);
+    free(c);
+    vb_order_result_free(&res);
+    vb_speed_law_free(law);
+    free(e);
+    return s;
+}
+
+Test(runup, every_allocation_failing_in_turn)
+{
+    run r = base_run;
+    r.T = 12, r.f0 = 25, r.a = 0.8;
+    double *x, *tacho;
+    size_t n = synth(&r, &x, &tacho);
+    long k = 1;
+    for (; k < 10000; k++) {
+        vb_alloc_fail_at(k, 0);
+        int s = whole_chain(n, x, tacho, r.fs);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        if (!failed) {
+            cr_assert_eq(s, VB_OK);
+            break;
+        }
+        cr_assert(s == VB_ENOMEM || s == VB_OK, "allocation %ld: status %d", k, s);
+    }
+    cr_assert(k > 5 && k < 10000, "%ld allocations", k);
+    free(x);
+    free(tacho);
 }
