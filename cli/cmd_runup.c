@@ -143,8 +143,8 @@ static int from_tacho(job *j)
     size_t ne = 0;
     char what[160];
     snprintf(what, sizeof what, "tacho channel '%s'", j->sig->names[c]);
-    if (vb_tacho_edges(j->sig->n_samples, vb_signal_channel(j->sig, c), j->sig->fs_hz, &to, &e,
-                       &ne, &err) ||
+    if (vb_tacho_edges(j->sig->n_samples, vb_signal_channel(j->sig, c), j->sig->fs_hz, &to, &e, &ne,
+                       &err) ||
         vb_speed_law_from_pulses(ne, e, (unsigned)ppr, &j->law, &err)) {
         free(e);
         return law_failed(j, &err, what);
@@ -300,8 +300,8 @@ static int analyse(job *j)
 
 static int write_out(const job *j, const char *unit)
 {
-    vb_runup_context c = {j->path,    j->sig->names[j->ch], unit,   j->sig->fs_hz,
-                          j->source,  j->critical,          j->n_critical, j->crit};
+    vb_runup_context c = {j->path,   j->sig->names[j->ch], unit,          j->sig->fs_hz,
+                          j->source, j->critical,          j->n_critical, j->crit};
     vb_outfile of;
     int s = cli_output_open(&of);
     if (s) return s;
@@ -323,8 +323,8 @@ static int waterfall(const job *j, vb_spectrogram *g, vb_spectrogram *wf, double
         so.nfft /= 2;
     vb_error err;
     vb_error_clear(&err);
-    if (vb_spectrogram_compute(j->sig->n_samples, vb_signal_channel(j->sig, j->ch),
-                               j->sig->fs_hz, &so, g, &err))
+    if (vb_spectrogram_compute(j->sig->n_samples, vb_signal_channel(j->sig, j->ch), j->sig->fs_hz,
+                               &so, g, &err))
         return cli_report(&err);
     double t0, t1;
     vb_speed_law_span(j->law, &t0, &t1);
@@ -363,8 +363,7 @@ static int plot(const job *j, const char *unit, size_t po)
         double *rpm = NULL;
         int s = waterfall(j, &g, &wf, &rpm);
         if (!s) {
-            int b = vb_plot_runup_waterfall_figure(&wf, rpm, f_max_of(j), &j->res, &pi, &fig,
-                                                   &err);
+            int b = vb_plot_runup_waterfall_figure(&wf, rpm, f_max_of(j), &j->res, &pi, &fig, &err);
             s = cli_plot_built("runup", &opt.plot, b, fig, &err);
         }
         free(rpm);
@@ -386,9 +385,10 @@ static int report(const job *j, const char *unit)
     vb_error_clear(&err);
     vb_report *rep = NULL;
     if (!s) {
-        vb_report_runup_info in = {j->path,  j->sig->names[j->ch], unit, j->source,
-                                   j->sig->fs_hz, &j->res, j->critical, j->n_critical,
-                                   j->crit, wf.n_frames >= 2 ? &wf : NULL, rpm, f_max_of(j)};
+        vb_report_runup_info in = {
+            j->path, j->sig->names[j->ch], unit,          j->source, j->sig->fs_hz,
+            &j->res, j->critical,          j->n_critical, j->crit,   wf.n_frames >= 2 ? &wf : NULL,
+            rpm,     f_max_of(j)};
         int r = vb_report_create("vibra run-up report", j->path, &rep, &err);
         if (!r) r = vb_report_runup(rep, &in, &err);
         if (!r) r = vb_report_write(rep, opt.report, &err);
@@ -448,8 +448,7 @@ static int run(int argc, char **argv)
     int s = cli_parse(&cmd_runup, argc, argv, pos, 1, &npos);
     if (s >= 0) return s;
     if (npos != 1) return cli_fail(2, "runup: give one SIGNAL file (see 'vibra runup --help')");
-    if ((s = check_speed_source()) >= 0 || (s = cli_plot_check("runup", &opt.plot)) >= 0)
-        return s;
+    if ((s = check_speed_source()) >= 0 || (s = cli_plot_check("runup", &opt.plot)) >= 0) return s;
     job j;
     memset(&j, 0, sizeof j);
     j.path = pos[0];

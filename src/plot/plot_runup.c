@@ -85,9 +85,8 @@ int vb_plot_runup_tracks_figure(const vb_order_result *r, const vb_runup_plot_in
                     .n_markers = markers(in, 0, mk, lb + no),
                     .markers = mk,
                     .legend = VB_LEGEND_SHOW};
-    ow->fig = (vb_figure){.title = title_of(in, "order tracks", *tt, sizeof *tt),
-                          .n_panels = 1,
-                          .panels = p};
+    ow->fig = (vb_figure){
+        .title = title_of(in, "order tracks", *tt, sizeof *tt), .n_panels = 1, .panels = p};
     *fig = &ow->fig;
     return VB_OK;
 }
@@ -134,8 +133,8 @@ int vb_plot_runup_bode_figure(const vb_order_result *r, size_t oi, const vb_runu
     return VB_OK;
 }
 
-int vb_plot_runup_nyquist_figure(const vb_order_result *r, size_t oi,
-                                 const vb_runup_plot_info *in, vb_figure **fig, vb_error *err)
+int vb_plot_runup_nyquist_figure(const vb_order_result *r, size_t oi, const vb_runup_plot_info *in,
+                                 vb_figure **fig, vb_error *err)
 {
     vb_plot_owned *ow;
     *fig = NULL;
@@ -179,8 +178,7 @@ static void nearest_frames(size_t nf, const double *rpm, size_t nx, double lo, d
     }
 }
 
-static void map_values(const vb_spectrogram *g, const size_t *pick, size_t nx, size_t ny,
-                       double *z)
+static void map_values(const vb_spectrogram *g, const size_t *pick, size_t nx, size_t ny, double *z)
 {
     for (size_t i = 0; i < nx; i++)
         for (size_t k = 0; k < ny; k++) {
@@ -190,8 +188,8 @@ static void map_values(const vb_spectrogram *g, const size_t *pick, size_t nx, s
 }
 
 /* The order lines inside the map, clipped to [0, fmax]. */
-static size_t order_lines(const vb_order_result *r, double lo, double hi, double fmax,
-                          double *xy, vb_series *se, label *lb)
+static size_t order_lines(const vb_order_result *r, double lo, double hi, double fmax, double *xy,
+                          vb_series *se, label *lb)
 {
     size_t n = 0;
     for (size_t o = 0; r && o < r->n_orders; o++) {
@@ -218,8 +216,7 @@ int vb_plot_runup_waterfall_figure(const vb_spectrogram *g, const double *frame_
         lo = fmin(lo, frame_rpm[f]), hi = fmax(hi, frame_rpm[f]);
     if (!(hi > lo)) return vb_error_set(err, VB_EINVAL, "waterfall: the speed does not change");
     size_t ny = g->n_bins;
-    if (f_max_hz > 0 && f_max_hz < g->freq_hz[ny - 1])
-        ny = (size_t)(f_max_hz / g->df_hz) + 1;
+    if (f_max_hz > 0 && f_max_hz < g->freq_hz[ny - 1]) ny = (size_t)(f_max_hz / g->df_hz) + 1;
     if (ny < 2) ny = 2;
     vb_plot_owned *ow = vb_calloc(1, sizeof *ow);
     if (!ow) return vb_error_set(err, VB_ENOMEM, "out of memory");
@@ -247,10 +244,10 @@ int vb_plot_runup_waterfall_figure(const vb_spectrogram *g, const double *frame_
                     .series = se,
                     .map = m,
                     .legend = VB_LEGEND_NONE};
-    ow->fig = (vb_figure){.title = title_of(in, "waterfall, order lines n rpm / 60", lb[no + 1],
-                                            sizeof lb[no + 1]),
-                          .n_panels = 1,
-                          .panels = p};
+    ow->fig = (vb_figure){
+        .title = title_of(in, "waterfall, order lines n rpm / 60", lb[no + 1], sizeof lb[no + 1]),
+        .n_panels = 1,
+        .panels = p};
     *fig = &ow->fig;
     return VB_OK;
 }

@@ -20,11 +20,11 @@ static int facts(vb_report *rep, const vb_report_runup_info *in, vb_error *err)
     snprintf(v[1], sizeof v[1], "%.6g Hz", in->fs_hz);
     snprintf(v[2], sizeof v[2], "%s", in->speed_source);
     snprintf(v[3], sizeof v[3], "%.5g to %.5g rpm (block means)", lo, hi);
-    snprintf(v[4], sizeof v[4], "%zu blocks of %zu revolutions, %zu samples/rev, Hann",
-             r->n_blocks, r->block_revs, r->samples_per_rev);
+    snprintf(v[4], sizeof v[4], "%zu blocks of %zu revolutions, %zu samples/rev, Hann", r->n_blocks,
+             r->block_revs, r->samples_per_rev);
     snprintf(v[5], sizeof v[5], "peak amplitude; phase lag behind the tacho pulse (deg)");
-    const char *keys[6] = {"record", "sample rate", "speed", "speed range", "order spectra",
-                           "scaling"};
+    const char *keys[6] = {"record",      "sample rate",   "speed",
+                           "speed range", "order spectra", "scaling"};
     const char *vals[6] = {v[0], v[1], v[2], v[3], v[4], v[5]};
     return vb_report_facts(rep, 6, keys, vals, err);
 }
@@ -37,8 +37,8 @@ static int critical_table(vb_report *rep, const vb_report_runup_info *in, vb_err
                                    "No critical speed: the order track has no peak whose "
                                    "half-power points lie inside the run.",
                                    err);
-    static const char *const header[6] = {"speed (rpm)",      "amplitude",
-                                          "phase (deg)",      "half-power speeds (rpm)",
+    static const char *const header[6] = {"speed (rpm)",     "amplitude",
+                                          "phase (deg)",     "half-power speeds (rpm)",
                                           "AF = Nc/(N2-N1)", "phase change (deg)"};
     static const int numeric[6] = {1, 1, 1, 1, 1, 1};
     char *text = vb_calloc(n * 6, 96);
@@ -92,8 +92,8 @@ int vb_report_runup(vb_report *rep, const vb_report_runup_info *in, vb_error *er
     if ((s = add(rep, s, fig, "Order tracks: amplitude of each order against speed", err)))
         return s;
     if (in->waterfall) {
-        s = vb_plot_runup_waterfall_figure(in->waterfall, in->frame_rpm, in->waterfall_f_max_hz,
-                                           r, &pi, &fig, err);
+        s = vb_plot_runup_waterfall_figure(in->waterfall, in->frame_rpm, in->waterfall_f_max_hz, r,
+                                           &pi, &fig, err);
         if ((s = add(rep, s, fig, "Waterfall: spectra against speed, order lines dashed", err)))
             return s;
     }

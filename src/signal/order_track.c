@@ -28,13 +28,13 @@
 #include "vibra/base/alloc.h"
 #include "vibra/signal/window.h"
 
-#define PI      3.14159265358979323846
-#define TWO_PI  6.28318530717958647692
-#define ZC      8    /* zero crossings each side */
-#define TAB_L   1024 /* table points per zero crossing */
-#define KBETA   7.857
-#define CUT     0.75 /* fc as a fraction of the output (or input) Nyquist */
-#define CHUNK   65536
+#define PI     3.14159265358979323846
+#define TWO_PI 6.28318530717958647692
+#define ZC     8    /* zero crossings each side */
+#define TAB_L  1024 /* table points per zero crossing */
+#define KBETA  7.857
+#define CUT    0.75 /* fc as a fraction of the output (or input) Nyquist */
+#define CHUNK  65536
 
 struct vb_order_plan {
     size_t S, R, N, n_orders;
@@ -59,7 +59,7 @@ struct vb_order_plan {
     double *in;
     fftw_complex *out;
     fftw_plan fft;
-    size_t nb, capb; /* blocks finished */
+    size_t nb, capb;              /* blocks finished */
     double *rpm, *time, *re, *im; /* re, im: n_orders per block */
     int keep;
     double *spectra;

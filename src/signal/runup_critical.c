@@ -118,8 +118,9 @@ static int peak_at(const track *t, size_t i, vb_runup_critical *c)
     return 1;
 }
 
-int vb_runup_critical_speeds(const vb_order_result *r, size_t order_index, const vb_runup_critical_opts *opts,
-                       vb_runup_critical **out, size_t *n_found, vb_error *err)
+int vb_runup_critical_speeds(const vb_order_result *r, size_t order_index,
+                             const vb_runup_critical_opts *opts, vb_runup_critical **out,
+                             size_t *n_found, vb_error *err)
 {
     vb_runup_critical_opts o = opts ? *opts : vb_runup_critical_opts_default();
     *out = NULL, *n_found = 0;

@@ -142,8 +142,8 @@ static void pchip_slopes(vb_speed_law *l)
         l->slope[k] = (w1 + w2) / (w1 / m0 + w2 / m1);
     }
     double h0 = l->t[1] - l->t[0], h1 = l->t[2] - l->t[1];
-    l->slope[0] = end_slope(h0, h1, (l->theta[1] - l->theta[0]) / h0,
-                            (l->theta[2] - l->theta[1]) / h1);
+    l->slope[0] =
+        end_slope(h0, h1, (l->theta[1] - l->theta[0]) / h0, (l->theta[2] - l->theta[1]) / h1);
     h0 = l->t[n - 1] - l->t[n - 2], h1 = l->t[n - 2] - l->t[n - 3];
     l->slope[n - 1] = end_slope(h0, h1, (l->theta[n - 1] - l->theta[n - 2]) / h0,
                                 (l->theta[n - 2] - l->theta[n - 3]) / h1);
@@ -199,9 +199,9 @@ int vb_speed_law_from_rpm(size_t n, const double *time_s, const double *rpm, vb_
     for (size_t k = 0; k < l->n; k++) {
         l->t[k] = time_s[a + k];
         l->slope[k] = TWO_PI * rpm[a + k] / 60;
-        l->theta[k] = k ? l->theta[k - 1] + 0.5 * (l->slope[k] + l->slope[k - 1]) *
-                                                (l->t[k] - l->t[k - 1])
-                        : 0;
+        l->theta[k] =
+            k ? l->theta[k - 1] + 0.5 * (l->slope[k] + l->slope[k - 1]) * (l->t[k] - l->t[k - 1])
+              : 0;
     }
     return VB_OK;
 }
@@ -231,8 +231,8 @@ double runup_angle_on(const vb_speed_law *l, size_t k, double t, double *slope)
     double s2 = s * s, s3 = s2 * s;
     double a0 = l->theta[k], a1 = l->theta[k + 1], d0 = h * l->slope[k], d1 = h * l->slope[k + 1];
     if (slope)
-        *slope = ((6 * s2 - 6 * s) * (a0 - a1) + (3 * s2 - 4 * s + 1) * d0 + (3 * s2 - 2 * s) * d1) /
-                 h;
+        *slope =
+            ((6 * s2 - 6 * s) * (a0 - a1) + (3 * s2 - 4 * s + 1) * d0 + (3 * s2 - 2 * s) * d1) / h;
     return (2 * s3 - 3 * s2 + 1) * a0 + (s3 - 2 * s2 + s) * d0 + (3 * s2 - 2 * s3) * a1 +
            (s3 - s2) * d1;
 }
@@ -243,7 +243,8 @@ double runup_angle_on(const vb_speed_law *l, size_t k, double t, double *slope)
 double runup_time_on(const vb_speed_law *l, size_t k, double th)
 {
     double a = l->t[k], b = l->t[k + 1];
-    return runup_time_near(l, k, th, a + (b - a) * (th - l->theta[k]) / (l->theta[k + 1] - l->theta[k]));
+    return runup_time_near(l, k, th,
+                           a + (b - a) * (th - l->theta[k]) / (l->theta[k + 1] - l->theta[k]));
 }
 
 double runup_time_near(const vb_speed_law *l, size_t k, double th, double t)

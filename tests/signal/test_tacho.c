@@ -61,7 +61,7 @@ Test(tacho, hysteresis_and_default_level)
     size_t ne = 0;
     cr_assert_eq(vb_tacho_edges(n, x, fs, NULL, &e, &ne, NULL), VB_OK);
     cr_assert_eq(ne, 8, "%zu edges", ne); /* one per rise (2 s of 0.25 s rises), no chatter */
-    for (size_t k = 0; k < ne; k++) /* each edge in its rise, near 2.5 V = mid-range */
+    for (size_t k = 0; k < ne; k++)       /* each edge in its rise, near 2.5 V = mid-range */
         check_close(fmod(e[k], 0.25), 0.125, 0, 0.02);
     free(e);
     free(x);

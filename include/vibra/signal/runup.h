@@ -151,11 +151,11 @@ vb_order_opts vb_order_opts_default(void);
 
 typedef struct vb_order_result {
     size_t n_blocks, n_orders;
-    double *orders;    /* n_orders */
-    double *rpm;       /* n_blocks: mean speed of each block */
-    double *time_s;    /* n_blocks: time of each block's middle revolution angle */
-    double *amplitude; /* n_orders x n_blocks: amplitude[o * n_blocks + b], peak */
-    double *phase_deg; /* same layout: lag behind the pulse, unwrapped per order */
+    double *orders;      /* n_orders */
+    double *rpm;         /* n_blocks: mean speed of each block */
+    double *time_s;      /* n_blocks: time of each block's middle revolution angle */
+    double *amplitude;   /* n_orders x n_blocks: amplitude[o * n_blocks + b], peak */
+    double *phase_deg;   /* same layout: lag behind the pulse, unwrapped per order */
     size_t n_order_bins; /* S R / 2 + 1 when spectra kept, else 0 */
     double order_step;   /* 1 / R */
     double *spectra;     /* n_order_bins x n_blocks: spectra[b * n_order_bins + k] or NULL */
@@ -187,12 +187,12 @@ int vb_order_track(size_t n, const double *x, double fs_hz, const vb_speed_law *
 /* ---- critical speeds -------------------------------------------------- */
 
 typedef struct vb_runup_critical {
-    double rpm;              /* Nc, parabola-refined */
-    double amplitude;        /* peak amplitude, parabola-refined */
-    double phase_deg;        /* track phase at Nc (linear interpolation) */
+    double rpm;               /* Nc, parabola-refined */
+    double amplitude;         /* peak amplitude, parabola-refined */
+    double phase_deg;         /* track phase at Nc (linear interpolation) */
     double rpm_low, rpm_high; /* N1, N2 half-power speeds */
-    double amplification;    /* AF = Nc / (N2 - N1) */
-    double phase_change_deg; /* phi(N2) - phi(N1) */
+    double amplification;     /* AF = Nc / (N2 - N1) */
+    double phase_change_deg;  /* phi(N2) - phi(N1) */
 } vb_runup_critical;
 
 typedef struct vb_runup_critical_opts {
@@ -204,8 +204,9 @@ vb_runup_critical_opts vb_runup_critical_opts_default(void);
 /* Critical speeds on track order_index of r (blocks taken in rpm order after
  * sorting, so a coast-down reads like a run-up), into a malloc'ed *out (caller
  * frees; NULL when none), *n_found set. VB_EINVAL for a bad index or option. */
-int vb_runup_critical_speeds(const vb_order_result *r, size_t order_index, const vb_runup_critical_opts *opts,
-                       vb_runup_critical **out, size_t *n_found, vb_error *err);
+int vb_runup_critical_speeds(const vb_order_result *r, size_t order_index,
+                             const vb_runup_critical_opts *opts, vb_runup_critical **out,
+                             size_t *n_found, vb_error *err);
 
 #ifdef __cplusplus
 }

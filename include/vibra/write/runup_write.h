@@ -30,7 +30,7 @@ extern "C" {
 typedef struct vb_runup_context {
     const char *file, *channel, *unit; /* the analysed record */
     double fs_hz;
-    const char *speed_source; /* one line: "tacho 'key' (1 pulse/rev, level 2.5)" */
+    const char *speed_source;          /* one line: "tacho 'key' (1 pulse/rev, level 2.5)" */
     const vb_runup_critical *critical; /* on track critical_order (index), may be NULL */
     size_t n_critical, critical_order;
 } vb_runup_context;
