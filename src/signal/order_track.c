@@ -319,11 +319,14 @@ static double interpolate(const vb_order_plan *p, double t, double fc, long long
     double scale = 2 * fc * TAB_L, step = scale / p->fs;
     double pos = (t - (double)i_lo / p->fs) * scale; /* table offset of u = 2 fc (t - t_i) */
     const double *x = p->buf + (i_lo - (long long)p->base);
-    double q = ZC * TAB_L - pos; /* index of -u = 2 fc (t_i - t) in the table */
+    /* index of -u = 2 fc (t_i - t) in the table: i_lo, i_hi are the ceil and
+     * floor of (t -+ hw) fs, so q runs within [0, 2 Z L] up to rounding, which
+     * (long) truncates to 0 at the low end and the table's two zero entries
+     * past 2 Z L absorb at the high end */
+    double q = ZC * TAB_L - pos;
     double num = 0, den = 0;
     for (long long i = 0; i <= i_hi - i_lo; i++, q += step) {
         long idx = (long)q;
-        if (idx < 0 || idx >= 2 * ZC * TAB_L) continue; /* rounding at the ends */
         double h = p->tab[idx] + (q - (double)idx) * p->dtab[idx];
         num += x[i] * h;
         den += h;
