@@ -29,11 +29,16 @@
 #define ZETA  0.05
 #define BLOCK 65536
 
-static double now(void)
+static double clock_s(clockid_t id)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(id, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double now(void)
+{
+    return clock_s(CLOCK_MONOTONIC);
 }
 
 static void sdof(double f, double *amp, double *phi)
@@ -69,7 +74,7 @@ int main(int argc, char **argv)
     if (!x || !tacho) return 1;
     synth(n, T, x, tacho);
     vb_error err;
-    double t0 = now(), *e = NULL;
+    double c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID), t0 = now(), *e = NULL;
     size_t ne = 0;
     vb_speed_law *law = NULL;
     vb_order_plan *p = NULL;
@@ -87,7 +92,7 @@ int main(int argc, char **argv)
         if (vb_order_plan_push(p, n - i < BLOCK ? n - i : BLOCK, x + i, &err)) return 1;
     vb_order_result r;
     if (vb_order_plan_result(p, &r, &err)) return 1;
-    double t1 = now();
+    double t1 = now(), c1 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
     double emax = 0;
     for (size_t b = 0; b < r.n_blocks; b++) {
         double A, phi;
@@ -99,6 +104,7 @@ int main(int argc, char **argv)
     printf("samples %zu pulses %zu blocks %zu\n", n, ne, r.n_blocks);
     printf("vibra %.4f s (%.4g samples/s; tacho edges %.4f s)\n", t1 - t0, (double)n / (t1 - t0),
            t_edges);
+    printf("vibra cpu %.4f s\n", c1 - c0);
     printf("vibra 1x max relative amplitude error vs closed form %.3g\n", emax);
     printf("vibra peak RSS %.1f MB, input (2 channels) %.1f MB\n", (double)ru.ru_maxrss / 1024,
            2.0 * (double)n * sizeof(double) / 1048576);

@@ -18,5 +18,8 @@ rss() { awk -F': ' '/Maximum resident set size/ { printf "%.1f", $2 / 1024 }' "$
 echo "peak memory (time -v): vibra $(rss "$tv") MB, scipy $(rss "$ts") MB"
 v=$(awk '$1 == "vibra" && $3 == "s" { print $2; exit }' "$tv.out")
 s=$(awk '$1 == "scipy" && $3 == "s" { print $2; exit }' "$ts.out")
-awk -v v="$v" -v s="$s" 'BEGIN { printf "ratio scipy/vibra time %.3f (aim >= 5)\n", s / v }'
+cv=$(awk '$1 == "vibra" && $2 == "cpu" { print $3; exit }' "$tv.out")
+cs=$(awk '$1 == "scipy" && $2 == "cpu" { print $3; exit }' "$ts.out")
+awk -v v="$v" -v s="$s" 'BEGIN { printf "ratio scipy/vibra wall time %.3f (aim >= 5)\n", s / v }'
+awk -v v="$cv" -v s="$cs" 'BEGIN { printf "ratio scipy/vibra cpu time %.3f (less sensitive to other jobs on the machine)\n", s / v }'
 rm -f "$tv.out" "$ts.out"

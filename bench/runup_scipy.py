@@ -73,12 +73,13 @@ def main():
     if "--minutes" in sys.argv:
         minutes = float(sys.argv[sys.argv.index("--minutes") + 1])
     x, tacho = synth(60 * minutes)
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     rpm, amp, _ = track(x, tacho, [1, 2, 3])
-    dt = time.perf_counter() - t0
+    dt, dc = time.perf_counter() - t0, time.process_time() - c0
     A, _ = sdof(rpm / 60)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     print(f"scipy {dt:.4f} s ({len(x) / dt:.4g} samples/s) blocks {len(rpm)}")
+    print(f"scipy cpu {dc:.4f} s")
     print(f"scipy 1x max relative amplitude error vs closed form {np.max(np.abs(amp[:, 0] / A - 1)):.3g}")
     print(f"scipy peak RSS {peak:.1f} MB, input (2 channels) {2 * x.nbytes / 1048576:.1f} MB")
 
