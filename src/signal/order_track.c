@@ -376,19 +376,25 @@ static int produce(vb_order_plan *p)
     return VB_OK;
 }
 
+/* Append x[0..n) to the growing buffer (*buf, *cap, *len). */
+static int grow_append(double **buf, size_t *cap, size_t *len, size_t n, const double *x)
+{
+    if (*len + n > *cap) {
+        size_t c = *cap ? *cap : CHUNK;
+        while (c < *len + n)
+            c *= 2;
+        double *b = vb_realloc_array(*buf, c, sizeof *b);
+        if (!b) return VB_ENOMEM;
+        *buf = b, *cap = c;
+    }
+    memcpy(*buf + *len, x, n * sizeof *x);
+    *len += n;
+    return VB_OK;
+}
+
 static int append(vb_order_plan *p, size_t n, const double *x)
 {
-    if (p->len + n > p->cap) {
-        size_t c = p->cap ? p->cap : CHUNK;
-        while (c < p->len + n)
-            c *= 2;
-        double *b = vb_realloc_array(p->buf, c, sizeof *b);
-        if (!b) return VB_ENOMEM;
-        p->buf = b, p->cap = c;
-    }
-    memcpy(p->buf + p->len, x, n * sizeof *x);
-    p->len += n;
-    return VB_OK;
+    return grow_append(&p->buf, &p->cap, &p->len, n, x);
 }
 
 /* One decimated sample: the symmetric FIR centred on input c. */
@@ -408,26 +414,11 @@ static double fir_at(const vb_order_plan *p, size_t c)
     return (a0 + a1) + (a2 + a3);
 }
 
-static int raw_append(vb_order_plan *p, size_t n, const double *x)
-{
-    if (p->raw_len + n > p->raw_cap) {
-        size_t c = p->raw_cap ? p->raw_cap : CHUNK;
-        while (c < p->raw_len + n)
-            c *= 2;
-        double *b = vb_realloc_array(p->raw, c, sizeof *b);
-        if (!b) return VB_ENOMEM;
-        p->raw = b, p->raw_cap = c;
-    }
-    memcpy(p->raw + p->raw_len, x, n * sizeof *x);
-    p->raw_len += n;
-    return VB_OK;
-}
-
 /* Stage 1 on the new raw samples: decimated samples into buf, then produce. */
 static int decimate(vb_order_plan *p, size_t n, const double *x)
 {
     double out[512];
-    if (raw_append(p, n, x)) return VB_ENOMEM;
+    if (grow_append(&p->raw, &p->raw_cap, &p->raw_len, n, x)) return VB_ENOMEM;
     size_t end = p->raw_base + p->raw_len;
     while (p->next_m * p->D + p->M < end) {
         size_t k = 0;
