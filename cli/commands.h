@@ -44,5 +44,6 @@ extern const cli_command cmd_store;
 extern const cli_command cmd_trend;
 extern const cli_command cmd_ema;
 extern const cli_command cmd_alarms;
+extern const cli_command cmd_runup;
 
 #endif
