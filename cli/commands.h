@@ -43,5 +43,6 @@ extern const cli_command cmd_batch;
 extern const cli_command cmd_store;
 extern const cli_command cmd_trend;
 extern const cli_command cmd_alarms;
+extern const cli_command cmd_oma;
 
 #endif

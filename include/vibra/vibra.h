@@ -130,6 +130,7 @@
 #include "vibra/nonlinear/sweep.h"
 #include "vibra/write/sweep_write.h"
 #include "vibra/io/batch_manifest.h"
+#include "vibra/write/oma_write.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot.h"
 #include "vibra/plot/plot_response.h"
@@ -161,6 +162,8 @@
 #include "vibra/plot/plot_phase.h"
 #include "vibra/plot/plot_sweep.h"
 #include "vibra/plot/plot_trend.h"
+#include "vibra/plot/plot_oma.h"
+#include "vibra/report/report_oma.h"
 #endif
 
 #endif
