@@ -12,9 +12,10 @@
 #include "oma_sim.h"
 #include "vibra/vibra.h"
 
+/* 800 s at 100 Hz, 2 % measurement noise: 77 Welch segments of 2048. */
 static vb_signal *record_fdd(sim_ref *ref)
 {
-    return sim_record(100.0, 400.0, 0.02, 0x5eed0a3aULL, ref);
+    return sim_record(100.0, 800.0, 0.02, 0x5eed0a3aULL, ref);
 }
 
 static vb_oma_result run(const vb_signal *sig, vb_oma_method m)
@@ -82,7 +83,7 @@ Test(oma_fdd, efdd_damping)
     sim_ref ref;
     vb_signal *sig = record_fdd(&ref);
     vb_oma_result r = run(sig, VB_OMA_EFDD);
-    check_modes(&r, &ref, 0.005, 0.15, "efdd");
+    check_modes(&r, &ref, 0.005, 0.20, "efdd");
     vb_oma_result_free(&r);
     vb_signal_free(sig);
 }

@@ -47,7 +47,9 @@ typedef struct vb_oma_opts {
     double overlap;                /* 0.5 (Hann window) */
     double band_lo_hz, band_hi_hz; /* 0, 0: 0 to Nyquist */
     size_t n_modes_max;            /* FDD, EFDD: at most this many peaks; 0 = all */
-    double peak_prominence;        /* FDD, EFDD: s_1 peak over the smaller neighbouring minimum; 2 */
+    double peak_prominence;        /* FDD, EFDD: s_1 peak over its base (the higher of the lowest
+                                      points between it and the nearest higher s_1 on each side,
+                                      on s_1 smoothed [1 2 1]/4; oma_fdd.c); 2 */
     double bell_mac;               /* EFDD: 0.8 */
     size_t block_rows;             /* SSI-cov: i; 0 = automatic (stated in oma.c) */
     size_t order_min, order_max, order_step; /* SSI-cov: 2, 40, 2 */
