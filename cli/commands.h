@@ -44,5 +44,6 @@ extern const cli_command cmd_store;
 extern const cli_command cmd_trend;
 extern const cli_command cmd_alarms;
 extern const cli_command cmd_oma;
+extern const cli_command cmd_correlate;
 
 #endif

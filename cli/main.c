@@ -44,7 +44,7 @@ const cli_command *const cli_commands[] = {
     &cmd_batch,
     &cmd_store,
     &cmd_trend, &cmd_alarms,
-    &cmd_oma,
+    &cmd_oma, &cmd_correlate,
 };
 const size_t cli_n_commands = sizeof cli_commands / sizeof cli_commands[0];
 

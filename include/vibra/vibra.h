@@ -131,6 +131,10 @@
 #include "vibra/write/sweep_write.h"
 #include "vibra/io/batch_manifest.h"
 #include "vibra/write/oma_write.h"
+#include "vibra/ident/correlate.h"
+#include "vibra/io/modes_json_io.h"
+#include "vibra/io/point_map.h"
+#include "vibra/write/correlate_write.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot.h"
 #include "vibra/plot/plot_response.h"

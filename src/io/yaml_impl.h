@@ -73,4 +73,10 @@ int vb_yaml_number(const vb_yaml *y, struct fy_node *node, const char *key, doub
 int vb_yaml_required_number(const vb_yaml *y, struct fy_node *map, const char *key,
                             const char *path, double *out);
 
+/* The name of names[0..n) that word most likely stands for (the nearest by
+ * Damerau-Levenshtein distance within 1 edit for words up to 3 characters,
+ * 2 for longer ones, case-insensitive; else one that word begins), or NULL:
+ * the "did you mean" of unknown DOF names. */
+const char *vb_yaml_nearest_name(const char *word, size_t n, const char *const *names);
+
 #endif

@@ -434,3 +434,19 @@ int vb_yaml_required_number(const vb_yaml *y, struct fy_node *map, const char *k
     if (!v) return vb_yaml_fail(y, map, full, VB_EMODEL, "missing key '%s'", key);
     return vb_yaml_number(y, v, full, out);
 }
+
+const char *vb_yaml_nearest_name(const char *word, size_t n, const char *const *names)
+{
+    size_t len = strlen(word);
+    if (len >= KEY_MAX) return NULL;
+    const char *best = NULL;
+    size_t best_d = (len <= 3 ? 1 : 2) + 1;
+    for (size_t i = 0; i < n; i++) {
+        size_t la = strlen(names[i]);
+        size_t d = la < KEY_MAX ? osa_distance(word, len, names[i], la) : best_d;
+        if (d < best_d) best = names[i], best_d = d;
+    }
+    for (size_t i = 0; !best && len >= 3 && i < n; i++)
+        if (strlen(names[i]) > len && strncasecmp(names[i], word, len) == 0) best = names[i];
+    return best;
+}
