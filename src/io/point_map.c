@@ -97,7 +97,7 @@ static int read_doc(vb_yaml *y, const vb_model *model, vb_point_map *out)
     if (!list) return vb_yaml_fail(y, root, "map", VB_EMODEL, "missing key");
     if ((s = vb_yaml_expect_seq(y, list, "map"))) return s;
     size_t n = (size_t)fy_node_sequence_item_count(list);
-    if (!n) return vb_yaml_fail(y, list, "map", VB_EMODEL, "the map has no entries");
+    if (!n) return vb_yaml_fail(y, root, "map", VB_EMODEL, "the map has no entries");
     out->entry = vb_calloc(n, sizeof *out->entry);
     if (!out->entry) return vb_yaml_fail(y, list, "map", VB_ENOMEM, "out of memory");
     void *it = NULL;
