@@ -74,6 +74,8 @@ int oma_modes_alloc(vb_oma_result *out, size_t n, size_t n_ch, vb_error *err)
     return VB_OK;
 }
 
+static int check_opts_fdd(const vb_signal *sig, const vb_oma_opts *o, vb_error *err);
+
 static int check_opts(const vb_signal *sig, const vb_oma_opts *o, vb_error *err)
 {
     if ((unsigned)o->method > VB_OMA_SSI_COV)
@@ -95,6 +97,13 @@ static int check_opts(const vb_signal *sig, const vb_oma_opts *o, vb_error *err)
                                 o->order_min, o->order_max, o->order_step);
         return VB_OK;
     }
+    return check_opts_fdd(sig, o, err);
+}
+
+/* The FDD / EFDD options against the record (also the SSI backdrop's). */
+static int check_opts_fdd(const vb_signal *sig, const vb_oma_opts *o, vb_error *err)
+{
+    double hi = oma_band_hi(sig, o);
     if (o->nfft < 16 || o->nfft > sig->n_samples)
         return vb_error_set(err, VB_EINVAL, "nfft %zu must be in [16, record length %zu]",
                             o->nfft, sig->n_samples);
@@ -132,8 +141,17 @@ int vb_oma_identify(const vb_signal *sig, const vb_oma_opts *opts, vb_oma_result
     if (s) return s;
     out->method = o.method;
     out->n_channels = sig->n_channels;
-    s = o.method == VB_OMA_SSI_COV ? oma_ssi_run(sig, &o, out, err)
-                                   : oma_fdd_run(sig, &o, out, err);
+    if (o.method == VB_OMA_SSI_COV) {
+        s = oma_ssi_run(sig, &o, out, err);
+        /* the first singular value under the diagram, when nfft fits */
+        vb_oma_opts b = o;
+        while (b.nfft > sig->n_samples)
+            b.nfft /= 2;
+        if (!s && b.nfft >= 16 && check_opts_fdd(sig, &b, NULL) == VB_OK)
+            s = oma_fdd_spectra(sig, &b, out, err);
+    } else {
+        s = oma_fdd_run(sig, &o, out, err);
+    }
     if (s) {
         vb_oma_result_free(out);
         return s;

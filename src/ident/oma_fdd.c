@@ -443,6 +443,17 @@ static int setup(const vb_signal *sig, const vb_oma_opts *o, fdd_work *w, vb_oma
     return VB_OK;
 }
 
+int oma_fdd_spectra(const vb_signal *sig, const vb_oma_opts *o, vb_oma_result *out, vb_error *err)
+{
+    fdd_work w;
+    memset(&w, 0, sizeof w);
+    int s = setup(sig, o, &w, out, err);
+    if (!s) s = welch(sig, o, &w, err);
+    if (!s) s = decompose(&w, out, err);
+    fdd_work_free(&w);
+    return s;
+}
+
 int oma_fdd_run(const vb_signal *sig, const vb_oma_opts *o, vb_oma_result *out, vb_error *err)
 {
     fdd_work w;

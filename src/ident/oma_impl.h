@@ -29,6 +29,9 @@ double oma_band_hi(const vb_signal *sig, const vb_oma_opts *o);
 int oma_modes_alloc(vb_oma_result *out, size_t n, size_t n_ch, vb_error *err);
 
 int oma_fdd_run(const vb_signal *sig, const vb_oma_opts *o, vb_oma_result *out, vb_error *err);
+/* The singular-value spectra alone (out->n_freq, n_sv, freq_hz, sv): the
+ * backdrop of the SSI stabilisation diagram. */
+int oma_fdd_spectra(const vb_signal *sig, const vb_oma_opts *o, vb_oma_result *out, vb_error *err);
 int oma_ssi_run(const vb_signal *sig, const vb_oma_opts *o, vb_oma_result *out, vb_error *err);
 
 /* The SSI-cov block rows for these options (the automatic rule of

@@ -1,7 +1,7 @@
 /*
  * plot_oma.c: the OMA figure (vibra/plot/plot_oma.h): singular-value
  * spectra with the identified modes marked (FDD, EFDD), or the SSI
- * stabilisation diagram.
+ * stabilisation diagram (vb_plot_stab_figure) over the first singular value.
  *
  * Singular values that are exactly zero (a rank-deficient spectral matrix:
  * fewer independent sources than channels) cannot be drawn on a log axis;
@@ -10,11 +10,13 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "plot/plot_impl.h"
 #include "vibra/base/alloc.h"
 #include "vibra/plot/plot_oma.h"
+#include "vibra/plot/plot_stab.h"
 
 #define SV_MAX    4 /* singular values drawn */
 #define LABEL_MAX 48
@@ -59,51 +61,27 @@ static int sv_build(vb_plot_owned *o, const vb_oma_result *r)
     return VB_OK;
 }
 
-/* SSI: poles per order as points (frequency, order), one series per status. */
-static int stab_build(vb_plot_owned *o, const vb_oma_result *r)
+/* SSI: the stabilisation diagram (plot_stab.h) over s_1, the selected
+ * poles marked. */
+static int ssi_figure(const vb_oma_result *r, vb_figure **fig, vb_error *err)
 {
-    const vb_stab_diagram *d = &r->stab;
-    size_t np = d->n_poles, nm = r->n_modes;
-    vb_series *s = vb_plot_owned_alloc(o, 5, sizeof *s);
-    vb_panel *p = vb_plot_owned_alloc(o, 1, sizeof *p);
-    vb_marker *m = vb_plot_owned_alloc(o, nm ? nm : 1, sizeof *m);
-    char *lab = vb_plot_owned_alloc(o, nm ? nm : 1, LABEL_MAX);
-    double *x = vb_plot_owned_alloc(o, np, sizeof *x), *y = vb_plot_owned_alloc(o, np, sizeof *y);
-    if (!s || !p || !m || !lab || !x || !y) return VB_ENOMEM;
-    size_t ns = 0, at = 0;
-    for (int st = VB_STAB_NEW; st <= VB_STAB_STABLE; st++) {
-        size_t first = at;
-        for (size_t k = 0; k < np; k++)
-            if ((int)d->pole[k].status == st) {
-                x[at] = d->pole[k].freq_hz;
-                y[at++] = (double)d->pole[k].order;
-            }
-        if (at > first)
-            s[ns++] = (vb_series){.label = vb_stab_status_name((vb_stab_status)st),
-                                  .n = at - first, .x = x + first, .y = y + first,
-                                  .style = VB_SERIES_SCATTER, .color = st};
-    }
-    for (size_t k = 0; k < nm; k++) {
-        snprintf(lab + k * LABEL_MAX, LABEL_MAX, "%.4g Hz", r->mode[k].freq_hz);
-        m[k] = (vb_marker){.x = r->mode[k].freq_hz, .label = lab + k * LABEL_MAX};
-    }
-    *p = (vb_panel){.title = "stabilisation diagram",
-                    .x = {.label = "frequency (Hz)"},
-                    .y = {.label = "model order"},
-                    .n_series = ns, .series = s, .n_markers = nm, .markers = m,
-                    .legend = VB_LEGEND_SHOW};
-    o->fig.n_panels = 1;
-    o->fig.panels = p;
-    return ns ? VB_OK : VB_EINVAL;
+    size_t *sel = vb_malloc((r->n_modes ? r->n_modes : 1) * sizeof *sel), n = 0;
+    if (!sel) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
+    for (size_t k = 0; k < r->n_modes; k++)
+        if (r->mode[k].stab_index < r->stab.n_poles) sel[n++] = r->mode[k].stab_index;
+    char title[96];
+    snprintf(title, sizeof title, "ssi-cov: %zu modes", r->n_modes);
+    int s = vb_plot_stab_figure(&r->stab, r->sv ? r->n_freq : 0, r->sv ? r->freq_hz : NULL,
+                                r->sv, sel, n, title, fig, err);
+    free(sel);
+    return s;
 }
 
 int vb_plot_oma_figure(const vb_oma_result *r, vb_figure **fig, vb_error *err)
 {
     *fig = NULL;
-    int ssi = r->method == VB_OMA_SSI_COV;
-    if (ssi && !r->stab.n_poles)
-        return vb_error_set(err, VB_EINVAL, "oma plot: the result holds no stabilisation diagram");
-    if (!ssi && (r->n_freq < 2 || !r->sv || !r->freq_hz))
+    if (r->method == VB_OMA_SSI_COV) return ssi_figure(r, fig, err);
+    if (r->n_freq < 2 || !r->sv || !r->freq_hz)
         return vb_error_set(err, VB_EINVAL, "oma plot: the result holds no singular values");
     vb_plot_owned *o = vb_calloc(1, sizeof *o);
     if (!o) return vb_error_set(err, VB_ENOMEM, "out of memory for the figure");
@@ -112,7 +90,7 @@ int vb_plot_oma_figure(const vb_oma_result *r, vb_figure **fig, vb_error *err)
     char *t = vb_plot_owned_alloc(o, strlen(title) + 1, 1);
     if (t) memcpy(t, title, strlen(title) + 1);
     o->fig.title = t;
-    int st = !t ? VB_ENOMEM : ssi ? stab_build(o, r) : sv_build(o, r);
+    int st = t ? sv_build(o, r) : VB_ENOMEM;
     if (st == VB_OK) {
         *fig = &o->fig;
         return VB_OK;

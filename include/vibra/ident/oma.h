@@ -69,7 +69,8 @@ typedef struct vb_oma_result {
     vb_oma_method method;
     size_t n_channels, n_modes;
     vb_oma_mode *mode;      /* increasing frequency */
-    size_t n_freq, n_sv;    /* FDD, EFDD: the singular value spectra */
+    size_t n_freq, n_sv;    /* the singular value spectra (SSI-cov too, as its diagram's
+                               backdrop, with nfft halved until the record holds it) */
     double *freq_hz;        /* n_freq */
     double *sv;             /* n_sv * n_freq, s_j at sv + j * n_freq */
     vb_stab_diagram stab;   /* SSI-cov; n_orders 0 otherwise */
