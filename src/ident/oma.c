@@ -178,3 +178,12 @@ void vb_oma_result_free(vb_oma_result *res)
     vb_stab_diagram_free(&res->stab);
     memset(res, 0, sizeof *res);
 }
+
+void vb_oma_auto_mac(const vb_oma_result *res, double *mac)
+{
+    size_t n = res->n_modes, l = res->n_channels;
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++)
+            mac[i * n + j] = vb_mac(l, res->mode[i].shape_re, res->mode[i].shape_im,
+                                    res->mode[j].shape_re, res->mode[j].shape_im);
+}

@@ -10,7 +10,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "io/file_impl.h"
 #include "io/yaml_impl.h"
 #include "vibra/base/alloc.h"
 #include "vibra/io/modes_json_io.h"
@@ -168,13 +167,8 @@ int vb_id_modes_read(const char *path, vb_id_modes *out, vb_error *err)
 {
     memset(out, 0, sizeof *out);
     out->band_hz[0] = out->band_hz[1] = NAN;
-    char *text = NULL;
-    size_t len = 0;
-    int s = vb_file_read(path, &text, &len, err);
-    if (s) return s;
     vb_yaml y;
-    s = vb_yaml_parse(&y, text, len, path, err);
-    free(text);
+    int s = vb_yaml_load(&y, path, err);
     struct fy_node *root = s ? NULL : vb_yaml_root(&y);
     if (!s && (!root || !fy_node_is_mapping(root)))
         s = vb_yaml_fail(&y, root, NULL, VB_EMODEL,

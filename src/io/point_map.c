@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "io/file_impl.h"
 #include "io/yaml_impl.h"
 #include "vibra/base/alloc.h"
 #include "vibra/io/point_map.h"
@@ -112,13 +111,8 @@ static int read_doc(vb_yaml *y, const vb_model *model, vb_point_map *out)
 int vb_point_map_read(const char *path, const vb_model *model, vb_point_map *out, vb_error *err)
 {
     memset(out, 0, sizeof *out);
-    char *text = NULL;
-    size_t len = 0;
-    int s = vb_file_read(path, &text, &len, err);
-    if (s) return s;
     vb_yaml y;
-    s = vb_yaml_parse(&y, text, len, path, err);
-    free(text);
+    int s = vb_yaml_load(&y, path, err);
     if (!s) s = read_doc(&y, model, out);
     vb_yaml_free(&y);
     if (s) vb_point_map_free(out);

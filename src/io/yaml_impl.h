@@ -31,6 +31,10 @@ typedef struct vb_yaml {
  * vb_yaml_free after a failure too (it may hold the parser and its diagnostics). */
 int vb_yaml_parse(vb_yaml *y, const char *text, size_t len, const char *source, vb_error *err);
 
+/* vb_file_read of path ("-": standard input) then vb_yaml_parse with path as
+ * the source; y is always safe to vb_yaml_free afterwards. */
+int vb_yaml_load(vb_yaml *y, const char *path, vb_error *err);
+
 /* 1-based line of the first line of y's text that is not blank, a comment or
  * a document marker (--- or ...); 0 if there is none. */
 long vb_yaml_content_line(const vb_yaml *y);

@@ -21,6 +21,7 @@
 #include <strings.h>
 
 #include "base/util_internal.h"
+#include "io/file_impl.h"
 #include "vibra/base/alloc.h"
 
 /* Swallow libfyaml's text output; errors are read back from the collection. */
@@ -449,4 +450,16 @@ const char *vb_yaml_nearest_name(const char *word, size_t n, const char *const *
     for (size_t i = 0; !best && len >= 3 && i < n; i++)
         if (strlen(names[i]) > len && strncasecmp(names[i], word, len) == 0) best = names[i];
     return best;
+}
+
+int vb_yaml_load(vb_yaml *y, const char *path, vb_error *err)
+{
+    memset(y, 0, sizeof *y);
+    char *text = NULL;
+    size_t len = 0;
+    int s = vb_file_read(path, &text, &len, err);
+    if (s) return s;
+    s = vb_yaml_parse(y, text, len, path, err);
+    free(text);
+    return s;
 }

@@ -8,7 +8,6 @@
 #include <stdlib.h>
 
 #include "vibra/base/alloc.h"
-#include "vibra/ident/mac.h"
 #include "vibra/plot/plot_oma.h"
 #include "vibra/report/report_oma.h"
 
@@ -87,24 +86,18 @@ static int mode_table(vb_report *rep, const vb_signal *sig, const vb_oma_result 
 
 static int mac_table(vb_report *rep, const vb_oma_result *r, vb_error *err)
 {
-    size_t n = r->n_modes, l = r->n_channels, nc = n + 1;
+    size_t n = r->n_modes, nc = n + 1;
     if (!n) return VB_OK;
-    double *re = vb_malloc(n * l * sizeof *re), *im = vb_malloc(n * l * sizeof *im);
     double *mac = vb_malloc(n * n * sizeof *mac);
     char *text = vb_malloc((n * nc + nc) * CELL);
     const char **cells = vb_malloc(n * nc * sizeof *cells), **header = vb_malloc(nc * sizeof *header);
     int *numeric = vb_malloc(nc * sizeof *numeric);
     int s = VB_OK;
-    if (!re || !im || !mac || !text || !cells || !header || !numeric) {
+    if (!mac || !text || !cells || !header || !numeric) {
         s = vb_error_set(err, VB_ENOMEM, "out of memory for the report");
         goto done;
     }
-    for (size_t j = 0; j < n; j++)
-        for (size_t c = 0; c < l; c++) {
-            re[j * l + c] = r->mode[j].shape_re[c];
-            im[j * l + c] = r->mode[j].shape_im[c];
-        }
-    vb_mac_matrix(l, n, re, im, l, n, re, im, l, mac);
+    vb_oma_auto_mac(r, mac);
     for (size_t c = 0; c < nc; c++) {
         char *b = text + (n * nc + c) * CELL;
         if (c == 0)
@@ -128,7 +121,7 @@ static int mac_table(vb_report *rep, const vb_oma_result *r, vb_error *err)
                          nc, n, header, cells, numeric};
     s = vb_report_table_add(rep, &t, err);
 done:
-    free(re), free(im), free(mac), free(text), free(cells), free(header), free(numeric);
+    free(mac), free(text), free(cells), free(header), free(numeric);
     return s;
 }
 

@@ -12,7 +12,6 @@
 
 #include "write/finite_impl.h"
 #include "vibra/base/alloc.h"
-#include "vibra/ident/mac.h"
 #include "vibra/write/json.h"
 #include "vibra/write/oma_write.h"
 
@@ -36,26 +35,14 @@ static int result_finite(const vb_oma_result *r)
  * or no memory: *ok tells which). */
 static double *auto_mac(const vb_oma_result *r, int *ok)
 {
-    size_t n = r->n_modes, l = r->n_channels;
+    size_t n = r->n_modes;
     *ok = 1;
     if (!n) return NULL;
-    double *re = vb_malloc(n * l * sizeof *re), *im = vb_malloc(n * l * sizeof *im);
     double *mac = vb_malloc(n * n * sizeof *mac);
-    if (!re || !im || !mac) {
-        free(re);
-        free(im);
-        free(mac);
+    if (mac)
+        vb_oma_auto_mac(r, mac);
+    else
         *ok = 0;
-        return NULL;
-    }
-    for (size_t j = 0; j < n; j++)
-        for (size_t c = 0; c < l; c++) {
-            re[j * l + c] = r->mode[j].shape_re[c];
-            im[j * l + c] = r->mode[j].shape_im[c];
-        }
-    vb_mac_matrix(l, n, re, im, l, n, re, im, l, mac);
-    free(re);
-    free(im);
     return mac;
 }
 

@@ -82,6 +82,10 @@ int vb_oma_identify(const vb_signal *sig, const vb_oma_opts *opts, vb_oma_result
                     vb_error *err);
 void vb_oma_result_free(vb_oma_result *res);
 
+/* The auto-MAC of the identified shapes: mac[i * n_modes + j] = MAC(mode i,
+ * mode j) into the caller's n_modes x n_modes array. */
+void vb_oma_auto_mac(const vb_oma_result *res, double *mac);
+
 const char *vb_oma_method_name(vb_oma_method m);
 int vb_oma_method_parse(const char *s, vb_oma_method *m, vb_error *err);
 
