@@ -62,9 +62,12 @@ int vb_oma_write_table(FILE *out, const vb_signal *sig, const vb_oma_opts *opts,
     fprintf(out, "# %s, band %g:%g Hz, %zu channels, %zu modes\n",
             vb_oma_method_name(res->method), opts->band_lo_hz, band_hi(sig, opts), l,
             res->n_modes);
-    fprintf(out, "%4s %12s %9s %7s %8s", "mode", "freq_hz", "zeta", "mpc", "mpd_deg");
+    fprintf(out, "%4s %12s %9s %7s %8s", "", "", "", "", "");
     for (size_t c = 0; c < l; c++)
-        fprintf(out, "  %-16.16s", sig->names[c]);
+        fprintf(out, "  %16.16s", sig->names[c]);
+    fprintf(out, "\n%4s %12s %9s %7s %8s", "mode", "freq_hz", "zeta", "mpc", "mpd_deg");
+    for (size_t c = 0; c < l; c++)
+        fprintf(out, "  %7s %8s", "|u|", "deg");
     fprintf(out, "\n");
     for (size_t j = 0; j < res->n_modes; j++) {
         const vb_oma_mode *m = &res->mode[j];
@@ -77,7 +80,7 @@ int vb_oma_write_table(FILE *out, const vb_signal *sig, const vb_oma_opts *opts,
         for (size_t c = 0; c < l; c++) {
             double a = hypot(m->shape_re[c], m->shape_im[c]);
             double ph = a > 0 ? atan2(m->shape_im[c], m->shape_re[c]) * RAD_TO_DEG : 0;
-            fprintf(out, "  %7.4f %7.1fd ", a, ph);
+            fprintf(out, "  %7.4f %8.1f", a, ph);
         }
         fprintf(out, "\n");
     }

@@ -40,7 +40,7 @@ static const double sim_mass[SIM_N] = {2.385, 1.731, 1.127};
 static const double sim_stiff[SIM_N] = {9.3e3, 7.15e3, 4.82e3};
 static const double sim_zeta[SIM_N] = {0.0123, 0.0171, 0.0238};
 
-static double sim_gauss(unsigned long long *st)
+static inline double sim_gauss(unsigned long long *st)
 {
     double u1 = test_rand(st), u2 = test_rand(st);
     if (u1 < 1e-300) u1 = 1e-300;
@@ -48,7 +48,7 @@ static double sim_gauss(unsigned long long *st)
 }
 
 /* The model's modes (reference) and the n x n M, K. */
-static void sim_modes(sim_ref *ref, double *M, double *K, double *Phi, double *w)
+static inline void sim_modes(sim_ref *ref, double *M, double *K, double *Phi, double *w)
 {
     vb_model *model = vb_model_create("oma-chain");
     const char *names[SIM_N] = {"m1", "m2", "m3"};
@@ -83,7 +83,7 @@ static void sim_modes(sim_ref *ref, double *M, double *K, double *Phi, double *w
 
 /* Solve the SIM_N x SIM_N system M X = B in place (Gauss-Jordan, M is
  * diagonal here but kept general). */
-static void sim_minv(const double *M, double *Mi)
+static inline void sim_minv(const double *M, double *Mi)
 {
     double a[SIM_N * SIM_N];
     memcpy(a, M, sizeof a);
@@ -107,7 +107,7 @@ static void sim_minv(const double *M, double *Mi)
 }
 
 /* A record of duration_s at fs_hz (after burn_s dropped); the caller frees it. */
-static vb_signal *sim_record(double fs_hz, double duration_s, double noise_rel,
+static inline vb_signal *sim_record(double fs_hz, double duration_s, double noise_rel,
                              unsigned long long seed, sim_ref *ref)
 {
     enum { N = SIM_N, S = 2 * SIM_N, G = 3 * SIM_N };
@@ -181,7 +181,7 @@ static vb_signal *sim_record(double fs_hz, double duration_s, double noise_rel,
 }
 
 /* The reference mode nearest in frequency to f. */
-static size_t sim_nearest(const sim_ref *ref, double f)
+static inline size_t sim_nearest(const sim_ref *ref, double f)
 {
     size_t best = 0;
     for (size_t j = 1; j < SIM_N; j++)
