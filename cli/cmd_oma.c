@@ -175,7 +175,10 @@ static int run(int argc, char **argv)
     if (!s) {
         int w = strcmp(opt.format, "json") == 0 ? vb_oma_write_json(stdout, sig, &o, &r)
                                                 : vb_oma_write_table(stdout, sig, &o, &r);
-        if (w) s = cli_write_failed("oma", w);
+        if (w == VB_ENOMEM)
+            s = cli_fail(1, "oma: out of memory");
+        else if (w)
+            s = cli_write_failed("oma", w);
     }
     vb_oma_result_free(&r);
     vb_signal_free(sig);

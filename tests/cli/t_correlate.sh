@@ -78,3 +78,13 @@ run correlate "$MODEL" "$WORK/ssi.json"
 expect_status 2; expect_stderr_has '--map'
 run correlate "$MODEL" "$WORK/nosuch.json" --map "$WORK/map.yaml"
 expect_status 3
+
+case_begin "out of memory: every allocation failing in turn is reported, never a crash"
+d="$WORK/alloc-dir"; rm -rf "$d"; mkdir "$d"
+(cd "$d" && VIBRA_FAIL_ALLOC=each "$VIBRA" correlate "$MODEL" "$WORK/ssi.json" --map "$WORK/map.yaml" \
+  --format json) >/dev/null 2>"$WORK/stderr"
+STATUS=$?
+expect_status 0
+bad=$(grep '^vibra: error:' "$WORK/stderr" | grep -v 'out of memory' | head -1)
+[ -z "$bad" ] || fail "a failed allocation reported as: $bad"
+grep -q 'out of memory' "$WORK/stderr" || fail "no allocation was made to fail"

@@ -92,3 +92,16 @@ expect_status 3
 run oma
 expect_status 2
 expect_stdout_empty
+
+case_begin "out of memory: every allocation failing in turn is reported, never a crash"
+head -n 6003 "$REC" >"$WORK/short.csv"   # 60 s
+for m in efdd ssi-cov; do
+  d="$WORK/alloc-$m"; rm -rf "$d"; mkdir "$d"
+  (cd "$d" && VIBRA_FAIL_ALLOC=each "$VIBRA" oma "$WORK/short.csv" --channels "$CH" --band 1:30 \
+    --method $m --nfft 512 --order-max 12 --format json) >/dev/null 2>"$WORK/stderr"
+  STATUS=$?
+  expect_status 0
+  bad=$(grep '^vibra: error:' "$WORK/stderr" | grep -v 'out of memory' | head -1)
+  [ -z "$bad" ] || fail "$m: a failed allocation reported as: $bad"
+  grep -q 'out of memory' "$WORK/stderr" || fail "$m: no allocation was made to fail"
+done

@@ -14,8 +14,8 @@
  * half-power band or EFDD's bell gave none). The band is the one analysed:
  * opts' band, its upper edge the Nyquist frequency when given as 0. Writers
  * write to a stream the caller owns and return VB_EIO if the stream reports
- * an error, and VB_ERANGE, having written nothing, when a number to print is
- * not finite.
+ * an error, VB_ERANGE, having written nothing, when a number to print is not
+ * finite, and VB_ENOMEM (nothing written) when the auto-MAC finds no memory.
  */
 #ifndef VIBRA_OMA_WRITE_H
 #define VIBRA_OMA_WRITE_H
