@@ -105,3 +105,15 @@ for m in efdd ssi-cov; do
   [ -z "$bad" ] || fail "$m: a failed allocation reported as: $bad"
   grep -q 'out of memory' "$WORK/stderr" || fail "$m: no allocation was made to fail"
 done
+
+case_begin "UFF 58 input: the same modes as from the CSV (5 significant digits in the file)"
+head -n 12003 "$REC" >"$WORK/r120.csv"
+sh "$SRC/examples/oma/csv-to-uff58.sh" "$WORK/r120.csv" >"$WORK/r120.uff"
+run oma "$WORK/r120.csv" --channels "$CH" --band 1:30 --method ssi-cov --format json
+f_csv=$(nth_number freq_hz 1); z_csv=$(nth_number zeta 1)
+run oma "$WORK/r120.uff" --band 1:30 --method ssi-cov --format json
+expect_status 0
+tr -d '\n ' <"$WORK/stdout" | grep -q '"dofs":\["m1_disp_m","m2_disp_m","m3_disp_m"\]' ||
+  fail "UFF channels are not named after their ID lines"
+expect_near "$(nth_number freq_hz 1)" "$f_csv" 1e-3 "f1 from UFF"
+expect_near "$(nth_number zeta 1)" "$z_csv" 1e-2 "zeta1 from UFF"
