@@ -135,6 +135,9 @@
 #include "vibra/io/modes_json_io.h"
 #include "vibra/io/point_map.h"
 #include "vibra/write/correlate_write.h"
+#include "vibra/io/frfset_io.h"
+#include "vibra/io/geometry_io.h"
+#include "vibra/write/ema_write.h"
 #ifdef VIBRA_HAVE_PLOT
 #include "vibra/plot/plot.h"
 #include "vibra/plot/plot_response.h"
@@ -169,6 +172,8 @@
 #include "vibra/plot/plot_trend.h"
 #include "vibra/plot/plot_oma.h"
 #include "vibra/report/report_oma.h"
+#include "vibra/plot/plot_ema.h"
+#include "vibra/report/report_ema.h"
 #endif
 
 #endif

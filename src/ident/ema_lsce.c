@@ -37,9 +37,14 @@
  * Poles. The roots z of sum_j a_j z^j (the eigenvalues of its companion
  * matrix, zgeev) give
  *     s = ln(z) / dt + i w_lo,
- * kept when Im s > 0 and finite. Model order n gives n roots, so at most n
- * poles (complex coefficients: no conjugate pairs, the IRF holds only the
- * band's positive frequencies). No participation vectors (part_* NULL).
+ * kept when Im s > 0, finite and with |s| / 2 pi in the band less 2.5 % of
+ * its width at either edge (but not at a lower edge at 0 Hz): the cut at
+ * an edge is fitted by computational poles just inside it that stay put from
+ * order to order, so the stabilisation diagram would take them for modes
+ * (measured: three of them within 2.3 % of the top of a 5-100 Hz band at
+ * 40 dB). Choose a band that leaves that room around the modes.
+ * Model order n gives n roots, so at most n poles (complex coefficients: no conjugate pairs, the
+ * IRF holds only the band's positive frequencies). No participation vectors (part_* NULL).
  *
  * Validated (tests/ident/test_ema_lsce.c): noise-free modal sums (one and
  * two references, close modes) and a vibra model's FRFs give the poles to
@@ -59,16 +64,19 @@
 #include "vibra/base/alloc.h"
 
 #define PI 3.14159265358979323846
+/* Poles closer than this fraction of the band's width to one of its edges are
+ * dropped (see "Poles"). */
+#define EDGE_GUARD 0.025
 /* Reciprocal condition under which zgelsd treats singular values as zero. */
 #define RCOND 1e-13
 
 typedef struct lsce_ws {
     size_t nb, nfft, nc, nr, nmax, n1; /* n1 = nmax + 1 */
-    double complex *h;   /* nc x nb: the first half of each IRF */
-    double complex *G;   /* n1 x n1 */
-    double complex *P, *Q; /* nc x n1: h[N_r + j], h[j] */
-    double complex *A, *x, *C, *w; /* order work: nmax^2, nmax, nmax^2, nmax */
-    double *sv;          /* nmax */
+    double complex *h;                 /* nc x nb: the first half of each IRF */
+    double complex *G;                 /* n1 x n1 */
+    double complex *P, *Q;             /* nc x n1: h[N_r + j], h[j] */
+    double complex *A, *x, *C, *w;     /* order work: nmax^2, nmax, nmax^2, nmax */
+    double *sv;                        /* nmax */
 } lsce_ws;
 
 static void ws_free(lsce_ws *w)
@@ -90,7 +98,7 @@ static int ws_alloc(lsce_ws *w)
     w->w = vb_malloc(m * sizeof(double complex));
     w->sv = vb_malloc(m * sizeof(double));
     return w->h && w->G && w->P && w->Q && w->A && w->x && w->C && w->w && w->sv ? VB_OK
-                                                                                : VB_ENOMEM;
+                                                                                 : VB_ENOMEM;
 }
 
 /* The IRFs' first halves, scaled by 1 / max |H| (FFTW backward, unnormalised). */
@@ -154,8 +162,8 @@ static void gram(lsce_ws *w)
             w->G[l * n1 + j] = conj(w->G[j * n1 + l]);
 }
 
-static int solve_order(lsce_ws *w, size_t n, double dt, double w_lo, ema_order_poles *out,
-                       vb_error *err)
+static int solve_order(lsce_ws *w, size_t n, double dt, double w_shift, double w_lo, double w_hi,
+                       ema_order_poles *out, vb_error *err)
 {
     size_t n1 = w->n1;
     for (size_t l = 0; l < n; l++) {
@@ -185,8 +193,10 @@ static int solve_order(lsce_ws *w, size_t n, double dt, double w_lo, ema_order_p
                             "LSCE order %zu: the companion eigenproblem did not converge", n);
     size_t m = 0;
     for (size_t e = 0; e < n; e++) {
-        double complex s = clog(w->w[e]) / dt + I * w_lo;
-        if (isfinite(creal(s)) && isfinite(cimag(s)) && cimag(s) > 0) w->w[m++] = s;
+        double complex s = clog(w->w[e]) / dt + I * w_shift;
+        if (isfinite(creal(s)) && isfinite(cimag(s)) && cimag(s) > 0 && cabs(s) >= w_lo &&
+            cabs(s) <= w_hi)
+            w->w[m++] = s;
     }
     for (size_t i = 1; i < m; i++) /* by |s| */
         for (size_t j = i; j > 0 && cabs(w->w[j - 1]) > cabs(w->w[j]); j--) {
@@ -237,19 +247,23 @@ int ema_lsce_poles(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_orde
     double big = 0;
     for (size_t c = 0; c < set->n_out * set->n_ref; c++)
         for (size_t k = k_lo; k < k_hi; k++)
-            big = fmax(big, fabs(set->re[c * set->n_freq + k]) + fabs(set->im[c * set->n_freq + k]));
+            big =
+                fmax(big, fabs(set->re[c * set->n_freq + k]) + fabs(set->im[c * set->n_freq + k]));
     if (!(big > 0)) return vb_error_set(err, VB_EINVAL, "LSCE: every FRF is zero in the band");
     lsce_ws w = {.nb = k_hi - k_lo, .nc = set->n_out * set->n_ref, .nmax = nmax, .n1 = nmax + 1};
     w.nfft = 2 * w.nb, w.nr = w.nb - nmax;
     double df = (set->freq_hz[k_hi - 1] - set->freq_hz[k_lo]) / (double)(w.nb - 1);
     double dt = 1 / ((double)w.nfft * df), w_lo = 2 * PI * set->freq_hz[k_lo];
+    double guard = EDGE_GUARD * 2 * PI * (set->freq_hz[k_hi - 1] - set->freq_hz[k_lo]);
+    double w_hi = 2 * PI * set->freq_hz[k_hi - 1] - guard;
+    w_lo += guard * (set->freq_hz[k_lo] > 0); /* no edge effect at 0 Hz */
     if ((st = ws_alloc(&w)) != VB_OK || (st = impulse_responses(&w, set, k_lo)) != VB_OK) {
         st = vb_error_set(err, VB_ENOMEM, "LSCE: out of memory");
         goto done;
     }
     gram(&w);
     for (size_t i = 0; i < n_orders; i++) {
-        st = solve_order(&w, orders[i], dt, w_lo, &per[i], err);
+        st = solve_order(&w, orders[i], dt, 2 * PI * set->freq_hz[k_lo], w_lo, w_hi, &per[i], err);
         if (st == VB_ENOMEM) vb_error_set(err, st, "LSCE: out of memory");
         if (st) goto done;
     }

@@ -20,15 +20,17 @@
 #include <string.h>
 
 #include "check.h"
+#include "ident/ema_impl.h"
+#include "vibra/base/alloc.h"
 #include "vibra/ident/frfset.h"
 #include "vibra/io/model_io.h"
 #include "vibra/model/model.h"
 #include "vibra/model/system.h"
 #include "vibra/response/frf.h"
 
-#define SYN_PI 3.14159265358979323846
+#define SYN_PI        3.14159265358979323846
 #define SYN_MAX_MODES 8
-#define SYN_MAX_DOF 16
+#define SYN_MAX_DOF   16
 
 typedef struct syn_model {
     size_t n_modes, n_out, n_ref;
@@ -44,7 +46,8 @@ __attribute__((unused)) static double complex syn_pole(const syn_model *m, size_
 }
 
 /* The set on lines f0 + k df, k < nf. */
-__attribute__((unused)) static vb_frfset *syn_set(const syn_model *m, size_t nf, double f0, double df)
+__attribute__((unused)) static vb_frfset *syn_set(const syn_model *m, size_t nf, double f0,
+                                                  double df)
 {
     vb_frfset *set = NULL;
     cr_assert_eq(vb_frfset_create(nf, m->n_out, m->n_ref, &set, NULL), VB_OK);
@@ -79,7 +82,8 @@ static double syn_gauss(unsigned long long *state)
 
 /* Complex Gaussian noise on every FRF: per line, variance (rms |H| over the
  * FRF)^2 10^(-snr_db/10), split equally between real and imaginary parts. */
-__attribute__((unused)) static void syn_noise(vb_frfset *set, double snr_db, unsigned long long seed)
+__attribute__((unused)) static void syn_noise(vb_frfset *set, double snr_db,
+                                              unsigned long long seed)
 {
     unsigned long long st = seed;
     for (size_t c = 0; c < set->n_out * set->n_ref; c++) {
@@ -95,10 +99,13 @@ __attribute__((unused)) static void syn_noise(vb_frfset *set, double snr_db, uns
 /* Three well separated real normal modes, four responses, one reference. */
 __attribute__((unused)) static syn_model syn_model_single(void)
 {
-    syn_model m = {.n_modes = 3, .n_out = 4, .n_ref = 1,
-                   .f_hz = {23.7, 41.3, 58.9}, .zeta = {0.012, 0.021, 0.0083}};
-    const double psi[3][4] = {{0.31, 0.62, 0.87, 1.0}, {0.93, 0.71, -0.38, -0.88},
-                              {0.77, -0.92, -0.21, 0.64}};
+    syn_model m = {.n_modes = 3,
+                   .n_out = 4,
+                   .n_ref = 1,
+                   .f_hz = {23.7, 41.3, 58.9},
+                   .zeta = {0.012, 0.021, 0.0083}};
+    const double psi[3][4] = {
+        {0.31, 0.62, 0.87, 1.0}, {0.93, 0.71, -0.38, -0.88}, {0.77, -0.92, -0.21, 0.64}};
     for (size_t j = 0; j < 3; j++) {
         for (size_t o = 0; o < 4; o++)
             m.psi[j][o] = psi[j][o] * 1e-3 * (double)(j + 1);
@@ -112,10 +119,15 @@ __attribute__((unused)) static syn_model syn_model_single(void)
  * 97 % of the band's top. */
 __attribute__((unused)) static syn_model syn_model_poly(void)
 {
-    syn_model m = {.n_modes = 4, .n_out = 5, .n_ref = 2,
-                   .f_hz = {18.3, 31.2, 31.42, 77.6}, .zeta = {0.015, 0.009, 0.011, 0.006}};
-    const double psi[4][5] = {{0.2, 0.5, 0.8, 1.0, 0.9}, {1.0, 0.4, -0.6, -0.9, 0.3},
-                              {0.3, -1.0, 0.2, 0.7, -0.5}, {0.6, -0.4, 1.0, -0.8, 0.35}};
+    syn_model m = {.n_modes = 4,
+                   .n_out = 5,
+                   .n_ref = 2,
+                   .f_hz = {18.3, 31.2, 31.42, 77.6},
+                   .zeta = {0.015, 0.009, 0.011, 0.006}};
+    const double psi[4][5] = {{0.2, 0.5, 0.8, 1.0, 0.9},
+                              {1.0, 0.4, -0.6, -0.9, 0.3},
+                              {0.3, -1.0, 0.2, 0.7, -0.5},
+                              {0.6, -0.4, 1.0, -0.8, 0.35}};
     const double L[4][2] = {{1.0, 0.45}, {1.0, -0.8}, {0.3, 1.0}, {0.7, 0.9}};
     for (size_t j = 0; j < 4; j++) {
         for (size_t o = 0; o < 5; o++) {
@@ -150,9 +162,9 @@ __attribute__((unused)) static size_t syn_model_poles(const vb_system *sys, doub
     for (size_t j = 0; j < n; j++)
         for (size_t i = 0; i < n; i++)
             A[j * n2 + n + i] = MK[j * n + i], A[(n + j) * n2 + n + i] = MC[j * n + i];
-    cr_assert_eq(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)n2, A, (int)n2, wr, wi, NULL, 1,
-                               NULL, 1),
-                 0);
+    cr_assert_eq(
+        LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)n2, A, (int)n2, wr, wi, NULL, 1, NULL, 1),
+        0);
     size_t m = 0;
     for (size_t i = 0; i < n2; i++)
         if (wi[i] > 0) s[m++] = CMPLX(wr[i], wi[i]);
@@ -198,6 +210,86 @@ __attribute__((unused)) static vb_frfset *syn_vibra_set(vb_model **model, vb_sys
                                  set->im + vb_frfset_index(set, o, 0), NULL),
                      VB_OK);
     return set;
+}
+
+/* ---- sweeps of a parametric estimator (ema_impl.h) ---- */
+
+#define SYN_NORD_MAX 64
+
+typedef int (*syn_estimator)(const vb_frfset *set, size_t k_lo, size_t k_hi, size_t n_orders,
+                             const size_t *orders, ema_order_poles *per, vb_error *err);
+
+typedef struct sweep {
+    size_t n;
+    size_t orders[SYN_NORD_MAX];
+    ema_order_poles per[SYN_NORD_MAX];
+} sweep;
+
+/* est on lines [lo, hi) at orders pmin, pmin + step, .., pmax, asserting success. */
+__attribute__((unused)) static void syn_sweep(syn_estimator est, const vb_frfset *set, size_t lo,
+                                              size_t hi, size_t pmin, size_t pmax, size_t step,
+                                              sweep *sw)
+{
+    memset(sw, 0, sizeof *sw);
+    for (size_t p = pmin; p <= pmax; p += step)
+        sw->orders[sw->n++] = p;
+    vb_error err;
+    vb_error_clear(&err);
+    int st = est(set, lo, hi, sw->n, sw->orders, sw->per, &err);
+    cr_assert_eq(st, VB_OK, "%s", err.message);
+}
+
+__attribute__((unused)) static void sweep_free(sweep *sw)
+{
+    for (size_t i = 0; i < sw->n; i++)
+        ema_order_poles_free(&sw->per[i]);
+}
+
+/* The refusals every estimator owes on 40 lines: order top needing `lines`
+ * lines (the message names the order and both counts), order 0, an empty
+ * band, an all-zero set. */
+__attribute__((unused)) static void syn_bad_sizes(syn_estimator est, size_t top, const char *lines)
+{
+    syn_model m = syn_model_single();
+    vb_frfset *set = syn_set(&m, 40, 5.0, 2.0);
+    size_t orders[2] = {10, top}, zero = 0;
+    ema_order_poles per[2] = {{0}};
+    vb_error err;
+    vb_error_clear(&err);
+    char what[32];
+    snprintf(what, sizeof what, "order %zu", top);
+    cr_assert_eq(est(set, 0, 40, 2, orders, per, &err), VB_EINVAL);
+    cr_assert(strstr(err.message, what) && strstr(err.message, lines) &&
+                  strstr(err.message, "has 40"),
+              "%s", err.message);
+    cr_assert_eq(est(set, 0, 40, 1, &zero, per, &err), VB_EINVAL);
+    cr_assert_eq(est(set, 5, 5, 1, orders, per, &err), VB_EINVAL);
+    memset(set->re, 0, 40 * 4 * sizeof(double));
+    memset(set->im, 0, 40 * 4 * sizeof(double));
+    cr_assert_eq(est(set, 0, 40, 1, orders, per, &err), VB_EINVAL);
+    cr_assert(strstr(err.message, "zero"), "%s", err.message);
+    vb_frfset_free(set);
+}
+
+/* Every allocation of est at orders 4, 6, 8 on a small two-reference set made
+ * to fail in turn: VB_ENOMEM each time, nothing leaked, then VB_OK. */
+__attribute__((unused)) static void syn_fault_injection(syn_estimator est, const vb_frfset *set)
+{
+    size_t orders[3] = {4, 6, 8};
+    for (long n = 1;; n++) {
+        ema_order_poles per[3] = {{0}};
+        vb_alloc_fail_at(n, 0);
+        int st = est(set, 0, set->n_freq, 3, orders, per, NULL);
+        long failed = vb_alloc_failed();
+        vb_alloc_fail_at(0, 0);
+        for (int i = 0; i < 3; i++)
+            ema_order_poles_free(&per[i]);
+        if (!failed) {
+            cr_assert_eq(st, VB_OK);
+            break;
+        }
+        cr_assert_eq(st, VB_ENOMEM, "allocation %ld: status %d", n, st);
+    }
 }
 
 #endif

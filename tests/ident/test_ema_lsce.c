@@ -10,6 +10,10 @@
  *  - 40 dB noise, one reference, and two references with modes 2.5 % apart
  *    and one at 90 % of the band's top: a pole within 0.1 % in frequency
  *    and 5 % in damping for every mode at every order from 40 to 60;
+ *  - 40 dB, one reference, orders 10..60: vb_stab_build (no vectors) and
+ *    vb_stab_select pick exactly the three modes, within 0.1 % and 5 %
+ *    (without the edge guard of ema_lsce.c three computational poles near
+ *    the band's top were picked too);
  *  - at most n poles at order n; bad sizes; every allocation made to fail.
  */
 #include <string.h>
@@ -17,31 +21,12 @@
 #include "ema_synth.h"
 #include "ident/ema_impl.h"
 #include "vibra/base/alloc.h"
-
-#define NORD_MAX 64
-
-typedef struct sweep {
-    size_t n;
-    size_t orders[NORD_MAX];
-    ema_order_poles per[NORD_MAX];
-} sweep;
+#include "vibra/ident/stab.h"
 
 static void run_sweep(const vb_frfset *set, size_t lo, size_t hi, size_t pmin, size_t pmax,
                       size_t step, sweep *sw)
 {
-    memset(sw, 0, sizeof *sw);
-    for (size_t p = pmin; p <= pmax; p += step)
-        sw->orders[sw->n++] = p;
-    vb_error err;
-    vb_error_clear(&err);
-    int st = ema_lsce_poles(set, lo, hi, sw->n, sw->orders, sw->per, &err);
-    cr_assert_eq(st, VB_OK, "%s", err.message);
-}
-
-static void sweep_free(sweep *sw)
-{
-    for (size_t i = 0; i < sw->n; i++)
-        ema_order_poles_free(&sw->per[i]);
+    syn_sweep(ema_lsce_poles, set, lo, hi, pmin, pmax, step, sw);
 }
 
 static double worst_of(const syn_model *m, const ema_order_poles *P)
@@ -65,8 +50,8 @@ static double converged(const syn_model *m, const sweep *sw, size_t pmin, double
     for (size_t i = 0; i < sw->n; i++) {
         if (sw->orders[i] < pmin) continue;
         double w = worst_of(m, &sw->per[i]);
-        cr_assert(w <= rtol, "%s, order %zu: a pole off by %.3g (rtol %g)", what, sw->orders[i],
-                  w, rtol);
+        cr_assert(w <= rtol, "%s, order %zu: a pole off by %.3g (rtol %g)", what, sw->orders[i], w,
+                  rtol);
         worst = fmax(worst, w);
     }
     cr_log_info("%s: worst relative pole error %.2e from order %zu", what, worst, pmin);
@@ -80,9 +65,7 @@ Test(ema_lsce, single_reference_noise_free)
     sweep sw;
     run_sweep(set, 0, set->n_freq, 2, 60, 2, &sw);
     for (size_t i = 0; i < sw.n; i++)
-        cr_assert(sw.per[i].n <= sw.orders[i], "order %zu: %zu poles", sw.orders[i],
-                  sw.per[i].n);
-    cr_assert_eq(sw.per[2].n, 6, "order 6: %zu poles, want 6", sw.per[2].n);
+        cr_assert(sw.per[i].n <= sw.orders[i], "order %zu: %zu poles", sw.orders[i], sw.per[i].n);
     converged(&m, &sw, 18, 1e-7, "one reference");
     sweep_free(&sw);
     vb_frfset_free(set);
@@ -116,8 +99,7 @@ Test(ema_lsce, vibra_model_frfs)
             double best = INFINITY;
             for (size_t k = 0; k < P->n; k++)
                 best = fmin(best, cabs(CMPLX(P->s_re[k], P->s_im[k]) - s[j]) / cabs(s[j]));
-            cr_assert(best < 1e-7, "order %zu, model pole %zu: off by %.3g", sw.orders[i], j,
-                      best);
+            cr_assert(best < 1e-7, "order %zu, model pole %zu: off by %.3g", sw.orders[i], j, best);
             worst = fmax(worst, best);
         }
     }
@@ -145,8 +127,8 @@ static void check_noisy(const syn_model *m, const sweep *sw, size_t pmin, const 
                     dz = fabs(-creal(e) / cabs(e) / m->zeta[j] - 1);
             }
             cr_assert(df < 1e-3 && dz < 0.05,
-                      "%s, order %zu, mode %zu (%g Hz): frequency off %.3g, damping off %.3g",
-                      what, sw->orders[i], j, m->f_hz[j], df, dz);
+                      "%s, order %zu, mode %zu (%g Hz): frequency off %.3g, damping off %.3g", what,
+                      sw->orders[i], j, m->f_hz[j], df, dz);
             fw = fmax(fw, df), zw = fmax(zw, dz);
         }
     }
@@ -175,44 +157,54 @@ Test(ema_lsce, noise_40db)
 
 Test(ema_lsce, bad_sizes_are_refused)
 {
-    syn_model m = syn_model_single();
-    vb_frfset *set = syn_set(&m, 40, 5.0, 2.0);
-    size_t orders[2] = {10, 20};
-    ema_order_poles per[2] = {{0}};
-    vb_error err;
-    vb_error_clear(&err);
-    cr_assert_eq(ema_lsce_poles(set, 0, 40, 2, orders, per, &err), VB_EINVAL);
-    cr_assert(strstr(err.message, "order 20") && strstr(err.message, "41") &&
-                  strstr(err.message, "40"),
-              "%s", err.message);
-    size_t zero = 0;
-    cr_assert_eq(ema_lsce_poles(set, 0, 40, 1, &zero, per, &err), VB_EINVAL);
-    cr_assert_eq(ema_lsce_poles(set, 5, 5, 1, orders, per, &err), VB_EINVAL);
-    memset(set->re, 0, 40 * 4 * sizeof(double));
-    memset(set->im, 0, 40 * 4 * sizeof(double));
-    cr_assert_eq(ema_lsce_poles(set, 0, 40, 1, orders, per, &err), VB_EINVAL);
-    cr_assert(strstr(err.message, "zero"), "%s", err.message);
-    vb_frfset_free(set);
+    syn_bad_sizes(ema_lsce_poles, 20, "41");
 }
 
 Test(ema_lsce, out_of_memory_at_every_allocation)
 {
     syn_model m = syn_model_poly();
     vb_frfset *set = syn_set(&m, 121, 0.0, 0.7);
-    size_t orders[3] = {4, 6, 8};
-    for (long n = 1;; n++) {
-        ema_order_poles per[3] = {{0}};
-        vb_alloc_fail_at(n, 0);
-        int st = ema_lsce_poles(set, 0, 121, 3, orders, per, NULL);
-        long failed = vb_alloc_failed();
-        vb_alloc_fail_at(0, 0);
-        for (int i = 0; i < 3; i++)
-            ema_order_poles_free(&per[i]);
-        if (!failed) {
-            cr_assert_eq(st, VB_OK);
-            break;
+    syn_fault_injection(ema_lsce_poles, set);
+    vb_frfset_free(set);
+}
+
+Test(ema_lsce, stabilisation_selects_the_modes)
+{
+    syn_model m = syn_model_single();
+    vb_frfset *set = syn_set(&m, 381, 5.0, 0.25);
+    syn_noise(set, 40, 0xfeedbeefULL);
+    sweep sw;
+    run_sweep(set, 0, set->n_freq, 10, 60, 2, &sw);
+    size_t nper[SYN_NORD_MAX], total = 0;
+    for (size_t i = 0; i < sw.n; i++)
+        nper[i] = sw.per[i].n, total += sw.per[i].n;
+    double *f = malloc(total * sizeof(double)), *z = malloc(total * sizeof(double));
+    for (size_t i = 0, q = 0; i < sw.n; i++)
+        for (size_t k = 0; k < sw.per[i].n; k++, q++) {
+            double complex s = CMPLX(sw.per[i].s_re[k], sw.per[i].s_im[k]);
+            f[q] = cabs(s) / (2 * SYN_PI), z[q] = -creal(s) / cabs(s);
         }
-        cr_assert_eq(st, VB_ENOMEM, "allocation %ld: status %d", n, st);
+    vb_stab_tol tol = vb_stab_tol_default();
+    vb_stab_diagram d;
+    vb_error err;
+    vb_error_clear(&err);
+    cr_assert_eq(vb_stab_build(sw.n, sw.orders, nper, f, z, 0, NULL, NULL, &tol, &d, &err), VB_OK,
+                 "%s", err.message);
+    size_t n_sel = 0, *sel = NULL;
+    cr_assert_eq(vb_stab_select(&d, &tol, &n_sel, &sel, &err), VB_OK, "%s", err.message);
+    cr_assert_eq(n_sel, m.n_modes, "selected %zu poles, want %zu", n_sel, m.n_modes);
+    for (size_t j = 0; j < n_sel; j++) {
+        const vb_stab_pole *p = &d.pole[sel[j]];
+        double df = fabs(p->freq_hz - m.f_hz[j]) / m.f_hz[j];
+        double dz = fabs(p->zeta - m.zeta[j]) / m.zeta[j];
+        cr_assert(df < 1e-3 && dz < 0.05, "selected %zu (%g Hz, order %zu): off %.3g, %.3g", j,
+                  p->freq_hz, p->order, df, dz);
+        cr_log_info("mode %zu: %.4f Hz (true %.4f), zeta %.5f (true %.5f), order %zu", j,
+                    p->freq_hz, m.f_hz[j], p->zeta, m.zeta[j], p->order);
     }
+    free(sel);
+    vb_stab_diagram_free(&d);
+    free(f), free(z);
+    sweep_free(&sw);
     vb_frfset_free(set);
 }

@@ -30,30 +30,10 @@
 #include "vibra/base/alloc.h"
 #include "vibra/ident/stab.h"
 
-#define NORD_MAX 64
-
-typedef struct sweep {
-    size_t n;
-    size_t orders[NORD_MAX];
-    ema_order_poles per[NORD_MAX];
-} sweep;
-
 static void run_sweep(const vb_frfset *set, size_t lo, size_t hi, size_t pmin, size_t pmax,
                       size_t step, sweep *sw)
 {
-    memset(sw, 0, sizeof *sw);
-    for (size_t p = pmin; p <= pmax; p += step)
-        sw->orders[sw->n++] = p;
-    vb_error err;
-    vb_error_clear(&err);
-    int st = ema_lscf_poles(set, lo, hi, sw->n, sw->orders, sw->per, &err);
-    cr_assert_eq(st, VB_OK, "%s", err.message);
-}
-
-static void sweep_free(sweep *sw)
-{
-    for (size_t i = 0; i < sw->n; i++)
-        ema_order_poles_free(&sw->per[i]);
+    syn_sweep(ema_lscf_poles, set, lo, hi, pmin, pmax, step, sw);
 }
 
 static const ema_order_poles *at_order(const sweep *sw, size_t p)
@@ -220,13 +200,14 @@ static size_t full_solve(const vb_frfset *set, size_t lo, size_t hi, size_t p, s
         for (size_t c = 0; c < ni; c++)
             for (size_t r = 0; r < ni; r++)
                 C[(j * ni + c) * m + (m - ni) + r] = -alpha[r * m + j * ni + c];
-    cr_assert_eq(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)m, C, (int)m, wr, wi, NULL, 1,
-                               NULL, 1),
-                 0);
+    cr_assert_eq(
+        LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (int)m, C, (int)m, wr, wi, NULL, 1, NULL, 1), 0);
     size_t n = 0;
     for (size_t e = 0; e < m; e++) {
         double complex s = -clog(CMPLX(wr[e], wi[e])) / dt;
-        if (wi[e] < 0 && cimag(s) > 0) poles[n++] = s;
+        double f = cabs(s) / (2 * SYN_PI); /* in the band, as ema_lscf.c keeps them */
+        if (wi[e] < 0 && cimag(s) > 0 && f >= set->freq_hz[lo] && f <= set->freq_hz[hi - 1])
+            poles[n++] = s;
     }
     for (size_t i = 1; i < n; i++)
         for (size_t j = i; j > 0 && cabs(poles[j - 1]) > cabs(poles[j]); j--) {
@@ -256,10 +237,12 @@ Test(ema_lscf, sweep_equals_full_solve_of_each_order)
             double d = cabs(CMPLX(P->s_re[j], P->s_im[j]) - ref[j]) / cabs(ref[j]);
             /* stable poles to 1e-10; the unstable (noise) ones are more sensitive */
             double tol = creal(ref[j]) < 0 ? 1e-10 : 1e-8;
-            cr_assert(d < tol, "order %zu pole %zu (%g Hz): sweep and full solve differ by %.3g",
-                      p, j, cabs(ref[j]) / 2 / SYN_PI, d);
-            if (creal(ref[j]) < 0) worst = fmax(worst, d);
-            else worst_u = fmax(worst_u, d);
+            cr_assert(d < tol, "order %zu pole %zu (%g Hz): sweep and full solve differ by %.3g", p,
+                      j, cabs(ref[j]) / 2 / SYN_PI, d);
+            if (creal(ref[j]) < 0)
+                worst = fmax(worst, d);
+            else
+                worst_u = fmax(worst_u, d);
         }
     }
     cr_log_info("sweep vs full solve: worst relative difference %.2e (stable poles), %.2e "
@@ -303,45 +286,14 @@ Test(ema_lscf, noise_40db_poles_within_tolerance)
 
 Test(ema_lscf, bad_sizes_are_refused)
 {
-    syn_model m = syn_model_single();
-    vb_frfset *set = syn_set(&m, 40, 5.0, 2.0);
-    size_t orders[2] = {10, 40};
-    ema_order_poles per[2] = {{0}};
-    vb_error err;
-    vb_error_clear(&err);
-    cr_assert_eq(ema_lscf_poles(set, 0, 40, 2, orders, per, &err), VB_EINVAL);
-    cr_assert(strstr(err.message, "order 40") && strstr(err.message, "42") &&
-                  strstr(err.message, "40"),
-              "%s", err.message);
-    size_t zero = 0;
-    cr_assert_eq(ema_lscf_poles(set, 0, 40, 1, &zero, per, &err), VB_EINVAL);
-    cr_assert_eq(ema_lscf_poles(set, 5, 5, 1, orders, per, &err), VB_EINVAL);
-    memset(set->re, 0, 40 * 4 * sizeof(double));
-    memset(set->im, 0, 40 * 4 * sizeof(double));
-    cr_assert_eq(ema_lscf_poles(set, 0, 40, 1, orders, per, &err), VB_EINVAL);
-    cr_assert(strstr(err.message, "zero"), "%s", err.message);
-    vb_frfset_free(set);
+    syn_bad_sizes(ema_lscf_poles, 40, "42");
 }
 
 Test(ema_lscf, out_of_memory_at_every_allocation)
 {
     syn_model m = syn_model_poly();
     vb_frfset *set = syn_set(&m, 121, 0.0, 0.7);
-    size_t orders[3] = {4, 6, 8};
-    for (long n = 1;; n++) {
-        ema_order_poles per[3] = {{0}};
-        vb_alloc_fail_at(n, 0);
-        int st = ema_lscf_poles(set, 0, 121, 3, orders, per, NULL);
-        long failed = vb_alloc_failed();
-        vb_alloc_fail_at(0, 0);
-        for (int i = 0; i < 3; i++)
-            ema_order_poles_free(&per[i]);
-        if (!failed) {
-            cr_assert_eq(st, VB_OK);
-            break;
-        }
-        cr_assert_eq(st, VB_ENOMEM, "allocation %ld: status %d", n, st);
-    }
+    syn_fault_injection(ema_lscf_poles, set);
     vb_frfset_free(set);
 }
 
@@ -389,7 +341,7 @@ static void stab_case(const syn_model *mm, double freq_rel)
     size_t lo = 8, hi = set->n_freq;
     sweep sw;
     run_sweep(set, lo, hi, 2, 40, 2, &sw); /* vb_ema_opts_default's orders */
-    size_t nper[NORD_MAX], total = 0;
+    size_t nper[SYN_NORD_MAX], total = 0;
     for (size_t i = 0; i < sw.n; i++)
         nper[i] = sw.per[i].n, total += sw.per[i].n;
     double *f = malloc(total * sizeof(double)), *z = malloc(total * sizeof(double));
@@ -401,15 +353,15 @@ static void stab_case(const syn_model *mm, double freq_rel)
             f[q] = cabs(s) / (2 * SYN_PI), z[q] = -creal(s) / cabs(s);
             for (size_t r = 0; r < 2; r++)
                 vr[q * 2 + r] = sw.per[i].part_re[k * 2 + r],
-                          vi[q * 2 + r] = sw.per[i].part_im[k * 2 + r];
+                           vi[q * 2 + r] = sw.per[i].part_im[k * 2 + r];
         }
     vb_stab_tol tol = vb_stab_tol_default();
     tol.freq_rel = freq_rel;
     vb_stab_diagram d;
     vb_error err;
     vb_error_clear(&err);
-    cr_assert_eq(vb_stab_build(sw.n, sw.orders, nper, f, z, 2, vr, vi, &tol, &d, &err), VB_OK,
-                 "%s", err.message);
+    cr_assert_eq(vb_stab_build(sw.n, sw.orders, nper, f, z, 2, vr, vi, &tol, &d, &err), VB_OK, "%s",
+                 err.message);
     size_t n_sel = 0, *sel = NULL;
     cr_assert_eq(vb_stab_select(&d, &tol, &n_sel, &sel, &err), VB_OK, "%s", err.message);
     cr_assert_eq(n_sel, m.n_modes, "selected %zu poles, want %zu", n_sel, m.n_modes);
