@@ -88,3 +88,20 @@ expect_status 0
 bad=$(grep '^vibra: error:' "$WORK/stderr" | grep -v 'out of memory' | head -1)
 [ -z "$bad" ] || fail "a failed allocation reported as: $bad"
 grep -q 'out of memory' "$WORK/stderr" || fail "no allocation was made to fail"
+
+case_begin "vibra ema (LSCF) on the three-storey FRFs against examples/three-storey.yaml"
+run ema "$SRC/examples/ema/frfs.yaml" --method lscf --format json
+cp "$WORK/stdout" "$WORK/ema.json"
+write_file ema-map.yaml <<'EOF2'
+map:
+  - {dof: floor1+X, model: floor1}
+  - {dof: floor2+X, model: floor2}
+  - {dof: floor3+X, model: floor3}
+EOF2
+run correlate "$SRC/examples/three-storey.yaml" "$WORK/ema.json" --map "$WORK/ema-map.yaml" --format json
+expect_status 0
+[ "$(json_list model_mode | tr '\n' ' ')" = "1 2 3 " ] || fail "pairs $(json_list model_mode | tr '\n' ' ')"
+tr -d '\n ' <"$WORK/stdout" | grep -o '"mac":[0-9][-+0-9.eE]*' | sed 's/.*://' |
+  awk '$1 <= 0.999 { bad = 1 } END { exit bad }' || fail "a pair MAC <= 0.999"
+json_list freq_diff_pct | awk '{ d = $1 < 0 ? -$1 : $1; if (d > 0.1) bad = 1 } END { exit bad }' ||
+  fail "frequency difference above 0.1 %: $(json_list freq_diff_pct | tr '\n' ' ')"
