@@ -45,5 +45,7 @@ extern const cli_command cmd_trend;
 extern const cli_command cmd_ema;
 extern const cli_command cmd_alarms;
 extern const cli_command cmd_runup;
+extern const cli_command cmd_oma;
+extern const cli_command cmd_correlate;
 
 #endif

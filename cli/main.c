@@ -44,6 +44,7 @@ const cli_command *const cli_commands[] = {
     &cmd_batch,
     &cmd_store,
     &cmd_trend, &cmd_alarms,
+    &cmd_oma, &cmd_correlate,
     &cmd_ema,
     &cmd_runup,
 };

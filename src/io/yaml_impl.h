@@ -31,6 +31,10 @@ typedef struct vb_yaml {
  * vb_yaml_free after a failure too (it may hold the parser and its diagnostics). */
 int vb_yaml_parse(vb_yaml *y, const char *text, size_t len, const char *source, vb_error *err);
 
+/* vb_file_read of path ("-": standard input) then vb_yaml_parse with path as
+ * the source; y is always safe to vb_yaml_free afterwards. */
+int vb_yaml_load(vb_yaml *y, const char *path, vb_error *err);
+
 /* 1-based line of the first line of y's text that is not blank, a comment or
  * a document marker (--- or ...); 0 if there is none. */
 long vb_yaml_content_line(const vb_yaml *y);
@@ -72,5 +76,11 @@ int vb_yaml_number(const vb_yaml *y, struct fy_node *node, const char *key, doub
 /* vb_yaml_number of map[key]; VB_EMODEL "missing key" if absent. */
 int vb_yaml_required_number(const vb_yaml *y, struct fy_node *map, const char *key,
                             const char *path, double *out);
+
+/* The name of names[0..n) that word most likely stands for (the nearest by
+ * Damerau-Levenshtein distance within 1 edit for words up to 3 characters,
+ * 2 for longer ones, case-insensitive; else one that word begins), or NULL:
+ * the "did you mean" of unknown DOF names. */
+const char *vb_yaml_nearest_name(const char *word, size_t n, const char *const *names);
 
 #endif

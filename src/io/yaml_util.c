@@ -21,6 +21,7 @@
 #include <strings.h>
 
 #include "base/util_internal.h"
+#include "io/file_impl.h"
 #include "vibra/base/alloc.h"
 
 /* Swallow libfyaml's text output; errors are read back from the collection. */
@@ -433,4 +434,32 @@ int vb_yaml_required_number(const vb_yaml *y, struct fy_node *map, const char *k
     struct fy_node *v = vb_yaml_get(map, key);
     if (!v) return vb_yaml_fail(y, map, full, VB_EMODEL, "missing key '%s'", key);
     return vb_yaml_number(y, v, full, out);
+}
+
+const char *vb_yaml_nearest_name(const char *word, size_t n, const char *const *names)
+{
+    size_t len = strlen(word);
+    if (len >= KEY_MAX) return NULL;
+    const char *best = NULL;
+    size_t best_d = (len <= 3 ? 1 : 2) + 1;
+    for (size_t i = 0; i < n; i++) {
+        size_t la = strlen(names[i]);
+        size_t d = la < KEY_MAX ? osa_distance(word, len, names[i], la) : best_d;
+        if (d < best_d) best = names[i], best_d = d;
+    }
+    for (size_t i = 0; !best && len >= 3 && i < n; i++)
+        if (strlen(names[i]) > len && strncasecmp(names[i], word, len) == 0) best = names[i];
+    return best;
+}
+
+int vb_yaml_load(vb_yaml *y, const char *path, vb_error *err)
+{
+    memset(y, 0, sizeof *y);
+    char *text = NULL;
+    size_t len = 0;
+    int s = vb_file_read(path, &text, &len, err);
+    if (s) return s;
+    s = vb_yaml_parse(y, text, len, path, err);
+    free(text);
+    return s;
 }

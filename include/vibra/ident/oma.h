@@ -47,7 +47,9 @@ typedef struct vb_oma_opts {
     double overlap;                /* 0.5 (Hann window) */
     double band_lo_hz, band_hi_hz; /* 0, 0: 0 to Nyquist */
     size_t n_modes_max;            /* FDD, EFDD: at most this many peaks; 0 = all */
-    double peak_prominence;        /* FDD, EFDD: s_1 peak over the smaller neighbouring minimum; 2 */
+    double peak_prominence;        /* FDD, EFDD: s_1 peak over its base (the higher of the lowest
+                                      points between it and the nearest higher s_1 on each side,
+                                      on s_1 smoothed [1 2 1]/4; oma_fdd.c); 2 */
     double bell_mac;               /* EFDD: 0.8 */
     size_t block_rows;             /* SSI-cov: i; 0 = automatic (stated in oma.c) */
     size_t order_min, order_max, order_step; /* SSI-cov: 2, 40, 2 */
@@ -67,7 +69,8 @@ typedef struct vb_oma_result {
     vb_oma_method method;
     size_t n_channels, n_modes;
     vb_oma_mode *mode;      /* increasing frequency */
-    size_t n_freq, n_sv;    /* FDD, EFDD: the singular value spectra */
+    size_t n_freq, n_sv;    /* the singular value spectra (SSI-cov too, as its diagram's
+                               backdrop, with nfft halved until the record holds it) */
     double *freq_hz;        /* n_freq */
     double *sv;             /* n_sv * n_freq, s_j at sv + j * n_freq */
     vb_stab_diagram stab;   /* SSI-cov; n_orders 0 otherwise */
@@ -78,6 +81,10 @@ typedef struct vb_oma_result {
 int vb_oma_identify(const vb_signal *sig, const vb_oma_opts *opts, vb_oma_result *out,
                     vb_error *err);
 void vb_oma_result_free(vb_oma_result *res);
+
+/* The auto-MAC of the identified shapes: mac[i * n_modes + j] = MAC(mode i,
+ * mode j) into the caller's n_modes x n_modes array. */
+void vb_oma_auto_mac(const vb_oma_result *res, double *mac);
 
 const char *vb_oma_method_name(vb_oma_method m);
 int vb_oma_method_parse(const char *s, vb_oma_method *m, vb_error *err);
