@@ -8,6 +8,7 @@
 #include "vibra/ident/mac.h"
 #include "vibra/write/json.h"
 #include "write/finite_impl.h"
+#include "write/stab_json_impl.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -112,28 +113,6 @@ static void json_modes(vb_json *js, const vb_frfset *set, const vb_ema_result *r
     vb_json_array_end(js);
 }
 
-static void json_stab(vb_json *js, const vb_stab_diagram *d)
-{
-    vb_json_object_begin(js, "stabilisation");
-    vb_json_array_begin(js, "orders");
-    for (size_t i = 0; i < d->n_orders; i++) {
-        vb_json_object_begin(js, NULL);
-        vb_json_integer(js, "order", (long long)d->order[i]);
-        vb_json_array_begin(js, "poles");
-        for (size_t p = d->first[i]; p < d->first[i + 1]; p++) {
-            vb_json_object_begin(js, NULL);
-            vb_json_number(js, "freq_hz", d->pole[p].freq_hz);
-            vb_json_number(js, "zeta", d->pole[p].zeta);
-            vb_json_string(js, "status", vb_stab_status_name(d->pole[p].status));
-            vb_json_object_end(js);
-        }
-        vb_json_array_end(js);
-        vb_json_object_end(js);
-    }
-    vb_json_array_end(js);
-    vb_json_object_end(js);
-}
-
 static void json_fit(vb_json *js, const vb_frfset *set, const vb_ema_result *r)
 {
     char a[VB_DOF_NAME_MAX + 8], b[VB_DOF_NAME_MAX + 8];
@@ -194,7 +173,7 @@ int vb_ema_write_json(FILE *out, const vb_frfset *set, const vb_ema_result *r)
     }
     vb_json_array_end(&js);
     json_modes(&js, set, r);
-    if (r->stab.n_orders) json_stab(&js, &r->stab);
+    if (r->stab.n_orders) stab_json_write(&js, &r->stab);
     vb_json_array_begin(&js, "auto_mac");
     for (size_t i = 0; i < r->n_modes; i++) {
         vb_json_array_begin(&js, NULL);

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 
 #include "write/finite_impl.h"
+#include "write/stab_json_impl.h"
 #include "vibra/base/alloc.h"
 #include "vibra/write/json.h"
 #include "vibra/write/oma_write.h"
@@ -103,28 +104,6 @@ int vb_oma_write_table(FILE *out, const vb_signal *sig, const vb_oma_opts *opts,
     return ferror(out) ? VB_EIO : VB_OK;
 }
 
-static void json_stab(vb_json *j, const vb_stab_diagram *d)
-{
-    vb_json_object_begin(j, "stabilisation");
-    vb_json_array_begin(j, "orders");
-    for (size_t i = 0; i < d->n_orders; i++) {
-        vb_json_object_begin(j, NULL);
-        vb_json_integer(j, "order", (long long)d->order[i]);
-        vb_json_array_begin(j, "poles");
-        for (size_t p = d->first[i]; p < d->first[i + 1]; p++) {
-            vb_json_object_begin(j, NULL);
-            vb_json_number(j, "freq_hz", d->pole[p].freq_hz);
-            vb_json_number(j, "zeta", d->pole[p].zeta);
-            vb_json_string(j, "status", vb_stab_status_name(d->pole[p].status));
-            vb_json_object_end(j);
-        }
-        vb_json_array_end(j);
-        vb_json_object_end(j);
-    }
-    vb_json_array_end(j);
-    vb_json_object_end(j);
-}
-
 int vb_oma_write_json(FILE *out, const vb_signal *sig, const vb_oma_opts *opts,
                       const vb_oma_result *res)
 {
@@ -165,7 +144,7 @@ int vb_oma_write_json(FILE *out, const vb_signal *sig, const vb_oma_opts *opts,
         vb_json_object_end(&j);
     }
     vb_json_array_end(&j);
-    if (res->stab.n_orders) json_stab(&j, &res->stab);
+    if (res->stab.n_orders) stab_json_write(&j, &res->stab);
     vb_json_array_begin(&j, "auto_mac");
     for (size_t a = 0; a < n; a++) {
         vb_json_array_begin(&j, NULL);
