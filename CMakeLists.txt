@@ -241,7 +241,8 @@ endif()
 # VIBRA_FUZZ fuzz_<target> is the libFuzzer binary that `make fuzz` runs.
 set(VIBRA_FUZZ_TARGETS model_yaml record_at2 record_esm record_smc record_text signal_csv
     signal_uff signal_mat signal_wav design_spectrum load_table machine_yaml design_table
-    matrix_market batch_manifest route_yaml frfset_csv frfset_uff geometry)
+    matrix_market batch_manifest route_yaml frfset_csv frfset_uff geometry modes_json
+    point_map)
 function(vibra_fuzz_harness exe target)
   add_executable(${exe} tests/fuzz/fuzz_${target}.c tests/fuzz/fuzz_common.c ${ARGN})
   target_include_directories(${exe} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests/fuzz)

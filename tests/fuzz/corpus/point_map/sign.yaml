@@ -1,0 +1,2 @@
+map:
+  - {dof: "1+Z", model: m2, sign: -1}

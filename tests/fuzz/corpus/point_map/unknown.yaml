@@ -1,0 +1,2 @@
+map:
+  - {dof: x, model: m4}
