@@ -12,9 +12,7 @@
  *
  * Concurrent writers: the connection's busy timeout (STORE_BUSY_MS) makes
  * SQLite wait for the lock; when BEGIN IMMEDIATE or COMMIT still reports
- * SQLITE_BUSY, the step is retried up to ADD_TRIES times after a randomised
- * back-off of 5-50 ms (so writers that gave up together do not retry
- * together). Every value from the caller is bound as a parameter; no SQL is
+ * SQLITE_BUSY, the step is retried (store_exec_retry, store_impl.h). Every value from the caller is bound as a parameter; no SQL is
  * built from user text.
  *
  * Blobs are little-endian whatever the host: spectrum amplitudes as IEEE
@@ -31,42 +29,6 @@
 
 #include "store_impl.h"
 #include "vibra/base/alloc.h"
-
-#define ADD_TRIES 8
-
-/* A pause of 5-50 ms drawn from a generator seeded by the process, the
- * attempt and the clock. */
-static void backoff(int attempt)
-{
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    uint64_t x = (uint64_t)getpid() * 0x9E3779B97F4A7C15ull ^ (uint64_t)now.tv_nsec ^
-                 ((uint64_t)attempt << 32);
-    x ^= x >> 33;
-    x *= 0xff51afd7ed558ccdull;
-    x ^= x >> 33;
-    long ms = 5 + (long)(x % 46);
-    struct timespec d = {0, ms * 1000000L};
-    nanosleep(&d, NULL);
-}
-
-/* sql (BEGIN IMMEDIATE or COMMIT) with the bounded retry on SQLITE_BUSY. */
-static int exec_retry(vb_store *s, const char *sql, const char *doing, vb_error *err)
-{
-    int rc = SQLITE_OK;
-    for (int attempt = 0; attempt < ADD_TRIES; attempt++) {
-        rc = sqlite3_exec(s->db, sql, NULL, NULL, NULL);
-        if ((rc & 0xff) != SQLITE_BUSY && (rc & 0xff) != SQLITE_LOCKED) break;
-        backoff(attempt);
-    }
-    if (rc == SQLITE_OK) return VB_OK;
-    if ((rc & 0xff) == SQLITE_BUSY)
-        return vb_error_set(err, VB_EIO,
-                            "store '%s': %s: the database stayed locked by another writer "
-                            "(%d tries of %d ms)",
-                            s->path, doing, ADD_TRIES, STORE_BUSY_MS);
-    return store_fail(s, doing, err);
-}
 
 static int prepare(vb_store *s, const char *sql, sqlite3_stmt **q, vb_error *err)
 {
@@ -387,9 +349,9 @@ int vb_store_add(vb_store *s, const vb_store_entry *e, int *stored, long long *i
     char taken[20];
     int st = check_entry(s, e, &taken_s, taken, err);
     if (st) return st;
-    if ((st = exec_retry(s, "BEGIN IMMEDIATE", "starting the transaction", err))) return st;
+    if ((st = store_exec_retry(s, "BEGIN IMMEDIATE", "starting the transaction", err))) return st;
     st = add_locked(s, e, taken, taken_s, stored, id, err);
-    if (!st) st = exec_retry(s, "COMMIT", "committing the measurement", err);
+    if (!st) st = store_exec_retry(s, "COMMIT", "committing the measurement", err);
     if (st) {
         /* a damaged file is bad input (exit 2), not an I/O failure */
         int code = sqlite3_errcode(s->db) & 0xff;

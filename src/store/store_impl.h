@@ -26,6 +26,15 @@ int store_fail(const vb_store *s, const char *doing, vb_error *err);
 /* Run SQL without parameters (schema text, pragmas, BEGIN/COMMIT). */
 int store_exec(const vb_store *s, const char *sql, const char *doing, vb_error *err);
 
+/* store_exec with a bounded retry on SQLITE_BUSY / SQLITE_LOCKED: SQLite's busy
+ * handler waits STORE_BUSY_MS, but some lock states (WAL recovery or reset by
+ * another connection) report SQLITE_BUSY at once; the statement is then
+ * retried up to STORE_TRIES times after a randomised 5-50 ms back-off (so
+ * writers that gave up together do not retry together). VB_EIO naming what
+ * was being done when the lock never came. */
+#define STORE_TRIES 8
+int store_exec_retry(const vb_store *s, const char *sql, const char *doing, vb_error *err);
+
 /* The current schema (version VB_STORE_SCHEMA_VERSION) and version 1's, as SQL. */
 extern const char store_schema_sql[];
 extern const char store_schema_v1_sql[];

@@ -10,6 +10,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,6 +94,44 @@ int store_exec(const vb_store *s, const char *sql, const char *doing, vb_error *
 {
     if (sqlite3_exec(s->db, sql, NULL, NULL, NULL) != SQLITE_OK) return store_fail(s, doing, err);
     return VB_OK;
+}
+
+/* A pause of 5-50 ms drawn from a generator seeded by the process, the
+ * attempt and the clock. */
+static void backoff(int attempt)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    uint64_t x = (uint64_t)getpid() * 0x9E3779B97F4A7C15ull ^ (uint64_t)now.tv_nsec ^
+                 ((uint64_t)attempt << 32);
+    x ^= x >> 33;
+    x *= 0xff51afd7ed558ccdull;
+    x ^= x >> 33;
+    long ms = 5 + (long)(x % 46);
+    struct timespec d = {0, ms * 1000000L};
+    nanosleep(&d, NULL);
+}
+
+static int busy(int rc)
+{
+    return (rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED;
+}
+
+int store_exec_retry(const vb_store *s, const char *sql, const char *doing, vb_error *err)
+{
+    int rc = SQLITE_OK;
+    for (int attempt = 0; attempt < STORE_TRIES; attempt++) {
+        rc = sqlite3_exec(s->db, sql, NULL, NULL, NULL);
+        if (!busy(rc)) break;
+        backoff(attempt);
+    }
+    if (rc == SQLITE_OK) return VB_OK;
+    if (busy(rc))
+        return vb_error_set(err, VB_EIO,
+                            "store '%s': %s: the database stayed locked by another writer "
+                            "(%d tries of %d ms)",
+                            s->path, doing, STORE_TRIES, STORE_BUSY_MS);
+    return store_fail(s, doing, err);
 }
 
 static int bind_text(sqlite3_stmt *q, int i, const char *t)
@@ -250,10 +289,17 @@ static int looks_like_sqlite(const char *path)
 static int read_version(vb_store *s, vb_error *err)
 {
     sqlite3_stmt *q = NULL;
-    int ok = sqlite3_prepare_v2(s->db, "PRAGMA user_version", -1, &q, NULL) == SQLITE_OK &&
-             sqlite3_step(q) == SQLITE_ROW;
-    if (ok) s->version = sqlite3_column_int(q, 0);
-    sqlite3_finalize(q);
+    int ok = 0;
+    for (int attempt = 0; attempt < STORE_TRIES && !ok; attempt++) {
+        int rc = sqlite3_prepare_v2(s->db, "PRAGMA user_version", -1, &q, NULL);
+        if (rc == SQLITE_OK) rc = sqlite3_step(q);
+        ok = rc == SQLITE_ROW;
+        if (ok) s->version = sqlite3_column_int(q, 0);
+        sqlite3_finalize(q);
+        q = NULL;
+        if (!ok && !busy(rc)) break;
+        if (!ok) backoff(attempt);
+    }
     if (!ok)
         return vb_error_set(err, VB_EINVAL, "'%s' is not a readable SQLite database (%s)",
                             s->path, sqlite3_errmsg(s->db));
@@ -305,10 +351,15 @@ static int open_db(vb_store *s, vb_error *err)
     if (!s->read_only) {
         /* WAL: readers never block the writer; synchronous=FULL: a committed
          * measurement survives a power cut as well as a killed process. */
-        int st = store_exec(s, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; "
-                               "PRAGMA foreign_keys=ON;",
-                            "setting the journal", err);
-        if (st) return st == VB_EIO ? vb_error_set(err, VB_EINVAL, "%s", err->message) : st;
+        int st = store_exec_retry(s, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; "
+                                     "PRAGMA foreign_keys=ON;",
+                                  "setting the journal", err);
+        if (st == VB_EIO && err) { /* a store that cannot be written: bad input (exit 2) */
+            char msg[sizeof err->message];
+            snprintf(msg, sizeof msg, "%s", err->message);
+            return vb_error_set(err, VB_EINVAL, "%s", msg);
+        }
+        if (st) return st == VB_EIO ? VB_EINVAL : st;
     }
     int st = read_version(s, err);
     if (!st) st = migrate(s, err);
